@@ -1,0 +1,400 @@
+// aqmesh: the command line of the anisotropic quad mesher.
+//
+//   aqmesh INPUT --packed OUT.vtp [metric options] [--stats] ...
+//
+// Exit codes: 0 success, 1 bad input or failed meshing (message on stderr), 2 bad command line.
+#include "vtkRectanglePacking.h"
+
+#include "vtkDataSet.h"
+#include "vtkDataSetReader.h"
+#include "vtkGeometryFilter.h"
+#include "vtkNew.h"
+#include "vtkOutputWindow.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkFieldData.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* Usage = R"(usage: aqmesh INPUT --packed OUT.vtp [options]
+
+Packs anisotropic rectangular cells over a planar domain (steps 1-4 of Shimada, Yamada and Itoh's
+quad meshing method) and writes the packed cells and their centres (the nodes).
+
+INPUT is .vtp, .vtu or legacy .vtk: polygonal cells covering the domain (a background mesh carrying
+the metric), or closed polylines only (outer loops and holes by even-odd nesting).
+
+Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^T / h_i^2):
+  --tensors NAME         point tensor array, 9 or 6 (XX YY ZZ XY YZ XZ) components
+  --direction NAME       point vector array: the short-side direction X2 (the paper's minor axis)
+  --size NAME|NUMBER     base size along X2: point array or constant   (default: bbox diagonal/30)
+  --aspect NAME|NUMBER   aspect ratio >= 1: point array or constant    (default 1)
+  --angle DEGREES        uniform metric only: angle of the long side    (default 0)
+  (no --tensors/--direction: a uniform metric from --size, --aspect, --angle)
+
+Options:
+  --packed FILE          output .vtp: one rectangle and one vertex per node (required)
+  --size-scale S         multiply every size by S                       (default 1)
+  --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
+  --seed N               seed of the packing                            (default 1)
+  --max-iterations N     dynamic-simulation steps at most               (default 200)
+  --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
+  --initial lattice|quadtree  initial configuration                      (default lattice)
+  --threads N            worker threads (same result for any N)         (default: all cores)
+  --stats                print the packing figures as JSON on stdout
+  --help                 this text
+
+Exit codes: 0 success; 1 bad input or meshing error (message on stderr); 2 bad command line.
+)";
+
+/// Collects VTK's error messages so that they reach stderr once, without the VTK banner.
+class ErrorCollector : public vtkOutputWindow
+{
+public:
+  static ErrorCollector* New();
+  vtkTypeMacro(ErrorCollector, vtkOutputWindow);
+  void DisplayErrorText(const char* t) override { this->Text += t; }
+  void DisplayWarningText(const char* t) override { this->Text += t; }
+  void DisplayGenericWarningText(const char* t) override { this->Text += t; }
+  void DisplayText(const char*) override {}
+  std::string Text;
+};
+vtkStandardNewMacro(ErrorCollector);
+
+bool EndsWith(const std::string& s, const std::string& e)
+{
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+bool ParseNumber(const std::string& s, double& v)
+{
+  char* end = nullptr;
+  v = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && !s.empty();
+}
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path, std::string& error)
+{
+  vtkSmartPointer<vtkDataSet> data;
+  if (EndsWith(path, ".vtp"))
+  {
+    vtkNew<vtkXMLPolyDataReader> r;
+    if (!r->CanReadFile(path.c_str()))
+    {
+      error = "cannot read '" + path + "' as VTK XML PolyData";
+      return nullptr;
+    }
+    r->SetFileName(path.c_str());
+    r->Update();
+    data = r->GetOutput();
+  }
+  else if (EndsWith(path, ".vtu"))
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> r;
+    if (!r->CanReadFile(path.c_str()))
+    {
+      error = "cannot read '" + path + "' as VTK XML UnstructuredGrid";
+      return nullptr;
+    }
+    r->SetFileName(path.c_str());
+    r->Update();
+    data = r->GetOutput();
+  }
+  else if (EndsWith(path, ".vtk"))
+  {
+    vtkNew<vtkDataSetReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    data = r->GetOutput();
+  }
+  else
+  {
+    error = "unknown input format of '" + path + "' (expected .vtp, .vtu or .vtk)";
+    return nullptr;
+  }
+  if (!data)
+  {
+    error = "cannot read '" + path + "'";
+    return nullptr;
+  }
+  if (auto* pd = vtkPolyData::SafeDownCast(data))
+  {
+    return pd;
+  }
+  vtkNew<vtkGeometryFilter> geometry;
+  geometry->SetInputData(data);
+  geometry->Update();
+  return geometry->GetOutput();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkNew<ErrorCollector> errors;
+  vtkOutputWindow::SetInstance(errors);
+
+  std::string input, packed, tensors, direction, size, aspect;
+  double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6;
+  int seed = 1, maxIterations = 200, threads = 0, initial = 0;
+  bool stats = false;
+  auto bad = [](const std::string& m) {
+    std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
+    return 2;
+  };
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= args.size())
+      {
+        return false;
+      }
+      out = args[++i];
+      return true;
+    };
+    auto number = [&](double& out) {
+      std::string s;
+      return value(s) && ParseNumber(s, out);
+    };
+    double v = 0.0;
+    if (a == "--help" || a == "-h")
+    {
+      std::cout << Usage;
+      return 0;
+    }
+    else if (a == "--packed")
+    {
+      if (!value(packed))
+        return bad("--packed needs a file name");
+    }
+    else if (a == "--tensors")
+    {
+      if (!value(tensors))
+        return bad("--tensors needs an array name");
+    }
+    else if (a == "--direction")
+    {
+      if (!value(direction))
+        return bad("--direction needs an array name");
+    }
+    else if (a == "--size")
+    {
+      if (!value(size))
+        return bad("--size needs an array name or a number");
+    }
+    else if (a == "--aspect")
+    {
+      if (!value(aspect))
+        return bad("--aspect needs an array name or a number");
+    }
+    else if (a == "--angle")
+    {
+      if (!number(angle))
+        return bad("--angle needs a number");
+    }
+    else if (a == "--size-scale")
+    {
+      if (!number(sizeScale) || !(sizeScale > 0))
+        return bad("--size-scale needs a positive number");
+    }
+    else if (a == "--feature-angle")
+    {
+      if (!number(featureAngle) || featureAngle < 0 || featureAngle > 180)
+        return bad("--feature-angle needs a number in [0, 180]");
+    }
+    else if (a == "--seed")
+    {
+      if (!number(v))
+        return bad("--seed needs an integer");
+      seed = static_cast<int>(v);
+    }
+    else if (a == "--max-iterations")
+    {
+      if (!number(v) || v < 0)
+        return bad("--max-iterations needs a non-negative integer");
+      maxIterations = static_cast<int>(v);
+    }
+    else if (a == "--max-nodes")
+    {
+      if (!number(maxNodes) || maxNodes < 1)
+        return bad("--max-nodes needs a positive integer");
+    }
+    else if (a == "--threads")
+    {
+      if (!number(v) || v < 1)
+        return bad("--threads needs a positive integer");
+      threads = static_cast<int>(v);
+    }
+    else if (a == "--initial")
+    {
+      std::string s;
+      if (!value(s) || (s != "lattice" && s != "quadtree"))
+        return bad("--initial needs 'lattice' or 'quadtree'");
+      initial = s == "quadtree" ? 1 : 0;
+    }
+    else if (a == "--stats")
+    {
+      stats = true;
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      return bad("unknown option " + a);
+    }
+    else if (input.empty())
+    {
+      input = a;
+    }
+    else
+    {
+      return bad("more than one input file: '" + input + "' and '" + a + "'");
+    }
+  }
+  if (input.empty())
+  {
+    return bad("no input file");
+  }
+  if (packed.empty())
+  {
+    return bad("no output: give --packed OUT.vtp");
+  }
+  if (!EndsWith(packed, ".vtp"))
+  {
+    return bad("--packed writes VTK XML PolyData: the name must end in .vtp");
+  }
+  if (!tensors.empty() && !direction.empty())
+  {
+    return bad("--tensors and --direction exclude each other");
+  }
+  if (threads > 0)
+  {
+    vtkSMPTools::Initialize(threads);
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string error;
+  vtkSmartPointer<vtkPolyData> data = Read(input, error);
+  if (!data || !errors->Text.empty())
+  {
+    std::cerr << "aqmesh: " << (error.empty() ? errors->Text : error) << "\n";
+    return 1;
+  }
+
+  vtkNew<vtkRectanglePacking> packing;
+  packing->SetInputData(data);
+  double number = 0.0;
+  if (!tensors.empty())
+  {
+    packing->SetMetricMode(vtkRectanglePacking::TENSOR);
+    packing->SetTensorArray(tensors.c_str());
+  }
+  else if (!direction.empty())
+  {
+    packing->SetMetricMode(vtkRectanglePacking::DIRECTION_SIZE_ASPECT);
+    packing->SetDirectionArray(direction.c_str());
+  }
+  if (!size.empty())
+  {
+    if (ParseNumber(size, number))
+    {
+      if (!(number > 0))
+      {
+        std::cerr << "aqmesh: the size must be positive (got " << size << ")\n";
+        return 1;
+      }
+      packing->SetUniformSize(number);
+    }
+    else if (!direction.empty())
+    {
+      packing->SetSizeArray(size.c_str());
+    }
+    else
+    {
+      return bad("--size NAME needs --direction; give a number for a uniform metric");
+    }
+  }
+  if (!aspect.empty())
+  {
+    if (ParseNumber(aspect, number))
+    {
+      if (!(number >= 1))
+      {
+        std::cerr << "aqmesh: the aspect ratio must be at least 1 (got " << aspect << ")\n";
+        return 1;
+      }
+      packing->SetUniformAspectRatio(number);
+    }
+    else if (!direction.empty())
+    {
+      packing->SetAspectRatioArray(aspect.c_str());
+    }
+    else
+    {
+      return bad("--aspect NAME needs --direction; give a number for a uniform metric");
+    }
+  }
+  packing->SetUniformAngle(angle);
+  packing->SetSizeScale(sizeScale);
+  packing->SetFeatureAngle(featureAngle);
+  packing->SetSeed(seed);
+  packing->SetMaximumNumberOfIterations(maxIterations);
+  packing->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
+  packing->SetInitialConfiguration(initial);
+  packing->Update();
+  if (!errors->Text.empty() || packing->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    std::string msg = errors->Text;
+    // Keep the message, drop VTK's "ERROR: In file, line N, vtkClass (0x...): " prefix.
+    const size_t colon = msg.find("): ");
+    if (colon != std::string::npos)
+    {
+      msg = msg.substr(colon + 3);
+    }
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
+    {
+      msg.pop_back();
+    }
+    std::cerr << "aqmesh: " << (msg.empty() ? "packing produced no node" : msg) << "\n";
+    return 1;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Write to a temporary name and rename, so that a failure never leaves a half-written file.
+  const std::string tmp = packed + ".part";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(packing->GetOutput());
+  writer->SetFileName(tmp.c_str());
+  writer->SetDataModeToAppended();
+  if (!writer->Write() || std::rename(tmp.c_str(), packed.c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    std::cerr << "aqmesh: cannot write '" << packed << "'\n";
+    return 1;
+  }
+  if (stats)
+  {
+    auto* json =
+      vtkStringArray::SafeDownCast(packing->GetOutput()->GetFieldData()->GetAbstractArray("PackingStatistics"));
+    std::string s = json ? json->GetValue(0) : "{}";
+    std::ostringstream extra;
+    extra << ", \"Seconds\": " << seconds << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads()
+          << "}";
+    s.replace(s.size() - 1, 1, extra.str());
+    std::cout << s << "\n";
+  }
+  return 0;
+}

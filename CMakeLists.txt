@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(AnisotropicQuadMesher VERSION 0.1.0 LANGUAGES C CXX)
+
+# Two flavours (see README.md):
+#  - AQM_USE_PARAVIEW=ON (default when ParaView is found): ParaView 5.11 and its VTK 9.2 give the
+#    module, the ParaView plugin, the command line and every test.
+#  - AQM_USE_PARAVIEW=OFF: a standalone VTK >= 9.1 gives the module, the command line and the C++ tests.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+include(GNUInstallDirs)
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+set(_aqm_vtk_components
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  IOXML IOLegacy IOImage FiltersGeometry
+  ImagingCore RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering)
+
+find_package(ParaView QUIET COMPONENTS RemotingServerManager RemotingClientServerStream VTKExtensionsCore)
+option(AQM_USE_PARAVIEW "Build against ParaView (module, plugin, all tests)" ${ParaView_FOUND})
+if (AQM_USE_PARAVIEW)
+  find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingClientServerStream VTKExtensionsCore)
+  find_package(VTK REQUIRED COMPONENTS ${_aqm_vtk_components})
+  message(STATUS "AQM: ParaView ${ParaView_VERSION} flavour, VTK ${VTK_VERSION}")
+else ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${_aqm_vtk_components})
+  message(STATUS "AQM: standalone VTK ${VTK_VERSION} flavour")
+endif ()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES AQM::Filters
+  PROVIDES_MODULES aqm_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${aqm_modules}
+  INSTALL_EXPORT AQMModules
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aqm"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/aqm"
+  TEST_DIRECTORY_NAME NONE)
+
+add_subdirectory(Apps)
+
+if (AQM_USE_PARAVIEW)
+  # The ParaView plugin: paraview_add_plugin() only runs inside paraview_plugin_build(), which
+  # add_subdirectory()s Plugin/ itself (so no add_subdirectory(Plugin) here). Output:
+  # <build>/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS aqm_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${aqm_plugins}
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+endif ()
+
+include(CTest)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
+add_subdirectory(Benchmarks)

@@ -1,0 +1,817 @@
+#!/usr/bin/python3
+"""Generate the test inputs of the anisotropic quad mesher (XML PolyData, z = 0).
+
+Run with Debian's python3 (ParaView 5.11 vtkmodules):
+
+    /usr/bin/python3 Data/make_cases.py            # write every case into Data/
+    /usr/bin/python3 Data/make_cases.py --check    # read the files back and verify them
+    /usr/bin/python3 Data/make_cases.py --out DIR  # write into DIR instead
+
+Metric convention (project wide): the final quad edge length is h_i along the unit
+eigenvector e_i, and M = sum_i e_i e_i^T / h_i^2.  Point-data arrays on every case:
+
+    X2          3 comps, unit, z = 0: the MINOR axis, direction along which cells are short
+    BaseSize    1 comp: short edge length h2 (along X2)
+    AspectRatio 1 comp, >= 1: h1 / h2, h1 = long edge length, along e1 = X2 rotated +90 deg
+    Metric      9 comps, row-major 3x3: in-plane block M, M_zz = 1, other z entries 0
+
+The output is deterministic: same input numbers, same writer settings, no timestamps.
+"""
+
+import math
+import os
+import sys
+import tempfile
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkDelaunay2D
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# ----------------------------------------------------------------------------------------------
+# small geometry helpers
+# ----------------------------------------------------------------------------------------------
+
+
+def unit(vx, vy):
+    n = math.hypot(vx, vy)
+    return (vx / n, vy / n)
+
+
+def metric_tensor(x2, base, aspect):
+    """Row-major 3x3 metric from minor axis X2 (short size base) and aspect ratio."""
+    ax, ay = x2
+    bx, by = -ay, ax  # e1, the long direction
+    h2 = base
+    h1 = base * aspect
+    w1 = 1.0 / (h1 * h1)
+    w2 = 1.0 / (h2 * h2)
+    mxx = w1 * bx * bx + w2 * ax * ax
+    mxy = w1 * bx * by + w2 * ax * ay
+    myy = w1 * by * by + w2 * ay * ay
+    return (mxx, mxy, 0.0, mxy, myy, 0.0, 0.0, 0.0, 1.0)
+
+
+def polygon_area(pts):
+    """Signed (shoelace) area of a closed polygon given without repeated end point."""
+    a = 0.0
+    n = len(pts)
+    for i in range(n):
+        x0, y0 = pts[i]
+        x1, y1 = pts[(i + 1) % n]
+        a += x0 * y1 - x1 * y0
+    return 0.5 * a
+
+
+def point_in_polygon(p, poly):
+    """Even-odd ray casting test."""
+    x, y = p
+    inside = False
+    n = len(poly)
+    for i in range(n):
+        x0, y0 = poly[i]
+        x1, y1 = poly[(i + 1) % n]
+        if (y0 > y) != (y1 > y):
+            xc = x0 + (y - y0) * (x1 - x0) / (y1 - y0)
+            if xc > x:
+                inside = not inside
+    return inside
+
+
+def segments_cross(p, q, r, s):
+    """Proper or touching intersection of segments pq and rs (shared end points excluded by caller)."""
+
+    def orient(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+    d1 = orient(r, s, p)
+    d2 = orient(r, s, q)
+    d3 = orient(p, q, r)
+    d4 = orient(p, q, s)
+    if ((d1 > 0) != (d2 > 0)) and ((d3 > 0) != (d4 > 0)) and d1 != 0 and d2 != 0 and d3 != 0 and d4 != 0:
+        return True
+
+    def on_seg(a, b, c):
+        return min(a[0], b[0]) <= c[0] <= max(a[0], b[0]) and min(a[1], b[1]) <= c[1] <= max(a[1], b[1])
+
+    if d1 == 0 and on_seg(r, s, p):
+        return True
+    if d2 == 0 and on_seg(r, s, q):
+        return True
+    if d3 == 0 and on_seg(p, q, r):
+        return True
+    if d4 == 0 and on_seg(p, q, s):
+        return True
+    return False
+
+
+def sample_segment(a, b, spacing):
+    """Points of segment a->b at spacing <= spacing, a included, b excluded."""
+    n = max(1, int(math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / spacing - 1e-9)))
+    return [(a[0] + (b[0] - a[0]) * k / n, a[1] + (b[1] - a[1]) * k / n) for k in range(n)], n
+
+
+def sample_arc(c, r, t0, t1, spacing):
+    """Points of the arc c + r(cos t, sin t), t0 -> t1, spacing <= spacing, start included, end excluded."""
+    n = max(1, int(math.ceil(abs(t1 - t0) * r / spacing - 1e-9)))
+    pts = []
+    for k in range(n):
+        t = t0 + (t1 - t0) * k / n
+        pts.append((c[0] + r * math.cos(t), c[1] + r * math.sin(t)))
+    return pts, n
+
+
+# ----------------------------------------------------------------------------------------------
+# polydata assembly
+# ----------------------------------------------------------------------------------------------
+
+
+def make_polydata(points, polys=(), lines=(), verts=(), metric=None):
+    """points: list of (x, y); polys/lines/verts: lists of id lists; metric(i, x, y) -> (X2, base, aspect)."""
+    pd = vtkPolyData()
+    vp = vtkPoints()
+    vp.SetDataTypeToDouble()
+    vp.SetNumberOfPoints(len(points))
+    for i, (x, y) in enumerate(points):
+        vp.SetPoint(i, x, y, 0.0)
+    pd.SetPoints(vp)
+
+    def cells(lst):
+        ca = vtkCellArray()
+        for ids in lst:
+            ca.InsertNextCell(len(ids))
+            for pid in ids:
+                ca.InsertCellPoint(pid)
+        return ca
+
+    if verts:
+        pd.SetVerts(cells(verts))
+    if lines:
+        pd.SetLines(cells(lines))
+    if polys:
+        pd.SetPolys(cells(polys))
+
+    n = len(points)
+    ax2 = vtkDoubleArray()
+    ax2.SetName("X2")
+    ax2.SetNumberOfComponents(3)
+    ax2.SetNumberOfTuples(n)
+    abs_ = vtkDoubleArray()
+    abs_.SetName("BaseSize")
+    abs_.SetNumberOfComponents(1)
+    abs_.SetNumberOfTuples(n)
+    aar = vtkDoubleArray()
+    aar.SetName("AspectRatio")
+    aar.SetNumberOfComponents(1)
+    aar.SetNumberOfTuples(n)
+    am = vtkDoubleArray()
+    am.SetName("Metric")
+    am.SetNumberOfComponents(9)
+    am.SetNumberOfTuples(n)
+    for i, (x, y) in enumerate(points):
+        x2, base, aspect = metric(i, x, y)
+        x2 = unit(*x2)
+        ax2.SetTuple3(i, x2[0], x2[1], 0.0)
+        abs_.SetValue(i, base)
+        aar.SetValue(i, aspect)
+        am.SetTuple9(i, *metric_tensor(x2, base, aspect))
+    pdat = pd.GetPointData()
+    pdat.AddArray(ax2)
+    pdat.AddArray(abs_)
+    pdat.AddArray(aar)
+    pdat.AddArray(am)
+    pdat.SetActiveVectors("X2")
+    pdat.SetActiveTensors("Metric")
+    return pd
+
+
+def write(pd, path):
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(pd)
+    w.SetDataModeToAppended()
+    w.SetEncodeAppendedData(False)  # raw binary appended block
+    w.SetCompressorTypeToZLib()
+    w.SetCompressionLevel(5)
+    w.SetHeaderTypeToUInt64()
+    w.SetIdTypeToInt64()
+    w.SetByteOrderToLittleEndian()
+    if w.Write() != 1:
+        raise RuntimeError("failed to write " + path)
+
+
+def ccw(points, ids):
+    pts = [points[i] for i in ids]
+    return list(ids) if polygon_area(pts) > 0 else list(reversed(ids))
+
+
+# ----------------------------------------------------------------------------------------------
+# case 1: paper Figure 10, disk background mesh, hyperbola metric
+# ----------------------------------------------------------------------------------------------
+
+DISK_R = 50.0
+DISK_NB = 240
+
+
+def case_fig10_disk():
+    pts = []
+    for k in range(DISK_NB):
+        t = 2.0 * math.pi * k / DISK_NB
+        pts.append((DISK_R * math.cos(t), DISK_R * math.sin(t)))
+    spacing = 2.5
+    nrings = int(round(DISK_R / spacing)) - 1  # rings at 47.5, 45, ..., 2.5
+    for j in range(1, nrings + 1):
+        r = DISK_R - spacing * j
+        m = max(3, int(round(2.0 * math.pi * r / spacing)))
+        off = 0.5 * (j % 2)  # stagger alternate rings
+        for k in range(m):
+            t = 2.0 * math.pi * (k + off) / m
+            pts.append((r * math.cos(t), r * math.sin(t)))
+    pts.append((0.0, 0.0))
+
+    src = vtkPolyData()
+    vp = vtkPoints()
+    vp.SetDataTypeToDouble()
+    for x, y in pts:
+        vp.InsertNextPoint(x, y, 0.0)
+    src.SetPoints(vp)
+    dl = vtkDelaunay2D()
+    dl.SetInputData(src)
+    dl.SetAlpha(0.0)
+    dl.SetTolerance(1e-9)
+    dl.SetOffset(5.0)
+    dl.BoundingTriangulationOff()
+    dl.Update()
+    out = dl.GetOutput()
+    if out.GetNumberOfPoints() != len(pts):
+        raise RuntimeError("Delaunay2D changed the point set")
+    tris = []
+    idl = vtkIdList()
+    polys = out.GetPolys()
+    polys.InitTraversal()
+    while polys.GetNextCell(idl):
+        if idl.GetNumberOfIds() != 3:
+            raise RuntimeError("non-triangle from Delaunay2D")
+        tris.append(ccw(pts, [idl.GetId(0), idl.GetId(1), idl.GetId(2)]))
+
+    # sanity: every triangle inside the 240-gon, boundary edges exactly the 240-gon
+    edge_count = {}
+    for t in tris:
+        a = polygon_area([pts[i] for i in t])
+        if a <= 1e-8:
+            raise RuntimeError("degenerate triangle %r area %g" % (t, a))
+        for e in range(3):
+            key = tuple(sorted((t[e], t[(e + 1) % 3])))
+            edge_count[key] = edge_count.get(key, 0) + 1
+    bnd = sorted(k for k, v in edge_count.items() if v == 1)
+    want = sorted(tuple(sorted((k, (k + 1) % DISK_NB))) for k in range(DISK_NB))
+    if bnd != want:
+        raise RuntimeError("disk boundary is not the 240-gon (%d boundary edges)" % len(bnd))
+    if any(v > 2 for v in edge_count.values()):
+        raise RuntimeError("non-manifold edge in disk triangulation")
+
+    def metric(i, x, y):
+        return (y + 80.0, x + 80.0), 2.2, 3.0 + x / 50.0
+
+    return make_polydata(pts, polys=tris, metric=metric)
+
+
+# ----------------------------------------------------------------------------------------------
+# case 2: paper Figure 11 in spirit, closed loops + interior vertices
+# ----------------------------------------------------------------------------------------------
+
+F11_HOLE_C = (80.0, 50.0)
+F11_HOLE_R = 20.0
+F11_ARC_C = (200.0, 50.0)
+F11_ARC_R = 50.0
+
+
+def f11_boundary_pieces():
+    """Continuous outer boundary and hole of case 2 as (kind, data) pieces."""
+    return [
+        ("seg", ((0.0, 0.0), (200.0, 0.0))),
+        ("arc", (F11_ARC_C, F11_ARC_R, -0.5 * math.pi, 0.5 * math.pi)),
+        ("seg", ((200.0, 100.0), (0.0, 100.0))),
+        ("seg", ((0.0, 100.0), (0.0, 0.0))),
+        ("circle", (F11_HOLE_C, F11_HOLE_R)),
+    ]
+
+
+def f11_nearest_normal(x, y):
+    """Normal of the nearest point of the continuous boundary of case 2 and the two best distances."""
+    cands = f11_distances(x, y)
+    return cands[0][1], cands[0][0], cands[1][0]
+
+
+def f11_distances(x, y):
+    """(distance, unit normal) to each piece of the continuous boundary of case 2, nearest first."""
+    cands = []
+    for kind, data in f11_boundary_pieces():
+        if kind == "seg":
+            (ax, ay), (bx, by) = data
+            dx, dy = bx - ax, by - ay
+            t = max(0.0, min(1.0, ((x - ax) * dx + (y - ay) * dy) / (dx * dx + dy * dy)))
+            px, py = ax + t * dx, ay + t * dy
+            cands.append((math.hypot(x - px, y - py), unit(dy, -dx)))
+        elif kind == "arc":
+            c, r, t0, t1 = data
+            t = math.atan2(y - c[1], x - c[0])
+            if t0 <= t <= t1:
+                d = abs(math.hypot(x - c[0], y - c[1]) - r)
+                cands.append((d, unit(x - c[0], y - c[1])))
+            # otherwise the arc end points are the segment end points, already covered
+        else:
+            c, r = data
+            d = abs(math.hypot(x - c[0], y - c[1]) - r)
+            cands.append((d, unit(x - c[0], y - c[1])))
+    cands.sort(key=lambda v: v[0])
+    return cands
+
+
+F11_INTERIOR = [
+    (15.0, 50.0),
+    (30.0, 15.0),
+    (30.0, 85.0),
+    (80.0, 90.0),
+    (120.0, 20.0),
+    (120.0, 80.0),
+    (140.0, 50.0),
+    (210.0, 50.0),
+    (225.0, 25.0),
+    (225.0, 75.0),
+]
+
+
+def case_fig11_domain():
+    # outer loop, counter-clockwise: bottom edge, right semicircle, top edge, left edge
+    outer = []  # (x, y, normal)
+    seg, _ = sample_segment((0.0, 0.0), (200.0, 0.0), 4.0)
+    outer += [(p, (0.0, -1.0)) for p in seg]
+    arc, _ = sample_arc(F11_ARC_C, F11_ARC_R, -0.5 * math.pi, 0.5 * math.pi, 2.0)
+    outer += [(p, unit(p[0] - F11_ARC_C[0], p[1] - F11_ARC_C[1])) for p in arc]
+    seg, _ = sample_segment((200.0, 100.0), (0.0, 100.0), 4.0)
+    outer += [(p, (0.0, 1.0)) for p in seg]
+    seg, _ = sample_segment((0.0, 100.0), (0.0, 0.0), 4.0)
+    outer += [(p, (-1.0, 0.0)) for p in seg]
+    # corners (0,0) and (0,100): the normal is the bisector of the two edge normals
+    fixed = []
+    for p, nrm in outer:
+        if p == (0.0, 0.0):
+            nrm = unit(-1.0, -1.0)
+        elif p == (0.0, 100.0):
+            nrm = unit(-1.0, 1.0)
+        fixed.append((p, nrm))
+    outer = fixed
+    # hole, clockwise (orientation is irrelevant for the mesher)
+    hole, _ = sample_arc(F11_HOLE_C, F11_HOLE_R, 0.0, -2.0 * math.pi, 2.0)
+    hole = [(p, unit(p[0] - F11_HOLE_C[0], p[1] - F11_HOLE_C[1])) for p in hole]
+
+    pts = []
+    normals = []
+    lines = []
+    for loop in (outer, hole):
+        start = len(pts)
+        for p, nrm in loop:
+            pts.append(p)
+            normals.append(nrm)
+        lines.append(list(range(start, len(pts))) + [start])
+    verts = []
+    for p in F11_INTERIOR:
+        nrm, d0, d1 = f11_nearest_normal(*p)
+        if d1 - d0 < 5.0 or d0 < 10.0:
+            raise RuntimeError("interior point %r too close to boundary or medial axis" % (p,))
+        verts.append([len(pts)])
+        pts.append(p)
+        normals.append(nrm)
+
+    def metric(i, x, y):
+        return normals[i], 10.0 - 5.0 * x / 250.0, 3.0 - x / 250.0
+
+    return make_polydata(pts, lines=lines, verts=verts, metric=metric)
+
+
+# ----------------------------------------------------------------------------------------------
+# case 3: rectangle, constant metric at 30 degrees
+# ----------------------------------------------------------------------------------------------
+
+
+def structured_quads(xs, ys):
+    pts = [(x, y) for y in ys for x in xs]
+    nx = len(xs)
+    quads = []
+    for j in range(len(ys) - 1):
+        for i in range(nx - 1):
+            a = j * nx + i
+            quads.append([a, a + 1, a + 1 + nx, a + nx])
+    return pts, quads
+
+
+def case_rect30():
+    xs = [10.0 * i for i in range(13)]
+    ys = [10.0 * j for j in range(9)]
+    pts, quads = structured_quads(xs, ys)
+    t = math.radians(120.0)
+    x2 = (math.cos(t), math.sin(t))
+
+    def metric(i, x, y):
+        return x2, 2.5, 4.0
+
+    return make_polydata(pts, polys=quads, metric=metric)
+
+
+# ----------------------------------------------------------------------------------------------
+# case 4: boundary layer at y = 0
+# ----------------------------------------------------------------------------------------------
+
+
+def geometric_rows(height, first, last_target):
+    """Row heights first * r^k summing to height, row count chosen so the last is closest to last_target."""
+    best = None
+    for n in range(2, 400):
+        lo, hi = 1.0 + 1e-12, 2.0
+        if first * n >= height:
+            break
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            s = first * (mid ** n - 1.0) / (mid - 1.0)
+            if s > height:
+                hi = mid
+            else:
+                lo = mid
+        r = 0.5 * (lo + hi)
+        err = abs(first * r ** (n - 1) - last_target)
+        if best is None or err < best[0]:
+            best = (err, n, r)
+    _, n, r = best
+    ys = [0.0]
+    for k in range(n):
+        ys.append(ys[-1] + first * r ** k)
+    ys[-1] = height
+    return ys
+
+
+BL_HX = 2.5
+
+
+def bl_hy(y):
+    return 0.1 + 0.06 * y
+
+
+def case_boundary_layer():
+    xs = [2.0 * i for i in range(51)]
+    ys = geometric_rows(40.0, 0.05, 2.0)
+    pts, quads = structured_quads(xs, ys)
+
+    def metric(i, x, y):
+        hy = bl_hy(y)
+        if hy <= BL_HX:
+            return (0.0, 1.0), hy, max(1.0, BL_HX / hy)
+        return (1.0, 0.0), BL_HX, hy / BL_HX  # never reached on [0, 40]
+
+    return make_polydata(pts, polys=quads, metric=metric)
+
+
+# ----------------------------------------------------------------------------------------------
+# case 5: L-shaped domain with three holes, closed loops only
+# ----------------------------------------------------------------------------------------------
+
+
+def polygon_loop(corners, spacing):
+    pts = []
+    for k in range(len(corners)):
+        seg, _ = sample_segment(corners[k], corners[(k + 1) % len(corners)], spacing)
+        pts += seg
+    return pts
+
+
+def case_holes_reentrant():
+    outer = polygon_loop([(0.0, 0.0), (100.0, 0.0), (100.0, 50.0), (50.0, 50.0), (50.0, 100.0), (0.0, 100.0)], 5.0)
+    c1, _ = sample_arc((25.0, 25.0), 8.0, 0.0, -2.0 * math.pi, 1.5)
+    c2, _ = sample_arc((75.0, 25.0), 6.0, 0.0, -2.0 * math.pi, 1.5)
+    d = 6.0 * math.sqrt(2.0)  # half diagonal of the 12 x 12 square
+    sq = polygon_loop([(25.0, 75.0 + d), (25.0 + d, 75.0), (25.0, 75.0 - d), (25.0 - d, 75.0)], 5.0)  # clockwise
+    pts = []
+    lines = []
+    for loop in (outer, c1, c2, sq):
+        start = len(pts)
+        pts += loop
+        lines.append(list(range(start, len(pts))) + [start])
+    t = math.radians(110.0)
+    x2 = (math.cos(t), math.sin(t))
+
+    def metric(i, x, y):
+        return x2, 2.0 + 0.02 * x, 2.0
+
+    return make_polydata(pts, lines=lines, metric=metric)
+
+
+# ----------------------------------------------------------------------------------------------
+# case 6: tiny unit square
+# ----------------------------------------------------------------------------------------------
+
+
+def case_tiny_square():
+    pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+    tris = [[0, 1, 2], [0, 2, 3]]
+
+    def metric(i, x, y):
+        return (1.0, 0.0), 0.1, 1.0
+
+    return make_polydata(pts, polys=tris, metric=metric)
+
+
+CASES = [
+    ("fig10_disk.vtp", case_fig10_disk),
+    ("fig11_domain.vtp", case_fig11_domain),
+    ("rect30.vtp", case_rect30),
+    ("boundary_layer.vtp", case_boundary_layer),
+    ("holes_reentrant.vtp", case_holes_reentrant),
+    ("tiny_square.vtp", case_tiny_square),
+]
+
+# expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
+
+
+def _ngon_area(r, n):
+    return 0.5 * n * r * r * math.sin(2.0 * math.pi / n)
+
+
+def _sampled_circle_area(r, spacing):
+    n = max(1, int(math.ceil(2.0 * math.pi * r / spacing - 1e-9)))
+    return _ngon_area(r, n)
+
+
+def _f11_expected():
+    n = int(math.ceil(math.pi * F11_ARC_R / 2.0 - 1e-9))
+    half = 0.5 * n * F11_ARC_R ** 2 * math.sin(math.pi / n)  # sampled semicircle fan from the centre
+    return 200.0 * 100.0 + half - _sampled_circle_area(F11_HOLE_R, 2.0)
+
+
+EXPECTED_AREA = {
+    "fig10_disk.vtp": _ngon_area(DISK_R, DISK_NB),
+    "fig11_domain.vtp": _f11_expected(),
+    "rect30.vtp": 120.0 * 80.0,
+    "boundary_layer.vtp": 100.0 * 40.0,
+    "holes_reentrant.vtp": 7500.0 - _sampled_circle_area(8.0, 1.5) - _sampled_circle_area(6.0, 1.5) - 144.0,
+    "tiny_square.vtp": 1.0,
+}
+
+# ----------------------------------------------------------------------------------------------
+# check mode
+# ----------------------------------------------------------------------------------------------
+
+
+def cell_lists(ca):
+    out = []
+    idl = vtkIdList()
+    ca.InitTraversal()
+    while ca.GetNextCell(idl):
+        out.append([idl.GetId(k) for k in range(idl.GetNumberOfIds())])
+    return out
+
+
+def check_laws(name, xy, verts, lines, x2a, bsa, ara):
+    """Largest deviation of (X2 up to sign, BaseSize, AspectRatio) from the law of the case."""
+    def c(deg):
+        return (math.cos(math.radians(deg)), math.sin(math.radians(deg)))
+
+    laws = {
+        "fig10_disk.vtp": lambda x, y: (unit(y + 80.0, x + 80.0), 2.2, 3.0 + x / 50.0),
+        "rect30.vtp": lambda x, y: (c(120.0), 2.5, 4.0),
+        "boundary_layer.vtp": lambda x, y: ((0.0, 1.0), 0.1 + 0.06 * y, max(1.0, 2.5 / (0.1 + 0.06 * y))),
+        "holes_reentrant.vtp": lambda x, y: (c(110.0), 2.0 + 0.02 * x, 2.0),
+        "tiny_square.vtp": lambda x, y: (None, 0.1, 1.0),
+        "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 50.0, 3.0 - x / 250.0),
+    }
+    if name not in laws:
+        return None
+    want_x2 = {}
+    if name == "fig11_domain.vtp":
+        # loop points: normal of the continuous boundary piece through the point; where two pieces
+        # meet with different normals (the corners (0,0) and (0,100)) the bisector of both normals
+        for cell in lines:
+            for pid in cell[:-1]:
+                on = [nrm for d, nrm in f11_distances(*xy[pid]) if d < 1e-9]
+                sx = sum(nrm[0] for nrm in on)
+                sy = sum(nrm[1] for nrm in on)
+                want_x2[pid] = unit(sx, sy) if len(on) > 1 else on[0]
+        for v in verts:
+            want_x2[v[0]] = f11_nearest_normal(*xy[v[0]])[0]
+    dev = 0.0
+    for i, (x, y) in enumerate(xy):
+        x2, bs, ar = laws[name](x, y)
+        x2 = want_x2.get(i, x2)
+        got = x2a.GetTuple3(i)
+        if x2 is not None:
+            dot = abs(got[0] * x2[0] + got[1] * x2[1])
+            dev = max(dev, abs(1.0 - dot))
+        dev = max(dev, abs(bsa.GetValue(i) - bs), abs(ara.GetValue(i) - ar))
+    return dev
+
+
+def check_file(path):
+    problems = []
+    name = os.path.basename(path)
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    pd = r.GetOutput()
+    npts = pd.GetNumberOfPoints()
+    pts = [pd.GetPoint(i) for i in range(npts)]
+    xy = [(p[0], p[1]) for p in pts]
+    verts = cell_lists(pd.GetVerts())
+    lines = cell_lists(pd.GetLines())
+    polys = cell_lists(pd.GetPolys())
+    strips = pd.GetNumberOfStrips()
+    print("%s: %d points, %d verts, %d lines, %d polys, %d strips" % (name, npts, len(verts), len(lines), len(polys), strips))
+    if strips:
+        problems.append("has strips")
+    if any(p[2] != 0.0 for p in pts):
+        problems.append("point with z != 0")
+    used = set()
+    for c in verts + lines + polys:
+        used.update(c)
+    if len(used) != npts:
+        problems.append("%d unused points" % (npts - len(used)))
+    if len(set(xy)) != npts:
+        problems.append("duplicate point coordinates")
+
+    if polys:
+        kinds = sorted(set(len(c) for c in polys))
+        areas = [polygon_area([xy[i] for i in c]) for c in polys]
+        area = sum(areas)
+        print("  cells of %s vertices; cell area min %.6g max %.6g; domain area (sum of cells) %.10g"
+              % ("/".join(map(str, kinds)), min(areas), max(areas), area))
+        if min(areas) <= 0.0:
+            problems.append("non-positive (or clockwise) cell")
+        edges = {}
+        for c in polys:
+            for k in range(len(c)):
+                key = tuple(sorted((c[k], c[(k + 1) % len(c)])))
+                edges[key] = edges.get(key, 0) + 1
+        nb = sum(1 for v in edges.values() if v == 1)
+        if any(v > 2 for v in edges.values()):
+            problems.append("non-manifold edge")
+        print("  %d edges, %d boundary edges" % (len(edges), nb))
+        if name == "fig10_disk.vtp":
+            ok = all(edges.get(tuple(sorted((k, (k + 1) % DISK_NB)))) == 1 for k in range(DISK_NB)) and nb == DISK_NB
+            rad = [math.hypot(*xy[k]) for k in range(DISK_NB)]
+            ang = [math.atan2(xy[k][1], xy[k][0]) % (2 * math.pi) for k in range(DISK_NB)]
+            ok = ok and max(abs(v - DISK_R) for v in rad) < 1e-12
+            ok = ok and max(abs(ang[k] - 2 * math.pi * k / DISK_NB) for k in range(1, DISK_NB)) < 1e-12
+            inner = max(math.hypot(*xy[k]) for k in range(DISK_NB, npts))
+            print("  boundary is the regular 240-gon: %s; max interior radius %.6g" % (ok, inner))
+            if not ok:
+                problems.append("disk boundary is not the 240-gon")
+    else:
+        loops = []
+        for c in lines:
+            if len(c) < 4 or c[0] != c[-1]:
+                problems.append("line cell is not a closed polyline")
+                continue
+            loops.append([xy[i] for i in c[:-1]])
+        signed = [polygon_area(lp) for lp in loops]
+        area = 0.0
+        for k, lp in enumerate(loops):
+            depth = sum(1 for m, other in enumerate(loops) if m != k and point_in_polygon(lp[0], other))
+            area += abs(signed[k]) if depth % 2 == 0 else -abs(signed[k])
+        print("  loops: %d, points per loop %s, signed areas %s"
+              % (len(loops), [len(lp) for lp in loops], ["%.6g" % a for a in signed]))
+        print("  domain area (even-odd) %.10g" % area)
+        # loops must be simple and must not cross each other
+        segs = []
+        for k, lp in enumerate(loops):
+            for i in range(len(lp)):
+                segs.append((k, i, lp[i], lp[(i + 1) % len(lp)], len(lp)))
+        crossing = 0
+        for a in range(len(segs)):
+            ka, ia, p, q, na = segs[a]
+            for b in range(a + 1, len(segs)):
+                kb, ib, rr, s, _ = segs[b]
+                if ka == kb and (abs(ia - ib) <= 1 or abs(ia - ib) == na - 1):
+                    continue
+                if segments_cross(p, q, rr, s):
+                    crossing += 1
+        lens = [math.hypot(s[3][0] - s[2][0], s[3][1] - s[2][1]) for s in segs]
+        print("  segment length min %.6g max %.6g; crossings %d" % (min(lens), max(lens), crossing))
+        if crossing:
+            problems.append("self-intersecting loops")
+        for v in verts:
+            if len(v) != 1:
+                problems.append("vertex cell with %d points" % len(v))
+                continue
+            p = xy[v[0]]
+            if sum(1 for lp in loops if point_in_polygon(p, lp)) % 2 != 1:
+                problems.append("vertex %r outside the domain" % (p,))
+        if verts:
+            print("  %d interior vertex cells, all inside the domain: %s"
+                  % (len(verts), not any("outside" in s for s in problems)))
+    exp = EXPECTED_AREA.get(name)
+    if exp is not None:
+        print("  expected area %.10g, difference %.3g" % (exp, area - exp))
+        if abs(area - exp) > 1e-9 * max(1.0, abs(exp)):
+            problems.append("area mismatch")
+
+    pdat = pd.GetPointData()
+    arrs = {}
+    for nm, nc in (("X2", 3), ("BaseSize", 1), ("AspectRatio", 1), ("Metric", 9)):
+        a = pdat.GetArray(nm)
+        if a is None:
+            problems.append("missing array " + nm)
+            continue
+        if a.GetNumberOfComponents() != nc or a.GetNumberOfTuples() != npts:
+            problems.append("bad shape of " + nm)
+            continue
+        arrs[nm] = a
+        rng = ", ".join("[%.6g, %.6g]" % a.GetRange(k) for k in range(nc))
+        print("  %-11s %s" % (nm, rng))
+    if len(arrs) == 4:
+        x2a, bsa, ara, ma = arrs["X2"], arrs["BaseSize"], arrs["AspectRatio"], arrs["Metric"]
+        worst = 0.0
+        worst_unit = 0.0
+        bad_ar = 0
+        bad_bs = 0
+        for i in range(npts):
+            x2 = x2a.GetTuple3(i)
+            bs = bsa.GetValue(i)
+            ar = ara.GetValue(i)
+            worst_unit = max(worst_unit, abs(math.hypot(x2[0], x2[1]) - 1.0), abs(x2[2]))
+            if ar < 1.0:
+                bad_ar += 1
+            if not bs > 0.0:
+                bad_bs += 1
+                continue
+            m = ma.GetTuple9(i)
+            # independent of metric_tensor(): M must be symmetric, have the z row/column (0, 0, 1),
+            # and satisfy M X2 = X2 / h2^2, M e1 = e1 / h1^2 with e1 = X2 rotated +90 deg
+            e2 = (x2[0], x2[1])
+            e1 = (-x2[1], x2[0])
+            h2 = bs
+            h1 = bs * ar
+            scale = max(1.0, 1.0 / (h2 * h2))
+            dev = [abs(m[1] - m[3]), abs(m[2]), abs(m[5]), abs(m[6]), abs(m[7]), abs(m[8] - 1.0)]
+            for e, h in ((e2, h2), (e1, h1)):
+                dev.append(abs(m[0] * e[0] + m[1] * e[1] - e[0] / (h * h)))
+                dev.append(abs(m[3] * e[0] + m[4] * e[1] - e[1] / (h * h)))
+            worst = max(worst, max(dev) / scale)
+        print("  |X2| - 1 and X2_z max %.3g; AspectRatio < 1 at %d points; BaseSize <= 0 at %d points"
+              % (worst_unit, bad_ar, bad_bs))
+        print("  Metric vs X2/BaseSize/AspectRatio: max relative difference %.3g (%s)"
+              % (worst, "OK" if worst <= 1e-9 else "MISMATCH"))
+        if worst > 1e-9:
+            problems.append("Metric inconsistent")
+        # the arrays against the case's law, written here again from the case description
+        law_dev = check_laws(name, xy, verts, lines, x2a, bsa, ara)
+        if law_dev is not None:
+            print("  X2/BaseSize/AspectRatio vs the case's law: max difference %.3g (%s)"
+                  % (law_dev, "OK" if law_dev <= 1e-9 else "MISMATCH"))
+            if law_dev > 1e-9:
+                problems.append("arrays do not follow the case's law")
+        if worst_unit > 1e-12:
+            problems.append("X2 not unit / not in plane")
+        if bad_ar or bad_bs:
+            problems.append("bad AspectRatio/BaseSize")
+    return problems
+
+
+def write_all(outdir):
+    for name, fn in CASES:
+        write(fn(), os.path.join(outdir, name))
+
+
+def main(argv):
+    outdir = HERE
+    if "--out" in argv:
+        outdir = argv[argv.index("--out") + 1]
+    if "--check" not in argv:
+        os.makedirs(outdir, exist_ok=True)
+        write_all(outdir)
+        for name, _ in CASES:
+            p = os.path.join(outdir, name)
+            print("wrote %s (%d bytes)" % (p, os.path.getsize(p)))
+        return 0
+    failures = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        write_all(tmp)
+        for name, _ in CASES:
+            path = os.path.join(outdir, name)
+            if not os.path.exists(path):
+                print("%s: MISSING" % name)
+                failures += 1
+                continue
+            problems = check_file(path)
+            with open(path, "rb") as f1, open(os.path.join(tmp, name), "rb") as f2:
+                same = f1.read() == f2.read()
+            print("  file identical to a fresh regeneration: %s" % same)
+            if not same:
+                problems.append("not reproducible")
+            print("  => %s" % ("OK" if not problems else "PROBLEMS: " + "; ".join(problems)))
+            failures += bool(problems)
+    print("%d of %d files with problems" % (failures, len(CASES)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

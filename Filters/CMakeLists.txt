@@ -1,0 +1,30 @@
+# The algorithm lives in plain C++ under Core/ (namespace aqm); the vtk* classes wrap it thinly.
+set(classes
+  vtkRectanglePacking)
+set(private_sources
+  Core/aqmMetric.cxx
+  Core/aqmMetricField.cxx
+  Core/aqmDomain.cxx
+  Core/aqmBoundaryPacking.cxx
+  Core/aqmInteriorPacking.cxx
+  Core/aqmRectanglePacker.cxx
+  Core/aqmPackingStats.cxx
+  aqmVTKInput.cxx)
+set(headers
+  Core/aqmMetric.h
+  Core/aqmMetricField.h
+  Core/aqmDomain.h
+  Core/aqmPointGrid.h
+  Core/aqmBoundaryPacking.h
+  Core/aqmInteriorPacking.h
+  Core/aqmRectanglePacker.h
+  Core/aqmPackingStats.h
+  Core/aqmError.h
+  aqmVTKInput.h)
+vtk_module_add_module(AQM::Filters
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${headers})
+vtk_module_include(AQM::Filters PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+vtk_module_link(AQM::Filters PRIVATE Eigen3::Eigen)

@@ -1,0 +1,151 @@
+#include "aqmBoundaryPacking.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace aqm
+{
+namespace
+{
+/// Sub-samples per segment so that each piece is at most a quarter of the local short size.
+constexpr double PieceFraction = 0.25;
+constexpr int MaxPieces = 256;
+
+struct ArcTable
+{
+  // For the chain's segments in order: cumulative metric length at every piece end.
+  std::vector<int> Segment;
+  std::vector<double> T0, T1, S0, S1;
+  double Length = 0.0;
+};
+
+ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Metric(Vec2)>& metric)
+{
+  ArcTable t;
+  const int n = static_cast<int>(loop.size());
+  for (int k = 0; k < count; ++k)
+  {
+    const int s = (first + k) % n;
+    const Vec2 a = loop[s], b = loop[(s + 1) % n];
+    const Vec2 d = b - a;
+    const Frame f = Decompose(metric(a));
+    const int pieces =
+      std::max(1, std::min(MaxPieces, static_cast<int>(std::ceil(Norm(d) / (PieceFraction * f.h2)))));
+    for (int p = 0; p < pieces; ++p)
+    {
+      const double t0 = double(p) / pieces, t1 = double(p + 1) / pieces;
+      const Vec2 mid = a + (0.5 * (t0 + t1)) * d;
+      const double len = metric(mid).Length((t1 - t0) * d);
+      t.Segment.push_back(s);
+      t.T0.push_back(t0);
+      t.T1.push_back(t1);
+      t.S0.push_back(t.Length);
+      t.Length += len;
+      t.S1.push_back(t.Length);
+    }
+  }
+  return t;
+}
+
+BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
+{
+  auto it = std::upper_bound(t.S1.begin(), t.S1.end(), s);
+  size_t k = std::min(static_cast<size_t>(it - t.S1.begin()), t.S1.size() - 1);
+  const double span = t.S1[k] - t.S0[k];
+  const double f = span > 0.0 ? std::min(1.0, std::max(0.0, (s - t.S0[k]) / span)) : 0.0;
+  BoundaryNode node;
+  node.Loop = l;
+  node.Segment = t.Segment[k];
+  node.T = t.T0[k] + f * (t.T1[k] - t.T0[k]);
+  const int n = static_cast<int>(loop.size());
+  const Vec2 a = loop[node.Segment], b = loop[(node.Segment + 1) % n];
+  if (node.T >= 1.0)
+  {
+    node.Segment = (node.Segment + 1) % n;
+    node.T = 0.0;
+    node.X = b;
+  }
+  else
+  {
+    node.X = a + node.T * (b - a);
+  }
+  return node;
+}
+}
+
+BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
+  double featureAngleDeg)
+{
+  BoundaryPacking out;
+  const auto& loops = domain.GetLoops();
+  out.LoopNodes.resize(loops.size());
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const Loop& loop = loops[l];
+    const int n = static_cast<int>(loop.size());
+    std::vector<int> corners = domain.Corners(static_cast<int>(l), featureAngleDeg);
+    const bool hasCorners = !corners.empty();
+    if (!hasCorners)
+    {
+      corners.push_back(0); // a smooth loop: start anywhere, the start is not a corner
+    }
+    // First pass: the cell count of every chain, so that the loop gets at least 3 nodes.
+    std::vector<ArcTable> tables;
+    std::vector<int> cells;
+    for (size_t c = 0; c < corners.size(); ++c)
+    {
+      const int first = corners[c];
+      const int last = corners[(c + 1) % corners.size()];
+      const int count = ((last - first) % n + n) % n == 0 ? n : ((last - first) % n + n) % n;
+      tables.push_back(Tabulate(loop, first, count, packingMetric));
+      cells.push_back(std::max(1, static_cast<int>(std::lround(tables.back().Length))));
+    }
+    int total = 0;
+    for (int c : cells)
+    {
+      total += c;
+    }
+    while (total < 3)
+    {
+      // Give the extra cell to the chain with the longest cells.
+      size_t best = 0;
+      for (size_t c = 1; c < cells.size(); ++c)
+      {
+        if (tables[c].Length / cells[c] > tables[best].Length / cells[best])
+        {
+          best = c;
+        }
+      }
+      ++cells[best];
+      ++total;
+    }
+    for (size_t c = 0; c < corners.size(); ++c)
+    {
+      BoundaryNode corner;
+      corner.X = loop[corners[c]];
+      corner.Loop = static_cast<int>(l);
+      corner.Segment = corners[c];
+      corner.T = 0.0;
+      corner.Corner = hasCorners;
+      out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
+      out.Nodes.push_back(corner);
+      for (int k = 1; k < cells[c]; ++k)
+      {
+        out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
+        out.Nodes.push_back(NodeAt(loop, static_cast<int>(l), tables[c], tables[c].Length * k / cells[c]));
+      }
+    }
+  }
+  return out;
+}
+
+double BoundaryMetricLength(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric)
+{
+  double sum = 0.0;
+  for (const Loop& loop : domain.GetLoops())
+  {
+    sum += Tabulate(loop, 0, static_cast<int>(loop.size()), packingMetric).Length;
+  }
+  return sum;
+}
+}

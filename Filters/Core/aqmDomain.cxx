@@ -1,0 +1,400 @@
+#include "aqmDomain.h"
+
+#include "aqmError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace aqm
+{
+namespace
+{
+// Orientation sign with zero counted as positive: a consistent symbolic tie-break, so that a ray
+// through a shared vertex crosses exactly one of the two segments that meet there.
+inline bool LeftOrOn(Vec2 a, Vec2 b, Vec2 c) { return Cross(b - a, c - a) >= 0.0; }
+
+inline bool ProperCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+  return LeftOrOn(a, b, c) != LeftOrOn(a, b, d) && LeftOrOn(c, d, a) != LeftOrOn(c, d, b);
+}
+
+inline double Orient(Vec2 a, Vec2 b, Vec2 c) { return Cross(b - a, c - a); }
+
+// Closed-segment intersection (touching counts), for validating the input.
+bool SegmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+  const double o1 = Orient(a, b, c), o2 = Orient(a, b, d), o3 = Orient(c, d, a), o4 = Orient(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+  {
+    return true;
+  }
+  auto onSeg = [](Vec2 p, Vec2 q, Vec2 r) {
+    return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
+      r.y <= std::max(p.y, q.y);
+  };
+  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) || (o3 == 0 && onSeg(c, d, a)) ||
+    (o4 == 0 && onSeg(c, d, b));
+}
+
+bool SegmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi)
+{
+  if (std::max(a.x, b.x) < lo.x || std::min(a.x, b.x) > hi.x || std::max(a.y, b.y) < lo.y ||
+    std::min(a.y, b.y) > hi.y)
+  {
+    return false;
+  }
+  // The box corners must not all lie strictly on one side of the line.
+  const Vec2 c[4] = { lo, { hi.x, lo.y }, hi, { lo.x, hi.y } };
+  int pos = 0, neg = 0;
+  for (const Vec2& p : c)
+  {
+    const double o = Orient(a, b, p);
+    pos += o > 0;
+    neg += o < 0;
+  }
+  return !(pos == 4 || neg == 4);
+}
+
+double SignedArea(const Loop& l)
+{
+  double a = 0.0;
+  for (size_t i = 0; i < l.size(); ++i)
+  {
+    a += Cross(l[i], l[(i + 1) % l.size()]);
+  }
+  return 0.5 * a;
+}
+
+bool InsideLoop(const Loop& l, Vec2 p)
+{
+  bool in = false;
+  for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+  {
+    const Vec2 a = l[j], b = l[i];
+    if ((a.y >= p.y) != (b.y >= p.y))
+    {
+      const double x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (x < p.x)
+      {
+        in = !in;
+      }
+    }
+  }
+  return in;
+}
+}
+
+Domain::Domain(std::vector<Loop> loops)
+{
+  if (loops.empty())
+  {
+    throw InputError("the domain has no boundary loop");
+  }
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    Loop clean;
+    for (const Vec2& p : loops[l])
+    {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+      {
+        throw InputError("boundary loop " + std::to_string(l) + " has a NaN or infinite coordinate");
+      }
+      if (clean.empty() || p.x != clean.back().x || p.y != clean.back().y)
+      {
+        clean.push_back(p);
+      }
+    }
+    while (clean.size() > 1 && clean.front().x == clean.back().x && clean.front().y == clean.back().y)
+    {
+      clean.pop_back();
+    }
+    if (clean.size() < 3)
+    {
+      throw InputError("boundary loop " + std::to_string(l) + " has fewer than 3 distinct points");
+    }
+    if (SignedArea(clean) == 0.0)
+    {
+      throw InputError("boundary loop " + std::to_string(l) + " encloses zero area");
+    }
+    this->Loops.push_back(std::move(clean));
+  }
+  this->Lo = this->Hi = this->Loops[0][0];
+  for (const Loop& l : this->Loops)
+  {
+    for (size_t i = 0; i < l.size(); ++i)
+    {
+      this->Lo.x = std::min(this->Lo.x, l[i].x);
+      this->Lo.y = std::min(this->Lo.y, l[i].y);
+      this->Hi.x = std::max(this->Hi.x, l[i].x);
+      this->Hi.y = std::max(this->Hi.y, l[i].y);
+      this->Segments.push_back({ static_cast<int>(&l - this->Loops.data()), static_cast<int>(i) });
+    }
+  }
+  this->BuildRaster();
+  this->CheckIntersections();
+
+  // Nesting depths and the even-odd area.
+  this->Depths.assign(this->Loops.size(), 0);
+  for (size_t l = 0; l < this->Loops.size(); ++l)
+  {
+    for (size_t m = 0; m < this->Loops.size(); ++m)
+    {
+      if (m != l && InsideLoop(this->Loops[m], this->Loops[l][0]))
+      {
+        ++this->Depths[l];
+      }
+    }
+    const double a = std::fabs(SignedArea(this->Loops[l]));
+    this->Area += (this->Depths[l] % 2 == 0) ? a : -a;
+  }
+  const double scale = (this->Hi.x - this->Lo.x) * (this->Hi.y - this->Lo.y);
+  if (!(this->Area > 1e-12 * scale))
+  {
+    throw InputError("the domain has zero area");
+  }
+}
+
+int Domain::CellX(double x) const
+{
+  return std::min(this->Nx - 1, std::max(0, static_cast<int>((x - this->Lo.x) / this->Dx)));
+}
+
+int Domain::CellY(double y) const
+{
+  return std::min(this->Ny - 1, std::max(0, static_cast<int>((y - this->Lo.y) / this->Dy)));
+}
+
+Vec2 Domain::CellCentre(int i, int j) const
+{
+  return { this->Lo.x + (i + 0.5) * this->Dx, this->Lo.y + (j + 0.5) * this->Dy };
+}
+
+void Domain::BuildRaster()
+{
+  const double w = this->Hi.x - this->Lo.x, h = this->Hi.y - this->Lo.y;
+  const double target = std::max(64.0, 2.0 * static_cast<double>(this->Segments.size()));
+  const double aspect = std::max(1e-3, std::min(1e3, w / std::max(h, 1e-300)));
+  this->Nx = std::max(4, std::min(2048, static_cast<int>(std::ceil(std::sqrt(target * aspect)))));
+  this->Ny = std::max(4, std::min(2048, static_cast<int>(std::ceil(std::sqrt(target / aspect)))));
+  this->Dx = std::max(w, 1e-300) / this->Nx;
+  this->Dy = std::max(h, 1e-300) / this->Ny;
+
+  std::vector<std::vector<int>> cells(static_cast<size_t>(this->Nx) * this->Ny);
+  for (size_t s = 0; s < this->Segments.size(); ++s)
+  {
+    const Vec2 a = this->A(this->Segments[s]), b = this->B(this->Segments[s]);
+    const int i0 = this->CellX(std::min(a.x, b.x)), i1 = this->CellX(std::max(a.x, b.x));
+    const int j0 = this->CellY(std::min(a.y, b.y)), j1 = this->CellY(std::max(a.y, b.y));
+    for (int j = j0; j <= j1; ++j)
+    {
+      for (int i = i0; i <= i1; ++i)
+      {
+        const Vec2 lo{ this->Lo.x + i * this->Dx, this->Lo.y + j * this->Dy };
+        const Vec2 hi{ lo.x + this->Dx, lo.y + this->Dy };
+        if (i0 == i1 || j0 == j1 || SegmentTouchesBox(a, b, lo, hi))
+        {
+          cells[this->Cell(i, j)].push_back(static_cast<int>(s));
+        }
+      }
+    }
+  }
+  this->CellStart.assign(cells.size() + 1, 0);
+  for (size_t c = 0; c < cells.size(); ++c)
+  {
+    this->CellStart[c + 1] = this->CellStart[c] + static_cast<int>(cells[c].size());
+  }
+  this->CellSegments.clear();
+  this->CellSegments.reserve(this->CellStart.back());
+  for (const auto& c : cells)
+  {
+    this->CellSegments.insert(this->CellSegments.end(), c.begin(), c.end());
+  }
+
+  // Inside status of every cell centre, by a scanline along each row's centre line.
+  this->CentreInside.assign(cells.size(), 0);
+  std::vector<int> stamp(this->Segments.size(), -1);
+  std::vector<double> xs;
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    const double y = this->CellCentre(0, j).y;
+    xs.clear();
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+      {
+        const int s = this->CellSegments[k];
+        if (stamp[s] == j)
+        {
+          continue;
+        }
+        stamp[s] = j;
+        const Vec2 a = this->A(this->Segments[s]), b = this->B(this->Segments[s]);
+        if ((a.y - y >= 0.0) != (b.y - y >= 0.0))
+        {
+          xs.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+        }
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    size_t k = 0;
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const double x = this->CellCentre(i, j).x;
+      while (k < xs.size() && xs[k] < x)
+      {
+        ++k;
+      }
+      this->CentreInside[this->Cell(i, j)] = static_cast<char>(k % 2);
+    }
+  }
+}
+
+void Domain::CheckIntersections() const
+{
+  for (size_t c = 0; c + 1 < this->CellStart.size(); ++c)
+  {
+    for (int p = this->CellStart[c]; p < this->CellStart[c + 1]; ++p)
+    {
+      for (int q = p + 1; q < this->CellStart[c + 1]; ++q)
+      {
+        const Segment& s = this->Segments[this->CellSegments[p]];
+        const Segment& t = this->Segments[this->CellSegments[q]];
+        const Vec2 a = this->A(s), b = this->B(s), cc = this->A(t), d = this->B(t);
+        const int n = static_cast<int>(this->Loops[s.Loop].size());
+        const bool sameLoop = s.Loop == t.Loop;
+        const bool next = sameLoop && (t.Index == (s.Index + 1) % n);
+        const bool prev = sameLoop && (s.Index == (t.Index + 1) % n);
+        if (next || prev)
+        {
+          // Adjacent segments share one end; they are bad only when they fold back on each other.
+          const Vec2 shared = next ? b : a;
+          const Vec2 u = (next ? a : b) - shared, v = (next ? d : cc) - shared;
+          if (Cross(u, v) == 0.0 && Dot(u, v) > 0.0)
+          {
+            throw InputError("boundary loop " + std::to_string(s.Loop) + " folds back on itself at point " +
+              std::to_string(next ? t.Index : s.Index));
+          }
+          continue;
+        }
+        if (SegmentsTouch(a, b, cc, d))
+        {
+          std::ostringstream msg;
+          msg << (sameLoop ? "boundary loop " + std::to_string(s.Loop) + " intersects itself"
+                           : "boundary loops " + std::to_string(s.Loop) + " and " +
+                   std::to_string(t.Loop) + " cross")
+              << " near (" << a.x << ", " << a.y << ")";
+          throw InputError(msg.str());
+        }
+      }
+    }
+  }
+}
+
+bool Domain::Inside(Vec2 p) const
+{
+  const int i = this->CellX(p.x), j = this->CellY(p.y);
+  const size_t c = this->Cell(i, j);
+  bool in = this->CentreInside[c] != 0;
+  if (p.x < this->Lo.x || p.x > this->Hi.x || p.y < this->Lo.y || p.y > this->Hi.y)
+  {
+    return false;
+  }
+  const Vec2 o = this->CellCentre(i, j);
+  for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+  {
+    const Segment& s = this->Segments[this->CellSegments[k]];
+    if (ProperCross(o, p, this->A(s), this->B(s)))
+    {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+bool Domain::Crosses(Vec2 a, Vec2 b) const
+{
+  const int i0 = this->CellX(std::min(a.x, b.x)), i1 = this->CellX(std::max(a.x, b.x));
+  const int j0 = this->CellY(std::min(a.y, b.y)), j1 = this->CellY(std::max(a.y, b.y));
+  for (int j = j0; j <= j1; ++j)
+  {
+    for (int i = i0; i <= i1; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+      {
+        const Segment& s = this->Segments[this->CellSegments[k]];
+        if (SegmentsTouch(a, b, this->A(s), this->B(s)))
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+double Domain::Integrate(const std::function<double(Vec2)>& f) const
+{
+  const double g = 0.5 / std::sqrt(3.0);
+  double sum = 0.0;
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      const Vec2 o = this->CellCentre(i, j);
+      if (this->CellStart[c] == this->CellStart[c + 1])
+      {
+        if (this->CentreInside[c])
+        {
+          double s = 0.0;
+          for (double a : { -g, g })
+          {
+            for (double b : { -g, g })
+            {
+              s += f({ o.x + a * this->Dx, o.y + b * this->Dy });
+            }
+          }
+          sum += 0.25 * s * this->Dx * this->Dy;
+        }
+        continue;
+      }
+      constexpr int n = 8;
+      double s = 0.0;
+      for (int b = 0; b < n; ++b)
+      {
+        for (int a = 0; a < n; ++a)
+        {
+          const Vec2 p{ o.x + ((a + 0.5) / n - 0.5) * this->Dx, o.y + ((b + 0.5) / n - 0.5) * this->Dy };
+          if (this->Inside(p))
+          {
+            s += f(p);
+          }
+        }
+      }
+      sum += s * this->Dx * this->Dy / (n * n);
+    }
+  }
+  return sum;
+}
+
+std::vector<int> Domain::Corners(int l, double featureAngleDeg) const
+{
+  const Loop& loop = this->Loops[l];
+  const double cosLimit = std::cos(featureAngleDeg * M_PI / 180.0);
+  std::vector<int> corners;
+  const int n = static_cast<int>(loop.size());
+  for (int k = 0; k < n; ++k)
+  {
+    const Vec2 u = loop[k] - loop[(k + n - 1) % n], v = loop[(k + 1) % n] - loop[k];
+    const double c = Dot(u, v) / (Norm(u) * Norm(v));
+    if (c < cosLimit)
+    {
+      corners.push_back(k);
+    }
+  }
+  return corners;
+}
+}

@@ -1,0 +1,74 @@
+// The planar domain: closed boundary loops whose even-odd nesting gives the region and its holes.
+//
+// Construction validates the loops (finite coordinates, at least three distinct points, no crossing or
+// self-intersection, non-zero area) and throws aqm::InputError naming the problem. Point-in-domain and
+// segment-crossing queries use a raster of the boundary segments: O(1) on average.
+#ifndef aqmDomain_h
+#define aqmDomain_h
+
+#include "aqmMetric.h"
+
+#include <functional>
+#include <vector>
+
+namespace aqm
+{
+/// A closed polyline; the last point is joined to the first (it is not repeated).
+using Loop = std::vector<Vec2>;
+
+class Domain
+{
+public:
+  explicit Domain(std::vector<Loop> loops);
+
+  const std::vector<Loop>& GetLoops() const { return this->Loops; }
+  /// Nesting depth of each loop (0 for outer loops, 1 for holes in them, ...).
+  const std::vector<int>& GetDepths() const { return this->Depths; }
+  Vec2 GetLo() const { return this->Lo; }
+  Vec2 GetHi() const { return this->Hi; }
+  double GetArea() const { return this->Area; }
+
+  /// Even-odd inside test. Points on the boundary may go either way.
+  bool Inside(Vec2 p) const;
+  /// True when the open segment a-b crosses a boundary segment.
+  bool Crosses(Vec2 a, Vec2 b) const;
+  /// Integral of f over the domain (2x2 Gauss points on inner raster cells, 8x8 sub-samples on cells
+  /// that hold boundary).
+  double Integrate(const std::function<double(Vec2)>& f) const;
+  /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
+  std::vector<int> Corners(int l, double featureAngleDeg) const;
+
+private:
+  struct Segment
+  {
+    int Loop;
+    int Index; // segment from point Index to Index + 1 (mod size)
+  };
+  Vec2 A(const Segment& s) const { return this->Loops[s.Loop][s.Index]; }
+  Vec2 B(const Segment& s) const
+  {
+    const Loop& l = this->Loops[s.Loop];
+    return l[(s.Index + 1) % l.size()];
+  }
+  void BuildRaster();
+  void CheckIntersections() const;
+  size_t Cell(int i, int j) const { return static_cast<size_t>(j) * this->Nx + i; }
+  int CellX(double x) const;
+  int CellY(double y) const;
+  Vec2 CellCentre(int i, int j) const;
+
+  std::vector<Loop> Loops;
+  std::vector<int> Depths;
+  std::vector<Segment> Segments;
+  Vec2 Lo, Hi;
+  double Area = 0.0;
+  // Raster: per cell, the segments touching it (CSR) and whether its centre is inside.
+  int Nx = 1, Ny = 1;
+  double Dx = 1.0, Dy = 1.0;
+  std::vector<int> CellStart;
+  std::vector<int> CellSegments;
+  std::vector<char> CentreInside;
+};
+}
+
+#endif

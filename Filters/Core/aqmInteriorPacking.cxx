@@ -1,0 +1,564 @@
+#include "aqmInteriorPacking.h"
+
+#include "aqmError.h"
+#include "aqmPointGrid.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <random>
+
+namespace aqm
+{
+namespace
+{
+// --- Constants of the force field and the dynamics (see the header for their meaning) ------------
+/// Exponent of the L^p distance: 6 gives rounded-square level sets (diagonal neighbours at 2^(1/6)).
+constexpr int NormExponent = 6;
+/// Bubble-mesh cubic: rest length 1, cut-off 1.5.
+constexpr double CutOff = 1.5;
+/// Neighbour lists keep every node within this distance (cut-off plus the motion of one step).
+constexpr double ListRadius = 1.7;
+constexpr int MaxNeighbours = 32;
+/// Mass, damping and time step, in unit coordinates. With f'(1) = -1 per neighbour the lattice
+/// stiffness along an axis is about 2, so c = 2.4 is slightly under critical (2 sqrt(2)) and
+/// RK4 with dt = 0.6 is well inside its stability bound.
+constexpr double Mass = 1.0;
+constexpr double Damping = 2.4;
+constexpr double TimeStep = 0.6;
+/// A single step never moves a node more than this (unit coordinates).
+constexpr double MaxStep = 0.25;
+/// Population control thresholds (L^p distance, unit coordinates).
+constexpr double RemoveDistance = 0.62;
+constexpr double InsertClearance = 0.78;
+constexpr int PopulationInterval = 5;
+/// Population control stops after this share of the iteration budget, so the end is pure relaxation.
+constexpr double PopulationShare = 0.7;
+constexpr double ConvergedMove = 2e-3;
+/// Quadtree leaves have a metric area at most this.
+constexpr double QuadtreeSplitArea = 1.5;
+/// Amplitude of the seeded jitter of the initial configuration (unit coordinates).
+constexpr double Jitter = 0.02;
+
+inline double Bubble(double w)
+{
+  return w >= CutOff ? 0.0 : (1.25 * w - 2.375) * w * w + 1.125;
+}
+
+struct Node
+{
+  Vec2 X;
+  Frame F;
+  bool Fixed;
+  int Kind;
+};
+
+/// Half extents of the physical box holding the unit square of half-width r in frame f.
+inline Vec2 Extent(const Frame& f, double r)
+{
+  return { r * (f.h1 * std::fabs(f.e1.x) + f.h2 * std::fabs(f.e2.x)),
+    r * (f.h1 * std::fabs(f.e1.y) + f.h2 * std::fabs(f.e2.y)) };
+}
+
+class Packer
+{
+public:
+  Packer(const Domain& d, const std::function<Metric(Vec2)>& m, const PackingOptions& o)
+    : Dom(d)
+    , MetricAt(m)
+    , Opt(o)
+    , Random(static_cast<unsigned>(o.Seed))
+  {
+  }
+
+  Frame FrameAt(Vec2 p) const { return Decompose(this->MetricAt(p)); }
+
+  void AddFixed(const BoundaryNode& b)
+  {
+    this->Nodes.push_back({ b.X, this->FrameAt(b.X), true, b.Corner ? Corner : Boundary });
+  }
+
+  /// Bin size: about two nodes per bin on average, from the predicted node count.
+  void ResetGrid(double expectedCount)
+  {
+    const Vec2 lo = this->Dom.GetLo(), hi = this->Dom.GetHi();
+    const double area = (hi.x - lo.x) * (hi.y - lo.y);
+    this->Grid.Reset(lo, hi, std::sqrt(2.0 * area / std::max(1.0, expectedCount)));
+    for (size_t i = 0; i < this->Nodes.size(); ++i)
+    {
+      this->Grid.Insert(static_cast<int>(i), this->Nodes[i].X);
+    }
+  }
+
+  /// Smallest L^p distance, in frame f, from p to a node (ignoring `self`); 1e300 if none near.
+  double Clearance(Vec2 p, const Frame& f, int self = -1) const
+  {
+    double best = 1e300;
+    this->Grid.ForEachInBox(p, Extent(f, 1.0), [&](int j) {
+      if (j != self && this->Alive(j))
+      {
+        best = std::min(best, SquareDistance(f.ToUnit(this->Nodes[j].X - p)));
+      }
+    });
+    return best;
+  }
+
+  bool Alive(int j) const { return this->Removed.empty() || !this->Removed[j]; }
+
+  /// Try to add a free node at unit offset `dir` from node i; returns its index or -1.
+  int TryInsert(int i, Vec2 dir)
+  {
+    const Node& n = this->Nodes[i];
+    // Midpoint rule: the step uses the frame half way, which follows a graded field better.
+    const Vec2 guess = n.X + n.F.FromUnit(dir);
+    const Frame mid = this->FrameAt(0.5 * (n.X + guess));
+    const Vec2 c = n.X + mid.FromUnit(dir);
+    if (!this->Dom.Inside(c) || this->Dom.Crosses(n.X, c))
+    {
+      return -1;
+    }
+    const Frame fc = this->FrameAt(c);
+    if (this->Clearance(c, fc) < InsertClearance)
+    {
+      return -1;
+    }
+    const int id = static_cast<int>(this->Nodes.size());
+    this->Nodes.push_back({ c, fc, false, Interior });
+    if (!this->Removed.empty())
+    {
+      this->Removed.push_back(0);
+    }
+    this->Grid.Insert(id, c);
+    return id;
+  }
+
+  /// Frontal insertion from the queue until it is empty.
+  void Grow(std::deque<int>& queue)
+  {
+    static const Vec2 dirs[4] = { { 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 } };
+    while (!queue.empty())
+    {
+      const int i = queue.front();
+      queue.pop_front();
+      for (const Vec2& d : dirs)
+      {
+        const int id = this->TryInsert(i, d);
+        if (id >= 0)
+        {
+          queue.push_back(id);
+        }
+      }
+    }
+  }
+
+  void InitialLattice(int nFixed)
+  {
+    // Seed: among sample points inside, the one farthest (in its own unit coordinates, L^p) from
+    // every boundary node.
+    const Vec2 lo = this->Dom.GetLo(), hi = this->Dom.GetHi();
+    constexpr int samples = 48;
+    double bestClear = -1.0;
+    Vec2 seed{};
+    for (int j = 0; j < samples; ++j)
+    {
+      for (int i = 0; i < samples; ++i)
+      {
+        const Vec2 p{ lo.x + (i + 0.5) / samples * (hi.x - lo.x), lo.y + (j + 0.5) / samples * (hi.y - lo.y) };
+        if (!this->Dom.Inside(p))
+        {
+          continue;
+        }
+        const Frame f = this->FrameAt(p);
+        double c = 1e300;
+        for (int b = 0; b < nFixed; ++b)
+        {
+          c = std::min(c, SquareDistance(f.ToUnit(this->Nodes[b].X - p)));
+        }
+        if (c > bestClear)
+        {
+          bestClear = c;
+          seed = p;
+        }
+      }
+    }
+    std::deque<int> queue;
+    if (bestClear >= InsertClearance)
+    {
+      this->Nodes.push_back({ seed, this->FrameAt(seed), false, Interior });
+      this->Grid.Insert(static_cast<int>(this->Nodes.size()) - 1, seed);
+      queue.push_back(static_cast<int>(this->Nodes.size()) - 1);
+      this->Grow(queue);
+    }
+    // Then from the boundary, which reaches every part of the domain.
+    for (int b = 0; b < nFixed; ++b)
+    {
+      queue.push_back(b);
+    }
+    this->Grow(queue);
+  }
+
+  void InitialQuadtree()
+  {
+    const Vec2 lo = this->Dom.GetLo(), hi = this->Dom.GetHi();
+    const double side = std::max(hi.x - lo.x, hi.y - lo.y);
+    struct Box
+    {
+      Vec2 Lo;
+      double S;
+    };
+    std::vector<Box> stack{ { lo, side } };
+    while (!stack.empty())
+    {
+      const Box b = stack.back();
+      stack.pop_back();
+      const Vec2 c{ b.Lo.x + 0.5 * b.S, b.Lo.y + 0.5 * b.S };
+      const Frame f = this->FrameAt(c);
+      if (b.S * b.S / (f.h1 * f.h2) > QuadtreeSplitArea && b.S > 1e-9 * side)
+      {
+        const double h = 0.5 * b.S;
+        for (int k = 3; k >= 0; --k)
+        {
+          stack.push_back({ { b.Lo.x + (k % 2) * h, b.Lo.y + (k / 2) * h }, h });
+        }
+        continue;
+      }
+      if (c.x > hi.x || c.y > hi.y || !this->Dom.Inside(c))
+      {
+        continue;
+      }
+      // The grid holds only the fixed nodes at this point: keep leaves clear of the boundary.
+      if (this->Clearance(c, f) < RemoveDistance)
+      {
+        continue;
+      }
+      this->Nodes.push_back({ c, f, false, Interior });
+    }
+  }
+
+  void ApplyJitter()
+  {
+    std::uniform_real_distribution<double> u(-Jitter, Jitter);
+    for (Node& n : this->Nodes)
+    {
+      if (!n.Fixed)
+      {
+        const Vec2 d = n.F.FromUnit({ u(this->Random), u(this->Random) });
+        if (this->Dom.Inside(n.X + d))
+        {
+          n.X = n.X + d;
+        }
+      }
+    }
+  }
+
+  void RebuildGrid()
+  {
+    this->Grid.Reset(this->Dom.GetLo(), this->Dom.GetHi(), this->BinSize);
+    for (size_t i = 0; i < this->Nodes.size(); ++i)
+    {
+      this->Grid.Insert(static_cast<int>(i), this->Nodes[i].X);
+    }
+  }
+
+  void UpdateFramesAndNeighbours()
+  {
+    const int n = static_cast<int>(this->Nodes.size());
+    this->Neighbours.assign(static_cast<size_t>(n) * MaxNeighbours, -1);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      std::vector<std::pair<double, int>> cand;
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        Node& node = this->Nodes[i];
+        if (node.Fixed)
+        {
+          continue;
+        }
+        node.F = this->FrameAt(node.X);
+        cand.clear();
+        this->Grid.ForEachInBox(node.X, Extent(node.F, ListRadius), [&](int j) {
+          if (j != i)
+          {
+            const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
+            if (w < ListRadius)
+            {
+              cand.emplace_back(w, j);
+            }
+          }
+        });
+        if (cand.size() > MaxNeighbours)
+        {
+          std::nth_element(cand.begin(), cand.begin() + MaxNeighbours, cand.end());
+          cand.resize(MaxNeighbours);
+        }
+        std::sort(cand.begin(), cand.end(), [](const auto& p, const auto& q) { return p.second < q.second; });
+        for (size_t k = 0; k < cand.size(); ++k)
+        {
+          this->Neighbours[static_cast<size_t>(i) * MaxNeighbours + k] = cand[k].second;
+        }
+      }
+    });
+  }
+
+  /// Force on free node i with positions p (physical units: unit-space force mapped back).
+  Vec2 Force(int i, const std::vector<Vec2>& p) const
+  {
+    const Frame& f = this->Nodes[i].F;
+    Vec2 sum{ 0.0, 0.0 };
+    const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];
+    for (int k = 0; k < MaxNeighbours && nb[k] >= 0; ++k)
+    {
+      const Vec2 u = f.ToUnit(p[i] - p[nb[k]]);
+      const double a2 = u.x * u.x, b2 = u.y * u.y;
+      const double a4 = a2 * a2, b4 = b2 * b2;
+      const double s = a4 * a2 + b4 * b2; // w^6
+      if (s <= 0.0)
+      {
+        continue;
+      }
+      const double w = std::cbrt(std::sqrt(s));
+      const double mag = Bubble(w);
+      if (mag == 0.0)
+      {
+        continue;
+      }
+      // grad_u w = (u1^5, u2^5) / w^5
+      const double inv = mag / (s / w);
+      sum.x += inv * a4 * u.x;
+      sum.y += inv * b4 * u.y;
+    }
+    return f.FromUnit(sum);
+  }
+
+  /// One RK4 step of m x'' + c x' = f for the free nodes; returns the largest unit move.
+  double Step()
+  {
+    const int n = static_cast<int>(this->Nodes.size());
+    std::vector<Vec2> x0(n), xs(n), dx(n), dv(n);
+    for (int i = 0; i < n; ++i)
+    {
+      x0[i] = xs[i] = this->Nodes[i].X;
+    }
+    this->Velocity.resize(n, Vec2{ 0.0, 0.0 });
+    std::vector<Vec2>& v0 = this->Velocity;
+    std::vector<Vec2> vs = v0;
+    const double w[4] = { 1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6 };
+    const double h[4] = { 0.5, 0.5, 1.0, 0.0 };
+    for (int stage = 0; stage < 4; ++stage)
+    {
+      std::vector<Vec2> next(n), nextV(n);
+      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          if (this->Nodes[i].Fixed)
+          {
+            next[i] = x0[i];
+            continue;
+          }
+          // Velocity is kept in unit-free physical units; the force is in physical units already.
+          const Vec2 kx = vs[i];
+          const Vec2 kv = (1.0 / Mass) * (this->Force(static_cast<int>(i), xs) - Damping * vs[i]);
+          dx[i] = dx[i] + (w[stage] * TimeStep) * kx;
+          dv[i] = dv[i] + (w[stage] * TimeStep) * kv;
+          next[i] = x0[i] + (h[stage] * TimeStep) * kx;
+          nextV[i] = v0[i] + (h[stage] * TimeStep) * kv;
+        }
+      });
+      xs.swap(next);
+      vs.swap(nextV);
+    }
+    std::vector<double> moves(n, 0.0);
+    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        Node& node = this->Nodes[i];
+        if (node.Fixed)
+        {
+          continue;
+        }
+        Vec2 d = dx[i];
+        Vec2 u = node.F.ToUnit(d);
+        const double len = std::max(std::fabs(u.x), std::fabs(u.y));
+        if (len > MaxStep)
+        {
+          d = (MaxStep / len) * d;
+          u = (MaxStep / len) * u;
+        }
+        const Vec2 target = x0[i] + d;
+        if (!this->Dom.Inside(target) || this->Dom.Crosses(x0[i], target))
+        {
+          v0[i] = { 0.0, 0.0 };
+          continue;
+        }
+        node.X = target;
+        v0[i] = v0[i] + dv[i];
+        moves[i] = std::max(std::fabs(u.x), std::fabs(u.y));
+      }
+    });
+    double m = 0.0;
+    for (double x : moves)
+    {
+      m = std::max(m, x);
+    }
+    return m;
+  }
+
+  /// Adaptive population control; returns the number of nodes removed plus added.
+  int ControlPopulation()
+  {
+    const int n = static_cast<int>(this->Nodes.size());
+    this->Removed.assign(n, 0);
+    int changes = 0;
+    // Overlaps: remove a free node too close to an earlier or a fixed one.
+    for (int i = 0; i < n; ++i)
+    {
+      const Node& node = this->Nodes[i];
+      if (node.Fixed)
+      {
+        continue;
+      }
+      bool overlap = false;
+      this->Grid.ForEachInBox(node.X, Extent(node.F, RemoveDistance), [&](int j) {
+        if (j != i && !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
+          SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < RemoveDistance)
+        {
+          overlap = true;
+        }
+      });
+      if (overlap)
+      {
+        this->Removed[i] = 1;
+        ++changes;
+      }
+    }
+    // Gaps: candidates along the axes of every node.
+    static const Vec2 dirs[4] = { { 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 } };
+    for (int i = 0; i < n; ++i)
+    {
+      if (this->Removed[i])
+      {
+        continue;
+      }
+      for (const Vec2& d : dirs)
+      {
+        if (this->TryInsert(i, d) >= 0)
+        {
+          ++changes;
+        }
+      }
+    }
+    this->Compact();
+    return changes;
+  }
+
+  void Compact()
+  {
+    size_t k = 0;
+    this->Velocity.resize(this->Nodes.size(), Vec2{ 0.0, 0.0 });
+    for (size_t i = 0; i < this->Nodes.size(); ++i)
+    {
+      if (!this->Removed[i])
+      {
+        this->Nodes[k] = this->Nodes[i];
+        this->Velocity[k] = this->Velocity[i];
+        ++k;
+      }
+    }
+    this->Nodes.resize(k);
+    this->Velocity.resize(k);
+    this->Removed.clear();
+    this->RebuildGrid();
+  }
+
+  const Domain& Dom;
+  const std::function<Metric(Vec2)>& MetricAt;
+  const PackingOptions& Opt;
+  std::mt19937 Random;
+  std::vector<Node> Nodes;
+  std::vector<Vec2> Velocity;
+  std::vector<char> Removed;
+  std::vector<int> Neighbours;
+  PointGrid Grid;
+  double BinSize = 1.0;
+};
+}
+
+double SquareDistance(Vec2 u)
+{
+  const double a2 = u.x * u.x, b2 = u.y * u.y;
+  return std::pow(a2 * a2 * a2 + b2 * b2 * b2, 1.0 / NormExponent);
+}
+
+PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
+  const BoundaryPacking& boundary, const PackingOptions& options)
+{
+  Packer p(domain, packingMetric, options);
+  for (const BoundaryNode& b : boundary.Nodes)
+  {
+    p.AddFixed(b);
+  }
+  const int nFixed = static_cast<int>(p.Nodes.size());
+  auto progress = [&](double f) {
+    if (options.Progress && !options.Progress(f))
+    {
+      throw Aborted();
+    }
+  };
+
+  // Bins sized from a rough count (metric area), refined once the initial configuration is known.
+  const double expected =
+    domain.Integrate([&](Vec2 x) { return std::sqrt(std::max(0.0, packingMetric(x).Det())); });
+  p.ResetGrid(expected + nFixed);
+  {
+    const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
+    p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
+  }
+  if (options.Initial == InitialConfiguration::Lattice)
+  {
+    p.InitialLattice(nFixed);
+  }
+  else
+  {
+    p.InitialQuadtree();
+  }
+  p.ApplyJitter();
+  p.RebuildGrid();
+  progress(0.05);
+
+  PackedNodes out;
+  out.InitialCount = static_cast<int>(p.Nodes.size()) - nFixed;
+  const int popUntil = static_cast<int>(PopulationShare * options.MaximumIterations);
+  int quietPopulation = 0;
+  int it = 0;
+  double move = 0.0;
+  for (; it < options.MaximumIterations; ++it)
+  {
+    p.UpdateFramesAndNeighbours();
+    move = p.Step();
+    p.RebuildGrid();
+    bool populationStable = quietPopulation > 0 || it >= popUntil;
+    if ((it + 1) % PopulationInterval == 0 && it < popUntil)
+    {
+      const int changes = p.ControlPopulation();
+      quietPopulation = changes == 0 ? quietPopulation + 1 : 0;
+      populationStable = changes == 0;
+    }
+    if (move < ConvergedMove && populationStable)
+    {
+      ++it;
+      break;
+    }
+    progress(0.05 + 0.95 * (it + 1) / std::max(1, options.MaximumIterations));
+  }
+  out.Iterations = it;
+  out.LastMove = move;
+  for (const auto& n : p.Nodes)
+  {
+    out.X.push_back(n.X);
+    out.Frames.push_back(n.Fixed ? n.F : p.FrameAt(n.X));
+    out.Kind.push_back(n.Kind);
+  }
+  return out;
+}
+}

@@ -1,0 +1,70 @@
+// A 2x2 symmetric positive definite metric tensor and the operations the mesher needs on it.
+//
+// Convention (MMG, BAMG, Gmsh): M = sum_i e_i e_i^T / h_i^2, with h_i the desired edge length along
+// the unit eigenvector e_i. The metric length of a vector v is sqrt(v^T M v); a perfect edge has 1.
+#ifndef aqmMetric_h
+#define aqmMetric_h
+
+#include <array>
+#include <cmath>
+
+namespace aqm
+{
+struct Vec2
+{
+  double x = 0.0;
+  double y = 0.0;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) { return { a.x + b.x, a.y + b.y }; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return { a.x - b.x, a.y - b.y }; }
+inline Vec2 operator*(double s, Vec2 a) { return { s * a.x, s * a.y }; }
+inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double Norm(Vec2 a) { return std::sqrt(Dot(a, a)); }
+
+/// Symmetric 2x2 matrix [[xx, xy], [xy, yy]].
+struct Metric
+{
+  double xx = 1.0;
+  double xy = 0.0;
+  double yy = 1.0;
+
+  double Det() const { return xx * yy - xy * xy; }
+  /// Metric length squared of v.
+  double Length2(Vec2 v) const { return xx * v.x * v.x + 2.0 * xy * v.x * v.y + yy * v.y * v.y; }
+  double Length(Vec2 v) const { return std::sqrt(Length2(v)); }
+  Metric operator*(double s) const { return { s * xx, s * xy, s * yy }; }
+  Metric operator+(const Metric& o) const { return { xx + o.xx, xy + o.xy, yy + o.yy }; }
+  /// True when finite, symmetric by construction, and positive definite.
+  bool IsSPD() const;
+};
+
+/// Principal frame of a metric: unit eigenvectors e1 (long side, the larger size h1) and e2 = e1
+/// rotated by +90 degrees, with sizes h1 >= h2 > 0 (h_i = 1 / sqrt(lambda_i)).
+struct Frame
+{
+  Vec2 e1{ 1.0, 0.0 };
+  Vec2 e2{ 0.0, 1.0 };
+  double h1 = 1.0;
+  double h2 = 1.0;
+
+  /// Components of v in the frame, in units of the sizes: (v.e1/h1, v.e2/h2).
+  Vec2 ToUnit(Vec2 v) const { return { Dot(v, e1) / h1, Dot(v, e2) / h2 }; }
+  /// Inverse of ToUnit.
+  Vec2 FromUnit(Vec2 u) const { return (u.x * h1) * e1 + (u.y * h2) * e2; }
+  double Aspect() const { return h1 / h2; }
+};
+
+/// Eigen-decomposition of an SPD metric (closed form, via Eigen's direct 2x2 solver).
+Frame Decompose(const Metric& m);
+/// M from a frame: e1 e1^T / h1^2 + e2 e2^T / h2^2.
+Metric Compose(const Frame& f);
+/// M from the paper's specification: unit direction x2 of the short side, base size h along it,
+/// aspect ratio a >= 1 (size h*a across).
+Metric FromDirectionSizeAspect(Vec2 x2, double h, double a);
+/// Matrix logarithm and exponential of symmetric matrices (for log-Euclidean interpolation).
+Metric Log(const Metric& m);
+Metric Exp(const Metric& m);
+}
+
+#endif

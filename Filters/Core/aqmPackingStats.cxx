@@ -1,0 +1,154 @@
+#include "aqmPackingStats.h"
+
+#include "aqmPointGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace aqm
+{
+namespace
+{
+double Percentile(std::vector<double> v, double q)
+{
+  if (v.empty())
+  {
+    return 0.0;
+  }
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
+{
+  const Vec2 d = b - a;
+  const double l2 = Dot(d, d);
+  const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - a, d) / l2)) : 0.0;
+  return Norm(p - (a + t * d));
+}
+}
+
+PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricField& field,
+  const RectanglePacking& packing, double featureAngle)
+{
+  const auto metric = PackingMetric(field);
+  const PackedNodes& nodes = packing.Nodes;
+  PackingStatistics s;
+  s.Nodes = static_cast<int>(nodes.X.size());
+  s.Iterations = nodes.Iterations;
+  for (int k : nodes.Kind)
+  {
+    s.Corners += k == Corner;
+    s.BoundaryNodes += k == Boundary;
+    s.InteriorNodes += k == Interior;
+  }
+  s.MetricArea = domain.Integrate([&](Vec2 x) { return std::sqrt(std::max(0.0, metric(x).Det())); });
+  s.PredictedCount = PredictNodeCount(domain, metric);
+  s.CountOverArea = s.Nodes / s.MetricArea;
+  s.CountOverPredicted = s.Nodes / s.PredictedCount;
+
+  // Nearest neighbours of interior nodes, in each node's own metric.
+  const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
+  PointGrid grid;
+  grid.Reset(lo, hi, std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1, s.Nodes)));
+  for (int i = 0; i < s.Nodes; ++i)
+  {
+    grid.Insert(i, nodes.X[i]);
+  }
+  std::vector<double> nearest, angles;
+  for (int i = 0; i < s.Nodes; ++i)
+  {
+    if (nodes.Kind[i] != Interior)
+    {
+      continue;
+    }
+    if (!domain.Inside(nodes.X[i]))
+    {
+      ++s.InteriorOutside;
+    }
+    const Frame f = Decompose(metric(nodes.X[i]));
+    std::vector<std::pair<double, double>> near; // (distance, angle)
+    for (double r = 2.0; near.size() < 4 && r < 64.0; r *= 2.0)
+    {
+      near.clear();
+      const Vec2 ext{ r * (f.h1 * std::fabs(f.e1.x) + f.h2 * std::fabs(f.e2.x)),
+        r * (f.h1 * std::fabs(f.e1.y) + f.h2 * std::fabs(f.e2.y)) };
+      grid.ForEachInBox(nodes.X[i], ext, [&](int j) {
+        if (j != i)
+        {
+          const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
+          const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
+          near.emplace_back(Norm(u), std::min(a, 90.0 - a));
+        }
+      });
+    }
+    std::sort(near.begin(), near.end());
+    if (!near.empty())
+    {
+      nearest.push_back(near[0].first);
+    }
+    for (size_t k = 0; k < std::min<size_t>(4, near.size()); ++k)
+    {
+      angles.push_back(near[k].second);
+    }
+  }
+  s.NearestMedian = Percentile(nearest, 0.5);
+  s.NearestP05 = Percentile(nearest, 0.05);
+  s.NearestP95 = Percentile(nearest, 0.95);
+  s.AlignmentMedian = Percentile(angles, 0.5);
+  s.AlignmentP90 = Percentile(angles, 0.9);
+
+  // Boundary: spacing, nodes on the polyline, corners present.
+  const auto& loops = domain.GetLoops();
+  const double tol = 1e-9 * Norm(hi - lo);
+  std::vector<double> spacing;
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const auto& ids = packing.Boundary.LoopNodes[l];
+    for (size_t k = 0; k < ids.size(); ++k)
+    {
+      const Vec2 a = nodes.X[ids[k]], b = nodes.X[ids[(k + 1) % ids.size()]];
+      spacing.push_back(metric(0.5 * (a + b)).Length(b - a));
+      double d = 1e300;
+      for (size_t q = 0; q < loops[l].size(); ++q)
+      {
+        d = std::min(d, DistanceToSegment(a, loops[l][q], loops[l][(q + 1) % loops[l].size()]));
+      }
+      s.BoundaryOffPolyline += d > tol;
+    }
+    for (int c : domain.Corners(static_cast<int>(l), featureAngle))
+    {
+      bool found = false;
+      for (int id : ids)
+      {
+        found = found || Norm(nodes.X[id] - loops[l][c]) <= tol;
+      }
+      s.MissingCorners += !found;
+    }
+  }
+  s.BoundarySpacingMedian = Percentile(spacing, 0.5);
+  s.BoundarySpacingP05 = Percentile(spacing, 0.05);
+  s.BoundarySpacingP95 = Percentile(spacing, 0.95);
+  return s;
+}
+
+std::string ToJson(const PackingStatistics& s)
+{
+  std::ostringstream o;
+  o.precision(6);
+  o << "{\"Nodes\": " << s.Nodes << ", \"Corners\": " << s.Corners
+    << ", \"BoundaryNodes\": " << s.BoundaryNodes << ", \"InteriorNodes\": " << s.InteriorNodes
+    << ", \"MetricArea\": " << s.MetricArea << ", \"PredictedCount\": " << s.PredictedCount
+    << ", \"CountOverArea\": " << s.CountOverArea << ", \"CountOverPredicted\": " << s.CountOverPredicted
+    << ", \"NearestMedian\": " << s.NearestMedian << ", \"NearestP05\": " << s.NearestP05
+    << ", \"NearestP95\": " << s.NearestP95 << ", \"AlignmentMedian\": " << s.AlignmentMedian
+    << ", \"AlignmentP90\": " << s.AlignmentP90 << ", \"BoundarySpacingMedian\": " << s.BoundarySpacingMedian
+    << ", \"BoundarySpacingP05\": " << s.BoundarySpacingP05
+    << ", \"BoundarySpacingP95\": " << s.BoundarySpacingP95 << ", \"InteriorOutside\": " << s.InteriorOutside
+    << ", \"BoundaryOffPolyline\": " << s.BoundaryOffPolyline << ", \"MissingCorners\": " << s.MissingCorners
+    << ", \"Iterations\": " << s.Iterations << "}";
+  return o.str();
+}
+}

@@ -1,0 +1,493 @@
+#include "aqmVTKInput.h"
+
+#include "Core/aqmError.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolygon.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace aqm
+{
+namespace
+{
+std::string PointName(vtkIdType id, const double x[3])
+{
+  std::ostringstream o;
+  o << "point " << id << " (" << x[0] << ", " << x[1] << ", " << x[2] << ")";
+  return o.str();
+}
+
+vtkDataArray* FindPointArray(vtkPolyData* pd, const std::string& name, const char* role)
+{
+  if (IsNoArray(name))
+  {
+    throw InputError(std::string("no ") + role + " array was chosen");
+  }
+  vtkDataArray* a = pd->GetPointData()->GetArray(name.c_str());
+  if (!a)
+  {
+    if (pd->GetCellData()->GetArray(name.c_str()))
+    {
+      throw InputError("the " + std::string(role) + " array '" + name +
+        "' is cell data; it must be point data");
+    }
+    throw InputError("the input has no point array named '" + name + "' (" + role + ")");
+  }
+  return a;
+}
+
+/// Metric at every point of the input (world units, final size), or an error naming the point.
+class MetricReader
+{
+public:
+  MetricReader(vtkPolyData* pd, const MetricOptions& o, double diagonal)
+    : Options(o)
+  {
+    if (o.Mode == 1)
+    {
+      this->Tensor = FindPointArray(pd, o.TensorArray, "tensor");
+      const int nc = this->Tensor->GetNumberOfComponents();
+      if (nc != 9 && nc != 6)
+      {
+        throw InputError("the tensor array '" + o.TensorArray + "' has " + std::to_string(nc) +
+          " components; 9 (full) or 6 (symmetric XX YY ZZ XY YZ XZ) are needed");
+      }
+    }
+    else if (o.Mode == 2)
+    {
+      this->Direction = FindPointArray(pd, o.DirectionArray, "direction");
+      const int nc = this->Direction->GetNumberOfComponents();
+      if (nc != 2 && nc != 3)
+      {
+        throw InputError("the direction array '" + o.DirectionArray + "' has " + std::to_string(nc) +
+          " components; 2 or 3 are needed");
+      }
+      if (!IsNoArray(o.SizeArray))
+      {
+        this->Size = FindPointArray(pd, o.SizeArray, "size");
+      }
+      if (!IsNoArray(o.AspectRatioArray))
+      {
+        this->Aspect = FindPointArray(pd, o.AspectRatioArray, "aspect ratio");
+      }
+      for (vtkDataArray* a : { this->Size, this->Aspect })
+      {
+        if (a && a->GetNumberOfComponents() != 1)
+        {
+          throw InputError(std::string("the array '") + a->GetName() + "' has " +
+            std::to_string(a->GetNumberOfComponents()) + " components; a scalar is needed");
+        }
+      }
+    }
+    this->ConstantSize = o.UniformSize > 0.0 ? o.UniformSize : diagonal / 30.0;
+    if (!(this->ConstantSize > 0.0) || !std::isfinite(this->ConstantSize))
+    {
+      throw InputError("the size must be positive");
+    }
+    if (!(o.UniformAspectRatio >= 1.0) || !std::isfinite(o.UniformAspectRatio))
+    {
+      throw InputError("the aspect ratio must be at least 1");
+    }
+  }
+
+  bool IsUniform() const { return this->Options.Mode == 0; }
+
+  Metric Uniform() const
+  {
+    const double a = this->Options.UniformAngle * M_PI / 180.0;
+    return FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, this->ConstantSize,
+      this->Options.UniformAspectRatio);
+  }
+
+  Metric At(vtkIdType id, const double x[3]) const
+  {
+    if (this->Options.Mode == 0)
+    {
+      return this->Uniform();
+    }
+    if (this->Options.Mode == 1)
+    {
+      double t[9];
+      this->Tensor->GetTuple(id, t);
+      Metric m;
+      if (this->Tensor->GetNumberOfComponents() == 9)
+      {
+        for (double v : t)
+        {
+          if (!std::isfinite(v))
+          {
+            throw InputError("the tensor at " + PointName(id, x) + " is NaN or infinite");
+          }
+        }
+        const double scale = std::fabs(t[0]) + std::fabs(t[4]) + std::fabs(t[1]);
+        if (std::fabs(t[1] - t[3]) > 1e-9 * scale)
+        {
+          throw InputError("the tensor at " + PointName(id, x) + " is not symmetric");
+        }
+        m = { t[0], 0.5 * (t[1] + t[3]), t[4] };
+      }
+      else
+      {
+        for (int k = 0; k < 6; ++k)
+        {
+          if (!std::isfinite(t[k]))
+          {
+            throw InputError("the tensor at " + PointName(id, x) + " is NaN or infinite");
+          }
+        }
+        m = { t[0], t[3], t[1] };
+      }
+      if (!m.IsSPD())
+      {
+        throw InputError("the tensor at " + PointName(id, x) + " is not positive definite");
+      }
+      return m;
+    }
+    double d[3] = { 0.0, 0.0, 0.0 };
+    this->Direction->GetTuple(id, d);
+    const double h = this->Size ? this->Size->GetTuple1(id) : this->ConstantSize;
+    const double a = this->Aspect ? this->Aspect->GetTuple1(id) : this->Options.UniformAspectRatio;
+    if (!std::isfinite(d[0]) || !std::isfinite(d[1]) || !(std::hypot(d[0], d[1]) > 0.0))
+    {
+      throw InputError("the direction at " + PointName(id, x) + " is zero, NaN or infinite");
+    }
+    if (!(h > 0.0) || !std::isfinite(h))
+    {
+      throw InputError("the size at " + PointName(id, x) + " is not positive and finite");
+    }
+    if (!(a >= 1.0) || !std::isfinite(a))
+    {
+      throw InputError("the aspect ratio at " + PointName(id, x) + " is below 1 or not finite");
+    }
+    return FromDirectionSizeAspect({ d[0], d[1] }, h, a);
+  }
+
+private:
+  const MetricOptions& Options;
+  vtkDataArray* Tensor = nullptr;
+  vtkDataArray* Direction = nullptr;
+  vtkDataArray* Size = nullptr;
+  vtkDataArray* Aspect = nullptr;
+  double ConstantSize = 1.0;
+};
+
+/// Chain undirected edges (vertex pairs) into closed loops; every vertex must have degree 2.
+std::vector<std::vector<vtkIdType>> ChainLoops(
+  const std::vector<std::pair<vtkIdType, vtkIdType>>& edges, vtkPolyData* pd, const char* what)
+{
+  std::map<vtkIdType, std::vector<vtkIdType>> adj;
+  for (const auto& e : edges)
+  {
+    adj[e.first].push_back(e.second);
+    adj[e.second].push_back(e.first);
+  }
+  for (const auto& v : adj)
+  {
+    double x[3];
+    pd->GetPoint(v.first, x);
+    if (v.second.size() == 1)
+    {
+      throw InputError(std::string("the ") + what + " is open: it ends at " + PointName(v.first, x));
+    }
+    if (v.second.size() != 2)
+    {
+      throw InputError(std::string("the ") + what + " branches or touches itself at " +
+        PointName(v.first, x));
+    }
+  }
+  std::vector<std::vector<vtkIdType>> loops;
+  std::map<vtkIdType, bool> used;
+  for (const auto& v : adj)
+  {
+    if (used[v.first])
+    {
+      continue;
+    }
+    std::vector<vtkIdType> loop;
+    vtkIdType prev = -1, cur = v.first;
+    while (!used[cur])
+    {
+      used[cur] = true;
+      loop.push_back(cur);
+      const auto& n = adj[cur];
+      const vtkIdType next = (n[0] != prev) ? n[0] : n[1];
+      prev = cur;
+      cur = next;
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+}
+
+bool IsNoArray(const std::string& name)
+{
+  return name.empty() || name == "None" || name == "(none)" || name == "(constant)";
+}
+
+Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
+{
+  if (!pd || pd->GetNumberOfPoints() == 0 || pd->GetNumberOfCells() == 0)
+  {
+    throw InputError("the input is empty");
+  }
+  if (!(options.SizeScale > 0.0) || !std::isfinite(options.SizeScale))
+  {
+    throw InputError("the size scale must be positive");
+  }
+  const vtkIdType np = pd->GetNumberOfPoints();
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double x[3];
+    pd->GetPoint(i, x);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!std::isfinite(x[k]))
+      {
+        throw InputError("the input has a NaN or infinite coordinate at " + PointName(i, x));
+      }
+      lo[k] = std::min(lo[k], x[k]);
+      hi[k] = std::max(hi[k], x[k]);
+    }
+  }
+  Problem pb;
+  const double diag = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
+  if (!(diag > 0.0))
+  {
+    throw InputError("the domain has zero area (all points coincide in the XY plane)");
+  }
+  const double zTol = 1e-9 * std::max({ diag, std::fabs(lo[2]), std::fabs(hi[2]) });
+  if (hi[2] - lo[2] > zTol)
+  {
+    throw InputError("the input is not planar in the XY plane: z varies from " + std::to_string(lo[2]) +
+      " to " + std::to_string(hi[2]));
+  }
+  pb.Origin = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]) };
+  pb.Scale = diag;
+  pb.Z = 0.5 * (lo[2] + hi[2]);
+
+  const MetricReader reader(pd, options, diag);
+  // World metric at final size, to internal units and the size scale: M' = M * scale^2 / s^2.
+  const double toInternal = diag * diag / (options.SizeScale * options.SizeScale);
+  auto internalMetric = [&](vtkIdType id) {
+    double x[3];
+    pd->GetPoint(id, x);
+    return reader.At(id, x) * toInternal;
+  };
+  auto internalPoint = [&](vtkIdType id) {
+    double x[3];
+    pd->GetPoint(id, x);
+    return pb.ToInternal({ x[0], x[1] });
+  };
+
+  // Merge points with equal coordinates, so that loops closed by a duplicate point chain up.
+  std::vector<vtkIdType> canon(np);
+  {
+    std::map<std::pair<double, double>, vtkIdType> seen;
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      double x[3];
+      pd->GetPoint(i, x);
+      canon[i] = seen.emplace(std::make_pair(x[0], x[1]), i).first->second;
+    }
+  }
+
+  // (a) Polygonal cells: a background mesh.
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  {
+    vtkNew<vtkIdList> tri;
+    vtkNew<vtkPolygon> polygon;
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0;
+    vtkCellArray* polys = pd->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      if (n < 3)
+      {
+        throw InputError("a polygon of the input has fewer than 3 points");
+      }
+      if (n == 3)
+      {
+        triangles.push_back({ canon[ids[0]], canon[ids[1]], canon[ids[2]] });
+        continue;
+      }
+      polygon->Initialize(n, ids, pd->GetPoints());
+      if (!polygon->Triangulate(tri) || tri->GetNumberOfIds() != 3 * (n - 2))
+      {
+        throw InputError("a polygon of the input cannot be triangulated (degenerate or self-intersecting)");
+      }
+      for (vtkIdType k = 0; k < tri->GetNumberOfIds(); k += 3)
+      {
+        triangles.push_back({ canon[ids[tri->GetId(k)]], canon[ids[tri->GetId(k + 1)]],
+          canon[ids[tri->GetId(k + 2)]] });
+      }
+    }
+    vtkCellArray* strips = pd->GetStrips();
+    for (strips->InitTraversal(); strips->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 0; k + 2 < n; ++k)
+      {
+        triangles.push_back({ canon[ids[k]], canon[ids[k + 1]], canon[ids[k + 2]] });
+      }
+    }
+  }
+
+  std::vector<std::vector<vtkIdType>> loops;
+  if (!triangles.empty())
+  {
+    std::map<std::pair<vtkIdType, vtkIdType>, int> edgeCount;
+    for (const auto& t : triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        vtkIdType a = t[k], b = t[(k + 1) % 3];
+        if (a == b)
+        {
+          continue;
+        }
+        ++edgeCount[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+    std::vector<std::pair<vtkIdType, vtkIdType>> boundary;
+    for (const auto& e : edgeCount)
+    {
+      if (e.second > 2)
+      {
+        double x[3];
+        pd->GetPoint(e.first.first, x);
+        throw InputError("the polygonal cells are non-manifold: an edge at " + PointName(e.first.first, x) +
+          " is shared by " + std::to_string(e.second) + " cells");
+      }
+      if (e.second == 1)
+      {
+        boundary.push_back(e.first);
+      }
+    }
+    loops = ChainLoops(boundary, pd, "boundary of the polygonal cells");
+  }
+  else
+  {
+    // (b) Closed polylines.
+    std::vector<std::pair<vtkIdType, vtkIdType>> edges;
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0;
+    vtkCellArray* lines = pd->GetLines();
+    for (lines->InitTraversal(); lines->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 0; k + 1 < n; ++k)
+      {
+        if (canon[ids[k]] != canon[ids[k + 1]])
+        {
+          edges.emplace_back(canon[ids[k]], canon[ids[k + 1]]);
+        }
+      }
+    }
+    if (edges.empty())
+    {
+      throw InputError("the input has no 2D cells and no closed loops of lines");
+    }
+    // A segment given twice would make a false loop of two points.
+    std::map<std::pair<vtkIdType, vtkIdType>, int> seen;
+    for (const auto& e : edges)
+    {
+      if (++seen[{ std::min(e.first, e.second), std::max(e.first, e.second) }] > 1)
+      {
+        double x[3];
+        pd->GetPoint(e.first, x);
+        throw InputError("a boundary segment is given twice, at " + PointName(e.first, x));
+      }
+    }
+    loops = ChainLoops(edges, pd, "boundary polyline");
+  }
+
+  std::vector<Loop> geometry;
+  for (const auto& l : loops)
+  {
+    Loop g;
+    for (vtkIdType id : l)
+    {
+      g.push_back(internalPoint(id));
+    }
+    geometry.push_back(std::move(g));
+  }
+  pb.Dom.reset(new Domain(std::move(geometry)));
+
+  // The metric field.
+  if (reader.IsUniform())
+  {
+    pb.Field.reset(new UniformMetricField(reader.Uniform() * toInternal));
+  }
+  else if (!triangles.empty())
+  {
+    std::vector<Vec2> pts(np);
+    std::vector<Metric> ms(np);
+    std::vector<char> used(np, 0);
+    for (const auto& t : triangles)
+    {
+      for (vtkIdType v : t)
+      {
+        used[v] = 1;
+      }
+    }
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      pts[i] = internalPoint(i);
+      ms[i] = used[i] ? internalMetric(i) : Metric{};
+    }
+    std::vector<std::array<int, 3>> tris;
+    for (const auto& t : triangles)
+    {
+      tris.push_back({ int(t[0]), int(t[1]), int(t[2]) });
+    }
+    pb.Field.reset(new MeshMetricField(std::move(pts), std::move(tris), ms));
+  }
+  else
+  {
+    std::vector<Vec2> pts;
+    std::vector<Metric> ms;
+    std::vector<char> used(np, 0);
+    for (const auto& l : loops)
+    {
+      for (vtkIdType id : l)
+      {
+        used[id] = 1;
+      }
+    }
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0;
+    vtkCellArray* verts = pd->GetVerts();
+    for (verts->InitTraversal(); verts->GetNextCell(n, ids);)
+    {
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        used[ids[k]] = 1;
+      }
+    }
+    for (vtkIdType i = 0; i < np; ++i)
+    {
+      if (used[i])
+      {
+        pts.push_back(internalPoint(i));
+        ms.push_back(internalMetric(i));
+      }
+    }
+    pb.Field.reset(new GridMetricField(pb.Dom->GetLo(), pb.Dom->GetHi(), pts, ms));
+  }
+  return pb;
+}
+}

@@ -1,0 +1,49 @@
+// From a vtkPolyData and the metric options of the filters to the core's domain and metric field.
+//
+// Coordinates are moved to the bounding box's centre and divided by its diagonal before meshing, and
+// mapped back afterwards, so that domains offset by 1e9 or scaled by 1e-9 mesh like any other; the
+// metric is transformed accordingly (M' = M * scale^2).
+#ifndef aqmVTKInput_h
+#define aqmVTKInput_h
+
+#include "Core/aqmDomain.h"
+#include "Core/aqmMetricField.h"
+#include "aqmFiltersModule.h"
+
+#include <memory>
+#include <string>
+
+class vtkPolyData;
+
+namespace aqm
+{
+struct MetricOptions
+{
+  int Mode = 0; ///< 0 uniform, 1 tensor array, 2 direction + size + aspect
+  std::string TensorArray, DirectionArray, SizeArray, AspectRatioArray;
+  double UniformSize = 0.0; ///< 0: automatic, 1/30 of the bounding-box diagonal
+  double UniformAspectRatio = 1.0;
+  double UniformAngle = 0.0; ///< degrees, long side to the x axis
+  double SizeScale = 1.0;
+};
+
+struct Problem
+{
+  Vec2 Origin;
+  double Scale = 1.0;
+  double Z = 0.0;
+  std::unique_ptr<Domain> Dom;         ///< in internal coordinates
+  std::unique_ptr<MetricField> Field;  ///< in internal coordinates
+
+  Vec2 ToWorld(Vec2 p) const { return Origin + Scale * p; }
+  Vec2 ToInternal(Vec2 p) const { return (1.0 / Scale) * (p - Origin); }
+};
+
+/// Throws aqm::InputError naming what is wrong with the input.
+AQMFILTERS_EXPORT Problem ReadProblem(vtkPolyData* input, const MetricOptions& options);
+
+/// True when an array-name property means "no array, use the constant".
+AQMFILTERS_EXPORT bool IsNoArray(const std::string& name);
+}
+
+#endif

@@ -1,0 +1,327 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- Python name (paraview.simple): RectanglePacking. Property Python names are the labels
+         without spaces, that is, the C++ property names. -->
+    <SourceProxy name="RectanglePacking"
+                 class="vtkRectanglePacking"
+                 label="Rectangle Packing">
+      <Documentation
+        short_help="Close packing of anisotropic rectangular cells over a planar domain."
+        long_help="Packs anisotropic rectangular cells over a planar domain (steps 1 to 4 of Shimada, Yamada and Itoh's anisotropic quad meshing method) and outputs one rectangle and one node per packed cell.">
+        Packs rectangular cells, sized and oriented by a metric, as closely as possible over a
+        planar domain (a vtkPolyData in a plane z = constant). The input is either polygonal cells
+        covering the domain (a background mesh over which the metric is interpolated) or closed
+        polylines only (their even-odd nesting gives the domain with its holes; a metric given at
+        their points, and at optional vertex cells inside, is spread over the domain by Laplacian
+        smoothing). The metric is given by a tensor array, by a direction, a base size and an
+        aspect ratio, or uniformly. The metric convention is M = sum_i e_i e_i^T / h_i^2, with h_i
+        the edge length of the final quads along e_i; cells are packed at twice that size.
+        Output: one rectangle polygon per node and the node as a vertex cell; point data "Size"
+        (packed short side), "AspectRatio" and "Kind" (0 corner, 1 boundary, 2 interior); cell
+        data the same plus "CellType" (0 rectangle, 1 node); field data "PackingStatistics".
+        Errors give an empty output and a message.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <!-- Optional: the filter stays available without any array (Uniform mode); these only
+             filter the array lists below by number of components. -->
+        <InputArrayDomain name="input_tensor" attribute_type="point" number_of_components="6,9"
+                          optional="1"/>
+        <InputArrayDomain name="input_vector" attribute_type="point" number_of_components="3"
+                          optional="1"/>
+        <InputArrayDomain name="input_scalar" attribute_type="point" number_of_components="1"
+                          optional="1"/>
+        <Documentation>
+          A vtkPolyData in a plane z = constant: polygonal cells covering the domain, or closed
+          polylines bounding it (with optional vertex cells carrying metric samples inside).
+        </Documentation>
+      </InputProperty>
+
+      <!-- ============================== Metric ============================== -->
+      <IntVectorProperty name="MetricMode"
+                         label="Metric Mode"
+                         command="SetMetricMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Tensor"/>
+          <Entry value="2" text="Direction/Size/Aspect"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the metric is given. Uniform: constant size, aspect ratio and angle of the long side.
+          Tensor: a point-data tensor array (9 components, or 6 in VTK's symmetric order
+          XX YY ZZ XY YZ XZ), of which only the in-plane 2x2 block is read.
+          Direction/Size/Aspect: the paper's specification, a direction array (the minor axis,
+          along which cells are short), a base size along it and an aspect ratio &gt;= 1 (arrays or
+          constants); across the direction the size is base size times aspect ratio.
+        </Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="TensorArray"
+                            label="Tensor Array"
+                            command="SetTensorArray"
+                            number_of_elements="1">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_tensor">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="MetricMode" value="1"/>
+        </Hints>
+        <Documentation>
+          Tensor mode: the point-data array holding the metric M (9 components, or 6 in VTK's
+          symmetric order XX YY ZZ XY YZ XZ). Only the in-plane 2x2 block is read; it must be
+          symmetric positive definite.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="DirectionArray"
+                            label="Direction Array"
+                            command="SetDirectionArray"
+                            number_of_elements="1">
+        <ArrayListDomain name="array_list" attribute_type="Vectors"
+                         input_domain_name="input_vector">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="MetricMode" value="2"/>
+        </Hints>
+        <Documentation>
+          Direction/Size/Aspect mode: the point-data vector array (3 components) giving the minor
+          axis X2, the direction along which cells are short (the base size).
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="SizeArray"
+                            label="Size Array"
+                            command="SetSizeArray"
+                            number_of_elements="1"
+                            default_values="(constant)">
+        <ArrayListDomain name="array_list" attribute_type="Scalars"
+                         input_domain_name="input_scalar" none_string="(constant)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="MetricMode" value="2"/>
+        </Hints>
+        <Documentation>
+          Direction/Size/Aspect mode: the point-data scalar array of the base size (final edge
+          length along the direction). "(constant)" uses Uniform Size instead.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="AspectRatioArray"
+                            label="Aspect Ratio Array"
+                            command="SetAspectRatioArray"
+                            number_of_elements="1"
+                            default_values="(constant)">
+        <ArrayListDomain name="array_list" attribute_type="Scalars"
+                         input_domain_name="input_scalar" none_string="(constant)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="MetricMode" value="2"/>
+        </Hints>
+        <Documentation>
+          Direction/Size/Aspect mode: the point-data scalar array of the aspect ratio (long side
+          over short side, &gt;= 1). "(constant)" uses Uniform Aspect Ratio instead.
+        </Documentation>
+      </StringVectorProperty>
+
+      <!-- ============================== Sizing ============================== -->
+      <DoubleVectorProperty name="UniformSize"
+                            label="Uniform Size"
+                            command="SetUniformSize"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="MetricMode" value="0"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="MetricMode" value="2"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>
+          Constant final edge length along the short side (base size), used in Uniform mode and in
+          Direction/Size/Aspect mode when Size Array is "(constant)". 0 means automatic: 1/30 of
+          the diagonal of the domain's bounding box.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="UniformAspectRatio"
+                            label="Uniform Aspect Ratio"
+                            command="SetUniformAspectRatio"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1" max="1e6"/>
+        <Hints>
+          <PropertyWidgetDecorator type="CompositeDecorator">
+            <Expression type="or">
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="MetricMode" value="0"/>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="MetricMode" value="2"/>
+            </Expression>
+          </PropertyWidgetDecorator>
+        </Hints>
+        <Documentation>
+          Constant aspect ratio (long side over short side, &gt;= 1), used in Uniform mode and in
+          Direction/Size/Aspect mode when Aspect Ratio Array is "(constant)".
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="UniformAngle"
+                            label="Uniform Angle"
+                            command="SetUniformAngle"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="-360" max="360"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="MetricMode" value="0"/>
+        </Hints>
+        <Documentation>
+          Uniform mode: angle of the long side with the x axis, in degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SizeScale"
+                            label="Size Scale"
+                            command="SetSizeScale"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-6" max="1e6"/>
+        <Documentation>
+          Multiplies every requested size, whatever the mode (scales the metric by
+          1/SizeScale^2).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- ============================== Packing ============================== -->
+      <DoubleVectorProperty name="FeatureAngle"
+                            label="Feature Angle"
+                            command="SetFeatureAngle"
+                            number_of_elements="1"
+                            default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>
+          Boundary vertices whose turning angle exceeds this (degrees) are corners and become
+          nodes.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="InitialConfiguration"
+                         label="Initial Configuration"
+                         command="SetInitialConfiguration"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lattice"/>
+          <Entry value="1" text="Quadtree"/>
+        </EnumerationDomain>
+        <Documentation>
+          Initial configuration of the interior nodes before the dynamic simulation. Lattice:
+          frontal insertion along the metric axes. Quadtree: the paper's choice.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="Seed"
+                         command="SetSeed"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <Documentation>
+          Seed of the packing, which is deterministic for a given seed.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaximumNumberOfIterations"
+                         label="Maximum Number Of Iterations"
+                         command="SetMaximumNumberOfIterations"
+                         number_of_elements="1"
+                         default_values="200"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>
+          Maximum number of steps of the dynamic simulation that relaxes the nodes.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IdTypeVectorProperty name="MaximumNumberOfNodes"
+                            label="Maximum Number Of Nodes"
+                            command="SetMaximumNumberOfNodes"
+                            number_of_elements="1"
+                            default_values="5000000"
+                            panel_visibility="advanced">
+        <Documentation>
+          Safety limit: packing stops with an error, before allocating anything, when the
+          predicted number of nodes exceeds this.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <!-- ============================== Output ============================== -->
+      <IntVectorProperty name="OutputRectangles"
+                         label="Output Rectangles"
+                         command="SetOutputRectangles"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output the packed rectangles (polygons). Off gives only the node vertices.
+        </Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Metric">
+        <Property name="MetricMode"/>
+        <Property name="TensorArray"/>
+        <Property name="DirectionArray"/>
+        <Property name="SizeArray"/>
+        <Property name="AspectRatioArray"/>
+      </PropertyGroup>
+      <PropertyGroup label="Sizing">
+        <Property name="UniformSize"/>
+        <Property name="UniformAspectRatio"/>
+        <Property name="UniformAngle"/>
+        <Property name="SizeScale"/>
+      </PropertyGroup>
+      <PropertyGroup label="Packing">
+        <Property name="FeatureAngle"/>
+        <Property name="InitialConfiguration"/>
+        <Property name="Seed"/>
+        <Property name="MaximumNumberOfIterations"/>
+        <Property name="MaximumNumberOfNodes"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="OutputRectangles"/>
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="Anisotropic Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,336 @@
+"""pvbatch test of the AnisotropicQuadMesher ParaView plugin: the "Rectangle Packing" filter.
+
+Usage:
+    pvbatch --no-mpi --dr TestPluginRectanglePacking.py <plugin .so> <fig10_disk.vtp>
+
+The case is a disk of radius 50 (in a plane z = constant) with point arrays X2 (unit minor axis,
+3 components), BaseSize, AspectRatio and Metric (9-component tensor). The filter runs three times
+on it, each time on a fresh proxy:
+  1. MetricMode = Direction/Size/Aspect with X2, BaseSize and AspectRatio,
+  2. MetricMode = Tensor with Metric,
+  3. the defaults, no property touched (Uniform mode, automatic size).
+and each output is checked:
+  - more than 50 nodes (vertex cells), and a node count within [0.8, 1.4] of the predicted count
+    (the one the filter reports in its field data "PackingStatistics" when it reports one, else
+    the integral of sqrt(det M)/4 over the input computed here; when both exist they must agree
+    within a factor 2);
+  - every node inside the disk of radius 50 (+1e-6);
+  - point arrays "Kind", "Size" and "AspectRatio" present and sane (Kind in {0, 1, 2} with both
+    boundary and interior nodes, boundary nodes on the circle, Size > 0, AspectRatio >= 1);
+  - the packed cells follow the requested metric: the median over the nodes of Size / (2 h) and
+    AspectRatio / a, with h and a read from the metric at the nearest input point, lie within
+    [0.75, 1.33] (cells are packed at twice the final size).
+Exits with status 1 and a message per failed check on any failure, 2 on bad arguments.
+"""
+import math
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403  (LoadPlugin, XMLPolyDataReader, ...)
+from paraview import servermanager
+
+DISK_RADIUS = 50.0
+MIN_NODES = 50
+COUNT_RANGE = (0.8, 1.4)
+MEDIAN_RANGE = (0.75, 1.33)
+
+FAILURES = []
+
+
+def check(condition, message):
+    """Record and print one check."""
+    print(("ok:   " if condition else "FAIL: ") + message)
+    sys.stdout.flush()
+    if not condition:
+        FAILURES.append(message)
+    return condition
+
+
+# ----------------------------------------------------------------------------------------------
+# The metric the filter is asked for, evaluated at the input points (final sizes, not packed).
+# A metric is (xx, xy, yy): M = sum_i e_i e_i^T / h_i^2.
+def metric_from_direction(x2, h, a):
+    n = math.hypot(x2[0], x2[1])
+    e2 = (x2[0] / n, x2[1] / n) if n > 0 else (1.0, 0.0)
+    e1 = (-e2[1], e2[0])
+    l2 = 1.0 / (h * h)            # along X2: the base size h (short side)
+    l1 = 1.0 / ((h * a) * (h * a))  # across: h times the aspect ratio
+    return (l2 * e2[0] * e2[0] + l1 * e1[0] * e1[0],
+            l2 * e2[0] * e2[1] + l1 * e1[0] * e1[1],
+            l2 * e2[1] * e2[1] + l1 * e1[1] * e1[1])
+
+
+def metric_from_tensor(t):
+    if len(t) == 9:
+        return (t[0], 0.5 * (t[1] + t[3]), t[4])
+    return (t[0], t[3], t[1])  # VTK's symmetric order XX YY ZZ XY YZ XZ
+
+
+def short_size_and_aspect(m):
+    """(h_short, aspect) of a 2x2 SPD metric."""
+    xx, xy, yy = m
+    mean = 0.5 * (xx + yy)
+    dev = math.sqrt(0.25 * (xx - yy) ** 2 + xy * xy)
+    lmax, lmin = mean + dev, mean - dev
+    if lmin <= 0:
+        return float("nan"), float("nan")
+    return 1.0 / math.sqrt(lmax), math.sqrt(lmax / lmin)
+
+
+def input_metrics(data, mode):
+    pd = data.GetPointData()
+    n = data.GetNumberOfPoints()
+    if mode == "dsa":
+        x2, hs, ars = pd.GetArray("X2"), pd.GetArray("BaseSize"), pd.GetArray("AspectRatio")
+        return [metric_from_direction(x2.GetTuple3(i), hs.GetTuple1(i), ars.GetTuple1(i))
+                for i in range(n)]
+    if mode == "tensor":
+        t = pd.GetArray("Metric")
+        return [metric_from_tensor(t.GetTuple(i)) for i in range(n)]
+    # uniform, defaults: UniformSize 0 = 1/30 of the bounding-box diagonal, aspect ratio 1.
+    b = data.GetBounds()
+    h = math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) / 30.0
+    return [(1.0 / (h * h), 0.0, 1.0 / (h * h))] * n
+
+
+def predicted_count(data, metrics):
+    """Integral of sqrt(det M)/4 (the packing metric M/4) over the domain."""
+    density = [math.sqrt(max(m[0] * m[2] - m[1] * m[1], 0.0)) / 4.0 for m in metrics]
+    polys = data.GetPolys()
+    if polys.GetNumberOfCells() > 0:
+        # (a) a background mesh: integrate the linear interpolant over its polygons (fans).
+        from vtkmodules.vtkCommonCore import vtkIdList
+        ids = vtkIdList()
+        total = 0.0
+        area = 0.0
+        polys.InitTraversal()
+        while polys.GetNextCell(ids):
+            p = [data.GetPoint(ids.GetId(k)) for k in range(ids.GetNumberOfIds())]
+            d = [density[ids.GetId(k)] for k in range(ids.GetNumberOfIds())]
+            for k in range(1, len(p) - 1):
+                ux, uy = p[k][0] - p[0][0], p[k][1] - p[0][1]
+                vx, vy = p[k + 1][0] - p[0][0], p[k + 1][1] - p[0][1]
+                tri = 0.5 * abs(ux * vy - uy * vx)
+                area += tri
+                total += tri * (d[0] + d[k] + d[k + 1]) / 3.0
+        return total, area
+    # (b) boundary polylines (+ samples): no interior mesh, integrate over the disk with the
+    # density of the nearest sample (a rough stand-in for the filter's Laplacian smoothing).
+    from vtkmodules.vtkCommonDataModel import vtkPointLocator
+    loc = vtkPointLocator()
+    loc.SetDataSet(data)
+    loc.BuildLocator()
+    b = data.GetBounds()
+    cx, cy, z = 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), b[4]
+    nr, nt = 100, 256
+    total = 0.0
+    for i in range(nr):
+        r = DISK_RADIUS * (i + 0.5) / nr
+        ring = 0.0
+        for j in range(nt):
+            t = 2.0 * math.pi * (j + 0.5) / nt
+            ring += density[loc.FindClosestPoint(cx + r * math.cos(t), cy + r * math.sin(t), z)]
+        total += ring / nt * 2.0 * math.pi * r * (DISK_RADIUS / nr)
+    return total, math.pi * DISK_RADIUS ** 2
+
+
+def reported_prediction(output):
+    """The predicted node count in the field data "PackingStatistics", or None.
+
+    Understood layouts: a numeric array with a component whose name contains "predict"
+    (e.g. "PredictedNodes"); a string array with an entry "Predicted...=<number>" (or ':');
+    or, as a fallback, any numeric field array whose own name contains "predict"."""
+    fd = output.GetFieldData()
+    stats = fd.GetAbstractArray("PackingStatistics")
+    if stats is not None:
+        if stats.IsA("vtkDataArray"):
+            for c in range(stats.GetNumberOfComponents()):
+                name = stats.GetComponentName(c)
+                if name and "predict" in name.lower() and stats.GetNumberOfTuples() > 0:
+                    return stats.GetComponent(0, c)
+        elif stats.IsA("vtkStringArray"):
+            for k in range(stats.GetNumberOfValues()):
+                entry = stats.GetValue(k)
+                if "predict" in entry.lower():
+                    for sep in ("=", ":"):
+                        if sep in entry:
+                            try:
+                                return float(entry.split(sep, 1)[1].split()[0])
+                            except (ValueError, IndexError):
+                                pass
+    for k in range(fd.GetNumberOfArrays()):
+        arr = fd.GetArray(k)
+        if arr is not None and arr.GetName() and "predict" in arr.GetName().lower() \
+                and arr.GetNumberOfTuples() > 0:
+            return arr.GetComponent(0, 0)
+    return None
+
+
+def node_ids(output):
+    """Point ids of the vertex cells (the nodes)."""
+    from vtkmodules.vtkCommonCore import vtkIdList
+    ids = vtkIdList()
+    nodes = []
+    verts = output.GetVerts()
+    verts.InitTraversal()
+    while verts.GetNextCell(ids):
+        nodes.extend(ids.GetId(k) for k in range(ids.GetNumberOfIds()))
+    return verts.GetNumberOfCells(), nodes
+
+
+def median(values):
+    v = sorted(x for x in values if not math.isnan(x))
+    if not v:
+        return float("nan")
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+# ----------------------------------------------------------------------------------------------
+def check_case(name, proxy, data, mode, size_scale=1.0):
+    print("\n=== %s ===" % name)
+    proxy.UpdatePipeline()
+    output = servermanager.Fetch(proxy)
+    if not check(output is not None and output.GetNumberOfPoints() > 0,
+                 "%s: non-empty output (an empty one means vtkRectanglePacking reported an "
+                 "error, see above)" % name):
+        return
+
+    metrics = input_metrics(data, mode)
+    if size_scale != 1.0:
+        metrics = [tuple(c / (size_scale * size_scale) for c in m) for m in metrics]
+    mine, area = predicted_count(data, metrics)
+    reported = reported_prediction(output)
+    count, nodes = node_ids(output)
+    print("  nodes %d, predicted: here %.1f (domain area %.1f), by the filter %s"
+          % (count, mine, area, "%.1f" % reported if reported is not None else "(none)"))
+
+    check(count > MIN_NODES, "%s: %d nodes > %d" % (name, count, MIN_NODES))
+    prediction = reported if reported is not None and reported > 0 else mine
+    ratio = count / prediction if prediction > 0 else float("inf")
+    check(COUNT_RANGE[0] <= ratio <= COUNT_RANGE[1],
+          "%s: nodes / predicted = %d / %.1f = %.3f in [%.1f, %.1f] (prediction %s)"
+          % (name, count, prediction, ratio, COUNT_RANGE[0], COUNT_RANGE[1],
+             "reported by the filter" if prediction is reported else "computed by the test"))
+    if reported is not None:
+        check(0.5 <= reported / mine <= 2.0,
+              "%s: the filter's prediction %.1f agrees with the test's %.1f within a factor 2"
+              % (name, reported, mine))
+
+    # Every node inside the disk.
+    b = data.GetBounds()
+    cx, cy = 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])
+    radii = []
+    for i in nodes:
+        x, y, _ = output.GetPoint(i)
+        radii.append(math.hypot(x - cx, y - cy))
+    outside = [r for r in radii if r > DISK_RADIUS + 1e-6]
+    check(not outside, "%s: every node inside the disk of radius %g (%d outside, max radius %.6f)"
+          % (name, DISK_RADIUS, len(outside), max(radii) if radii else 0.0))
+
+    # Point arrays.
+    pd = output.GetPointData()
+    arrays = {n: pd.GetArray(n) for n in ("Kind", "Size", "AspectRatio")}
+    for n, arr in arrays.items():
+        check(arr is not None and arr.GetNumberOfTuples() == output.GetNumberOfPoints(),
+              "%s: point array %s present" % (name, n))
+    if any(arr is None for arr in arrays.values()) or not nodes:
+        return
+    kinds = [int(round(arrays["Kind"].GetTuple1(i))) for i in nodes]
+    sizes = [arrays["Size"].GetTuple1(i) for i in nodes]
+    aspects = [arrays["AspectRatio"].GetTuple1(i) for i in nodes]
+    check(set(kinds) <= {0, 1, 2}, "%s: Kind in {0, 1, 2} (found %s)" % (name, sorted(set(kinds))))
+    check(1 in kinds and 2 in kinds, "%s: boundary and interior nodes (%d boundary, %d interior)"
+          % (name, kinds.count(1), kinds.count(2)))
+    on_circle = [r for r, k in zip(radii, kinds) if k in (0, 1)]
+    check(all(r > DISK_RADIUS * 0.99 for r in on_circle),
+          "%s: boundary nodes on the circle (min radius %.3f)"
+          % (name, min(on_circle) if on_circle else float("nan")))
+    check(all(s > 0 for s in sizes), "%s: Size > 0 (min %.4g)" % (name, min(sizes)))
+    check(all(a >= 1 - 1e-6 for a in aspects),
+          "%s: AspectRatio >= 1 (min %.6f)" % (name, min(aspects)))
+
+    # The cells follow the requested metric (packed at twice the final size).
+    from vtkmodules.vtkCommonDataModel import vtkPointLocator
+    loc = vtkPointLocator()
+    loc.SetDataSet(data)
+    loc.BuildLocator()
+    size_ratios, aspect_ratios = [], []
+    for i, s, a in zip(nodes, sizes, aspects):
+        h, asp = short_size_and_aspect(metrics[loc.FindClosestPoint(output.GetPoint(i))])
+        size_ratios.append(s / (2.0 * h))
+        aspect_ratios.append(a / asp)
+    ms, ma = median(size_ratios), median(aspect_ratios)
+    check(MEDIAN_RANGE[0] <= ms <= MEDIAN_RANGE[1],
+          "%s: median Size / (2 h) = %.3f in [%.2f, %.2f]" % (name, ms, *MEDIAN_RANGE))
+    check(MEDIAN_RANGE[0] <= ma <= MEDIAN_RANGE[1],
+          "%s: median AspectRatio / requested = %.3f in [%.2f, %.2f]" % (name, ma, *MEDIAN_RANGE))
+
+
+def main(argv):
+    if len(argv) != 3:
+        print("usage: pvbatch %s <plugin .so> <fig10_disk.vtp>" % os.path.basename(argv[0]))
+        return 2
+    plugin_path, data_path = argv[1], argv[2]
+    for path, what in ((plugin_path, "plugin"), (data_path, "data file")):
+        if not os.path.isfile(path):
+            print("FAIL: %s %s not found" % (what, path))
+            return 1
+
+    try:
+        LoadPlugin(plugin_path, ns=globals())
+    except RuntimeError as e:
+        print("FAIL: cannot load the plugin %s: %s" % (plugin_path, e))
+        return 1
+    if not check("RectanglePacking" in globals(),
+                 "the plugin defines the filter RectanglePacking (label \"Rectangle Packing\")"):
+        return 1
+    RectanglePacking = globals()["RectanglePacking"]
+
+    reader = XMLPolyDataReader(FileName=[data_path])
+    reader.UpdatePipeline()
+    data = servermanager.Fetch(reader)
+    pd = data.GetPointData()
+    missing = [n for n in ("X2", "BaseSize", "AspectRatio", "Metric") if pd.GetArray(n) is None]
+    if not check(not missing, "input %s has point arrays X2, BaseSize, AspectRatio, Metric%s"
+                 % (data_path, " (missing %s)" % ", ".join(missing) if missing else "")):
+        return 1
+    b = data.GetBounds()
+    print("input: %d points, %d cells, bounds %s" % (data.GetNumberOfPoints(),
+                                                      data.GetNumberOfCells(), b))
+    check(abs(0.5 * (b[1] - b[0]) - DISK_RADIUS) < 0.01 * DISK_RADIUS
+          and abs(0.5 * (b[3] - b[2]) - DISK_RADIUS) < 0.01 * DISK_RADIUS,
+          "input is a disk of radius %g (bounds)" % DISK_RADIUS)
+
+    # 1. Direction/Size/Aspect with the three arrays.
+    dsa = RectanglePacking(Input=reader)
+    dsa.MetricMode = "Direction/Size/Aspect"
+    dsa.DirectionArray = "X2"
+    dsa.SizeArray = "BaseSize"
+    dsa.AspectRatioArray = "AspectRatio"
+    check_case("Direction/Size/Aspect", dsa, data, "dsa")
+
+    # 2. Tensor with the 9-component Metric.
+    tensor = RectanglePacking(Input=reader)
+    tensor.MetricMode = "Tensor"
+    tensor.TensorArray = "Metric"
+    check_case("Tensor", tensor, data, "tensor")
+
+    # 3. Defaults: Uniform, automatic size (1/30 of the diagonal), aspect ratio 1.
+    uniform = RectanglePacking(Input=reader)
+    check(uniform.MetricMode == "Uniform", "default MetricMode is Uniform (got %s)"
+          % uniform.MetricMode)
+    check_case("Uniform (defaults)", uniform, data, "uniform")
+
+    print()
+    if FAILURES:
+        print("TestPluginRectanglePacking: %d check(s) FAILED:" % len(FAILURES))
+        for f in FAILURES:
+            print("  - " + f)
+        return 1
+    print("TestPluginRectanglePacking: all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

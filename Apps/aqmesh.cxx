@@ -7,6 +7,7 @@
 
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
+#include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -15,7 +16,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkFieldData.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridReader.h"
@@ -151,7 +151,8 @@ int main(int argc, char* argv[])
   double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   bool stats = false;
-  auto bad = [](const std::string& m) {
+  auto bad = [](const std::string& m)
+  {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
     return 2;
   };
@@ -159,7 +160,8 @@ int main(int argc, char* argv[])
   for (size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
-    auto value = [&](std::string& out) {
+    auto value = [&](std::string& out)
+    {
       if (i + 1 >= args.size())
       {
         return false;
@@ -167,7 +169,8 @@ int main(int argc, char* argv[])
       out = args[++i];
       return true;
     };
-    auto number = [&](double& out) {
+    auto number = [&](double& out)
+    {
       std::string s;
       return value(s) && ParseNumber(s, out);
     };
@@ -280,10 +283,9 @@ int main(int argc, char* argv[])
   {
     return bad("--tensors and --direction exclude each other");
   }
-  if (threads > 0)
-  {
-    vtkSMPTools::Initialize(threads);
-  }
+  // The STDThread backend is built into Debian's VTKs; Sequential is their default.
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(threads);
 
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
@@ -371,7 +373,8 @@ int main(int argc, char* argv[])
     std::cerr << "aqmesh: " << (msg.empty() ? "packing produced no node" : msg) << "\n";
     return 1;
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // Write to a temporary name and rename, so that a failure never leaves a half-written file.
   const std::string tmp = packed + ".part";
@@ -387,12 +390,12 @@ int main(int argc, char* argv[])
   }
   if (stats)
   {
-    auto* json =
-      vtkStringArray::SafeDownCast(packing->GetOutput()->GetFieldData()->GetAbstractArray("PackingStatistics"));
+    auto* json = vtkStringArray::SafeDownCast(
+      packing->GetOutput()->GetFieldData()->GetAbstractArray("PackingStatistics"));
     std::string s = json ? json->GetValue(0) : "{}";
     std::ostringstream extra;
-    extra << ", \"Seconds\": " << seconds << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads()
-          << "}";
+    extra << ", \"Seconds\": " << seconds
+          << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";
     s.replace(s.size() - 1, 1, extra.str());
     std::cout << s << "\n";
   }

@@ -42,8 +42,8 @@ vtkDataArray* FindPointArray(vtkPolyData* pd, const std::string& name, const cha
   {
     if (pd->GetCellData()->GetArray(name.c_str()))
     {
-      throw InputError("the " + std::string(role) + " array '" + name +
-        "' is cell data; it must be point data");
+      throw InputError(
+        "the " + std::string(role) + " array '" + name + "' is cell data; it must be point data");
     }
     throw InputError("the input has no point array named '" + name + "' (" + role + ")");
   }
@@ -73,8 +73,8 @@ public:
       const int nc = this->Direction->GetNumberOfComponents();
       if (nc != 2 && nc != 3)
       {
-        throw InputError("the direction array '" + o.DirectionArray + "' has " + std::to_string(nc) +
-          " components; 2 or 3 are needed");
+        throw InputError("the direction array '" + o.DirectionArray + "' has " +
+          std::to_string(nc) + " components; 2 or 3 are needed");
       }
       if (!IsNoArray(o.SizeArray))
       {
@@ -109,8 +109,8 @@ public:
   Metric Uniform() const
   {
     const double a = this->Options.UniformAngle * M_PI / 180.0;
-    return FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, this->ConstantSize,
-      this->Options.UniformAspectRatio);
+    return FromDirectionSizeAspect(
+      { -std::sin(a), std::cos(a) }, this->ConstantSize, this->Options.UniformAspectRatio);
   }
 
   Metric At(vtkIdType id, const double x[3]) const
@@ -201,12 +201,13 @@ std::vector<std::vector<vtkIdType>> ChainLoops(
     pd->GetPoint(v.first, x);
     if (v.second.size() == 1)
     {
-      throw InputError(std::string("the ") + what + " is open: it ends at " + PointName(v.first, x));
+      throw InputError(
+        std::string("the ") + what + " is open: it ends at " + PointName(v.first, x));
     }
     if (v.second.size() != 2)
     {
-      throw InputError(std::string("the ") + what + " branches or touches itself at " +
-        PointName(v.first, x));
+      throw InputError(
+        std::string("the ") + what + " branches or touches itself at " + PointName(v.first, x));
     }
   }
   std::vector<std::vector<vtkIdType>> loops;
@@ -274,8 +275,8 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   const double zTol = 1e-9 * std::max({ diag, std::fabs(lo[2]), std::fabs(hi[2]) });
   if (hi[2] - lo[2] > zTol)
   {
-    throw InputError("the input is not planar in the XY plane: z varies from " + std::to_string(lo[2]) +
-      " to " + std::to_string(hi[2]));
+    throw InputError("the input is not planar in the XY plane: z varies from " +
+      std::to_string(lo[2]) + " to " + std::to_string(hi[2]));
   }
   pb.Origin = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]) };
   pb.Scale = diag;
@@ -284,12 +285,14 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   const MetricReader reader(pd, options, diag);
   // World metric at final size, to internal units and the size scale: M' = M * scale^2 / s^2.
   const double toInternal = diag * diag / (options.SizeScale * options.SizeScale);
-  auto internalMetric = [&](vtkIdType id) {
+  auto internalMetric = [&](vtkIdType id)
+  {
     double x[3];
     pd->GetPoint(id, x);
     return reader.At(id, x) * toInternal;
   };
-  auto internalPoint = [&](vtkIdType id) {
+  auto internalPoint = [&](vtkIdType id)
+  {
     double x[3];
     pd->GetPoint(id, x);
     return pb.ToInternal({ x[0], x[1] });
@@ -329,7 +332,8 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       polygon->Initialize(n, ids, pd->GetPoints());
       if (!polygon->Triangulate(tri) || tri->GetNumberOfIds() != 3 * (n - 2))
       {
-        throw InputError("a polygon of the input cannot be triangulated (degenerate or self-intersecting)");
+        throw InputError(
+          "a polygon of the input cannot be triangulated (degenerate or self-intersecting)");
       }
       for (vtkIdType k = 0; k < tri->GetNumberOfIds(); k += 3)
       {
@@ -370,8 +374,8 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       {
         double x[3];
         pd->GetPoint(e.first.first, x);
-        throw InputError("the polygonal cells are non-manifold: an edge at " + PointName(e.first.first, x) +
-          " is shared by " + std::to_string(e.second) + " cells");
+        throw InputError("the polygonal cells are non-manifold: an edge at " +
+          PointName(e.first.first, x) + " is shared by " + std::to_string(e.second) + " cells");
       }
       if (e.second == 1)
       {

@@ -1,8 +1,8 @@
 // From a vtkPolyData and the metric options of the filters to the core's domain and metric field.
 //
-// Coordinates are moved to the bounding box's centre and divided by its diagonal before meshing, and
-// mapped back afterwards, so that domains offset by 1e9 or scaled by 1e-9 mesh like any other; the
-// metric is transformed accordingly (M' = M * scale^2).
+// Coordinates are moved to the bounding box's centre and divided by its diagonal before meshing,
+// and mapped back afterwards, so that domains offset by 1e9 or scaled by 1e-9 mesh like any other;
+// the metric is transformed accordingly (M' = M * scale^2).
 #ifndef aqmVTKInput_h
 #define aqmVTKInput_h
 
@@ -32,8 +32,8 @@ struct Problem
   Vec2 Origin;
   double Scale = 1.0;
   double Z = 0.0;
-  std::unique_ptr<Domain> Dom;         ///< in internal coordinates
-  std::unique_ptr<MetricField> Field;  ///< in internal coordinates
+  std::unique_ptr<Domain> Dom;        ///< in internal coordinates
+  std::unique_ptr<MetricField> Field; ///< in internal coordinates
 
   Vec2 ToWorld(Vec2 p) const { return Origin + Scale * p; }
   Vec2 ToInternal(Vec2 p) const { return (1.0 / Scale) * (p - Origin); }

@@ -69,7 +69,8 @@ int vtkRectanglePacking::RequestData(
   settings.Packing.MaximumIterations = this->MaximumNumberOfIterations;
   settings.Packing.Seed = this->Seed;
   settings.Packing.Initial = static_cast<aqm::InitialConfiguration>(this->InitialConfiguration);
-  settings.Packing.Progress = [this](double f) {
+  settings.Packing.Progress = [this](double f)
+  {
     this->UpdateProgress(f);
     return !this->GetAbortExecute();
   };

@@ -4,27 +4,27 @@
  *          Shimada, Yamada and Itoh's anisotropic quad meshing method).
  *
  * Input: a vtkPolyData in a plane z = constant, either
- *  - (a) polygonal cells (triangles, quads, polygons) covering the domain: the domain is their union
- *    and the metric is interpolated over them (a background mesh), or
- *  - (b) closed polylines only (line/polyline cells): their even-odd nesting gives the domain with its
- *    holes; a metric given at their points (and at optional vertex cells inside) is spread over the
- *    domain by Laplacian smoothing on a background grid.
+ *  - (a) polygonal cells (triangles, quads, polygons) covering the domain: the domain is their
+ * union and the metric is interpolated over them (a background mesh), or
+ *  - (b) closed polylines only (line/polyline cells): their even-odd nesting gives the domain with
+ * its holes; a metric given at their points (and at optional vertex cells inside) is spread over
+ * the domain by Laplacian smoothing on a background grid.
  *
  * The desired anisotropy is given in one of three ways (MetricMode):
- *  - Tensor: a point-data tensor array (9 components, or 6 in VTK's symmetric order XX YY ZZ XY YZ XZ);
- *    only the in-plane 2x2 block M is read.
- *  - DirectionSizeAspect: the paper's specification: a direction array (the minor axis X2, along which
- *    cells are short), a base size along it and an aspect ratio >= 1 (arrays or constants); across the
- *    direction the size is base size times aspect ratio.
+ *  - Tensor: a point-data tensor array (9 components, or 6 in VTK's symmetric order XX YY ZZ XY YZ
+ * XZ); only the in-plane 2x2 block M is read.
+ *  - DirectionSizeAspect: the paper's specification: a direction array (the minor axis X2, along
+ * which cells are short), a base size along it and an aspect ratio >= 1 (arrays or constants);
+ * across the direction the size is base size times aspect ratio.
  *  - Uniform: constant size, aspect ratio and angle of the long side.
  *
  * Metric convention (as MMG, BAMG and Gmsh): M = sum_i e_i e_i^T / h_i^2, with h_i the desired edge
- * length of the *final* quads along the unit eigenvector e_i; a perfect final edge has metric length
- * sqrt(e^T M e) = 1. The final mesh splits every element once, so cells are packed at twice that size,
- * that is, with the packing metric M/4 (the paper's (2/d)^2).
+ * length of the *final* quads along the unit eigenvector e_i; a perfect final edge has metric
+ * length sqrt(e^T M e) = 1. The final mesh splits every element once, so cells are packed at twice
+ * that size, that is, with the packing metric M/4 (the paper's (2/d)^2).
  *
- * Output: one rectangle polygon per node (oriented and sized as packed) and the node itself as a vertex
- * cell. Point data: "Size" (packed short side), "AspectRatio", "Kind" (0 corner, 1 boundary,
+ * Output: one rectangle polygon per node (oriented and sized as packed) and the node itself as a
+ * vertex cell. Point data: "Size" (packed short side), "AspectRatio", "Kind" (0 corner, 1 boundary,
  * 2 interior). Cell data: the same per rectangle/vertex plus "CellType" (0 rectangle, 1 node).
  * Field data: "PackingStatistics" summary.
  *
@@ -63,9 +63,9 @@ public:
 
   ///@{
   /**
-   * Names of the point-data arrays. TensorArray is used in TENSOR mode; DirectionArray, SizeArray and
-   * AspectRatioArray in DIRECTION_SIZE_ASPECT mode. An empty SizeArray or AspectRatioArray name means
-   * the constant UniformSize / UniformAspectRatio is used instead.
+   * Names of the point-data arrays. TensorArray is used in TENSOR mode; DirectionArray, SizeArray
+   * and AspectRatioArray in DIRECTION_SIZE_ASPECT mode. An empty SizeArray or AspectRatioArray name
+   * means the constant UniformSize / UniformAspectRatio is used instead.
    */
   vtkSetStringMacro(TensorArray);
   vtkGetStringMacro(TensorArray);

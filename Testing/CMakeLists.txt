@@ -1,1 +1,72 @@
+# Tests. C++ tests drive the core and the filters directly; the rendering test compares with
+# Testing/Baseline/*.png; command-line tests run bin/aqmesh; the plugin test runs pvbatch.
+set(AQM_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
+set(AQM_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Baseline")
+set(AQM_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${AQM_TEST_OUTPUT_DIR}")
 
+function(aqm_add_cxx_test name)
+  cmake_parse_arguments(arg "" "TIMEOUT" "ARGS;LIBS" ${ARGN})
+  add_executable(${name} Cxx/${name}.cxx)
+  target_link_libraries(${name} PRIVATE AQM::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML ${arg_LIBS})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+  add_test(NAME ${name} COMMAND ${name} ${arg_ARGS})
+  if (NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 120)
+  endif ()
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${arg_TIMEOUT} LABELS "cxx")
+endfunction()
+
+aqm_add_cxx_test(TestMetric)
+aqm_add_cxx_test(TestDomain)
+aqm_add_cxx_test(TestPackingCases ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestPackingBadInput)
+aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestPackingImage
+  ARGS "${AQM_DATA_DIR}" "${AQM_BASELINE_DIR}" "${AQM_TEST_OUTPUT_DIR}"
+  LIBS VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+       VTK::IOImage VTK::ImagingCore VTK::FiltersCore)
+# The rendering module's object factory must be initialised in a test without vtk_module_autoinit.
+vtk_module_autoinit(TARGETS TestPackingImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType)
+set_tests_properties(TestPackingImage PROPERTIES LABELS "cxx;image")
+
+# Command line: usage, a real run with --stats, bad input and bad options.
+set(_aqmesh "$<TARGET_FILE:aqmesh>")
+add_test(NAME CLI.Help COMMAND ${_aqmesh} --help)
+set_tests_properties(CLI.Help PROPERTIES PASS_REGULAR_EXPRESSION "--tensors NAME.*Exit codes")
+add_test(NAME CLI.Stats COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_rect30.vtp" --tensors Metric --stats --threads 2)
+set_tests_properties(CLI.Stats PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"Nodes\": [0-9]+.*\"MissingCorners\": 0.*\"Threads\": 2")
+add_test(NAME CLI.MissingArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp" --tensors NoSuchArray)
+set_tests_properties(CLI.MissingArray PROPERTIES WILL_FAIL ON)
+add_test(NAME CLI.MissingArrayMessage COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp" --tensors NoSuchArray)
+set_tests_properties(CLI.MissingArrayMessage PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuchArray'")
+add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp")
+set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)
+add_test(NAME CLI.BadOption COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed out.vtp --frobnicate)
+set_tests_properties(CLI.BadOption PROPERTIES WILL_FAIL ON)
+# No half-written output after an error: the script runs a failing command and checks no file exists.
+add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}
+  -DAQMESH=${_aqmesh} -DINPUT=${AQM_DATA_DIR}/rect30.vtp -DOUT=${AQM_TEST_OUTPUT_DIR}/cli_none.vtp
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckNoPartialOutput.cmake")
+
+if (AQM_USE_PARAVIEW AND TARGET AnisotropicQuadMesher)
+  find_program(AQM_PVBATCH_EXECUTABLE NAMES pvbatch DOC "ParaView's pvbatch")
+  if (AQM_PVBATCH_EXECUTABLE)
+    # --no-mpi: Debian's pvbatch is MPI-enabled; --dr: ignore the user's settings. No rendering, so
+    # no X server is needed.
+    add_test(NAME TestPluginRectanglePacking
+      COMMAND "${AQM_PVBATCH_EXECUTABLE}" --no-mpi --dr
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginRectanglePacking.py"
+              "$<TARGET_FILE:AnisotropicQuadMesher>" "${AQM_DATA_DIR}/fig10_disk.vtp")
+    set_tests_properties(TestPluginRectanglePacking PROPERTIES
+      TIMEOUT 300 LABELS "python;plugin"
+      FAIL_REGULAR_EXPRESSION "FAIL:;ERR\\|;Traceback")
+  endif ()
+endif ()

@@ -29,8 +29,8 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
     const Vec2 a = loop[s], b = loop[(s + 1) % n];
     const Vec2 d = b - a;
     const Frame f = Decompose(metric(a));
-    const int pieces =
-      std::max(1, std::min(MaxPieces, static_cast<int>(std::ceil(Norm(d) / (PieceFraction * f.h2)))));
+    const int pieces = std::max(
+      1, std::min(MaxPieces, static_cast<int>(std::ceil(Norm(d) / (PieceFraction * f.h2)))));
     for (int p = 0; p < pieces; ++p)
     {
       const double t0 = double(p) / pieces, t1 = double(p + 1) / pieces;
@@ -73,8 +73,8 @@ BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
 }
 }
 
-BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
-  double featureAngleDeg)
+BoundaryPacking PackBoundary(
+  const Domain& domain, const std::function<Metric(Vec2)>& packingMetric, double featureAngleDeg)
 {
   BoundaryPacking out;
   const auto& loops = domain.GetLoops();
@@ -132,7 +132,8 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       for (int k = 1; k < cells[c]; ++k)
       {
         out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
-        out.Nodes.push_back(NodeAt(loop, static_cast<int>(l), tables[c], tables[c].Length * k / cells[c]));
+        out.Nodes.push_back(
+          NodeAt(loop, static_cast<int>(l), tables[c], tables[c].Length * k / cells[c]));
       }
     }
   }

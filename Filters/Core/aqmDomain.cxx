@@ -12,29 +12,37 @@ namespace
 {
 // Orientation sign with zero counted as positive: a consistent symbolic tie-break, so that a ray
 // through a shared vertex crosses exactly one of the two segments that meet there.
-inline bool LeftOrOn(Vec2 a, Vec2 b, Vec2 c) { return Cross(b - a, c - a) >= 0.0; }
+inline bool LeftOrOn(Vec2 a, Vec2 b, Vec2 c)
+{
+  return Cross(b - a, c - a) >= 0.0;
+}
 
 inline bool ProperCross(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
 {
   return LeftOrOn(a, b, c) != LeftOrOn(a, b, d) && LeftOrOn(c, d, a) != LeftOrOn(c, d, b);
 }
 
-inline double Orient(Vec2 a, Vec2 b, Vec2 c) { return Cross(b - a, c - a); }
+inline double Orient(Vec2 a, Vec2 b, Vec2 c)
+{
+  return Cross(b - a, c - a);
+}
 
 // Closed-segment intersection (touching counts), for validating the input.
 bool SegmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
 {
-  const double o1 = Orient(a, b, c), o2 = Orient(a, b, d), o3 = Orient(c, d, a), o4 = Orient(c, d, b);
+  const double o1 = Orient(a, b, c), o2 = Orient(a, b, d), o3 = Orient(c, d, a),
+               o4 = Orient(c, d, b);
   if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
   {
     return true;
   }
-  auto onSeg = [](Vec2 p, Vec2 q, Vec2 r) {
+  auto onSeg = [](Vec2 p, Vec2 q, Vec2 r)
+  {
     return std::min(p.x, q.x) <= r.x && r.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= r.y &&
       r.y <= std::max(p.y, q.y);
   };
-  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) || (o3 == 0 && onSeg(c, d, a)) ||
-    (o4 == 0 && onSeg(c, d, b));
+  return (o1 == 0 && onSeg(a, b, c)) || (o2 == 0 && onSeg(a, b, d)) ||
+    (o3 == 0 && onSeg(c, d, a)) || (o4 == 0 && onSeg(c, d, b));
 }
 
 bool SegmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi)
@@ -98,14 +106,16 @@ Domain::Domain(std::vector<Loop> loops)
     {
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
       {
-        throw InputError("boundary loop " + std::to_string(l) + " has a NaN or infinite coordinate");
+        throw InputError(
+          "boundary loop " + std::to_string(l) + " has a NaN or infinite coordinate");
       }
       if (clean.empty() || p.x != clean.back().x || p.y != clean.back().y)
       {
         clean.push_back(p);
       }
     }
-    while (clean.size() > 1 && clean.front().x == clean.back().x && clean.front().y == clean.back().y)
+    while (
+      clean.size() > 1 && clean.front().x == clean.back().x && clean.front().y == clean.back().y)
     {
       clean.pop_back();
     }
@@ -273,8 +283,8 @@ void Domain::CheckIntersections() const
           const Vec2 u = (next ? a : b) - shared, v = (next ? d : cc) - shared;
           if (Cross(u, v) == 0.0 && Dot(u, v) > 0.0)
           {
-            throw InputError("boundary loop " + std::to_string(s.Loop) + " folds back on itself at point " +
-              std::to_string(next ? t.Index : s.Index));
+            throw InputError("boundary loop " + std::to_string(s.Loop) +
+              " folds back on itself at point " + std::to_string(next ? t.Index : s.Index));
           }
           continue;
         }
@@ -283,7 +293,7 @@ void Domain::CheckIntersections() const
           std::ostringstream msg;
           msg << (sameLoop ? "boundary loop " + std::to_string(s.Loop) + " intersects itself"
                            : "boundary loops " + std::to_string(s.Loop) + " and " +
-                   std::to_string(t.Loop) + " cross")
+                       std::to_string(t.Loop) + " cross")
               << " near (" << a.x << ", " << a.y << ")";
           throw InputError(msg.str());
         }
@@ -367,7 +377,8 @@ double Domain::Integrate(const std::function<double(Vec2)>& f) const
       {
         for (int a = 0; a < n; ++a)
         {
-          const Vec2 p{ o.x + ((a + 0.5) / n - 0.5) * this->Dx, o.y + ((b + 0.5) / n - 0.5) * this->Dy };
+          const Vec2 p{ o.x + ((a + 0.5) / n - 0.5) * this->Dx,
+            o.y + ((b + 0.5) / n - 0.5) * this->Dy };
           if (this->Inside(p))
           {
             s += f(p);

@@ -1,8 +1,9 @@
 // The planar domain: closed boundary loops whose even-odd nesting gives the region and its holes.
 //
-// Construction validates the loops (finite coordinates, at least three distinct points, no crossing or
-// self-intersection, non-zero area) and throws aqm::InputError naming the problem. Point-in-domain and
-// segment-crossing queries use a raster of the boundary segments: O(1) on average.
+// Construction validates the loops (finite coordinates, at least three distinct points, no crossing
+// or self-intersection, non-zero area) and throws aqm::InputError naming the problem.
+// Point-in-domain and segment-crossing queries use a raster of the boundary segments: O(1) on
+// average.
 #ifndef aqmDomain_h
 #define aqmDomain_h
 
@@ -32,8 +33,8 @@ public:
   bool Inside(Vec2 p) const;
   /// True when the open segment a-b crosses a boundary segment.
   bool Crosses(Vec2 a, Vec2 b) const;
-  /// Integral of f over the domain (2x2 Gauss points on inner raster cells, 8x8 sub-samples on cells
-  /// that hold boundary).
+  /// Integral of f over the domain (2x2 Gauss points on inner raster cells, 8x8 sub-samples on
+  /// cells that hold boundary).
   double Integrate(const std::function<double(Vec2)>& f) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
   std::vector<int> Corners(int l, double featureAngleDeg) const;

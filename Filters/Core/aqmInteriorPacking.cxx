@@ -15,10 +15,12 @@ namespace aqm
 namespace
 {
 // --- Constants of the force field and the dynamics (see the header for their meaning) ------------
-/// Exponent of the L^p distance: 6 gives rounded-square level sets (diagonal neighbours at 2^(1/6)).
+/// Exponent of the L^p distance: 6 gives rounded-square level sets (diagonal neighbours at
+/// 2^(1/6)).
 constexpr int NormExponent = 6;
 /// Bubble-mesh cubic: rest length 1, cut-off 1.5.
 constexpr double CutOff = 1.5;
+constexpr double AttractionEnd = 1.0;
 /// Neighbour lists keep every node within this distance (cut-off plus the motion of one step).
 constexpr double ListRadius = 1.7;
 constexpr int MaxNeighbours = 32;
@@ -31,10 +33,13 @@ constexpr double TimeStep = 0.6;
 /// A single step never moves a node more than this (unit coordinates).
 constexpr double MaxStep = 0.25;
 /// Population control thresholds (L^p distance, unit coordinates).
-constexpr double RemoveDistance = 0.62;
-constexpr double InsertClearance = 0.78;
+constexpr double RemoveDistance = 0.72;
+constexpr double InsertClearance = 0.82;
+/// Two nodes this far apart (or more) have a gap between them worth a node half way.
+constexpr double GapDistance = 1.56;
 constexpr int PopulationInterval = 5;
-/// Population control stops after this share of the iteration budget, so the end is pure relaxation.
+/// Population control stops after this share of the iteration budget, so the end is pure
+/// relaxation.
 constexpr double PopulationShare = 0.7;
 constexpr double ConvergedMove = 2e-3;
 /// Quadtree leaves have a metric area at most this.
@@ -44,7 +49,7 @@ constexpr double Jitter = 0.02;
 
 inline double Bubble(double w)
 {
-  return w >= CutOff ? 0.0 : (1.25 * w - 2.375) * w * w + 1.125;
+  return w >= AttractionEnd ? 0.0 : (1.25 * w - 2.375) * w * w + 1.125;
 }
 
 struct Node
@@ -96,12 +101,14 @@ public:
   double Clearance(Vec2 p, const Frame& f, int self = -1) const
   {
     double best = 1e300;
-    this->Grid.ForEachInBox(p, Extent(f, 1.0), [&](int j) {
-      if (j != self && this->Alive(j))
+    this->Grid.ForEachInBox(p, Extent(f, 1.0),
+      [&](int j)
       {
-        best = std::min(best, SquareDistance(f.ToUnit(this->Nodes[j].X - p)));
-      }
-    });
+        if (j != self && this->Alive(j))
+        {
+          best = std::min(best, SquareDistance(f.ToUnit(this->Nodes[j].X - p)));
+        }
+      });
     return best;
   }
 
@@ -165,7 +172,8 @@ public:
     {
       for (int i = 0; i < samples; ++i)
       {
-        const Vec2 p{ lo.x + (i + 0.5) / samples * (hi.x - lo.x), lo.y + (j + 0.5) / samples * (hi.y - lo.y) };
+        const Vec2 p{ lo.x + (i + 0.5) / samples * (hi.x - lo.x),
+          lo.y + (j + 0.5) / samples * (hi.y - lo.y) };
         if (!this->Dom.Inside(p))
         {
           continue;
@@ -266,39 +274,44 @@ public:
   {
     const int n = static_cast<int>(this->Nodes.size());
     this->Neighbours.assign(static_cast<size_t>(n) * MaxNeighbours, -1);
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      std::vector<std::pair<double, int>> cand;
-      for (vtkIdType i = b; i < e; ++i)
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
       {
-        Node& node = this->Nodes[i];
-        if (node.Fixed)
+        std::vector<std::pair<double, int>> cand;
+        for (vtkIdType i = b; i < e; ++i)
         {
-          continue;
-        }
-        node.F = this->FrameAt(node.X);
-        cand.clear();
-        this->Grid.ForEachInBox(node.X, Extent(node.F, ListRadius), [&](int j) {
-          if (j != i)
+          Node& node = this->Nodes[i];
+          if (node.Fixed)
           {
-            const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
-            if (w < ListRadius)
-            {
-              cand.emplace_back(w, j);
-            }
+            continue;
           }
-        });
-        if (cand.size() > MaxNeighbours)
-        {
-          std::nth_element(cand.begin(), cand.begin() + MaxNeighbours, cand.end());
-          cand.resize(MaxNeighbours);
+          node.F = this->FrameAt(node.X);
+          cand.clear();
+          this->Grid.ForEachInBox(node.X, Extent(node.F, ListRadius),
+            [&](int j)
+            {
+              if (j != i)
+              {
+                const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
+                if (w < ListRadius)
+                {
+                  cand.emplace_back(w, j);
+                }
+              }
+            });
+          if (cand.size() > MaxNeighbours)
+          {
+            std::nth_element(cand.begin(), cand.begin() + MaxNeighbours, cand.end());
+            cand.resize(MaxNeighbours);
+          }
+          std::sort(cand.begin(), cand.end(),
+            [](const auto& p, const auto& q) { return p.second < q.second; });
+          for (size_t k = 0; k < cand.size(); ++k)
+          {
+            this->Neighbours[static_cast<size_t>(i) * MaxNeighbours + k] = cand[k].second;
+          }
         }
-        std::sort(cand.begin(), cand.end(), [](const auto& p, const auto& q) { return p.second < q.second; });
-        for (size_t k = 0; k < cand.size(); ++k)
-        {
-          this->Neighbours[static_cast<size_t>(i) * MaxNeighbours + k] = cand[k].second;
-        }
-      }
-    });
+      });
   }
 
   /// Force on free node i with positions p (physical units: unit-space force mapped back).
@@ -348,54 +361,58 @@ public:
     for (int stage = 0; stage < 4; ++stage)
     {
       std::vector<Vec2> next(n), nextV(n);
-      vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType i = b; i < e; ++i)
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType b, vtkIdType e)
         {
-          if (this->Nodes[i].Fixed)
+          for (vtkIdType i = b; i < e; ++i)
           {
-            next[i] = x0[i];
-            continue;
+            if (this->Nodes[i].Fixed)
+            {
+              next[i] = x0[i];
+              continue;
+            }
+            // Velocity is kept in unit-free physical units; the force is in physical units already.
+            const Vec2 kx = vs[i];
+            const Vec2 kv = (1.0 / Mass) * (this->Force(static_cast<int>(i), xs) - Damping * vs[i]);
+            dx[i] = dx[i] + (w[stage] * TimeStep) * kx;
+            dv[i] = dv[i] + (w[stage] * TimeStep) * kv;
+            next[i] = x0[i] + (h[stage] * TimeStep) * kx;
+            nextV[i] = v0[i] + (h[stage] * TimeStep) * kv;
           }
-          // Velocity is kept in unit-free physical units; the force is in physical units already.
-          const Vec2 kx = vs[i];
-          const Vec2 kv = (1.0 / Mass) * (this->Force(static_cast<int>(i), xs) - Damping * vs[i]);
-          dx[i] = dx[i] + (w[stage] * TimeStep) * kx;
-          dv[i] = dv[i] + (w[stage] * TimeStep) * kv;
-          next[i] = x0[i] + (h[stage] * TimeStep) * kx;
-          nextV[i] = v0[i] + (h[stage] * TimeStep) * kv;
-        }
-      });
+        });
       xs.swap(next);
       vs.swap(nextV);
     }
     std::vector<double> moves(n, 0.0);
-    vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType i = b; i < e; ++i)
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
       {
-        Node& node = this->Nodes[i];
-        if (node.Fixed)
+        for (vtkIdType i = b; i < e; ++i)
         {
-          continue;
+          Node& node = this->Nodes[i];
+          if (node.Fixed)
+          {
+            continue;
+          }
+          Vec2 d = dx[i];
+          Vec2 u = node.F.ToUnit(d);
+          const double len = std::max(std::fabs(u.x), std::fabs(u.y));
+          if (len > MaxStep)
+          {
+            d = (MaxStep / len) * d;
+            u = (MaxStep / len) * u;
+          }
+          const Vec2 target = x0[i] + d;
+          if (!this->Dom.Inside(target) || this->Dom.Crosses(x0[i], target))
+          {
+            v0[i] = { 0.0, 0.0 };
+            continue;
+          }
+          node.X = target;
+          v0[i] = v0[i] + dv[i];
+          moves[i] = std::max(std::fabs(u.x), std::fabs(u.y));
         }
-        Vec2 d = dx[i];
-        Vec2 u = node.F.ToUnit(d);
-        const double len = std::max(std::fabs(u.x), std::fabs(u.y));
-        if (len > MaxStep)
-        {
-          d = (MaxStep / len) * d;
-          u = (MaxStep / len) * u;
-        }
-        const Vec2 target = x0[i] + d;
-        if (!this->Dom.Inside(target) || this->Dom.Crosses(x0[i], target))
-        {
-          v0[i] = { 0.0, 0.0 };
-          continue;
-        }
-        node.X = target;
-        v0[i] = v0[i] + dv[i];
-        moves[i] = std::max(std::fabs(u.x), std::fabs(u.y));
-      }
-    });
+      });
     double m = 0.0;
     for (double x : moves)
     {
@@ -419,21 +436,25 @@ public:
         continue;
       }
       bool overlap = false;
-      this->Grid.ForEachInBox(node.X, Extent(node.F, RemoveDistance), [&](int j) {
-        if (j != i && !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
-          SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < RemoveDistance)
+      this->Grid.ForEachInBox(node.X, Extent(node.F, RemoveDistance),
+        [&](int j)
         {
-          overlap = true;
-        }
-      });
+          if (j != i && !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
+            SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < RemoveDistance)
+          {
+            overlap = true;
+          }
+        });
       if (overlap)
       {
         this->Removed[i] = 1;
         ++changes;
       }
     }
-    // Gaps: candidates along the axes of every node.
+    // Gaps: candidates along the axes of every node, and half way to a node across a gap (one too
+    // narrow for a candidate at distance 1 but wider than GapDistance).
     static const Vec2 dirs[4] = { { 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 } };
+    std::vector<int> across;
     for (int i = 0; i < n; ++i)
     {
       if (this->Removed[i])
@@ -445,6 +466,36 @@ public:
         if (this->TryInsert(i, d) >= 0)
         {
           ++changes;
+        }
+      }
+      const Node& node = this->Nodes[i];
+      across.clear();
+      this->Grid.ForEachInBox(node.X, Extent(node.F, 2.0),
+        [&](int j)
+        {
+          if (j < n && j != i && this->Alive(j))
+          {
+            const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
+            if (w > GapDistance && w < 2.0 * InsertClearance + 0.2)
+            {
+              across.push_back(j);
+            }
+          }
+        });
+      for (int j : across)
+      {
+        const Vec2 c = 0.5 * (node.X + this->Nodes[j].X);
+        if (this->Dom.Inside(c) && !this->Dom.Crosses(node.X, c))
+        {
+          const Frame fc = this->FrameAt(c);
+          if (this->Clearance(c, fc) >= InsertClearance)
+          {
+            const int id = static_cast<int>(this->Nodes.size());
+            this->Nodes.push_back({ c, fc, false, Interior });
+            this->Removed.push_back(0);
+            this->Grid.Insert(id, c);
+            ++changes;
+          }
         }
       }
     }
@@ -499,7 +550,8 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     p.AddFixed(b);
   }
   const int nFixed = static_cast<int>(p.Nodes.size());
-  auto progress = [&](double f) {
+  auto progress = [&](double f)
+  {
     if (options.Progress && !options.Progress(f))
     {
       throw Aborted();

@@ -15,12 +15,30 @@ struct Vec2
   double x = 0.0;
   double y = 0.0;
 };
-inline Vec2 operator+(Vec2 a, Vec2 b) { return { a.x + b.x, a.y + b.y }; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return { a.x - b.x, a.y - b.y }; }
-inline Vec2 operator*(double s, Vec2 a) { return { s * a.x, s * a.y }; }
-inline double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
-inline double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double Norm(Vec2 a) { return std::sqrt(Dot(a, a)); }
+inline Vec2 operator+(Vec2 a, Vec2 b)
+{
+  return { a.x + b.x, a.y + b.y };
+}
+inline Vec2 operator-(Vec2 a, Vec2 b)
+{
+  return { a.x - b.x, a.y - b.y };
+}
+inline Vec2 operator*(double s, Vec2 a)
+{
+  return { s * a.x, s * a.y };
+}
+inline double Dot(Vec2 a, Vec2 b)
+{
+  return a.x * b.x + a.y * b.y;
+}
+inline double Cross(Vec2 a, Vec2 b)
+{
+  return a.x * b.y - a.y * b.x;
+}
+inline double Norm(Vec2 a)
+{
+  return std::sqrt(Dot(a, a));
+}
 
 /// Symmetric 2x2 matrix [[xx, xy], [xy, yy]].
 struct Metric

@@ -10,8 +10,8 @@
 
 namespace aqm
 {
-MeshMetricField::MeshMetricField(std::vector<Vec2> points, std::vector<std::array<int, 3>> triangles,
-  const std::vector<Metric>& metrics)
+MeshMetricField::MeshMetricField(std::vector<Vec2> points,
+  std::vector<std::array<int, 3>> triangles, const std::vector<Metric>& metrics)
   : Points(std::move(points))
   , Triangles(std::move(triangles))
 {
@@ -41,8 +41,10 @@ MeshMetricField::MeshMetricField(std::vector<Vec2> points, std::vector<std::arra
   this->Nx = std::max(1, std::min(4096, static_cast<int>(std::ceil(w / this->Bin))));
   this->Ny = std::max(1, std::min(4096, static_cast<int>(std::ceil(h / this->Bin))));
   this->Bin = std::max(w / this->Nx, h / this->Ny);
-  auto bx = [&](double x) { return std::min(this->Nx - 1, std::max(0, int((x - lo.x) / this->Bin))); };
-  auto by = [&](double y) { return std::min(this->Ny - 1, std::max(0, int((y - lo.y) / this->Bin))); };
+  auto bx = [&](double x)
+  { return std::min(this->Nx - 1, std::max(0, int((x - lo.x) / this->Bin))); };
+  auto by = [&](double y)
+  { return std::min(this->Ny - 1, std::max(0, int((y - lo.y) / this->Bin))); };
   std::vector<int> count(static_cast<size_t>(this->Nx) * this->Ny + 1, 0);
   for (int pass = 0; pass < 2; ++pass)
   {
@@ -88,8 +90,10 @@ MeshMetricField::MeshMetricField(std::vector<Vec2> points, std::vector<std::arra
 
 Metric MeshMetricField::At(Vec2 p) const
 {
-  auto bx = [&](double x) { return std::min(this->Nx - 1, std::max(0, int((x - this->Lo.x) / this->Bin))); };
-  auto by = [&](double y) { return std::min(this->Ny - 1, std::max(0, int((y - this->Lo.y) / this->Bin))); };
+  auto bx = [&](double x)
+  { return std::min(this->Nx - 1, std::max(0, int((x - this->Lo.x) / this->Bin))); };
+  auto by = [&](double y)
+  { return std::min(this->Ny - 1, std::max(0, int((y - this->Lo.y) / this->Bin))); };
   // Search the bin, then widening rings of bins, for the triangle with the best (largest) minimum
   // barycentric coordinate: inside when >= 0, else the nearest extension.
   const int ci = bx(p.x), cj = by(p.y);
@@ -177,8 +181,10 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
   std::vector<int> count(n, 0);
   for (size_t k = 0; k < points.size(); ++k)
   {
-    const int i = std::min(this->Nx - 1, std::max(0, int(std::lround((points[k].x - this->Lo.x) / d))));
-    const int j = std::min(this->Ny - 1, std::max(0, int(std::lround((points[k].y - this->Lo.y) / d))));
+    const int i =
+      std::min(this->Nx - 1, std::max(0, int(std::lround((points[k].x - this->Lo.x) / d))));
+    const int j =
+      std::min(this->Ny - 1, std::max(0, int(std::lround((points[k].y - this->Lo.y) / d))));
     sum[j * this->Nx + i] = sum[j * this->Nx + i] + Log(metrics[k]);
     ++count[j * this->Nx + i];
   }

@@ -4,8 +4,8 @@
 // symmetric positive definite, interpolates sizes geometrically and does not "swell" (det of the
 // interpolant never exceeds that of the data), which linear interpolation of M does at high
 // anisotropy: halfway between two perpendicular 1:20 tensors, linear interpolation gives a nearly
-// isotropic tensor whose size is about 1/sqrt(2) of the small one, log-Euclidean the isotropic tensor
-// of the geometric mean size.
+// isotropic tensor whose size is about 1/sqrt(2) of the small one, log-Euclidean the isotropic
+// tensor of the geometric mean size.
 #ifndef aqmMetricField_h
 #define aqmMetricField_h
 
@@ -65,8 +65,8 @@ private:
 class GridMetricField : public MetricField
 {
 public:
-  GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& points, const std::vector<Metric>& metrics,
-    int resolution = 128);
+  GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& points,
+    const std::vector<Metric>& metrics, int resolution = 128);
   Metric At(Vec2 p) const override;
 
 private:

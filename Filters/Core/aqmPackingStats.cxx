@@ -16,7 +16,8 @@ double Percentile(std::vector<double> v, double q)
   {
     return 0.0;
   }
-  const size_t k = std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
+  const size_t k =
+    std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
   std::nth_element(v.begin(), v.begin() + k, v.end());
   return v[k];
 }
@@ -44,7 +45,8 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
     s.BoundaryNodes += k == Boundary;
     s.InteriorNodes += k == Interior;
   }
-  s.MetricArea = domain.Integrate([&](Vec2 x) { return std::sqrt(std::max(0.0, metric(x).Det())); });
+  s.MetricArea =
+    domain.Integrate([&](Vec2 x) { return std::sqrt(std::max(0.0, metric(x).Det())); });
   s.PredictedCount = PredictNodeCount(domain, metric);
   s.CountOverArea = s.Nodes / s.MetricArea;
   s.CountOverPredicted = s.Nodes / s.PredictedCount;
@@ -75,14 +77,16 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
       near.clear();
       const Vec2 ext{ r * (f.h1 * std::fabs(f.e1.x) + f.h2 * std::fabs(f.e2.x)),
         r * (f.h1 * std::fabs(f.e1.y) + f.h2 * std::fabs(f.e2.y)) };
-      grid.ForEachInBox(nodes.X[i], ext, [&](int j) {
-        if (j != i)
+      grid.ForEachInBox(nodes.X[i], ext,
+        [&](int j)
         {
-          const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
-          const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
-          near.emplace_back(Norm(u), std::min(a, 90.0 - a));
-        }
-      });
+          if (j != i)
+          {
+            const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
+            const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
+            near.emplace_back(Norm(u), std::min(a, 90.0 - a));
+          }
+        });
     }
     std::sort(near.begin(), near.end());
     if (!near.empty())
@@ -141,14 +145,17 @@ std::string ToJson(const PackingStatistics& s)
   o << "{\"Nodes\": " << s.Nodes << ", \"Corners\": " << s.Corners
     << ", \"BoundaryNodes\": " << s.BoundaryNodes << ", \"InteriorNodes\": " << s.InteriorNodes
     << ", \"MetricArea\": " << s.MetricArea << ", \"PredictedCount\": " << s.PredictedCount
-    << ", \"CountOverArea\": " << s.CountOverArea << ", \"CountOverPredicted\": " << s.CountOverPredicted
+    << ", \"CountOverArea\": " << s.CountOverArea
+    << ", \"CountOverPredicted\": " << s.CountOverPredicted
     << ", \"NearestMedian\": " << s.NearestMedian << ", \"NearestP05\": " << s.NearestP05
     << ", \"NearestP95\": " << s.NearestP95 << ", \"AlignmentMedian\": " << s.AlignmentMedian
-    << ", \"AlignmentP90\": " << s.AlignmentP90 << ", \"BoundarySpacingMedian\": " << s.BoundarySpacingMedian
+    << ", \"AlignmentP90\": " << s.AlignmentP90
+    << ", \"BoundarySpacingMedian\": " << s.BoundarySpacingMedian
     << ", \"BoundarySpacingP05\": " << s.BoundarySpacingP05
-    << ", \"BoundarySpacingP95\": " << s.BoundarySpacingP95 << ", \"InteriorOutside\": " << s.InteriorOutside
-    << ", \"BoundaryOffPolyline\": " << s.BoundaryOffPolyline << ", \"MissingCorners\": " << s.MissingCorners
-    << ", \"Iterations\": " << s.Iterations << "}";
+    << ", \"BoundarySpacingP95\": " << s.BoundarySpacingP95
+    << ", \"InteriorOutside\": " << s.InteriorOutside
+    << ", \"BoundaryOffPolyline\": " << s.BoundaryOffPolyline
+    << ", \"MissingCorners\": " << s.MissingCorners << ", \"Iterations\": " << s.Iterations << "}";
   return o.str();
 }
 }

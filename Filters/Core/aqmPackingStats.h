@@ -12,14 +12,14 @@ namespace aqm
 struct PackingStatistics
 {
   int Nodes = 0, Corners = 0, BoundaryNodes = 0, InteriorNodes = 0;
-  double MetricArea = 0.0;       ///< integral of sqrt(det M)/4 over the domain
-  double PredictedCount = 0.0;   ///< MetricArea + half the boundary's metric length
-  double CountOverArea = 0.0;    ///< Nodes / MetricArea
+  double MetricArea = 0.0;     ///< integral of sqrt(det M)/4 over the domain
+  double PredictedCount = 0.0; ///< MetricArea + half the boundary's metric length
+  double CountOverArea = 0.0;  ///< Nodes / MetricArea
   double CountOverPredicted = 0.0;
   /// Interior nodes: metric distance (M/4 at the node) to the nearest node.
   double NearestMedian = 0.0, NearestP05 = 0.0, NearestP95 = 0.0;
-  /// Interior nodes: angle (degrees, in metric space) of the directions to the four nearest nodes to
-  /// the nearer principal axis.
+  /// Interior nodes: angle (degrees, in metric space) of the directions to the four nearest nodes
+  /// to the nearer principal axis.
   double AlignmentMedian = 0.0, AlignmentP90 = 0.0;
   /// Consecutive boundary nodes: metric distance (metric at the chord's midpoint).
   double BoundarySpacingMedian = 0.0, BoundarySpacingP05 = 0.0, BoundarySpacingP95 = 0.0;

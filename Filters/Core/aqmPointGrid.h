@@ -45,13 +45,18 @@ public:
 
   int BinX(double x) const
   {
-    return std::min(this->Nx - 1, std::max(0, static_cast<int>(std::floor((x - this->Lo.x) / this->Bin))));
+    return std::min(
+      this->Nx - 1, std::max(0, static_cast<int>(std::floor((x - this->Lo.x) / this->Bin))));
   }
   int BinY(double y) const
   {
-    return std::min(this->Ny - 1, std::max(0, static_cast<int>(std::floor((y - this->Lo.y) / this->Bin))));
+    return std::min(
+      this->Ny - 1, std::max(0, static_cast<int>(std::floor((y - this->Lo.y) / this->Bin))));
   }
-  size_t BinOf(Vec2 p) const { return static_cast<size_t>(this->BinY(p.y)) * this->Nx + this->BinX(p.x); }
+  size_t BinOf(Vec2 p) const
+  {
+    return static_cast<size_t>(this->BinY(p.y)) * this->Nx + this->BinX(p.x);
+  }
 
   /// Call f(id) for every point in the bins overlapping the box [p - ext, p + ext].
   template <typename F>
@@ -63,7 +68,8 @@ public:
     {
       for (int i = x0; i <= x1; ++i)
       {
-        for (int id = this->Head[static_cast<size_t>(j) * this->Nx + i]; id >= 0; id = this->Next[id])
+        for (int id = this->Head[static_cast<size_t>(j) * this->Nx + i]; id >= 0;
+             id = this->Next[id])
         {
           f(id);
         }

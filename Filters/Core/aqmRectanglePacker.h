@@ -1,7 +1,8 @@
-// Steps 1 to 4 of the method in one call: corners, boundary edges, faces, nodes at the cell centres.
+// Steps 1 to 4 of the method in one call: corners, boundary edges, faces, nodes at the cell
+// centres.
 //
-// The metric field gives M at final size (aqmMetric.h); packing uses M/4, cells twice the final size,
-// because the conversion to quads splits every element once (paper section 4.5).
+// The metric field gives M at final size (aqmMetric.h); packing uses M/4, cells twice the final
+// size, because the conversion to quads splits every element once (paper section 4.5).
 #ifndef aqmRectanglePacker_h
 #define aqmRectanglePacker_h
 
@@ -14,15 +15,15 @@ namespace aqm
 {
 struct RectanglePackerSettings
 {
-  double FeatureAngle = 30.0;    ///< degrees; sharper boundary vertices are corners
-  double MaximumNodes = 5.0e6;   ///< predicted node counts above this are refused before packing
+  double FeatureAngle = 30.0;  ///< degrees; sharper boundary vertices are corners
+  double MaximumNodes = 5.0e6; ///< predicted node counts above this are refused before packing
   PackingOptions Packing;
 };
 
 struct RectanglePacking
 {
-  BoundaryPacking Boundary; ///< the fixed nodes; their indices are the first in Nodes
-  PackedNodes Nodes;        ///< every node: boundary ones first, then interior ones
+  BoundaryPacking Boundary;    ///< the fixed nodes; their indices are the first in Nodes
+  PackedNodes Nodes;           ///< every node: boundary ones first, then interior ones
   double PredictedCount = 0.0; ///< metric area + half the metric perimeter, at packing size
 };
 

@@ -24,6 +24,7 @@ Exits with status 1 and a message per failed check on any failure, 2 on bad argu
 """
 import math
 import os
+import re
 import sys
 
 from paraview.simple import *  # noqa: F401,F403  (LoadPlugin, XMLPolyDataReader, ...)
@@ -135,34 +136,32 @@ def predicted_count(data, metrics):
 
 
 def reported_prediction(output):
-    """The predicted node count in the field data "PackingStatistics", or None.
+    """The predicted node count the filter reports in its field data, or None.
 
-    Understood layouts: a numeric array with a component whose name contains "predict"
-    (e.g. "PredictedNodes"); a string array with an entry "Predicted...=<number>" (or ':');
-    or, as a fallback, any numeric field array whose own name contains "predict"."""
+    Understood layouts, in this order: a numeric field array whose name contains "predict"
+    (e.g. "PredictedNodeCount"); a numeric "PackingStatistics" with a component whose name
+    contains "predict"; a string "PackingStatistics" (JSON or key=value text) with a key
+    containing "predict" (e.g. "PredictedCount")."""
     fd = output.GetFieldData()
-    stats = fd.GetAbstractArray("PackingStatistics")
-    if stats is not None:
-        if stats.IsA("vtkDataArray"):
-            for c in range(stats.GetNumberOfComponents()):
-                name = stats.GetComponentName(c)
-                if name and "predict" in name.lower() and stats.GetNumberOfTuples() > 0:
-                    return stats.GetComponent(0, c)
-        elif stats.IsA("vtkStringArray"):
-            for k in range(stats.GetNumberOfValues()):
-                entry = stats.GetValue(k)
-                if "predict" in entry.lower():
-                    for sep in ("=", ":"):
-                        if sep in entry:
-                            try:
-                                return float(entry.split(sep, 1)[1].split()[0])
-                            except (ValueError, IndexError):
-                                pass
     for k in range(fd.GetNumberOfArrays()):
-        arr = fd.GetArray(k)
+        arr = fd.GetArray(k)  # numeric arrays only
         if arr is not None and arr.GetName() and "predict" in arr.GetName().lower() \
                 and arr.GetNumberOfTuples() > 0:
             return arr.GetComponent(0, 0)
+    stats = fd.GetAbstractArray("PackingStatistics")
+    if stats is None:
+        return None
+    if stats.IsA("vtkDataArray"):
+        for c in range(stats.GetNumberOfComponents()):
+            name = stats.GetComponentName(c)
+            if name and "predict" in name.lower() and stats.GetNumberOfTuples() > 0:
+                return stats.GetComponent(0, c)
+    elif stats.IsA("vtkStringArray"):
+        number = r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"
+        for k in range(stats.GetNumberOfValues()):
+            match = re.search(r"predict\w*\"?\s*[:=]\s*" + number, stats.GetValue(k), re.I)
+            if match:
+                return float(match.group(1))
     return None
 
 

@@ -1,0 +1,81 @@
+// Unit tests of the domain: inside test against brute force, area, corners, invalid loops.
+#include "Core/aqmDomain.h"
+#include "Core/aqmError.h"
+#include "aqmTest.h"
+
+#include <cmath>
+#include <random>
+
+using namespace aqm;
+
+namespace
+{
+Loop Circle(Vec2 c, double r, int n, bool ccw)
+{
+  Loop l;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = (ccw ? 1 : -1) * 2 * M_PI * k / n;
+    l.push_back({ c.x + r * std::cos(a), c.y + r * std::sin(a) });
+  }
+  return l;
+}
+
+bool Throws(std::vector<Loop> loops, const std::string& word)
+{
+  try
+  {
+    Domain d(std::move(loops));
+  }
+  catch (const InputError& e)
+  {
+    return std::string(e.what()).find(word) != std::string::npos;
+  }
+  return false;
+}
+}
+
+int main()
+{
+  // An L-shape with a circular hole.
+  const Loop outer{ { 0, 0 }, { 10, 0 }, { 10, 5 }, { 5, 5 }, { 5, 10 }, { 0, 10 } };
+  const Loop hole = Circle({ 2.5, 2.5 }, 1.5, 64, false);
+  Domain d({ outer, hole });
+  const double holeArea = 0.5 * 64 * 1.5 * 1.5 * std::sin(2 * M_PI / 64);
+  AQM_CHECK(std::fabs(d.GetArea() - (75.0 - holeArea)) < 1e-9, "even-odd area");
+  AQM_CHECK(d.GetDepths()[0] == 0 && d.GetDepths()[1] == 1, "nesting depths");
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 11.0);
+  int wrong = 0;
+  for (int k = 0; k < 20000; ++k)
+  {
+    const Vec2 p{ u(rng), u(rng) };
+    const bool inOuter = p.x > 0 && p.x < 10 && p.y > 0 && p.y < 10 && !(p.x > 5 && p.y > 5);
+    bool inHole = false;
+    for (size_t i = 0, j = hole.size() - 1; i < hole.size(); j = i++)
+    {
+      if ((hole[i].y > p.y) != (hole[j].y > p.y) &&
+        p.x < hole[j].x + (p.y - hole[j].y) * (hole[i].x - hole[j].x) / (hole[i].y - hole[j].y))
+      {
+        inHole = !inHole;
+      }
+    }
+    wrong += d.Inside(p) != (inOuter && !inHole);
+  }
+  AQM_CHECK(
+    wrong == 0, "inside test agrees with brute force on 20000 points (" << wrong << " wrong)");
+  AQM_CHECK(std::fabs(d.Integrate([](Vec2) { return 1.0; }) - d.GetArea()) < 0.01 * d.GetArea(),
+    "integral of 1 is the area");
+  AQM_CHECK(d.Crosses({ 7, 2 }, { 7, 7 }), "segment leaving through the re-entrant part crosses");
+  AQM_CHECK(!d.Crosses({ 6, 1 }, { 9, 4 }), "segment inside does not cross");
+  AQM_CHECK(d.Corners(0, 30.0).size() == 6, "the L-shape has 6 corners");
+  AQM_CHECK(d.Corners(1, 30.0).empty(), "a fine circle has no corner");
+
+  AQM_CHECK(Throws({ { { 0, 0 }, { 2, 2 }, { 2, 0 }, { 0, 1 } } }, "intersects itself"), "bow-tie");
+  AQM_CHECK(Throws({ outer, Circle({ 5, 5 }, 2, 16, true) }, "cross"), "crossing loops");
+  AQM_CHECK(Throws({ { { 0, 0 }, { 1, 0 }, { 2, 0 } } }, "zero area"), "collinear loop");
+  AQM_CHECK(Throws({ { { 0, 0 }, { 1, 0 } } }, "fewer than 3"), "two-point loop");
+  AQM_CHECK(Throws({ { { 0, 0 }, { NAN, 0 }, { 1, 1 } } }, "NaN"), "NaN coordinate");
+  AQM_CHECK(Throws({ { { 0, 0 }, { 2, 0 }, { 1, 0 }, { 1, 1 } } }, "loop 0"), "fold-back");
+  return aqmtest::Finish("TestDomain");
+}

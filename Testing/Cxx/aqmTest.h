@@ -1,0 +1,87 @@
+// Small helpers shared by the C++ tests: a CHECK that reports and counts, readers for the bundled
+// cases, and an observer that captures a filter's error message.
+#ifndef aqmTest_h
+#define aqmTest_h
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+namespace aqmtest
+{
+inline int& Failures()
+{
+  static int n = 0;
+  return n;
+}
+
+#define AQM_CHECK(cond, what)                                                                      \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::cerr << "FAIL " << __FILE__ << ":" << __LINE__ << ": " << what << "  [" #cond "]\n";    \
+      ++aqmtest::Failures();                                                                       \
+    }                                                                                              \
+  } while (0)
+
+inline vtkSmartPointer<vtkPolyData> ReadCase(const std::string& dataDir, const std::string& name)
+{
+  vtkNew<vtkXMLPolyDataReader> r;
+  const std::string path = dataDir + "/" + name;
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkSmartPointer<vtkPolyData> pd = r->GetOutput();
+  if (!pd || pd->GetNumberOfPoints() == 0)
+  {
+    std::cerr << "cannot read " << path << "\n";
+    std::exit(2);
+  }
+  return pd;
+}
+
+/// Captures the error events of a vtkObject (so that expected errors do not reach the output window
+/// as failures, and their text can be checked).
+class ErrorCapture
+{
+public:
+  explicit ErrorCapture(vtkObject* o)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(
+      [](vtkObject*, unsigned long, void* cd, void* data)
+      {
+        auto* self = static_cast<ErrorCapture*>(cd);
+        self->Text += data ? static_cast<const char*>(data) : "";
+        ++self->Count;
+      });
+    o->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    o->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+  std::string Text;
+  int Count = 0;
+
+private:
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+inline int Finish(const char* name)
+{
+  if (Failures() == 0)
+  {
+    std::cout << name << ": all checks passed\n";
+    return 0;
+  }
+  std::cerr << name << ": " << Failures() << " check(s) failed\n";
+  return 1;
+}
+}
+
+#endif

@@ -21,8 +21,12 @@ set(_aqm_vtk_components
   IOXML IOLegacy IOImage FiltersGeometry
   ImagingCore RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle TestingRendering)
 
-find_package(ParaView QUIET COMPONENTS RemotingServerManager RemotingClientServerStream VTKExtensionsCore)
-option(AQM_USE_PARAVIEW "Build against ParaView (module, plugin, all tests)" ${ParaView_FOUND})
+set(_aqm_paraview_default OFF)
+if (NOT DEFINED AQM_USE_PARAVIEW)
+  find_package(ParaView QUIET COMPONENTS RemotingServerManager RemotingClientServerStream VTKExtensionsCore)
+  set(_aqm_paraview_default ${ParaView_FOUND})
+endif ()
+option(AQM_USE_PARAVIEW "Build against ParaView (module, plugin, all tests)" ${_aqm_paraview_default})
 if (AQM_USE_PARAVIEW)
   find_package(ParaView REQUIRED COMPONENTS RemotingServerManager RemotingClientServerStream VTKExtensionsCore)
   find_package(VTK REQUIRED COMPONENTS ${_aqm_vtk_components})

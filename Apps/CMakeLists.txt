@@ -1,4 +1,16 @@
+# Rendering helpers shared by `aqmesh --png` and the baseline-image tests.
+add_library(aqmRender STATIC aqmRender.cxx)
+target_link_libraries(aqmRender PUBLIC VTK::CommonCore VTK::CommonDataModel
+  PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+          VTK::IOImage VTK::ImagingCore)
+target_include_directories(aqmRender PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(aqmRender PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtk_module_autoinit(TARGETS aqmRender MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType)
+
 add_executable(aqmesh aqmesh.cxx)
-target_link_libraries(aqmesh PRIVATE AQM::Filters VTK::IOXML VTK::IOLegacy VTK::FiltersGeometry VTK::CommonCore)
+target_link_libraries(aqmesh PRIVATE AQM::Filters aqmRender VTK::IOXML VTK::IOLegacy VTK::FiltersGeometry
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
 target_include_directories(aqmesh PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+vtk_module_autoinit(TARGETS aqmesh MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 install(TARGETS aqmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

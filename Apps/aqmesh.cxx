@@ -3,6 +3,7 @@
 //   aqmesh INPUT --packed OUT.vtp [metric options] [--stats] ...
 //
 // Exit codes: 0 success, 1 bad input or failed meshing (message on stderr), 2 bad command line.
+#include "aqmRender.h"
 #include "vtkRectanglePacking.h"
 
 #include "vtkDataSet.h"
@@ -12,6 +13,7 @@
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -55,6 +57,8 @@ Options:
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
   --initial lattice|quadtree  initial configuration                      (default lattice)
   --threads N            worker threads (same result for any N)         (default: all cores)
+  --png FILE             also render the packing (domain, cells, nodes) to a PNG, 800x800;
+                         needs an X display (run under xvfb-run on a headless machine)
   --stats                print the packing figures as JSON on stdout
   --help                 this text
 
@@ -147,7 +151,7 @@ int main(int argc, char* argv[])
   vtkNew<ErrorCollector> errors;
   vtkOutputWindow::SetInstance(errors);
 
-  std::string input, packed, tensors, direction, size, aspect;
+  std::string input, packed, png, tensors, direction, size, aspect;
   double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   bool stats = false;
@@ -184,6 +188,11 @@ int main(int argc, char* argv[])
     {
       if (!value(packed))
         return bad("--packed needs a file name");
+    }
+    else if (a == "--png")
+    {
+      if (!value(png))
+        return bad("--png needs a file name");
     }
     else if (a == "--tensors")
     {
@@ -278,6 +287,10 @@ int main(int argc, char* argv[])
   if (!EndsWith(packed, ".vtp"))
   {
     return bad("--packed writes VTK XML PolyData: the name must end in .vtp");
+  }
+  if (!png.empty() && !std::getenv("DISPLAY"))
+  {
+    return bad("--png needs an X display: run under xvfb-run -a aqmesh ...");
   }
   if (!tensors.empty() && !direction.empty())
   {
@@ -387,6 +400,15 @@ int main(int argc, char* argv[])
     std::remove(tmp.c_str());
     std::cerr << "aqmesh: cannot write '" << packed << "'\n";
     return 1;
+  }
+  if (!png.empty())
+  {
+    auto window = aqm::MakePackingView(data, packing->GetOutput(), 800, 800);
+    if (!aqm::WritePNG(window, png))
+    {
+      std::cerr << "aqmesh: cannot write '" << png << "'\n";
+      return 1;
+    }
   }
   if (stats)
   {

@@ -282,19 +282,22 @@ def case_fig10_disk():
 # case 2: paper Figure 11 in spirit, closed loops + interior vertices
 # ----------------------------------------------------------------------------------------------
 
-F11_HOLE_C = (80.0, 50.0)
-F11_HOLE_R = 20.0
-F11_ARC_C = (200.0, 50.0)
-F11_ARC_R = 50.0
+F11_HOLE_C = (240.0, 150.0)
+F11_HOLE_R = 60.0
+F11_ARC_C = (600.0, 150.0)
+F11_ARC_R = 150.0
+F11_LEN = 750.0  # total length: the size laws run from x = 0 to x = F11_LEN
+F11_SEG_SPACING = 6.0  # straight edges
+F11_CURVE_SPACING = 3.0  # semicircle and hole
 
 
 def f11_boundary_pieces():
     """Continuous outer boundary and hole of case 2 as (kind, data) pieces."""
     return [
-        ("seg", ((0.0, 0.0), (200.0, 0.0))),
+        ("seg", ((0.0, 0.0), (600.0, 0.0))),
         ("arc", (F11_ARC_C, F11_ARC_R, -0.5 * math.pi, 0.5 * math.pi)),
-        ("seg", ((200.0, 100.0), (0.0, 100.0))),
-        ("seg", ((0.0, 100.0), (0.0, 0.0))),
+        ("seg", ((600.0, 300.0), (0.0, 300.0))),
+        ("seg", ((0.0, 300.0), (0.0, 0.0))),
         ("circle", (F11_HOLE_C, F11_HOLE_R)),
     ]
 
@@ -331,41 +334,41 @@ def f11_distances(x, y):
 
 
 F11_INTERIOR = [
-    (15.0, 50.0),
-    (30.0, 15.0),
-    (30.0, 85.0),
-    (80.0, 90.0),
-    (120.0, 20.0),
-    (120.0, 80.0),
-    (140.0, 50.0),
-    (210.0, 50.0),
-    (225.0, 25.0),
-    (225.0, 75.0),
+    (45.0, 150.0),
+    (90.0, 45.0),
+    (90.0, 255.0),
+    (240.0, 270.0),
+    (360.0, 60.0),
+    (360.0, 240.0),
+    (420.0, 150.0),
+    (630.0, 150.0),
+    (675.0, 75.0),
+    (675.0, 225.0),
 ]
 
 
 def case_fig11_domain():
     # outer loop, counter-clockwise: bottom edge, right semicircle, top edge, left edge
     outer = []  # (x, y, normal)
-    seg, _ = sample_segment((0.0, 0.0), (200.0, 0.0), 4.0)
+    seg, _ = sample_segment((0.0, 0.0), (600.0, 0.0), F11_SEG_SPACING)
     outer += [(p, (0.0, -1.0)) for p in seg]
-    arc, _ = sample_arc(F11_ARC_C, F11_ARC_R, -0.5 * math.pi, 0.5 * math.pi, 2.0)
+    arc, _ = sample_arc(F11_ARC_C, F11_ARC_R, -0.5 * math.pi, 0.5 * math.pi, F11_CURVE_SPACING)
     outer += [(p, unit(p[0] - F11_ARC_C[0], p[1] - F11_ARC_C[1])) for p in arc]
-    seg, _ = sample_segment((200.0, 100.0), (0.0, 100.0), 4.0)
+    seg, _ = sample_segment((600.0, 300.0), (0.0, 300.0), F11_SEG_SPACING)
     outer += [(p, (0.0, 1.0)) for p in seg]
-    seg, _ = sample_segment((0.0, 100.0), (0.0, 0.0), 4.0)
+    seg, _ = sample_segment((0.0, 300.0), (0.0, 0.0), F11_SEG_SPACING)
     outer += [(p, (-1.0, 0.0)) for p in seg]
-    # corners (0,0) and (0,100): the normal is the bisector of the two edge normals
+    # corners (0,0) and (0,300): the normal is the bisector of the two edge normals
     fixed = []
     for p, nrm in outer:
         if p == (0.0, 0.0):
             nrm = unit(-1.0, -1.0)
-        elif p == (0.0, 100.0):
+        elif p == (0.0, 300.0):
             nrm = unit(-1.0, 1.0)
         fixed.append((p, nrm))
     outer = fixed
     # hole, clockwise (orientation is irrelevant for the mesher)
-    hole, _ = sample_arc(F11_HOLE_C, F11_HOLE_R, 0.0, -2.0 * math.pi, 2.0)
+    hole, _ = sample_arc(F11_HOLE_C, F11_HOLE_R, 0.0, -2.0 * math.pi, F11_CURVE_SPACING)
     hole = [(p, unit(p[0] - F11_HOLE_C[0], p[1] - F11_HOLE_C[1])) for p in hole]
 
     pts = []
@@ -380,14 +383,16 @@ def case_fig11_domain():
     verts = []
     for p in F11_INTERIOR:
         nrm, d0, d1 = f11_nearest_normal(*p)
-        if d1 - d0 < 5.0 or d0 < 10.0:
+        # thresholds scale with the geometry (3 x the original 5 and 10): at least 30 from the
+        # boundary and a margin of 15 between the two nearest pieces (off the medial axis)
+        if d1 - d0 < 15.0 or d0 < 30.0:
             raise RuntimeError("interior point %r too close to boundary or medial axis" % (p,))
         verts.append([len(pts)])
         pts.append(p)
         normals.append(nrm)
 
     def metric(i, x, y):
-        return normals[i], 10.0 - 5.0 * x / 250.0, 3.0 - x / 250.0
+        return normals[i], 10.0 - 5.0 * x / F11_LEN, 3.0 - x / F11_LEN
 
     return make_polydata(pts, lines=lines, verts=verts, metric=metric)
 
@@ -544,9 +549,11 @@ def _sampled_circle_area(r, spacing):
 
 
 def _f11_expected():
-    n = int(math.ceil(math.pi * F11_ARC_R / 2.0 - 1e-9))
-    half = 0.5 * n * F11_ARC_R ** 2 * math.sin(math.pi / n)  # sampled semicircle fan from the centre
-    return 200.0 * 100.0 + half - _sampled_circle_area(F11_HOLE_R, 2.0)
+    # written from the case description: rectangle 600 x 300, semicircle of radius 150 sampled at
+    # most every 3 units, hole of radius 60 sampled at most every 3 units
+    n = int(math.ceil(math.pi * 150.0 / 3.0 - 1e-9))
+    half = 0.5 * n * 150.0 ** 2 * math.sin(math.pi / n)  # sampled semicircle fan from the centre
+    return 600.0 * 300.0 + half - _sampled_circle_area(60.0, 3.0)
 
 
 EXPECTED_AREA = {
@@ -583,14 +590,14 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "boundary_layer.vtp": lambda x, y: ((0.0, 1.0), 0.1 + 0.06 * y, max(1.0, 2.5 / (0.1 + 0.06 * y))),
         "holes_reentrant.vtp": lambda x, y: (c(110.0), 2.0 + 0.02 * x, 2.0),
         "tiny_square.vtp": lambda x, y: (None, 0.1, 1.0),
-        "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 50.0, 3.0 - x / 250.0),
+        "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 150.0, 3.0 - x / 750.0),
     }
     if name not in laws:
         return None
     want_x2 = {}
     if name == "fig11_domain.vtp":
         # loop points: normal of the continuous boundary piece through the point; where two pieces
-        # meet with different normals (the corners (0,0) and (0,100)) the bisector of both normals
+        # meet with different normals (the corners (0,0) and (0,300)) the bisector of both normals
         for cell in lines:
             for pid in cell[:-1]:
                 on = [nrm for d, nrm in f11_distances(*xy[pid]) if d < 1e-9]

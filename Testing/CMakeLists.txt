@@ -24,11 +24,7 @@ aqm_add_cxx_test(TestPackingBadInput)
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingImage
   ARGS "${AQM_DATA_DIR}" "${AQM_BASELINE_DIR}" "${AQM_TEST_OUTPUT_DIR}"
-  LIBS VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
-       VTK::IOImage VTK::ImagingCore VTK::FiltersCore)
-# The rendering module's object factory must be initialised in a test without vtk_module_autoinit.
-vtk_module_autoinit(TARGETS TestPackingImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
-  VTK::RenderingFreeType)
+  LIBS aqmRender VTK::RenderingCore VTK::IOImage VTK::ImagingCore)
 set_tests_properties(TestPackingImage PROPERTIES LABELS "cxx;image")
 
 # Command line: usage, a real run with --stats, bad input and bad options.

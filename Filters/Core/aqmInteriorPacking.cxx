@@ -34,16 +34,24 @@ constexpr double TimeStep = 0.6;
 constexpr double MaxStep = 0.25;
 /// Population control thresholds (L^p distance, unit coordinates).
 constexpr double RemoveDistance = 0.72;
-constexpr double InsertClearance = 0.82;
+constexpr double InsertClearance = 0.80;
 /// Two nodes this far apart (or more) have a gap between them worth a node half way.
 constexpr double GapDistance = 1.56;
 constexpr int PopulationInterval = 5;
+/// The final clean-up's thresholds and its relaxation steps.
+constexpr double FinalRemoveDistance = 0.78;
+constexpr double FinalInsertClearance = 0.9;
+constexpr int FinalRelaxation = 20;
 /// Population control stops after this share of the iteration budget, so the end is pure
 /// relaxation.
 constexpr double PopulationShare = 0.7;
 constexpr double ConvergedMove = 2e-3;
 /// Quadtree leaves have a metric area at most this.
 constexpr double QuadtreeSplitArea = 1.5;
+/// Lattice force: stiffness, and the L-infinity range over which it fades out to zero.
+constexpr double LatticeStiffness = 0.02;
+constexpr double LatticeFade = 1.25;
+constexpr double LatticeRange = 1.5;
 /// Amplitude of the seeded jitter of the initial configuration (unit coordinates).
 constexpr double Jitter = 0.02;
 
@@ -115,7 +123,7 @@ public:
   bool Alive(int j) const { return this->Removed.empty() || !this->Removed[j]; }
 
   /// Try to add a free node at unit offset `dir` from node i; returns its index or -1.
-  int TryInsert(int i, Vec2 dir)
+  int TryInsert(int i, Vec2 dir, double clearance = InsertClearance)
   {
     const Node& n = this->Nodes[i];
     // Midpoint rule: the step uses the frame half way, which follows a graded field better.
@@ -127,7 +135,7 @@ public:
       return -1;
     }
     const Frame fc = this->FrameAt(c);
-    if (this->Clearance(c, fc) < InsertClearance)
+    if (this->Clearance(c, fc) < clearance)
     {
       return -1;
     }
@@ -318,11 +326,35 @@ public:
   Vec2 Force(int i, const std::vector<Vec2>& p) const
   {
     const Frame& f = this->Nodes[i].F;
+    const bool lattice = this->Opt.Force == ForceModel::Lattice;
     Vec2 sum{ 0.0, 0.0 };
     const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];
     for (int k = 0; k < MaxNeighbours && nb[k] >= 0; ++k)
     {
       const Vec2 u = f.ToUnit(p[i] - p[nb[k]]);
+      if (lattice)
+      {
+        // The nearest of the eight lattice sites around j pulls i towards it.
+        const double m = std::max(std::fabs(u.x), std::fabs(u.y));
+        if (m >= LatticeRange)
+        {
+          continue;
+        }
+        const Vec2 site{ std::max(-1.0, std::min(1.0, std::round(u.x))),
+          std::max(-1.0, std::min(1.0, std::round(u.y))) };
+        if (site.x != 0.0 || site.y != 0.0)
+        {
+          const double weight =
+            m < LatticeFade ? 1.0 : (LatticeRange - m) / (LatticeRange - LatticeFade);
+          // Only the part across the site's direction: it aligns the lattice with the frame and
+          // leaves the spacing to the repulsion (sizes vary, so the ideal distance is not 1).
+          const double n2 = Dot(site, site);
+          const Vec2 pull = site - u;
+          const Vec2 across = pull - (Dot(pull, site) / n2) * site;
+          sum = sum + (LatticeStiffness * weight) * across;
+        }
+      }
+      // The bubble repulsion keeps cells apart (in both models).
       const double a2 = u.x * u.x, b2 = u.y * u.y;
       const double a4 = a2 * a2, b4 = b2 * b2;
       const double s = a4 * a2 + b4 * b2; // w^6
@@ -422,7 +454,8 @@ public:
   }
 
   /// Adaptive population control; returns the number of nodes removed plus added.
-  int ControlPopulation()
+  int ControlPopulation(
+    double removeDistance = RemoveDistance, double insertClearance = InsertClearance)
   {
     const int n = static_cast<int>(this->Nodes.size());
     this->Removed.assign(n, 0);
@@ -436,11 +469,11 @@ public:
         continue;
       }
       bool overlap = false;
-      this->Grid.ForEachInBox(node.X, Extent(node.F, RemoveDistance),
+      this->Grid.ForEachInBox(node.X, Extent(node.F, removeDistance),
         [&](int j)
         {
           if (j != i && !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
-            SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < RemoveDistance)
+            SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < removeDistance)
           {
             overlap = true;
           }
@@ -463,7 +496,7 @@ public:
       }
       for (const Vec2& d : dirs)
       {
-        if (this->TryInsert(i, d) >= 0)
+        if (this->TryInsert(i, d, insertClearance) >= 0)
         {
           ++changes;
         }
@@ -476,7 +509,7 @@ public:
           if (j < n && j != i && this->Alive(j))
           {
             const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
-            if (w > GapDistance && w < 2.0 * InsertClearance + 0.2)
+            if (w > GapDistance && w < 2.0 * insertClearance + 0.2)
             {
               across.push_back(j);
             }
@@ -488,7 +521,7 @@ public:
         if (this->Dom.Inside(c) && !this->Dom.Crosses(node.X, c))
         {
           const Frame fc = this->FrameAt(c);
-          if (this->Clearance(c, fc) >= InsertClearance)
+          if (this->Clearance(c, fc) >= insertClearance)
           {
             const int id = static_cast<int>(this->Nodes.size());
             this->Nodes.push_back({ c, fc, false, Interior });
@@ -602,6 +635,23 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
       break;
     }
     progress(0.05 + 0.95 * (it + 1) / std::max(1, options.MaximumIterations));
+  }
+  // Final clean-up: remove the nodes still overlapping a neighbour, fill only the clear gaps, and
+  // relax once more without population control.
+  if (options.MaximumIterations > 0)
+  {
+    p.ControlPopulation(FinalRemoveDistance, FinalInsertClearance);
+    for (int k = 0; k < FinalRelaxation; ++k, ++it)
+    {
+      p.UpdateFramesAndNeighbours();
+      move = p.Step();
+      p.RebuildGrid();
+      if (move < ConvergedMove)
+      {
+        ++it;
+        break;
+      }
+    }
   }
   out.Iterations = it;
   out.LastMove = move;

@@ -54,8 +54,16 @@ enum class InitialConfiguration
   Quadtree = 1
 };
 
+/// The inter-cell force (see above).
+enum class ForceModel
+{
+  Lattice = 0, ///< pull to the nearest of the eight lattice sites, plus bubble repulsion on overlap
+  Bubble = 1   ///< the bubble-mesh cubic on the L^p distance
+};
+
 struct PackingOptions
 {
+  ForceModel Force = ForceModel::Lattice;
   int MaximumIterations = 200;
   int Seed = 1;
   InitialConfiguration Initial = InitialConfiguration::Lattice;

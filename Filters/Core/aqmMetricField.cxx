@@ -176,8 +176,23 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
   this->Lo = { lo.x - d, lo.y - d };
   const int n = this->Nx * this->Ny;
 
-  // Dirichlet data: average of the log-metrics of the points nearest to each grid node.
-  std::vector<Metric> sum(n, Metric{ 0.0, 0.0, 0.0 });
+  // Smoothed quantities, four per node: the direction as a line field (cos 2t, sin 2t) of the long
+  // side's angle t, so that opposite directions agree, and the logarithms of the two sizes.
+  // Smoothing log M instead would average differently oriented tensors into isotropic ones and lose
+  // the anisotropy between boundaries of different directions; the line field keeps it everywhere
+  // but at its singular points.
+  constexpr int nq = 4;
+  auto quantities = [](const Metric& m, double* q)
+  {
+    const Frame f = Decompose(m);
+    const double t = std::atan2(f.e1.y, f.e1.x);
+    q[0] = std::cos(2.0 * t);
+    q[1] = std::sin(2.0 * t);
+    q[2] = std::log(f.h1);
+    q[3] = std::log(f.h2);
+  };
+  // Dirichlet data: the average of the data nearest to each grid node.
+  std::vector<std::array<double, nq>> value(n, std::array<double, nq>{ 0, 0, 0, 0 });
   std::vector<int> count(n, 0);
   for (size_t k = 0; k < points.size(); ++k)
   {
@@ -185,7 +200,12 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
       std::min(this->Nx - 1, std::max(0, int(std::lround((points[k].x - this->Lo.x) / d))));
     const int j =
       std::min(this->Ny - 1, std::max(0, int(std::lround((points[k].y - this->Lo.y) / d))));
-    sum[j * this->Nx + i] = sum[j * this->Nx + i] + Log(metrics[k]);
+    double q[nq];
+    quantities(metrics[k], q);
+    for (int c = 0; c < nq; ++c)
+    {
+      value[j * this->Nx + i][c] += q[c];
+    }
     ++count[j * this->Nx + i];
   }
   // Unknowns: the free nodes. Five-point Laplacian (Neumann at the grid border).
@@ -197,20 +217,19 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
     {
       unknown[c] = nu++;
     }
-  }
-  this->LogMetrics.resize(n);
-  for (int c = 0; c < n; ++c)
-  {
-    if (count[c] > 0)
+    else
     {
-      this->LogMetrics[c] = sum[c] * (1.0 / count[c]);
+      for (int q = 0; q < nq; ++q)
+      {
+        value[c][q] /= count[c];
+      }
     }
   }
   if (nu > 0)
   {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(static_cast<size_t>(nu) * 5);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 3);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, nq);
     for (int j = 0; j < this->Ny; ++j)
     {
       for (int i = 0; i < this->Nx; ++i)
@@ -237,9 +256,10 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
           }
           else
           {
-            rhs(r, 0) += this->LogMetrics[cq].xx;
-            rhs(r, 1) += this->LogMetrics[cq].xy;
-            rhs(r, 2) += this->LogMetrics[cq].yy;
+            for (int k = 0; k < nq; ++k)
+            {
+              rhs(r, k) += value[cq][k];
+            }
           }
         }
         triplets.emplace_back(r, r, diag);
@@ -257,9 +277,24 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
     {
       if (unknown[c] >= 0)
       {
-        this->LogMetrics[c] = { x(unknown[c], 0), x(unknown[c], 1), x(unknown[c], 2) };
+        for (int k = 0; k < nq; ++k)
+        {
+          value[c][k] = x(unknown[c], k);
+        }
       }
     }
+  }
+  // Back to tensors (stored as log M for the bilinear interpolation).
+  this->LogMetrics.resize(n);
+  for (int c = 0; c < n; ++c)
+  {
+    const double t = 0.5 * std::atan2(value[c][1], value[c][0]);
+    Frame f;
+    f.e1 = { std::cos(t), std::sin(t) };
+    f.e2 = { -f.e1.y, f.e1.x };
+    f.h1 = std::exp(value[c][2]);
+    f.h2 = std::exp(value[c][3]);
+    this->LogMetrics[c] = Log(Compose(f));
   }
 }
 

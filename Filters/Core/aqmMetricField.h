@@ -60,8 +60,11 @@ private:
 };
 
 /// Metric given at scattered points (boundary points, interior vertices), spread over a regular
-/// background grid by Laplacian smoothing of log M (the data are Dirichlet conditions at the grid
-/// nodes nearest to them; paper section 4.3), then interpolated bilinearly.
+/// background grid by Laplacian smoothing (paper section 4.3; the data are Dirichlet conditions at
+/// the grid nodes nearest to them), then interpolated bilinearly in log space. The smoothed
+/// quantities are the long side's direction as a line field (cos 2t, sin 2t) and the logarithms of
+/// the two sizes: smoothing log M itself would average differently oriented tensors into isotropic
+/// ones.
 class GridMetricField : public MetricField
 {
 public:

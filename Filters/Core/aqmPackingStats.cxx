@@ -50,6 +50,7 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   s.PredictedCount = PredictNodeCount(domain, metric);
   s.CountOverArea = s.Nodes / s.MetricArea;
   s.CountOverPredicted = s.Nodes / s.PredictedCount;
+  s.CoveredOverArea = (s.InteriorNodes + 0.5 * (s.BoundaryNodes + s.Corners)) / s.MetricArea;
 
   // Nearest neighbours of interior nodes, in each node's own metric.
   const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
@@ -147,9 +148,9 @@ std::string ToJson(const PackingStatistics& s)
     << ", \"MetricArea\": " << s.MetricArea << ", \"PredictedCount\": " << s.PredictedCount
     << ", \"CountOverArea\": " << s.CountOverArea
     << ", \"CountOverPredicted\": " << s.CountOverPredicted
-    << ", \"NearestMedian\": " << s.NearestMedian << ", \"NearestP05\": " << s.NearestP05
-    << ", \"NearestP95\": " << s.NearestP95 << ", \"AlignmentMedian\": " << s.AlignmentMedian
-    << ", \"AlignmentP90\": " << s.AlignmentP90
+    << ", \"CoveredOverArea\": " << s.CoveredOverArea << ", \"NearestMedian\": " << s.NearestMedian
+    << ", \"NearestP05\": " << s.NearestP05 << ", \"NearestP95\": " << s.NearestP95
+    << ", \"AlignmentMedian\": " << s.AlignmentMedian << ", \"AlignmentP90\": " << s.AlignmentP90
     << ", \"BoundarySpacingMedian\": " << s.BoundarySpacingMedian
     << ", \"BoundarySpacingP05\": " << s.BoundarySpacingP05
     << ", \"BoundarySpacingP95\": " << s.BoundarySpacingP95

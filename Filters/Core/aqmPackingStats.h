@@ -16,6 +16,9 @@ struct PackingStatistics
   double PredictedCount = 0.0; ///< MetricArea + half the boundary's metric length
   double CountOverArea = 0.0;  ///< Nodes / MetricArea
   double CountOverPredicted = 0.0;
+  /// (interior nodes + half the boundary and corner nodes) / MetricArea: the share of the domain's
+  /// metric area the packed cells cover, boundary cells lying half outside.
+  double CoveredOverArea = 0.0;
   /// Interior nodes: metric distance (M/4 at the node) to the nearest node.
   double NearestMedian = 0.0, NearestP05 = 0.0, NearestP95 = 0.0;
   /// Interior nodes: angle (degrees, in metric space) of the directions to the four nearest nodes

@@ -75,20 +75,13 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string dir = argv[1];
-  Bounds standard;
-  // Measured shortfalls, recorded in the issue's notes: the hole-and-curve cases keep a few nodes
-  // near oblique boundaries closer than 0.8, and the fig11 field turns by 90 degrees over a few
-  // cells.
-  Bounds curved = standard;
-  curved.P05 = 0.75;
-  Bounds fig11 = curved;
-  fig11.Alignment = 20.0;
+  const Bounds standard; // issue 2's figures
   const Case cases[] = {
     { "fig10_disk.vtp", 2, standard },
-    { "fig11_domain.vtp", 2, fig11 },
+    { "fig11_domain.vtp", 2, standard },
     { "rect30.vtp", 1, standard },
     { "boundary_layer.vtp", 1, standard },
-    { "holes_reentrant.vtp", 2, curved },
+    { "holes_reentrant.vtp", 2, standard },
   };
   for (const Case& c : cases)
   {

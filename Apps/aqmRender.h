@@ -1,0 +1,26 @@
+// Pictures of the mesher's stages, as in the paper's figures: the domain in light grey, the packed
+// rectangles as outlines and the nodes as dots, coloured by kind (corner red, boundary green,
+// interior blue). Used by `aqmesh --png` and by the baseline-image tests, so both show the same
+// view.
+#ifndef aqmRender_h
+#define aqmRender_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkPolyData;
+class vtkRenderWindow;
+
+namespace aqm
+{
+/// An offscreen window of `width` x `height` pixels with a fixed, parallel camera fitted to the
+/// domain's bounds (so images are reproducible).
+vtkSmartPointer<vtkRenderWindow> MakePackingView(
+  vtkPolyData* domain, vtkPolyData* packing, int width = 500, int height = 500);
+
+/// Renders the window to a PNG file; false (and no file) on failure.
+bool WritePNG(vtkRenderWindow* window, const std::string& path);
+}
+
+#endif

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <random>
 
@@ -15,14 +17,16 @@ namespace aqm
 namespace
 {
 // --- Constants of the force field and the dynamics (see the header for their meaning) ------------
-/// Exponent of the L^p distance: 6 gives rounded-square level sets (diagonal neighbours at
-/// 2^(1/6)).
-constexpr int NormExponent = 6;
+/// Exponent of the L^p distance: 4 gives rounded-square level sets (diagonal neighbours at
+/// 2^(1/4)), and w = sqrt(sqrt(w^4)) costs two square roots.
+constexpr int NormExponent = 4;
 /// Bubble-mesh cubic: rest length 1, cut-off 1.5.
 constexpr double CutOff = 1.5;
 constexpr double AttractionEnd = 1.0;
+constexpr double AttractionEnd4 = AttractionEnd * AttractionEnd * AttractionEnd * AttractionEnd;
 /// Neighbour lists keep every node within this distance (cut-off plus the motion of one step).
 constexpr double ListRadius = 1.7;
+constexpr double ListRadius4 = ListRadius * ListRadius * ListRadius * ListRadius;
 constexpr int MaxNeighbours = 32;
 /// Mass, damping and time step, in unit coordinates. With f'(1) = -1 per neighbour the lattice
 /// stiffness along an axis is about 2, so c = 2.4 is slightly under critical (2 sqrt(2)) and
@@ -38,6 +42,8 @@ constexpr double InsertClearance = 0.80;
 /// Two nodes this far apart (or more) have a gap between them worth a node half way.
 constexpr double GapDistance = 1.56;
 constexpr int PopulationInterval = 5;
+/// A population control that changes at most this share of the nodes counts as quiet.
+constexpr double QuietChanges = 1e-3;
 /// The final clean-up's thresholds and its relaxation steps.
 constexpr double FinalRemoveDistance = 0.78;
 constexpr double FinalInsertClearance = 0.9;
@@ -46,6 +52,8 @@ constexpr int FinalRelaxation = 20;
 /// relaxation.
 constexpr double PopulationShare = 0.7;
 constexpr double ConvergedMove = 2e-3;
+/// The share of the free nodes whose move must be below ConvergedMove.
+constexpr double MovePercentile = 0.99;
 /// Quadtree leaves have a metric area at most this.
 constexpr double QuadtreeSplitArea = 1.5;
 /// Lattice force: stiffness, and the L-infinity range over which it fades out to zero.
@@ -54,6 +62,9 @@ constexpr double LatticeFade = 1.25;
 constexpr double LatticeRange = 1.5;
 /// Amplitude of the seeded jitter of the initial configuration (unit coordinates).
 constexpr double Jitter = 0.02;
+
+/// The four axis directions of a cell, in unit coordinates.
+constexpr Vec2 Directions[4] = { { 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 } };
 
 inline double Bubble(double w)
 {
@@ -278,9 +289,30 @@ public:
     }
   }
 
+  /// Frames at the nodes and neighbour lists; rebuilt only when some node has moved by more than
+  /// half the lists' skin since they were built (or the population changed).
   void UpdateFramesAndNeighbours()
   {
     const int n = static_cast<int>(this->Nodes.size());
+    if (this->ListsValid && static_cast<int>(this->BuiltAt.size()) == n)
+    {
+      double moved = 0.0;
+      for (int i = 0; i < n; ++i)
+      {
+        const Vec2 u = this->Nodes[i].F.ToUnit(this->Nodes[i].X - this->BuiltAt[i]);
+        moved = std::max(moved, std::max(std::fabs(u.x), std::fabs(u.y)));
+      }
+      if (moved < 0.5 * (ListRadius - LatticeRange))
+      {
+        return;
+      }
+    }
+    this->ListsValid = true;
+    this->BuiltAt.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      this->BuiltAt[i] = this->Nodes[i].X;
+    }
     this->Neighbours.assign(static_cast<size_t>(n) * MaxNeighbours, -1);
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
@@ -300,10 +332,12 @@ public:
             {
               if (j != i)
               {
-                const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
-                if (w < ListRadius)
+                const Vec2 u = node.F.ToUnit(this->Nodes[j].X - node.X);
+                const double a2 = u.x * u.x, b2 = u.y * u.y;
+                const double s = a2 * a2 + b2 * b2; // w^4
+                if (s < ListRadius4)
                 {
-                  cand.emplace_back(w, j);
+                  cand.emplace_back(s, j);
                 }
               }
             });
@@ -340,8 +374,8 @@ public:
         {
           continue;
         }
-        const Vec2 site{ std::max(-1.0, std::min(1.0, std::round(u.x))),
-          std::max(-1.0, std::min(1.0, std::round(u.y))) };
+        const Vec2 site{ u.x > 0.5 ? 1.0 : (u.x < -0.5 ? -1.0 : 0.0),
+          u.y > 0.5 ? 1.0 : (u.y < -0.5 ? -1.0 : 0.0) };
         if (site.x != 0.0 || site.y != 0.0)
         {
           const double weight =
@@ -356,22 +390,17 @@ public:
       }
       // The bubble repulsion keeps cells apart (in both models).
       const double a2 = u.x * u.x, b2 = u.y * u.y;
-      const double a4 = a2 * a2, b4 = b2 * b2;
-      const double s = a4 * a2 + b4 * b2; // w^6
-      if (s <= 0.0)
+      const double s = a2 * a2 + b2 * b2; // w^4
+      if (s <= 0.0 || s >= AttractionEnd4)
       {
         continue;
       }
-      const double w = std::cbrt(std::sqrt(s));
+      const double w = std::sqrt(std::sqrt(s));
       const double mag = Bubble(w);
-      if (mag == 0.0)
-      {
-        continue;
-      }
-      // grad_u w = (u1^5, u2^5) / w^5
-      const double inv = mag / (s / w);
-      sum.x += inv * a4 * u.x;
-      sum.y += inv * b4 * u.y;
+      // grad_u w = (u1^3, u2^3) / w^3
+      const double inv = mag * w / s;
+      sum.x += inv * a2 * u.x;
+      sum.y += inv * b2 * u.y;
     }
     return f.FromUnit(sum);
   }
@@ -380,19 +409,26 @@ public:
   double Step()
   {
     const int n = static_cast<int>(this->Nodes.size());
-    std::vector<Vec2> x0(n), xs(n), dx(n), dv(n);
+    // Work arrays kept between steps (no allocation in the loop).
+    std::vector<Vec2>&x0 = this->X0, &xs = this->Xs, &dx = this->Dx, &dv = this->Dv, &vs = this->Vs;
+    std::vector<Vec2>&next = this->NextX, &nextV = this->NextV;
+    x0.resize(n);
+    xs.resize(n);
+    next.resize(n);
+    nextV.assign(n, Vec2{ 0.0, 0.0 });
+    dx.assign(n, Vec2{ 0.0, 0.0 });
+    dv.assign(n, Vec2{ 0.0, 0.0 });
     for (int i = 0; i < n; ++i)
     {
       x0[i] = xs[i] = this->Nodes[i].X;
     }
     this->Velocity.resize(n, Vec2{ 0.0, 0.0 });
     std::vector<Vec2>& v0 = this->Velocity;
-    std::vector<Vec2> vs = v0;
+    vs = v0;
     const double w[4] = { 1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6 };
     const double h[4] = { 0.5, 0.5, 1.0, 0.0 };
     for (int stage = 0; stage < 4; ++stage)
     {
-      std::vector<Vec2> next(n), nextV(n);
       vtkSMPTools::For(0, n,
         [&](vtkIdType b, vtkIdType e)
         {
@@ -445,12 +481,14 @@ public:
           moves[i] = std::max(std::fabs(u.x), std::fabs(u.y));
         }
       });
-    double m = 0.0;
-    for (double x : moves)
+    // A few nodes at defects never settle; the step's move is the 99th percentile.
+    if (moves.empty())
     {
-      m = std::max(m, x);
+      return 0.0;
     }
-    return m;
+    const size_t k = static_cast<size_t>(MovePercentile * (moves.size() - 1));
+    std::nth_element(moves.begin(), moves.begin() + k, moves.end());
+    return moves[k];
   }
 
   /// Adaptive population control; returns the number of nodes removed plus added.
@@ -460,24 +498,64 @@ public:
     const int n = static_cast<int>(this->Nodes.size());
     this->Removed.assign(n, 0);
     int changes = 0;
-    // Overlaps: remove a free node too close to an earlier or a fixed one.
+    // In parallel, from the neighbour lists: for every free node, its overlapping partners (earlier
+    // or fixed nodes), which of its four axis sites are already taken, and whether a node lies
+    // across a gap. The sequential passes below then only test what may change something.
+    constexpr unsigned char GapBit = 16;
+    std::vector<unsigned char> flags(n, 0);
+    std::vector<int> partner(n, -1);
+    const double remove4 = std::pow(removeDistance, 4), gap4 = std::pow(GapDistance, 4);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          const Node& node = this->Nodes[i];
+          if (node.Fixed)
+          {
+            continue;
+          }
+          const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];
+          for (int k = 0; k < MaxNeighbours && nb[k] >= 0; ++k)
+          {
+            const int j = nb[k];
+            const Vec2 u = node.F.ToUnit(this->Nodes[j].X - node.X);
+            const double a2 = u.x * u.x, b2 = u.y * u.y, w4 = a2 * a2 + b2 * b2;
+            if (w4 < remove4 && (j < i || this->Nodes[j].Fixed) && partner[i] < 0)
+            {
+              partner[i] = j;
+            }
+            if (w4 > gap4)
+            {
+              flags[i] |= GapBit;
+            }
+            for (int d = 0; d < 4; ++d)
+            {
+              if (std::max(std::fabs(u.x - Directions[d].x), std::fabs(u.y - Directions[d].y)) <
+                0.5)
+              {
+                flags[i] |= static_cast<unsigned char>(1u << d);
+              }
+            }
+          }
+        }
+      });
+    // Overlaps: remove a free node too close to an earlier or a fixed one still present.
     for (int i = 0; i < n; ++i)
     {
       const Node& node = this->Nodes[i];
-      if (node.Fixed)
+      if (node.Fixed || partner[i] < 0)
       {
         continue;
       }
       bool overlap = false;
-      this->Grid.ForEachInBox(node.X, Extent(node.F, removeDistance),
-        [&](int j)
-        {
-          if (j != i && !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
-            SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < removeDistance)
-          {
-            overlap = true;
-          }
-        });
+      const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];
+      for (int k = 0; k < MaxNeighbours && nb[k] >= 0 && !overlap; ++k)
+      {
+        const int j = nb[k];
+        overlap = !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
+          SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < removeDistance;
+      }
       if (overlap)
       {
         this->Removed[i] = 1;
@@ -486,7 +564,6 @@ public:
     }
     // Gaps: candidates along the axes of every node, and half way to a node across a gap (one too
     // narrow for a candidate at distance 1 but wider than GapDistance).
-    static const Vec2 dirs[4] = { { 1, 0 }, { 0, 1 }, { -1, 0 }, { 0, -1 } };
     std::vector<int> across;
     for (int i = 0; i < n; ++i)
     {
@@ -494,12 +571,18 @@ public:
       {
         continue;
       }
-      for (const Vec2& d : dirs)
+      const bool fixed = this->Nodes[i].Fixed;
+      for (int d = 0; d < 4; ++d)
       {
-        if (this->TryInsert(i, d, insertClearance) >= 0)
+        if ((fixed || !(flags[i] & (1u << d))) &&
+          this->TryInsert(i, Directions[d], insertClearance) >= 0)
         {
           ++changes;
         }
+      }
+      if (!fixed && !(flags[i] & GapBit))
+      {
+        continue;
       }
       const Node& node = this->Nodes[i];
       across.clear();
@@ -551,6 +634,7 @@ public:
     }
     this->Nodes.resize(k);
     this->Velocity.resize(k);
+    this->ListsValid = false;
     this->Removed.clear();
     this->RebuildGrid();
   }
@@ -563,6 +647,9 @@ public:
   std::vector<Vec2> Velocity;
   std::vector<char> Removed;
   std::vector<int> Neighbours;
+  std::vector<Vec2> BuiltAt;
+  bool ListsValid = false;
+  std::vector<Vec2> X0, Xs, Dx, Dv, Vs, NextX, NextV;
   PointGrid Grid;
   double BinSize = 1.0;
 };
@@ -570,8 +657,9 @@ public:
 
 double SquareDistance(Vec2 u)
 {
+  static_assert(NormExponent == 4, "SquareDistance computes the L^4 norm");
   const double a2 = u.x * u.x, b2 = u.y * u.y;
-  return std::pow(a2 * a2 * a2 + b2 * b2 * b2, 1.0 / NormExponent);
+  return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
 }
 
 PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
@@ -626,8 +714,14 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     if ((it + 1) % PopulationInterval == 0 && it < popUntil)
     {
       const int changes = p.ControlPopulation();
-      quietPopulation = changes == 0 ? quietPopulation + 1 : 0;
-      populationStable = changes == 0;
+      const bool quiet = changes <= QuietChanges * static_cast<double>(p.Nodes.size());
+      quietPopulation = quiet ? quietPopulation + 1 : 0;
+      populationStable = quiet;
+    }
+    if (std::getenv("AQM_TRACE"))
+    {
+      std::fprintf(
+        stderr, "it %d nodes %zu move %.4g quiet %d\n", it, p.Nodes.size(), move, quietPopulation);
     }
     if (move < ConvergedMove && populationStable)
     {

@@ -1,1 +1,4 @@
-
+# Benchmarks: programs that print figures (not tests). Run: build/bin/BenchmarkPacking Data
+add_executable(BenchmarkPacking BenchmarkPacking.cxx)
+target_link_libraries(BenchmarkPacking PRIVATE AQM::Filters VTK::IOXML VTK::CommonCore)
+target_include_directories(BenchmarkPacking PRIVATE "${PROJECT_SOURCE_DIR}/Filters")

@@ -6,9 +6,9 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cstdint>
 #include <deque>
 #include <random>
 
@@ -27,7 +27,7 @@ constexpr double AttractionEnd4 = AttractionEnd * AttractionEnd * AttractionEnd 
 /// Neighbour lists keep every node within this distance (cut-off plus the motion of one step).
 constexpr double ListRadius = 1.7;
 constexpr double ListRadius4 = ListRadius * ListRadius * ListRadius * ListRadius;
-constexpr int MaxNeighbours = 32;
+constexpr int MaxNeighbours = 16;
 /// Mass, damping and time step, in unit coordinates. With f'(1) = -1 per neighbour the lattice
 /// stiffness along an axis is about 2, so c = 2.4 is slightly under critical (2 sqrt(2)) and
 /// RK4 with dt = 0.6 is well inside its stability bound.
@@ -51,7 +51,7 @@ constexpr int FinalRelaxation = 20;
 /// Population control stops after this share of the iteration budget, so the end is pure
 /// relaxation.
 constexpr double PopulationShare = 0.7;
-constexpr double ConvergedMove = 2e-3;
+constexpr double ConvergedMove = 4e-3;
 /// The share of the free nodes whose move must be below ConvergedMove.
 constexpr double MovePercentile = 0.99;
 /// Quadtree leaves have a metric area at most this.
@@ -79,6 +79,20 @@ struct Node
   int Kind;
 };
 
+/// Frame::ToUnit as a 2x2 matrix, for the inner loops (no division per neighbour).
+struct UnitMap
+{
+  explicit UnitMap(const Frame& f)
+    : A(f.e1.x / f.h1)
+    , B(f.e1.y / f.h1)
+    , C(f.e2.x / f.h2)
+    , D(f.e2.y / f.h2)
+  {
+  }
+  Vec2 operator()(Vec2 d) const { return { A * d.x + B * d.y, C * d.x + D * d.y }; }
+  double A, B, C, D;
+};
+
 /// Half extents of the physical box holding the unit square of half-width r in frame f.
 inline Vec2 Extent(const Frame& f, double r)
 {
@@ -102,18 +116,6 @@ public:
   void AddFixed(const BoundaryNode& b)
   {
     this->Nodes.push_back({ b.X, this->FrameAt(b.X), true, b.Corner ? Corner : Boundary });
-  }
-
-  /// Bin size: about two nodes per bin on average, from the predicted node count.
-  void ResetGrid(double expectedCount)
-  {
-    const Vec2 lo = this->Dom.GetLo(), hi = this->Dom.GetHi();
-    const double area = (hi.x - lo.x) * (hi.y - lo.y);
-    this->Grid.Reset(lo, hi, std::sqrt(2.0 * area / std::max(1.0, expectedCount)));
-    for (size_t i = 0; i < this->Nodes.size(); ++i)
-    {
-      this->Grid.Insert(static_cast<int>(i), this->Nodes[i].X);
-    }
   }
 
   /// Smallest L^p distance, in frame f, from p to a node (ignoring `self`); 1e300 if none near.
@@ -280,6 +282,37 @@ public:
     }
   }
 
+  /// Orders the free nodes along a Z-order curve of the bins, so that neighbours are close in
+  /// memory (the force loop then reads cached positions). Fixed nodes keep their indices.
+  void SortFreeNodes(int nFixed)
+  {
+    auto spread = [](uint32_t v)
+    {
+      uint64_t x = v & 0xffffu;
+      x = (x | (x << 8)) & 0x00ff00ffu;
+      x = (x | (x << 4)) & 0x0f0f0f0fu;
+      x = (x | (x << 2)) & 0x33333333u;
+      x = (x | (x << 1)) & 0x55555555u;
+      return x;
+    };
+    std::vector<std::pair<uint64_t, int>> keys;
+    for (int i = nFixed; i < static_cast<int>(this->Nodes.size()); ++i)
+    {
+      const Vec2 x = this->Nodes[i].X;
+      const uint64_t key = spread(static_cast<uint32_t>(this->Grid.BinX(x.x))) |
+        (spread(static_cast<uint32_t>(this->Grid.BinY(x.y))) << 1);
+      keys.emplace_back(key, i);
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<Node> sorted(this->Nodes.begin(), this->Nodes.begin() + nFixed);
+    for (const auto& k : keys)
+    {
+      sorted.push_back(this->Nodes[k.second]);
+    }
+    this->Nodes.swap(sorted);
+    this->ListsValid = false;
+  }
+
   void RebuildGrid()
   {
     this->Grid.Reset(this->Dom.GetLo(), this->Dom.GetHi(), this->BinSize);
@@ -308,6 +341,7 @@ public:
       }
     }
     this->ListsValid = true;
+    ++this->Rebuilds;
     this->BuiltAt.resize(n);
     for (int i = 0; i < n; ++i)
     {
@@ -326,13 +360,14 @@ public:
             continue;
           }
           node.F = this->FrameAt(node.X);
+          const UnitMap q(node.F);
           cand.clear();
           this->Grid.ForEachInBox(node.X, Extent(node.F, ListRadius),
             [&](int j)
             {
               if (j != i)
               {
-                const Vec2 u = node.F.ToUnit(this->Nodes[j].X - node.X);
+                const Vec2 u = q(this->Nodes[j].X - node.X);
                 const double a2 = u.x * u.x, b2 = u.y * u.y;
                 const double s = a2 * a2 + b2 * b2; // w^4
                 if (s < ListRadius4)
@@ -360,12 +395,14 @@ public:
   Vec2 Force(int i, const std::vector<Vec2>& p) const
   {
     const Frame& f = this->Nodes[i].F;
+    const UnitMap q(f);
     const bool lattice = this->Opt.Force == ForceModel::Lattice;
     Vec2 sum{ 0.0, 0.0 };
     const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];
     for (int k = 0; k < MaxNeighbours && nb[k] >= 0; ++k)
     {
-      const Vec2 u = f.ToUnit(p[i] - p[nb[k]]);
+      const Vec2 d = p[i] - p[nb[k]];
+      const Vec2 u{ q.A * d.x + q.B * d.y, q.C * d.x + q.D * d.y };
       if (lattice)
       {
         // The nearest of the eight lattice sites around j pulls i towards it.
@@ -649,6 +686,7 @@ public:
   std::vector<int> Neighbours;
   std::vector<Vec2> BuiltAt;
   bool ListsValid = false;
+  int Rebuilds = 0;
   std::vector<Vec2> X0, Xs, Dx, Dv, Vs, NextX, NextV;
   PointGrid Grid;
   double BinSize = 1.0;
@@ -679,14 +717,20 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     }
   };
 
-  // Bins sized from a rough count (metric area), refined once the initial configuration is known.
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0)
+  { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  PackedNodes out;
+  auto t0 = Clock::now();
+
+  // Bins of the point grid: about two nodes per bin, from the metric area.
   const double expected =
     domain.Integrate([&](Vec2 x) { return std::sqrt(std::max(0.0, packingMetric(x).Det())); });
-  p.ResetGrid(expected + nFixed);
   {
     const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
     p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
   }
+  p.RebuildGrid();
   if (options.Initial == InitialConfiguration::Lattice)
   {
     p.InitialLattice(nFixed);
@@ -696,42 +740,44 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     p.InitialQuadtree();
   }
   p.ApplyJitter();
+  p.SortFreeNodes(nFixed);
   p.RebuildGrid();
+  out.InitialCount = static_cast<int>(p.Nodes.size()) - nFixed;
+  out.InitialSeconds = since(t0);
   progress(0.05);
 
-  PackedNodes out;
-  out.InitialCount = static_cast<int>(p.Nodes.size()) - nFixed;
+  // The dynamic simulation with adaptive population control.
   const int popUntil = static_cast<int>(PopulationShare * options.MaximumIterations);
   int quietPopulation = 0;
   int it = 0;
   double move = 0.0;
   for (; it < options.MaximumIterations; ++it)
   {
+    t0 = Clock::now();
     p.UpdateFramesAndNeighbours();
     move = p.Step();
     p.RebuildGrid();
+    out.DynamicsSeconds += since(t0);
     bool populationStable = quietPopulation > 0 || it >= popUntil;
     if ((it + 1) % PopulationInterval == 0 && it < popUntil)
     {
+      t0 = Clock::now();
       const int changes = p.ControlPopulation();
       const bool quiet = changes <= QuietChanges * static_cast<double>(p.Nodes.size());
       quietPopulation = quiet ? quietPopulation + 1 : 0;
       populationStable = quiet;
-    }
-    if (std::getenv("AQM_TRACE"))
-    {
-      std::fprintf(
-        stderr, "it %d nodes %zu move %.4g quiet %d\n", it, p.Nodes.size(), move, quietPopulation);
+      out.PopulationSeconds += since(t0);
     }
     if (move < ConvergedMove && populationStable)
     {
       ++it;
       break;
     }
-    progress(0.05 + 0.95 * (it + 1) / std::max(1, options.MaximumIterations));
+    progress(0.05 + 0.9 * (it + 1) / std::max(1, options.MaximumIterations));
   }
   // Final clean-up: remove the nodes still overlapping a neighbour, fill only the clear gaps, and
   // relax once more without population control.
+  t0 = Clock::now();
   if (options.MaximumIterations > 0)
   {
     p.ControlPopulation(FinalRemoveDistance, FinalInsertClearance);
@@ -747,6 +793,7 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
       }
     }
   }
+  out.FinalSeconds = since(t0);
   out.Iterations = it;
   out.LastMove = move;
   for (const auto& n : p.Nodes)

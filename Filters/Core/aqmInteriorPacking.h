@@ -87,7 +87,10 @@ struct PackedNodes
   std::vector<int> Kind;
   int Iterations = 0;
   int InitialCount = 0;
-  double LastMove = 0.0; ///< largest move of the last step, unit coordinates
+  double LastMove = 0.0; ///< 99th-percentile move of the last step, unit coordinates
+  /// Wall time of the stages, seconds: initial configuration, dynamics (RK4 steps with frames and
+  /// neighbour lists), population control, final clean-up.
+  double InitialSeconds = 0.0, DynamicsSeconds = 0.0, PopulationSeconds = 0.0, FinalSeconds = 0.0;
 };
 
 /// The interior packing. `boundary` nodes are fixed; the interior ones are computed.

@@ -47,6 +47,19 @@ add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.v
 set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)
 add_test(NAME CLI.BadOption COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed out.vtp --frobnicate)
 set_tests_properties(CLI.BadOption PROPERTIES WILL_FAIL ON)
+# Other input formats: the Figure 11 case (closed loops) as .vtu and as legacy .vtk.
+add_executable(ConvertCase Cxx/ConvertCase.cxx)
+target_link_libraries(ConvertCase PRIVATE VTK::IOXML VTK::IOLegacy VTK::FiltersCore VTK::CommonDataModel)
+add_test(NAME CLI.ConvertInputs COMMAND ConvertCase "${AQM_DATA_DIR}/holes_reentrant.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/holes.vtu" "${AQM_TEST_OUTPUT_DIR}/holes.vtk")
+set_tests_properties(CLI.ConvertInputs PROPERTIES FIXTURES_SETUP aqm_converted)
+foreach (ext vtu vtk)
+  add_test(NAME CLI.Read.${ext} COMMAND ${_aqmesh} "${AQM_TEST_OUTPUT_DIR}/holes.${ext}" --packed
+    "${AQM_TEST_OUTPUT_DIR}/cli_holes_${ext}.vtp" --direction X2 --size BaseSize --aspect AspectRatio --stats)
+  set_tests_properties(CLI.Read.${ext} PROPERTIES FIXTURES_REQUIRED aqm_converted
+    PASS_REGULAR_EXPRESSION "\"Corners\": 10, .*\"MissingCorners\": 0")
+endforeach ()
+
 # No half-written output after an error: the script runs a failing command and checks no file exists.
 add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}
   -DAQMESH=${_aqmesh} -DINPUT=${AQM_DATA_DIR}/rect30.vtp -DOUT=${AQM_TEST_OUTPUT_DIR}/cli_none.vtp

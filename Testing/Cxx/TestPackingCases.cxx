@@ -50,6 +50,8 @@ void RunCase(const std::string& dir, const Case& c)
   const std::string n = c.File;
   AQM_CHECK(s.CountOverPredicted >= c.B.CountLo && s.CountOverPredicted <= c.B.CountHi,
     n << " node count " << s.Nodes << " vs predicted " << s.PredictedCount);
+  AQM_CHECK(s.CoveredOverArea >= c.B.CountLo && s.CoveredOverArea <= c.B.CountHi,
+    n << " area covered by the cells over the metric area " << s.CoveredOverArea);
   AQM_CHECK(s.NearestMedian >= c.B.MedianLo && s.NearestMedian <= c.B.MedianHi,
     n << " nearest-neighbour median " << s.NearestMedian);
   AQM_CHECK(s.NearestP05 >= c.B.P05, n << " nearest-neighbour 5th percentile " << s.NearestP05);

@@ -1,5 +1,7 @@
 # The algorithm lives in plain C++ under Core/ (namespace aqm); the vtk* classes wrap it thinly.
 set(classes
+  vtkAnisotropicMeshingBase
+  vtkAnisotropicQuadMesher
   vtkRectanglePacking)
 set(private_sources
   Core/aqmMetric.cxx
@@ -9,6 +11,12 @@ set(private_sources
   Core/aqmInteriorPacking.cxx
   Core/aqmRectanglePacker.cxx
   Core/aqmPackingStats.cxx
+  Core/aqmPredicates.cxx
+  Core/aqmTriangulation.cxx
+  Core/aqmQuadConversion.cxx
+  Core/aqmMeshCheck.cxx
+  Core/aqmQuadMesher.cxx
+  Core/aqmQuadSmoothing.cxx
   aqmVTKInput.cxx)
 set(headers
   Core/aqmMetric.h
@@ -19,6 +27,12 @@ set(headers
   Core/aqmInteriorPacking.h
   Core/aqmRectanglePacker.h
   Core/aqmPackingStats.h
+  Core/aqmPredicates.h
+  Core/aqmTriangulation.h
+  Core/aqmQuadConversion.h
+  Core/aqmMeshCheck.h
+  Core/aqmQuadMesher.h
+  Core/aqmQuadSmoothing.h
   Core/aqmError.h
   aqmVTKInput.h)
 vtk_module_add_module(AQM::Filters

@@ -5,44 +5,29 @@
 #include "Core/aqmRectanglePacker.h"
 #include "aqmVTKInput.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
 
 vtkStandardNewMacro(vtkRectanglePacking);
 
-vtkRectanglePacking::vtkRectanglePacking() = default;
-
-vtkRectanglePacking::~vtkRectanglePacking()
+vtkRectanglePacking::vtkRectanglePacking()
 {
-  this->SetTensorArray(nullptr);
-  this->SetDirectionArray(nullptr);
-  this->SetSizeArray(nullptr);
-  this->SetAspectRatioArray(nullptr);
+  this->SetNumberOfOutputPorts(1);
 }
 
-int vtkRectanglePacking::FillInputPortInformation(int, vtkInformation* info)
+vtkRectanglePacking::~vtkRectanglePacking() = default;
+
+vtkPolyData* vtkRectanglePacking::GetOutput()
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+int vtkRectanglePacking::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
   return 1;
-}
-
-namespace
-{
-std::string Str(const char* s)
-{
-  return s ? s : "";
-}
 }
 
 int vtkRectanglePacking::RequestData(
@@ -51,101 +36,15 @@ int vtkRectanglePacking::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-
-  aqm::MetricOptions mo;
-  mo.Mode = this->MetricMode;
-  mo.TensorArray = Str(this->TensorArray);
-  mo.DirectionArray = Str(this->DirectionArray);
-  mo.SizeArray = Str(this->SizeArray);
-  mo.AspectRatioArray = Str(this->AspectRatioArray);
-  mo.UniformSize = this->UniformSize;
-  mo.UniformAspectRatio = this->UniformAspectRatio;
-  mo.UniformAngle = this->UniformAngle;
-  mo.SizeScale = this->SizeScale;
-
-  aqm::RectanglePackerSettings settings;
-  settings.FeatureAngle = this->FeatureAngle;
-  settings.MaximumNodes = static_cast<double>(this->MaximumNumberOfNodes);
-  settings.Packing.MaximumIterations = this->MaximumNumberOfIterations;
-  settings.Packing.Seed = this->Seed;
-  settings.Packing.Initial = static_cast<aqm::InitialConfiguration>(this->InitialConfiguration);
-  settings.Packing.Progress = [this](double f)
-  {
-    this->UpdateProgress(f);
-    return !this->GetAbortExecute();
-  };
-
   try
   {
     this->SetProgressText("Reading the domain and the metric");
-    const aqm::Problem pb = aqm::ReadProblem(input, mo);
+    const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());
     this->SetProgressText("Packing rectangular cells");
-    const aqm::RectanglePacking packing = aqm::PackRectangles(*pb.Dom, *pb.Field, settings);
-    const aqm::PackingStatistics stats =
-      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, packing, this->FeatureAngle);
-
-    const auto& nodes = packing.Nodes;
-    const vtkIdType n = static_cast<vtkIdType>(nodes.X.size());
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    vtkNew<vtkCellArray> verts, polys;
-    vtkNew<vtkDoubleArray> size, aspect;
-    vtkNew<vtkIntArray> kind, cellKind, cellType;
-    size->SetName("Size");
-    aspect->SetName("AspectRatio");
-    kind->SetName("Kind");
-    cellKind->SetName("Kind");
-    cellType->SetName("CellType");
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const aqm::Vec2 p = pb.ToWorld(nodes.X[i]);
-      points->InsertNextPoint(p.x, p.y, pb.Z);
-      size->InsertNextValue(nodes.Frames[i].h2 * pb.Scale);
-      aspect->InsertNextValue(nodes.Frames[i].Aspect());
-      kind->InsertNextValue(nodes.Kind[i]);
-    }
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      verts->InsertNextCell(1, &i);
-      cellKind->InsertNextValue(nodes.Kind[i]);
-      cellType->InsertNextValue(1);
-    }
-    if (this->OutputRectangles)
-    {
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        const aqm::Frame& f = nodes.Frames[i];
-        vtkIdType ids[4];
-        const double sx[4] = { -0.5, 0.5, 0.5, -0.5 }, sy[4] = { -0.5, -0.5, 0.5, 0.5 };
-        for (int k = 0; k < 4; ++k)
-        {
-          const aqm::Vec2 p = pb.ToWorld(nodes.X[i] + f.FromUnit({ sx[k], sy[k] }));
-          ids[k] = points->InsertNextPoint(p.x, p.y, pb.Z);
-          size->InsertNextValue(f.h2 * pb.Scale);
-          aspect->InsertNextValue(f.Aspect());
-          kind->InsertNextValue(nodes.Kind[i]);
-        }
-        polys->InsertNextCell(4, ids);
-        cellKind->InsertNextValue(nodes.Kind[i]);
-        cellType->InsertNextValue(0);
-      }
-    }
-    output->SetPoints(points);
-    output->SetVerts(verts);
-    output->SetPolys(polys);
-    output->GetPointData()->AddArray(size);
-    output->GetPointData()->AddArray(aspect);
-    output->GetPointData()->AddArray(kind);
-    output->GetCellData()->AddArray(cellKind);
-    output->GetCellData()->AddArray(cellType);
-    vtkNew<vtkStringArray> json;
-    json->SetName("PackingStatistics");
-    json->InsertNextValue(aqm::ToJson(stats));
-    output->GetFieldData()->AddArray(json);
-    vtkNew<vtkDoubleArray> predicted;
-    predicted->SetName("PredictedNodeCount");
-    predicted->InsertNextValue(stats.PredictedCount);
-    output->GetFieldData()->AddArray(predicted);
+    const aqm::RectanglePacking packing =
+      aqm::PackRectangles(*pb.Dom, *pb.Field, this->GetPackerSettings());
+    this->WritePacking(output, pb, packing,
+      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, packing, this->FeatureAngle));
   }
   catch (const aqm::Aborted&)
   {
@@ -165,19 +64,4 @@ int vtkRectanglePacking::RequestData(
 void vtkRectanglePacking::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MetricMode: " << this->MetricMode << "\n";
-  os << indent << "TensorArray: " << Str(this->TensorArray) << "\n";
-  os << indent << "DirectionArray: " << Str(this->DirectionArray) << "\n";
-  os << indent << "SizeArray: " << Str(this->SizeArray) << "\n";
-  os << indent << "AspectRatioArray: " << Str(this->AspectRatioArray) << "\n";
-  os << indent << "UniformSize: " << this->UniformSize << "\n";
-  os << indent << "UniformAspectRatio: " << this->UniformAspectRatio << "\n";
-  os << indent << "UniformAngle: " << this->UniformAngle << "\n";
-  os << indent << "SizeScale: " << this->SizeScale << "\n";
-  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
-  os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
-  os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";
-  os << indent << "InitialConfiguration: " << this->InitialConfiguration << "\n";
-  os << indent << "OutputRectangles: " << this->OutputRectangles << "\n";
 }

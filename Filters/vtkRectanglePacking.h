@@ -1,35 +1,15 @@
 /**
  * @class   vtkRectanglePacking
  * @brief   Close packing of anisotropic rectangular cells over a planar domain (steps 1 to 4 of
- *          Shimada, Yamada and Itoh's anisotropic quad meshing method).
+ *          Shimada, Yamada and Itoh's anisotropic quad meshing method), so that a user can look at
+ *          the node distribution a metric gives (the paper's Figures 10b, 11b).
  *
- * Input: a vtkPolyData in a plane z = constant, either
- *  - (a) polygonal cells (triangles, quads, polygons) covering the domain: the domain is their
- * union and the metric is interpolated over them (a background mesh), or
- *  - (b) closed polylines only (line/polyline cells): their even-odd nesting gives the domain with
- * its holes; a metric given at their points (and at optional vertex cells inside) is spread over
- * the domain by Laplacian smoothing on a background grid.
- *
- * The desired anisotropy is given in one of three ways (MetricMode):
- *  - Tensor: a point-data tensor array (9 components, or 6 in VTK's symmetric order XX YY ZZ XY YZ
- * XZ); only the in-plane 2x2 block M is read.
- *  - DirectionSizeAspect: the paper's specification: a direction array (the minor axis X2, along
- * which cells are short), a base size along it and an aspect ratio >= 1 (arrays or constants);
- * across the direction the size is base size times aspect ratio.
- *  - Uniform: constant size, aspect ratio and angle of the long side.
- *
- * Metric convention (as MMG, BAMG and Gmsh): M = sum_i e_i e_i^T / h_i^2, with h_i the desired edge
- * length of the *final* quads along the unit eigenvector e_i; a perfect final edge has metric
- * length sqrt(e^T M e) = 1. The final mesh splits every element once, so cells are packed at twice
- * that size, that is, with the packing metric M/4 (the paper's (2/d)^2).
+ * Input and metric: see vtkAnisotropicMeshingBase.
  *
  * Output: one rectangle polygon per node (oriented and sized as packed) and the node itself as a
  * vertex cell. Point data: "Size" (packed short side), "AspectRatio", "Kind" (0 corner, 1 boundary,
- * 2 interior). Cell data: the same per rectangle/vertex plus "CellType" (0 rectangle, 1 node).
- * Field data: "PackingStatistics" summary.
- *
- * Errors (bad geometry, missing or malformed arrays, non-SPD tensors, a predicted node count above
- * MaximumNumberOfNodes) are reported with vtkErrorMacro and give an empty output.
+ * 2 interior). Cell data: "Kind" and "CellType" (0 rectangle, 1 node). Field data:
+ * "PackingStatistics" (JSON) and "PredictedNodeCount".
  *
  * @sa vtkAnisotropicQuadMesher
  */
@@ -37,153 +17,24 @@
 #define vtkRectanglePacking_h
 
 #include "aqmFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkAnisotropicMeshingBase.h"
 
-class AQMFILTERS_EXPORT vtkRectanglePacking : public vtkPolyDataAlgorithm
+class AQMFILTERS_EXPORT vtkRectanglePacking : public vtkAnisotropicMeshingBase
 {
 public:
   static vtkRectanglePacking* New();
-  vtkTypeMacro(vtkRectanglePacking, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkRectanglePacking, vtkAnisotropicMeshingBase);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum MetricModes
-  {
-    UNIFORM = 0,
-    TENSOR = 1,
-    DIRECTION_SIZE_ASPECT = 2
-  };
-
-  ///@{
-  /**
-   * How the metric is given. Default UNIFORM.
-   */
-  vtkSetClampMacro(MetricMode, int, UNIFORM, DIRECTION_SIZE_ASPECT);
-  vtkGetMacro(MetricMode, int);
-  ///@}
-
-  ///@{
-  /**
-   * Names of the point-data arrays. TensorArray is used in TENSOR mode; DirectionArray, SizeArray
-   * and AspectRatioArray in DIRECTION_SIZE_ASPECT mode. An empty SizeArray or AspectRatioArray name
-   * means the constant UniformSize / UniformAspectRatio is used instead.
-   */
-  vtkSetStringMacro(TensorArray);
-  vtkGetStringMacro(TensorArray);
-  vtkSetStringMacro(DirectionArray);
-  vtkGetStringMacro(DirectionArray);
-  vtkSetStringMacro(SizeArray);
-  vtkGetStringMacro(SizeArray);
-  vtkSetStringMacro(AspectRatioArray);
-  vtkGetStringMacro(AspectRatioArray);
-  ///@}
-
-  ///@{
-  /**
-   * Constant final edge length along the short side (base size). 0 (default) means automatic:
-   * 1/30 of the domain's bounding-box diagonal.
-   */
-  vtkSetClampMacro(UniformSize, double, 0.0, 1e300);
-  vtkGetMacro(UniformSize, double);
-  ///@}
-
-  ///@{
-  /**
-   * Constant aspect ratio (long side over short side), >= 1. Default 1.
-   */
-  vtkSetClampMacro(UniformAspectRatio, double, 1.0, 1e6);
-  vtkGetMacro(UniformAspectRatio, double);
-  ///@}
-
-  ///@{
-  /**
-   * Constant angle of the long side with the x axis, in degrees. Default 0.
-   */
-  vtkSetClampMacro(UniformAngle, double, -360.0, 360.0);
-  vtkGetMacro(UniformAngle, double);
-  ///@}
-
-  ///@{
-  /**
-   * Multiplies every requested size (scales the metric by 1/SizeScale^2). Default 1.
-   */
-  vtkSetClampMacro(SizeScale, double, 1e-6, 1e6);
-  vtkGetMacro(SizeScale, double);
-  ///@}
-
-  ///@{
-  /**
-   * Boundary vertices whose turning angle exceeds this (degrees) are corners and become nodes.
-   * Default 30.
-   */
-  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
-  vtkGetMacro(FeatureAngle, double);
-  ///@}
-
-  ///@{
-  /**
-   * Seed of the (deterministic) packing. Default 1.
-   */
-  vtkSetMacro(Seed, int);
-  vtkGetMacro(Seed, int);
-  ///@}
-
-  ///@{
-  /**
-   * Maximum number of dynamic-simulation steps. Default 200.
-   */
-  vtkSetClampMacro(MaximumNumberOfIterations, int, 0, 100000);
-  vtkGetMacro(MaximumNumberOfIterations, int);
-  ///@}
-
-  ///@{
-  /**
-   * Packing stops with an error, before allocating, when the predicted node count exceeds this.
-   * Default 5,000,000.
-   */
-  vtkSetClampMacro(MaximumNumberOfNodes, vtkIdType, 1, VTK_ID_MAX);
-  vtkGetMacro(MaximumNumberOfNodes, vtkIdType);
-  ///@}
-
-  ///@{
-  /**
-   * Initial configuration: 0 lattice (frontal insertion along the metric axes, default), 1 quadtree
-   * (the paper's choice). See Filters/Core/aqmInteriorPacking.h.
-   */
-  vtkSetClampMacro(InitialConfiguration, int, 0, 1);
-  vtkGetMacro(InitialConfiguration, int);
-  ///@}
-
-  ///@{
-  /**
-   * Also output the rectangles (polygons). Default on; off gives only the node vertices.
-   */
-  vtkSetMacro(OutputRectangles, bool);
-  vtkGetMacro(OutputRectangles, bool);
-  vtkBooleanMacro(OutputRectangles, bool);
-  ///@}
+  /// The output (port 0).
+  vtkPolyData* GetOutput();
 
 protected:
   vtkRectanglePacking();
   ~vtkRectanglePacking() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  int MetricMode = UNIFORM;
-  char* TensorArray = nullptr;
-  char* DirectionArray = nullptr;
-  char* SizeArray = nullptr;
-  char* AspectRatioArray = nullptr;
-  double UniformSize = 0.0;
-  double UniformAspectRatio = 1.0;
-  double UniformAngle = 0.0;
-  double SizeScale = 1.0;
-  double FeatureAngle = 30.0;
-  int Seed = 1;
-  int MaximumNumberOfIterations = 200;
-  vtkIdType MaximumNumberOfNodes = 5000000;
-  int InitialConfiguration = 0;
-  bool OutputRectangles = true;
 
 private:
   vtkRectanglePacking(const vtkRectanglePacking&) = delete;

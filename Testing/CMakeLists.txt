@@ -22,6 +22,7 @@ aqm_add_cxx_test(TestDomain)
 aqm_add_cxx_test(TestPackingCases ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingBadInput)
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingImage
   ARGS "${AQM_DATA_DIR}" "${AQM_BASELINE_DIR}" "${AQM_TEST_OUTPUT_DIR}"
   LIBS aqmRender VTK::RenderingCore VTK::IOImage VTK::ImagingCore)

@@ -73,9 +73,10 @@ BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
 }
 }
 
-BoundaryPacking PackBoundary(
-  const Domain& domain, const std::function<Metric(Vec2)>& packingMetric, double featureAngleDeg)
+BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
+  double featureAngleDeg, double maxTurnDeg)
 {
+  const double maxTurn = std::max(1.0, maxTurnDeg) * M_PI / 180.0;
   BoundaryPacking out;
   const auto& loops = domain.GetLoops();
   out.LoopNodes.resize(loops.size());
@@ -98,7 +99,17 @@ BoundaryPacking PackBoundary(
       const int last = corners[(c + 1) % corners.size()];
       const int count = ((last - first) % n + n) % n == 0 ? n : ((last - first) % n + n) % n;
       tables.push_back(Tabulate(loop, first, count, packingMetric));
-      cells.push_back(std::max(1, static_cast<int>(std::lround(tables.back().Length))));
+      // Enough cells that no segment turns by more than MaxTurn along the curve, so that the chord
+      // stays close to the curve (the conversion moves boundary midpoints onto the curve).
+      double turn = 0.0;
+      for (int k = 1; k < count; ++k)
+      {
+        const int v = (first + k) % n;
+        const Vec2 a = loop[v] - loop[(v + n - 1) % n], b = loop[(v + 1) % n] - loop[v];
+        turn += std::fabs(std::atan2(Cross(a, b), Dot(a, b)));
+      }
+      const int byTurn = static_cast<int>(std::ceil(turn / maxTurn - 1e-9));
+      cells.push_back(std::max({ 1, byTurn, static_cast<int>(std::lround(tables.back().Length)) }));
     }
     int total = 0;
     for (int c : cells)

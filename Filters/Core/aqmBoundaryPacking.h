@@ -31,9 +31,10 @@ struct BoundaryPacking
   std::vector<std::vector<int>> LoopNodes;
 };
 
-/// `packingMetric` is the metric at packing size (M/4); `featureAngleDeg` decides corners.
-BoundaryPacking PackBoundary(
-  const Domain& domain, const std::function<Metric(Vec2)>& packingMetric, double featureAngleDeg);
+/// `packingMetric` is the metric at packing size (M/4); `featureAngleDeg` decides corners;
+/// `maxTurnDeg` is the largest turning of the boundary over one cell (180: no curvature rule).
+BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
+  double featureAngleDeg, double maxTurnDeg = 180.0);
 
 /// Metric length of the boundary of the domain (for the node-count prediction).
 double BoundaryMetricLength(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric);

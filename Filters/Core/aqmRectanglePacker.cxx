@@ -34,7 +34,7 @@ RectanglePacking PackRectangles(
     throw InputError(msg.str());
   }
   // Steps 1 and 2: corners, then boundary edges.
-  out.Boundary = PackBoundary(domain, metric, settings.FeatureAngle);
+  out.Boundary = PackBoundary(domain, metric, settings.FeatureAngle, settings.MaximumBoundaryTurn);
   // Steps 3 and 4: faces; the cell centres are the nodes.
   out.Nodes = PackInterior(domain, metric, out.Boundary, settings.Packing);
   return out;

@@ -17,6 +17,9 @@ struct RectanglePackerSettings
 {
   double FeatureAngle = 30.0;  ///< degrees; sharper boundary vertices are corners
   double MaximumNodes = 5.0e6; ///< predicted node counts above this are refused before packing
+  /// Largest turning of the boundary over one boundary cell, degrees (more cells where it turns
+  /// faster, so that the final mesh can put its boundary midpoints on the curve); 180 turns it off.
+  double MaximumBoundaryTurn = 50.0;
   PackingOptions Packing;
 };
 

@@ -1,0 +1,37 @@
+// The validity check that ships with the mesher (and runs in every test that makes a mesh): every
+// element strictly convex and counter-clockwise, every interior edge shared by exactly two elements
+// in opposite directions, boundary edges on the input boundary, every corner a node, the area that
+// of the domain.
+#ifndef aqmMeshCheck_h
+#define aqmMeshCheck_h
+
+#include "aqmDomain.h"
+#include "aqmQuadConversion.h"
+
+#include <string>
+
+namespace aqm
+{
+struct MeshValidity
+{
+  int Elements = 0;
+  int NotConvex = 0;        ///< elements with a corner that is not strictly convex (or inverted)
+  int NonManifoldEdges = 0; ///< edges used by more than two elements
+  int MisorientedEdges = 0; ///< edges used twice in the same direction
+  int BoundaryOffDomain =
+    0; ///< boundary-edge nodes farther than 1e-9 (relative) from the input boundary
+  int MissingCorners = 0; ///< corners of the input without a node
+  double Area = 0.0;      ///< sum of the element areas
+  double DomainArea = 0.0;
+  bool Valid() const
+  {
+    return Elements > 0 && NotConvex == 0 && NonManifoldEdges == 0 && MisorientedEdges == 0 &&
+      BoundaryOffDomain == 0 && MissingCorners == 0;
+  }
+  std::string Describe() const;
+};
+
+MeshValidity CheckMesh(const MixedMesh& mesh, const Domain& domain, double featureAngle);
+}
+
+#endif

@@ -1,0 +1,44 @@
+// Steps 6 and 7 of the method (paper section 4.5): triangle pairs merged into quads in the order of
+// a direction score, then every element split by the conversion templates into an all-quad mesh.
+#ifndef aqmQuadConversion_h
+#define aqmQuadConversion_h
+
+#include "aqmMetric.h"
+#include "aqmTriangulation.h"
+
+#include <array>
+#include <functional>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace aqm
+{
+/// A mixed mesh of counter-clockwise quads and triangles over Points.
+struct MixedMesh
+{
+  std::vector<Vec2> Points;
+  std::vector<std::array<int, 4>> Quads;
+  std::vector<std::array<int, 3>> Triangles;
+};
+
+/// The score Omega of a quad (paper equations 10 and 11): the mean over its sides of
+/// k |u.v| where the side is along the long direction v = e1 of the metric at its midpoint (k the
+/// aspect ratio there), and sqrt(1 - (u.v)^2) where it is across. Larger is better.
+double DirectionScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric);
+
+/// Step 6: every interior, unconstrained edge whose two triangles form a strictly convex quad goes
+/// in a priority queue by score; edges are deleted from the top, each deletion making one quad,
+/// while both triangles are still free.
+MixedMesh MergeTriangles(const std::vector<Vec2>& points,
+  const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric);
+
+/// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
+/// every element's centre (the mean of its edge midpoints). `boundaryMidpoints` gives, for a
+/// boundary edge (pair of node indices, smaller first), the point half way along the input boundary
+/// between its nodes; the other edges use the chord's midpoint.
+MixedMesh SplitToQuads(
+  const MixedMesh& mesh, const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints);
+}
+
+#endif

@@ -1,0 +1,116 @@
+#include "aqmQuadMesher.h"
+
+#include "aqmQuadSmoothing.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace aqm
+{
+std::map<std::pair<int, int>, Vec2> BoundaryMidpoints(
+  const Domain& domain, const BoundaryPacking& boundary)
+{
+  std::map<std::pair<int, int>, Vec2> out;
+  const auto& loops = domain.GetLoops();
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const Loop& loop = loops[l];
+    const size_t n = loop.size();
+    std::vector<double> s(n + 1, 0.0); // arc length at each vertex
+    for (size_t k = 0; k < n; ++k)
+    {
+      s[k + 1] = s[k] + Norm(loop[(k + 1) % n] - loop[k]);
+    }
+    const double length = s[n];
+    auto arc = [&](const BoundaryNode& b)
+    { return s[b.Segment] + b.T * (s[b.Segment + 1] - s[b.Segment]); };
+    auto at = [&](double t)
+    {
+      t = std::fmod(t, length);
+      if (t < 0.0)
+      {
+        t += length;
+      }
+      size_t k = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin());
+      k = std::min(std::max<size_t>(k, 1), n) - 1;
+      const double span = s[k + 1] - s[k];
+      const double f = span > 0.0 ? (t - s[k]) / span : 0.0;
+      return loop[k] + f * (loop[(k + 1) % n] - loop[k]);
+    };
+    const auto& ids = boundary.LoopNodes[l];
+    for (size_t k = 0; k < ids.size(); ++k)
+    {
+      const int a = ids[k], b = ids[(k + 1) % ids.size()];
+      double sa = arc(boundary.Nodes[a]), sb = arc(boundary.Nodes[b]);
+      if (sb <= sa)
+      {
+        sb += length;
+      }
+      out[{ std::min(a, b), std::max(a, b) }] = at(0.5 * (sa + sb));
+    }
+  }
+  return out;
+}
+
+QuadMesh MeshQuads(
+  const Domain& domain, const MetricField& field, const QuadMesherSettings& settings)
+{
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0)
+  { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const auto metric = [&field](Vec2 p) { return field.At(p); };
+  QuadMesh out;
+
+  // Steps 1 to 4.
+  auto t0 = Clock::now();
+  out.Packing = PackRectangles(domain, field, settings.Packing);
+  out.PackSeconds = since(t0);
+
+  // Step 5: constrained, then metric Delaunay.
+  t0 = Clock::now();
+  std::vector<std::array<int, 2>> segments;
+  for (const auto& ids : out.Packing.Boundary.LoopNodes)
+  {
+    for (size_t k = 0; k < ids.size(); ++k)
+    {
+      segments.push_back({ { ids[k], ids[(k + 1) % ids.size()] } });
+    }
+  }
+  Triangulation triangulation(out.Packing.Nodes.X, segments);
+  out.MetricFlips = triangulation.FlipToMetricDelaunay(metric);
+  const auto triangles = triangulation.Triangles();
+  out.TriangulateSeconds = since(t0);
+  if (settings.Mode == OutputMode::Triangles)
+  {
+    out.Mesh.Points = out.Packing.Nodes.X;
+    for (const auto& t : triangles)
+    {
+      out.Mesh.Triangles.push_back(t.V);
+    }
+    return out;
+  }
+
+  // Step 6.
+  t0 = Clock::now();
+  out.Mesh = MergeTriangles(out.Packing.Nodes.X, triangles, metric);
+  out.MergeSeconds = since(t0);
+  if (settings.Mode == OutputMode::QuadDominant)
+  {
+    return out;
+  }
+
+  // Step 7.
+  t0 = Clock::now();
+  out.Mesh = SplitToQuads(out.Mesh, BoundaryMidpoints(domain, out.Packing.Boundary));
+  out.SplitSeconds = since(t0);
+
+  // Beyond the paper: smoothing that never lowers the worst metric quality.
+  t0 = Clock::now();
+  if (settings.SmoothingIterations > 0)
+  {
+    out.SmoothingMoves = SmoothQuads(out.Mesh, metric, settings.SmoothingIterations);
+  }
+  out.SmoothSeconds = since(t0);
+  return out;
+}
+}

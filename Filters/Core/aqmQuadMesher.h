@@ -1,0 +1,50 @@
+// The whole method, steps 1 to 7 (paper section 4.1), on a domain and a metric field:
+//   1-4  pack rectangular cells on the corners, edges and faces; nodes at their centres
+//   5    triangulate the nodes, constrained by the boundary, Delaunay in the metric
+//   6    merge triangle pairs into quads by direction score
+//   7    split every element into quads
+// and, beyond the paper, smooth the quads without ever lowering the worst metric quality.
+#ifndef aqmQuadMesher_h
+#define aqmQuadMesher_h
+
+#include "aqmMeshCheck.h"
+#include "aqmQuadConversion.h"
+#include "aqmRectanglePacker.h"
+
+namespace aqm
+{
+enum class OutputMode
+{
+  AllQuad = 0,      ///< step 7's all-quad mesh
+  QuadDominant = 1, ///< step 6's quads and leftover triangles
+  Triangles = 2     ///< step 5's anisotropic triangulation
+};
+
+struct QuadMesherSettings
+{
+  RectanglePackerSettings Packing;
+  OutputMode Mode = OutputMode::AllQuad;
+  int SmoothingIterations = 10; ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
+};
+
+struct QuadMesh
+{
+  RectanglePacking Packing;
+  MixedMesh Mesh;
+  int MetricFlips = 0;
+  int SmoothingMoves = 0;
+  double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
+         SmoothSeconds = 0.0;
+};
+
+/// Throws InputError (bad input, unrecoverable boundary segment) or Aborted.
+QuadMesh MeshQuads(
+  const Domain& domain, const MetricField& field, const QuadMesherSettings& settings);
+
+/// For every boundary segment between consecutive boundary nodes (pair of node indices, smaller
+/// first), the point half way along the input polyline between them.
+std::map<std::pair<int, int>, Vec2> BoundaryMidpoints(
+  const Domain& domain, const BoundaryPacking& boundary);
+}
+
+#endif

@@ -1,0 +1,175 @@
+#include "vtkAnisotropicMeshingBase.h"
+
+#include "Core/aqmPackingStats.h"
+#include "Core/aqmRectanglePacker.h"
+#include "aqmVTKInput.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDemandDrivenPipeline.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+namespace
+{
+std::string Str(const char* s)
+{
+  return s ? s : "";
+}
+}
+
+vtkAnisotropicMeshingBase::vtkAnisotropicMeshingBase()
+{
+  this->SetNumberOfInputPorts(1);
+}
+
+vtkAnisotropicMeshingBase::~vtkAnisotropicMeshingBase()
+{
+  this->SetTensorArray(nullptr);
+  this->SetDirectionArray(nullptr);
+  this->SetSizeArray(nullptr);
+  this->SetAspectRatioArray(nullptr);
+}
+
+int vtkAnisotropicMeshingBase::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+vtkTypeBool vtkAnisotropicMeshingBase::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestData(request, inputVector, outputVector);
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
+{
+  aqm::MetricOptions mo;
+  mo.Mode = this->MetricMode;
+  mo.TensorArray = Str(this->TensorArray);
+  mo.DirectionArray = Str(this->DirectionArray);
+  mo.SizeArray = Str(this->SizeArray);
+  mo.AspectRatioArray = Str(this->AspectRatioArray);
+  mo.UniformSize = this->UniformSize;
+  mo.UniformAspectRatio = this->UniformAspectRatio;
+  mo.UniformAngle = this->UniformAngle;
+  mo.SizeScale = this->SizeScale;
+  return mo;
+}
+
+aqm::RectanglePackerSettings vtkAnisotropicMeshingBase::GetPackerSettings()
+{
+  aqm::RectanglePackerSettings settings;
+  settings.FeatureAngle = this->FeatureAngle;
+  settings.MaximumBoundaryTurn = this->MaximumBoundaryTurn;
+  settings.MaximumNodes = static_cast<double>(this->MaximumNumberOfNodes);
+  settings.Packing.MaximumIterations = this->MaximumNumberOfIterations;
+  settings.Packing.Seed = this->Seed;
+  settings.Packing.Initial = static_cast<aqm::InitialConfiguration>(this->InitialConfiguration);
+  settings.Packing.Progress = [this](double f)
+  {
+    this->UpdateProgress(f);
+    return !this->GetAbortExecute();
+  };
+  return settings;
+}
+
+void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,
+  const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const
+{
+  const auto& nodes = packing.Nodes;
+  const vtkIdType n = static_cast<vtkIdType>(nodes.X.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts, polys;
+  vtkNew<vtkDoubleArray> size, aspect;
+  vtkNew<vtkIntArray> kind, cellKind, cellType;
+  size->SetName("Size");
+  aspect->SetName("AspectRatio");
+  kind->SetName("Kind");
+  cellKind->SetName("Kind");
+  cellType->SetName("CellType");
+  auto addPoint = [&](aqm::Vec2 x, vtkIdType i)
+  {
+    const aqm::Vec2 p = pb.ToWorld(x);
+    size->InsertNextValue(nodes.Frames[i].h2 * pb.Scale);
+    aspect->InsertNextValue(nodes.Frames[i].Aspect());
+    kind->InsertNextValue(nodes.Kind[i]);
+    return points->InsertNextPoint(p.x, p.y, pb.Z);
+  };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    addPoint(nodes.X[i], i);
+  }
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    verts->InsertNextCell(1, &i);
+    cellKind->InsertNextValue(nodes.Kind[i]);
+    cellType->InsertNextValue(1);
+  }
+  if (this->OutputRectangles)
+  {
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const aqm::Frame& f = nodes.Frames[i];
+      vtkIdType ids[4];
+      const double sx[4] = { -0.5, 0.5, 0.5, -0.5 }, sy[4] = { -0.5, -0.5, 0.5, 0.5 };
+      for (int k = 0; k < 4; ++k)
+      {
+        ids[k] = addPoint(nodes.X[i] + f.FromUnit({ sx[k], sy[k] }), i);
+      }
+      polys->InsertNextCell(4, ids);
+      cellKind->InsertNextValue(nodes.Kind[i]);
+      cellType->InsertNextValue(0);
+    }
+  }
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(size);
+  output->GetPointData()->AddArray(aspect);
+  output->GetPointData()->AddArray(kind);
+  output->GetCellData()->AddArray(cellKind);
+  output->GetCellData()->AddArray(cellType);
+  vtkNew<vtkStringArray> json;
+  json->SetName("PackingStatistics");
+  json->InsertNextValue(aqm::ToJson(stats));
+  output->GetFieldData()->AddArray(json);
+  vtkNew<vtkDoubleArray> predicted;
+  predicted->SetName("PredictedNodeCount");
+  predicted->InsertNextValue(stats.PredictedCount);
+  output->GetFieldData()->AddArray(predicted);
+}
+
+void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MetricMode: " << this->MetricMode << "\n";
+  os << indent << "TensorArray: " << Str(this->TensorArray) << "\n";
+  os << indent << "DirectionArray: " << Str(this->DirectionArray) << "\n";
+  os << indent << "SizeArray: " << Str(this->SizeArray) << "\n";
+  os << indent << "AspectRatioArray: " << Str(this->AspectRatioArray) << "\n";
+  os << indent << "UniformSize: " << this->UniformSize << "\n";
+  os << indent << "UniformAspectRatio: " << this->UniformAspectRatio << "\n";
+  os << indent << "UniformAngle: " << this->UniformAngle << "\n";
+  os << indent << "SizeScale: " << this->SizeScale << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MaximumBoundaryTurn: " << this->MaximumBoundaryTurn << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
+  os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";
+  os << indent << "InitialConfiguration: " << this->InitialConfiguration << "\n";
+  os << indent << "OutputRectangles: " << this->OutputRectangles << "\n";
+}

@@ -1,0 +1,220 @@
+/**
+ * @class   vtkAnisotropicMeshingBase
+ * @brief   Properties and helpers shared by vtkRectanglePacking and vtkAnisotropicQuadMesher: the
+ *          metric specification, the sizing and the packing parameters.
+ *
+ * Input: a vtkPolyData in a plane z = constant, either
+ *  - (a) polygonal cells (triangles, quads, polygons) covering the domain: the domain is their
+ * union and the metric is interpolated over them (a background mesh), or
+ *  - (b) closed polylines only (line/polyline cells): their even-odd nesting gives the domain with
+ * its holes; a metric given at their points (and at optional vertex cells inside) is spread over
+ * the domain by Laplacian smoothing on a background grid.
+ *
+ * The desired anisotropy is given in one of three ways (MetricMode):
+ *  - TENSOR: a point-data tensor array (9 components, or 6 in VTK's symmetric order XX YY ZZ XY YZ
+ *    XZ); only the in-plane 2x2 block M is read.
+ *  - DIRECTION_SIZE_ASPECT: the paper's specification: a direction array (the minor axis X2, along
+ *    which cells are short), a base size along it and an aspect ratio >= 1 (arrays or constants);
+ *    across the direction the size is base size times aspect ratio.
+ *  - UNIFORM: constant size, aspect ratio and angle of the long side.
+ *
+ * Metric convention (as MMG, BAMG and Gmsh): M = sum_i e_i e_i^T / h_i^2, with h_i the desired edge
+ * length of the *final* quads along the unit eigenvector e_i; a perfect final edge has metric
+ * length sqrt(e^T M e) = 1. The final mesh splits every element once, so cells are packed at twice
+ * that size, that is, with the packing metric M/4 (the paper's (2/d)^2).
+ *
+ * Errors (bad geometry, missing or malformed arrays, non-SPD tensors, a predicted node count above
+ * MaximumNumberOfNodes) are reported with vtkErrorMacro and give empty outputs.
+ */
+#ifndef vtkAnisotropicMeshingBase_h
+#define vtkAnisotropicMeshingBase_h
+
+#include "aqmFiltersModule.h" // for export macro
+#include "vtkAlgorithm.h"
+
+class vtkPolyData;
+
+namespace aqm
+{
+struct MetricOptions;
+struct RectanglePackerSettings;
+struct Problem;
+struct RectanglePacking;
+struct PackingStatistics;
+}
+
+class AQMFILTERS_EXPORT vtkAnisotropicMeshingBase : public vtkAlgorithm
+{
+public:
+  vtkTypeMacro(vtkAnisotropicMeshingBase, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MetricModes
+  {
+    UNIFORM = 0,
+    TENSOR = 1,
+    DIRECTION_SIZE_ASPECT = 2
+  };
+
+  ///@{
+  /**
+   * How the metric is given. Default UNIFORM.
+   */
+  vtkSetClampMacro(MetricMode, int, UNIFORM, DIRECTION_SIZE_ASPECT);
+  vtkGetMacro(MetricMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * Names of the point-data arrays. TensorArray is used in TENSOR mode; DirectionArray, SizeArray
+   * and AspectRatioArray in DIRECTION_SIZE_ASPECT mode. An empty SizeArray or AspectRatioArray name
+   * means the constant UniformSize / UniformAspectRatio is used instead.
+   */
+  vtkSetStringMacro(TensorArray);
+  vtkGetStringMacro(TensorArray);
+  vtkSetStringMacro(DirectionArray);
+  vtkGetStringMacro(DirectionArray);
+  vtkSetStringMacro(SizeArray);
+  vtkGetStringMacro(SizeArray);
+  vtkSetStringMacro(AspectRatioArray);
+  vtkGetStringMacro(AspectRatioArray);
+  ///@}
+
+  ///@{
+  /**
+   * Constant final edge length along the short side (base size). 0 (default) means automatic:
+   * 1/30 of the domain's bounding-box diagonal.
+   */
+  vtkSetClampMacro(UniformSize, double, 0.0, 1e300);
+  vtkGetMacro(UniformSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Constant aspect ratio (long side over short side), >= 1. Default 1.
+   */
+  vtkSetClampMacro(UniformAspectRatio, double, 1.0, 1e6);
+  vtkGetMacro(UniformAspectRatio, double);
+  ///@}
+
+  ///@{
+  /**
+   * Constant angle of the long side with the x axis, in degrees. Default 0.
+   */
+  vtkSetClampMacro(UniformAngle, double, -360.0, 360.0);
+  vtkGetMacro(UniformAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Multiplies every requested size (scales the metric by 1/SizeScale^2). Default 1.
+   */
+  vtkSetClampMacro(SizeScale, double, 1e-6, 1e6);
+  vtkGetMacro(SizeScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * Boundary vertices whose turning angle exceeds this (degrees) are corners and become nodes.
+   * Default 30.
+   */
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest turning of the boundary over one boundary cell, in degrees: where the boundary curves
+   * faster, it gets more (shorter) cells than the metric asks for, so that the chords stay close to
+   * the curve. 180 turns the rule off. Default 50.
+   */
+  vtkSetClampMacro(MaximumBoundaryTurn, double, 5.0, 180.0);
+  vtkGetMacro(MaximumBoundaryTurn, double);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the (deterministic) packing. Default 1.
+   */
+  vtkSetMacro(Seed, int);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum number of dynamic-simulation steps. Default 200.
+   */
+  vtkSetClampMacro(MaximumNumberOfIterations, int, 0, 100000);
+  vtkGetMacro(MaximumNumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Packing stops with an error, before allocating, when the predicted node count exceeds this.
+   * Default 5,000,000.
+   */
+  vtkSetClampMacro(MaximumNumberOfNodes, vtkIdType, 1, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfNodes, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Initial configuration: 0 lattice (frontal insertion along the metric axes, default), 1 quadtree
+   * (the paper's choice). See Filters/Core/aqmInteriorPacking.h.
+   */
+  vtkSetClampMacro(InitialConfiguration, int, 0, 1);
+  vtkGetMacro(InitialConfiguration, int);
+  ///@}
+
+  ///@{
+  /**
+   * Also output the rectangles (polygons). Default on; off gives only the node vertices.
+   */
+  vtkSetMacro(OutputRectangles, bool);
+  vtkGetMacro(OutputRectangles, bool);
+  vtkBooleanMacro(OutputRectangles, bool);
+  ///@}
+
+  /// The input domain (as vtkPolyDataAlgorithm::SetInputData).
+  void SetInputData(vtkDataObject* input) { this->SetInputDataObject(0, input); }
+
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+protected:
+  vtkAnisotropicMeshingBase();
+  ~vtkAnisotropicMeshingBase() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) = 0;
+
+  /// The core's view of the properties.
+  aqm::MetricOptions GetMetricOptions() const;
+  aqm::RectanglePackerSettings GetPackerSettings();
+  /// The packed cells as polydata: one rectangle and one vertex per node, with their arrays.
+  void WritePacking(vtkPolyData* output, const aqm::Problem& problem,
+    const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const;
+
+  int MetricMode = UNIFORM;
+  char* TensorArray = nullptr;
+  char* DirectionArray = nullptr;
+  char* SizeArray = nullptr;
+  char* AspectRatioArray = nullptr;
+  double UniformSize = 0.0;
+  double UniformAspectRatio = 1.0;
+  double UniformAngle = 0.0;
+  double SizeScale = 1.0;
+  double FeatureAngle = 30.0;
+  double MaximumBoundaryTurn = 50.0;
+  int Seed = 1;
+  int MaximumNumberOfIterations = 200;
+  vtkIdType MaximumNumberOfNodes = 5000000;
+  int InitialConfiguration = 0;
+  bool OutputRectangles = true;
+
+private:
+  vtkAnisotropicMeshingBase(const vtkAnisotropicMeshingBase&) = delete;
+  void operator=(const vtkAnisotropicMeshingBase&) = delete;
+};
+
+#endif

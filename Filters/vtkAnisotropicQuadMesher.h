@@ -1,0 +1,69 @@
+/**
+ * @class   vtkAnisotropicQuadMesher
+ * @brief   Anisotropic all-quad meshing of a planar domain by close packing of rectangular cells
+ *          (Shimada, Yamada and Itoh), steps 1 to 7.
+ *
+ * Input and metric: see vtkAnisotropicMeshingBase. The filter packs rectangular cells (as
+ * vtkRectanglePacking), connects their centres by a triangulation constrained by the boundary and
+ * Delaunay in the metric, merges triangle pairs into quads by a direction score, and splits every
+ * element into quads.
+ *
+ * Output port 0: a vtkUnstructuredGrid in the input plane, counter-clockwise cells: VTK_QUAD only
+ * in the ALL_QUAD mode (default), VTK_QUAD and VTK_TRIANGLE in QUAD_DOMINANT, VTK_TRIANGLE in
+ * TRIANGLES (the stages of the paper's Figures 10 and 11). Point data "Metric": the metric tensor
+ * (9 components, final size, the size scale applied). Field data "MeshValidity": the result of the
+ * validity check (which the filter enforces: an invalid mesh is an error, never an output).
+ * Output port 1: the packed cells, as the output of vtkRectanglePacking.
+ *
+ * @sa vtkRectanglePacking
+ */
+#ifndef vtkAnisotropicQuadMesher_h
+#define vtkAnisotropicQuadMesher_h
+
+#include "aqmFiltersModule.h" // for export macro
+#include "vtkAnisotropicMeshingBase.h"
+
+class vtkUnstructuredGrid;
+
+class AQMFILTERS_EXPORT vtkAnisotropicQuadMesher : public vtkAnisotropicMeshingBase
+{
+public:
+  static vtkAnisotropicQuadMesher* New();
+  vtkTypeMacro(vtkAnisotropicQuadMesher, vtkAnisotropicMeshingBase);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OutputModes
+  {
+    ALL_QUAD = 0,
+    QUAD_DOMINANT = 1,
+    TRIANGLES = 2
+  };
+
+  ///@{
+  /**
+   * Which stage to output on port 0. Default ALL_QUAD.
+   */
+  vtkSetClampMacro(OutputMode, int, ALL_QUAD, TRIANGLES);
+  vtkGetMacro(OutputMode, int);
+  ///@}
+
+  /// The mesh (port 0).
+  vtkUnstructuredGrid* GetOutput();
+  /// The packed cells (port 1).
+  vtkPolyData* GetPackedCells();
+
+protected:
+  vtkAnisotropicQuadMesher();
+  ~vtkAnisotropicQuadMesher() override;
+
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int OutputMode = ALL_QUAD;
+
+private:
+  vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;
+  void operator=(const vtkAnisotropicQuadMesher&) = delete;
+};
+
+#endif

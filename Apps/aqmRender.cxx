@@ -2,6 +2,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetMapper.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -27,14 +29,12 @@ void Unlit(vtkActor* a)
   a->GetProperty()->SetAmbient(1.0);
   a->GetProperty()->SetDiffuse(0.0);
 }
-}
 
-vtkSmartPointer<vtkRenderWindow> MakePackingView(
-  vtkPolyData* domain, vtkPolyData* packing, int width, int height)
+/// A white renderer with the domain in light grey.
+vtkSmartPointer<vtkRenderer> DomainRenderer(vtkPolyData* domain)
 {
-  vtkNew<vtkRenderer> renderer;
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
   renderer->SetBackground(1, 1, 1);
-
   vtkNew<vtkPolyDataMapper> domainMapper;
   domainMapper->SetInputData(domain);
   domainMapper->ScalarVisibilityOff();
@@ -44,7 +44,38 @@ vtkSmartPointer<vtkRenderWindow> MakePackingView(
   domainActor->GetProperty()->SetLineWidth(2.0);
   Unlit(domainActor);
   renderer->AddActor(domainActor);
+  return renderer;
+}
 
+/// A fixed parallel camera fitted to the domain's bounds, in an offscreen window.
+vtkSmartPointer<vtkRenderWindow> Frame(
+  vtkRenderer* renderer, vtkPolyData* domain, int width, int height)
+{
+  double b[6];
+  domain->GetBounds(b);
+  const double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]);
+  const double aspect = static_cast<double>(width) / height;
+  const double half = std::max(0.5 * (b[3] - b[2]), 0.5 * (b[1] - b[0]) / aspect);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(cx, cy, b[4]);
+  camera->SetPosition(cx, cy, b[4] + 10.0 * half);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(FrameMargin * half);
+  renderer->ResetCameraClippingRange();
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  return window;
+}
+}
+
+vtkSmartPointer<vtkRenderWindow> MakePackingView(
+  vtkPolyData* domain, vtkPolyData* packing, int width, int height)
+{
+  auto renderer = DomainRenderer(domain);
   vtkNew<vtkLookupTable> kinds;
   kinds->SetNumberOfTableValues(3);
   kinds->SetTableValue(0, 0.85, 0.1, 0.1);
@@ -65,26 +96,26 @@ vtkSmartPointer<vtkRenderWindow> MakePackingView(
   cells->GetProperty()->SetPointSize(4);
   Unlit(cells);
   renderer->AddActor(cells);
+  return Frame(renderer, domain, width, height);
+}
 
-  double b[6];
-  domain->GetBounds(b);
-  const double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]);
-  const double aspect = static_cast<double>(width) / height;
-  const double half = std::max(0.5 * (b[3] - b[2]), 0.5 * (b[1] - b[0]) / aspect);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->ParallelProjectionOn();
-  camera->SetFocalPoint(cx, cy, b[4]);
-  camera->SetPosition(cx, cy, b[4] + 10.0 * half);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelScale(FrameMargin * half);
-  renderer->ResetCameraClippingRange();
-
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
-  return window;
+vtkSmartPointer<vtkRenderWindow> MakeMeshView(
+  vtkPolyData* domain, vtkDataSet* mesh, int width, int height)
+{
+  auto renderer = DomainRenderer(domain);
+  vtkNew<vtkDataSetMapper> meshMapper;
+  meshMapper->SetInputData(mesh);
+  meshMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> meshActor;
+  meshActor->SetMapper(meshMapper);
+  meshActor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  meshActor->GetProperty()->EdgeVisibilityOn();
+  meshActor->GetProperty()->SetEdgeColor(0.1, 0.2, 0.6);
+  meshActor->GetProperty()->SetLineWidth(1.0);
+  meshActor->SetPosition(0, 0, 1e-3 * domain->GetLength());
+  Unlit(meshActor);
+  renderer->AddActor(meshActor);
+  return Frame(renderer, domain, width, height);
 }
 
 bool WritePNG(vtkRenderWindow* window, const std::string& path)

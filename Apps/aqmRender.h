@@ -9,6 +9,7 @@
 
 #include <string>
 
+class vtkDataSet;
 class vtkPolyData;
 class vtkRenderWindow;
 
@@ -18,6 +19,11 @@ namespace aqm
 /// domain's bounds (so images are reproducible).
 vtkSmartPointer<vtkRenderWindow> MakePackingView(
   vtkPolyData* domain, vtkPolyData* packing, int width = 500, int height = 500);
+
+/// The same framing for a mesh (quads and triangles): faces white, edges dark blue, over the
+/// domain in light grey, as the paper's Figures 10c-d and 11c-d.
+vtkSmartPointer<vtkRenderWindow> MakeMeshView(
+  vtkPolyData* domain, vtkDataSet* mesh, int width = 500, int height = 500);
 
 /// Renders the window to a PNG file; false (and no file) on failure.
 bool WritePNG(vtkRenderWindow* window, const std::string& path);

@@ -1,9 +1,10 @@
 // aqmesh: the command line of the anisotropic quad mesher.
 //
-//   aqmesh INPUT --packed OUT.vtp [metric options] [--stats] ...
+//   aqmesh INPUT [OUTPUT.vtu|.vtk] [--packed OUT.vtp] [metric options] [--stats] ...
 //
 // Exit codes: 0 success, 1 bad input or failed meshing (message on stderr), 2 bad command line.
 #include "aqmRender.h"
+#include "vtkAnisotropicQuadMesher.h"
 #include "vtkRectanglePacking.h"
 
 #include "vtkDataSet.h"
@@ -18,9 +19,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <chrono>
 #include <cstdio>
@@ -32,10 +35,12 @@
 
 namespace
 {
-const char* Usage = R"(usage: aqmesh INPUT --packed OUT.vtp [options]
+const char* Usage = R"(usage: aqmesh INPUT [OUTPUT.vtu|OUTPUT.vtk] [--packed OUT.vtp] [options]
 
-Packs anisotropic rectangular cells over a planar domain (steps 1-4 of Shimada, Yamada and Itoh's
-quad meshing method) and writes the packed cells and their centres (the nodes).
+Anisotropic quad meshing by close packing of rectangular cells (Shimada, Yamada and Itoh). With an
+OUTPUT, writes the mesh (steps 1-7: packing, anisotropic Delaunay triangulation, merging into quads,
+splitting to an all-quad mesh); with --packed, writes the packed cells and their centres (the nodes).
+At least one of the two is needed.
 
 INPUT is .vtp, .vtu or legacy .vtk: polygonal cells covering the domain (a background mesh carrying
 the metric), or closed polylines only (outer loops and holes by even-odd nesting).
@@ -49,20 +54,23 @@ Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^
   (no --tensors/--direction: a uniform metric from --size, --aspect, --angle)
 
 Options:
-  --packed FILE          output .vtp: one rectangle and one vertex per node (required)
+  --packed FILE          also write the packed cells (.vtp): one rectangle and one vertex per node
+  --mode all-quad|quad-dominant|triangles   the stage written to OUTPUT     (default all-quad)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
+  --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
   --seed N               seed of the packing                            (default 1)
   --max-iterations N     dynamic-simulation steps at most               (default 200)
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
   --initial lattice|quadtree  initial configuration                      (default lattice)
   --threads N            worker threads (same result for any N)         (default: all cores)
-  --png FILE             also render the packing (domain, cells, nodes) to a PNG, 800x800;
+  --png FILE             also render the result (the mesh, or else the packing) to a PNG, 800x800;
                          needs an X display (run under xvfb-run on a headless machine)
-  --stats                print the packing figures as JSON on stdout
+  --stats                print the figures as JSON on stdout: packing, and mesh quality and validity
   --help                 this text
 
-Exit codes: 0 success; 1 bad input or meshing error (message on stderr); 2 bad command line.
+Exit codes: 0 success; 1 bad input or meshing error (message on stderr, no output file left
+behind); 2 bad command line.
 )";
 
 /// Collects VTK's error messages so that they reach stderr once, without the VTK banner.
@@ -151,8 +159,9 @@ int main(int argc, char* argv[])
   vtkNew<ErrorCollector> errors;
   vtkOutputWindow::SetInstance(errors);
 
-  std::string input, packed, png, tensors, direction, size, aspect;
-  double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6;
+  std::string input, output, packed, png, tensors, direction, size, aspect;
+  int mode = -1; // -1: no mesh (packing only)
+  double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6, maxTurn = 50.0;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   bool stats = false;
   auto bad = [](const std::string& m)
@@ -263,6 +272,18 @@ int main(int argc, char* argv[])
     {
       stats = true;
     }
+    else if (a == "--mode")
+    {
+      std::string m;
+      if (!value(m) || (m != "all-quad" && m != "quad-dominant" && m != "triangles"))
+        return bad("--mode needs all-quad, quad-dominant or triangles");
+      mode = m == "all-quad" ? 0 : (m == "quad-dominant" ? 1 : 2);
+    }
+    else if (a == "--max-boundary-turn")
+    {
+      if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
+        return bad("--max-boundary-turn needs a number in [5, 180]");
+    }
     else if (!a.empty() && a[0] == '-')
     {
       return bad("unknown option " + a);
@@ -271,22 +292,38 @@ int main(int argc, char* argv[])
     {
       input = a;
     }
+    else if (output.empty())
+    {
+      output = a;
+    }
     else
     {
-      return bad("more than one input file: '" + input + "' and '" + a + "'");
+      return bad("more than two file names: '" + input + "', '" + output + "' and '" + a + "'");
     }
   }
   if (input.empty())
   {
     return bad("no input file");
   }
-  if (packed.empty())
+  if (packed.empty() && output.empty())
   {
-    return bad("no output: give --packed OUT.vtp");
+    return bad("no output: give OUTPUT.vtu (the mesh) or --packed OUT.vtp (the packed cells)");
   }
-  if (!EndsWith(packed, ".vtp"))
+  if (!packed.empty() && !EndsWith(packed, ".vtp"))
   {
     return bad("--packed writes VTK XML PolyData: the name must end in .vtp");
+  }
+  if (!output.empty() && !EndsWith(output, ".vtu") && !EndsWith(output, ".vtk"))
+  {
+    return bad("OUTPUT must end in .vtu (VTK XML) or .vtk (legacy)");
+  }
+  if (output.empty() && mode >= 0)
+  {
+    return bad("--mode needs an OUTPUT mesh file");
+  }
+  if (!output.empty() && mode < 0)
+  {
+    mode = 0;
   }
   if (!png.empty() && !std::getenv("DISPLAY"))
   {
@@ -309,18 +346,29 @@ int main(int argc, char* argv[])
     return 1;
   }
 
-  vtkNew<vtkRectanglePacking> packing;
-  packing->SetInputData(data);
+  vtkSmartPointer<vtkAnisotropicMeshingBase> filter;
+  vtkNew<vtkRectanglePacking> packingFilter;
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  if (mode >= 0)
+  {
+    mesher->SetOutputMode(mode);
+    filter = mesher.GetPointer();
+  }
+  else
+  {
+    filter = packingFilter.GetPointer();
+  }
+  filter->SetInputData(data);
   double number = 0.0;
   if (!tensors.empty())
   {
-    packing->SetMetricMode(vtkRectanglePacking::TENSOR);
-    packing->SetTensorArray(tensors.c_str());
+    filter->SetMetricMode(vtkAnisotropicMeshingBase::TENSOR);
+    filter->SetTensorArray(tensors.c_str());
   }
   else if (!direction.empty())
   {
-    packing->SetMetricMode(vtkRectanglePacking::DIRECTION_SIZE_ASPECT);
-    packing->SetDirectionArray(direction.c_str());
+    filter->SetMetricMode(vtkAnisotropicMeshingBase::DIRECTION_SIZE_ASPECT);
+    filter->SetDirectionArray(direction.c_str());
   }
   if (!size.empty())
   {
@@ -331,11 +379,11 @@ int main(int argc, char* argv[])
         std::cerr << "aqmesh: the size must be positive (got " << size << ")\n";
         return 1;
       }
-      packing->SetUniformSize(number);
+      filter->SetUniformSize(number);
     }
     else if (!direction.empty())
     {
-      packing->SetSizeArray(size.c_str());
+      filter->SetSizeArray(size.c_str());
     }
     else
     {
@@ -351,26 +399,28 @@ int main(int argc, char* argv[])
         std::cerr << "aqmesh: the aspect ratio must be at least 1 (got " << aspect << ")\n";
         return 1;
       }
-      packing->SetUniformAspectRatio(number);
+      filter->SetUniformAspectRatio(number);
     }
     else if (!direction.empty())
     {
-      packing->SetAspectRatioArray(aspect.c_str());
+      filter->SetAspectRatioArray(aspect.c_str());
     }
     else
     {
       return bad("--aspect NAME needs --direction; give a number for a uniform metric");
     }
   }
-  packing->SetUniformAngle(angle);
-  packing->SetSizeScale(sizeScale);
-  packing->SetFeatureAngle(featureAngle);
-  packing->SetSeed(seed);
-  packing->SetMaximumNumberOfIterations(maxIterations);
-  packing->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
-  packing->SetInitialConfiguration(initial);
-  packing->Update();
-  if (!errors->Text.empty() || packing->GetOutput()->GetNumberOfPoints() == 0)
+  filter->SetUniformAngle(angle);
+  filter->SetSizeScale(sizeScale);
+  filter->SetFeatureAngle(featureAngle);
+  filter->SetMaximumBoundaryTurn(maxTurn);
+  filter->SetSeed(seed);
+  filter->SetMaximumNumberOfIterations(maxIterations);
+  filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
+  filter->SetInitialConfiguration(initial);
+  filter->Update();
+  vtkPolyData* packedCells = mode >= 0 ? mesher->GetPackedCells() : packingFilter->GetOutput();
+  if (!errors->Text.empty() || packedCells->GetNumberOfPoints() == 0)
   {
     std::string msg = errors->Text;
     // Keep the message, drop VTK's "ERROR: In file, line N, vtkClass (0x...): " prefix.
@@ -383,43 +433,90 @@ int main(int argc, char* argv[])
     {
       msg.pop_back();
     }
-    std::cerr << "aqmesh: " << (msg.empty() ? "packing produced no node" : msg) << "\n";
+    std::cerr << "aqmesh: " << (msg.empty() ? "meshing produced nothing" : msg) << "\n";
     return 1;
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // Write to a temporary name and rename, so that a failure never leaves a half-written file.
-  const std::string tmp = packed + ".part";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(packing->GetOutput());
-  writer->SetFileName(tmp.c_str());
-  writer->SetDataModeToAppended();
-  if (!writer->Write() || std::rename(tmp.c_str(), packed.c_str()) != 0)
+  // Write to temporary names and rename, so that a failure never leaves a half-written file.
+  std::vector<std::string> written;
+  auto fail = [&](const std::string& what)
   {
-    std::remove(tmp.c_str());
-    std::cerr << "aqmesh: cannot write '" << packed << "'\n";
+    for (const auto& f : written)
+    {
+      std::remove(f.c_str());
+    }
+    std::cerr << "aqmesh: cannot write '" << what << "'\n";
     return 1;
+  };
+  if (!output.empty())
+  {
+    const std::string tmp = output + ".part";
+    bool ok = false;
+    if (EndsWith(output, ".vtu"))
+    {
+      vtkNew<vtkXMLUnstructuredGridWriter> w;
+      w->SetInputData(mesher->GetOutput());
+      w->SetFileName(tmp.c_str());
+      w->SetDataModeToAppended();
+      ok = w->Write() != 0;
+    }
+    else
+    {
+      vtkNew<vtkUnstructuredGridWriter> w;
+      w->SetInputData(mesher->GetOutput());
+      w->SetFileName(tmp.c_str());
+      w->SetFileTypeToBinary();
+      ok = w->Write() != 0;
+    }
+    if (!ok || std::rename(tmp.c_str(), output.c_str()) != 0)
+    {
+      std::remove(tmp.c_str());
+      return fail(output);
+    }
+    written.push_back(output);
+  }
+  if (!packed.empty())
+  {
+    const std::string tmp = packed + ".part";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(packedCells);
+    writer->SetFileName(tmp.c_str());
+    writer->SetDataModeToAppended();
+    if (!writer->Write() || std::rename(tmp.c_str(), packed.c_str()) != 0)
+    {
+      std::remove(tmp.c_str());
+      return fail(packed);
+    }
+    written.push_back(packed);
   }
   if (!png.empty())
   {
-    auto window = aqm::MakePackingView(data, packing->GetOutput(), 800, 800);
+    auto window = mode >= 0 ? aqm::MakeMeshView(data, mesher->GetOutput(), 800, 800)
+                            : aqm::MakePackingView(data, packedCells, 800, 800);
     if (!aqm::WritePNG(window, png))
     {
-      std::cerr << "aqmesh: cannot write '" << png << "'\n";
-      return 1;
+      return fail(png);
     }
   }
   if (stats)
   {
-    auto* json = vtkStringArray::SafeDownCast(
-      packing->GetOutput()->GetFieldData()->GetAbstractArray("PackingStatistics"));
-    std::string s = json ? json->GetValue(0) : "{}";
-    std::ostringstream extra;
-    extra << ", \"Seconds\": " << seconds
-          << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";
-    s.replace(s.size() - 1, 1, extra.str());
-    std::cout << s << "\n";
+    auto field = [](vtkDataObject* d, const char* name) -> std::string
+    {
+      auto* a = vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray(name));
+      return a ? a->GetValue(0) : "{}";
+    };
+    std::ostringstream o;
+    o << "{\"Packing\": " << field(packedCells, "PackingStatistics");
+    if (mode >= 0)
+    {
+      o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""
+        << field(mesher->GetOutput(), "MeshValidity") << "\"";
+    }
+    o << ", \"Seconds\": " << seconds
+      << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";
+    std::cout << o.str() << "\n";
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 set(classes
   vtkAnisotropicMeshingBase
   vtkAnisotropicQuadMesher
+  vtkQuadMeshQuality
   vtkRectanglePacking)
 set(private_sources
   Core/aqmMetric.cxx
@@ -17,6 +18,7 @@ set(private_sources
   Core/aqmMeshCheck.cxx
   Core/aqmQuadMesher.cxx
   Core/aqmQuadSmoothing.cxx
+  Core/aqmMeshQuality.cxx
   aqmVTKInput.cxx)
 set(headers
   Core/aqmMetric.h
@@ -33,6 +35,7 @@ set(headers
   Core/aqmMeshCheck.h
   Core/aqmQuadMesher.h
   Core/aqmQuadSmoothing.h
+  Core/aqmMeshQuality.h
   Core/aqmError.h
   aqmVTKInput.h)
 vtk_module_add_module(AQM::Filters

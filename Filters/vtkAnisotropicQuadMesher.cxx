@@ -2,9 +2,11 @@
 
 #include "Core/aqmError.h"
 #include "Core/aqmMeshCheck.h"
+#include "Core/aqmMeshQuality.h"
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmQuadMesher.h"
 #include "aqmVTKInput.h"
+#include "vtkQuadMeshQuality.h"
 
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
@@ -61,7 +63,8 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
     this->SetProgressText("Packing, triangulating and converting to quads");
     const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
-    const aqm::MeshValidity validity = aqm::CheckMesh(result.Mesh, *pb.Dom, this->FeatureAngle);
+    const aqm::MeshValidity validity =
+      aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->FeatureAngle);
     if (!validity.Valid())
     {
       throw aqm::InputError("the mesh failed the validity check: " + validity.Describe());
@@ -98,6 +101,12 @@ int vtkAnisotropicQuadMesher::RequestData(
       mesh->InsertNextCell(VTK_TRIANGLE, 3, ids);
     }
     mesh->GetPointData()->AddArray(metric);
+    std::vector<aqm::Metric> internalMetrics(m.Points.size());
+    for (size_t i = 0; i < m.Points.size(); ++i)
+    {
+      internalMetrics[i] = pb.Field->At(m.Points[i]);
+    }
+    aqm::AddQualityArrays(mesh, aqm::ComputeMeshQuality(m, internalMetrics));
     mesh->GetPointData()->SetActiveTensors("Metric");
     vtkNew<vtkStringArray> check;
     check->SetName("MeshValidity");

@@ -30,10 +30,10 @@ std::string MeshValidity::Describe() const
   return o.str();
 }
 
-MeshValidity CheckMesh(const MixedMesh& mesh, const Domain& domain, double featureAngle)
+MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle)
 {
   MeshValidity v;
-  v.DomainArea = domain.GetArea();
+  v.DomainArea = domain ? domain->GetArea() : 0.0;
   std::map<std::pair<int, int>, int> directed;
   auto element = [&](const int* ids, int n)
   {
@@ -80,8 +80,12 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain& domain, double featu
   }
   std::sort(boundaryNodes.begin(), boundaryNodes.end());
   boundaryNodes.erase(std::unique(boundaryNodes.begin(), boundaryNodes.end()), boundaryNodes.end());
-  const double tol = 1e-9 * Norm(domain.GetHi() - domain.GetLo());
-  const auto& loops = domain.GetLoops();
+  if (!domain)
+  {
+    return v;
+  }
+  const double tol = 1e-9 * Norm(domain->GetHi() - domain->GetLo());
+  const auto& loops = domain->GetLoops();
   for (int id : boundaryNodes)
   {
     double d = 1e300;
@@ -96,7 +100,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain& domain, double featu
   }
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    for (int c : domain.Corners(static_cast<int>(l), featureAngle))
+    for (int c : domain->Corners(static_cast<int>(l), featureAngle))
     {
       bool found = false;
       for (int id : boundaryNodes)

@@ -31,7 +31,9 @@ struct MeshValidity
   std::string Describe() const;
 };
 
-MeshValidity CheckMesh(const MixedMesh& mesh, const Domain& domain, double featureAngle);
+/// With no domain, the checks that need it (boundary on the input, corners, domain area) are
+/// skipped.
+MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle);
 }
 
 #endif

@@ -1,0 +1,49 @@
+// Quality of a 2D mesh against a metric given at its points, measured the same way for any mesher
+// (issue 3's definitions):
+//  - metric edge length sqrt(e^T M e), M at the edge midpoint, and the share of edges in the band
+//    [1/sqrt(2), sqrt(2)] that MMG and BAMG use;
+//  - scaled Jacobian of each quad (minimum over its corners of the sine of the corner angle,
+//  negative
+//    when not convex) after mapping it by M^(1/2) at its centroid, and the same in physical space;
+//  - alignment: for each edge, the angle to the nearer principal axis of M at its midpoint;
+//  - element count over the metric area (the integral of sqrt(det M) over the mesh);
+//  - share of interior vertices whose valence is not 4.
+// M between points is the log-Euclidean mean of the points' tensors (aqmMetricField.h).
+#ifndef aqmMeshQuality_h
+#define aqmMeshQuality_h
+
+#include "aqmMetric.h"
+#include "aqmQuadConversion.h"
+
+#include <string>
+#include <vector>
+
+namespace aqm
+{
+struct MeshQuality
+{
+  int Quads = 0, Triangles = 0, Edges = 0, InteriorVertices = 0;
+  double EdgeLengthMin = 0.0, EdgeLengthMedian = 0.0, EdgeLengthMax = 0.0;
+  double EdgesInBand = 0.0; ///< share of edges with metric length in [1/sqrt(2), sqrt(2)]
+  double MetricJacobianMin = 0.0, MetricJacobianMean = 0.0, MetricJacobianAbove05 = 0.0;
+  double PhysicalJacobianMin = 0.0, PhysicalJacobianMean = 0.0, PhysicalJacobianAbove05 = 0.0;
+  double AlignmentMedian = 0.0, AlignmentP90 = 0.0; ///< degrees
+  double MetricArea = 0.0;                          ///< integral of sqrt(det M) over the elements
+  double ElementsOverMetricArea = 0.0;
+  double IrregularVertices = 0.0; ///< share of interior vertices of valence other than 4
+
+  /// Per element (quads first, then triangles): metric and physical scaled Jacobian (triangles: the
+  /// corners' sines scaled so that an equilateral triangle has 1), worst metric edge-length ratio
+  /// max(l, 1/l), worst edge alignment.
+  std::vector<double> CellMetricJacobian, CellPhysicalJacobian, CellEdgeRatio, CellAlignment;
+  std::string ToJson() const;
+};
+
+/// `metrics`: one tensor per mesh point (final size).
+MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>& metrics);
+
+/// The log-Euclidean mean of tensors.
+Metric LogMean(const Metric* const* tensors, int n);
+}
+
+#endif

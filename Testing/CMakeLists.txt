@@ -23,10 +23,16 @@ aqm_add_cxx_test(TestPackingCases ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingBadInput)
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestTriangulation)
+aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestPackingImage
   ARGS "${AQM_DATA_DIR}" "${AQM_BASELINE_DIR}" "${AQM_TEST_OUTPUT_DIR}"
   LIBS aqmRender VTK::RenderingCore VTK::IOImage VTK::ImagingCore)
 set_tests_properties(TestPackingImage PROPERTIES LABELS "cxx;image")
+aqm_add_cxx_test(TestMeshImages
+  ARGS "${AQM_DATA_DIR}" "${AQM_BASELINE_DIR}" "${AQM_TEST_OUTPUT_DIR}"
+  LIBS aqmRender VTK::RenderingCore VTK::IOImage VTK::ImagingCore)
+set_tests_properties(TestMeshImages PROPERTIES LABELS "cxx;image")
 
 # Command line: usage, a real run with --stats, bad input and bad options.
 set(_aqmesh "$<TARGET_FILE:aqmesh>")
@@ -60,6 +66,17 @@ foreach (ext vtu vtk)
   set_tests_properties(CLI.Read.${ext} PROPERTIES FIXTURES_REQUIRED aqm_converted
     PASS_REGULAR_EXPRESSION "\"Corners\": 10, .*\"MissingCorners\": 0")
 endforeach ()
+
+# The mesh: written as .vtu with its quality and validity in --stats.
+add_test(NAME CLI.Mesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/fig10_disk.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_fig10.vtu"
+  --packed "${AQM_TEST_OUTPUT_DIR}/cli_fig10_packed.vtp" --direction X2 --size BaseSize --aspect AspectRatio --stats)
+set_tests_properties(CLI.Mesh PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"Mesh\": {\"Quads\": [1-9][0-9]+, \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners")
+add_test(NAME CLI.MeshLegacy COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_rect30.vtk"
+  --tensors Metric --mode quad-dominant --stats)
+set_tests_properties(CLI.MeshLegacy PROPERTIES PASS_REGULAR_EXPRESSION "\"Triangles\": [0-9]+")
+add_test(NAME CLI.BadMode COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --mode hexes)
+set_tests_properties(CLI.BadMode PROPERTIES WILL_FAIL ON)
 
 # No half-written output after an error: the script runs a failing command and checks no file exists.
 add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}

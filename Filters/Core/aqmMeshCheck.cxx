@@ -34,7 +34,14 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
 {
   MeshValidity v;
   v.DomainArea = domain ? domain->GetArea() : 0.0;
-  std::map<std::pair<int, int>, int> directed;
+  // Directed edges (a, b), sorted by their undirected key, to count uses in each direction.
+  struct Directed
+  {
+    int Lo, Hi;
+    bool Forward; // a < b
+  };
+  std::vector<Directed> directed;
+  directed.reserve(4 * mesh.Quads.size() + 3 * mesh.Triangles.size());
   auto element = [&](const int* ids, int n)
   {
     ++v.Elements;
@@ -46,7 +53,8 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
                  c = mesh.Points[ids[(j + 1) % n]];
       convex = convex && Orient2D(a, b, c) > 0;
       area += Cross(mesh.Points[ids[j]], mesh.Points[ids[(j + 1) % n]]);
-      ++directed[{ ids[j], ids[(j + 1) % n] }];
+      const int p = ids[j], q = ids[(j + 1) % n];
+      directed.push_back({ std::min(p, q), std::max(p, q), p < q });
     }
     v.NotConvex += !convex;
     v.Area += 0.5 * area;
@@ -59,24 +67,27 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   {
     element(t.data(), 3);
   }
+  std::sort(directed.begin(), directed.end(),
+    [](const Directed& x, const Directed& y) { return x.Lo != y.Lo ? x.Lo < y.Lo : x.Hi < y.Hi; });
   std::vector<int> boundaryNodes;
-  for (const auto& e : directed)
+  for (size_t i = 0; i < directed.size();)
   {
-    const auto reverse = directed.find({ e.first.second, e.first.first });
-    const int back = reverse == directed.end() ? 0 : reverse->second;
-    if (e.second > 1)
+    size_t j = i;
+    int forward = 0, backward = 0;
+    while (
+      j < directed.size() && directed[j].Lo == directed[i].Lo && directed[j].Hi == directed[i].Hi)
     {
-      ++v.MisorientedEdges;
+      (directed[j].Forward ? forward : backward) += 1;
+      ++j;
     }
-    if (e.second + back > 2)
+    v.MisorientedEdges += forward > 1 || backward > 1;
+    v.NonManifoldEdges += forward + backward > 2;
+    if (forward + backward == 1)
     {
-      ++v.NonManifoldEdges;
+      boundaryNodes.push_back(directed[i].Lo);
+      boundaryNodes.push_back(directed[i].Hi);
     }
-    if (back == 0)
-    {
-      boundaryNodes.push_back(e.first.first);
-      boundaryNodes.push_back(e.first.second);
-    }
+    i = j;
   }
   std::sort(boundaryNodes.begin(), boundaryNodes.end());
   boundaryNodes.erase(std::unique(boundaryNodes.begin(), boundaryNodes.end()), boundaryNodes.end());

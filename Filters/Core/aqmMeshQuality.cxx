@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "vtkSMPTools.h"
 #include <sstream>
 
 namespace aqm
@@ -66,87 +68,121 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
   q.CellPhysicalJacobian.assign(nc, 0.0);
   q.CellEdgeRatio.assign(nc, 0.0);
   q.CellAlignment.assign(nc, 0.0);
+  auto cellIds = [&](int c, int* ids)
+  {
+    if (c < q.Quads)
+    {
+      std::copy(mesh.Quads[c].begin(), mesh.Quads[c].end(), ids);
+      return 4;
+    }
+    std::copy(mesh.Triangles[c - q.Quads].begin(), mesh.Triangles[c - q.Quads].end(), ids);
+    return 3;
+  };
 
-  // Edges, once each, with their metric length and alignment.
-  std::map<std::pair<int, int>, std::pair<double, double>> edges; // -> (length, angle)
-  std::map<std::pair<int, int>, int> use;
-  auto edgeOf = [&](int a, int b)
+  // log M at the points, once.
+  const vtkIdType np = static_cast<vtkIdType>(mesh.Points.size());
+  std::vector<Metric> logs(np);
+  vtkSMPTools::For(0, np,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        logs[i] = Log(metrics[i]);
+      }
+    });
+
+  // Edges (with their multiplicity, for the valences), sorted; then measured once each.
+  std::vector<std::pair<int, int>> uses;
+  uses.reserve(4 * mesh.Quads.size() + 3 * mesh.Triangles.size());
+  for (int c = 0; c < nc; ++c)
+  {
+    int ids[4];
+    const int n = cellIds(c, ids);
+    for (int j = 0; j < n; ++j)
+    {
+      uses.emplace_back(std::min(ids[j], ids[(j + 1) % n]), std::max(ids[j], ids[(j + 1) % n]));
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  std::vector<std::pair<int, int>> edges = uses;
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  q.Edges = static_cast<int>(edges.size());
+  std::vector<double> lengths(edges.size()), angles(edges.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(edges.size()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType k = b; k < e; ++k)
+      {
+        const int a = edges[k].first, c = edges[k].second;
+        const Metric m = Exp((logs[a] + logs[c]) * 0.5);
+        const Vec2 d = mesh.Points[c] - mesh.Points[a];
+        lengths[k] = m.Length(d);
+        angles[k] = AngleToAxes(d, Decompose(m));
+      }
+    });
+  auto edgeIndex = [&](int a, int b)
   {
     const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    ++use[key];
-    auto it = edges.find(key);
-    if (it != edges.end())
-    {
-      return it->second;
-    }
-    const Metric* t[2] = { &metrics[a], &metrics[b] };
-    const Metric m = LogMean(t, 2);
-    const Vec2 d = mesh.Points[b] - mesh.Points[a];
-    const auto value = std::make_pair(m.Length(d), AngleToAxes(d, Decompose(m)));
-    edges.emplace(key, value);
-    return value;
+    return static_cast<size_t>(std::lower_bound(edges.begin(), edges.end(), key) - edges.begin());
   };
-  std::vector<double> metricJ, physicalJ;
-  auto element = [&](const int* ids, int n, int cell)
-  {
-    Vec2 x[4], u[4];
-    const Metric* t[4];
-    for (int j = 0; j < n; ++j)
-    {
-      x[j] = mesh.Points[ids[j]];
-      t[j] = &metrics[ids[j]];
-    }
-    const Metric m = LogMean(t, n);
-    const Frame f = Decompose(m);
-    Vec2 c{ 0.0, 0.0 };
-    for (int j = 0; j < n; ++j)
-    {
-      c = c + (1.0 / n) * x[j];
-    }
-    double area = 0.0;
-    for (int j = 0; j < n; ++j)
-    {
-      u[j] = f.ToUnit(x[j] - c);
-      area += Cross(x[j], x[(j + 1) % n]);
-    }
-    q.MetricArea += 0.5 * area * std::sqrt(m.Det());
-    // Triangles: the best sine is sin 60 degrees; scale so that an equilateral triangle gives 1.
-    const double scale = n == 3 ? 2.0 / std::sqrt(3.0) : 1.0;
-    q.CellMetricJacobian[cell] = std::min(1.0, scale * MinSine(u, n));
-    q.CellPhysicalJacobian[cell] = std::min(1.0, scale * MinSine(x, n));
-    double ratio = 1.0, align = 0.0;
-    for (int j = 0; j < n; ++j)
-    {
-      const auto e = edgeOf(ids[j], ids[(j + 1) % n]);
-      ratio = std::max(ratio, std::max(e.first, 1.0 / std::max(e.first, 1e-300)));
-      align = std::max(align, e.second);
-    }
-    q.CellEdgeRatio[cell] = ratio;
-    q.CellAlignment[cell] = align;
-    if (n == 4)
-    {
-      metricJ.push_back(q.CellMetricJacobian[cell]);
-      physicalJ.push_back(q.CellPhysicalJacobian[cell]);
-    }
-  };
-  for (int k = 0; k < q.Quads; ++k)
-  {
-    element(mesh.Quads[k].data(), 4, k);
-  }
-  for (int k = 0; k < q.Triangles; ++k)
-  {
-    element(mesh.Triangles[k].data(), 3, q.Quads + k);
-  }
 
-  std::vector<double> lengths, angles;
-  int inBand = 0;
-  for (const auto& e : edges)
+  // Elements.
+  std::vector<double> area(nc, 0.0);
+  vtkSMPTools::For(0, nc,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        int ids[4];
+        const int n = cellIds(static_cast<int>(c), ids);
+        Vec2 x[4], u[4];
+        Metric l{ 0.0, 0.0, 0.0 };
+        Vec2 centre{ 0.0, 0.0 };
+        for (int j = 0; j < n; ++j)
+        {
+          x[j] = mesh.Points[ids[j]];
+          l = l + logs[ids[j]] * (1.0 / n);
+          centre = centre + (1.0 / n) * x[j];
+        }
+        const Metric m = Exp(l);
+        const Frame f = Decompose(m);
+        double a = 0.0;
+        for (int j = 0; j < n; ++j)
+        {
+          u[j] = f.ToUnit(x[j] - centre);
+          a += Cross(x[j], x[(j + 1) % n]);
+        }
+        area[c] = 0.5 * a * std::sqrt(m.Det());
+        // Triangles: the best sine is sin 60 degrees; scale so that an equilateral triangle
+        // gives 1.
+        const double scale = n == 3 ? 2.0 / std::sqrt(3.0) : 1.0;
+        q.CellMetricJacobian[c] = std::min(1.0, scale * MinSine(u, n));
+        q.CellPhysicalJacobian[c] = std::min(1.0, scale * MinSine(x, n));
+        double ratio = 1.0, align = 0.0;
+        for (int j = 0; j < n; ++j)
+        {
+          const size_t k = edgeIndex(ids[j], ids[(j + 1) % n]);
+          ratio = std::max(ratio, std::max(lengths[k], 1.0 / std::max(lengths[k], 1e-300)));
+          align = std::max(align, angles[k]);
+        }
+        q.CellEdgeRatio[c] = ratio;
+        q.CellAlignment[c] = align;
+      }
+    });
+  for (double a : area)
   {
-    lengths.push_back(e.second.first);
-    angles.push_back(e.second.second);
-    inBand += e.second.first >= M_SQRT1_2 && e.second.first <= M_SQRT2;
+    q.MetricArea += a;
   }
-  q.Edges = static_cast<int>(edges.size());
+  const std::vector<double> metricJ(
+    q.CellMetricJacobian.begin(), q.CellMetricJacobian.begin() + q.Quads);
+  const std::vector<double> physicalJ(
+    q.CellPhysicalJacobian.begin(), q.CellPhysicalJacobian.begin() + q.Quads);
+
+  int inBand = 0;
+  for (double l : lengths)
+  {
+    inBand += l >= M_SQRT1_2 && l <= M_SQRT2;
+  }
   if (!lengths.empty())
   {
     q.EdgeLengthMin = *std::min_element(lengths.begin(), lengths.end());
@@ -178,20 +214,27 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
   q.ElementsOverMetricArea = q.MetricArea > 0.0 ? nc / q.MetricArea : 0.0;
 
   // Valence of interior vertices (those not on an edge used once).
-  std::vector<int> valence(mesh.Points.size(), 0);
-  std::vector<char> boundary(mesh.Points.size(), 0), used(mesh.Points.size(), 0);
-  for (const auto& e : use)
+  std::vector<int> valence(np, 0);
+  std::vector<char> boundary(np, 0), used(np, 0);
+  for (size_t i = 0; i < uses.size();)
   {
-    ++valence[e.first.first];
-    ++valence[e.first.second];
-    used[e.first.first] = used[e.first.second] = 1;
-    if (e.second == 1)
+    size_t j = i;
+    while (j < uses.size() && uses[j] == uses[i])
     {
-      boundary[e.first.first] = boundary[e.first.second] = 1;
+      ++j;
     }
+    const int a = uses[i].first, b = uses[i].second;
+    ++valence[a];
+    ++valence[b];
+    used[a] = used[b] = 1;
+    if (j - i == 1)
+    {
+      boundary[a] = boundary[b] = 1;
+    }
+    i = j;
   }
   int irregular = 0;
-  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  for (vtkIdType v = 0; v < np; ++v)
   {
     if (used[v] && !boundary[v])
     {

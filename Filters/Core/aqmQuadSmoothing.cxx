@@ -4,11 +4,18 @@
 #include <cmath>
 #include <map>
 
+#include "vtkSMPTools.h"
+
 namespace aqm
 {
-double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
+namespace
 {
-  const Frame f = Decompose(m);
+/// Sweeps stop once fewer than this share of the free nodes moved.
+constexpr double QuietShare = 0.01;
+
+/// The metric scaled Jacobian with the metric's frame given.
+double ScaledJacobian(const std::array<Vec2, 4>& quad, const Frame& f)
+{
   Vec2 u[4];
   for (int j = 0; j < 4; ++j)
   {
@@ -27,6 +34,12 @@ double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
     q = std::min(q, Cross(b, a) / (la * lb));
   }
   return q;
+}
+}
+
+double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
+{
+  return ScaledJacobian(quad, Decompose(m));
 }
 
 int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations)
@@ -66,6 +79,22 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     std::sort(n.begin(), n.end());
     n.erase(std::unique(n.begin(), n.end()), n.end());
   }
+  // The metric's frame at each quad's centroid, refreshed at every sweep (nodes move little).
+  std::vector<Frame> frames(mesh.Quads.size());
+  auto updateFrames = [&]()
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Quads.size()),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType q = b; q < e; ++q)
+        {
+          const auto& ids = mesh.Quads[q];
+          const Vec2 c = 0.25 *
+            (mesh.Points[ids[0]] + mesh.Points[ids[1]] + mesh.Points[ids[2]] + mesh.Points[ids[3]]);
+          frames[q] = Decompose(metric(c));
+        }
+      });
+  };
   auto worst = [&](int v)
   {
     double w = 1.0;
@@ -74,42 +103,95 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       const auto& ids = mesh.Quads[q];
       const std::array<Vec2, 4> x{ { mesh.Points[ids[0]], mesh.Points[ids[1]], mesh.Points[ids[2]],
         mesh.Points[ids[3]] } };
-      w = std::min(w, MetricScaledJacobian(x, metric(0.25 * (x[0] + x[1] + x[2] + x[3]))));
+      w = std::min(w, ScaledJacobian(x, frames[q]));
     }
     return w;
   };
-  int moves = 0;
-  for (int it = 0; it < iterations; ++it)
+  // Colour the free nodes so that two nodes of a colour share no quad: each colour then moves in
+  // parallel, and the result does not depend on the thread count (greedy colouring in node order).
+  std::vector<int> colour(np, -1);
+  int colours = 0;
   {
-    int moved = 0;
+    std::vector<int> stamp;
     for (size_t v = 0; v < np; ++v)
     {
       if (fixed[v] || neighbours[v].empty())
       {
         continue;
       }
-      Vec2 target{ 0.0, 0.0 };
-      for (int n : neighbours[v])
+      stamp.clear();
+      for (int q : quadsOf[v])
       {
-        target = target + mesh.Points[n];
-      }
-      target = (1.0 / neighbours[v].size()) * target;
-      const Vec2 old = mesh.Points[v];
-      const double before = worst(static_cast<int>(v));
-      // Try the full step, then shorter ones.
-      for (double step : { 1.0, 0.5, 0.25 })
-      {
-        mesh.Points[v] = old + step * (target - old);
-        if (worst(static_cast<int>(v)) > before + 1e-12)
+        for (int w : mesh.Quads[q])
         {
-          ++moved;
-          break;
+          if (colour[w] >= 0)
+          {
+            stamp.push_back(colour[w]);
+          }
         }
-        mesh.Points[v] = old;
+      }
+      int c = 0;
+      while (std::find(stamp.begin(), stamp.end(), c) != stamp.end())
+      {
+        ++c;
+      }
+      colour[v] = c;
+      colours = std::max(colours, c + 1);
+    }
+  }
+  std::vector<std::vector<int>> byColour(colours);
+  size_t free = 0;
+  for (size_t v = 0; v < np; ++v)
+  {
+    if (colour[v] >= 0)
+    {
+      byColour[colour[v]].push_back(static_cast<int>(v));
+      ++free;
+    }
+  }
+  int moves = 0;
+  for (int it = 0; it < iterations; ++it)
+  {
+    updateFrames();
+    int moved = 0;
+    for (const auto& nodes : byColour)
+    {
+      std::vector<char> accepted(nodes.size(), 0);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(nodes.size()),
+        [&](vtkIdType b, vtkIdType e)
+        {
+          for (vtkIdType k = b; k < e; ++k)
+          {
+            const int v = nodes[k];
+            Vec2 target{ 0.0, 0.0 };
+            for (int n : neighbours[v])
+            {
+              target = target + mesh.Points[n];
+            }
+            target = (1.0 / neighbours[v].size()) * target;
+            const Vec2 old = mesh.Points[v];
+            const double before = worst(v);
+            // Try the full step, then shorter ones.
+            for (double step : { 1.0, 0.5, 0.25 })
+            {
+              mesh.Points[v] = old + step * (target - old);
+              if (worst(v) > before + 1e-12)
+              {
+                accepted[k] = 1;
+                break;
+              }
+              mesh.Points[v] = old;
+            }
+          }
+        });
+      for (char a : accepted)
+      {
+        moved += a;
       }
     }
     moves += moved;
-    if (moved == 0)
+    // Stop when (almost) nothing moves any more.
+    if (moved <= static_cast<int>(QuietShare * free))
     {
       break;
     }

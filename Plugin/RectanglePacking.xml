@@ -283,6 +283,20 @@
         </Documentation>
       </IdTypeVectorProperty>
 
+      <DoubleVectorProperty name="MaximumBoundaryTurn"
+                            label="Maximum Boundary Turn"
+                            command="SetMaximumBoundaryTurn"
+                            number_of_elements="1"
+                            default_values="50"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="5" max="180"/>
+        <Documentation>
+          Largest turning of the boundary over one boundary cell, in degrees: where the boundary
+          curves faster, it gets more (shorter) cells than the metric asks for, so that the chords
+          stay close to the curve. 180 turns the rule off.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -310,6 +324,7 @@
       </PropertyGroup>
       <PropertyGroup label="Packing">
         <Property name="FeatureAngle"/>
+        <Property name="MaximumBoundaryTurn"/>
         <Property name="InitialConfiguration"/>
         <Property name="Seed"/>
         <Property name="MaximumNumberOfIterations"/>

@@ -88,11 +88,11 @@ if (AQM_USE_PARAVIEW AND TARGET AnisotropicQuadMesher)
   if (AQM_PVBATCH_EXECUTABLE)
     # --no-mpi: Debian's pvbatch is MPI-enabled; --dr: ignore the user's settings. No rendering, so
     # no X server is needed.
-    add_test(NAME TestPluginRectanglePacking
+    add_test(NAME TestPlugin
       COMMAND "${AQM_PVBATCH_EXECUTABLE}" --no-mpi --dr
-              "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPluginRectanglePacking.py"
+              "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPlugin.py"
               "$<TARGET_FILE:AnisotropicQuadMesher>" "${AQM_DATA_DIR}/fig10_disk.vtp")
-    set_tests_properties(TestPluginRectanglePacking PROPERTIES
+    set_tests_properties(TestPlugin PROPERTIES
       TIMEOUT 300 LABELS "python;plugin"
       FAIL_REGULAR_EXPRESSION "FAIL:;ERR\\|;Traceback")
   endif ()

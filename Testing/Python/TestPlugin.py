@@ -1,7 +1,7 @@
 """pvbatch test of the AnisotropicQuadMesher ParaView plugin: the "Rectangle Packing" filter.
 
 Usage:
-    pvbatch --no-mpi --dr TestPluginRectanglePacking.py <plugin .so> <fig10_disk.vtp>
+    pvbatch --no-mpi --dr TestPlugin.py <plugin .so> <fig10_disk.vtp>
 
 The case is a disk of radius 50 (in a plane z = constant) with point arrays X2 (unit minor axis,
 3 components), BaseSize, AspectRatio and Metric (9-component tensor). The filter runs three times
@@ -321,13 +321,42 @@ def main(argv):
           % uniform.MetricMode)
     check_case("Uniform (defaults)", uniform, data, "uniform")
 
+    # 4. The mesher: all-quad output, valid, with its quality summary; and the quality filter.
+    if check("AnisotropicQuadMesher" in globals() and "QuadMeshQuality" in globals(),
+             "the plugin defines AnisotropicQuadMesher and QuadMeshQuality"):
+        mesher = globals()["AnisotropicQuadMesher"](Input=reader)
+        mesher.MetricMode = "Direction/Size/Aspect"
+        mesher.DirectionArray = "X2"
+        mesher.SizeArray = "BaseSize"
+        mesher.AspectRatioArray = "AspectRatio"
+        mesher.UpdatePipeline()
+        mesh = servermanager.Fetch(mesher)
+        types = set(mesh.GetCellType(i) for i in range(mesh.GetNumberOfCells()))
+        check(mesh.GetNumberOfCells() > 200 and types == {9},
+              "mesher: %d cells, all VTK_QUAD (types %s)" % (mesh.GetNumberOfCells(), sorted(types)))
+        validity = mesh.GetFieldData().GetAbstractArray("MeshValidity")
+        check(validity is not None and " 0 not strictly convex" in validity.GetValue(0),
+              "mesher: validity summary present and clean")
+        packed = servermanager.Fetch(mesher, idx=1)
+        check(packed.GetNumberOfVerts() > 50, "mesher: packed cells on port 1 (%d nodes)"
+              % packed.GetNumberOfVerts())
+        quality = globals()["QuadMeshQuality"](Input=mesher)
+        quality.TensorArray = "Metric"
+        quality.UpdatePipeline()
+        measured = servermanager.Fetch(quality)
+        summary = measured.GetFieldData().GetAbstractArray("MeshQuality")
+        check(summary is not None and '"EdgesInBand"' in summary.GetValue(0),
+              "quality filter: summary %s" % (summary.GetValue(0)[:80] if summary else None))
+        check(measured.GetCellData().GetArray("MetricScaledJacobian") is not None,
+              "quality filter: per-cell scaled Jacobian")
+
     print()
     if FAILURES:
-        print("TestPluginRectanglePacking: %d check(s) FAILED:" % len(FAILURES))
+        print("TestPlugin: %d check(s) FAILED:" % len(FAILURES))
         for f in FAILURES:
             print("  - " + f)
         return 1
-    print("TestPluginRectanglePacking: all checks passed")
+    print("TestPlugin: all checks passed")
     return 0
 
 

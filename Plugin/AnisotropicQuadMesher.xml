@@ -1,0 +1,92 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- Python name: AnisotropicQuadMesher. It inherits every property of RectanglePacking (the
+         metric, sizing and packing groups) and adds the output mode. -->
+    <SourceProxy name="AnisotropicQuadMesher"
+                 class="vtkAnisotropicQuadMesher"
+                 label="Anisotropic Quad Mesher"
+                 base_proxygroup="filters"
+                 base_proxyname="RectanglePacking">
+      <Documentation
+        short_help="Anisotropic all-quad mesh of a planar domain whose elements follow a metric."
+        long_help="Meshes a planar domain with quads whose size, stretching and direction follow a metric tensor field, by close packing of rectangular cells (Shimada, Yamada and Itoh).">
+        Packs rectangular cells sized and oriented by the metric (as Rectangle Packing), connects
+        their centres by a triangulation constrained by the boundary and Delaunay in the metric,
+        merges triangle pairs into quads by a direction score and splits every element into quads,
+        then smooths without ever lowering the worst metric quality. Output port 0: the mesh
+        (counter-clockwise VTK_QUAD cells in the default mode), with the metric tensor as point
+        data "Metric", per-cell quality arrays ("MetricScaledJacobian", "PhysicalScaledJacobian",
+        "EdgeLengthRatio", "Alignment") and field data "MeshQuality" and "MeshValidity". Output
+        port 1: the packed cells. The mesh always passes the validity check: an invalid result is
+        an error, never an output.
+      </Documentation>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Packed Cells" index="1"/>
+
+      <IntVectorProperty name="OutputMode"
+                         label="Output Mode"
+                         command="SetOutputMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="All Quad"/>
+          <Entry value="1" text="Quad Dominant"/>
+          <Entry value="2" text="Triangles"/>
+        </EnumerationDomain>
+        <Documentation>
+          The stage written to the mesh port: the all-quad mesh (default), the quad-dominant mesh
+          of merged triangle pairs, or the anisotropic triangulation (the paper's Figures 10 and 11,
+          c and d).
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Output">
+        <Property name="OutputMode"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Anisotropic Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="QuadMeshQuality"
+                 class="vtkQuadMeshQuality"
+                 label="Quad Mesh Quality">
+      <Documentation
+        short_help="Quality of a 2D mesh against a metric tensor array."
+        long_help="Measures any quad or triangle mesh against a metric tensor point array, the same way whoever made it.">
+        Adds per-cell arrays (metric and physical scaled Jacobians, worst metric edge-length ratio,
+        worst alignment) and a field-data summary "MeshQuality": the share of edges whose metric
+        length is in [1/sqrt(2), sqrt(2)], the scaled Jacobians, the alignment median and 90th
+        percentile, the element count over the metric area and the share of irregular interior
+        vertices; and "MeshValidity".
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_tensor" attribute_type="point" number_of_components="6,9"/>
+      </InputProperty>
+      <StringVectorProperty name="TensorArray"
+                            label="Tensor Array"
+                            command="SetTensorArray"
+                            number_of_elements="1"
+                            default_values="Metric">
+        <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_tensor">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The point tensor array (9 or 6 components), in the project's convention: M = sum_i e_i
+          e_i^T / h_i^2 with h_i the wanted edge lengths.
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Anisotropic Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,4 +1,8 @@
-# Benchmarks: programs that print figures (not tests). Run: build/bin/BenchmarkPacking Data
+# Benchmarks: programs that print figures (not tests).
+# Run: build/bin/BenchmarkPacking Data; build/bin/BenchmarkMesher Data
 add_executable(BenchmarkPacking BenchmarkPacking.cxx)
 target_link_libraries(BenchmarkPacking PRIVATE AQM::Filters VTK::IOXML VTK::CommonCore)
 target_include_directories(BenchmarkPacking PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+add_executable(BenchmarkMesher BenchmarkMesher.cxx)
+target_link_libraries(BenchmarkMesher PRIVATE AQM::Filters VTK::IOXML VTK::CommonCore)
+target_include_directories(BenchmarkMesher PRIVATE "${PROJECT_SOURCE_DIR}/Filters")

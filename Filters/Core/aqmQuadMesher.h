@@ -24,7 +24,7 @@ struct QuadMesherSettings
 {
   RectanglePackerSettings Packing;
   OutputMode Mode = OutputMode::AllQuad;
-  int SmoothingIterations = 10; ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
+  int SmoothingIterations = 4; ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
 };
 
 struct QuadMesh

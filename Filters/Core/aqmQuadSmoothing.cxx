@@ -47,7 +47,8 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
   const size_t np = mesh.Points.size();
   std::vector<std::vector<int>> quadsOf(np);
   std::vector<std::vector<int>> neighbours(np);
-  std::map<std::pair<int, int>, int> edgeUse;
+  std::vector<std::pair<int, int>> edgeUse;
+  edgeUse.reserve(4 * mesh.Quads.size());
   for (size_t q = 0; q < mesh.Quads.size(); ++q)
   {
     for (int j = 0; j < 4; ++j)
@@ -56,16 +57,24 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       quadsOf[a].push_back(static_cast<int>(q));
       neighbours[a].push_back(b);
       neighbours[b].push_back(a);
-      ++edgeUse[{ std::min(a, b), std::max(a, b) }];
+      edgeUse.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
   std::vector<char> fixed(np, 0);
-  for (const auto& e : edgeUse)
+  // Nodes on an edge used once are on the boundary.
+  std::sort(edgeUse.begin(), edgeUse.end());
+  for (size_t i = 0; i < edgeUse.size();)
   {
-    if (e.second == 1)
+    size_t j = i;
+    while (j < edgeUse.size() && edgeUse[j] == edgeUse[i])
     {
-      fixed[e.first.first] = fixed[e.first.second] = 1;
+      ++j;
     }
+    if (j - i == 1)
+    {
+      fixed[edgeUse[i].first] = fixed[edgeUse[i].second] = 1;
+    }
+    i = j;
   }
   for (const auto& t : mesh.Triangles)
   {
@@ -149,11 +158,14 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       ++free;
     }
   }
+  // Only nodes near a move of the previous sweep can gain anything in the next one.
+  std::vector<char> active(np, 1), next(np, 0);
   int moves = 0;
   for (int it = 0; it < iterations; ++it)
   {
     updateFrames();
     int moved = 0;
+    std::fill(next.begin(), next.end(), 0);
     for (const auto& nodes : byColour)
     {
       std::vector<char> accepted(nodes.size(), 0);
@@ -163,6 +175,10 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
           for (vtkIdType k = b; k < e; ++k)
           {
             const int v = nodes[k];
+            if (!active[v])
+            {
+              continue;
+            }
             Vec2 target{ 0.0, 0.0 };
             for (int n : neighbours[v])
             {
@@ -172,7 +188,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             const Vec2 old = mesh.Points[v];
             const double before = worst(v);
             // Try the full step, then shorter ones.
-            for (double step : { 1.0, 0.5, 0.25 })
+            for (double step : { 1.0, 0.5 })
             {
               mesh.Points[v] = old + step * (target - old);
               if (worst(v) > before + 1e-12)
@@ -184,11 +200,20 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             }
           }
         });
-      for (char a : accepted)
+      for (size_t k = 0; k < nodes.size(); ++k)
       {
-        moved += a;
+        if (accepted[k])
+        {
+          ++moved;
+          next[nodes[k]] = 1;
+          for (int n : neighbours[nodes[k]])
+          {
+            next[n] = 1;
+          }
+        }
       }
     }
+    active.swap(next);
     moves += moved;
     // Stop when (almost) nothing moves any more.
     if (moved <= static_cast<int>(QuietShare * free))

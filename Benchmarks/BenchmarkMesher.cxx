@@ -1,0 +1,183 @@
+// Speed, memory and quality of the whole mesher (issue 3). Not a test: it prints figures.
+//
+//   BenchmarkMesher DATA_DIR [--quads 10000,100000,1000000]
+//
+// Part 1, scaling: the unit square with a uniform metric (aspect ratio 3, long side at 20 degrees),
+// sized for the given numbers of final quads; time per stage (packing, triangulation with metric
+// flips, merging, splitting, smoothing, validity check, quality) and peak memory, each size in its
+// own process.
+// Part 2, quality on the bundled cases, with the post-conversion smoothing on and off.
+#include "Core/aqmMeshCheck.h"
+#include "Core/aqmMeshQuality.h"
+#include "Core/aqmQuadMesher.h"
+#include "aqmVTKInput.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace aqm;
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string InChild(const std::function<std::string()>& f)
+{
+  int fd[2];
+  if (pipe(fd) != 0)
+  {
+    return "pipe failed";
+  }
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(fd[0]);
+    const std::string s = f();
+    if (write(fd[1], s.data(), s.size()) < 0)
+    {
+      _exit(1);
+    }
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string out;
+  char buf[4096];
+  ssize_t n;
+  while ((n = read(fd[0], buf, sizeof(buf))) > 0)
+  {
+    out.append(buf, static_cast<size_t>(n));
+  }
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return out;
+}
+
+std::string ScalingRun(int quads)
+{
+  const Domain domain({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });
+  // About one final quad per unit of metric area: h^2 * aspect = area / quads.
+  const double h = std::sqrt(1.0 / (3.0 * quads));
+  const double a = 20.0 * M_PI / 180.0;
+  UniformMetricField field(FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, h, 3.0));
+  QuadMesherSettings settings;
+  const auto t0 = Clock::now();
+  QuadMesh result = MeshQuads(domain, field, settings);
+  const double mesh = Since(t0);
+  auto t1 = Clock::now();
+  const MeshValidity v = CheckMesh(result.Mesh, &domain, 30.0);
+  const double check = Since(t1);
+  t1 = Clock::now();
+  std::vector<Metric> metrics(result.Mesh.Points.size(), field.At({ 0, 0 }));
+  const MeshQuality q = ComputeMeshQuality(result.Mesh, metrics);
+  const double quality = Since(t1);
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  char row[512];
+  std::snprintf(row, sizeof(row),
+    "| %8d | %7zu | %6.2f | %6.2f | %6.2f | %6.2f | %6.2f | %6.2f | %6.2f | %6.2f | %9.0f | %6.0f "
+    "| %s | %.3f | %.2f |",
+    q.Quads, result.Packing.Nodes.X.size(), result.PackSeconds, result.TriangulateSeconds,
+    result.MergeSeconds, result.SplitSeconds, result.SmoothSeconds, check, quality,
+    mesh + check + quality, q.Quads / (mesh + check + quality), u.ru_maxrss / 1024.0,
+    v.Valid() ? "valid" : "INVALID", q.EdgesInBand, q.AlignmentMedian);
+  return row;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: BenchmarkMesher DATA_DIR [--quads N1,N2,...]\n");
+    return 2;
+  }
+  std::vector<int> sizes{ 10000, 100000, 1000000 };
+  if (argc >= 4 && std::string(argv[2]) == "--quads")
+  {
+    sizes.clear();
+    std::stringstream ss(argv[3]);
+    std::string item;
+    while (std::getline(ss, item, ','))
+    {
+      sizes.push_back(std::atoi(item.c_str()));
+    }
+  }
+  vtkSMPTools::SetBackend("STDThread");
+  std::printf(
+    "## Scaling (unit square, uniform metric, aspect ratio 3 at 20 degrees), %d threads\n\n",
+    vtkSMPTools::GetEstimatedNumberOfThreads());
+  std::printf(
+    "Seconds per stage; total = mesh (pack + triangulate + merge + split + smooth) + check +"
+    " quality. Peak: the child process's maximum resident set, MB.\n\n");
+  std::printf(
+    "| quads | nodes | pack | triangulate | merge | split | smooth | check | quality | total |"
+    " quads/s | peak MB | validity | in band | alignment |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int n : sizes)
+  {
+    std::printf("%s\n", InChild([&] { return ScalingRun(n); }).c_str());
+    std::fflush(stdout);
+  }
+  std::printf("\n## Quality on the bundled cases, smoothing on / off\n\n");
+  std::printf(
+    "| case | smoothing | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
+    " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
+  const struct
+  {
+    const char* File;
+    int Mode;
+  } cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 }, { "rect30.vtp", 1 },
+    { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
+  for (const auto& c : cases)
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    const std::string path = std::string(argv[1]) + "/" + c.File;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    MetricOptions mo;
+    mo.Mode = c.Mode;
+    mo.TensorArray = "Metric";
+    mo.DirectionArray = "X2";
+    mo.SizeArray = "BaseSize";
+    mo.AspectRatioArray = "AspectRatio";
+    const Problem pb = ReadProblem(reader->GetOutput(), mo);
+    for (int smoothing : { QuadMesherSettings().SmoothingIterations, 0 })
+    {
+      QuadMesherSettings settings;
+      settings.SmoothingIterations = smoothing;
+      const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
+      std::vector<Metric> metrics;
+      for (const Vec2& p : result.Mesh.Points)
+      {
+        metrics.push_back(pb.Field->At(p));
+      }
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, metrics);
+      const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
+      std::printf("| %s | %s | %d | %.3f | %.1f/%.1f | %.2f/%.3f/%.3f | %.3f | %.3f |%s\n", c.File,
+        smoothing ? "on" : "off", q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
+        q.MetricJacobianMin, q.MetricJacobianMean, q.MetricJacobianAbove05,
+        q.ElementsOverMetricArea, q.IrregularVertices, v.Valid() ? "" : " INVALID");
+    }
+  }
+  return 0;
+}

@@ -27,8 +27,34 @@ double DirectionScore(const std::array<Vec2, 4>& quad, const std::function<Metri
   return 0.25 * sum;
 }
 
+double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric)
+{
+  const Vec2 c = 0.25 * (quad[0] + quad[1] + quad[2] + quad[3]);
+  const Frame f = Decompose(metric(c));
+  Vec2 u[4];
+  for (int j = 0; j < 4; ++j)
+  {
+    u[j] = f.ToUnit(quad[j] - c);
+  }
+  double sine = 1.0, deviation = 0.0;
+  for (int j = 0; j < 4; ++j)
+  {
+    const Vec2 a = u[(j + 3) % 4] - u[j], b = u[(j + 1) % 4] - u[j];
+    const double la = Norm(a), lb = Norm(b);
+    if (la == 0.0 || lb == 0.0)
+    {
+      return -1.0;
+    }
+    sine = std::min(sine, Cross(b, a) / (la * lb));
+    const double angle = std::atan2(std::fabs(b.y), std::fabs(b.x)) * 180.0 / M_PI;
+    deviation += 0.25 * std::min(angle, 90.0 - angle);
+  }
+  return sine * (1.0 - deviation / 45.0);
+}
+
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
-  const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric)
+  const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
+  MergeScore scoreKind)
 {
   // Candidates: (score, triangle, edge), the best first; ties broken by the indices
   // (deterministic).
@@ -79,8 +105,9 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
       std::array<int, 4> q;
       if (quadOf(static_cast<int>(t), k, q))
       {
+        const std::array<Vec2, 4> x{ { points[q[0]], points[q[1]], points[q[2]], points[q[3]] } };
         const double score =
-          DirectionScore({ { points[q[0]], points[q[1]], points[q[2]], points[q[3]] } }, metric);
+          scoreKind == MergeScore::Paper ? DirectionScore(x, metric) : MetricScore(x, metric);
         queue.emplace(score, static_cast<int>(t), k);
       }
     }

@@ -27,11 +27,26 @@ struct MixedMesh
 /// aspect ratio there), and sqrt(1 - (u.v)^2) where it is across. Larger is better.
 double DirectionScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric);
 
+/// Beyond the paper: the score measured in metric space, the quad mapped by the metric at its
+/// centroid: its scaled Jacobian there (squareness; the minimum sine of its corners) times
+/// (1 - mean angle of its sides to the nearer principal axis / 45 degrees). A lattice cell
+/// scores 1. The paper's Omega rewards, at high aspect ratio, parallelograms whose "short" sides
+/// are diagonals of the lattice (they are nearly parallel to the long direction and get its
+/// weight); this one does not.
+double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric);
+
+enum class MergeScore
+{
+  Metric = 0, ///< MetricScore (default)
+  Paper = 1   ///< DirectionScore, the paper's Omega
+};
+
 /// Step 6: every interior, unconstrained edge whose two triangles form a strictly convex quad goes
 /// in a priority queue by score; edges are deleted from the top, each deletion making one quad,
 /// while both triangles are still free.
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
-  const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric);
+  const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
+  MergeScore score = MergeScore::Metric);
 
 /// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
 /// every element's centre (the mean of its edge midpoints). `boundaryMidpoints` gives, for a

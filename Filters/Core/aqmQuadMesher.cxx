@@ -92,7 +92,7 @@ QuadMesh MeshQuads(
 
   // Step 6.
   t0 = Clock::now();
-  out.Mesh = MergeTriangles(out.Packing.Nodes.X, triangles, metric);
+  out.Mesh = MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score);
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

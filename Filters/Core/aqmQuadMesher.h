@@ -24,7 +24,8 @@ struct QuadMesherSettings
 {
   RectanglePackerSettings Packing;
   OutputMode Mode = OutputMode::AllQuad;
-  int SmoothingIterations = 4; ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
+  MergeScore Score = MergeScore::Metric; ///< step 6's ranking
+  int SmoothingIterations = 4;           ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
 };
 
 struct QuadMesh

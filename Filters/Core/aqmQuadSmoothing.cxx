@@ -42,7 +42,8 @@ double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
   return ScaledJacobian(quad, Decompose(m));
 }
 
-int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations)
+int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations,
+  const Domain* domain, double featureAngle)
 {
   const size_t np = mesh.Points.size();
   std::vector<std::vector<int>> quadsOf(np);
@@ -60,7 +61,8 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       edgeUse.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
-  std::vector<char> fixed(np, 0);
+  std::vector<char> fixed(np, 0), sliding(np, 0);
+  std::vector<std::vector<int>> boundaryNeighbours(np);
   // Nodes on an edge used once are on the boundary.
   std::sort(edgeUse.begin(), edgeUse.end());
   for (size_t i = 0; i < edgeUse.size();)
@@ -72,10 +74,106 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
     if (j - i == 1)
     {
-      fixed[edgeUse[i].first] = fixed[edgeUse[i].second] = 1;
+      const int a = edgeUse[i].first, b = edgeUse[i].second;
+      fixed[a] = fixed[b] = 1;
+      boundaryNeighbours[a].push_back(b);
+      boundaryNeighbours[b].push_back(a);
     }
     i = j;
   }
+  // Boundary nodes: their place on the input loops (loop, arc length); all but the corners slide.
+  std::vector<int> loopOf(np, -1);
+  std::vector<double> arcOf(np, 0.0);
+  std::vector<std::vector<double>> loopArc;
+  if (domain)
+  {
+    const auto& loops = domain->GetLoops();
+    for (const Loop& l : loops)
+    {
+      std::vector<double> s(l.size() + 1, 0.0);
+      for (size_t k = 0; k < l.size(); ++k)
+      {
+        s[k + 1] = s[k] + Norm(l[(k + 1) % l.size()] - l[k]);
+      }
+      loopArc.push_back(s);
+    }
+    std::vector<std::vector<char>> corner(loops.size());
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      corner[l].assign(loops[l].size(), 0);
+      for (int c : domain->Corners(static_cast<int>(l), featureAngle))
+      {
+        corner[l][c] = 1;
+      }
+    }
+    const double tol = 1e-9 * Norm(domain->GetHi() - domain->GetLo());
+    for (size_t v = 0; v < np; ++v)
+    {
+      if (boundaryNeighbours[v].size() != 2)
+      {
+        continue;
+      }
+      double best = 1e300;
+      bool atCorner = false;
+      for (size_t l = 0; l < loops.size(); ++l)
+      {
+        const Loop& loop = loops[l];
+        for (size_t k = 0; k < loop.size(); ++k)
+        {
+          const Vec2 a = loop[k], b = loop[(k + 1) % loop.size()], d = b - a;
+          const double t = std::min(1.0, std::max(0.0, Dot(mesh.Points[v] - a, d) / Dot(d, d)));
+          const double dist = Norm(mesh.Points[v] - (a + t * d));
+          if (dist < best)
+          {
+            best = dist;
+            loopOf[v] = static_cast<int>(l);
+            arcOf[v] = loopArc[l][k] + t * (loopArc[l][k + 1] - loopArc[l][k]);
+            atCorner = (t == 0.0 && corner[l][k]) ||
+              (t == 1.0 && corner[l][(k + 1) % loop.size()]) ||
+              (Norm(mesh.Points[v] - a) <= tol && corner[l][k]) ||
+              (Norm(mesh.Points[v] - b) <= tol && corner[l][(k + 1) % loop.size()]);
+          }
+        }
+      }
+      if (best <= tol && !atCorner)
+      {
+        fixed[v] = 0;
+        sliding[v] = 1;
+      }
+    }
+  }
+  // The point at arc length s of loop l.
+  auto onLoop = [&](int l, double s)
+  {
+    const Loop& loop = domain->GetLoops()[l];
+    const auto& arc = loopArc[l];
+    const double length = arc.back();
+    s = std::fmod(s, length);
+    if (s < 0.0)
+    {
+      s += length;
+    }
+    size_t k = static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+    k = std::min(std::max<size_t>(k, 1), loop.size()) - 1;
+    const double span = arc[k + 1] - arc[k];
+    const double f = span > 0.0 ? (s - arc[k]) / span : 0.0;
+    return loop[k] + f * (loop[(k + 1) % loop.size()] - loop[k]);
+  };
+  // Half way along the loop between the two boundary neighbours, on the side of v.
+  auto slideTarget = [&](int v, double& s)
+  {
+    const int l = loopOf[v];
+    const double length = loopArc[l].back();
+    auto forward = [&](double from, double to)
+    { return std::fmod(to - from + 2.0 * length, length); };
+    const int a = boundaryNeighbours[v][0], b = boundaryNeighbours[v][1];
+    const double sa = arcOf[a], sb = arcOf[b], sv = arcOf[v];
+    // The arc from a forward to b contains v, or the one from b forward to a does.
+    const bool ab = forward(sa, sv) <= forward(sa, sb);
+    const double from = ab ? sa : sb, span = ab ? forward(sa, sb) : forward(sb, sa);
+    s = std::fmod(from + 0.5 * span, length);
+    return onLoop(l, s);
+  };
   for (const auto& t : mesh.Triangles)
   {
     for (int v : t)
@@ -179,15 +277,39 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             {
               continue;
             }
+            const Vec2 old = mesh.Points[v];
+            const double before = worst(v);
+            if (sliding[v])
+            {
+              // Along the boundary: the point half way between the boundary neighbours, or the
+              // point half way to it along the boundary.
+              double s = 0.0;
+              const Vec2 full = slideTarget(v, s);
+              const int l = loopOf[v];
+              const double length = loopArc[l].back();
+              double ds = s - arcOf[v];
+              ds -= length * std::round(ds / length);
+              for (double step : { 1.0, 0.5 })
+              {
+                const double sNew = arcOf[v] + step * ds;
+                mesh.Points[v] = step == 1.0 ? full : onLoop(l, sNew);
+                if (worst(v) > before + 1e-12)
+                {
+                  accepted[k] = 1;
+                  arcOf[v] = std::fmod(sNew + length, length);
+                  break;
+                }
+                mesh.Points[v] = old;
+              }
+              continue;
+            }
             Vec2 target{ 0.0, 0.0 };
             for (int n : neighbours[v])
             {
               target = target + mesh.Points[n];
             }
             target = (1.0 / neighbours[v].size()) * target;
-            const Vec2 old = mesh.Points[v];
-            const double before = worst(v);
-            // Try the full step, then shorter ones.
+            // Try the full step, then a shorter one.
             for (double step : { 1.0, 0.5 })
             {
               mesh.Points[v] = old + step * (target - old);

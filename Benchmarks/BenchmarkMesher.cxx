@@ -6,7 +6,8 @@
 // sized for the given numbers of final quads; time per stage (packing, triangulation with metric
 // flips, merging, splitting, smoothing, validity check, quality) and peak memory, each size in its
 // own process.
-// Part 2, quality on the bundled cases, with the post-conversion smoothing on and off.
+// Part 2, quality on the bundled cases, with each addition beyond the paper (the metric merge
+// score, the smoothing, the boundary sliding) on and off.
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"
@@ -138,9 +139,12 @@ int main(int argc, char* argv[])
     std::printf("%s\n", InChild([&] { return ScalingRun(n); }).c_str());
     std::fflush(stdout);
   }
-  std::printf("\n## Quality on the bundled cases, smoothing on / off\n\n");
+  std::printf("\n## Quality on the bundled cases, each addition beyond the paper on and off\n\n");
   std::printf(
-    "| case | smoothing | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
+    "Variants: all (metric merge score, smoothing with boundary sliding), no sliding, no smoothing,"
+    " paper's score (Omega) with smoothing, paper (Omega, no smoothing).\n\n");
+  std::printf(
+    "| case | variant | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
     " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
   const struct
   {
@@ -148,6 +152,19 @@ int main(int argc, char* argv[])
     int Mode;
   } cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 }, { "rect30.vtp", 1 },
     { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
+  struct Variant
+  {
+    const char* Name;
+    MergeScore Score;
+    int Smoothing;
+    bool Slide;
+  };
+  const int sweeps = QuadMesherSettings().SmoothingIterations;
+  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true },
+    { "no sliding", MergeScore::Metric, sweeps, false },
+    { "no smoothing", MergeScore::Metric, 0, false },
+    { "Omega + smoothing", MergeScore::Paper, sweeps, true },
+    { "paper", MergeScore::Paper, 0, false } };
   for (const auto& c : cases)
   {
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -161,10 +178,12 @@ int main(int argc, char* argv[])
     mo.SizeArray = "BaseSize";
     mo.AspectRatioArray = "AspectRatio";
     const Problem pb = ReadProblem(reader->GetOutput(), mo);
-    for (int smoothing : { QuadMesherSettings().SmoothingIterations, 0 })
+    for (const Variant& variant : variants)
     {
       QuadMesherSettings settings;
-      settings.SmoothingIterations = smoothing;
+      settings.Score = variant.Score;
+      settings.SmoothingIterations = variant.Smoothing;
+      settings.SlideBoundary = variant.Slide;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       std::vector<Metric> metrics;
       for (const Vec2& p : result.Mesh.Points)
@@ -174,7 +193,7 @@ int main(int argc, char* argv[])
       const MeshQuality q = ComputeMeshQuality(result.Mesh, metrics);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
       std::printf("| %s | %s | %d | %.3f | %.1f/%.1f | %.2f/%.3f/%.3f | %.3f | %.3f |%s\n", c.File,
-        smoothing ? "on" : "off", q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
+        variant.Name, q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
         q.MetricJacobianMin, q.MetricJacobianMean, q.MetricJacobianAbove05,
         q.ElementsOverMetricArea, q.IrregularVertices, v.Valid() ? "" : " INVALID");
     }

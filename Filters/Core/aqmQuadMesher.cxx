@@ -108,8 +108,8 @@ QuadMesh MeshQuads(
   t0 = Clock::now();
   if (settings.SmoothingIterations > 0)
   {
-    out.SmoothingMoves = SmoothQuads(
-      out.Mesh, metric, settings.SmoothingIterations, &domain, settings.Packing.FeatureAngle);
+    out.SmoothingMoves = SmoothQuads(out.Mesh, metric, settings.SmoothingIterations,
+      settings.SlideBoundary ? &domain : nullptr, settings.Packing.FeatureAngle);
   }
   out.SmoothSeconds = since(t0);
   return out;

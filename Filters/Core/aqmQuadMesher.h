@@ -25,7 +25,9 @@ struct QuadMesherSettings
   RectanglePackerSettings Packing;
   OutputMode Mode = OutputMode::AllQuad;
   MergeScore Score = MergeScore::Metric; ///< step 6's ranking
-  int SmoothingIterations = 4;           ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
+  int SmoothingIterations = 4;
+  bool SlideBoundary = true; ///< smoothing moves boundary nodes along the input boundary ///<
+                             ///< all-quad mode: sweeps of aqmQuadSmoothing (0: none)
 };
 
 struct QuadMesh

@@ -1,7 +1,9 @@
 // Bad input never crashes, hangs or half-writes: each case below either packs correctly or stops
 // with a clear error (checked by a keyword) and an empty output.
 #include "aqmTest.h"
+#include "vtkAnisotropicQuadMesher.h"
 #include "vtkRectanglePacking.h"
+#include "vtkUnstructuredGrid.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -79,11 +81,29 @@ void Iso(vtkIdType, double* t)
   std::copy(m, m + 9, t);
 }
 
+/// Which filter the cases run through.
+bool UseMesher = false;
+
+vtkSmartPointer<vtkAnisotropicMeshingBase> MakeFilter()
+{
+  if (UseMesher)
+  {
+    return vtkSmartPointer<vtkAnisotropicQuadMesher>::New();
+  }
+  return vtkSmartPointer<vtkRectanglePacking>::New();
+}
+
+/// The packed cells (the only output of vtkRectanglePacking, port 1 of the mesher).
+vtkPolyData* Packed(vtkAnisotropicMeshingBase* f)
+{
+  return vtkPolyData::SafeDownCast(f->GetOutputDataObject(UseMesher ? 1 : 0));
+}
+
 /// Runs the filter; expects an error containing `keyword` and an empty output.
 void ExpectError(const char* what, vtkPolyData* pd, const std::string& keyword,
-  std::function<void(vtkRectanglePacking*)> setup = nullptr)
+  std::function<void(vtkAnisotropicMeshingBase*)> setup = nullptr)
 {
-  vtkNew<vtkRectanglePacking> f;
+  vtkSmartPointer<vtkAnisotropicMeshingBase> f = MakeFilter();
   aqmtest::ErrorCapture errors(f);
   f->SetInputData(pd);
   f->SetUniformSize(0.1);
@@ -95,15 +115,21 @@ void ExpectError(const char* what, vtkPolyData* pd, const std::string& keyword,
   AQM_CHECK(errors.Count > 0, what << ": an error is reported");
   AQM_CHECK(errors.Text.find(keyword) != std::string::npos,
     what << ": the error names the problem ('" << keyword << "'), got: " << errors.Text);
-  AQM_CHECK(f->GetOutput()->GetNumberOfPoints() == 0 && f->GetOutput()->GetNumberOfCells() == 0,
+  AQM_CHECK(Packed(f)->GetNumberOfPoints() == 0 && Packed(f)->GetNumberOfCells() == 0,
     what << ": the output is empty");
+  if (UseMesher)
+  {
+    auto* mesh = vtkUnstructuredGrid::SafeDownCast(f->GetOutputDataObject(0));
+    AQM_CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0,
+      what << ": the mesh is empty");
+  }
 }
 
 /// Runs the filter; expects no error and a packing of the unit square scaled by `scale`.
 vtkIdType ExpectWorks(const char* what, vtkPolyData* pd, double size,
-  std::function<void(vtkRectanglePacking*)> setup = nullptr)
+  std::function<void(vtkAnisotropicMeshingBase*)> setup = nullptr)
 {
-  vtkNew<vtkRectanglePacking> f;
+  vtkSmartPointer<vtkAnisotropicMeshingBase> f = MakeFilter();
   aqmtest::ErrorCapture errors(f);
   f->SetInputData(pd);
   f->SetUniformSize(size);
@@ -113,11 +139,16 @@ vtkIdType ExpectWorks(const char* what, vtkPolyData* pd, double size,
   }
   f->Update();
   AQM_CHECK(errors.Count == 0, what << ": no error, got: " << errors.Text);
-  const vtkIdType n = f->GetOutput()->GetNumberOfVerts();
+  const vtkIdType n = Packed(f)->GetNumberOfVerts();
+  if (UseMesher)
+  {
+    auto* mesh = vtkUnstructuredGrid::SafeDownCast(f->GetOutputDataObject(0));
+    AQM_CHECK(mesh->GetNumberOfCells() > 0, what << ": a mesh");
+  }
   AQM_CHECK(n > 0, what << ": nodes are packed");
   double b[6];
   pd->GetBounds(b);
-  vtkPoints* p = f->GetOutput()->GetPoints();
+  vtkPoints* p = Packed(f)->GetPoints();
   for (vtkIdType i = 0; p && i < n; ++i)
   {
     double x[3];
@@ -130,8 +161,9 @@ vtkIdType ExpectWorks(const char* what, vtkPolyData* pd, double size,
 }
 }
 
-int main()
+int main(int argc, char* argv[])
 {
+  UseMesher = argc > 1 && std::string(argv[1]) == "mesher";
   static const double nan = std::numeric_limits<double>::quiet_NaN();
   static const double inf = std::numeric_limits<double>::infinity();
 
@@ -171,7 +203,7 @@ int main()
 
   auto tensorMode = [](const char* name)
   {
-    return [name](vtkRectanglePacking* f)
+    return [name](vtkAnisotropicMeshingBase* f)
     {
       f->SetMetricMode(vtkRectanglePacking::TENSOR);
       f->SetTensorArray(name);
@@ -263,7 +295,7 @@ int main()
     AddTensor(pd, "a", 1, [](vtkIdType i, double* t) { t[0] = i == 1 ? 0.5 : 2.0; });
     auto dsa = [](const char* size, const char* aspect)
     {
-      return [=](vtkRectanglePacking* f)
+      return [=](vtkAnisotropicMeshingBase* f)
       {
         f->SetMetricMode(vtkRectanglePacking::DIRECTION_SIZE_ASPECT);
         f->SetDirectionArray("X2");
@@ -274,16 +306,16 @@ int main()
     ExpectError("size <= 0", pd, "size at point 2", dsa("h", "(constant)"));
     ExpectError("aspect < 1", pd, "aspect ratio at point 1", dsa("(constant)", "a"));
     ExpectError("missing direction", pd, "no point array named 'D'",
-      [](vtkRectanglePacking* f)
+      [](vtkAnisotropicMeshingBase* f)
       {
         f->SetMetricMode(vtkRectanglePacking::DIRECTION_SIZE_ASPECT);
         f->SetDirectionArray("D");
       });
   }
   ExpectError("node count over the limit", Square(), "more than the limit",
-    [](vtkRectanglePacking* f) { f->SetUniformSize(1e-4); });
+    [](vtkAnisotropicMeshingBase* f) { f->SetUniformSize(1e-4); });
   ExpectError("node count over a set limit", Square(), "nodes",
-    [](vtkRectanglePacking* f)
+    [](vtkAnisotropicMeshingBase* f)
     {
       f->SetUniformSize(0.01);
       f->SetMaximumNumberOfNodes(100);
@@ -298,5 +330,5 @@ int main()
     "offset 1e9 gives the node count of the unit square: " << offset << " vs " << reference);
   AQM_CHECK(std::abs(tiny - reference) <= 0.1 * reference,
     "scale 1e-9 gives the node count of the unit square: " << tiny << " vs " << reference);
-  return aqmtest::Finish("TestPackingBadInput");
+  return aqmtest::Finish(UseMesher ? "TestPackingBadInput mesher" : "TestPackingBadInput");
 }

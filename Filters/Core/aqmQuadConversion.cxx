@@ -27,6 +27,13 @@ double DirectionScore(const std::array<Vec2, 4>& quad, const std::function<Metri
   return 0.25 * sum;
 }
 
+namespace
+{
+/// Smallest sine of a corner, in metric space, of a quad worth merging (corners of 17 to 163
+/// degrees).
+constexpr double MinimumMergeSine = 0.3;
+}
+
 double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric)
 {
   const Vec2 c = 0.25 * (quad[0] + quad[1] + quad[2] + quad[3]);
@@ -48,6 +55,12 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
     sine = std::min(sine, Cross(b, a) / (la * lb));
     const double angle = std::atan2(std::fabs(b.y), std::fabs(b.x)) * 180.0 / M_PI;
     deviation += 0.25 * std::min(angle, 90.0 - angle);
+  }
+  // A quad with a nearly flat (or nearly closed) corner is worse than its two triangles, which the
+  // split turns into six quads with the angle shared: not a candidate.
+  if (sine < MinimumMergeSine)
+  {
+    return -1.0;
   }
   return sine * (1.0 - deviation / 45.0);
 }
@@ -108,7 +121,10 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
         const std::array<Vec2, 4> x{ { points[q[0]], points[q[1]], points[q[2]], points[q[3]] } };
         const double score =
           scoreKind == MergeScore::Paper ? DirectionScore(x, metric) : MetricScore(x, metric);
-        queue.emplace(score, static_cast<int>(t), k);
+        if (score >= 0.0)
+        {
+          queue.emplace(score, static_cast<int>(t), k);
+        }
       }
     }
   }

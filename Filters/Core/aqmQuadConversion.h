@@ -33,6 +33,8 @@ double DirectionScore(const std::array<Vec2, 4>& quad, const std::function<Metri
 /// scores 1. The paper's Omega rewards, at high aspect ratio, parallelograms whose "short" sides
 /// are diagonals of the lattice (they are nearly parallel to the long direction and get its
 /// weight); this one does not.
+/// A quad with a corner sine below 0.3 there scores -1: it is not merged (its triangles split
+/// better).
 double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric);
 
 enum class MergeScore

@@ -1,0 +1,231 @@
+"""Write a Gmsh .geo for one benchmark case: the domain of Data/<case>.vtp and its analytic metric.
+
+    pvpython --no-mpi Benchmarks/gmsh/write_geo.py Data/<case>.vtp <case> OUT.geo [--no-compound]
+
+The domain's boundary loops are taken from the .vtp itself: the boundary edges of the polygonal
+cells (background-mesh cases) or the polylines (closed-loops cases).  Every input point of a loop
+becomes a Gmsh Point, every boundary segment a Gmsh Line, every loop a Curve Loop (the largest
+one the outer loop, the others holes of the Plane Surface).
+
+By default, the Lines between two corners (vertices where the boundary turns by more than 30
+degrees, the same feature angle as aqmesh's default) are grouped into a Compound Curve, so that
+Gmsh meshes each corner-to-corner chain as one curve and the input points (a 240-gon, a
+background grid) are not forced to be mesh nodes; aqmesh also keeps only the corners and puts its
+other boundary nodes anywhere on the polyline.  --no-compound keeps every input point as a node.
+
+The metric is a MathEvalAniso background field built from laws.py, i.e. from the same strings the
+measurement evaluates; before writing, the law is checked against the file's "Metric" array.
+"""
+
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import laws  # noqa: E402
+
+from vtkmodules.vtkCommonCore import vtkIdList  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader  # noqa: E402
+
+FEATURE_ANGLE = 30.0  # degrees, aqmesh's --feature-angle default
+
+
+def read(path):
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    pd = r.GetOutput()
+    if pd.GetNumberOfPoints() == 0:
+        raise SystemExit("cannot read " + path)
+    return pd
+
+
+def cells(ca):
+    out = []
+    ids = vtkIdList()
+    ca.InitTraversal()
+    while ca.GetNextCell(ids):
+        out.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
+    return out
+
+
+def boundary_edges(pd):
+    """Undirected boundary segments (a, b) of the domain."""
+    polys = cells(pd.GetPolys())
+    if polys:
+        count = {}
+        for c in polys:
+            for k in range(len(c)):
+                a, b = c[k], c[(k + 1) % len(c)]
+                key = (min(a, b), max(a, b))
+                count[key] = count.get(key, 0) + 1
+        return [e for e, n in count.items() if n == 1]
+    edges = set()
+    for line in cells(pd.GetLines()):
+        for a, b in zip(line[:-1], line[1:]):
+            if a != b:
+                edges.add((min(a, b), max(a, b)))
+    return sorted(edges)
+
+
+def chain_loops(edges):
+    """Closed loops (point id lists, no repeated end) from undirected segments."""
+    adj = {}
+    for a, b in edges:
+        adj.setdefault(a, []).append(b)
+        adj.setdefault(b, []).append(a)
+    bad = [v for v, n in adj.items() if len(n) != 2]
+    if bad:
+        raise SystemExit("boundary is not a set of simple loops (vertex %d has %d segments)" % (bad[0], len(adj[bad[0]])))
+    seen = set()
+    loops = []
+    for start in sorted(adj):
+        if start in seen:
+            continue
+        loop = [start]
+        seen.add(start)
+        prev, cur = start, adj[start][0]
+        while cur != start:
+            loop.append(cur)
+            seen.add(cur)
+            nxt = adj[cur][0] if adj[cur][0] != prev else adj[cur][1]
+            prev, cur = cur, nxt
+        loops.append(loop)
+    return loops
+
+
+def signed_area(xy, loop):
+    a = 0.0
+    for k in range(len(loop)):
+        x0, y0 = xy[loop[k]]
+        x1, y1 = xy[loop[(k + 1) % len(loop)]]
+        a += x0 * y1 - x1 * y0
+    return 0.5 * a
+
+
+def inside(p, xy, loop):
+    x, y = p
+    res = False
+    for k in range(len(loop)):
+        x0, y0 = xy[loop[k]]
+        x1, y1 = xy[loop[(k + 1) % len(loop)]]
+        if (y0 > y) != (y1 > y) and x0 + (y - y0) * (x1 - x0) / (y1 - y0) > x:
+            res = not res
+    return res
+
+
+def corners(xy, loop):
+    """Positions in loop where the boundary turns by more than FEATURE_ANGLE."""
+    out = []
+    n = len(loop)
+    for k in range(n):
+        p0, p1, p2 = xy[loop[k - 1]], xy[loop[k]], xy[loop[(k + 1) % n]]
+        a0 = math.atan2(p1[1] - p0[1], p1[0] - p0[0])
+        a1 = math.atan2(p2[1] - p1[1], p2[0] - p1[0])
+        turn = abs(math.degrees(math.remainder(a1 - a0, 2.0 * math.pi)))
+        if turn > FEATURE_ANGLE:
+            out.append(k)
+    return out
+
+
+def check_law(pd, case):
+    """Largest relative difference between the law and the file's Metric array."""
+    f = laws.tensor_function(case)
+    arr = pd.GetPointData().GetArray("Metric")
+    worst = 0.0
+    for i in range(pd.GetNumberOfPoints()):
+        x, y, _ = pd.GetPoint(i)
+        m = arr.GetTuple9(i)
+        want = f(x, y)
+        scale = max(abs(m[0]), abs(m[4]))
+        got = (m[0], m[1], m[4])
+        worst = max(worst, max(abs(g - w) for g, w in zip(got, want)) / scale)
+    return worst
+
+
+def main(argv):
+    args = [a for a in argv if not a.startswith("--")]
+    compound = "--no-compound" not in argv
+    if len(args) != 3:
+        raise SystemExit(__doc__)
+    vtp, case, out = args
+    pd = read(vtp)
+    dev = check_law(pd, case)
+    if dev > 1e-9:
+        raise SystemExit("%s: the law of laws.py differs from the file's Metric by %.3g" % (case, dev))
+
+    xy = [pd.GetPoint(i)[:2] for i in range(pd.GetNumberOfPoints())]
+    loops = chain_loops(boundary_edges(pd))
+    loops.sort(key=lambda l: -abs(signed_area(xy, l)))
+    outer = loops[0]
+    for hole in loops[1:]:
+        if not inside(xy[hole[0]], xy, outer):
+            raise SystemExit("loop at point %d is outside the outer loop" % hole[0])
+        if any(inside(xy[hole[0]], xy, other) for other in loops[1:] if other is not hole):
+            raise SystemExit("nested holes are not supported")
+    # outer loop counter-clockwise, holes clockwise
+    loops = [l if (signed_area(xy, l) > 0) == (i == 0) else l[::-1] for i, l in enumerate(loops)]
+
+    m11, m12, m22 = laws.tensor_strings(case)
+    w = []
+    w.append("// %s: domain of %s, metric of laws.py (written by write_geo.py)" % (case, os.path.basename(vtp)))
+    w.append("// M = e1 e1^T/h1^2 + e2 e2^T/h2^2, h_i the final edge lengths: %s" % laws.LAWS[case])
+    point_tag = {}
+    for loop in loops:
+        for pid in loop:
+            point_tag[pid] = len(point_tag) + 1
+            x, y = xy[pid]
+            w.append("Point(%d) = {%.17g, %.17g, 0};" % (point_tag[pid], x, y))
+    line_tag = 0
+    loop_tags = []
+    compounds = []
+    for li, loop in enumerate(loops):
+        tags = []
+        for k in range(len(loop)):
+            line_tag += 1
+            w.append("Line(%d) = {%d, %d};" % (line_tag, point_tag[loop[k]], point_tag[loop[(k + 1) % len(loop)]]))
+            tags.append(line_tag)
+        w.append("Curve Loop(%d) = {%s};" % (li + 1, ", ".join(map(str, tags))))
+        loop_tags.append(li + 1)
+        if compound:
+            cs = corners(xy, loop)
+            if not cs:
+                chains = [tags]  # a smooth loop (circle): one chain all round
+            else:
+                # line k joins loop[k] -> loop[k+1]; a chain starts at every corner
+                chains = []
+                for j, c in enumerate(cs):
+                    end = cs[(j + 1) % len(cs)]
+                    n = (end - c) % len(loop) or len(loop)
+                    chains.append([tags[(c + i) % len(loop)] for i in range(n)])
+            compounds += [c for c in chains if len(c) > 1]
+    w.append("Plane Surface(1) = {%s};" % ", ".join(map(str, loop_tags)))
+    for c in compounds:
+        w.append("Compound Curve{%s};" % ", ".join(map(str, c)))
+    w.append("")
+    w.append("Field[1] = MathEvalAniso;")
+    w.append('Field[1].M11 = "%s";' % m11)
+    w.append('Field[1].M12 = "%s";' % m12)
+    w.append('Field[1].M13 = "0";')
+    w.append('Field[1].M22 = "%s";' % m22)
+    w.append('Field[1].M23 = "0";')
+    w.append('Field[1].M33 = "1";')
+    w.append("Background Field = 1;")
+    w.append("")
+    w.append("Mesh.MeshSizeExtendFromBoundary = 0;")
+    w.append("Mesh.MeshSizeFromPoints = 0;")
+    w.append("Mesh.MeshSizeFromCurvature = 0;")
+    w.append("Mesh.Algorithm = 7;             // BAMG, the anisotropic 2D mesher")
+    w.append("Mesh.RecombineAll = 1;")
+    w.append("Mesh.RecombinationAlgorithm = 3; // blossom full-quad")
+    w.append("Mesh.SubdivisionAlgorithm = %s;" % os.environ.get("GMSH_SUBDIVISION", "1"))
+    w.append("Mesh.SaveAll = 1;")
+    with open(out, "w") as fh:
+        fh.write("\n".join(w) + "\n")
+    print("%s: %d loops, %d points, %d lines, %d compound curves, law vs Metric %.1e"
+          % (case, len(loops), len(point_tag), line_tag, len(compounds), dev))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -512,7 +512,8 @@ int main(int argc, char* argv[])
     if (mode >= 0)
     {
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""
-        << field(mesher->GetOutput(), "MeshValidity") << "\"";
+        << field(mesher->GetOutput(), "MeshValidity")
+        << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings");
     }
     o << ", \"Seconds\": " << seconds
       << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";

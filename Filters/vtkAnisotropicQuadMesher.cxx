@@ -8,9 +8,11 @@
 #include "aqmVTKInput.h"
 #include "vtkQuadMeshQuality.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -18,8 +20,13 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+#include <sstream>
 
 vtkStandardNewMacro(vtkAnisotropicQuadMesher);
 
@@ -62,15 +69,23 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Packing = this->GetPackerSettings();
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
     this->SetProgressText("Packing, triangulating and converting to quads");
+    using Clock = std::chrono::steady_clock;
+    auto since = [](Clock::time_point t)
+    { return std::chrono::duration<double>(Clock::now() - t).count(); };
     const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+    auto t0 = Clock::now();
+    this->SetProgressText("Checking the mesh");
     const aqm::MeshValidity validity =
       aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->FeatureAngle);
+    const double checkSeconds = since(t0);
     if (!validity.Valid())
     {
       throw aqm::InputError("the mesh failed the validity check: " + validity.Describe());
     }
 
     // Port 0: the mesh, back in world coordinates, with the metric at its points.
+    t0 = Clock::now();
+    this->SetProgressText("Measuring the mesh and building the outputs");
     const auto& m = result.Mesh;
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -79,33 +94,61 @@ int vtkAnisotropicQuadMesher::RequestData(
     metric->SetName("Metric");
     metric->SetNumberOfComponents(9);
     metric->SetNumberOfTuples(static_cast<vtkIdType>(m.Points.size()));
-    const double toWorld = 1.0 / (pb.Scale * pb.Scale);
-    for (size_t i = 0; i < m.Points.size(); ++i)
-    {
-      const aqm::Vec2 p = pb.ToWorld(m.Points[i]);
-      points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, pb.Z);
-      const aqm::Metric t = pb.Field->At(m.Points[i]) * toWorld;
-      const double tuple[9] = { t.xx, t.xy, 0.0, t.xy, t.yy, 0.0, 0.0, 0.0, 1.0 };
-      metric->SetTuple(static_cast<vtkIdType>(i), tuple);
-    }
-    mesh->SetPoints(points);
-    mesh->Allocate(static_cast<vtkIdType>(m.Quads.size() + m.Triangles.size()));
-    for (const auto& q : m.Quads)
-    {
-      const vtkIdType ids[4] = { q[0], q[1], q[2], q[3] };
-      mesh->InsertNextCell(VTK_QUAD, 4, ids);
-    }
-    for (const auto& t : m.Triangles)
-    {
-      const vtkIdType ids[3] = { t[0], t[1], t[2] };
-      mesh->InsertNextCell(VTK_TRIANGLE, 3, ids);
-    }
-    mesh->GetPointData()->AddArray(metric);
+    // The metric at every point, once (in parallel): for the quality, and in world units as output.
     std::vector<aqm::Metric> internalMetrics(m.Points.size());
-    for (size_t i = 0; i < m.Points.size(); ++i)
+    const double toWorld = 1.0 / (pb.Scale * pb.Scale);
+    // Raw pointers: the threads write disjoint tuples of preallocated arrays.
+    double* xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
+    double* tensors = metric->GetPointer(0);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(m.Points.size()),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          const aqm::Vec2 p = pb.ToWorld(m.Points[i]);
+          xyz[3 * i] = p.x;
+          xyz[3 * i + 1] = p.y;
+          xyz[3 * i + 2] = pb.Z;
+          internalMetrics[i] = pb.Field->At(m.Points[i]);
+          const aqm::Metric t = internalMetrics[i] * toWorld;
+          const double tuple[9] = { t.xx, t.xy, 0.0, t.xy, t.yy, 0.0, 0.0, 0.0, 1.0 };
+          std::copy(tuple, tuple + 9, tensors + 9 * i);
+        }
+      });
+    points->Modified();
+    metric->Modified();
+    mesh->SetPoints(points);
+    // Cells: one connectivity array, offsets and types, built directly.
+    const vtkIdType nq = static_cast<vtkIdType>(m.Quads.size()),
+                    nt = static_cast<vtkIdType>(m.Triangles.size());
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(nq + nt + 1);
+    connectivity->SetNumberOfValues(4 * nq + 3 * nt);
+    vtkNew<vtkUnsignedCharArray> types;
+    types->SetNumberOfValues(nq + nt);
+    for (vtkIdType c = 0; c < nq; ++c)
     {
-      internalMetrics[i] = pb.Field->At(m.Points[i]);
+      offsets->SetValue(c, 4 * c);
+      for (int k = 0; k < 4; ++k)
+      {
+        connectivity->SetValue(4 * c + k, m.Quads[c][k]);
+      }
+      types->SetValue(c, VTK_QUAD);
     }
+    for (vtkIdType c = 0; c < nt; ++c)
+    {
+      offsets->SetValue(nq + c, 4 * nq + 3 * c);
+      for (int k = 0; k < 3; ++k)
+      {
+        connectivity->SetValue(4 * nq + 3 * c + k, m.Triangles[c][k]);
+      }
+      types->SetValue(nq + c, VTK_TRIANGLE);
+    }
+    offsets->SetValue(nq + nt, 4 * nq + 3 * nt);
+    vtkNew<vtkCellArray> cells;
+    cells->SetData(offsets, connectivity);
+    mesh->SetCells(types, cells);
+    mesh->GetPointData()->AddArray(metric);
     aqm::AddQualityArrays(mesh, aqm::ComputeMeshQuality(m, internalMetrics));
     mesh->GetPointData()->SetActiveTensors("Metric");
     vtkNew<vtkStringArray> check;
@@ -116,6 +159,19 @@ int vtkAnisotropicQuadMesher::RequestData(
     // Port 1: the packed cells.
     this->WritePacking(packed, pb, result.Packing,
       aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, result.Packing, this->FeatureAngle));
+    const double outputSeconds = since(t0);
+
+    // Time per stage, seconds.
+    std::ostringstream timings;
+    timings << "{\"Packing\": " << result.PackSeconds
+            << ", \"Triangulation\": " << result.TriangulateSeconds
+            << ", \"Merge\": " << result.MergeSeconds << ", \"Split\": " << result.SplitSeconds
+            << ", \"Smoothing\": " << result.SmoothSeconds << ", \"Check\": " << checkSeconds
+            << ", \"QualityAndOutputs\": " << outputSeconds << "}";
+    vtkNew<vtkStringArray> stages;
+    stages->SetName("Timings");
+    stages->InsertNextValue(timings.str());
+    mesh->GetFieldData()->AddArray(stages);
   }
   catch (const aqm::Aborted&)
   {

@@ -1,20 +1,22 @@
 """Write a Gmsh .geo for one benchmark case: the domain of Data/<case>.vtp and its analytic metric.
 
-    pvpython --no-mpi Benchmarks/gmsh/write_geo.py Data/<case>.vtp <case> OUT.geo [--no-compound]
+    pvpython --no-mpi Benchmarks/gmsh/write_geo.py Data/<case>.vtp <case> OUT.geo [--boundary=segments|chains]
 
 The domain's boundary loops are taken from the .vtp itself: the boundary edges of the polygonal
-cells (background-mesh cases) or the polylines (closed-loops cases).  Every input point of a loop
-becomes a Gmsh Point, every boundary segment a Gmsh Line, every loop a Curve Loop (the largest
-one the outer loop, the others holes of the Plane Surface).
+cells (background-mesh cases) or the polylines (closed-loops cases).  The largest loop is the
+outer Curve Loop (counter-clockwise), the others holes of the Plane Surface (clockwise).
 
-By default, the Lines between two corners (vertices where the boundary turns by more than 30
-degrees, the same feature angle as aqmesh's default) are grouped into a Compound Curve, so that
-Gmsh meshes each corner-to-corner chain as one curve and the input points (a 240-gon, a
-background grid) are not forced to be mesh nodes; aqmesh also keeps only the corners and puts its
-other boundary nodes anywhere on the polyline.  --no-compound keeps every input point as a node.
+--boundary=segments (default): every input point of a loop is a Gmsh Point and every boundary
+  segment a Gmsh Line, so every input point is a mesh node.
+--boundary=chains: the loop is cut at its corners (turning by more than 30 degrees, aqmesh's
+  default feature angle); a straight corner-to-corner chain becomes one Line, a curved one one
+  Spline through its input points (a loop without corners, e.g. a circle, one closed Spline).
+  The input points are then no longer forced to be mesh nodes, as in aqmesh, which keeps the
+  corners and puts its other boundary nodes anywhere on the polyline.
 
 The metric is a MathEvalAniso background field built from laws.py, i.e. from the same strings the
 measurement evaluates; before writing, the law is checked against the file's "Metric" array.
+The Gmsh options (BAMG, blossom full-quad recombination, ...) are written at the end.
 """
 
 import math
@@ -129,6 +131,19 @@ def corners(xy, loop):
     return out
 
 
+def straight(xy, piece, tol=1e-9):
+    """True when every point of piece lies on the segment between its end points."""
+    (x0, y0), (x1, y1) = xy[piece[0]], xy[piece[-1]]
+    length = math.hypot(x1 - x0, y1 - y0)
+    if length == 0.0:
+        return False  # a closed piece
+    for p in piece[1:-1]:
+        x, y = xy[p]
+        if abs((x1 - x0) * (y - y0) - (y1 - y0) * (x - x0)) / length > tol * length:
+            return False
+    return True
+
+
 def check_law(pd, case):
     """Largest relative difference between the law and the file's Metric array."""
     f = laws.tensor_function(case)
@@ -146,7 +161,12 @@ def check_law(pd, case):
 
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
-    compound = "--no-compound" not in argv
+    mode = "segments"
+    for a in argv:
+        if a.startswith("--boundary="):
+            mode = a.split("=", 1)[1]
+    if mode not in ("segments", "chains"):
+        raise SystemExit("--boundary=segments|chains")
     if len(args) != 3:
         raise SystemExit(__doc__)
     vtp, case, out = args
@@ -169,40 +189,48 @@ def main(argv):
 
     m11, m12, m22 = laws.tensor_strings(case)
     w = []
-    w.append("// %s: domain of %s, metric of laws.py (written by write_geo.py)" % (case, os.path.basename(vtp)))
+    w.append("// %s: domain of %s, metric of laws.py (written by write_geo.py, boundary: %s)"
+             % (case, os.path.basename(vtp), mode))
     w.append("// M = e1 e1^T/h1^2 + e2 e2^T/h2^2, h_i the final edge lengths: %s" % laws.LAWS[case])
     point_tag = {}
-    for loop in loops:
-        for pid in loop:
+
+    def point(pid):
+        if pid not in point_tag:
             point_tag[pid] = len(point_tag) + 1
             x, y = xy[pid]
             w.append("Point(%d) = {%.17g, %.17g, 0};" % (point_tag[pid], x, y))
-    line_tag = 0
+        return point_tag[pid]
+
+    ncurves = {"Line": 0, "Spline": 0}
+    curve_tag = 0
     loop_tags = []
-    compounds = []
     for li, loop in enumerate(loops):
-        tags = []
-        for k in range(len(loop)):
-            line_tag += 1
-            w.append("Line(%d) = {%d, %d};" % (line_tag, point_tag[loop[k]], point_tag[loop[(k + 1) % len(loop)]]))
-            tags.append(line_tag)
-        w.append("Curve Loop(%d) = {%s};" % (li + 1, ", ".join(map(str, tags))))
-        loop_tags.append(li + 1)
-        if compound:
+        n = len(loop)
+        if mode == "segments":
+            pieces = [[loop[k], loop[(k + 1) % n]] for k in range(n)]
+        else:
             cs = corners(xy, loop)
             if not cs:
-                chains = [tags]  # a smooth loop (circle): one chain all round
+                pieces = [loop + [loop[0]]]  # smooth closed loop (a circle): one closed curve
             else:
-                # line k joins loop[k] -> loop[k+1]; a chain starts at every corner
-                chains = []
+                pieces = []
                 for j, c in enumerate(cs):
-                    end = cs[(j + 1) % len(cs)]
-                    n = (end - c) % len(loop) or len(loop)
-                    chains.append([tags[(c + i) % len(loop)] for i in range(n)])
-            compounds += [c for c in chains if len(c) > 1]
+                    m = (cs[(j + 1) % len(cs)] - c) % n or n
+                    pieces.append([loop[(c + i) % n] for i in range(m + 1)])
+        tags = []
+        for piece in pieces:
+            curve_tag += 1
+            if len(piece) == 2 or straight(xy, piece):
+                kind, ids = "Line", [piece[0], piece[-1]]
+            else:
+                kind, ids = "Spline", piece
+            ncurves[kind] += 1
+            ptags = [point(p) for p in ids]
+            w.append("%s(%d) = {%s};" % (kind, curve_tag, ", ".join(map(str, ptags))))
+            tags.append(curve_tag)
+        w.append("Curve Loop(%d) = {%s};" % (li + 1, ", ".join(map(str, tags))))
+        loop_tags.append(li + 1)
     w.append("Plane Surface(1) = {%s};" % ", ".join(map(str, loop_tags)))
-    for c in compounds:
-        w.append("Compound Curve{%s};" % ", ".join(map(str, c)))
     w.append("")
     w.append("Field[1] = MathEvalAniso;")
     w.append('Field[1].M11 = "%s";' % m11)
@@ -219,12 +247,14 @@ def main(argv):
     w.append("Mesh.Algorithm = 7;             // BAMG, the anisotropic 2D mesher")
     w.append("Mesh.RecombineAll = 1;")
     w.append("Mesh.RecombinationAlgorithm = 3; // blossom full-quad")
-    w.append("Mesh.SubdivisionAlgorithm = %s;" % os.environ.get("GMSH_SUBDIVISION", "1"))
-    w.append("Mesh.SaveAll = 1;")
+    # The full-quad algorithm already meshes at twice the size, recombines, splits every element
+    # into quads and recombines again: its output is all quads.  Subdivision (1) on top of it would
+    # split every quad into four once more, i.e. four times the elements the metric asks for.
+    w.append("Mesh.SubdivisionAlgorithm = 0;")
     with open(out, "w") as fh:
         fh.write("\n".join(w) + "\n")
-    print("%s: %d loops, %d points, %d lines, %d compound curves, law vs Metric %.1e"
-          % (case, len(loops), len(point_tag), line_tag, len(compounds), dev))
+    print("%s (%s): %d loops, %d points, %d lines, %d splines, law vs Metric %.1e"
+          % (case, mode, len(loops), len(point_tag), ncurves["Line"], ncurves["Spline"], dev))
 
 
 if __name__ == "__main__":

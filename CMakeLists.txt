@@ -49,6 +49,34 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/aqm"
   TEST_DIRECTORY_NAME NONE)
 
+# Python wrapping, in the ParaView flavour (its VTK's vtkmodules are what Debian's /usr/bin/python3
+# imports): `import aqm` with <build>/lib/python3/dist-packages on PYTHONPATH.
+option(AQM_WRAP_PYTHON "Wrap the module for Python (ParaView flavour)" ON)
+if (AQM_WRAP_PYTHON AND AQM_USE_PARAVIEW AND TARGET VTK::WrapPython)
+  if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    # Debian's interpreter, the one its VTK's vtkmodules are built for (not another one on PATH).
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif ()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(AQM_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+  vtk_module_wrap_python(
+    MODULES ${aqm_modules}
+    TARGET AQM::aqmPython
+    WRAPPED_MODULES aqm_python_modules
+    PYTHON_PACKAGE "aqm"
+    MODULE_DESTINATION "${AQM_PYTHON_DESTINATION}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aqm"
+    INSTALL_HEADERS OFF
+    BUILD_STATIC OFF)
+  # The package: aqm/__init__.py imports the wrapped classes.
+  file(WRITE "${CMAKE_BINARY_DIR}/${AQM_PYTHON_DESTINATION}/aqm/__init__.py"
+    "\"\"\"Anisotropic quad meshing by close packing of rectangular cells (VTK classes).\"\"\"\n"
+    "from .aqmFilters import *  # noqa: F401,F403\n")
+  install(FILES "${CMAKE_BINARY_DIR}/${AQM_PYTHON_DESTINATION}/aqm/__init__.py"
+    DESTINATION "${AQM_PYTHON_DESTINATION}/aqm")
+endif ()
+
 add_subdirectory(Apps)
 
 if (AQM_USE_PARAVIEW)

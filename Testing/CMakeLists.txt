@@ -85,6 +85,14 @@ add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}
   -DAQMESH=${_aqmesh} -DINPUT=${AQM_DATA_DIR}/rect30.vtp -DOUT=${AQM_TEST_OUTPUT_DIR}/cli_none.vtp
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckNoPartialOutput.cmake")
 
+if (TARGET AQM::aqmPython)
+  add_test(NAME TestPython COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPython.py"
+    "${AQM_DATA_DIR}")
+  set_tests_properties(TestPython PROPERTIES TIMEOUT 120 LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${AQM_PYTHON_DESTINATION}"
+    FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+endif ()
+
 if (AQM_USE_PARAVIEW AND TARGET AnisotropicQuadMesher)
   find_program(AQM_PVBATCH_EXECUTABLE NAMES pvbatch DOC "ParaView's pvbatch")
   if (AQM_PVBATCH_EXECUTABLE)

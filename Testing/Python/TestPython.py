@@ -1,0 +1,64 @@
+"""The module from Python (Debian's /usr/bin/python3 with ParaView's vtkmodules): mesh the Figure 10
+case and check the mesh: every cell a quad, the validity check clean, the quality summary within
+the bounds the C++ tests use.
+
+Usage: python3 TestPython.py DATA_DIR   (with <build>/lib/python3/dist-packages on PYTHONPATH)
+"""
+import json
+import sys
+
+import aqm
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+VTK_QUAD = 9
+
+
+def main(data_dir):
+    failures = []
+
+    def check(condition, message):
+        print(("ok:   " if condition else "FAIL: ") + message)
+        if not condition:
+            failures.append(message)
+
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(data_dir + "/fig10_disk.vtp")
+    mesher = aqm.vtkAnisotropicQuadMesher()
+    mesher.SetInputConnection(reader.GetOutputPort())
+    mesher.SetMetricMode(mesher.DIRECTION_SIZE_ASPECT)
+    mesher.SetDirectionArray("X2")
+    mesher.SetSizeArray("BaseSize")
+    mesher.SetAspectRatioArray("AspectRatio")
+    mesher.Update()
+    mesh = mesher.GetOutput()
+    n = mesh.GetNumberOfCells()
+    check(n > 300, "a mesh of %d cells" % n)
+    check(all(mesh.GetCellType(i) == VTK_QUAD for i in range(n)), "every cell is a VTK_QUAD")
+    validity = mesh.GetFieldData().GetAbstractArray("MeshValidity").GetValue(0)
+    check(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges" in validity, validity)
+    quality = json.loads(mesh.GetFieldData().GetAbstractArray("MeshQuality").GetValue(0))
+    check(quality["EdgesInBand"] >= 0.9, "edges in the metric band: %.3f" % quality["EdgesInBand"])
+    check(quality["MetricJacobianMean"] >= 0.9, "metric scaled Jacobian mean %.3f" % quality["MetricJacobianMean"])
+    check(0.85 <= quality["ElementsOverMetricArea"] <= 1.15,
+          "elements over metric area %.3f" % quality["ElementsOverMetricArea"])
+    check(mesher.GetPackedCells().GetNumberOfVerts() > 100, "packed cells on port 1")
+    # The quality filter on the mesh gives the same summary.
+    measure = aqm.vtkQuadMeshQuality()
+    measure.SetInputData(mesh)
+    measure.Update()
+    again = json.loads(measure.GetOutput().GetFieldData().GetAbstractArray("MeshQuality").GetValue(0))
+    check(abs(again["EdgesInBand"] - quality["EdgesInBand"]) < 1e-9, "vtkQuadMeshQuality agrees")
+    # Bad input: a clear error and empty outputs.
+    bad = aqm.vtkAnisotropicQuadMesher()
+    bad.SetInputConnection(reader.GetOutputPort())
+    bad.SetMetricMode(bad.TENSOR)
+    bad.SetTensorArray("NoSuchArray")
+    bad.GlobalWarningDisplayOff()
+    bad.Update()
+    check(bad.GetOutput().GetNumberOfCells() == 0, "a missing array gives an empty mesh")
+    print("TestPython: %s" % ("all checks passed" if not failures else "%d check(s) FAILED" % len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1]))

@@ -11,6 +11,7 @@
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"
+#include "aqmBenchmark.h"
 #include "aqmVTKInput.h"
 
 #include "vtkNew.h"
@@ -40,39 +41,6 @@ double Since(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-std::string InChild(const std::function<std::string()>& f)
-{
-  int fd[2];
-  if (pipe(fd) != 0)
-  {
-    return "pipe failed";
-  }
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    close(fd[0]);
-    const std::string s = f();
-    if (write(fd[1], s.data(), s.size()) < 0)
-    {
-      _exit(1);
-    }
-    _exit(0);
-  }
-  close(fd[1]);
-  std::string out;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof(buf))) > 0)
-  {
-    out.append(buf, static_cast<size_t>(n));
-  }
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return out;
-}
-
 std::string ScalingRun(int quads)
 {
   const Domain domain({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });
@@ -112,17 +80,7 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: BenchmarkMesher DATA_DIR [--quads N1,N2,...]\n");
     return 2;
   }
-  std::vector<int> sizes{ 10000, 100000, 1000000 };
-  if (argc >= 4 && std::string(argv[2]) == "--quads")
-  {
-    sizes.clear();
-    std::stringstream ss(argv[3]);
-    std::string item;
-    while (std::getline(ss, item, ','))
-    {
-      sizes.push_back(std::atoi(item.c_str()));
-    }
-  }
+  const std::vector<int> sizes = aqmbench::Sizes(argc, argv, "--quads", { 10000, 100000, 1000000 });
   vtkSMPTools::SetBackend("STDThread");
   std::printf(
     "## Scaling (unit square, uniform metric, aspect ratio 3 at 20 degrees), %d threads\n\n",
@@ -136,7 +94,7 @@ int main(int argc, char* argv[])
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes)
   {
-    std::printf("%s\n", InChild([&] { return ScalingRun(n); }).c_str());
+    std::printf("%s\n", aqmbench::InChild([&] { return ScalingRun(n); }).c_str());
     std::fflush(stdout);
   }
   std::printf("\n## Quality on the bundled cases, each addition beyond the paper on and off\n\n");

@@ -13,6 +13,7 @@
 #include "Core/aqmMetricField.h"
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmRectanglePacker.h"
+#include "aqmBenchmark.h"
 #include "aqmVTKInput.h"
 
 #include "vtkNew.h"
@@ -111,41 +112,6 @@ std::string ScalingRun(int target, int threads)
   return row;
 }
 
-/// Runs f in a child process and returns what it printed (so that each run's peak memory is its
-/// own).
-std::string InChild(const std::function<std::string()>& f)
-{
-  int fd[2];
-  if (pipe(fd) != 0)
-  {
-    return "pipe failed";
-  }
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    close(fd[0]);
-    const std::string s = f();
-    if (write(fd[1], s.data(), s.size()) < 0)
-    {
-      _exit(1);
-    }
-    close(fd[1]);
-    _exit(0);
-  }
-  close(fd[1]);
-  std::string out;
-  char buf[4096];
-  ssize_t n;
-  while ((n = read(fd[0], buf, sizeof(buf))) > 0)
-  {
-    out.append(buf, static_cast<size_t>(n));
-  }
-  close(fd[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return out;
-}
-
 struct CaseSpec
 {
   const char* File;
@@ -161,17 +127,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string dataDir = argv[1];
-  std::vector<int> sizes{ 10000, 60000, 250000 };
-  if (argc >= 4 && std::string(argv[2]) == "--sizes")
-  {
-    sizes.clear();
-    std::stringstream ss(argv[3]);
-    std::string item;
-    while (std::getline(ss, item, ','))
-    {
-      sizes.push_back(std::atoi(item.c_str()));
-    }
-  }
+  const std::vector<int> sizes = aqmbench::Sizes(argc, argv, "--sizes", { 10000, 60000, 250000 });
   vtkSMPTools::SetBackend("STDThread");
   const int cores = static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN));
 
@@ -185,10 +141,10 @@ int main(int argc, char* argv[])
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int n : sizes)
   {
-    std::printf("%s\n", InChild([&] { return ScalingRun(n, cores); }).c_str());
+    std::printf("%s\n", aqmbench::InChild([&] { return ScalingRun(n, cores); }).c_str());
     std::fflush(stdout);
   }
-  std::printf("%s\n", InChild([&] { return ScalingRun(sizes.back(), 1); }).c_str());
+  std::printf("%s\n", aqmbench::InChild([&] { return ScalingRun(sizes.back(), 1); }).c_str());
 
   std::printf("\n## Alternatives on the bundled cases\n\n");
   std::printf("| case | initial | force | nodes/predicted | NN p5/median/p95 | alignment "

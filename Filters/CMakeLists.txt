@@ -29,6 +29,7 @@ set(headers
   Core/aqmInteriorPacking.h
   Core/aqmRectanglePacker.h
   Core/aqmPackingStats.h
+  Core/aqmStatistics.h
   Core/aqmPredicates.h
   Core/aqmTriangulation.h
   Core/aqmQuadConversion.h

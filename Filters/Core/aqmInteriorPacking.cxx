@@ -532,6 +532,9 @@ public:
   int ControlPopulation(
     double removeDistance = RemoveDistance, double insertClearance = InsertClearance)
   {
+    // The pre-check reads the neighbour lists: make sure they describe the current nodes (a
+    // previous population control may have renumbered them).
+    this->UpdateFramesAndNeighbours();
     const int n = static_cast<int>(this->Nodes.size());
     this->Removed.assign(n, 0);
     int changes = 0;

@@ -9,17 +9,6 @@
 
 namespace aqm
 {
-namespace
-{
-double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
-{
-  const Vec2 d = b - a;
-  const double l2 = Dot(d, d);
-  const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - a, d) / l2)) : 0.0;
-  return Norm(p - (a + t * d));
-}
-}
-
 std::string MeshValidity::Describe() const
 {
   std::ostringstream o;

@@ -1,5 +1,7 @@
 #include "aqmMeshQuality.h"
 
+#include "aqmStatistics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,18 +13,6 @@ namespace aqm
 {
 namespace
 {
-double Percentile(std::vector<double> v, double q)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  const size_t k =
-    std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
 /// Minimum over the corners of the sine of the corner angle (negative if a corner is reflex), for a
 /// counter-clockwise polygon.
 double MinSine(const Vec2* x, int n)

@@ -5,6 +5,7 @@
 #ifndef aqmMetric_h
 #define aqmMetric_h
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -38,6 +39,15 @@ inline double Cross(Vec2 a, Vec2 b)
 inline double Norm(Vec2 a)
 {
   return std::sqrt(Dot(a, a));
+}
+
+/// Euclidean distance from p to the segment a-b.
+inline double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
+{
+  const Vec2 d = b - a;
+  const double l2 = Dot(d, d);
+  const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - a, d) / l2)) : 0.0;
+  return Norm(p - (a + t * d));
 }
 
 /// Symmetric 2x2 matrix [[xx, xy], [xy, yy]].

@@ -1,6 +1,7 @@
 #include "aqmPackingStats.h"
 
 #include "aqmPointGrid.h"
+#include "aqmStatistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,29 +9,6 @@
 
 namespace aqm
 {
-namespace
-{
-double Percentile(std::vector<double> v, double q)
-{
-  if (v.empty())
-  {
-    return 0.0;
-  }
-  const size_t k =
-    std::min(v.size() - 1, static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5)));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
-
-double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
-{
-  const Vec2 d = b - a;
-  const double l2 = Dot(d, d);
-  const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - a, d) / l2)) : 0.0;
-  return Norm(p - (a + t * d));
-}
-}
-
 PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricField& field,
   const RectanglePacking& packing, double featureAngle)
 {

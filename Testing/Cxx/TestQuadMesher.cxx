@@ -3,12 +3,16 @@
 // the all-quad mode gives only VTK_QUAD cells, and the counts relate as the templates say.
 //
 // Usage: TestQuadMesher DATA_DIR
+#include "Core/aqmMeshCheck.h"
+#include "Core/aqmQuadMesher.h"
 #include "aqmTest.h"
 #include "vtkAnisotropicQuadMesher.h"
 
 #include "vtkCellType.h"
+
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
+#include <cmath>
 
 namespace
 {
@@ -75,6 +79,20 @@ int main(int argc, char* argv[])
     AQM_CHECK(dom.Quads > dom.Triangles, k.File << ": most triangles are merged");
     AQM_CHECK(all.Triangles == 0, k.File << ": all-quad has no triangle");
     AQM_CHECK(all.Quads == 4 * dom.Quads + 3 * dom.Triangles, k.File << ": the templates' counts");
+  }
+  // A sweep of sizes on the unit square (a population control right before the last step once read
+  // stale neighbour lists and crashed at one of these sizes): every mesh valid, the count as asked.
+  const aqm::Domain square({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });
+  for (int quads : { 50, 100, 200, 300, 500, 700, 1000, 1500, 2000, 3000, 5000 })
+  {
+    const double h = std::sqrt(1.0 / (3.0 * quads)), a = 20.0 * M_PI / 180.0;
+    const aqm::UniformMetricField field(
+      aqm::FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, h, 3.0));
+    const aqm::QuadMesh result = aqm::MeshQuads(square, field, aqm::QuadMesherSettings());
+    const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, &square, 30.0);
+    AQM_CHECK(v.Valid(), quads << " quads asked: " << v.Describe());
+    const double n = static_cast<double>(result.Mesh.Quads.size());
+    AQM_CHECK(n >= 0.85 * quads && n <= 1.15 * quads, quads << " quads asked, " << n << " made");
   }
   return aqmtest::Finish("TestQuadMesher");
 }

@@ -12,6 +12,7 @@
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"
 #include "aqmBenchmark.h"
+#include "aqmBundledCases.h"
 #include "aqmVTKInput.h"
 
 #include "vtkNew.h"
@@ -104,12 +105,6 @@ int main(int argc, char* argv[])
   std::printf(
     "| case | variant | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
     " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
-  const struct
-  {
-    const char* File;
-    int Mode;
-  } cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 }, { "rect30.vtp", 1 },
-    { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
   struct Variant
   {
     const char* Name;
@@ -123,19 +118,9 @@ int main(int argc, char* argv[])
     { "no smoothing", MergeScore::Metric, 0, false },
     { "Omega + smoothing", MergeScore::Paper, sweeps, true },
     { "paper", MergeScore::Paper, 0, false } };
-  for (const auto& c : cases)
+  for (const auto& c : aqmcases::Cases)
   {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    const std::string path = std::string(argv[1]) + "/" + c.File;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    MetricOptions mo;
-    mo.Mode = c.Mode;
-    mo.TensorArray = "Metric";
-    mo.DirectionArray = "X2";
-    mo.SizeArray = "BaseSize";
-    mo.AspectRatioArray = "AspectRatio";
-    const Problem pb = ReadProblem(reader->GetOutput(), mo);
+    const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
     for (const Variant& variant : variants)
     {
       QuadMesherSettings settings;

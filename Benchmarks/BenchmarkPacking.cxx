@@ -14,6 +14,7 @@
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmRectanglePacker.h"
 #include "aqmBenchmark.h"
+#include "aqmBundledCases.h"
 #include "aqmVTKInput.h"
 
 #include "vtkNew.h"
@@ -112,11 +113,6 @@ std::string ScalingRun(int target, int threads)
   return row;
 }
 
-struct CaseSpec
-{
-  const char* File;
-  int Mode;
-};
 }
 
 int main(int argc, char* argv[])
@@ -150,22 +146,10 @@ int main(int argc, char* argv[])
   std::printf("| case | initial | force | nodes/predicted | NN p5/median/p95 | alignment "
               "median/p90 | steps | seconds |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
-  const CaseSpec cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
-    { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
   vtkSMPTools::Initialize(cores);
-  for (const CaseSpec& c : cases)
+  for (const auto& c : aqmcases::Cases)
   {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    const std::string path = dataDir + "/" + c.File;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    MetricOptions mo;
-    mo.Mode = c.Mode;
-    mo.TensorArray = "Metric";
-    mo.DirectionArray = "X2";
-    mo.SizeArray = "BaseSize";
-    mo.AspectRatioArray = "AspectRatio";
-    const Problem pb = ReadProblem(reader->GetOutput(), mo);
+    const Problem pb = aqmcases::Read(dataDir, c.File, c.Mode);
     for (InitialConfiguration init :
       { InitialConfiguration::Lattice, InitialConfiguration::Quadtree })
     {

@@ -2,7 +2,7 @@
 # Run: build/bin/BenchmarkPacking Data; build/bin/BenchmarkMesher Data
 add_executable(BenchmarkPacking BenchmarkPacking.cxx)
 target_link_libraries(BenchmarkPacking PRIVATE AQM::Filters VTK::IOXML VTK::CommonCore)
-target_include_directories(BenchmarkPacking PRIVATE "${PROJECT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(BenchmarkPacking PRIVATE "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(BenchmarkMesher BenchmarkMesher.cxx)
 target_link_libraries(BenchmarkMesher PRIVATE AQM::Filters VTK::IOXML VTK::CommonCore)
-target_include_directories(BenchmarkMesher PRIVATE "${PROJECT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(BenchmarkMesher PRIVATE "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Data" "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 // Usage: TestPackingCases DATA_DIR
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmRectanglePacker.h"
+#include "aqmBundledCases.h"
 #include "aqmTest.h"
 #include "aqmVTKInput.h"
 #include "vtkRectanglePacking.h"
@@ -35,14 +36,7 @@ struct Case
 
 void RunCase(const std::string& dir, const Case& c)
 {
-  vtkSmartPointer<vtkPolyData> pd = aqmtest::ReadCase(dir, c.File);
-  MetricOptions mo;
-  mo.Mode = c.Mode;
-  mo.TensorArray = "Metric";
-  mo.DirectionArray = "X2";
-  mo.SizeArray = "BaseSize";
-  mo.AspectRatioArray = "AspectRatio";
-  const Problem pb = ReadProblem(pd, mo);
+  const Problem pb = aqmcases::Read(dir, c.File, c.Mode);
   RectanglePackerSettings settings;
   settings.MaximumBoundaryTurn = c.MaximumBoundaryTurn;
   const RectanglePacking packing = PackRectangles(*pb.Dom, *pb.Field, settings);

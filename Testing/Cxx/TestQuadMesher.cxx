@@ -5,6 +5,7 @@
 // Usage: TestQuadMesher DATA_DIR
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmQuadMesher.h"
+#include "aqmBundledCases.h"
 #include "aqmTest.h"
 #include "vtkAnisotropicQuadMesher.h"
 
@@ -60,13 +61,7 @@ int main(int argc, char* argv[])
   {
     return 2;
   }
-  const struct
-  {
-    const char* File;
-    int Mode;
-  } cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 }, { "rect30.vtp", 1 },
-    { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
-  for (const auto& k : cases)
+  for (const auto& k : aqmcases::Cases)
   {
     auto input = aqmtest::ReadCase(argv[1], k.File);
     const Counts tri = Run(input, k.Mode, vtkAnisotropicQuadMesher::TRIANGLES, k.File);

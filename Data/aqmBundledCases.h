@@ -1,0 +1,55 @@
+// The bundled cases (Data/*.vtp, see Data/README.md) and how their metric is read: shared by the
+// tests and the benchmarks, so that both run exactly the same inputs.
+#ifndef aqmBundledCases_h
+#define aqmBundledCases_h
+
+#include "aqmVTKInput.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace aqmcases
+{
+struct BundledCase
+{
+  const char* File;
+  int Mode; ///< 1: the tensor array "Metric"; 2: direction "X2", size "BaseSize", aspect
+            ///< "AspectRatio"
+};
+
+/// The five cases of issue 2, in a fixed order.
+constexpr BundledCase Cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
+  { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
+
+/// The metric options that read a bundled case's arrays in `mode`.
+inline aqm::MetricOptions Options(int mode)
+{
+  aqm::MetricOptions mo;
+  mo.Mode = mode;
+  mo.TensorArray = "Metric";
+  mo.DirectionArray = "X2";
+  mo.SizeArray = "BaseSize";
+  mo.AspectRatioArray = "AspectRatio";
+  return mo;
+}
+
+/// Reads DATA_DIR/file and converts it to the core's problem (throws on a missing file).
+inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  const std::string path = dataDir + "/" + file;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    throw std::runtime_error("cannot read " + path);
+  }
+  return aqm::ReadProblem(reader->GetOutput(), Options(mode));
+}
+}
+
+#endif

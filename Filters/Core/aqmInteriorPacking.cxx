@@ -20,11 +20,12 @@ namespace
 /// Exponent of the L^p distance: 4 gives rounded-square level sets (diagonal neighbours at
 /// 2^(1/4)), and w = sqrt(sqrt(w^4)) costs two square roots.
 constexpr int NormExponent = 4;
-/// Bubble-mesh cubic: rest length 1, cut-off 1.5.
-constexpr double CutOff = 1.5;
+/// The bubble-mesh cubic is used up to its rest length 1 only: with its attractive part (up to 1.5)
+/// the nearest-neighbour median on the bundled cases was 0.85 to 0.90 instead of 0.96 to 1.0.
 constexpr double AttractionEnd = 1.0;
 constexpr double AttractionEnd4 = AttractionEnd * AttractionEnd * AttractionEnd * AttractionEnd;
-/// Neighbour lists keep every node within this distance (cut-off plus the motion of one step).
+/// Neighbour lists keep every node within this distance (the lattice pull's range, 1.5, plus a
+/// skin).
 constexpr double ListRadius = 1.7;
 constexpr double ListRadius4 = ListRadius * ListRadius * ListRadius * ListRadius;
 constexpr int MaxNeighbours = 16;

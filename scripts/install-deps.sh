@@ -9,9 +9,10 @@ flavour="${1:-paraview}"
 common=(cmake g++ make libeigen3-dev xvfb xauth)
 case "$flavour" in
   paraview)
-    # paraview-dev's CMake package needs these -dev packages too, though it does not depend on them.
+    # paraview-dev's CMake package needs these -dev packages too, though it does not depend on them;
+    # python3-dev is for the Python wrapping.
     want=("${common[@]}" paraview paraview-dev python3-paraview libdouble-conversion-dev mpi-default-dev
-      libutfcpp-dev liblz4-dev libglew-dev libtiff-dev)
+      libutfcpp-dev liblz4-dev libglew-dev libtiff-dev python3-dev)
     remove=()
     ;;
   vtk)

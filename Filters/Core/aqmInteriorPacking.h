@@ -1,6 +1,7 @@
 // Step 3 of the method: rectangular cells packed over the faces by a physically based particle
 // simulation (Shimada, Yamada, Itoh; section 4.3). The constants named below are in
-// aqmInteriorPacking.cxx, each with a line on its value; BenchmarkPacking measures the alternatives.
+// aqmInteriorPacking.cxx, each with a line on its value; BenchmarkPacking measures the
+// alternatives.
 //
 // Each node i carries the frame of the packing metric at its position (aqmMetric.h: long side e1 of
 // length h1, short side e2 of length h2). Everything is measured in the node's unit coordinates
@@ -9,9 +10,9 @@
 // Force field (ForceModel::Lattice, the default):
 //  - repulsion: the bubble-mesh cubic (Shimada and Gossard 1995)
 //        f(w) = 1.25 w^3 - 2.375 w^2 + 1.125   (f(1) = 0, f'(0) = 0, f'(1) = -1)
-//    for w < 1 only (its attractive part, 1 < w < 1.5, compresses the lattice: measured), with w the
-//    L^4 distance (|u1|^4 + |u2|^4)^(1/4), whose level sets are rounded squares (Levy and Liu's L^p
-//    "square bubbles"): the paper's square-packing field "stretched" by the metric;
+//    for w < 1 only (its attractive part, 1 < w < 1.5, compresses the lattice: measured), with w
+//    the L^4 distance (|u1|^4 + |u2|^4)^(1/4), whose level sets are rounded squares (Levy and Liu's
+//    L^p "square bubbles"): the paper's square-packing field "stretched" by the metric;
 //  - alignment: a weak pull (LatticeStiffness) of i towards the nearest of the eight lattice sites
 //    around each neighbour j (unit offsets (+-1 or 0, +-1 or 0)), across the site's direction only,
 //    fading out between LatticeFade and LatticeRange: it turns the lattice to the metric's axes
@@ -22,8 +23,8 @@
 //
 // Dynamics: point mass m and viscous damping c, m x'' + c x' = f (paper equation 6), integrated
 // with classical fourth-order Runge-Kutta; fixed nodes (corners, boundary) do not move; a move that
-// would leave the domain or cross its boundary is cancelled. Neighbour lists (within ListRadius) are
-// kept while no node has moved by more than half their skin.
+// would leave the domain or cross its boundary is cancelled. Neighbour lists (within ListRadius)
+// are kept while no node has moved by more than half their skin.
 //
 // Initial configuration: either
 //  - Lattice (default): frontal insertion along the metric's axes from a seed far from the
@@ -35,10 +36,10 @@
 // The free nodes are then ordered along a Z-order curve (memory locality).
 //
 // Adaptive population control, every PopulationInterval steps during the first PopulationShare of
-// the iteration budget: a node closer than RemoveDistance (w) to an earlier or fixed node is removed
-// (overlap); a candidate at unit distance 1 along the axes of a node, or half way to a node across a
-// gap wider than GapDistance, is added when no node is within InsertClearance. A final clean-up
-// (FinalRemoveDistance, FinalInsertClearance) and FinalRelaxation steps end the packing.
+// the iteration budget: a node closer than RemoveDistance (w) to an earlier or fixed node is
+// removed (overlap); a candidate at unit distance 1 along the axes of a node, or half way to a node
+// across a gap wider than GapDistance, is added when no node is within InsertClearance. A final
+// clean-up (FinalRemoveDistance, FinalInsertClearance) and FinalRelaxation steps end the packing.
 //
 // Stop when the 99th percentile of a step's moves, in unit coordinates, is below ConvergedMove and
 // the last population control changed at most QuietChanges of the nodes, or after

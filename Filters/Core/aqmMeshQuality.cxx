@@ -13,24 +13,6 @@ namespace aqm
 {
 namespace
 {
-/// Minimum over the corners of the sine of the corner angle (negative if a corner is reflex), for a
-/// counter-clockwise polygon.
-double MinSine(const Vec2* x, int n)
-{
-  double q = 1.0;
-  for (int j = 0; j < n; ++j)
-  {
-    const Vec2 a = x[(j + n - 1) % n] - x[j], b = x[(j + 1) % n] - x[j];
-    const double la = Norm(a), lb = Norm(b);
-    if (la == 0.0 || lb == 0.0)
-    {
-      return -1.0;
-    }
-    q = std::min(q, Cross(b, a) / (la * lb));
-  }
-  return q;
-}
-
 double AngleToAxes(Vec2 d, const Frame& f)
 {
   const double a = std::atan2(std::fabs(Dot(d, f.e2)), std::fabs(Dot(d, f.e1))) * 180.0 / M_PI;
@@ -146,8 +128,8 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
         // Triangles: the best sine is sin 60 degrees; scale so that an equilateral triangle
         // gives 1.
         const double scale = n == 3 ? 2.0 / std::sqrt(3.0) : 1.0;
-        q.CellMetricJacobian[c] = std::min(1.0, scale * MinSine(u, n));
-        q.CellPhysicalJacobian[c] = std::min(1.0, scale * MinSine(x, n));
+        q.CellMetricJacobian[c] = std::min(1.0, scale * MinCornerSine(u, n));
+        q.CellPhysicalJacobian[c] = std::min(1.0, scale * MinCornerSine(x, n));
         double ratio = 1.0, align = 0.0;
         for (int j = 0; j < n; ++j)
         {

@@ -43,16 +43,11 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
   {
     u[j] = f.ToUnit(quad[j] - c);
   }
-  double sine = 1.0, deviation = 0.0;
+  const double sine = MinCornerSine(u, 4);
+  double deviation = 0.0;
   for (int j = 0; j < 4; ++j)
   {
-    const Vec2 a = u[(j + 3) % 4] - u[j], b = u[(j + 1) % 4] - u[j];
-    const double la = Norm(a), lb = Norm(b);
-    if (la == 0.0 || lb == 0.0)
-    {
-      return -1.0;
-    }
-    sine = std::min(sine, Cross(b, a) / (la * lb));
+    const Vec2 b = u[(j + 1) % 4] - u[j];
     const double angle = std::atan2(std::fabs(b.y), std::fabs(b.x)) * 180.0 / M_PI;
     deviation += 0.25 * std::min(angle, 90.0 - angle);
   }

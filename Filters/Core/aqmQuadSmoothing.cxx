@@ -21,19 +21,7 @@ double ScaledJacobian(const std::array<Vec2, 4>& quad, const Frame& f)
   {
     u[j] = f.ToUnit(quad[j]);
   }
-  double q = 1.0;
-  for (int j = 0; j < 4; ++j)
-  {
-    const Vec2 a = u[(j + 3) % 4] - u[j], b = u[(j + 1) % 4] - u[j];
-    const double la = Norm(a), lb = Norm(b);
-    if (la == 0.0 || lb == 0.0)
-    {
-      return -1.0;
-    }
-    // Counter-clockwise corner: b turns to a counter-clockwise, Cross(b, a) > 0.
-    q = std::min(q, Cross(b, a) / (la * lb));
-  }
-  return q;
+  return MinCornerSine(u, 4);
 }
 }
 

@@ -63,6 +63,11 @@ int Triangulation::EdgeIndex(int t, int a, int b) const
   return -1;
 }
 
+int Triangulation::BackIndex(int n, int a, int b) const
+{
+  return n >= 0 ? this->EdgeIndex(n, a, b) : -1;
+}
+
 void Triangulation::Link(int t, int k, int u, int l)
 {
   this->T[t].N[k] = u;
@@ -111,9 +116,8 @@ bool Triangulation::Flip(int t, int k)
   const int nbd = this->T[u].N[lbd], ndc = this->T[u].N[ldc];
   const bool cab = this->T[t].C[kab], cca = this->T[t].C[kca];
   const bool cbd = this->T[u].C[lbd], cdc = this->T[u].C[ldc];
-  auto back = [&](int n, int x, int y) { return n >= 0 ? this->EdgeIndex(n, x, y) : -1; };
-  const int bab = back(nab, a, b), bca = back(nca, c, a), bbd = back(nbd, b, d),
-            bdc = back(ndc, d, c);
+  const int bab = this->BackIndex(nab, a, b), bca = this->BackIndex(nca, c, a),
+            bbd = this->BackIndex(nbd, b, d), bdc = this->BackIndex(ndc, d, c);
   // t = (a, b, d), u = (a, d, c).
   this->T[t].V = { { a, b, d } };
   this->T[u].V = { { a, d, c } };
@@ -186,8 +190,8 @@ void Triangulation::Insert(int v, int& hint)
     const int a = tv[0], b = tv[1], c = tv[2];
     const auto n = this->T[t].N;
     const auto cf = this->T[t].C;
-    auto back = [&](int nb, int x, int y) { return nb >= 0 ? this->EdgeIndex(nb, x, y) : -1; };
-    const int ba = back(n[0], b, c), bb = back(n[1], c, a), bc = back(n[2], a, b);
+    const int ba = this->BackIndex(n[0], b, c), bb = this->BackIndex(n[1], c, a),
+              bc = this->BackIndex(n[2], a, b);
     // t becomes (v, b, c); new (a, v, c) and (a, b, v).
     this->T[t].V = { { v, b, c } };
     this->T[t].C = { { cf[0], false, false } };
@@ -223,9 +227,8 @@ void Triangulation::Insert(int v, int& hint)
     const int nad = this->T[u].N[lad], ndb = this->T[u].N[ldb];
     const bool cbc = this->T[t].C[kbc], cca = this->T[t].C[kca];
     const bool cad = this->T[u].C[lad], cdb = this->T[u].C[ldb];
-    auto back = [&](int nb, int x, int y) { return nb >= 0 ? this->EdgeIndex(nb, x, y) : -1; };
-    const int bbc = back(nbc, b, c), bca = back(nca, c, a), bad = back(nad, a, d),
-              bdb = back(ndb, d, b);
+    const int bbc = this->BackIndex(nbc, b, c), bca = this->BackIndex(nca, c, a),
+              bad = this->BackIndex(nad, a, d), bdb = this->BackIndex(ndb, d, b);
     // t1 = (c, a, v), t2 = (c, v, b), u1 = (d, b, v), u2 = (d, v, a).
     const int t1 = t, u1 = u;
     this->T[t1].V = { { c, a, v } };

@@ -58,6 +58,7 @@ private:
   };
   int NewTri(int a, int b, int c);
   int EdgeIndex(int t, int a, int b) const; // k such that edge k of t joins a and b
+  int BackIndex(int n, int a, int b) const; // EdgeIndex in neighbour n, or -1 when there is none
   void Link(int t, int k, int u, int l);
   int Locate(Vec2 p, int start) const;
   void Insert(int v, int& hint);

@@ -42,8 +42,10 @@ inline aqm::MetricOptions Options(int mode)
   return mo;
 }
 
-/// Reads DATA_DIR/file and converts it to the core's problem (throws on a missing file).
-inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode)
+/// Reads DATA_DIR/file and converts it to the core's problem (throws on a missing file), every
+/// size multiplied by `sizeScale`.
+inline aqm::Problem Read(
+  const std::string& dataDir, const char* file, int mode, double sizeScale = 1.0)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
   const std::string path = dataDir + "/" + file;
@@ -53,7 +55,9 @@ inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode)
   {
     throw std::runtime_error("cannot read " + path);
   }
-  return aqm::ReadProblem(reader->GetOutput(), Options(mode));
+  aqm::MetricOptions options = Options(mode);
+  options.SizeScale = sizeScale;
+  return aqm::ReadProblem(reader->GetOutput(), options);
 }
 }
 

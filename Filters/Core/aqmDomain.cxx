@@ -27,6 +27,11 @@ inline double Orient(Vec2 a, Vec2 b, Vec2 c)
   return Cross(b - a, c - a);
 }
 
+/// Crosses() treats a start within 1e-12 of a segment as lying on it: in internal units (the
+/// domain's bounding box has a unit diagonal) that is far above the rounding of a point
+/// interpolated on a segment and far below any cell.
+constexpr double StartOnSegment = 1e-12;
+
 // Closed-segment intersection (touching counts), for validating the input.
 bool SegmentsTouch(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
 {
@@ -335,7 +340,11 @@ bool Domain::Crosses(Vec2 a, Vec2 b) const
       for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
       {
         const Segment& s = this->Segments[this->CellSegments[k]];
-        if (SegmentsTouch(a, b, this->A(s), this->B(s)))
+        const Vec2 c = this->A(s), d = this->B(s);
+        // A segment through the start (a boundary node's own) is not crossed by leaving it: with
+        // the start exactly on an axis-aligned side every segment would touch, and on a slanted
+        // one the start's rounding would make half of them cross.
+        if (DistanceToSegment(a, c, d) > StartOnSegment && SegmentsTouch(a, b, c, d))
         {
           return true;
         }

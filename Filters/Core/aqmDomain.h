@@ -31,7 +31,8 @@ public:
 
   /// Even-odd inside test. Points on the boundary may go either way.
   bool Inside(Vec2 p) const;
-  /// True when the open segment a-b crosses a boundary segment.
+  /// True when the segment a-b touches a boundary segment anywhere but at a: a may be a boundary
+  /// node (on its segment, or at a vertex), b may not be on the boundary.
   bool Crosses(Vec2 a, Vec2 b) const;
   /// Integral of f over the domain (2x2 Gauss points on inner raster cells, 8x8 sub-samples on
   /// cells that hold boundary).

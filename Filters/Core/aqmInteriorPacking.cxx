@@ -40,6 +40,11 @@ constexpr double MaxStep = 0.25;
 /// Population control thresholds (L^p distance, unit coordinates).
 constexpr double RemoveDistance = 0.72;
 constexpr double InsertClearance = 0.80;
+/// A boundary node inserts (population control) only into space this clear: it fills what the
+/// seed's lattice could not reach without starting, in every gap along the boundary, nodes off
+/// that lattice (holes_reentrant, packing alignment median: 10.1 degrees with InsertClearance,
+/// 7.5 with 1.0).
+constexpr double BoundaryInsertClearance = 1.0;
 /// Two nodes this far apart (or more) have a gap between them worth a node half way.
 constexpr double GapDistance = 1.56;
 constexpr int PopulationInterval = 5;
@@ -213,20 +218,19 @@ public:
         }
       }
     }
-    std::deque<int> queue;
+    // The gaps it leaves (along the boundary, and parts it cannot climb into across a steep size
+    // gradient) are filled by the population control, which inserts from every node, the
+    // boundary ones included. Growing from the boundary here too was measured: it starts lattices
+    // of the boundary's own frames that meet the seed's with seams (holes_reentrant: metric
+    // scaled Jacobian minimum 0.63 to 0.35; fig10: irregular vertices 6.1 to 7.3%).
     if (bestClear >= InsertClearance)
     {
+      std::deque<int> queue;
       this->Nodes.push_back({ seed, this->FrameAt(seed), false, Interior });
       this->Grid.Insert(static_cast<int>(this->Nodes.size()) - 1, seed);
       queue.push_back(static_cast<int>(this->Nodes.size()) - 1);
       this->Grow(queue);
     }
-    // Then from the boundary, which reaches every part of the domain.
-    for (int b = 0; b < nFixed; ++b)
-    {
-      queue.push_back(b);
-    }
-    this->Grow(queue);
   }
 
   void InitialQuadtree()
@@ -616,7 +620,8 @@ public:
       for (int d = 0; d < 4; ++d)
       {
         if ((fixed || !(flags[i] & (1u << d))) &&
-          this->TryInsert(i, Directions[d], insertClearance) >= 0)
+          this->TryInsert(i, Directions[d],
+            fixed ? std::max(insertClearance, BoundaryInsertClearance) : insertClearance) >= 0)
         {
           ++changes;
         }

@@ -28,9 +28,9 @@
 //
 // Initial configuration: either
 //  - Lattice (default): frontal insertion along the metric's axes from a seed far from the
-//    boundary, then from the boundary nodes (close to Gmsh's "packing of parallelograms"): a
-//    candidate at unit distance 1 along +-e1, +-e2 is kept when it is inside and no node is within
-//    w < InsertClearance;
+//    boundary (close to Gmsh's "packing of parallelograms"): a candidate at unit distance 1 along
+//    +-e1, +-e2 is kept when it is inside and no node is within w < InsertClearance; what it
+//    leaves empty, the population control fills from every node, boundary nodes included;
 //  - Quadtree (the paper's octree in 2D): the bounding box is split while a cell's metric area
 //    exceeds QuadtreeSplitArea; one node per leaf centre inside the domain.
 // The free nodes are then ordered along a Z-order curve (memory locality).

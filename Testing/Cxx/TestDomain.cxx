@@ -68,6 +68,28 @@ int main()
     "integral of 1 is the area");
   AQM_CHECK(d.Crosses({ 7, 2 }, { 7, 7 }), "segment leaving through the re-entrant part crosses");
   AQM_CHECK(!d.Crosses({ 6, 1 }, { 9, 4 }), "segment inside does not cross");
+  // Leaving a boundary point (a boundary node's insertions and moves start there): inwards is no
+  // crossing, on an axis-aligned side, from a vertex, and from points interpolated on slanted
+  // segments (whose rounding puts them on either side); going on through the boundary is.
+  AQM_CHECK(!d.Crosses({ 7, 0 }, { 7, 2 }), "inwards from a point on a side");
+  AQM_CHECK(d.Crosses({ 7, 0 }, { 7, 7 }), "from a side out through the re-entrant part");
+  AQM_CHECK(!d.Crosses({ 10, 0 }, { 9, 1 }), "inwards from a corner");
+  int wrongFromHole = 0, missedThroughHole = 0;
+  for (size_t i = 0; i < hole.size(); ++i)
+  {
+    const Vec2 a = hole[i], b = hole[(i + 1) % hole.size()];
+    for (double t : { 0.1, 0.3, 0.7, 0.9 })
+    {
+      const Vec2 p = (1.0 - t) * a + t * b;
+      const Vec2 out = (1.0 / Norm(p - Vec2{ 2.5, 2.5 })) * (p - Vec2{ 2.5, 2.5 });
+      wrongFromHole += d.Crosses(p, p + 0.5 * out);
+      missedThroughHole += !d.Crosses(p, p - 4.0 * out);
+    }
+  }
+  AQM_CHECK(wrongFromHole == 0,
+    "leaving a hole's slanted segments outwards is no crossing (" << wrongFromHole << " of 256)");
+  AQM_CHECK(missedThroughHole == 0,
+    "crossing a hole to its far side is (" << missedThroughHole << " of 256 missed)");
   AQM_CHECK(d.Corners(0, 30.0).size() == 6, "the L-shape has 6 corners");
   AQM_CHECK(d.Corners(1, 30.0).empty(), "a fine circle has no corner");
 

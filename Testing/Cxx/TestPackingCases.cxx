@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 
 #include <cmath>
+#include <sstream>
 
 using namespace aqm;
 
@@ -32,18 +33,25 @@ struct Case
   int Mode; // 1 tensor "Metric", 2 direction X2 / BaseSize / AspectRatio
   Bounds B;
   double MaximumBoundaryTurn = 50.0;
+  double SizeScale = 1.0;
 };
 
 void RunCase(const std::string& dir, const Case& c)
 {
-  const Problem pb = aqmcases::Read(dir, c.File, c.Mode);
+  const Problem pb = aqmcases::Read(dir, c.File, c.Mode, c.SizeScale);
   RectanglePackerSettings settings;
   settings.MaximumBoundaryTurn = c.MaximumBoundaryTurn;
   const RectanglePacking packing = PackRectangles(*pb.Dom, *pb.Field, settings);
   const PackingStatistics s =
     ComputePackingStatistics(*pb.Dom, *pb.Field, packing, settings.FeatureAngle);
-  std::cout << c.File << ": " << ToJson(s) << "\n";
-  const std::string n = c.File;
+  std::ostringstream name;
+  name << c.File;
+  if (c.SizeScale != 1.0)
+  {
+    name << " (sizes x" << c.SizeScale << ")";
+  }
+  const std::string n = name.str();
+  std::cout << n << ": " << ToJson(s) << "\n";
   AQM_CHECK(s.CountOverPredicted >= c.B.CountLo && s.CountOverPredicted <= c.B.CountHi,
     n << " node count " << s.Nodes << " vs predicted " << s.PredictedCount);
   AQM_CHECK(s.CoveredOverArea >= c.B.CountLo && s.CoveredOverArea <= c.B.CountHi,
@@ -82,6 +90,10 @@ int main(int argc, char* argv[])
     // Its holes (radius 6 and 8) are small beside the cells (4 to 16): the curvature rule gives
     // them shorter boundary cells than the metric asks for, by design; without it the figures hold.
     { "holes_reentrant.vtp", 2, standard, 180.0 },
+    // The shock's band seeds the lattice, which cannot grow out into the coarse field across the
+    // steep size gradient; the boundary's nodes must fill it. They did not while leaving a
+    // boundary node along an axis-aligned side counted as crossing it: 41% of the nodes.
+    { "shock_band.vtp", 2, standard, 50.0, 0.5 },
   };
   for (const Case& c : cases)
   {

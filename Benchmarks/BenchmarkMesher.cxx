@@ -152,10 +152,11 @@ int main(int argc, char* argv[])
   }
   std::printf("\n## Quality on the bundled cases, each addition beyond the paper on and off\n\n");
   std::printf(
-    "Variants: all (metric merge score, smoothing with boundary sliding), all + augmenting paths"
-    " in the matching (depth 3, off by default), all + alignment sweeps (10, off by default), no "
-    "sliding, no smoothing, paper's score (Omega)"
-    " with smoothing, paper (Omega, no smoothing).\n\n");
+    "Variants: all (metric merge score, alignment sweeps with boundary sliding, smoothing with"
+    " boundary sliding), all + augmenting paths in the matching (depth 3, off by default), no"
+    " alignment sweeps, no sliding (neither in the alignment nor in the smoothing), no smoothing"
+    " (no alignment either), paper's score (Omega) with alignment and smoothing, paper (Omega,"
+    " neither).\n\n");
   std::printf(
     "| case | variant | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
     " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
@@ -166,16 +167,17 @@ int main(int argc, char* argv[])
     int Smoothing;
     bool Slide;
     int Augment;
-    int Align = 0;
+    int Align;
   };
   const int sweeps = QuadMesherSettings().SmoothingIterations;
-  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, 0 },
-    { "+ augmenting paths (3)", MergeScore::Metric, sweeps, true, 3 },
-    { "+ alignment sweeps (10)", MergeScore::Metric, sweeps, true, 0, 10 },
-    { "no sliding", MergeScore::Metric, sweeps, false, 0 },
-    { "no smoothing", MergeScore::Metric, 0, false, 0 },
-    { "Omega + smoothing", MergeScore::Paper, sweeps, true, 0 },
-    { "paper", MergeScore::Paper, 0, false, 0 } };
+  const int align = QuadMesherSettings().Alignment.Sweeps;
+  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, 0, align },
+    { "+ augmenting paths (3)", MergeScore::Metric, sweeps, true, 3, align },
+    { "no alignment sweeps", MergeScore::Metric, sweeps, true, 0, 0 },
+    { "no sliding", MergeScore::Metric, sweeps, false, 0, align },
+    { "no smoothing", MergeScore::Metric, 0, false, 0, 0 },
+    { "Omega + smoothing", MergeScore::Paper, sweeps, true, 0, align },
+    { "paper", MergeScore::Paper, 0, false, 0, 0 } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -199,6 +201,32 @@ int main(int argc, char* argv[])
         variant.Name, q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
         q.MetricJacobianMin, q.MetricJacobianMean, q.MetricJacobianAbove05,
         q.ElementsOverMetricArea, q.IrregularVertices, v.Valid() ? "" : " INVALID");
+    }
+  }
+  // The same cases with every size halved and quartered: the figures the bundled resolution
+  // misses are the share of elements near the boundary and near singular points of the frame
+  // field, so they approach the targets as that share falls.
+  std::printf("\n## Quality against resolution (default settings, every size times the scale)\n\n");
+  std::printf("| case | scale | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
+              " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
+  for (const auto& c : aqmcases::MesherCases)
+  {
+    for (double scale : { 1.0, 0.5, 0.25 })
+    {
+      const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode, scale);
+      const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings());
+      std::vector<Metric> metrics;
+      for (const Vec2& p : result.Mesh.Points)
+      {
+        metrics.push_back(pb.Field->At(p));
+      }
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, metrics);
+      const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
+      std::printf("| %s | %.2f | %d | %.3f | %.1f/%.1f | %.2f/%.3f/%.3f | %.3f | %.3f |%s\n",
+        c.File, scale, q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
+        q.MetricJacobianMin, q.MetricJacobianMean, q.MetricJacobianAbove05,
+        q.ElementsOverMetricArea, q.IrregularVertices, v.Valid() ? "" : " INVALID");
+      std::fflush(stdout);
     }
   }
   return 0;

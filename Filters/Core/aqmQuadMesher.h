@@ -36,7 +36,7 @@ struct QuadMesherSettings
   int AugmentDepth = 0;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;
-  /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h).
+  /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h; 5 by default).
   AlignmentOptions Alignment;
   /// Smoothing moves boundary nodes along the input boundary.
   bool SlideBoundary = true;

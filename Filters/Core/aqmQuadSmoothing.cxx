@@ -12,6 +12,9 @@ namespace
 {
 /// Sweeps stop once fewer than this share of the free nodes moved.
 constexpr double QuietShare = 0.01;
+/// An alignment move shorter than this (unit coordinates of the node's metric frame; for a
+/// boundary node, of the arc between its neighbours) is not made, and the node goes quiet.
+constexpr double QuietAlignment = 3e-3;
 
 /// Nodes in more quads than this stay where they are.
 constexpr int MaxQuadsPerNode = 16;
@@ -204,20 +207,25 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     const double f = span > 0.0 ? (s - arc[k]) / span : 0.0;
     return loop[k] + f * (loop[(k + 1) % loop.size()] - loop[k]);
   };
-  // Half way along the loop between the two boundary neighbours, on the side of v.
-  auto slideTarget = [&](int v, double& s)
+  // The arc between the two boundary neighbours of v that holds v: its start and its length.
+  auto slideArc = [&](int v, double& from, double& span)
   {
-    const int l = loopOf[v];
-    const double length = loopArc[l].back();
-    auto forward = [&](double from, double to)
-    { return std::fmod(to - from + 2.0 * length, length); };
+    const double length = loopArc[loopOf[v]].back();
+    auto forward = [&](double a, double b) { return std::fmod(b - a + 2.0 * length, length); };
     const int a = boundaryNeighbours[v][0], b = boundaryNeighbours[v][1];
     const double sa = arcOf[a], sb = arcOf[b], sv = arcOf[v];
     // The arc from a forward to b contains v, or the one from b forward to a does.
     const bool ab = forward(sa, sv) <= forward(sa, sb);
-    const double from = ab ? sa : sb, span = ab ? forward(sa, sb) : forward(sb, sa);
-    s = std::fmod(from + 0.5 * span, length);
-    return onLoop(l, s);
+    from = ab ? sa : sb;
+    span = ab ? forward(sa, sb) : forward(sb, sa);
+  };
+  // Half way along the loop between the two boundary neighbours, on the side of v.
+  auto slideTarget = [&](int v, double& s)
+  {
+    double from = 0.0, span = 0.0;
+    slideArc(v, from, span);
+    s = std::fmod(from + 0.5 * span, loopArc[loopOf[v]].back());
+    return onLoop(loopOf[v], s);
   };
   for (const auto& t : mesh.Triangles)
   {
@@ -328,19 +336,24 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
   for (int it = 0; it < sweeps; ++it)
   {
     const bool aligning = it < alignment.Sweeps;
-    if (aligning || it == alignment.Sweeps)
+    if (it == alignment.Sweeps)
     {
       std::fill(active.begin(), active.end(), 1);
     }
-    updateFrames(active);
-    if (aligning)
+    // During the alignment, nodes move by fractions of an edge: the frames of its first sweep
+    // serve all of them (refreshed for every quad when the smoothing starts).
+    if (it == 0 || !aligning)
+    {
+      updateFrames(active);
+    }
+    if (it == 0 && aligning)
     {
       vtkSMPTools::For(0, static_cast<vtkIdType>(np),
         [&](vtkIdType b, vtkIdType e)
         {
           for (vtkIdType v = b; v < e; ++v)
           {
-            if (colour[v] >= 0 && !sliding[v])
+            if (active[v] && colour[v] >= 0 && !sliding[v])
             {
               nodeFrames[v] = Decompose(metric(mesh.Points[v]));
             }
@@ -377,6 +390,60 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             };
             if (sliding[v] && aligning)
             {
+              // A boundary node ends a row or a column of the lattice: it slides to where its one
+              // interior edge lies along the nearer metric axis (the frame at the interior end),
+              // within the middle half of the arc between its boundary neighbours.
+              int inner = -1, count = 0;
+              for (int u : neighbours[v])
+              {
+                if (u != boundaryNeighbours[v][0] && u != boundaryNeighbours[v][1])
+                {
+                  inner = u;
+                  ++count;
+                }
+              }
+              if (count != 1)
+              {
+                continue;
+              }
+              const Vec2 xi = mesh.Points[inner];
+              const Frame f =
+                colour[inner] >= 0 && !sliding[inner] ? nodeFrames[inner] : Decompose(metric(xi));
+              const Vec2 d = old - xi;
+              const Vec2 axis = std::fabs(Dot(d, f.e1)) >= std::fabs(Dot(d, f.e2)) ? f.e1 : f.e2;
+              const int l = loopOf[v];
+              double from = 0.0, span = 0.0;
+              slideArc(v, from, span);
+              auto side = [&](double t) { return Cross(axis, onLoop(l, t) - xi); };
+              double lo = from + 0.25 * span, hi = from + 0.75 * span;
+              const double glo = side(lo);
+              if ((glo > 0.0) == (side(hi) > 0.0))
+              {
+                continue;
+              }
+              for (int i = 0; i < 40; ++i)
+              {
+                const double mid = 0.5 * (lo + hi);
+                ((side(mid) > 0.0) == (glo > 0.0) ? lo : hi) = mid;
+              }
+              const double sNew = 0.5 * (lo + hi);
+              const double length = loopArc[l].back();
+              double ds = sNew - arcOf[v];
+              ds -= length * std::round(ds / length);
+              if (std::fabs(ds) < QuietAlignment * span)
+              {
+                continue;
+              }
+              mesh.Points[v] = onLoop(l, sNew);
+              if (worst(v, trial) >= std::min(before, alignment.Guard))
+              {
+                accept();
+                arcOf[v] = std::fmod(std::fmod(sNew, length) + length, length);
+              }
+              else
+              {
+                mesh.Points[v] = old;
+              }
               continue;
             }
             if (sliding[v])
@@ -430,11 +497,14 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
                 weight[0] += c[0];
                 weight[1] += c[1];
               }
-              const Vec2 target = f.FromUnit({ sum[0] / weight[0], sum[1] / weight[1] });
-              if (target.x == old.x && target.y == old.y)
+              const Vec2 y{ sum[0] / weight[0], sum[1] / weight[1] };
+              const Vec2 y1 = f.ToUnit(old);
+              // A node already where its edges want it stays (and goes quiet).
+              if (std::max(std::fabs(y.x - y1.x), std::fabs(y.y - y1.y)) < QuietAlignment)
               {
                 continue;
               }
+              const Vec2 target = f.FromUnit(y);
               // Accepted while v's worst quad stays above the guard (or does not get worse).
               const double floor = std::min(before, alignment.Guard);
               for (double step : { 1.0, 0.5 })

@@ -20,20 +20,27 @@ namespace aqm
 /// Metric scaled Jacobian of a quad (negative when inverted or non-convex).
 double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m);
 
-/// Beyond the paper, optional: sweeps that move each interior node to where its edges are closest
-/// to lattice edges (in the node's metric frame, unit metric length along the nearer principal
-/// axis; errors across the axis weighted by the squared physical slope, so by the physical angle),
-/// with a weak pull to the start; accepted only while the node's worst quad keeps a metric scaled
-/// Jacobian of at least min(its value before, Guard). They run before the smoothing sweeps.
-/// Measured (BenchmarkMesher, 10 sweeps): alignment median 6.9/6.5/6.4 to 6.3/5.2/3.4 degrees on
-/// fig10/fig11/rect30 and the 90th percentile 33.4/31.0 to 28.9/26.7, but the boundary layer's
-/// 90th percentile goes from 12.7 to 16.1 and rect30's share in the metric band from 0.922 to
-/// 0.900; off by default.
+/// Beyond the paper: sweeps that move each interior node to where its edges are closest to lattice
+/// edges (in the node's metric frame, unit metric length along the nearer principal axis; errors
+/// across the axis weighted by Weight times the squared physical slope, so by the physical angle),
+/// with a weak pull to the start, and slide each boundary node that ends a row or a column to where
+/// its one interior edge lies along the nearer axis (within the middle half of the arc between its
+/// boundary neighbours). A move is accepted while the node's worst quad keeps a metric scaled
+/// Jacobian of at least min(its value before, Guard). They run before the smoothing sweeps, with
+/// the frames of their first sweep. Measured (BenchmarkMesher, "all" against "no alignment
+/// sweeps"): alignment median 7.0/6.7/5.8/10.6/2.7 to 6.2/5.2/2.9/10.8/2.2 degrees and 90th
+/// percentile 34.2/32.2/30.0/32.3/21.7 to 30.8/26.6/30.0/29.2/22.5 on fig10/fig11/rect30/holes/
+/// shock_band, the worst metric scaled Jacobian 0.45/0.69/0.44 to 0.52/0.80/0.55 on fig10/
+/// boundary_layer/holes (0.44 to 0.36 on fig11), the share in the metric band within -0.013 (shock
+/// band) to +0.013 (fig11, holes). Before the boundary nodes slid, the same sweeps cost the
+/// boundary layer's 90th percentile (12.7 to 16.1 degrees) and were off by default. Weight 1
+/// instead of 0.5 aligns a little more and loses more of the band (rect30 0.905, shock band 0.877);
+/// more than 5 sweeps change little. At one million quads they add about 0.4 s.
 struct AlignmentOptions
 {
-  int Sweeps = 0;       ///< 0: no alignment
+  int Sweeps = 5;       ///< 0: no alignment
   double Anchor = 0.05; ///< pull to the start, relative to an edge's length weight
-  double Weight = 1.0;  ///< weight of an edge's physical slope across its axis, against its length
+  double Weight = 0.5;  ///< weight of an edge's physical slope across its axis, against its length
   double Guard = 0.6;
 };
 

@@ -30,6 +30,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -203,6 +204,47 @@ int main(int argc, char* argv[])
         q.ElementsOverMetricArea, q.IrregularVertices, v.Valid() ? "" : " INVALID");
     }
   }
+  // The figures of one run depend on incidental details (a seed, the sign of an eigenvector): the
+  // spread over seeds says which differences between variants are real.
+  std::printf("\n## Spread over the packing's seed (default settings, seeds 1 to 8)\n\n");
+  std::printf("Mean [minimum, maximum] over the eight runs.\n\n");
+  std::printf("| case | in band | alignment median | alignment p90 | metric SJ min |"
+              " irregular |\n|---|---|---|---|---|---|\n");
+  for (const auto& c : aqmcases::MesherCases)
+  {
+    const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
+    std::vector<std::array<double, 5>> runs;
+    for (int seed = 1; seed <= 8; ++seed)
+    {
+      QuadMesherSettings settings;
+      settings.Packing.Packing.Seed = seed;
+      const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
+      std::vector<Metric> metrics;
+      for (const Vec2& p : result.Mesh.Points)
+      {
+        metrics.push_back(pb.Field->At(p));
+      }
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, metrics);
+      runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
+        100.0 * q.IrregularVertices });
+    }
+    std::printf("| %s |", c.File);
+    for (int k = 0; k < 5; ++k)
+    {
+      double lo = 1e300, hi = -1e300, sum = 0.0;
+      for (const auto& r : runs)
+      {
+        lo = std::min(lo, r[k]);
+        hi = std::max(hi, r[k]);
+        sum += r[k];
+      }
+      const char* format = k == 0 || k == 3 ? " %.3f [%.3f, %.3f] |" : " %.1f [%.1f, %.1f] |";
+      std::printf(format, sum / runs.size(), lo, hi);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+
   // The same cases with every size halved and quartered: the figures the bundled resolution
   // misses are the share of elements near the boundary and near singular points of the frame
   // field, so they approach the targets as that share falls.

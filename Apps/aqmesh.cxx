@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -68,6 +69,14 @@ Options:
   --packed FILE          also write the packed cells (.vtp): one rectangle and one vertex per node
                          (default: not written)
   --mode all-quad|quad-dominant|triangles   the stage written to OUTPUT     (default all-quad)
+  --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
+                         paper's direction score Omega                  (default metric)
+  --augment N            longest augmenting path re-pairing leftover triangles (0: none)
+                         (default 0)
+  --alignment N          alignment sweeps of the all-quad mesh           (default 5)
+  --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
+  --no-slide             keep boundary nodes in place in the alignment and the smoothing
+                         (default: they slide along the boundary)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
@@ -198,6 +207,8 @@ int main(int argc, char* argv[])
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6, maxTurn = 50.0;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
+  int score = 0, augment = 0, alignment = 5, smoothing = 4;
+  bool slide = true, conversionOption = false;
   bool stats = false;
   auto bad = [](const std::string& m)
   {
@@ -319,6 +330,33 @@ int main(int argc, char* argv[])
         return bad("--mode needs all-quad, quad-dominant or triangles");
       mode = m == "all-quad" ? 0 : (m == "quad-dominant" ? 1 : 2);
     }
+    else if (a == "--score")
+    {
+      conversionOption = true;
+      std::string s;
+      if (!value(s) || (s != "metric" && s != "paper"))
+        return bad("--score needs 'metric' or 'paper'");
+      score = s == "paper" ? 1 : 0;
+    }
+    else if (a == "--augment")
+    {
+      conversionOption = true;
+      if (!number(v) || v < 0 || v > 20 || v != std::floor(v))
+        return bad("--augment needs an integer in [0, 20]");
+      augment = static_cast<int>(v);
+    }
+    else if (a == "--alignment" || a == "--smoothing")
+    {
+      conversionOption = true;
+      if (!number(v) || v < 0 || v > 1000 || v != std::floor(v))
+        return bad(a + " needs an integer in [0, 1000]");
+      (a == "--alignment" ? alignment : smoothing) = static_cast<int>(v);
+    }
+    else if (a == "--no-slide")
+    {
+      conversionOption = true;
+      slide = false;
+    }
     else if (a == "--max-boundary-turn")
     {
       if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
@@ -365,6 +403,11 @@ int main(int argc, char* argv[])
   {
     return bad("--mode needs an OUTPUT mesh file");
   }
+  if (outputs.empty() && conversionOption)
+  {
+    return bad(
+      "--score, --augment, --alignment, --smoothing and --no-slide need an OUTPUT mesh file");
+  }
   if (!outputs.empty() && mode < 0)
   {
     mode = 0;
@@ -400,6 +443,11 @@ int main(int argc, char* argv[])
   if (mode >= 0)
   {
     mesher->SetOutputMode(mode);
+    mesher->SetMergeScore(score);
+    mesher->SetAugmentDepth(augment);
+    mesher->SetAlignmentSweeps(alignment);
+    mesher->SetSmoothingIterations(smoothing);
+    mesher->SetSlideBoundary(slide);
     filter = mesher.GetPointer();
   }
   else

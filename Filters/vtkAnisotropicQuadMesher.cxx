@@ -69,6 +69,11 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::QuadMesherSettings settings;
     settings.Packing = this->GetPackerSettings();
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
+    settings.Score = static_cast<aqm::MergeScore>(this->MergeScore);
+    settings.AugmentDepth = this->AugmentDepth;
+    settings.Alignment.Sweeps = this->AlignmentSweeps;
+    settings.SmoothingIterations = this->SmoothingIterations;
+    settings.SlideBoundary = this->SlideBoundary;
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = [this](const char* stage, double fraction)
     {
@@ -213,4 +218,9 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputMode: " << this->OutputMode << "\n";
+  os << indent << "MergeScore: " << this->MergeScore << "\n";
+  os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
+  os << indent << "AlignmentSweeps: " << this->AlignmentSweeps << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
 }

@@ -5,9 +5,9 @@
  *
  * Input and metric: see vtkAnisotropicMeshingBase. The filter packs rectangular cells (as
  * vtkRectanglePacking), connects their centres by a triangulation constrained by the boundary and
- * Delaunay in the metric, merges triangle pairs into quads by a score measured in metric space (the
- * paper's direction score Omega is a core option), splits every element into quads and smooths the
- * result without lowering its worst metric quality.
+ * Delaunay in the metric, merges triangle pairs into quads by a score measured in metric space (or
+ * the paper's direction score Omega: MergeScore), splits every element into quads, aligns its
+ * edges with the metric's axes and smooths it without lowering its worst metric quality.
  *
  * Output port 0: a vtkUnstructuredGrid in the input plane, counter-clockwise cells: VTK_QUAD only
  * in the ALL_QUAD mode (default), VTK_QUAD and VTK_TRIANGLE in QUAD_DOMINANT, VTK_TRIANGLE in
@@ -50,12 +50,65 @@ public:
     TRIANGLES = 2
   };
 
+  enum MergeScores
+  {
+    METRIC_SCORE = 0, ///< a quad's squareness and alignment in metric space (default)
+    PAPER_SCORE = 1   ///< the paper's direction score Omega (equations 10 and 11)
+  };
+
   ///@{
   /**
    * Which stage to output on port 0. Default ALL_QUAD.
    */
   vtkSetClampMacro(OutputMode, int, ALL_QUAD, TRIANGLES);
   vtkGetMacro(OutputMode, int);
+  ///@}
+
+  ///@{
+  /**
+   * How triangle pairs are ranked for merging (step 6). Default METRIC_SCORE.
+   */
+  vtkSetClampMacro(MergeScore, int, METRIC_SCORE, PAPER_SCORE);
+  vtkGetMacro(MergeScore, int);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the paper, step 6: the longest augmenting path (in candidate edges) that re-pairs
+   * leftover triangles; fewer triangles, so fewer irregular vertices and more edges in the metric
+   * band, but less alignment (README). Default 0: the greedy matching alone.
+   */
+  vtkSetClampMacro(AugmentDepth, int, 0, 20);
+  vtkGetMacro(AugmentDepth, int);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the paper, all-quad mode: sweeps that move nodes (boundary nodes along the boundary) to
+   * align the edges with the metric's axes, never below a metric scaled Jacobian of 0.6 unless it
+   * was lower before. Default 5; 0 turns them off.
+   */
+  vtkSetClampMacro(AlignmentSweeps, int, 0, 1000);
+  vtkGetMacro(AlignmentSweeps, int);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the paper, all-quad mode: smoothing sweeps that never lower the worst metric scaled
+   * Jacobian of a node's quads. Default 4; 0 turns them off.
+   */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 1000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the alignment and the smoothing move boundary nodes along the input boundary
+   * (corners stay). Default on.
+   */
+  vtkSetMacro(SlideBoundary, bool);
+  vtkGetMacro(SlideBoundary, bool);
+  vtkBooleanMacro(SlideBoundary, bool);
   ///@}
 
   /// The mesh (port 0).
@@ -71,6 +124,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int OutputMode = ALL_QUAD;
+  int MergeScore = METRIC_SCORE;
+  int AugmentDepth = 0;
+  int AlignmentSweeps = 5;
+  int SmoothingIterations = 4;
+  bool SlideBoundary = true;
 
 private:
   vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <!-- Python name: AnisotropicQuadMesher. It inherits every property of RectanglePacking (the
-         metric, sizing and packing groups) and adds the output mode. -->
+         metric, sizing and packing groups) and adds the conversion options and the output mode. -->
     <SourceProxy name="AnisotropicQuadMesher"
                  class="vtkAnisotropicQuadMesher"
                  label="Anisotropic Quad Mesher"
@@ -13,8 +13,8 @@
         Packs rectangular cells sized and oriented by the metric (as Rectangle Packing), connects
         their centres by a triangulation constrained by the boundary and Delaunay in the metric,
         merges triangle pairs into quads by a score measured in metric space and splits every element
-        into quads,
-        then smooths without ever lowering the worst metric quality. Output port 0: the mesh
+        into quads, then aligns the edges with the metric's axes and smooths, without ever lowering
+        the worst metric quality below 0.6 (or below its value, if lower). Output port 0: the mesh
         (counter-clockwise VTK_QUAD cells in the default mode), with the metric tensor as point
         data "Metric" (9 components; ZZ is the larger in-plane eigenvalue), per-cell quality arrays ("MetricScaledJacobian", "PhysicalScaledJacobian",
         "EdgeLengthRatio", "Alignment") and field data "MeshQuality" and "MeshValidity". Output
@@ -40,6 +40,73 @@
           c and d).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MergeScore"
+                         label="Merge Score"
+                         command="SetMergeScore"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Metric"/>
+          <Entry value="1" text="Paper (Omega)"/>
+        </EnumerationDomain>
+        <Documentation>
+          How triangle pairs are ranked for merging: Metric (default) scores a quad by its
+          squareness and its alignment in metric space; Paper is the direction score Omega of the
+          paper (its equations 10 and 11).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AugmentDepth"
+                         label="Augment Depth"
+                         command="SetAugmentDepth"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="20"/>
+        <Documentation>
+          Longest augmenting path, in candidate edges, that re-pairs leftover triangles after the
+          greedy merging: fewer irregular vertices and more edges in the metric band, but less
+          alignment. 0 (default): the greedy matching alone.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AlignmentSweeps"
+                         label="Alignment Sweeps"
+                         command="SetAlignmentSweeps"
+                         number_of_elements="1"
+                         default_values="5">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          All-quad mode: sweeps that move nodes (boundary nodes along the boundary) so that the
+          edges follow the metric's axes. Default 5; 0 turns them off.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SmoothingIterations"
+                         label="Smoothing Iterations"
+                         command="SetSmoothingIterations"
+                         number_of_elements="1"
+                         default_values="4">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          All-quad mode: smoothing sweeps, each move accepted only when it raises the worst metric
+          scaled Jacobian of the node's quads. Default 4; 0 turns them off.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SlideBoundary"
+                         label="Slide Boundary"
+                         command="SetSlideBoundary"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Let the alignment and the smoothing move boundary nodes along the input boundary (the
+          corners stay where they are).
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Conversion">
+        <Property name="MergeScore"/>
+        <Property name="AugmentDepth"/>
+        <Property name="AlignmentSweeps"/>
+        <Property name="SmoothingIterations"/>
+        <Property name="SlideBoundary"/>
+      </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>
       </PropertyGroup>

@@ -82,6 +82,21 @@ add_test(NAME CLI.MeshLegacy COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" "${
 set_tests_properties(CLI.MeshLegacy PROPERTIES PASS_REGULAR_EXPRESSION "\"Triangles\": [0-9]+")
 add_test(NAME CLI.BadMode COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --mode hexes)
 set_tests_properties(CLI.BadMode PROPERTIES WILL_FAIL ON)
+# The conversion options: all of them in one valid run, and rejected values and uses.
+add_test(NAME CLI.ConversionOptions COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_rect30_options.vtu" --tensors Metric --score paper --augment 2
+  --alignment 0 --smoothing 2 --no-slide --stats)
+set_tests_properties(CLI.ConversionOptions PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges")
+add_test(NAME CLI.BadAugment COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --augment 21)
+set_tests_properties(CLI.BadAugment PROPERTIES
+  PASS_REGULAR_EXPRESSION "--augment needs an integer in \\[0, 20\\]")
+add_test(NAME CLI.BadScore COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --score best)
+set_tests_properties(CLI.BadScore PROPERTIES WILL_FAIL ON)
+add_test(NAME CLI.AlignmentNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  out.vtp --alignment 3)
+set_tests_properties(CLI.AlignmentNeedsMesh PROPERTIES
+  PASS_REGULAR_EXPRESSION "need an OUTPUT mesh file")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge

@@ -63,6 +63,69 @@ Counts Run(vtkPolyData* input, int metricMode, int outputMode, const std::string
 }
 }
 
+/// The conversion properties of the filter: their defaults are the core's, and each reaches the
+/// core (the filter's mesh is the core's mesh with the same settings, point for point).
+void ConversionProperties(const std::string& dir)
+{
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  const aqm::QuadMesherSettings core;
+  AQM_CHECK(mesher->GetMergeScore() == static_cast<int>(core.Score) &&
+      mesher->GetAugmentDepth() == core.AugmentDepth &&
+      mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
+      mesher->GetSmoothingIterations() == core.SmoothingIterations &&
+      mesher->GetSlideBoundary() == core.SlideBoundary,
+    "the filter's conversion defaults are the core's");
+  const auto& k = aqmcases::MesherCases[0];
+  auto input = aqmtest::ReadCase(dir, k.File);
+  const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
+  struct Combination
+  {
+    int Score, Augment, Align, Smooth;
+    bool Slide;
+  };
+  for (const Combination& c : { Combination{ 1, 0, 5, 4, true }, Combination{ 0, 3, 5, 4, true },
+         Combination{ 0, 0, 0, 4, true }, Combination{ 0, 0, 5, 0, true },
+         Combination{ 0, 0, 5, 4, false } })
+  {
+    aqm::QuadMesherSettings settings;
+    settings.Score = static_cast<aqm::MergeScore>(c.Score);
+    settings.AugmentDepth = c.Augment;
+    settings.Alignment.Sweeps = c.Align;
+    settings.SmoothingIterations = c.Smooth;
+    settings.SlideBoundary = c.Slide;
+    const aqm::QuadMesh expected = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+    mesher->SetInputData(input);
+    mesher->SetMetricMode(k.Mode);
+    mesher->SetDirectionArray("X2");
+    mesher->SetSizeArray("BaseSize");
+    mesher->SetAspectRatioArray("AspectRatio");
+    mesher->SetMergeScore(c.Score);
+    mesher->SetAugmentDepth(c.Augment);
+    mesher->SetAlignmentSweeps(c.Align);
+    mesher->SetSmoothingIterations(c.Smooth);
+    mesher->SetSlideBoundary(c.Slide);
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    const std::string name = "score " + std::to_string(c.Score) + ", augment " +
+      std::to_string(c.Augment) + ", alignment " + std::to_string(c.Align) + ", smoothing " +
+      std::to_string(c.Smooth) + (c.Slide ? ", sliding" : ", fixed boundary");
+    AQM_CHECK(mesh->GetNumberOfPoints() == static_cast<vtkIdType>(expected.Mesh.Points.size()) &&
+        mesh->GetNumberOfCells() == static_cast<vtkIdType>(expected.Mesh.Quads.size()),
+      name << ": the filter's mesh has the core's counts");
+    double worst = 0.0;
+    for (vtkIdType i = 0;
+         i < mesh->GetNumberOfPoints() && i < static_cast<vtkIdType>(expected.Mesh.Points.size());
+         ++i)
+    {
+      const aqm::Vec2 w = pb.ToWorld(expected.Mesh.Points[i]);
+      double x[3];
+      mesh->GetPoint(i, x);
+      worst = std::max(worst, std::max(std::fabs(x[0] - w.x), std::fabs(x[1] - w.y)));
+    }
+    AQM_CHECK(worst < 1e-9, name << ": the filter's points are the core's (" << worst << ")");
+  }
+}
+
 /// Closed polylines from point loops (the loops-only input mode).
 vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops)
 {
@@ -147,6 +210,7 @@ int main(int argc, char* argv[])
   {
     return 2;
   }
+  ConversionProperties(argv[1]);
   for (const auto& k : aqmcases::MesherCases)
   {
     auto input = aqmtest::ReadCase(argv[1], k.File);

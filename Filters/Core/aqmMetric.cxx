@@ -54,7 +54,10 @@ Eig SymmetricEigen(const Metric& m)
       s = std::sqrt(0.5 * (1.0 - cos2));
       c = sin2 / (2.0 * s);
     }
-    e.v1 = { -s, c };
+    // The sign: v1 at an angle in (-45, 135] degrees, as Eigen's solver gives it. The packing's
+    // frontal growth follows the seed's orientation, and the two orientations pack differently
+    // (BenchmarkPacking's rotating field: 1.010 and 1.055 times the predicted node count).
+    e.v1 = c - s > 0.0 ? Vec2{ -s, c } : Vec2{ s, -c };
   }
   e.v2 = { -e.v1.y, e.v1.x };
   return e;

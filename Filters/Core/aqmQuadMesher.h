@@ -30,9 +30,9 @@ struct QuadMesherSettings
   MergeScore Score = MergeScore::Metric; ///< step 6's ranking
   /// Step 6, beyond the paper: longest augmenting path (in candidate edges) that re-pairs
   /// leftover triangles (0: the greedy matching alone, the default). Measured by BenchmarkMesher,
-  /// depth 3: irregular vertices 6.5/9.5/11.9% to 5.4/7.6/10.9% on fig10/fig11/holes and more edges
-  /// in the metric band, but the worst metric scaled Jacobian falls to 0.29 on fig11 and 0.26 on
-  /// holes (target 0.3) and the alignment median rises by up to 1.4 degrees: off by default.
+  /// depth 3: irregular vertices 6.1/9.4/7.1% to 5.3/7.8/4.8% on fig10/fig11/shock_band and 0.003
+  /// to 0.015 more of the edges in the metric band, but the 90th percentile of alignment 1.6 to 2.4
+  /// degrees higher and holes' irregular vertices 11.6 to 12.0%: off by default.
   int AugmentDepth = 0;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;

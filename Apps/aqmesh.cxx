@@ -71,8 +71,8 @@ Options:
   --mode all-quad|quad-dominant|triangles   the stage written to OUTPUT     (default all-quad)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
-  --augment N            longest augmenting path re-pairing leftover triangles (0: none)
-                         (default 0)
+  --augment N            longest augmenting path re-pairing leftover triangles, taken when it
+                         gains (0: none)                                 (default 6)
   --alignment N          alignment sweeps of the all-quad mesh           (default 5)
   --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
   --no-slide             keep boundary nodes in place in the alignment and the smoothing
@@ -207,7 +207,7 @@ int main(int argc, char* argv[])
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6, maxTurn = 50.0;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
-  int score = 0, augment = 0, alignment = 5, smoothing = 4;
+  int score = 0, augment = 6, alignment = 5, smoothing = 4;
   bool slide = true, conversionOption = false;
   bool stats = false;
   auto bad = [](const std::string& m)

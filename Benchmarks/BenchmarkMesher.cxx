@@ -153,11 +153,11 @@ int main(int argc, char* argv[])
   }
   std::printf("\n## Quality on the bundled cases, each addition beyond the paper on and off\n\n");
   std::printf(
-    "Variants: all (metric merge score, alignment sweeps with boundary sliding, smoothing with"
-    " boundary sliding), all + augmenting paths in the matching (depth 3, off by default), no"
-    " alignment sweeps, no sliding (neither in the alignment nor in the smoothing), no smoothing"
-    " (no alignment either), paper's score (Omega) with alignment and smoothing, paper (Omega,"
-    " neither).\n\n");
+    "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
+    " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
+    " the gain test), no augmenting paths, no alignment sweeps, no sliding (neither in the"
+    " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
+    " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
     "| case | variant | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"
     " elements/metric area | irregular |\n|---|---|---|---|---|---|---|---|\n");
@@ -168,17 +168,21 @@ int main(int argc, char* argv[])
     int Smoothing;
     bool Slide;
     int Augment;
+    double Cost;
     int Align;
   };
-  const int sweeps = QuadMesherSettings().SmoothingIterations;
-  const int align = QuadMesherSettings().Alignment.Sweeps;
-  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, 0, align },
-    { "+ augmenting paths (3)", MergeScore::Metric, sweeps, true, 3, align },
-    { "no alignment sweeps", MergeScore::Metric, sweeps, true, 0, 0 },
-    { "no sliding", MergeScore::Metric, sweeps, false, 0, align },
-    { "no smoothing", MergeScore::Metric, 0, false, 0, 0 },
-    { "Omega + smoothing", MergeScore::Paper, sweeps, true, 0, align },
-    { "paper", MergeScore::Paper, 0, false, 0, 0 } };
+  const QuadMesherSettings defaults;
+  const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
+  const int depth = defaults.AugmentDepth;
+  const double cost = defaults.AugmentTriangleCost;
+  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, depth, cost, align },
+    { "every augmenting path (3)", MergeScore::Metric, sweeps, true, 3, -1.0, align },
+    { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align },
+    { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0 },
+    { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align },
+    { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0 },
+    { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align },
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0 } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -189,6 +193,7 @@ int main(int argc, char* argv[])
       settings.SmoothingIterations = variant.Smoothing;
       settings.SlideBoundary = variant.Slide;
       settings.AugmentDepth = variant.Augment;
+      settings.AugmentTriangleCost = variant.Cost;
       settings.Alignment.Sweeps = variant.Align;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       std::vector<Metric> metrics;

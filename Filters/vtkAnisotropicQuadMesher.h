@@ -75,8 +75,9 @@ public:
   ///@{
   /**
    * Beyond the paper, step 6: the longest augmenting path (in candidate edges) that re-pairs
-   * leftover triangles; fewer triangles, so fewer irregular vertices and more edges in the metric
-   * band, but less alignment (README). Default 0: the greedy matching alone.
+   * leftover triangles, each path taken only when the pairs it makes score better than those it
+   * breaks, less a bonus for the two triangles it merges: fewer triangles, so fewer irregular
+   * vertices and more edges in the metric band (README). Default 6; 0: the greedy matching alone.
    */
   vtkSetClampMacro(AugmentDepth, int, 0, 20);
   vtkGetMacro(AugmentDepth, int);
@@ -125,7 +126,7 @@ protected:
 
   int OutputMode = ALL_QUAD;
   int MergeScore = METRIC_SCORE;
-  int AugmentDepth = 0;
+  int AugmentDepth = 6;
   int AlignmentSweeps = 5;
   int SmoothingIterations = 4;
   bool SlideBoundary = true;

@@ -59,12 +59,13 @@
                          label="Augment Depth"
                          command="SetAugmentDepth"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="6">
         <IntRangeDomain name="range" min="0" max="20"/>
         <Documentation>
           Longest augmenting path, in candidate edges, that re-pairs leftover triangles after the
-          greedy merging: fewer irregular vertices and more edges in the metric band, but less
-          alignment. 0 (default): the greedy matching alone.
+          greedy merging, each path taken only when the quads it makes score better than those it
+          breaks, less a bonus for the two triangles it merges: fewer irregular vertices and more
+          edges in the metric band. Default 6; 0: the greedy matching alone.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AlignmentSweeps"

@@ -47,8 +47,12 @@ int EdgeTo(const Triangulation::Triangle& t, int u)
 /// reached (breadth first, at most `depth` candidate edges, so the shortest path); re-pairing along
 /// the path merges two more triangles into a quad each time. Deterministic: free triangles in index
 /// order, neighbours in edge order.
+/// With `scores` (the score of each candidate edge, 3 t + k), a path is taken only when the scores
+/// of the pairs it makes, minus those of the pairs it breaks, plus triangleCost for each of its
+/// two ends (triangles that become parts of quads), are positive.
 void AugmentMatching(const std::vector<Triangulation::Triangle>& triangles, std::vector<int>& mate,
-  const std::vector<char>& admissible, int depth)
+  const std::vector<char>& admissible, int depth, const std::vector<double>* scores = nullptr,
+  double triangleCost = 0.0)
 {
   const int nt = static_cast<int>(triangles.size());
   std::vector<int> parent(nt, -1), level(nt, -1), touched;
@@ -108,6 +112,27 @@ void AugmentMatching(const std::vector<Triangulation::Triangle>& triangles, std:
     if (found < 0)
     {
       continue;
+    }
+    if (scores)
+    {
+      auto score = [&](int x, int y) { return (*scores)[3 * x + EdgeTo(triangles[x], y)]; };
+      double gain = 2.0 * triangleCost;
+      for (int a = found, b = via;;)
+      {
+        gain += score(a, b);
+        const int nextInner = b == root ? -1 : parent[b];
+        if (nextInner < 0)
+        {
+          break;
+        }
+        gain -= score(b, nextInner);
+        a = nextInner;
+        b = parent[nextInner];
+      }
+      if (!(gain > 0.0))
+      {
+        continue;
+      }
     }
     // Flip the path: found - via, then each (inner u, its parent) pair, back to the root.
     touched.push_back(found);
@@ -203,7 +228,7 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
 
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
-  MergeScore scoreKind, int augmentDepth)
+  MergeScore scoreKind, int augmentDepth, double triangleCost)
 {
   // Candidates: (score, triangle, edge), the best first; ties broken by the indices
   // (deterministic).
@@ -244,6 +269,7 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   };
   // admissible[3 t + k]: the merge of t with its neighbour across edge k is a candidate.
   std::vector<char> admissible(3 * triangles.size(), 0);
+  std::vector<double> pairScore(3 * triangles.size(), 0.0);
   for (size_t t = 0; t < triangles.size(); ++t)
   {
     for (int k = 0; k < 3; ++k)
@@ -267,8 +293,9 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
         if (score >= 0.0)
         {
           queue.emplace(score, static_cast<int>(t), k);
-          admissible[3 * t + k] = 1;
-          admissible[3 * u + EdgeTo(triangles[u], static_cast<int>(t))] = 1;
+          const int back = 3 * u + EdgeTo(triangles[u], static_cast<int>(t));
+          admissible[3 * t + k] = admissible[back] = 1;
+          pairScore[3 * t + k] = pairScore[back] = score;
         }
       }
     }
@@ -290,7 +317,8 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   }
   if (augmentDepth > 0)
   {
-    AugmentMatching(triangles, mate, admissible, augmentDepth);
+    AugmentMatching(triangles, mate, admissible, augmentDepth,
+      triangleCost >= 0.0 ? &pairScore : nullptr, triangleCost);
   }
 
   MixedMesh out;

@@ -49,10 +49,12 @@ enum class MergeScore
 /// corner lies between two boundary edges is a candidate only if that corner's metric sine is at
 /// least 0.7 (the split flattens such a corner further); and with augmentDepth > 0 the matching
 /// then grows along augmenting paths of at most that many candidate edges (two triangles left over
-/// are re-paired along a chain of quads, each new pair a candidate).
+/// are re-paired along a chain of quads, each new pair a candidate), each path taken only when the
+/// scores of the pairs it makes, less those of the pairs it breaks, plus triangleCost for each of
+/// the two triangles it merges, are positive (triangleCost < 0: every path found is taken).
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
-  MergeScore score = MergeScore::Metric, int augmentDepth = 0);
+  MergeScore score = MergeScore::Metric, int augmentDepth = 0, double triangleCost = -1.0);
 
 /// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
 /// every element's centre (the mean of its edge midpoints; where a boundary midpoint moved onto the

@@ -107,7 +107,8 @@ QuadMesh MeshQuads(
   report("Merging triangles into quads", 0.7);
   t0 = Clock::now();
   out.Mesh =
-    MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score, settings.AugmentDepth);
+    MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score, settings.AugmentDepth,
+      settings.AugmentTriangleCost);
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

@@ -29,11 +29,17 @@ struct QuadMesherSettings
   OutputMode Mode = OutputMode::AllQuad;
   MergeScore Score = MergeScore::Metric; ///< step 6's ranking
   /// Step 6, beyond the paper: longest augmenting path (in candidate edges) that re-pairs
-  /// leftover triangles (0: the greedy matching alone, the default). Measured by BenchmarkMesher,
-  /// depth 3: irregular vertices 6.1/9.4/7.1% to 5.3/7.8/4.8% on fig10/fig11/shock_band and 0.003
-  /// to 0.015 more of the edges in the metric band, but the 90th percentile of alignment 1.6 to 2.4
-  /// degrees higher and holes' irregular vertices 11.6 to 12.0%: off by default.
-  int AugmentDepth = 0;
+  /// leftover triangles (0: the greedy matching alone), and what a triangle merged is worth against
+  /// the scores (in [0, 1]) of the pairs a path makes and breaks (a path is taken when it gains;
+  /// a negative cost takes every path found). Each leftover triangle makes a valence-3 node and
+  /// three edges 0.58 times as long as their neighbours. Measured by BenchmarkMesher over eight
+  /// seeds, depth 6 and cost 0.1 against none: edges in the metric band +0.003 to +0.008 (holes
+  /// 0.898 to 0.905), irregular vertices -1.4 to +0.4 points, the worst metric scaled Jacobian the
+  /// same or higher, the alignment's 90th percentile up to 1.2 degrees higher (fig11). Cost 0.2
+  /// merges more triangles but took fig11's worst scaled Jacobian to 0.24 on one seed; every path
+  /// (the cost < 0), depth 3: the 90th percentile up to 2.4 degrees higher.
+  int AugmentDepth = 6;
+  double AugmentTriangleCost = 0.1;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;
   /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h; 5 by default).

@@ -9,6 +9,7 @@
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -75,9 +76,14 @@ void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Pro
 {
   const auto& nodes = packing.Nodes;
   const vtkIdType n = static_cast<vtkIdType>(nodes.X.size());
+  // Points: the n centres, then four corners per node; cells: the n vertices, then the
+  // rectangles. Every array is sized first and filled in place.
+  const bool rectangles = this->OutputRectangles;
+  const vtkIdType np = rectangles ? 5 * n : n, nc = rectangles ? 2 * n : n;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> verts, polys;
+  points->SetNumberOfPoints(np);
+  double* xyz = vtkDoubleArray::SafeDownCast(points->GetData())->GetPointer(0);
   vtkNew<vtkDoubleArray> size, aspect;
   vtkNew<vtkIntArray> kind, cellKind, cellType;
   size->SetName("Size");
@@ -85,40 +91,54 @@ void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Pro
   kind->SetName("Kind");
   cellKind->SetName("Kind");
   cellType->SetName("CellType");
-  auto addPoint = [&](aqm::Vec2 x, vtkIdType i)
+  size->SetNumberOfValues(np);
+  aspect->SetNumberOfValues(np);
+  kind->SetNumberOfValues(np);
+  cellKind->SetNumberOfValues(nc);
+  cellType->SetNumberOfValues(nc);
+  vtkNew<vtkIdTypeArray> vertOffsets, vertIds, polyOffsets, polyIds;
+  vertOffsets->SetNumberOfValues(n + 1);
+  vertIds->SetNumberOfValues(n);
+  polyOffsets->SetNumberOfValues(rectangles ? n + 1 : 1);
+  polyIds->SetNumberOfValues(rectangles ? 4 * n : 0);
+  polyOffsets->SetValue(0, 0);
+  auto setPoint = [&](vtkIdType id, aqm::Vec2 x, vtkIdType i)
   {
     const aqm::Vec2 p = pb.ToWorld(x);
-    size->InsertNextValue(nodes.Frames[i].h2 * pb.Scale);
-    aspect->InsertNextValue(nodes.Frames[i].Aspect());
-    kind->InsertNextValue(nodes.Kind[i]);
-    return points->InsertNextPoint(p.x, p.y, pb.Z);
+    xyz[3 * id] = p.x;
+    xyz[3 * id + 1] = p.y;
+    xyz[3 * id + 2] = pb.Z;
+    size->SetValue(id, nodes.Frames[i].h2 * pb.Scale);
+    aspect->SetValue(id, nodes.Frames[i].Aspect());
+    kind->SetValue(id, nodes.Kind[i]);
   };
+  const double sx[4] = { -0.5, 0.5, 0.5, -0.5 }, sy[4] = { -0.5, -0.5, 0.5, 0.5 };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    addPoint(nodes.X[i], i);
-  }
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    verts->InsertNextCell(1, &i);
-    cellKind->InsertNextValue(nodes.Kind[i]);
-    cellType->InsertNextValue(1);
-  }
-  if (this->OutputRectangles)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
+    setPoint(i, nodes.X[i], i);
+    vertOffsets->SetValue(i, i);
+    vertIds->SetValue(i, i);
+    cellKind->SetValue(i, nodes.Kind[i]);
+    cellType->SetValue(i, 1);
+    if (rectangles)
     {
       const aqm::Frame& f = nodes.Frames[i];
-      vtkIdType ids[4];
-      const double sx[4] = { -0.5, 0.5, 0.5, -0.5 }, sy[4] = { -0.5, -0.5, 0.5, 0.5 };
       for (int k = 0; k < 4; ++k)
       {
-        ids[k] = addPoint(nodes.X[i] + f.FromUnit({ sx[k], sy[k] }), i);
+        const vtkIdType id = n + 4 * i + k;
+        setPoint(id, nodes.X[i] + f.FromUnit({ sx[k], sy[k] }), i);
+        polyIds->SetValue(4 * i + k, id);
       }
-      polys->InsertNextCell(4, ids);
-      cellKind->InsertNextValue(nodes.Kind[i]);
-      cellType->InsertNextValue(0);
+      polyOffsets->SetValue(i + 1, 4 * (i + 1));
+      cellKind->SetValue(n + i, nodes.Kind[i]);
+      cellType->SetValue(n + i, 0);
     }
   }
+  vertOffsets->SetValue(n, n);
+  points->Modified();
+  vtkNew<vtkCellArray> verts, polys;
+  verts->SetData(vertOffsets, vertIds);
+  polys->SetData(polyOffsets, polyIds);
   output->SetPoints(points);
   output->SetVerts(verts);
   output->SetPolys(polys);

@@ -3,6 +3,8 @@
 #include "aqmPointGrid.h"
 #include "aqmStatistics.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -38,43 +40,70 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   {
     grid.Insert(i, nodes.X[i]);
   }
+  // Per node (in parallel, each writing its own slots; gathered in node order): the nearest
+  // distance, the four nearest neighbours' angles to the frame, and whether it is outside.
+  std::vector<double> nearestOf(s.Nodes, -1.0), anglesOf(4 * static_cast<size_t>(s.Nodes), -1.0);
+  std::vector<char> outside(s.Nodes, 0);
+  vtkSMPTools::For(0, s.Nodes,
+    [&](int b, int e)
+    {
+      std::vector<std::pair<double, Vec2>> near; // (distance, unit offset)
+      for (int i = b; i < e; ++i)
+      {
+        if (nodes.Kind[i] != Interior)
+        {
+          continue;
+        }
+        outside[i] = !domain.Inside(nodes.X[i]);
+        const Frame f = Decompose(metric(nodes.X[i]));
+        for (double r = 2.0; r < 64.0; r *= 2.0)
+        {
+          near.clear();
+          const Vec2 ext{ r * (f.h1 * std::fabs(f.e1.x) + f.h2 * std::fabs(f.e2.x)),
+            r * (f.h1 * std::fabs(f.e1.y) + f.h2 * std::fabs(f.e2.y)) };
+          grid.ForEachInBox(nodes.X[i], ext,
+            [&](int j)
+            {
+              if (j != i)
+              {
+                const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
+                near.emplace_back(Norm(u), u);
+              }
+            });
+          if (near.size() >= 4)
+          {
+            break;
+          }
+        }
+        const size_t k4 = std::min<size_t>(4, near.size());
+        std::partial_sort(near.begin(), near.begin() + k4, near.end(),
+          [](const auto& x, const auto& y) { return x.first < y.first; });
+        if (!near.empty())
+        {
+          nearestOf[i] = near[0].first;
+        }
+        for (size_t k = 0; k < k4; ++k)
+        {
+          const Vec2 u = near[k].second;
+          const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
+          anglesOf[4 * static_cast<size_t>(i) + k] = std::min(a, 90.0 - a);
+        }
+      }
+    });
   std::vector<double> nearest, angles;
   for (int i = 0; i < s.Nodes; ++i)
   {
-    if (nodes.Kind[i] != Interior)
+    s.InteriorOutside += outside[i];
+    if (nearestOf[i] >= 0.0)
     {
-      continue;
+      nearest.push_back(nearestOf[i]);
     }
-    if (!domain.Inside(nodes.X[i]))
+    for (int k = 0; k < 4; ++k)
     {
-      ++s.InteriorOutside;
-    }
-    const Frame f = Decompose(metric(nodes.X[i]));
-    std::vector<std::pair<double, double>> near; // (distance, angle)
-    for (double r = 2.0; near.size() < 4 && r < 64.0; r *= 2.0)
-    {
-      near.clear();
-      const Vec2 ext{ r * (f.h1 * std::fabs(f.e1.x) + f.h2 * std::fabs(f.e2.x)),
-        r * (f.h1 * std::fabs(f.e1.y) + f.h2 * std::fabs(f.e2.y)) };
-      grid.ForEachInBox(nodes.X[i], ext,
-        [&](int j)
-        {
-          if (j != i)
-          {
-            const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
-            const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
-            near.emplace_back(Norm(u), std::min(a, 90.0 - a));
-          }
-        });
-    }
-    std::sort(near.begin(), near.end());
-    if (!near.empty())
-    {
-      nearest.push_back(near[0].first);
-    }
-    for (size_t k = 0; k < std::min<size_t>(4, near.size()); ++k)
-    {
-      angles.push_back(near[k].second);
+      if (anglesOf[4 * static_cast<size_t>(i) + k] >= 0.0)
+      {
+        angles.push_back(anglesOf[4 * static_cast<size_t>(i) + k]);
+      }
     }
   }
   s.NearestMedian = Percentile(nearest, 0.5);

@@ -147,7 +147,14 @@ public:
     const Node& n = this->Nodes[i];
     // Midpoint rule: the step uses the frame half way, which follows a graded field better.
     const Vec2 guess = n.X + n.F.FromUnit(dir);
-    const Frame mid = this->FrameAt(0.5 * (n.X + guess));
+    // An eigenvector's sign is arbitrary: a frame met on the way is turned to agree with n's, so
+    // that the step keeps the direction it has in n's frame across a line where the sign flips.
+    Frame mid = this->FrameAt(0.5 * (n.X + guess));
+    if (Dot(mid.e1, n.F.e1) < 0.0)
+    {
+      mid.e1 = -1.0 * mid.e1;
+      mid.e2 = -1.0 * mid.e2;
+    }
     const Vec2 c = n.X + mid.FromUnit(dir);
     if (!this->Dom.Inside(c) || this->Dom.Crosses(n.X, c))
     {

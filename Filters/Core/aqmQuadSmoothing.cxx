@@ -78,6 +78,122 @@ Adjacency QuadsOfNodes(const std::vector<std::array<int, 4>>& quads, size_t np)
   }
   return a;
 }
+
+/// Below this metric scaled Jacobian (measured as aqmMeshQuality does), a quad's free nodes get
+/// the pattern search of RepairPoorQuads.
+constexpr double PoorQuality = 0.5;
+
+/// The pattern search (see SmoothQuads): over the free nodes of the quads listed in `candidates`
+/// whose quality, measured as aqmMeshQuality measures it, is below PoorQuality.
+int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const Adjacency& quadsOf, const std::vector<char>& movable, const std::vector<int>& candidates)
+{
+  // Log-metrics of the points met, computed once each.
+  std::vector<Metric> logs(mesh.Points.size());
+  std::vector<char> known(mesh.Points.size(), 0);
+  auto logAt = [&](int v) -> const Metric&
+  {
+    if (!known[v])
+    {
+      logs[v] = Log(metric(mesh.Points[v]));
+      known[v] = 1;
+    }
+    return logs[v];
+  };
+  // Quad q's quality with node v at x (log-metric lv); v = -1: as it is.
+  auto quality = [&](int q, int v, Vec2 x, const Metric& lv)
+  {
+    const auto& ids = mesh.Quads[q];
+    Vec2 p[4], u[4], centre{ 0.0, 0.0 };
+    Metric l{ 0.0, 0.0, 0.0 };
+    for (int j = 0; j < 4; ++j)
+    {
+      p[j] = ids[j] == v ? x : mesh.Points[ids[j]];
+      l = l + (ids[j] == v ? lv : logAt(ids[j])) * 0.25;
+      centre = centre + 0.25 * p[j];
+    }
+    const Frame f = Decompose(Exp(l));
+    for (int j = 0; j < 4; ++j)
+    {
+      u[j] = f.ToUnit(p[j] - centre);
+    }
+    return MinCornerSine(u, 4);
+  };
+  auto worstAt = [&](int v, Vec2 x, const Metric& lv)
+  {
+    double w = 1.0;
+    for (int q : quadsOf[v])
+    {
+      w = std::min(w, quality(q, v, x, lv));
+    }
+    return w;
+  };
+  std::vector<int> nodes;
+  for (int q : candidates)
+  {
+    if (quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}) < PoorQuality)
+    {
+      for (int v : mesh.Quads[q])
+      {
+        if (movable[v])
+        {
+          nodes.push_back(v);
+        }
+      }
+    }
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  int moves = 0;
+  for (int v : nodes)
+  {
+    double length = 0.0;
+    for (int q : quadsOf[v])
+    {
+      const auto& ids = mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+      length += Norm(mesh.Points[ids[(j + 1) % 4]] - mesh.Points[v]);
+    }
+    length /= static_cast<double>(quadsOf[v].size());
+    double best = worstAt(v, mesh.Points[v], logAt(v));
+    for (int step = 0; step < 20; ++step)
+    {
+      const Frame f = Decompose(Exp(logAt(v)));
+      const Vec2 from = mesh.Points[v];
+      Vec2 bestX = from;
+      Metric bestL = logAt(v);
+      for (double s : { 0.25, 0.125, 0.0625 })
+      {
+        for (int d = 0; d < 8; ++d)
+        {
+          const double a = d * M_PI / 4.0;
+          const Vec2 x = from + (s * length) * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
+          const Metric lx = Log(metric(x));
+          const double w = worstAt(v, x, lx);
+          if (w > best + 1e-9)
+          {
+            best = w;
+            bestX = x;
+            bestL = lx;
+          }
+        }
+        if (bestX.x != from.x || bestX.y != from.y)
+        {
+          break;
+        }
+      }
+      if (bestX.x == from.x && bestX.y == from.y)
+      {
+        break;
+      }
+      mesh.Points[v] = bestX;
+      logs[v] = bestL;
+      ++moves;
+    }
+  }
+  return moves;
+}
+
 }
 
 double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
@@ -563,6 +679,26 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       break;
     }
   }
+  // Last, the pattern search on the nodes of poor quads (the cached quality is the smoothing's
+  // own measure: a margin catches the quads the final measure finds poorer).
+  if (iterations > 0)
+  {
+    std::vector<int> candidates;
+    for (size_t q = 0; q < mesh.Quads.size(); ++q)
+    {
+      if (quality[q] < PoorQuality + 0.1)
+      {
+        candidates.push_back(static_cast<int>(q));
+      }
+    }
+    std::vector<char> movable(np, 0);
+    for (size_t v = 0; v < np; ++v)
+    {
+      movable[v] = colour[v] >= 0 && !sliding[v];
+    }
+    moves += RepairPoorQuads(mesh, metric, quadsOf, movable, candidates);
+  }
   return moves;
 }
+
 }

@@ -45,6 +45,13 @@ struct AlignmentOptions
 };
 
 /// Smooths the interior nodes of an all-quad mesh in place; returns the number of moves made.
+/// With iterations > 0, last, a pattern search on the interior nodes of the quads whose metric
+/// scaled Jacobian, measured as aqmMeshQuality measures it (the log-Euclidean mean of the corners'
+/// tensors), is below 0.5: each node tries steps along its frame's axes and diagonals of 1/4, 1/8
+/// and 1/16 of its mean edge length and takes the best that raises the worst quality of its quads,
+/// until none does (20 moves at most), sequentially in node order. The smoothing's step towards the
+/// neighbours' mean can leave such quads where it does not help (fig11: worst metric scaled
+/// Jacobian over eight seeds 0.38 on average and 0.26 at least, to 0.46 and 0.39).
 /// Nodes in more than 16 quads (none in the meshes the templates make) stay where they are.
 /// With a domain, boundary nodes other than its corners (turning more than `featureAngle`) slide.
 /// `progress`, when set, is called after each sweep with the fraction of sweeps done.

@@ -1,0 +1,81 @@
+"""Where a mesh misses the metric, as pictures: the mesher's own per-cell quality arrays on two
+bundled cases, for the README's known limits (docs/images/fig10_alignment.png,
+docs/images/holes_edge_ratio.png).
+
+    xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
+        --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
+        --data Data --out docs/images
+
+(bash scripts/quality-pictures.sh does this.) Each picture is the all-quad mesh with its edges,
+coloured by one cell array: "Alignment" (the worst angle, in degrees, of a cell's edges to the
+nearer principal axis of the metric) on the Figure 10 disk, "EdgeLengthRatio" (the worst metric
+edge length ratio max(l, 1/l); the band [1/sqrt 2, sqrt 2] is below sqrt 2 = 1.41) on the case with
+holes. Prints the share of cells beyond the targets' thresholds.
+"""
+
+import argparse
+import os
+
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
+                             GetScalarBar, LoadPlugin, SaveScreenshot, Show, XMLPolyDataReader)
+from paraview import servermanager
+import paraview.simple as pvs
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+
+
+def picture(mesher_cls, data, name, mode_args, array, limits, title, out):
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    mesh = mesher_cls(Input=reader, **mode_args)
+    mesh.UpdatePipeline()
+    grid = dsa.WrapDataObject(servermanager.Fetch(mesh))
+    values = grid.CellData[array]
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [900, 900]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    shown = Show(mesh, view)
+    shown.SetRepresentationType("Surface With Edges")
+    shown.EdgeColor = [0.2, 0.2, 0.2]
+    ColorBy(shown, ("CELLS", array))
+    lut = GetColorTransferFunction(array)
+    lut.ApplyPreset("Cool to Warm", True)
+    lut.RescaleTransferFunction(limits[0], limits[1])
+    bar = GetScalarBar(lut, view)
+    bar.Title = title
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    shown.SetScalarBarVisibility(view, True)
+    view.ResetCamera()
+    view.CameraParallelProjection = 1
+    SaveScreenshot(out, view, ImageResolution=[900, 900])
+    shown.SetScalarBarVisibility(view, False)
+    view.Representations.remove(shown)
+    return values
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--plugin", required=True)
+    parser.add_argument("--data", required=True)
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args()
+    LoadPlugin(args.plugin)  # adds the filters to paraview.simple
+    mesher = pvs.AnisotropicQuadMesher
+    mode = dict(MetricMode="Direction/Size/Aspect", DirectionArray="X2", SizeArray="BaseSize",
+                AspectRatioArray="AspectRatio")
+    os.makedirs(args.out, exist_ok=True)
+    alignment = picture(mesher, args.data, "fig10_disk.vtp", mode, "Alignment", (0.0, 30.0),
+                        "worst edge alignment (degrees)",
+                        os.path.join(args.out, "fig10_alignment.png"))
+    print("fig10_disk: %d cells, %.1f%% with an edge more than 10 degrees off the metric's axes"
+          % (len(alignment), 100.0 * float((alignment > 10.0).sum()) / len(alignment)))
+    ratio = picture(mesher, args.data, "holes_reentrant.vtp", mode, "EdgeLengthRatio",
+                    (1.0, 2.0), "worst metric edge length ratio",
+                    os.path.join(args.out, "holes_edge_ratio.png"))
+    print("holes_reentrant: %d cells, %.1f%% with an edge outside the metric band"
+          % (len(ratio), 100.0 * float((ratio > 2.0 ** 0.5).sum()) / len(ratio)))
+
+
+if __name__ == "__main__":
+    main()

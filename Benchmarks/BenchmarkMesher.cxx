@@ -251,6 +251,40 @@ int main(int argc, char* argv[])
     std::fflush(stdout);
   }
 
+  // Robustness: every case at three sizes and ten seeds, each mesh checked.
+  {
+    int meshes = 0, invalid = 0;
+    double worst = 1.0;
+    std::string worstRun;
+    for (const auto& c : aqmcases::MesherCases)
+    {
+      for (double scale : { 1.0, 0.7, 0.5 })
+      {
+        const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode, scale);
+        for (int seed = 1; seed <= 10; ++seed)
+        {
+          QuadMesherSettings settings;
+          settings.Packing.Packing.Seed = seed;
+          const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
+          const MeshQuality q = Measure(pb, result.Mesh);
+          ++meshes;
+          invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();
+          if (q.MetricJacobianMin < worst)
+          {
+            worst = q.MetricJacobianMin;
+            worstRun = std::string(c.File) + ", sizes x" + std::to_string(scale).substr(0, 3) +
+              ", seed " + std::to_string(seed);
+          }
+        }
+      }
+    }
+    std::printf(
+      "\n## Validity over sizes (x1, x0.7, x0.5) and seeds (1 to 10), default settings\n\n");
+    std::printf("%d meshes, %d invalid; worst metric scaled Jacobian %.3f (%s)\n", meshes, invalid,
+      worst, worstRun.c_str());
+    std::fflush(stdout);
+  }
+
   // The same cases with every size halved and quartered: the figures the bundled resolution
   // misses are the share of elements near the boundary and near singular points of the frame
   // field, so they approach the targets as that share falls.

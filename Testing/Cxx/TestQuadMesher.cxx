@@ -126,6 +126,33 @@ void ConversionProperties(const std::string& dir)
   }
 }
 
+/// Other seeds and sizes than the bundled ones: every mesh valid, the worst metric scaled Jacobian
+/// at least 0.3 (a sweep of 6 cases x 3 sizes x 10 seeds gave 0.386 at worst; this is a sample).
+void OtherSeedsAndSizes(const std::string& dir)
+{
+  for (const auto& k : aqmcases::MesherCases)
+  {
+    const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode, 0.7);
+    for (int seed : { 2, 3, 4 })
+    {
+      aqm::QuadMesherSettings settings;
+      settings.Packing.Packing.Seed = seed;
+      const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      std::vector<aqm::Metric> metrics;
+      for (const aqm::Vec2& p : result.Mesh.Points)
+      {
+        metrics.push_back(pb.Field->At(p));
+      }
+      const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, metrics);
+      const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
+      const std::string name =
+        std::string(k.File) + " (sizes x0.7, seed " + std::to_string(seed) + ")";
+      AQM_CHECK(v.Valid(), name << ": " << v.Describe());
+      AQM_CHECK(q.MetricJacobianMin >= 0.3, name << ": metric SJ min " << q.MetricJacobianMin);
+    }
+  }
+}
+
 /// Closed polylines from point loops (the loops-only input mode).
 vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops)
 {
@@ -211,6 +238,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   ConversionProperties(argv[1]);
+  OtherSeedsAndSizes(argv[1]);
   for (const auto& k : aqmcases::MesherCases)
   {
     auto input = aqmtest::ReadCase(argv[1], k.File);

@@ -4,8 +4,8 @@
 // all-quad meshes' quality (Filters/Core/aqmMeshQuality.h) within the bounds issue 3 sets where
 // they are met today (metric scaled Jacobian min >= 0.3, mean >= 0.9, share above 0.5 >= 0.98;
 // elements over metric area in [0.85, 1.15]; edges in the metric band >= 0.9, 0.85 on
-// holes_reentrant and shock_band), and guards on the rest (alignment median <= 10 degrees, 12 on
-// holes_reentrant; irregular vertices <= 12.5%; the targets are 3 degrees and 5%).
+// shock_band), and guards on the rest (alignment median <= 7 degrees, 12 on holes_reentrant;
+// irregular vertices <= 12.5%; the targets are 3 degrees and 5%).
 //
 // Usage: TestQuadMesher DATA_DIR
 #include "Core/aqmMeshCheck.h"
@@ -263,7 +263,7 @@ int main(int argc, char* argv[])
     const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, metrics);
     const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
     const std::string name = k.File;
-    const double band = name == "holes_reentrant.vtp" || name == "shock_band.vtp" ? 0.85 : 0.9;
+    const double band = name == "shock_band.vtp" ? 0.85 : 0.9;
     std::cout << name << ": " << q.ToJson() << "\n";
     AQM_CHECK(v.Valid(), name << ": " << v.Describe());
     AQM_CHECK(q.EdgesInBand >= band, name << ": edges in band " << q.EdgesInBand);
@@ -272,9 +272,10 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is not met; README). Holes: 10.8
-    // degrees, and 9.9 to 11.4 over eight seeds (BenchmarkMesher).
-    const double alignment = name == "holes_reentrant.vtp" ? 12.0 : 10.0;
+    // Guards above today's figures (issue 3's target, 3 degrees, is met on rect30, the boundary
+    // layer and the band only; README): 4.8 and 4.9 degrees on fig10 and fig11 (at most 5.4 and
+    // 6.3 over eight seeds), holes 10.6 (10.1 to 11.3).
+    const double alignment = name == "holes_reentrant.vtp" ? 12.0 : 7.0;
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     AQM_CHECK(q.IrregularVertices <= 0.125, name << ": irregular " << q.IrregularVertices);
 

@@ -114,17 +114,6 @@ std::string FilterRun(int quads)
     u.ru_maxrss / 1024.0, timings ? timings->GetValue(0).c_str() : "(no timings: failed)");
   return row;
 }
-/// The quality of a mesh against the problem's metric (the field's tensor at every point).
-MeshQuality Measure(const Problem& pb, const MixedMesh& mesh)
-{
-  std::vector<Metric> metrics;
-  metrics.reserve(mesh.Points.size());
-  for (const Vec2& p : mesh.Points)
-  {
-    metrics.push_back(pb.Field->At(p));
-  }
-  return ComputeMeshQuality(mesh, metrics);
-}
 }
 
 int main(int argc, char* argv[])
@@ -207,7 +196,7 @@ int main(int argc, char* argv[])
       settings.AugmentTriangleCost = variant.Cost;
       settings.Alignment.Sweeps = variant.Align;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
-      const MeshQuality q = Measure(pb, result.Mesh);
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
       std::printf("| %s | %s | %d | %.3f | %.1f/%.1f | %.2f/%.3f/%.3f | %.3f | %.3f |%s\n", c.File,
         variant.Name, q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,
@@ -230,7 +219,7 @@ int main(int argc, char* argv[])
       QuadMesherSettings settings;
       settings.Packing.Packing.Seed = seed;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
-      const MeshQuality q = Measure(pb, result.Mesh);
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
         100.0 * q.IrregularVertices });
     }
@@ -266,7 +255,7 @@ int main(int argc, char* argv[])
           QuadMesherSettings settings;
           settings.Packing.Packing.Seed = seed;
           const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
-          const MeshQuality q = Measure(pb, result.Mesh);
+          const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
           ++meshes;
           invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();
           if (q.MetricJacobianMin < worst)
@@ -297,7 +286,7 @@ int main(int argc, char* argv[])
     {
       const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode, scale);
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings());
-      const MeshQuality q = Measure(pb, result.Mesh);
+      const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
       std::printf("| %s | %.2f | %d | %.3f | %.1f/%.1f | %.2f/%.3f/%.3f | %.3f | %.3f |%s\n",
         c.File, scale, q.Quads, q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90,

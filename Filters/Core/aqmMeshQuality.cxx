@@ -30,6 +30,37 @@ Metric LogMean(const Metric* const* tensors, int n)
   return Exp(l);
 }
 
+double CellMetricSine(const Vec2* x, int n, const Metric& meanLog, Metric& m)
+{
+  m = Exp(meanLog);
+  const Frame f = Decompose(m);
+  Vec2 centre{ 0.0, 0.0 };
+  for (int j = 0; j < n; ++j)
+  {
+    centre = centre + (1.0 / n) * x[j];
+  }
+  Vec2 u[4];
+  for (int j = 0; j < n; ++j)
+  {
+    u[j] = f.ToUnit(x[j] - centre);
+  }
+  return MinCornerSine(u, n);
+}
+
+MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const MetricField& field)
+{
+  std::vector<Metric> metrics(mesh.Points.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(metrics.size()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        metrics[i] = field.At(mesh.Points[i]);
+      }
+    });
+  return ComputeMeshQuality(mesh, metrics);
+}
+
 MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>& metrics)
 {
   MeshQuality q;
@@ -136,28 +167,25 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
       {
         int ids[4];
         const int n = cellIds(static_cast<int>(c), ids);
-        Vec2 x[4], u[4];
+        Vec2 x[4];
         Metric l{ 0.0, 0.0, 0.0 };
-        Vec2 centre{ 0.0, 0.0 };
         for (int j = 0; j < n; ++j)
         {
           x[j] = mesh.Points[ids[j]];
           l = l + logs[ids[j]] * (1.0 / n);
-          centre = centre + (1.0 / n) * x[j];
         }
-        const Metric m = Exp(l);
-        const Frame f = Decompose(m);
+        Metric m;
+        const double sine = CellMetricSine(x, n, l, m);
         double a = 0.0;
         for (int j = 0; j < n; ++j)
         {
-          u[j] = f.ToUnit(x[j] - centre);
           a += Cross(x[j], x[(j + 1) % n]);
         }
         area[c] = 0.5 * a * std::sqrt(m.Det());
         // Triangles: the best sine is sin 60 degrees; scale so that an equilateral triangle
         // gives 1.
         const double scale = n == 3 ? 2.0 / std::sqrt(3.0) : 1.0;
-        q.CellMetricJacobian[c] = std::min(1.0, scale * MinCornerSine(u, n));
+        q.CellMetricJacobian[c] = std::min(1.0, scale * sine);
         q.CellPhysicalJacobian[c] = std::min(1.0, scale * MinCornerSine(x, n));
         double ratio = 1.0, align = 0.0;
         for (int j = 0; j < n; ++j)

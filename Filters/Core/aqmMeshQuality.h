@@ -13,6 +13,7 @@
 #define aqmMeshQuality_h
 
 #include "aqmMetric.h"
+#include "aqmMetricField.h"
 #include "aqmQuadConversion.h"
 
 #include <string>
@@ -41,6 +42,13 @@ struct MeshQuality
 
 /// `metrics`: one tensor per mesh point (final size).
 MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>& metrics);
+/// The same with the field's tensor at every mesh point.
+MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const MetricField& field);
+
+/// A cell's metric sine, the measure's per-cell step: the smallest corner sine of the cell
+/// x[0..n) (n = 3 or 4) mapped by M^(1/2) about its centroid, M = exp(meanLog) (meanLog the mean of
+/// the corners' log-tensors), which is returned in m.
+double CellMetricSine(const Vec2* x, int n, const Metric& meanLog, Metric& m);
 
 /// The log-Euclidean mean of tensors.
 Metric LogMean(const Metric* const* tensors, int n);

@@ -1,5 +1,7 @@
 #include "aqmQuadSmoothing.h"
 
+#include "aqmMeshQuality.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -104,20 +106,15 @@ int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   auto quality = [&](int q, int v, Vec2 x, const Metric& lv)
   {
     const auto& ids = mesh.Quads[q];
-    Vec2 p[4], u[4], centre{ 0.0, 0.0 };
+    Vec2 p[4];
     Metric l{ 0.0, 0.0, 0.0 };
     for (int j = 0; j < 4; ++j)
     {
       p[j] = ids[j] == v ? x : mesh.Points[ids[j]];
       l = l + (ids[j] == v ? lv : logAt(ids[j])) * 0.25;
-      centre = centre + 0.25 * p[j];
     }
-    const Frame f = Decompose(Exp(l));
-    for (int j = 0; j < 4; ++j)
-    {
-      u[j] = f.ToUnit(p[j] - centre);
-    }
-    return MinCornerSine(u, 4);
+    Metric m;
+    return CellMetricSine(p, 4, l, m);
   };
   auto worstAt = [&](int v, Vec2 x, const Metric& lv)
   {

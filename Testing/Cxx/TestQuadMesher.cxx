@@ -138,12 +138,7 @@ void OtherSeedsAndSizes(const std::string& dir)
       aqm::QuadMesherSettings settings;
       settings.Packing.Packing.Seed = seed;
       const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
-      std::vector<aqm::Metric> metrics;
-      for (const aqm::Vec2& p : result.Mesh.Points)
-      {
-        metrics.push_back(pb.Field->At(p));
-      }
-      const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, metrics);
+      const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, *pb.Field);
       const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
       const std::string name =
         std::string(k.File) + " (sizes x0.7, seed " + std::to_string(seed) + ")";
@@ -255,12 +250,7 @@ int main(int argc, char* argv[])
 
     const aqm::Problem pb = aqmcases::Read(argv[1], k.File, k.Mode);
     const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
-    std::vector<aqm::Metric> metrics;
-    for (const aqm::Vec2& p : result.Mesh.Points)
-    {
-      metrics.push_back(pb.Field->At(p));
-    }
-    const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, metrics);
+    const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, *pb.Field);
     const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
     const std::string name = k.File;
     const double band = name == "shock_band.vtp" ? 0.85 : 0.9;

@@ -344,7 +344,7 @@ bool Domain::Crosses(Vec2 a, Vec2 b) const
         // A segment through the start (a boundary node's own) is not crossed by leaving it: with
         // the start exactly on an axis-aligned side every segment would touch, and on a slanted
         // one the start's rounding would make half of them cross.
-        if (DistanceToSegment(a, c, d) > StartOnSegment && SegmentsTouch(a, b, c, d))
+        if (SegmentsTouch(a, b, c, d) && DistanceToSegment(a, c, d) > StartOnSegment)
         {
           return true;
         }

@@ -73,6 +73,8 @@ Options:
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it
                          gains (0: none)                                 (default 6)
+  --valence-cost C       clean-up moving leftover triangles across quads: what removing one
+                         irregular node is worth against the quads' scores (0: none) (default 0.3)
   --alignment N          alignment sweeps of the all-quad mesh           (default 5)
   --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
   --no-slide             keep boundary nodes in place in the alignment and the smoothing
@@ -205,7 +207,8 @@ int main(int argc, char* argv[])
   std::string input, packed, png, pngMetric, tensors, direction, size, aspect;
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
-  double sizeScale = 1.0, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6, maxTurn = 50.0;
+  double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
+         maxTurn = 50.0;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
   bool slide = true, conversionOption = false;
@@ -345,6 +348,12 @@ int main(int argc, char* argv[])
         return bad("--augment needs an integer in [0, 20]");
       augment = static_cast<int>(v);
     }
+    else if (a == "--valence-cost")
+    {
+      conversionOption = true;
+      if (!number(valenceCost) || !(valenceCost >= 0 && valenceCost <= 10))
+        return bad("--valence-cost needs a number in [0, 10]");
+    }
     else if (a == "--alignment" || a == "--smoothing")
     {
       conversionOption = true;
@@ -406,7 +415,8 @@ int main(int argc, char* argv[])
   if (outputs.empty() && conversionOption)
   {
     return bad(
-      "--score, --augment, --alignment, --smoothing and --no-slide need an OUTPUT mesh file");
+      "--score, --augment, --valence-cost, --alignment, --smoothing and --no-slide need an "
+      "OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {
@@ -445,6 +455,7 @@ int main(int argc, char* argv[])
     mesher->SetOutputMode(mode);
     mesher->SetMergeScore(score);
     mesher->SetAugmentDepth(augment);
+    mesher->SetValenceCost(valenceCost);
     mesher->SetAlignmentSweeps(alignment);
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);

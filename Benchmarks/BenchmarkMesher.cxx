@@ -155,7 +155,8 @@ int main(int argc, char* argv[])
   std::printf(
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
-    " the gain test), no augmenting paths, no alignment sweeps, no sliding (neither in the"
+    " the gain test), no augmenting paths, no triangle moves (valence cost 0), no alignment "
+    "sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
@@ -170,19 +171,22 @@ int main(int argc, char* argv[])
     int Augment;
     double Cost;
     int Align;
+    double Valence;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
   const int depth = defaults.AugmentDepth;
-  const double cost = defaults.AugmentTriangleCost;
-  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, depth, cost, align },
-    { "every augmenting path (3)", MergeScore::Metric, sweeps, true, 3, -1.0, align },
-    { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align },
-    { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0 },
-    { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align },
-    { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0 },
-    { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0 } };
+  const double cost = defaults.AugmentTriangleCost, valence = defaults.ValenceCost;
+  const Variant variants[] = { { "all", MergeScore::Metric, sweeps, true, depth, cost, align,
+                                 valence },
+    { "every augmenting path (3)", MergeScore::Metric, sweeps, true, 3, -1.0, align, valence },
+    { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align, valence },
+    { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
+    { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0, valence },
+    { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
+    { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
+    { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0 } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -195,6 +199,7 @@ int main(int argc, char* argv[])
       settings.AugmentDepth = variant.Augment;
       settings.AugmentTriangleCost = variant.Cost;
       settings.Alignment.Sweeps = variant.Align;
+      settings.ValenceCost = variant.Valence;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -206,39 +211,42 @@ int main(int argc, char* argv[])
   }
   // The figures of one run depend on incidental details (a seed, the sign of an eigenvector): the
   // spread over seeds says which differences between variants are real.
-  std::printf("\n## Spread over the packing's seed (default settings, seeds 1 to 8)\n\n");
-  std::printf("Mean [minimum, maximum] over the eight runs.\n\n");
-  std::printf("| case | in band | alignment median | alignment p90 | metric SJ min |"
-              " irregular |\n|---|---|---|---|---|---|\n");
+  std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
+  std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all) and"
+              " without the triangle moves (valence cost 0).\n\n");
+  std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
+              " irregular |\n|---|---|---|---|---|---|---|\n");
   for (const auto& c : aqmcases::MesherCases)
-  {
-    const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
-    std::vector<std::array<double, 5>> runs;
-    for (int seed = 1; seed <= 8; ++seed)
+    for (const double valenceCost : { valence, 0.0 })
     {
-      QuadMesherSettings settings;
-      settings.Packing.Packing.Seed = seed;
-      const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
-      const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
-      runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
-        100.0 * q.IrregularVertices });
-    }
-    std::printf("| %s |", c.File);
-    for (int k = 0; k < 5; ++k)
-    {
-      double lo = 1e300, hi = -1e300, sum = 0.0;
-      for (const auto& r : runs)
+      const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
+      std::vector<std::array<double, 5>> runs;
+      for (int seed = 1; seed <= 8; ++seed)
       {
-        lo = std::min(lo, r[k]);
-        hi = std::max(hi, r[k]);
-        sum += r[k];
+        QuadMesherSettings settings;
+        settings.Packing.Packing.Seed = seed;
+        settings.ValenceCost = valenceCost;
+        const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
+        const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
+        runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
+          100.0 * q.IrregularVertices });
       }
-      const char* format = k == 0 || k == 3 ? " %.3f [%.3f, %.3f] |" : " %.1f [%.1f, %.1f] |";
-      std::printf(format, sum / runs.size(), lo, hi);
+      std::printf("| %s | %s |", c.File, valenceCost > 0.0 ? "all" : "no triangle moves");
+      for (int k = 0; k < 5; ++k)
+      {
+        double lo = 1e300, hi = -1e300, sum = 0.0;
+        for (const auto& r : runs)
+        {
+          lo = std::min(lo, r[k]);
+          hi = std::max(hi, r[k]);
+          sum += r[k];
+        }
+        const char* format = k == 0 || k == 3 ? " %.3f [%.3f, %.3f] |" : " %.1f [%.1f, %.1f] |";
+        std::printf(format, sum / runs.size(), lo, hi);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
     }
-    std::printf("\n");
-    std::fflush(stdout);
-  }
 
   // Robustness: every case at three sizes and ten seeds, each mesh checked.
   {

@@ -71,6 +71,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
     settings.Score = static_cast<aqm::MergeScore>(this->MergeScore);
     settings.AugmentDepth = this->AugmentDepth;
+    settings.ValenceCost = this->ValenceCost;
     settings.Alignment.Sweeps = this->AlignmentSweeps;
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
@@ -220,6 +221,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputMode: " << this->OutputMode << "\n";
   os << indent << "MergeScore: " << this->MergeScore << "\n";
   os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
+  os << indent << "ValenceCost: " << this->ValenceCost << "\n";
   os << indent << "AlignmentSweeps: " << this->AlignmentSweeps << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";

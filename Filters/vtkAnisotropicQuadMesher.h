@@ -85,6 +85,18 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, step 6, a topological clean-up: a leftover triangle moves across a
+   * neighbouring quad (the quad re-paired, another triangle left over) when the score it gains,
+   * plus this cost for each irregular node of the quad-dominant mesh it removes (less for each it
+   * makes), is positive. Fewer irregular vertices in the final mesh (README). Default 0.3; 0 turns
+   * it off.
+   */
+  vtkSetClampMacro(ValenceCost, double, 0.0, 10.0);
+  vtkGetMacro(ValenceCost, double);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper, all-quad mode: sweeps that move nodes (boundary nodes along the boundary) to
    * align the edges with the metric's axes, never below a metric scaled Jacobian of 0.6 unless it
    * was lower before. Default 5; 0 turns them off.
@@ -127,6 +139,7 @@ protected:
   int OutputMode = ALL_QUAD;
   int MergeScore = METRIC_SCORE;
   int AugmentDepth = 6;
+  double ValenceCost = 0.3;
   int AlignmentSweeps = 5;
   int SmoothingIterations = 4;
   bool SlideBoundary = true;

@@ -68,6 +68,18 @@
           edges in the metric band. Default 6; 0: the greedy matching alone.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ValenceCost"
+                            label="Valence Cost"
+                            command="SetValenceCost"
+                            number_of_elements="1"
+                            default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>
+          Topological clean-up after the merging: a leftover triangle moves across a neighbouring
+          quad when the score gained, plus this cost for each irregular node removed (less for
+          each made), is positive. Fewer irregular vertices. Default 0.3; 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="AlignmentSweeps"
                          label="Alignment Sweeps"
                          command="SetAlignmentSweeps"
@@ -104,6 +116,7 @@
       <PropertyGroup label="Conversion">
         <Property name="MergeScore"/>
         <Property name="AugmentDepth"/>
+        <Property name="ValenceCost"/>
         <Property name="AlignmentSweeps"/>
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>

@@ -2,6 +2,7 @@
 
 #include "aqmPredicates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 #include <tuple>
@@ -41,6 +42,122 @@ int EdgeTo(const Triangulation::Triangle& t, int u)
   }
   return -1;
 }
+
+/// Beyond the paper: the degrees of the nodes in the quad-dominant mesh a matching makes. A node's
+/// degree there is its degree in the triangulation less the number of merged pairs whose shared
+/// edge (the deleted diagonal) ends at it; the split keeps it, so every interior node of degree
+/// other than 4 is an irregular vertex of the final mesh (as is every leftover triangle's centre).
+class NodeDegrees
+{
+public:
+  NodeDegrees(const std::vector<Triangulation::Triangle>& triangles, const std::vector<int>& mate)
+    : Triangles(triangles)
+  {
+    int np = 0;
+    for (const auto& t : triangles)
+    {
+      for (int v : t.V)
+      {
+        np = std::max(np, v + 1);
+      }
+    }
+    this->Degree.assign(np, 0);
+    this->Interior.assign(np, 1);
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int u = triangles[t].N[k];
+        const int a = triangles[t].V[(k + 1) % 3], b = triangles[t].V[(k + 2) % 3];
+        if (u < 0 || triangles[t].Constrained[k])
+        {
+          this->Interior[a] = this->Interior[b] = 0;
+        }
+        if (u < 0 || u > static_cast<int>(t))
+        {
+          ++this->Degree[a];
+          ++this->Degree[b];
+        }
+      }
+    }
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      if (mate[t] > static_cast<int>(t))
+      {
+        this->Change(static_cast<int>(t), mate[t], -1);
+      }
+    }
+  }
+
+  /// Adds `by` to the degrees of the ends of the edge shared by neighbours t and u.
+  void Change(int t, int u, int by)
+  {
+    const auto& x = this->Triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (x.N[k] == u)
+      {
+        this->Degree[x.V[(k + 1) % 3]] += by;
+        this->Degree[x.V[(k + 2) % 3]] += by;
+      }
+    }
+  }
+
+  /// Interior nodes of degree other than 4.
+  int Irregular(const std::vector<int>& nodes) const
+  {
+    int n = 0;
+    for (int v : nodes)
+    {
+      n += this->Interior[v] && this->Degree[v] != 4;
+    }
+    return n;
+  }
+
+  /// The change in the number of irregular interior nodes when the pairs `made` are merged and the
+  /// pairs `broken` split (the degrees are left as they were).
+  int IrregularChange(
+    const std::vector<std::array<int, 2>>& made, const std::vector<std::array<int, 2>>& broken)
+  {
+    std::vector<int> nodes;
+    for (const auto* pairs : { &made, &broken })
+    {
+      for (const auto& p : *pairs)
+      {
+        for (int v : this->Triangles[p[0]].V)
+        {
+          nodes.push_back(v);
+        }
+      }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const int before = this->Irregular(nodes);
+    for (const auto& p : made)
+    {
+      this->Change(p[0], p[1], -1);
+    }
+    for (const auto& p : broken)
+    {
+      this->Change(p[0], p[1], +1);
+    }
+    const int after = this->Irregular(nodes);
+    for (const auto& p : made)
+    {
+      this->Change(p[0], p[1], +1);
+    }
+    for (const auto& p : broken)
+    {
+      this->Change(p[0], p[1], -1);
+    }
+    return after - before;
+  }
+
+private:
+  const std::vector<Triangulation::Triangle>& Triangles;
+  std::vector<int> Degree;
+  std::vector<char> Interior;
+};
 
 /// Grows the matching along augmenting paths: from a free triangle, alternately a candidate edge
 /// to a neighbour and that neighbour's matched edge to its mate, until a second free triangle is
@@ -152,6 +269,73 @@ void AugmentMatching(const std::vector<Triangulation::Triangle>& triangles, std:
   }
 }
 
+/// The lowest score of a quad a triangle move makes. Without it, a move on fig11 (sizes x0.7, seed
+/// 9) made a quad of metric score 0.23 (a square turned 25 degrees from the metric's axes) whose
+/// split gave the worst metric scaled Jacobian, 0.31, of 180 meshes (0.39 with it, as without the
+/// moves); rect30 keeps fewer of its moves (irregular vertices 5.5 to 6.2%).
+constexpr double MinimumMoveScore = 0.25;
+
+/// Beyond the paper, a topological clean-up of the matching: a leftover triangle t moves across a
+/// neighbouring quad (u, w) by pairing with u and leaving w over, when that gains: the score of
+/// (t, u) less that of (u, w), less valenceCost for each irregular interior node it makes (plus for
+/// each it removes), and (t, u) scores at least MinimumMoveScore. Each triangle takes its best
+/// move; sweeps repeat until no move gains (every move raises the total, so this ends; at most
+/// `sweeps`). Moving triangles is also what lets two of them meet: the augmenting paths run again
+/// after it. Returns the number of moves.
+int MigrateTriangles(const std::vector<Triangulation::Triangle>& triangles, std::vector<int>& mate,
+  const std::vector<char>& admissible, const std::vector<double>& scores, NodeDegrees& degrees,
+  double valenceCost, int sweeps)
+{
+  const int nt = static_cast<int>(triangles.size());
+  auto score = [&](int x, int y) { return scores[3 * x + EdgeTo(triangles[x], y)]; };
+  int moves = 0;
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+  {
+    int made = 0;
+    for (int t = 0; t < nt; ++t)
+    {
+      if (mate[t] >= 0)
+      {
+        continue;
+      }
+      double best = 0.0;
+      int bestU = -1;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int u = triangles[t].N[k];
+        if (u < 0 || !admissible[3 * t + k] || mate[u] < 0 || score(t, u) < MinimumMoveScore)
+        {
+          continue; // two leftover triangles side by side are the augmenting paths' work
+        }
+        const int w = mate[u];
+        const double gain = score(t, u) - score(u, w) -
+          valenceCost * degrees.IrregularChange({ { { t, u } } }, { { { u, w } } });
+        if (gain > best)
+        {
+          best = gain;
+          bestU = u;
+        }
+      }
+      if (bestU >= 0)
+      {
+        const int w = mate[bestU];
+        degrees.Change(bestU, w, +1);
+        degrees.Change(t, bestU, -1);
+        mate[w] = -1;
+        mate[t] = bestU;
+        mate[bestU] = t;
+        ++made;
+      }
+    }
+    moves += made;
+    if (made == 0)
+    {
+      break;
+    }
+  }
+  return moves;
+}
+
 /// Smallest sine, in metric space, of a merged quad's corner between two boundary edges.
 constexpr double MinimumBoundaryCornerSine = 0.7;
 
@@ -228,7 +412,7 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
 
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
-  MergeScore scoreKind, int augmentDepth, double triangleCost)
+  MergeScore scoreKind, int augmentDepth, double triangleCost, double valenceCost)
 {
   // Candidates: (score, triangle, edge), the best first; ties broken by the indices
   // (deterministic).
@@ -319,6 +503,16 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   {
     AugmentMatching(triangles, mate, admissible, augmentDepth,
       triangleCost >= 0.0 ? &pairScore : nullptr, triangleCost);
+  }
+  if (valenceCost > 0.0)
+  {
+    NodeDegrees degrees(triangles, mate);
+    if (MigrateTriangles(triangles, mate, admissible, pairScore, degrees, valenceCost, 20) > 0 &&
+      augmentDepth > 0)
+    {
+      AugmentMatching(triangles, mate, admissible, augmentDepth,
+        triangleCost >= 0.0 ? &pairScore : nullptr, triangleCost);
+    }
   }
 
   MixedMesh out;

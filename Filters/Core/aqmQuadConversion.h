@@ -52,9 +52,17 @@ enum class MergeScore
 /// are re-paired along a chain of quads, each new pair a candidate), each path taken only when the
 /// scores of the pairs it makes, less those of the pairs it breaks, plus triangleCost for each of
 /// the two triangles it merges, are positive (triangleCost < 0: every path found is taken).
+/// With valenceCost > 0, a topological clean-up follows: a leftover triangle t moves across a
+/// neighbouring quad (u, w), t paired with u and w left over, when the score of (t, u) less that
+/// of (u, w), plus valenceCost for each irregular interior node (degree other than 4) of the
+/// quad-dominant mesh it removes, less for each it makes, is positive; each leftover triangle
+/// takes its best move, in sweeps until none gains (20 at most), then the augmenting paths run
+/// again (moved triangles may meet). The split keeps the degrees of these nodes, so each is an
+/// irregular vertex of the all-quad mesh, as is each leftover triangle's centre.
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   const std::vector<Triangulation::Triangle>& triangles, const std::function<Metric(Vec2)>& metric,
-  MergeScore score = MergeScore::Metric, int augmentDepth = 0, double triangleCost = -1.0);
+  MergeScore score = MergeScore::Metric, int augmentDepth = 0, double triangleCost = -1.0,
+  double valenceCost = 0.0);
 
 /// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
 /// every element's centre (the mean of its edge midpoints; where a boundary midpoint moved onto the

@@ -108,7 +108,7 @@ QuadMesh MeshQuads(
   t0 = Clock::now();
   out.Mesh =
     MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score, settings.AugmentDepth,
-      settings.AugmentTriangleCost);
+      settings.AugmentTriangleCost, settings.ValenceCost);
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

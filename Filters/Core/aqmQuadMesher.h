@@ -40,6 +40,19 @@ struct QuadMesherSettings
   /// (the cost < 0), depth 3: the 90th percentile up to 2.4 degrees higher.
   int AugmentDepth = 6;
   double AugmentTriangleCost = 0.1;
+  /// Step 6, beyond the paper, a topological clean-up: leftover triangles move across
+  /// neighbouring quads when the score gained plus ValenceCost for each irregular interior node of
+  /// the quad-dominant mesh removed (less for each made) is positive (0: no moves; see
+  /// MergeTriangles). Measured by BenchmarkMesher over eight seeds, 0.3 against 0: irregular
+  /// vertices 6.3/7.9/6.5/0.8/11.0/5.3% to 5.6/7.1/6.2/0.7/10.1/5.0% (fig10/fig11/rect30/
+  /// boundary_layer/holes/shock_band), the alignment median within +0.2 degrees and its 90th
+  /// percentile within +0.5, the share in the metric band within -0.004. Larger costs (0.6, 1)
+  /// find no more moves; 0.1 and 0.05 fewer. Letting the augmenting paths count irregular nodes
+  /// too, or moving triangles two quads at a time, removed hardly more (fig10 4.4% but its
+  /// alignment median 5.8 degrees). In the all-quad mesh the split keeps irregular vertices apart
+  /// (a midpoint of valence 4 between any two), so the usual clean-up there (edge rotations,
+  /// diagonal collapses) finds nothing that gains: this one works before the split.
+  double ValenceCost = 0.3;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;
   /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h; 5 by default).

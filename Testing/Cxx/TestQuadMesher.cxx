@@ -5,7 +5,8 @@
 // they are met today (metric scaled Jacobian min >= 0.3, mean >= 0.9, share above 0.5 >= 0.98;
 // elements over metric area in [0.85, 1.15]; edges in the metric band >= 0.9, 0.85 on
 // shock_band), and guards on the rest (alignment median <= 7 degrees, 12 on holes_reentrant;
-// irregular vertices <= 12.5%; the targets are 3 degrees and 5%).
+// irregular vertices <= 11%; the targets are 3 degrees and 5%), and the triangle moves lower the
+// irregular vertices' share.
 //
 // Usage: TestQuadMesher DATA_DIR
 #include "Core/aqmMeshCheck.h"
@@ -71,6 +72,7 @@ void ConversionProperties(const std::string& dir)
   const aqm::QuadMesherSettings core;
   AQM_CHECK(mesher->GetMergeScore() == static_cast<int>(core.Score) &&
       mesher->GetAugmentDepth() == core.AugmentDepth &&
+      mesher->GetValenceCost() == core.ValenceCost &&
       mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary,
@@ -80,16 +82,20 @@ void ConversionProperties(const std::string& dir)
   const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
   struct Combination
   {
-    int Score, Augment, Align, Smooth;
+    int Score, Augment;
+    double Valence;
+    int Align, Smooth;
     bool Slide;
   };
-  for (const Combination& c : { Combination{ 1, 0, 5, 4, true }, Combination{ 0, 3, 5, 4, true },
-         Combination{ 0, 0, 0, 4, true }, Combination{ 0, 0, 5, 0, true },
-         Combination{ 0, 0, 5, 4, false } })
+  for (const Combination& c : { Combination{ 1, 0, 0.3, 5, 4, true },
+         Combination{ 0, 3, 0.3, 5, 4, true }, Combination{ 0, 6, 0.0, 5, 4, true },
+         Combination{ 0, 6, 2.0, 5, 4, true }, Combination{ 0, 0, 0.3, 0, 4, true },
+         Combination{ 0, 0, 0.3, 5, 0, true }, Combination{ 0, 0, 0.3, 5, 4, false } })
   {
     aqm::QuadMesherSettings settings;
     settings.Score = static_cast<aqm::MergeScore>(c.Score);
     settings.AugmentDepth = c.Augment;
+    settings.ValenceCost = c.Valence;
     settings.Alignment.Sweeps = c.Align;
     settings.SmoothingIterations = c.Smooth;
     settings.SlideBoundary = c.Slide;
@@ -101,14 +107,16 @@ void ConversionProperties(const std::string& dir)
     mesher->SetAspectRatioArray("AspectRatio");
     mesher->SetMergeScore(c.Score);
     mesher->SetAugmentDepth(c.Augment);
+    mesher->SetValenceCost(c.Valence);
     mesher->SetAlignmentSweeps(c.Align);
     mesher->SetSmoothingIterations(c.Smooth);
     mesher->SetSlideBoundary(c.Slide);
     mesher->Update();
     vtkUnstructuredGrid* mesh = mesher->GetOutput();
     const std::string name = "score " + std::to_string(c.Score) + ", augment " +
-      std::to_string(c.Augment) + ", alignment " + std::to_string(c.Align) + ", smoothing " +
-      std::to_string(c.Smooth) + (c.Slide ? ", sliding" : ", fixed boundary");
+      std::to_string(c.Augment) + ", valence cost " + std::to_string(c.Valence) + ", alignment " +
+      std::to_string(c.Align) + ", smoothing " + std::to_string(c.Smooth) +
+      (c.Slide ? ", sliding" : ", fixed boundary");
     AQM_CHECK(mesh->GetNumberOfPoints() == static_cast<vtkIdType>(expected.Mesh.Points.size()) &&
         mesh->GetNumberOfCells() == static_cast<vtkIdType>(expected.Mesh.Quads.size()),
       name << ": the filter's mesh has the core's counts");
@@ -267,7 +275,21 @@ int main(int argc, char* argv[])
     // 6.3 over eight seeds), holes 10.6 (10.1 to 11.3).
     const double alignment = name == "holes_reentrant.vtp" ? 12.0 : 7.0;
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
-    AQM_CHECK(q.IrregularVertices <= 0.125, name << ": irregular " << q.IrregularVertices);
+    AQM_CHECK(q.IrregularVertices <= 0.11, name << ": irregular " << q.IrregularVertices);
+
+    // The topological clean-up (triangle moves) leaves fewer irregular vertices than none
+    // (BenchmarkMesher: 0.7 to 1.0 points fewer on every case but the boundary layer, 0.1 there).
+    {
+      aqm::QuadMesherSettings settings;
+      settings.ValenceCost = 0.0;
+      const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
+      AQM_CHECK(q.IrregularVertices <= oq.IrregularVertices,
+        name << ": irregular " << q.IrregularVertices << " with the triangle moves, "
+             << oq.IrregularVertices << " without");
+      AQM_CHECK(aqm::CheckMesh(other.Mesh, pb.Dom.get(), 30.0).Valid(),
+        name << ": valid without the triangle moves");
+    }
 
     // Other settings give valid meshes too: augmenting paths on, the alignment sweeps off.
     for (const auto& [augment, align] : { std::pair<int, int>{ 3, 5 }, { 0, 0 } })

@@ -19,7 +19,8 @@
 namespace aqmtest
 {
 /// Returns true when the image matches the baseline within `threshold` (vtkImageDifference's
-/// thresholded error, summed over pixels; llvmpipe differences stay far below the default).
+/// thresholded error, summed over pixels, without shifts; llvmpipe differences stay far below the
+/// default).
 inline bool CompareWithBaseline(vtkRenderWindow* window, const std::string& baselineDir,
   const std::string& outDir, const std::string& name, double threshold = 15.0)
 {
@@ -54,6 +55,9 @@ inline bool CompareWithBaseline(vtkRenderWindow* window, const std::string& base
   vtkNew<vtkImageDifference> diff;
   diff->SetInputConnection(grab->GetOutputPort());
   diff->SetImageConnection(reader->GetOutputPort());
+  // No one-pixel shifts: with them, a mesh image whose lines moved by a pixel or two everywhere
+  // (fig10's all-quad mesh after a change of the matching, 12834 pixels different) still matched.
+  diff->AllowShiftOff();
   diff->Update();
   const double error = diff->GetThresholdedError();
   std::cout << name << ": thresholded image error " << error << " (limit " << threshold << ")\n";

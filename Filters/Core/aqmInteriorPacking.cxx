@@ -88,6 +88,7 @@ struct Node
 /// Frame::ToUnit as a 2x2 matrix, for the inner loops (no division per neighbour).
 struct UnitMap
 {
+  UnitMap() = default;
   explicit UnitMap(const Frame& f)
     : A(f.e1.x / f.h1)
     , B(f.e1.y / f.h1)
@@ -96,7 +97,7 @@ struct UnitMap
   {
   }
   Vec2 operator()(Vec2 d) const { return { A * d.x + B * d.y, C * d.x + D * d.y }; }
-  double A, B, C, D;
+  double A = 0.0, B = 0.0, C = 0.0, D = 0.0;
 };
 
 /// Half extents of the physical box holding the unit square of half-width r in frame f.
@@ -401,6 +402,16 @@ public:
           }
         }
       });
+    // Every node's unit map, for the forces' distance in the neighbour's units.
+    this->Maps.resize(n);
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          this->Maps[i] = UnitMap(this->Nodes[i].F);
+        }
+      });
   }
 
   /// Force on free node i with positions p (physical units: unit-space force mapped back).
@@ -440,14 +451,30 @@ public:
       // The bubble repulsion keeps cells apart (in both models).
       const double a2 = u.x * u.x, b2 = u.y * u.y;
       const double s = a2 * a2 + b2 * b2; // w^4
-      if (s <= 0.0 || s >= AttractionEnd4)
+      if (s <= 0.0)
       {
         continue;
       }
-      const double w = std::sqrt(std::sqrt(s));
+      // The distance in both cells' units: as the bubble mesh's rest length is the sum of both
+      // radii, the rest distance here is the mean of both cells' extents along the direction, so
+      // w is the harmonic mean of the distances in i's and in j's units (aqmInteriorPacking.h).
+      const UnitMap& qj = this->Maps[nb[k]];
+      const Vec2 uj{ qj.A * d.x + qj.B * d.y, qj.C * d.x + qj.D * d.y };
+      const double c2 = uj.x * uj.x, e2 = uj.y * uj.y;
+      const double t = c2 * c2 + e2 * e2; // wj^4
+      if (s >= AttractionEnd4 && t >= AttractionEnd4)
+      {
+        continue; // both distances at rest length or beyond: so is their harmonic mean
+      }
+      const double wi = std::sqrt(std::sqrt(s)), wj = std::sqrt(std::sqrt(t));
+      const double w = 2.0 * wi * wj / (wi + wj);
+      if (w >= AttractionEnd)
+      {
+        continue;
+      }
       const double mag = Bubble(w);
       // grad_u w = (u1^3, u2^3) / w^3
-      const double inv = mag * w / s;
+      const double inv = mag * wi / s;
       sum.x += inv * a2 * u.x;
       sum.y += inv * b2 * u.y;
     }
@@ -700,6 +727,7 @@ public:
   std::vector<Vec2> Velocity;
   std::vector<char> Removed;
   std::vector<int> Neighbours;
+  std::vector<UnitMap> Maps; ///< UnitMap of each node's frame, with the neighbour lists
   std::vector<Vec2> BuiltAt;
   bool ListsValid = false;
   int Rebuilds = 0;

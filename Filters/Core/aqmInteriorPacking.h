@@ -11,8 +11,17 @@
 //  - repulsion: the bubble-mesh cubic (Shimada and Gossard 1995)
 //        f(w) = 1.25 w^3 - 2.375 w^2 + 1.125   (f(1) = 0, f'(0) = 0, f'(1) = -1)
 //    for w < 1 only (its attractive part, 1 < w < 1.5, compresses the lattice: measured), with w
-//    the L^4 distance (|u1|^4 + |u2|^4)^(1/4), whose level sets are rounded squares (Levy and Liu's
-//    L^p "square bubbles"): the paper's square-packing field "stretched" by the metric;
+//    the harmonic mean of the L^4 distances (|u1|^4 + |u2|^4)^(1/4) in i's and in j's units, whose
+//    level sets are rounded squares (Levy and Liu's L^p "square bubbles"): the paper's
+//    square-packing field "stretched" by the metric. The bubble mesh's rest length is the sum of
+//    both bubbles' radii; here, likewise, the rest distance is the mean of both cells' extents
+//    along the direction. Where sizes grade, a node's own units alone (as before) pushed its
+//    neighbours on the coarser side out to their own rest length, a row too far: over eight seeds
+//    (BenchmarkMesher) the final alignment median 5.3/5.7/0.9/11.0/2.4 to 4.5/4.0/0.6/8.8/1.5
+//    degrees and its 90th percentile 29.5/27.3/12.4/28.9/22.7 to 25.1/22.7/7.6/26.6/24.7 on
+//    fig10/fig11/boundary_layer/holes/shock_band, the boundary layer's elements over the metric
+//    area 0.931 to 1.006, the share in the metric band +0.006 to +0.009 except on holes (0.903 to
+//    0.895); the packing costs about 15% more;
 //  - alignment: a weak pull (LatticeStiffness) of i towards the nearest of the eight lattice sites
 //    around each neighbour j (unit offsets (+-1 or 0, +-1 or 0)), across the site's direction only,
 //    fading out between LatticeFade and LatticeRange: it turns the lattice to the metric's axes

@@ -32,7 +32,8 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   s.CountOverPredicted = s.Nodes / s.PredictedCount;
   s.CoveredOverArea = (s.InteriorNodes + 0.5 * (s.BoundaryNodes + s.Corners)) / s.MetricArea;
 
-  // Nearest neighbours of interior nodes, in each node's own metric.
+  // Nearest neighbours of interior nodes: distance with the metric at the pair's midpoint, angles in
+  // each node's own metric.
   const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
   PointGrid grid;
   grid.Reset(lo, hi, std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1, s.Nodes)));
@@ -78,9 +79,17 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
         const size_t k4 = std::min<size_t>(4, near.size());
         std::partial_sort(near.begin(), near.begin() + k4, near.end(),
           [](const auto& x, const auto& y) { return x.first < y.first; });
-        if (!near.empty())
+        // The nearest distance as the mesh quality measures an edge: with the metric at the pair's
+        // midpoint (a node's own metric measures its neighbours on the finer side too short where
+        // the sizes grade), over the nearest few in the node's own metric.
+        const size_t k8 = std::min<size_t>(8, near.size());
+        std::partial_sort(near.begin(), near.begin() + k8, near.end(),
+          [](const auto& x, const auto& y) { return x.first < y.first; });
+        for (size_t k = 0; k < k8; ++k)
         {
-          nearestOf[i] = near[0].first;
+          const Vec2 d = f.FromUnit(near[k].second);
+          const double l = metric(nodes.X[i] + 0.5 * d).Length(d);
+          nearestOf[i] = nearestOf[i] < 0.0 ? l : std::min(nearestOf[i], l);
         }
         for (size_t k = 0; k < k4; ++k)
         {

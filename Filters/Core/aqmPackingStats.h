@@ -19,7 +19,8 @@ struct PackingStatistics
   /// (interior nodes + half the boundary and corner nodes) / MetricArea: the share of the domain's
   /// metric area the packed cells cover, boundary cells lying half outside.
   double CoveredOverArea = 0.0;
-  /// Interior nodes: metric distance (M/4 at the node) to the nearest node.
+  /// Interior nodes: metric distance (M/4 at the pair's midpoint, as the mesh quality measures
+  /// edges) to the nearest node.
   double NearestMedian = 0.0, NearestP05 = 0.0, NearestP95 = 0.0;
   /// Interior nodes: angle (degrees, in metric space) of the directions to the four nearest nodes
   /// to the nearer principal axis.

@@ -84,9 +84,15 @@ Adjacency QuadsOfNodes(const std::vector<std::array<int, 4>>& quads, size_t np)
 /// Below this metric scaled Jacobian (measured as aqmMeshQuality does), a quad's free nodes get
 /// the pattern search of RepairPoorQuads.
 constexpr double PoorQuality = 0.5;
+/// Passes of the pattern search, each over the nodes of the quads still poor and of their
+/// neighbours, until one moves nothing. One pass over the poor quads' own nodes left, on 180 runs
+/// (BenchmarkMesher's validity sweep), a worst metric scaled Jacobian of 0.23 (fig11, sizes x0.7,
+/// seed 3) where a neighbour had to move first; five passes with the neighbours: 0.47.
+constexpr int RepairPasses = 5;
 
-/// The pattern search (see SmoothQuads): over the free nodes of the quads listed in `candidates`
-/// whose quality, measured as aqmMeshQuality measures it, is below PoorQuality.
+/// The pattern search (see SmoothQuads): over the free nodes of the quads around those listed in
+/// `candidates` whose quality, measured as aqmMeshQuality measures it, is below PoorQuality, and
+/// of their neighbours, in passes (RepairPasses).
 int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const Adjacency& quadsOf, const std::vector<char>& movable, const std::vector<int>& candidates)
 {
@@ -125,67 +131,103 @@ int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     }
     return w;
   };
-  std::vector<int> nodes;
-  for (int q : candidates)
+  // Candidate quads and their neighbours (quads sharing a node): a poor quad's best corner moves
+  // may need room that only a neighbour's move makes.
+  std::vector<int> watched;
   {
-    if (quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}) < PoorQuality)
+    std::vector<char> seen(mesh.Quads.size(), 0);
+    for (int q : candidates)
     {
       for (int v : mesh.Quads[q])
       {
-        if (movable[v])
+        for (int r : quadsOf[v])
         {
-          nodes.push_back(v);
+          if (!seen[r])
+          {
+            seen[r] = 1;
+            watched.push_back(r);
+          }
         }
       }
     }
+    std::sort(watched.begin(), watched.end());
   }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   int moves = 0;
-  for (int v : nodes)
+  for (int pass = 0; pass < RepairPasses; ++pass)
   {
-    double length = 0.0;
-    for (int q : quadsOf[v])
+    // The free nodes of the poor quads and of the quads around them.
+    std::vector<int> nodes;
+    for (int q : watched)
     {
-      const auto& ids = mesh.Quads[q];
-      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-      length += Norm(mesh.Points[ids[(j + 1) % 4]] - mesh.Points[v]);
-    }
-    length /= static_cast<double>(quadsOf[v].size());
-    double best = worstAt(v, mesh.Points[v], logAt(v));
-    for (int step = 0; step < 20; ++step)
-    {
-      const Frame f = Decompose(Exp(logAt(v)));
-      const Vec2 from = mesh.Points[v];
-      Vec2 bestX = from;
-      Metric bestL = logAt(v);
-      for (double s : { 0.25, 0.125, 0.0625 })
+      if (quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}) < PoorQuality)
       {
-        for (int d = 0; d < 8; ++d)
+        for (int v : mesh.Quads[q])
         {
-          const double a = d * M_PI / 4.0;
-          const Vec2 x = from + (s * length) * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
-          const Metric lx = Log(metric(x));
-          const double w = worstAt(v, x, lx);
-          if (w > best + 1e-9)
+          for (int r : quadsOf[v])
           {
-            best = w;
-            bestX = x;
-            bestL = lx;
+            for (int u : mesh.Quads[r])
+            {
+              if (movable[u])
+              {
+                nodes.push_back(u);
+              }
+            }
           }
         }
-        if (bestX.x != from.x || bestX.y != from.y)
+      }
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const int before = moves;
+    for (int v : nodes)
+    {
+      double length = 0.0;
+      for (int q : quadsOf[v])
+      {
+        const auto& ids = mesh.Quads[q];
+        const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+        length += Norm(mesh.Points[ids[(j + 1) % 4]] - mesh.Points[v]);
+      }
+      length /= static_cast<double>(quadsOf[v].size());
+      double best = worstAt(v, mesh.Points[v], logAt(v));
+      for (int step = 0; step < 20; ++step)
+      {
+        const Frame f = Decompose(Exp(logAt(v)));
+        const Vec2 from = mesh.Points[v];
+        Vec2 bestX = from;
+        Metric bestL = logAt(v);
+        for (double s : { 0.25, 0.125, 0.0625 })
+        {
+          for (int d = 0; d < 8; ++d)
+          {
+            const double a = d * M_PI / 4.0;
+            const Vec2 x = from + (s * length) * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
+            const Metric lx = Log(metric(x));
+            const double w = worstAt(v, x, lx);
+            if (w > best + 1e-9)
+            {
+              best = w;
+              bestX = x;
+              bestL = lx;
+            }
+          }
+          if (bestX.x != from.x || bestX.y != from.y)
+          {
+            break;
+          }
+        }
+        if (bestX.x == from.x && bestX.y == from.y)
         {
           break;
         }
+        mesh.Points[v] = bestX;
+        logs[v] = bestL;
+        ++moves;
       }
-      if (bestX.x == from.x && bestX.y == from.y)
-      {
-        break;
-      }
-      mesh.Points[v] = bestX;
-      logs[v] = bestL;
-      ++moves;
+    }
+    if (moves == before)
+    {
+      break;
     }
   }
   return moves;
@@ -466,10 +508,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
         {
           for (vtkIdType v = b; v < e; ++v)
           {
-            if (active[v] && colour[v] >= 0 && !sliding[v])
-            {
-              nodeFrames[v] = Decompose(metric(mesh.Points[v]));
-            }
+            nodeFrames[v] = Decompose(metric(mesh.Points[v]));
           }
         });
     }
@@ -585,12 +624,13 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             }
             if (aligning)
             {
-              // Each edge of v should be a lattice edge: in v's metric frame, of unit length along
-              // its nearer axis. Each neighbour u proposes x_u minus that ideal edge; per metric
-              // axis, the proposals are weighted by what their error costs: 1 along the edge (its
-              // metric length), Weight times the squared physical slope across it (its physical
-              // angle to the axis: aspect^2 for a short edge, 1/aspect^2 for a long one). Plus a
-              // weak pull to where v was before the alignment.
+              // Each edge of v should be a lattice edge: in v's metric frame, along its nearer
+              // axis, of unit length in both its nodes' units (below). Each neighbour u proposes
+              // x_u minus that ideal edge; per metric axis, the proposals are weighted by what
+              // their error costs: 1 along the edge (its metric length), Weight times the squared
+              // physical slope across it (its physical angle to the axis: aspect^2 for a short
+              // edge, 1/aspect^2 for a long one). Plus a weak pull to where v was before the
+              // alignment.
               const Frame& f = nodeFrames[v];
               const double aspect2 = f.Aspect() * f.Aspect();
               const Vec2 y0 = f.ToUnit(start[v]);
@@ -601,8 +641,18 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
                 const Vec2 yu = f.ToUnit(mesh.Points[u]);
                 const Vec2 d = yu - f.ToUnit(old);
                 const bool along1 = std::fabs(d.x) >= std::fabs(d.y); // a long edge
-                const Vec2 ideal = along1 ? Vec2{ d.x >= 0.0 ? 1.0 : -1.0, 0.0 }
-                                          : Vec2{ 0.0, d.y >= 0.0 ? 1.0 : -1.0 };
+                // Its length is a unit in both nodes' units, as the packing's forces measure: the
+                // harmonic mean of its lengths in v's and in u's units is 1.
+                double unit = 1.0;
+                const Vec2 e = mesh.Points[u] - old;
+                const double lv = Norm(f.ToUnit(e)), lu = Norm(nodeFrames[u].ToUnit(e));
+                if (lv > 0.0 && lu > 0.0)
+                {
+                  const double r = lu / lv;
+                  unit = (1.0 + r) / (2.0 * r);
+                }
+                const Vec2 ideal = along1 ? Vec2{ d.x >= 0.0 ? unit : -unit, 0.0 }
+                                          : Vec2{ 0.0, d.y >= 0.0 ? unit : -unit };
                 const double across = alignment.Weight * (along1 ? 1.0 / aspect2 : aspect2);
                 const double c[2] = { along1 ? 1.0 : across, along1 ? across : 1.0 };
                 sum[0] += c[0] * (yu.x - ideal.x);

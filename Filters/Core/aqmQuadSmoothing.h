@@ -21,7 +21,10 @@ namespace aqm
 double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m);
 
 /// Beyond the paper: sweeps that move each interior node to where its edges are closest to lattice
-/// edges (in the node's metric frame, unit metric length along the nearer principal axis; errors
+/// edges (in the node's metric frame, along the nearer principal axis, of a length whose harmonic
+/// mean in the two end nodes' units is 1 (as the packing's forces measure; with the node's units
+/// alone the thin band's share in the metric band was 0.902 over eight seeds, with both 0.927,
+/// holes 0.895 to 0.890, the other cases within 0.002); errors
 /// across the axis weighted by Weight times the squared physical slope, so by the physical angle),
 /// with a weak pull to the start, and slide each boundary node that ends a row or a column to where
 /// its one interior edge lies along the nearer axis (within the middle half of the arc between its

@@ -14,7 +14,7 @@ Checks, each printed as ok/FAIL:
     Jacobian mean >= 0.9 and share above 0.5 >= 0.98, elements over metric area in [0.85, 1.15]);
   - the defaults: the mesher applied to the reader without touching a property gives a valid mesh;
   - the rendered view matches Testing/Baseline/TestPluginPipeline.png (vtkImageDifference's
-    thresholded error <= 15, as the C++ image tests); without a baseline the rendered image is
+    thresholded error <= 15 without shifts, as the C++ image tests); without a baseline the rendered image is
     left in <out dir> and the test fails.
 Exit status 1 on any failure, 2 on bad arguments.
 """
@@ -59,6 +59,7 @@ def compare_image(view, baseline_dir, out_dir, name):
     diff = vtkImageDifference()
     diff.SetInputConnection(readers[0].GetOutputPort())
     diff.SetImageConnection(readers[1].GetOutputPort())
+    diff.AllowShiftOff()  # as Testing/Cxx/aqmImageTest.h: a mesh moved by a pixel must not match
     diff.Update()
     error = diff.GetThresholdedError()
     return check(error <= IMAGE_THRESHOLD, "image error %.2f against %s (limit %.0f)"

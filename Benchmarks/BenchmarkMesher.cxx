@@ -231,7 +231,7 @@ int main(int argc, char* argv[])
         runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
           100.0 * q.IrregularVertices });
       }
-      std::printf("| %s | %s |", c.File, valenceCost > 0.0 ? "all" : "no triangle moves");
+      std::printf("| %s | %s |", c.File, valenceCost == valence ? "all" : "no triangle moves");
       for (int k = 0; k < 5; ++k)
       {
         double lo = 1e300, hi = -1e300, sum = 0.0;

@@ -86,10 +86,10 @@ public:
   ///@{
   /**
    * Beyond the paper, step 6, a topological clean-up: a leftover triangle moves across a
-   * neighbouring quad (the quad re-paired, another triangle left over) when the score it gains,
-   * plus this cost for each irregular node of the quad-dominant mesh it removes (less for each it
-   * makes), is positive. Fewer irregular vertices in the final mesh (README). Default 0.3; 0 turns
-   * it off.
+   * neighbouring quad (the quad re-paired, another triangle left over) when the new quad scores at
+   * least 0.25 and the score it gains, plus this cost for each irregular node of the quad-dominant
+   * mesh it removes (less for each it makes), is positive. Fewer irregular vertices in the final
+   * mesh (README). Default 0.3, meant for the metric merge score; 0 turns it off.
    */
   vtkSetClampMacro(ValenceCost, double, 0.0, 10.0);
   vtkGetMacro(ValenceCost, double);

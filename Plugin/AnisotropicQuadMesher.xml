@@ -76,8 +76,9 @@
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>
           Topological clean-up after the merging: a leftover triangle moves across a neighbouring
-          quad when the score gained, plus this cost for each irregular node removed (less for
-          each made), is positive. Fewer irregular vertices. Default 0.3; 0 turns it off.
+          quad when the new quad scores at least 0.25 and the score gained, plus this cost for
+          each irregular node removed (less for each made), is positive. Fewer irregular
+          vertices. Default 0.3, meant for the metric merge score; 0 turns it off.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="AlignmentSweeps"

@@ -25,7 +25,11 @@ constexpr int NormExponent = 4;
 constexpr double AttractionEnd = 1.0;
 constexpr double AttractionEnd4 = AttractionEnd * AttractionEnd * AttractionEnd * AttractionEnd;
 /// Neighbour lists keep every node within this distance (the lattice pull's range, 1.5, plus a
-/// skin).
+/// skin), in the node's own units. The repulsion, on the harmonic mean of the distances in both
+/// cells' units, reaches a node whose cells are r times smaller out to (1 + r) / 2 in those units:
+/// the lists hold it up to r = 2.4 (a neighbour with cells more than 2.4 times larger than its
+/// own feels i, i does not feel it); the bundled cases grade by at most 2 from one cell to the
+/// next.
 constexpr double ListRadius = 1.7;
 constexpr double ListRadius4 = ListRadius * ListRadius * ListRadius * ListRadius;
 constexpr int MaxNeighbours = 16;
@@ -473,7 +477,9 @@ public:
         continue;
       }
       const double mag = Bubble(w);
-      // grad_u w = (u1^3, u2^3) / w^3
+      // Along i's own L^4 gradient, grad_u wi = (u1^3, u2^3) / wi^3, with the magnitude of the
+      // harmonic mean (the direction of j's gradient, mapped to i's units, differs only where the
+      // frames differ, and little there).
       const double inv = mag * wi / s;
       sum.x += inv * a2 * u.x;
       sum.y += inv * b2 * u.y;

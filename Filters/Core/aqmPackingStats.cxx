@@ -32,8 +32,8 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   s.CountOverPredicted = s.Nodes / s.PredictedCount;
   s.CoveredOverArea = (s.InteriorNodes + 0.5 * (s.BoundaryNodes + s.Corners)) / s.MetricArea;
 
-  // Nearest neighbours of interior nodes: distance with the metric at the pair's midpoint, angles in
-  // each node's own metric.
+  // Nearest neighbours of interior nodes: distance with the metric at the pair's midpoint, angles
+  // in each node's own metric.
   const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
   PointGrid grid;
   grid.Reset(lo, hi, std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1, s.Nodes)));
@@ -77,8 +77,6 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
           }
         }
         const size_t k4 = std::min<size_t>(4, near.size());
-        std::partial_sort(near.begin(), near.begin() + k4, near.end(),
-          [](const auto& x, const auto& y) { return x.first < y.first; });
         // The nearest distance as the mesh quality measures an edge: with the metric at the pair's
         // midpoint (a node's own metric measures its neighbours on the finer side too short where
         // the sizes grade), over the nearest few in the node's own metric.

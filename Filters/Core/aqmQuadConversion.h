@@ -53,9 +53,11 @@ enum class MergeScore
 /// scores of the pairs it makes, less those of the pairs it breaks, plus triangleCost for each of
 /// the two triangles it merges, are positive (triangleCost < 0: every path found is taken).
 /// With valenceCost > 0, a topological clean-up follows: a leftover triangle t moves across a
-/// neighbouring quad (u, w), t paired with u and w left over, when the score of (t, u) less that
-/// of (u, w), plus valenceCost for each irregular interior node (degree other than 4) of the
-/// quad-dominant mesh it removes, less for each it makes, is positive; each leftover triangle
+/// neighbouring quad (u, w), t paired with u and w left over, when (t, u) scores at least 0.25 and
+/// the score of (t, u) less that of (u, w), plus valenceCost for each irregular interior node
+/// (degree other than 4) of the quad-dominant mesh it removes, less for each it makes, is
+/// positive (the 0.25 and the default cost are meant for the metric score, in [0, 1]; the
+/// paper's Omega grows with the aspect ratio); each leftover triangle
 /// takes its best move, in sweeps until none gains (20 at most), then the augmenting paths run
 /// again (moved triangles may meet). The split keeps the degrees of these nodes, so each is an
 /// irregular vertex of the all-quad mesh, as is each leftover triangle's centre.

@@ -106,9 +106,8 @@ QuadMesh MeshQuads(
   // Step 6.
   report("Merging triangles into quads", 0.7);
   t0 = Clock::now();
-  out.Mesh =
-    MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score, settings.AugmentDepth,
-      settings.AugmentTriangleCost, settings.ValenceCost);
+  out.Mesh = MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score,
+    settings.AugmentDepth, settings.AugmentTriangleCost, settings.ValenceCost);
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

@@ -44,10 +44,11 @@ struct QuadMesherSettings
   /// neighbouring quads when the score gained plus ValenceCost for each irregular interior node of
   /// the quad-dominant mesh removed (less for each made) is positive (0: no moves; see
   /// MergeTriangles). Measured by BenchmarkMesher over eight seeds, 0.3 against 0: irregular
-  /// vertices 6.3/7.9/6.5/0.8/11.0/5.3% to 5.6/7.1/6.2/0.7/10.1/5.0% (fig10/fig11/rect30/
-  /// boundary_layer/holes/shock_band), the alignment median within +0.2 degrees and its 90th
-  /// percentile within +0.5, the share in the metric band within -0.004. Larger costs (0.6, 1)
-  /// find no more moves; 0.1 and 0.05 fewer. Letting the augmenting paths count irregular nodes
+  /// vertices 5.7/7.9/6.5/0.3/9.9/5.3% to 5.3/7.3/6.2/0.3/8.9/4.8% (fig10/fig11/rect30/
+  /// boundary_layer/holes/shock_band), the share in the metric band -0.006 to +0.002, the
+  /// alignment median within +0.1 degrees and its 90th percentile -1.5 (holes) to +0.7. Larger
+  /// costs (0.6, 1) found no more moves; 0.1 and 0.05 fewer (measured before lengths were taken
+  /// in both nodes' units). Letting the augmenting paths count irregular nodes
   /// too, or moving triangles two quads at a time, removed hardly more (fig10 4.4% but its
   /// alignment median 5.8 degrees). In the all-quad mesh the split keeps irregular vertices apart
   /// (a midpoint of valence 4 between any two), so the usual clean-up there (edge rotations,

@@ -641,8 +641,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
                 const Vec2 yu = f.ToUnit(mesh.Points[u]);
                 const Vec2 d = yu - f.ToUnit(old);
                 const bool along1 = std::fabs(d.x) >= std::fabs(d.y); // a long edge
-                // Its length is a unit in both nodes' units, as the packing's forces measure: the
-                // harmonic mean of its lengths in v's and in u's units is 1.
+                // Its length is a unit in both nodes' units, as in the packing's forces: the
+                // harmonic mean of its lengths in v's and in u's units is 1 (Euclidean lengths
+                // here, the L^4 distance there: the same for an edge along an axis).
                 double unit = 1.0;
                 const Vec2 e = mesh.Points[u] - old;
                 const double lv = Norm(f.ToUnit(e)), lu = Norm(nodeFrames[u].ToUnit(e));

@@ -81,6 +81,7 @@ void ConversionProperties(const std::string& dir)
   const auto& k = aqmcases::MesherCases[0];
   auto input = aqmtest::ReadCase(dir, k.File);
   const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
+  const aqm::QuadMesh defaults = aqm::MeshQuads(*pb.Dom, *pb.Field, core);
   struct Combination
   {
     int Score, Augment;
@@ -89,8 +90,8 @@ void ConversionProperties(const std::string& dir)
     bool Slide;
   };
   for (const Combination& c : { Combination{ 1, 0, 0.3, 5, 4, true },
-         Combination{ 0, 3, 0.3, 5, 4, true }, Combination{ 0, 6, 0.0, 5, 4, true },
-         Combination{ 0, 6, 2.0, 5, 4, true }, Combination{ 0, 0, 0.3, 0, 4, true },
+         Combination{ 0, 1, 0.3, 5, 4, true }, Combination{ 0, 6, 0.0, 5, 4, true },
+         Combination{ 0, 6, 0.05, 5, 4, true }, Combination{ 0, 0, 0.3, 0, 4, true },
          Combination{ 0, 0, 0.3, 5, 0, true }, Combination{ 0, 0, 0.3, 5, 4, false } })
   {
     aqm::QuadMesherSettings settings;
@@ -101,6 +102,16 @@ void ConversionProperties(const std::string& dir)
     settings.SmoothingIterations = c.Smooth;
     settings.SlideBoundary = c.Slide;
     const aqm::QuadMesh expected = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+    // Each combination's mesh differs from the defaults' (else a property the filter dropped
+    // would go unseen).
+    bool differs = expected.Mesh.Points.size() != defaults.Mesh.Points.size();
+    for (size_t i = 0; !differs && i < expected.Mesh.Points.size(); ++i)
+    {
+      differs = Norm(expected.Mesh.Points[i] - defaults.Mesh.Points[i]) > 1e-12;
+    }
+    AQM_CHECK(differs,
+      "combination " << c.Score << " " << c.Augment << " " << c.Valence << " " << c.Align << " "
+                     << c.Smooth << " " << c.Slide << ": a mesh other than the defaults'");
     mesher->SetInputData(input);
     mesher->SetMetricMode(k.Mode);
     mesher->SetDirectionArray("X2");
@@ -291,7 +302,10 @@ int main(int argc, char* argv[])
       settings.ValenceCost = 0.0;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
-      AQM_CHECK(q.IrregularVertices <= oq.IrregularVertices,
+      // Strictly fewer but on the boundary layer (0.5% either way: its six triangles find no move).
+      const bool fewer = name == "boundary_layer.vtp" ? q.IrregularVertices <= oq.IrregularVertices
+                                                      : q.IrregularVertices < oq.IrregularVertices;
+      AQM_CHECK(fewer,
         name << ": irregular " << q.IrregularVertices << " with the triangle moves, "
              << oq.IrregularVertices << " without");
       AQM_CHECK(aqm::CheckMesh(other.Mesh, pb.Dom.get(), 30.0).Valid(),

@@ -79,6 +79,8 @@ Options:
   --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
   --no-slide             keep boundary nodes in place in the alignment and the smoothing
                          (default: they slide along the boundary)
+  --no-length-repair     no edge-length repair after the smoothing (default: nodes with an
+                         edge outside the metric band move to bring it in)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
@@ -211,7 +213,7 @@ int main(int argc, char* argv[])
          maxTurn = 50.0;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
-  bool slide = true, conversionOption = false;
+  bool slide = true, repairLengths = true, conversionOption = false;
   bool stats = false;
   auto bad = [](const std::string& m)
   {
@@ -366,6 +368,11 @@ int main(int argc, char* argv[])
       conversionOption = true;
       slide = false;
     }
+    else if (a == "--no-length-repair")
+    {
+      conversionOption = true;
+      repairLengths = false;
+    }
     else if (a == "--max-boundary-turn")
     {
       if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
@@ -414,9 +421,8 @@ int main(int argc, char* argv[])
   }
   if (outputs.empty() && conversionOption)
   {
-    return bad(
-      "--score, --augment, --valence-cost, --alignment, --smoothing and --no-slide need an "
-      "OUTPUT mesh file");
+    return bad("--score, --augment, --valence-cost, --alignment, --smoothing, --no-slide and "
+               "--no-length-repair need an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {
@@ -459,6 +465,7 @@ int main(int argc, char* argv[])
     mesher->SetAlignmentSweeps(alignment);
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);
+    mesher->SetRepairEdgeLengths(repairLengths);
     filter = mesher.GetPointer();
   }
   else

@@ -155,8 +155,8 @@ int main(int argc, char* argv[])
   std::printf(
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
-    " the gain test), no augmenting paths, no triangle moves (valence cost 0), no alignment "
-    "sweeps, no sliding (neither in the"
+    " the gain test), no augmenting paths, no triangle moves (valence cost 0), no edge-length"
+    " repair, no alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
@@ -172,6 +172,7 @@ int main(int argc, char* argv[])
     double Cost;
     int Align;
     double Valence;
+    bool Repair = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -182,11 +183,12 @@ int main(int argc, char* argv[])
     { "every augmenting path (3)", MergeScore::Metric, sweeps, true, 3, -1.0, align, valence },
     { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align, valence },
     { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
+    { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
     { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0, valence },
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0 } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -200,6 +202,7 @@ int main(int argc, char* argv[])
       settings.AugmentTriangleCost = variant.Cost;
       settings.Alignment.Sweeps = variant.Align;
       settings.ValenceCost = variant.Valence;
+      settings.RepairEdgeLengths = variant.Repair;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);

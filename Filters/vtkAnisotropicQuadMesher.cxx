@@ -75,6 +75,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Alignment.Sweeps = this->AlignmentSweeps;
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
+    settings.RepairEdgeLengths = this->RepairEdgeLengths;
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = [this](const char* stage, double fraction)
     {
@@ -225,4 +226,5 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AlignmentSweeps: " << this->AlignmentSweeps << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
+  os << indent << "RepairEdgeLengths: " << this->RepairEdgeLengths << "\n";
 }

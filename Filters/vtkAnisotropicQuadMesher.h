@@ -124,6 +124,18 @@ public:
   vtkBooleanMacro(SlideBoundary, bool);
   ///@}
 
+  ///@{
+  /**
+   * Beyond the paper, all-quad mode with smoothing: last, nodes with an edge outside the metric
+   * band [1/sqrt 2, sqrt 2] move to bring their edges into it, never taking a quad's metric scaled
+   * Jacobian below 0.75 (unless it was lower) nor an aligned edge more than 3 degrees off its
+   * axis. Default on.
+   */
+  vtkSetMacro(RepairEdgeLengths, bool);
+  vtkGetMacro(RepairEdgeLengths, bool);
+  vtkBooleanMacro(RepairEdgeLengths, bool);
+  ///@}
+
   /// The mesh (port 0).
   vtkUnstructuredGrid* GetOutput();
   /// The packed cells (port 1).
@@ -143,6 +155,7 @@ protected:
   int AlignmentSweeps = 5;
   int SmoothingIterations = 4;
   bool SlideBoundary = true;
+  bool RepairEdgeLengths = true;
 
 private:
   vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;

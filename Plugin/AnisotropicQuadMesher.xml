@@ -114,6 +114,18 @@
           corners stay where they are).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairEdgeLengths"
+                         label="Repair Edge Lengths"
+                         command="SetRepairEdgeLengths"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the smoothing, move nodes with an edge outside the metric band [1/sqrt 2, sqrt 2]
+          to bring their edges into it, never taking a quad's metric scaled Jacobian below 0.75
+          (unless it was lower) nor an aligned edge more than 3 degrees off its axis.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Conversion">
         <Property name="MergeScore"/>
         <Property name="AugmentDepth"/>
@@ -121,6 +133,7 @@
         <Property name="AlignmentSweeps"/>
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>
+        <Property name="RepairEdgeLengths"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

@@ -85,7 +85,7 @@ set_tests_properties(CLI.BadMode PROPERTIES WILL_FAIL ON)
 # The conversion options: all of them in one valid run, and rejected values and uses.
 add_test(NAME CLI.ConversionOptions COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_rect30_options.vtu" --tensors Metric --score paper --augment 2
-  --valence-cost 1 --alignment 0 --smoothing 2 --no-slide --stats)
+  --valence-cost 1 --no-length-repair --alignment 0 --smoothing 2 --no-slide --stats)
 set_tests_properties(CLI.ConversionOptions PROPERTIES
   PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges")
 add_test(NAME CLI.BadAugment COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --augment 21)

@@ -60,6 +60,9 @@ struct QuadMesherSettings
   AlignmentOptions Alignment;
   /// Smoothing moves boundary nodes along the input boundary.
   bool SlideBoundary = true;
+  /// All-quad mode, with SmoothingIterations > 0: the edge-length repair that ends the smoothing
+  /// (see aqmQuadSmoothing.h).
+  bool RepairEdgeLengths = true;
   /// Called from the calling thread with the stage's name and the fraction of the whole work done
   /// (packing 0 to 0.6, then triangulation, merge, split, smoothing sweeps up to 0.9); returning
   /// false aborts (MeshQuads throws Aborted). Replaces Packing.Packing.Progress.

@@ -89,48 +89,160 @@ constexpr double PoorQuality = 0.5;
 /// (BenchmarkMesher's validity sweep), a worst metric scaled Jacobian of 0.23 (fig11, sizes x0.7,
 /// seed 3) where a neighbour had to move first; five passes with the neighbours: 0.47.
 constexpr int RepairPasses = 5;
+/// The edge-length repair (RepairEdgeLengths) keeps every quad it touches at a metric scaled
+/// Jacobian of at least LengthRepairGuard (or what it was, if lower), stops raising an edge's
+/// length margin LengthRepairMargin inside the band (log units, 5%), and keeps edges within
+/// LengthRepairAlignment degrees of an axis so. Measured over four seeds (BenchmarkMesher cases):
+/// guard 0.6 and no margin or alignment limits gave the share in the band 0.983/0.990/0.976/1.000/
+/// 0.935/0.950 (fig10/fig11/rect30/boundary_layer/holes/shock_band) but metric scaled Jacobian
+/// means down to 0.906 (holes) and rect30's alignment median 2.9 to 3.6 degrees; guard 0.75 with
+/// the 5% margin 0.968/0.983/0.966/0.999/0.926/0.945 (rect30's median 3.5); with the 3 degrees
+/// too, 0.961/0.975/0.944/0.999/0.914/0.936 and every median the same or lower.
+constexpr double LengthRepairGuard = 0.75;
+constexpr double LengthRepairMargin = 0.05;
+constexpr double LengthRepairAlignment = 3.0;
 
-/// The pattern search (see SmoothQuads): over the free nodes of the quads around those listed in
-/// `candidates` whose quality, measured as aqmMeshQuality measures it, is below PoorQuality, and
-/// of their neighbours, in passes (RepairPasses).
-int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
-  const Adjacency& quadsOf, const std::vector<char>& movable, const std::vector<int>& candidates)
+/// The node moves that end the smoothing: a pattern search on one node at a time, each step the
+/// best of 8 directions (the node's frame's axes and diagonals) at 1/4, 1/8 and 1/16 of its mean
+/// edge length that raises an objective, until none does (20 steps at most). Tensors and measures
+/// are those of aqmMeshQuality: log-Euclidean means of the corners' tensors.
+class NodeSearch
 {
-  // Log-metrics of the points met, computed once each.
-  std::vector<Metric> logs(mesh.Points.size());
-  std::vector<char> known(mesh.Points.size(), 0);
-  auto logAt = [&](int v) -> const Metric&
+public:
+  NodeSearch(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, const Adjacency& quadsOf)
+    : Mesh(mesh)
+    , MetricAt(metric)
+    , QuadsOf(quadsOf)
+    , Logs(mesh.Points.size())
+    , Known(mesh.Points.size(), 0)
   {
-    if (!known[v])
+  }
+
+  const Metric& LogAt(int v)
+  {
+    if (!this->Known[v])
     {
-      logs[v] = Log(metric(mesh.Points[v]));
-      known[v] = 1;
+      this->Logs[v] = Log(this->MetricAt(this->Mesh.Points[v]));
+      this->Known[v] = 1;
     }
-    return logs[v];
-  };
-  // Quad q's quality with node v at x (log-metric lv); v = -1: as it is.
-  auto quality = [&](int q, int v, Vec2 x, const Metric& lv)
+    return this->Logs[v];
+  }
+
+  /// Quad q's metric scaled Jacobian with node v at x (log-metric lv); v = -1: as it is.
+  double Quality(int q, int v, Vec2 x, const Metric& lv)
   {
-    const auto& ids = mesh.Quads[q];
+    const auto& ids = this->Mesh.Quads[q];
     Vec2 p[4];
     Metric l{ 0.0, 0.0, 0.0 };
     for (int j = 0; j < 4; ++j)
     {
-      p[j] = ids[j] == v ? x : mesh.Points[ids[j]];
-      l = l + (ids[j] == v ? lv : logAt(ids[j])) * 0.25;
+      p[j] = ids[j] == v ? x : this->Mesh.Points[ids[j]];
+      l = l + (ids[j] == v ? lv : this->LogAt(ids[j])) * 0.25;
     }
     Metric m;
     return CellMetricSine(p, 4, l, m);
-  };
-  auto worstAt = [&](int v, Vec2 x, const Metric& lv)
+  }
+
+  /// The worst quality of v's quads with v at x.
+  double WorstAt(int v, Vec2 x, const Metric& lv)
   {
     double w = 1.0;
-    for (int q : quadsOf[v])
+    for (int q : this->QuadsOf[v])
     {
-      w = std::min(w, quality(q, v, x, lv));
+      w = std::min(w, this->Quality(q, v, x, lv));
     }
     return w;
-  };
+  }
+
+  /// The edge neighbours of v (the corners next to v in its quads).
+  std::vector<int> EdgeNeighbours(int v) const
+  {
+    std::vector<int> out;
+    for (int q : this->QuadsOf[v])
+    {
+      const auto& ids = this->Mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+      for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
+      {
+        if (std::find(out.begin(), out.end(), u) == out.end())
+        {
+          out.push_back(u);
+        }
+      }
+    }
+    return out;
+  }
+
+  /// Metric length of the edge from v at x (log-metric lv) to u.
+  double EdgeLength(int v, Vec2 x, const Metric& lv, int u)
+  {
+    const Metric m = Exp((lv + this->LogAt(u)) * 0.5);
+    return m.Length(this->Mesh.Points[u] - x);
+  }
+
+  /// Moves v while objective(x, log-metric at x) rises; returns the number of steps.
+  int Search(int v, const std::function<double(Vec2, const Metric&)>& objective)
+  {
+    double length = 0.0;
+    for (int q : this->QuadsOf[v])
+    {
+      const auto& ids = this->Mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+      length += Norm(this->Mesh.Points[ids[(j + 1) % 4]] - this->Mesh.Points[v]);
+    }
+    length /= static_cast<double>(this->QuadsOf[v].size());
+    double best = objective(this->Mesh.Points[v], this->LogAt(v));
+    int steps = 0;
+    for (; steps < 20; ++steps)
+    {
+      const Frame f = Decompose(Exp(this->LogAt(v)));
+      const Vec2 from = this->Mesh.Points[v];
+      Vec2 bestX = from;
+      Metric bestL = this->LogAt(v);
+      for (double s : { 0.25, 0.125, 0.0625 })
+      {
+        for (int d = 0; d < 8; ++d)
+        {
+          const double a = d * M_PI / 4.0;
+          const Vec2 x = from + (s * length) * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
+          const Metric lx = Log(this->MetricAt(x));
+          const double value = objective(x, lx);
+          if (value > best + 1e-9)
+          {
+            best = value;
+            bestX = x;
+            bestL = lx;
+          }
+        }
+        if (bestX.x != from.x || bestX.y != from.y)
+        {
+          break;
+        }
+      }
+      if (bestX.x == from.x && bestX.y == from.y)
+      {
+        break;
+      }
+      this->Mesh.Points[v] = bestX;
+      this->Logs[v] = bestL;
+    }
+    return steps;
+  }
+
+private:
+  MixedMesh& Mesh;
+  const std::function<Metric(Vec2)>& MetricAt;
+  const Adjacency& QuadsOf;
+  std::vector<Metric> Logs;
+  std::vector<char> Known;
+};
+
+/// The pattern search on poor quads (see SmoothQuads): over the free nodes of the quads around
+/// those listed in `candidates` whose quality is below PoorQuality, and of their neighbours, in
+/// passes (RepairPasses), each move raising the node's worst quad.
+int RepairPoorQuads(NodeSearch& search, const MixedMesh& mesh, const Adjacency& quadsOf,
+  const std::vector<char>& movable, const std::vector<int>& candidates)
+{
   // Candidate quads and their neighbours (quads sharing a node): a poor quad's best corner moves
   // may need room that only a neighbour's move makes.
   std::vector<int> watched;
@@ -159,7 +271,7 @@ int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     std::vector<int> nodes;
     for (int q : watched)
     {
-      if (quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}) < PoorQuality)
+      if (search.Quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}) < PoorQuality)
       {
         for (int v : mesh.Quads[q])
         {
@@ -181,49 +293,89 @@ int RepairPoorQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     const int before = moves;
     for (int v : nodes)
     {
-      double length = 0.0;
-      for (int q : quadsOf[v])
+      moves += search.Search(v, [&](Vec2 x, const Metric& lx) { return search.WorstAt(v, x, lx); });
+    }
+    if (moves == before)
+    {
+      break;
+    }
+  }
+  return moves;
+}
+
+/// How far inside the metric band [1/sqrt 2, sqrt 2] a length is, in log terms (negative outside).
+double BandMargin(double length)
+{
+  const double l = std::log(std::max(length, 1e-300));
+  return std::min(l + 0.5 * std::log(2.0), 0.5 * std::log(2.0) - l);
+}
+
+/// Edge-length repair: each free node with an edge outside the metric band moves while that raises
+/// the smallest band margin of its edges (up to LengthRepairMargin inside the band), its worst quad
+/// staying at least min(its value before, LengthRepairGuard) and every edge within
+/// LengthRepairAlignment of an axis staying so; in passes (RepairPasses) while a pass moves a node.
+int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vector<char>& movable)
+{
+  int moves = 0;
+  for (int pass = 0; pass < RepairPasses; ++pass)
+  {
+    const int before = moves;
+    for (size_t v = 0; v < mesh.Points.size(); ++v)
+    {
+      if (!movable[v])
       {
-        const auto& ids = mesh.Quads[q];
-        const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-        length += Norm(mesh.Points[ids[(j + 1) % 4]] - mesh.Points[v]);
+        continue;
       }
-      length /= static_cast<double>(quadsOf[v].size());
-      double best = worstAt(v, mesh.Points[v], logAt(v));
-      for (int step = 0; step < 20; ++step)
+      const int n = static_cast<int>(v);
+      const std::vector<int> around = search.EdgeNeighbours(n);
+      auto margin = [&](Vec2 x, const Metric& lx)
       {
-        const Frame f = Decompose(Exp(logAt(v)));
-        const Vec2 from = mesh.Points[v];
-        Vec2 bestX = from;
-        Metric bestL = logAt(v);
-        for (double s : { 0.25, 0.125, 0.0625 })
+        double m = 1e300;
+        for (int u : around)
         {
-          for (int d = 0; d < 8; ++d)
+          m = std::min(m, BandMargin(search.EdgeLength(n, x, lx, u)));
+        }
+        return m;
+      };
+      if (margin(mesh.Points[v], search.LogAt(n)) >= 0.0)
+      {
+        continue;
+      }
+      const double floor =
+        std::min(search.WorstAt(n, mesh.Points[v], search.LogAt(n)), LengthRepairGuard);
+      // Edges within LengthRepairAlignment of an axis stay so.
+      std::vector<int> aligned;
+      auto angleOf = [&](Vec2 x, const Metric& lx, int u)
+      {
+        const Frame f = Decompose(Exp((lx + search.LogAt(u)) * 0.5));
+        const Vec2 d = mesh.Points[u] - x;
+        const double l = Norm(d);
+        const double c = std::max(std::fabs(Dot(d, f.e1)), std::fabs(Dot(d, f.e2))) / l;
+        return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+      };
+      for (int u : around)
+      {
+        if (angleOf(mesh.Points[v], search.LogAt(n), u) <= LengthRepairAlignment)
+        {
+          aligned.push_back(u);
+        }
+      }
+      moves += search.Search(n,
+        [&](Vec2 x, const Metric& lx)
+        {
+          if (search.WorstAt(n, x, lx) < floor)
           {
-            const double a = d * M_PI / 4.0;
-            const Vec2 x = from + (s * length) * (std::cos(a) * f.e1 + std::sin(a) * f.e2);
-            const Metric lx = Log(metric(x));
-            const double w = worstAt(v, x, lx);
-            if (w > best + 1e-9)
+            return -1e300;
+          }
+          for (int u : aligned)
+          {
+            if (angleOf(x, lx, u) > LengthRepairAlignment)
             {
-              best = w;
-              bestX = x;
-              bestL = lx;
+              return -1e300;
             }
           }
-          if (bestX.x != from.x || bestX.y != from.y)
-          {
-            break;
-          }
-        }
-        if (bestX.x == from.x && bestX.y == from.y)
-        {
-          break;
-        }
-        mesh.Points[v] = bestX;
-        logs[v] = bestL;
-        ++moves;
-      }
+          return std::min(margin(x, lx), LengthRepairMargin);
+        });
     }
     if (moves == before)
     {
@@ -242,7 +394,7 @@ double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
 
 int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations,
   const Domain* domain, double featureAngle, const std::function<void(double)>& progress,
-  const AlignmentOptions& alignment)
+  const AlignmentOptions& alignment, bool repairLengths)
 {
   const size_t np = mesh.Points.size();
   // Node-to-quad incidences and node neighbours in compressed rows; an edge met once (one quad) is
@@ -744,7 +896,12 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       movable[v] = colour[v] >= 0 && !sliding[v];
     }
-    moves += RepairPoorQuads(mesh, metric, quadsOf, movable, candidates);
+    NodeSearch search(mesh, metric, quadsOf);
+    moves += RepairPoorQuads(search, mesh, quadsOf, movable, candidates);
+    if (repairLengths)
+    {
+      moves += RepairEdgeLengths(search, mesh, movable);
+    }
   }
   return moves;
 }

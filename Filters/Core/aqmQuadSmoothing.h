@@ -55,12 +55,24 @@ struct AlignmentOptions
 /// until none does (20 moves at most), sequentially in node order. The smoothing's step towards the
 /// neighbours' mean can leave such quads where it does not help (fig11: worst metric scaled
 /// Jacobian over eight seeds 0.38 on average and 0.26 at least, to 0.46 and 0.39).
+/// With iterations > 0 and repairLengths, very last, an edge-length repair: each interior node with
+/// an edge outside the metric band [1/sqrt 2, sqrt 2] (measured as aqmMeshQuality measures it)
+/// moves, by the same pattern search, while that raises the smallest margin of its edges inside
+/// the band (in log units, up to 5%), its worst quad keeping a metric scaled Jacobian of
+/// min(its value before, 0.75) and each of its edges within 3 degrees of an axis staying so.
+/// Most edges out of the band are the leftover triangles' stars (the split joins a triangle's
+/// centre to its edge midpoints by edges 0.58 times as long as the half-edges) and edges at the
+/// boundary. Measured by BenchmarkMesher over eight seeds, on against off: the share in the band
+/// 0.941/0.939/0.918/0.997/0.890/0.927 to 0.961/0.975/0.946/0.998/0.912/0.943 (fig10/fig11/rect30/
+/// boundary_layer/holes/shock_band), the metric scaled Jacobian mean up to 0.007 lower, the
+/// alignment median at most 0.2 degrees lower or higher, its 90th percentile up to 1.5 higher.
 /// Nodes in more than 16 quads (none in the meshes the templates make) stay where they are.
 /// With a domain, boundary nodes other than its corners (turning more than `featureAngle`) slide.
 /// `progress`, when set, is called after each sweep with the fraction of sweeps done.
 int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations,
   const Domain* domain = nullptr, double featureAngle = 30.0,
-  const std::function<void(double)>& progress = {}, const AlignmentOptions& alignment = {});
+  const std::function<void(double)>& progress = {}, const AlignmentOptions& alignment = {},
+  bool repairLengths = true);
 }
 
 #endif

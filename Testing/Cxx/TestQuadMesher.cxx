@@ -3,11 +3,11 @@
 // the all-quad mode gives only VTK_QUAD cells, and the counts relate as the templates say. The
 // all-quad meshes' quality (Filters/Core/aqmMeshQuality.h) within the bounds issue 3 sets where
 // they are met today (metric scaled Jacobian min >= 0.3, mean >= 0.9, share above 0.5 >= 0.98;
-// elements over metric area in [0.85, 1.15]; edges in the metric band >= 0.9, 0.88 on
-// holes_reentrant), the alignment's 90th percentile <= 10 degrees on the boundary
-// layer, and guards on the rest (alignment median <= 6 degrees, 10 on holes_reentrant; irregular
-// vertices <= 11%; the targets are 3 degrees and 5%), and the triangle moves lower the irregular
-// vertices' share.
+// elements over metric area in [0.85, 1.15]; edges in the metric band >= 0.9), the alignment's 90th
+// percentile <= 10 degrees on the boundary layer, and guards on the rest (alignment median <= 6
+// degrees, 10 on holes_reentrant; irregular vertices <= 11%; the targets are 3 degrees and 5%), and
+// the triangle moves lower the irregular vertices' share, the edge-length repair raises the share
+// in the band.
 //
 // Usage: TestQuadMesher DATA_DIR
 #include "Core/aqmMeshCheck.h"
@@ -76,7 +76,8 @@ void ConversionProperties(const std::string& dir)
       mesher->GetValenceCost() == core.ValenceCost &&
       mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
-      mesher->GetSlideBoundary() == core.SlideBoundary,
+      mesher->GetSlideBoundary() == core.SlideBoundary &&
+      mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths,
     "the filter's conversion defaults are the core's");
   const auto& k = aqmcases::MesherCases[0];
   auto input = aqmtest::ReadCase(dir, k.File);
@@ -87,12 +88,13 @@ void ConversionProperties(const std::string& dir)
     int Score, Augment;
     double Valence;
     int Align, Smooth;
-    bool Slide;
+    bool Slide, Repair;
   };
-  for (const Combination& c : { Combination{ 1, 0, 0.3, 5, 4, true },
-         Combination{ 0, 1, 0.3, 5, 4, true }, Combination{ 0, 6, 0.0, 5, 4, true },
-         Combination{ 0, 6, 0.05, 5, 4, true }, Combination{ 0, 0, 0.3, 0, 4, true },
-         Combination{ 0, 0, 0.3, 5, 0, true }, Combination{ 0, 0, 0.3, 5, 4, false } })
+  for (const Combination& c :
+    { Combination{ 1, 0, 0.3, 5, 4, true, true }, Combination{ 0, 1, 0.3, 5, 4, true, true },
+      Combination{ 0, 6, 0.0, 5, 4, true, true }, Combination{ 0, 6, 0.05, 5, 4, true, true },
+      Combination{ 0, 0, 0.3, 0, 4, true, true }, Combination{ 0, 0, 0.3, 5, 0, true, true },
+      Combination{ 0, 0, 0.3, 5, 4, false, true }, Combination{ 0, 6, 0.3, 5, 4, true, false } })
   {
     aqm::QuadMesherSettings settings;
     settings.Score = static_cast<aqm::MergeScore>(c.Score);
@@ -101,6 +103,7 @@ void ConversionProperties(const std::string& dir)
     settings.Alignment.Sweeps = c.Align;
     settings.SmoothingIterations = c.Smooth;
     settings.SlideBoundary = c.Slide;
+    settings.RepairEdgeLengths = c.Repair;
     const aqm::QuadMesh expected = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
     // Each combination's mesh differs from the defaults' (else a property the filter dropped
     // would go unseen).
@@ -111,7 +114,8 @@ void ConversionProperties(const std::string& dir)
     }
     AQM_CHECK(differs,
       "combination " << c.Score << " " << c.Augment << " " << c.Valence << " " << c.Align << " "
-                     << c.Smooth << " " << c.Slide << ": a mesh other than the defaults'");
+                     << c.Smooth << " " << c.Slide << " " << c.Repair
+                     << ": a mesh other than the defaults'");
     mesher->SetInputData(input);
     mesher->SetMetricMode(k.Mode);
     mesher->SetDirectionArray("X2");
@@ -123,12 +127,13 @@ void ConversionProperties(const std::string& dir)
     mesher->SetAlignmentSweeps(c.Align);
     mesher->SetSmoothingIterations(c.Smooth);
     mesher->SetSlideBoundary(c.Slide);
+    mesher->SetRepairEdgeLengths(c.Repair);
     mesher->Update();
     vtkUnstructuredGrid* mesh = mesher->GetOutput();
     const std::string name = "score " + std::to_string(c.Score) + ", augment " +
       std::to_string(c.Augment) + ", valence cost " + std::to_string(c.Valence) + ", alignment " +
       std::to_string(c.Align) + ", smoothing " + std::to_string(c.Smooth) +
-      (c.Slide ? ", sliding" : ", fixed boundary");
+      (c.Slide ? ", sliding" : ", fixed boundary") + (c.Repair ? "" : ", no length repair");
     AQM_CHECK(mesh->GetNumberOfPoints() == static_cast<vtkIdType>(expected.Mesh.Points.size()) &&
         mesh->GetNumberOfCells() == static_cast<vtkIdType>(expected.Mesh.Quads.size()),
       name << ": the filter's mesh has the core's counts");
@@ -273,8 +278,7 @@ int main(int argc, char* argv[])
     const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, *pb.Field);
     const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
     const std::string name = k.File;
-    // The band's target, 0.9, is missed on holes (0.888; 0.890 over eight seeds, 0.885 at least).
-    const double band = name == "holes_reentrant.vtp" ? 0.88 : 0.9;
+    const double band = 0.9; // holes 0.913 (the edge-length repair; 0.888 without it)
     std::cout << name << ": " << q.ToJson() << "\n";
     AQM_CHECK(v.Valid(), name << ": " << v.Describe());
     AQM_CHECK(q.EdgesInBand >= band, name << ": edges in band " << q.EdgesInBand);
@@ -310,6 +314,18 @@ int main(int argc, char* argv[])
              << oq.IrregularVertices << " without");
       AQM_CHECK(aqm::CheckMesh(other.Mesh, pb.Dom.get(), 30.0).Valid(),
         name << ": valid without the triangle moves");
+    }
+
+    // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.003
+    // on the boundary layer to +0.038 on fig11), and its mesh is valid.
+    {
+      aqm::QuadMesherSettings settings;
+      settings.RepairEdgeLengths = false;
+      const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
+      AQM_CHECK(q.EdgesInBand > oq.EdgesInBand,
+        name << ": in band " << q.EdgesInBand << " with the length repair, " << oq.EdgesInBand
+             << " without");
     }
 
     // Other settings give valid meshes too: augmenting paths on, the alignment sweeps off.

@@ -118,6 +118,39 @@ public:
   {
   }
 
+  /// Every point's tensor, in parallel (for SurelyInBand and CurrentLength, from any thread).
+  void ComputeAllTensors()
+  {
+    this->Tensors.resize(this->Mesh.Points.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Mesh.Points.size()),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          this->Tensors[v] = this->MetricAt(this->Mesh.Points[v]);
+        }
+      });
+  }
+
+  /// After ComputeAllTensors: the metric length of the edge from v to u as it is (log-Euclidean
+  /// mean of the end tensors), writing nothing.
+  double CurrentLength(int v, int u) const
+  {
+    const Metric m = Exp((Log(this->Tensors[v]) + Log(this->Tensors[u])) * 0.5);
+    return m.Length(this->Mesh.Points[u] - this->Mesh.Points[v]);
+  }
+
+  /// After ComputeAllTensors: whether the edge from v to u, as it is, lies well inside the metric
+  /// band (by `margin`, log units) in both end tensors; then it does in their log-Euclidean mean
+  /// too (exactly for commuting tensors), and the exact length need not be computed.
+  bool SurelyInBand(int v, int u, double margin) const
+  {
+    const Vec2 d = this->Mesh.Points[u] - this->Mesh.Points[v];
+    const double lo = std::exp(margin) * M_SQRT1_2, hi = std::exp(-margin) * M_SQRT2;
+    const double a = this->Tensors[v].Length(d), b = this->Tensors[u].Length(d);
+    return a > lo && a < hi && b > lo && b < hi;
+  }
+
   const Metric& LogAt(int v)
   {
     if (!this->Known[v])
@@ -233,7 +266,7 @@ private:
   MixedMesh& Mesh;
   const std::function<Metric(Vec2)>& MetricAt;
   const Adjacency& QuadsOf;
-  std::vector<Metric> Logs;
+  std::vector<Metric> Logs, Tensors;
   std::vector<char> Known;
 };
 
@@ -316,27 +349,56 @@ double BandMargin(double length)
 /// LengthRepairAlignment of an axis staying so; in passes (RepairPasses) while a pass moves a node.
 int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vector<char>& movable)
 {
+  const size_t np = mesh.Points.size();
+  search.ComputeAllTensors();
+  auto marginAt = [&](int v, const std::vector<int>& around, Vec2 x, const Metric& lx)
+  {
+    double m = 1e300;
+    for (int u : around)
+    {
+      m = std::min(m, BandMargin(search.EdgeLength(v, x, lx, u)));
+    }
+    return m;
+  };
+  // The free nodes with an edge outside the band, found in parallel (each node writes its own
+  // flag and nothing else).
+  std::vector<char> check(np, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        if (!movable[v])
+        {
+          continue;
+        }
+        const int n = static_cast<int>(v);
+        const std::vector<int> around = search.EdgeNeighbours(n);
+        for (int u : around)
+        {
+          if (!search.SurelyInBand(n, u, 0.05) && BandMargin(search.CurrentLength(n, u)) < 0.0)
+          {
+            check[v] = 1;
+            break;
+          }
+        }
+      }
+    });
   int moves = 0;
   for (int pass = 0; pass < RepairPasses; ++pass)
   {
-    const int before = moves;
-    for (size_t v = 0; v < mesh.Points.size(); ++v)
+    // Nodes next to one that moved are checked again in the next pass.
+    std::vector<char> next(np, 0);
+    bool moved = false;
+    for (size_t v = 0; v < np; ++v)
     {
-      if (!movable[v])
+      if (!check[v])
       {
         continue;
       }
       const int n = static_cast<int>(v);
       const std::vector<int> around = search.EdgeNeighbours(n);
-      auto margin = [&](Vec2 x, const Metric& lx)
-      {
-        double m = 1e300;
-        for (int u : around)
-        {
-          m = std::min(m, BandMargin(search.EdgeLength(n, x, lx, u)));
-        }
-        return m;
-      };
+      auto margin = [&](Vec2 x, const Metric& lx) { return marginAt(n, around, x, lx); };
       if (margin(mesh.Points[v], search.LogAt(n)) >= 0.0)
       {
         continue;
@@ -360,7 +422,7 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vect
           aligned.push_back(u);
         }
       }
-      moves += search.Search(n,
+      const int steps = search.Search(n,
         [&](Vec2 x, const Metric& lx)
         {
           if (search.WorstAt(n, x, lx) < floor)
@@ -376,11 +438,22 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vect
           }
           return std::min(margin(x, lx), LengthRepairMargin);
         });
+      if (steps > 0)
+      {
+        moves += steps;
+        moved = true;
+        next[v] = 1;
+        for (int u : around)
+        {
+          next[u] = movable[u];
+        }
+      }
     }
-    if (moves == before)
+    if (!moved)
     {
       break;
     }
+    check.swap(next);
   }
   return moves;
 }

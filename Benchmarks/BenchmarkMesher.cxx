@@ -215,26 +215,37 @@ int main(int argc, char* argv[])
   // The figures of one run depend on incidental details (a seed, the sign of an eigenvector): the
   // spread over seeds says which differences between variants are real.
   std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
-  std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all) and"
-              " without the triangle moves (valence cost 0).\n\n");
+  std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all),"
+              " without the triangle moves (valence cost 0) and without the edge-length"
+              " repair.\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
+  struct SpreadVariant
+  {
+    const char* Name;
+    double Valence;
+    bool Repair;
+  };
+  const SpreadVariant spreadVariants[] = { { "all", valence, true },
+    { "no triangle moves", 0.0, true }, { "no length repair", valence, false } };
   for (const auto& c : aqmcases::MesherCases)
-    for (const double valenceCost : { valence, 0.0 })
+  {
+    const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
+    for (const SpreadVariant& variant : spreadVariants)
     {
-      const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
       std::vector<std::array<double, 5>> runs;
       for (int seed = 1; seed <= 8; ++seed)
       {
         QuadMesherSettings settings;
         settings.Packing.Packing.Seed = seed;
-        settings.ValenceCost = valenceCost;
+        settings.ValenceCost = variant.Valence;
+        settings.RepairEdgeLengths = variant.Repair;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
           100.0 * q.IrregularVertices });
       }
-      std::printf("| %s | %s |", c.File, valenceCost == valence ? "all" : "no triangle moves");
+      std::printf("| %s | %s |", c.File, variant.Name);
       for (int k = 0; k < 5; ++k)
       {
         double lo = 1e300, hi = -1e300, sum = 0.0;
@@ -250,6 +261,7 @@ int main(int argc, char* argv[])
       std::printf("\n");
       std::fflush(stdout);
     }
+  }
 
   // Robustness: every case at three sizes and ten seeds, each mesh checked.
   {

@@ -93,63 +93,31 @@ public:
   void Change(int t, int u, int by)
   {
     const auto& x = this->Triangles[t];
-    for (int k = 0; k < 3; ++k)
-    {
-      if (x.N[k] == u)
-      {
-        this->Degree[x.V[(k + 1) % 3]] += by;
-        this->Degree[x.V[(k + 2) % 3]] += by;
-      }
-    }
+    const int k = EdgeTo(x, u);
+    this->Degree[x.V[(k + 1) % 3]] += by;
+    this->Degree[x.V[(k + 2) % 3]] += by;
   }
 
-  /// Interior nodes of degree other than 4.
-  int Irregular(const std::vector<int>& nodes) const
+  /// The change in the number of irregular interior nodes (degree other than 4) when t pairs with
+  /// its neighbour u and u's mate w is left over (the degrees are left as they were). Only the
+  /// ends of the two shared edges change, all corners of u.
+  int MoveChange(int t, int u, int w)
   {
-    int n = 0;
-    for (int v : nodes)
+    const auto irregular = [this, u]()
     {
-      n += this->Interior[v] && this->Degree[v] != 4;
-    }
-    return n;
-  }
-
-  /// The change in the number of irregular interior nodes when the pairs `made` are merged and the
-  /// pairs `broken` split (the degrees are left as they were).
-  int IrregularChange(
-    const std::vector<std::array<int, 2>>& made, const std::vector<std::array<int, 2>>& broken)
-  {
-    std::vector<int> nodes;
-    for (const auto* pairs : { &made, &broken })
-    {
-      for (const auto& p : *pairs)
+      int n = 0;
+      for (int v : this->Triangles[u].V)
       {
-        for (int v : this->Triangles[p[0]].V)
-        {
-          nodes.push_back(v);
-        }
+        n += this->Interior[v] && this->Degree[v] != 4;
       }
-    }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    const int before = this->Irregular(nodes);
-    for (const auto& p : made)
-    {
-      this->Change(p[0], p[1], -1);
-    }
-    for (const auto& p : broken)
-    {
-      this->Change(p[0], p[1], +1);
-    }
-    const int after = this->Irregular(nodes);
-    for (const auto& p : made)
-    {
-      this->Change(p[0], p[1], +1);
-    }
-    for (const auto& p : broken)
-    {
-      this->Change(p[0], p[1], -1);
-    }
+      return n;
+    };
+    const int before = irregular();
+    this->Change(t, u, -1);
+    this->Change(u, w, +1);
+    const int after = irregular();
+    this->Change(t, u, +1);
+    this->Change(u, w, -1);
     return after - before;
   }
 
@@ -308,8 +276,7 @@ int MigrateTriangles(const std::vector<Triangulation::Triangle>& triangles, std:
           continue; // two leftover triangles side by side are the augmenting paths' work
         }
         const int w = mate[u];
-        const double gain = score(t, u) - score(u, w) -
-          valenceCost * degrees.IrregularChange({ { { t, u } } }, { { { u, w } } });
+        const double gain = score(t, u) - score(u, w) - valenceCost * degrees.MoveChange(t, u, w);
         if (gain > best)
         {
           best = gain;

@@ -187,25 +187,6 @@ public:
     return w;
   }
 
-  /// The edge neighbours of v (the corners next to v in its quads).
-  std::vector<int> EdgeNeighbours(int v) const
-  {
-    std::vector<int> out;
-    for (int q : this->QuadsOf[v])
-    {
-      const auto& ids = this->Mesh.Quads[q];
-      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-      for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
-      {
-        if (std::find(out.begin(), out.end(), u) == out.end())
-        {
-          out.push_back(u);
-        }
-      }
-    }
-    return out;
-  }
-
   /// Metric length of the edge from v at x (log-metric lv) to u.
   double EdgeLength(int v, Vec2 x, const Metric& lv, int u)
   {
@@ -347,11 +328,12 @@ double BandMargin(double length)
 /// the smallest band margin of its edges (up to LengthRepairMargin inside the band), its worst quad
 /// staying at least min(its value before, LengthRepairGuard) and every edge within
 /// LengthRepairAlignment of an axis staying so; in passes (RepairPasses) while a pass moves a node.
-int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vector<char>& movable)
+int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency& neighbours,
+  const std::vector<char>& movable)
 {
   const size_t np = mesh.Points.size();
   search.ComputeAllTensors();
-  auto marginAt = [&](int v, const std::vector<int>& around, Vec2 x, const Metric& lx)
+  auto marginAt = [&](int v, Row around, Vec2 x, const Metric& lx)
   {
     double m = 1e300;
     for (int u : around)
@@ -373,7 +355,7 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vect
           continue;
         }
         const int n = static_cast<int>(v);
-        const std::vector<int> around = search.EdgeNeighbours(n);
+        const Row around = neighbours[v];
         for (int u : around)
         {
           if (!search.SurelyInBand(n, u, 0.05) && BandMargin(search.CurrentLength(n, u)) < 0.0)
@@ -397,7 +379,7 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const std::vect
         continue;
       }
       const int n = static_cast<int>(v);
-      const std::vector<int> around = search.EdgeNeighbours(n);
+      const Row around = neighbours[v];
       auto margin = [&](Vec2 x, const Metric& lx) { return marginAt(n, around, x, lx); };
       if (margin(mesh.Points[v], search.LogAt(n)) >= 0.0)
       {
@@ -973,7 +955,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     moves += RepairPoorQuads(search, mesh, quadsOf, movable, candidates);
     if (repairLengths)
     {
-      moves += RepairEdgeLengths(search, mesh, movable);
+      moves += RepairEdgeLengths(search, mesh, neighbours, movable);
     }
   }
   return moves;

@@ -43,6 +43,54 @@ struct Row
   bool empty() const { return First == Last; }
 };
 
+/// A Frame without its e2, which Decompose always makes e1 rotated by +90 degrees: 32 bytes
+/// instead of 48 for each quad's and each node's frame held through the sweeps.
+struct CompactFrame
+{
+  Vec2 e1{ 1.0, 0.0 };
+  double h1 = 1.0, h2 = 1.0;
+  CompactFrame() = default;
+  explicit CompactFrame(const Frame& f)
+    : e1(f.e1)
+    , h1(f.h1)
+    , h2(f.h2)
+  {
+  }
+  Frame Full() const
+  {
+    Frame f;
+    f.e1 = this->e1;
+    f.e2 = { -this->e1.y, this->e1.x };
+    f.h1 = this->h1;
+    f.h2 = this->h2;
+    return f;
+  }
+};
+
+/// A node's neighbours along the boundary: the first two, and how many there are (two on a
+/// manifold boundary).
+struct BoundaryLinks
+{
+  int Ends[2] = { -1, -1 };
+  int Count = 0;
+  void Add(int u)
+  {
+    if (this->Count < 2)
+    {
+      this->Ends[this->Count] = u;
+    }
+    ++this->Count;
+  }
+  int operator[](int k) const { return this->Ends[k]; }
+};
+
+/// Releases a vector's memory.
+template <typename T>
+void Release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
 /// Compressed rows: the items of row v are Items[Start[v]] to Items[Start[v + 1] - 1].
 struct Adjacency
 {
@@ -456,9 +504,11 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
   // on the boundary, its nodes fixed unless they slide.
   const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
   std::vector<char> fixed(np, 0), sliding(np, 0);
-  std::vector<std::vector<int>> boundaryNeighbours(np);
+  std::vector<BoundaryLinks> boundaryNeighbours(np);
   Adjacency neighbours;
   neighbours.Start.assign(np + 1, 0);
+  // Interior nodes of an all-quad mesh have as many neighbours as quads, boundary ones one more.
+  neighbours.Items.reserve(quadsOf.Items.size() + quadsOf.Items.size() / 16 + 16);
   {
     std::vector<int> raw;
     for (size_t v = 0; v < np; ++v)
@@ -484,7 +534,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
         if (j - i == 1)
         {
           fixed[v] = 1;
-          boundaryNeighbours[v].push_back(raw[i]);
+          boundaryNeighbours[v].Add(raw[i]);
         }
         i = j;
       }
@@ -519,7 +569,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     const double tol = 1e-9 * Norm(domain->GetHi() - domain->GetLo());
     for (size_t v = 0; v < np; ++v)
     {
-      if (boundaryNeighbours[v].size() != 2)
+      if (boundaryNeighbours[v].Count != 2)
       {
         continue;
       }
@@ -599,7 +649,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
   // The metric's frame at each quad's centroid and the quad's metric scaled Jacobian in it: both
   // refreshed at the start of every sweep for the quads that can have changed (those with an active
   // node; nodes move little), the quality also after every move.
-  std::vector<Frame> frames(mesh.Quads.size());
+  std::vector<CompactFrame> frames(mesh.Quads.size());
   std::vector<double> quality(mesh.Quads.size(), 1.0);
   auto corners = [&](int q)
   {
@@ -620,8 +670,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             continue;
           }
           const std::array<Vec2, 4> x = corners(static_cast<int>(q));
-          frames[q] = Decompose(metric(0.25 * (x[0] + x[1] + x[2] + x[3])));
-          quality[q] = ScaledJacobian(x, frames[q]);
+          const Frame f = Decompose(metric(0.25 * (x[0] + x[1] + x[2] + x[3])));
+          frames[q] = CompactFrame(f);
+          quality[q] = ScaledJacobian(x, f);
         }
       });
   };
@@ -641,7 +692,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     int i = 0;
     for (int q : quadsOf[v])
     {
-      out[i] = ScaledJacobian(corners(q), frames[q]);
+      out[i] = ScaledJacobian(corners(q), frames[q].Full());
       w = std::min(w, out[i++]);
     }
     return w;
@@ -692,8 +743,8 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
   std::vector<char> active(np, 1), next(np, 0);
   int moves = 0;
   // Alignment sweeps first (every node active in each), then the smoothing sweeps.
-  const std::vector<Vec2> start = mesh.Points;
-  std::vector<Frame> nodeFrames(alignment.Sweeps > 0 ? np : 0);
+  std::vector<Vec2> start = mesh.Points;
+  std::vector<CompactFrame> nodeFrames(alignment.Sweeps > 0 ? np : 0);
   const int sweeps = alignment.Sweeps + iterations;
   for (int it = 0; it < sweeps; ++it)
   {
@@ -701,6 +752,8 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     if (it == alignment.Sweeps)
     {
       std::fill(active.begin(), active.end(), 1);
+      Release(start);
+      Release(nodeFrames);
     }
     // During the alignment, nodes move by fractions of an edge: the frames of its first sweep
     // serve all of them (refreshed for every quad when the smoothing starts).
@@ -715,7 +768,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
         {
           for (vtkIdType v = b; v < e; ++v)
           {
-            nodeFrames[v] = Decompose(metric(mesh.Points[v]));
+            nodeFrames[v] = CompactFrame(Decompose(metric(mesh.Points[v])));
           }
         });
     }
@@ -766,8 +819,8 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
                 continue;
               }
               const Vec2 xi = mesh.Points[inner];
-              const Frame f =
-                colour[inner] >= 0 && !sliding[inner] ? nodeFrames[inner] : Decompose(metric(xi));
+              const Frame f = colour[inner] >= 0 && !sliding[inner] ? nodeFrames[inner].Full()
+                                                                    : Decompose(metric(xi));
               const Vec2 d = old - xi;
               const Vec2 axis = std::fabs(Dot(d, f.e1)) >= std::fabs(Dot(d, f.e2)) ? f.e1 : f.e2;
               const int l = loopOf[v];
@@ -838,7 +891,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
               // physical slope across it (its physical angle to the axis: aspect^2 for a short
               // edge, 1/aspect^2 for a long one). Plus a weak pull to where v was before the
               // alignment.
-              const Frame& f = nodeFrames[v];
+              const Frame f = nodeFrames[v].Full();
               const double aspect2 = f.Aspect() * f.Aspect();
               const Vec2 y0 = f.ToUnit(start[v]);
               double sum[2] = { alignment.Anchor * y0.x, alignment.Anchor * y0.y };
@@ -853,7 +906,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
                 // here, the L^4 distance there: the same for an edge along an axis).
                 double unit = 1.0;
                 const Vec2 e = mesh.Points[u] - old;
-                const double lv = Norm(f.ToUnit(e)), lu = Norm(nodeFrames[u].ToUnit(e));
+                const double lv = Norm(f.ToUnit(e)), lu = Norm(nodeFrames[u].Full().ToUnit(e));
                 if (lv > 0.0 && lu > 0.0)
                 {
                   const double r = lu / lv;
@@ -951,6 +1004,21 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       movable[v] = colour[v] >= 0 && !sliding[v];
     }
+    // The sweeps' arrays are done with: freed before the searches allocate theirs (about 100 MB
+    // at a million quads).
+    Release(frames);
+    Release(quality);
+    Release(byColour);
+    Release(boundaryNeighbours);
+    Release(loopOf);
+    Release(arcOf);
+    Release(start);
+    Release(nodeFrames);
+    Release(colour);
+    Release(fixed);
+    Release(sliding);
+    Release(active);
+    Release(next);
     NodeSearch search(mesh, metric, quadsOf);
     moves += RepairPoorQuads(search, mesh, quadsOf, movable, candidates);
     if (repairLengths)

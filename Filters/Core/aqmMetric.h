@@ -50,21 +50,28 @@ inline double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
   return Norm(p - (a + t * d));
 }
 
-/// The smallest sine of the corners of the counter-clockwise polygon x[0..n-1] (negative at a
-/// reflex corner; -1 when an edge has zero length): the scaled Jacobian's core.
+/// The smallest sine of the corners of the counter-clockwise polygon x[0..n-1], n <= 4 (negative
+/// at a reflex corner; -1 when an edge has zero length): the scaled Jacobian's core. Each side's
+/// vector and length once (the smoothing's hottest function).
 inline double MinCornerSine(const Vec2* x, int n)
 {
-  double q = 1.0;
+  Vec2 side[4];
+  double length[4];
   for (int j = 0; j < n; ++j)
   {
-    const Vec2 a = x[(j + n - 1) % n] - x[j], b = x[(j + 1) % n] - x[j];
-    const double la = Norm(a), lb = Norm(b);
-    if (la == 0.0 || lb == 0.0)
+    side[j] = x[j + 1 < n ? j + 1 : 0] - x[j];
+    length[j] = Norm(side[j]);
+    if (length[j] == 0.0)
     {
       return -1.0;
     }
-    // Counter-clockwise corner: b turns to a counter-clockwise, Cross(b, a) > 0.
-    q = std::min(q, Cross(b, a) / (la * lb));
+  }
+  double q = 1.0;
+  for (int j = 0, p = n - 1; j < n; p = j++)
+  {
+    // Counter-clockwise corner j: its outgoing side turns to the reversed incoming one
+    // counter-clockwise, Cross(side p, side j) > 0.
+    q = std::min(q, Cross(side[p], side[j]) / (length[p] * length[j]));
   }
   return q;
 }

@@ -18,6 +18,15 @@ constexpr double QuietShare = 0.01;
 /// boundary node, of the arc between its neighbours) is not made, and the node goes quiet.
 constexpr double QuietAlignment = 3e-3;
 
+/// A smoothing move is made when it raises the worst metric scaled Jacobian of the node's quads by
+/// at least this. With any gain at all, on a nearly regular mesh most nodes moved in every sweep
+/// for changes in the last digits (a million quads: 78% of the nodes in each of the 4 sweeps,
+/// 1.2 s); with this one, 2.4% in the first sweep and the sweeps stop after the third (0.45 s).
+/// Measured by BenchmarkMesher's cases over eight seeds against a gain of 1e-12: every figure
+/// within 0.1 (degrees, or in the third decimal); 1e-4 moved rect30's alignment median from 2.8
+/// to 3.0 degrees.
+constexpr double SmoothingGain = 3e-5;
+
 /// Nodes in more quads than this stay where they are.
 constexpr int MaxQuadsPerNode = 16;
 
@@ -872,7 +881,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
               {
                 const double sNew = arcOf[v] + step * ds;
                 mesh.Points[v] = step == 1.0 ? full : onLoop(l, sNew);
-                if (worst(v, trial) > before + 1e-12)
+                if (worst(v, trial) > before + SmoothingGain)
                 {
                   accept();
                   arcOf[v] = std::fmod(sNew + length, length);
@@ -953,7 +962,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             for (double step : { 1.0, 0.5 })
             {
               mesh.Points[v] = old + step * (target - old);
-              if (worst(v, trial) > before + 1e-12)
+              if (worst(v, trial) > before + SmoothingGain)
               {
                 accept();
                 break;

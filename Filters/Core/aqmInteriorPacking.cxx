@@ -422,7 +422,7 @@ public:
   Vec2 Force(int i, const std::vector<Vec2>& p) const
   {
     const Frame& f = this->Nodes[i].F;
-    const UnitMap q(f);
+    const UnitMap& q = this->Maps[i]; // UnitMap(f), built with the neighbour lists
     const bool lattice = this->Opt.Force == ForceModel::Lattice;
     Vec2 sum{ 0.0, 0.0 };
     const int* nb = &this->Neighbours[static_cast<size_t>(i) * MaxNeighbours];

@@ -20,8 +20,9 @@ constexpr double QuietAlignment = 3e-3;
 
 /// A smoothing move is made when it raises the worst metric scaled Jacobian of the node's quads by
 /// at least this. With any gain at all, on a nearly regular mesh most nodes moved in every sweep
-/// for changes in the last digits (a million quads: 78% of the nodes in each of the 4 sweeps,
-/// 1.2 s); with this one, 2.4% in the first sweep and the sweeps stop after the third (0.45 s).
+/// for changes in the last digits (a million quads, one thread: 78% of the nodes in each of the 4
+/// sweeps, 1.2 s); with this one, 2.4% in the first sweep and the sweeps stop after the third
+/// (0.45 s).
 /// Measured by BenchmarkMesher's cases over eight seeds against a gain of 1e-12: every figure
 /// within 0.1 (degrees, or in the third decimal); 1e-4 moved rect30's alignment median from 2.8
 /// to 3.0 degrees.

@@ -170,6 +170,58 @@ Domain::Domain(std::vector<Loop> loops)
   }
 }
 
+Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near) const
+{
+  BoundaryPoint best;
+  int bestSegment = -1;
+  auto consider = [&](int s)
+  {
+    const Vec2 a = this->A(this->Segments[s]), d = this->B(this->Segments[s]) - a;
+    const double l2 = Dot(d, d);
+    // As DistanceToSegment measures it.
+    const double t = l2 > 0.0 ? std::min(1.0, std::max(0.0, Dot(p - a, d) / l2)) : 0.0;
+    const double distance = Norm(p - (a + t * d));
+    if (distance < best.Distance || (distance == best.Distance && s < bestSegment))
+    {
+      best = { this->Segments[s].Loop, this->Segments[s].Index, t, distance };
+      bestSegment = s;
+    }
+  };
+  if (!(std::isfinite(p.x) && std::isfinite(p.y) && near >= 0.0 && near < 1e300))
+  {
+    for (size_t s = 0; s < this->Segments.size(); ++s)
+    {
+      consider(static_cast<int>(s));
+    }
+    return best;
+  }
+  // The cells within `near` of p, and one more ring (a segment grazing a cell's side).
+  const int i0 = std::max(0, this->CellX(p.x - near) - 1);
+  const int i1 = std::min(this->Nx - 1, this->CellX(p.x + near) + 1);
+  const int j0 = std::max(0, this->CellY(p.y - near) - 1);
+  const int j1 = std::min(this->Ny - 1, this->CellY(p.y + near) + 1);
+  for (int j = j0; j <= j1; ++j)
+  {
+    for (int i = i0; i <= i1; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+      {
+        consider(this->CellSegments[k]);
+      }
+    }
+  }
+  // Every segment closer than the one found lies in those cells too; none within `near`: all.
+  if (!(best.Distance <= near))
+  {
+    for (size_t s = 0; s < this->Segments.size(); ++s)
+    {
+      consider(static_cast<int>(s));
+    }
+  }
+  return best;
+}
+
 int Domain::CellX(double x) const
 {
   return std::min(this->Nx - 1, std::max(0, static_cast<int>((x - this->Lo.x) / this->Dx)));

@@ -37,6 +37,20 @@ public:
   /// Integral of f over the domain (2x2 Gauss points on inner raster cells, 8x8 sub-samples on
   /// cells that hold boundary).
   double Integrate(const std::function<double(Vec2)>& f) const;
+  /// A point of the boundary: on loop Loop, the segment from its point Index to Index + 1, at the
+  /// parameter T in [0, 1] along it, at Distance from the query point.
+  struct BoundaryPoint
+  {
+    int Loop = -1;
+    int Index = -1;
+    double T = 0.0;
+    double Distance = 1e300;
+  };
+  /// The point of the boundary nearest to p (ties: the earlier segment in loop order, as a scan of
+  /// every loop in order finds it). The raster's cells within `near` of p are searched first, the
+  /// whole boundary only when no segment is that close: O(1) on average for points on or near the
+  /// boundary, however finely it is drawn.
+  BoundaryPoint Nearest(Vec2 p, double near) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
   std::vector<int> Corners(int l, double featureAngleDeg) const;
 

@@ -88,15 +88,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   const auto& loops = domain->GetLoops();
   for (int id : boundaryNodes)
   {
-    double d = 1e300;
-    for (const Loop& l : loops)
-    {
-      for (size_t k = 0; k < l.size() && d > tol; ++k)
-      {
-        d = std::min(d, DistanceToSegment(mesh.Points[id], l[k], l[(k + 1) % l.size()]));
-      }
-    }
-    v.BoundaryOffDomain += d > tol;
+    v.BoundaryOffDomain += !(domain->Nearest(mesh.Points[id], tol).Distance <= tol);
   }
   for (size_t l = 0; l < loops.size(); ++l)
   {

@@ -52,15 +52,13 @@ inline double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
 
 /// The smallest sine of the corners of the counter-clockwise polygon x[0..n-1], n <= 4 (negative
 /// at a reflex corner; -1 when an edge has zero length): the scaled Jacobian's core. Each side's
-/// vector and length once (the smoothing's hottest function).
+/// length once (the smoothing's hottest function).
 inline double MinCornerSine(const Vec2* x, int n)
 {
-  Vec2 side[4];
   double length[4];
   for (int j = 0; j < n; ++j)
   {
-    side[j] = x[j + 1 < n ? j + 1 : 0] - x[j];
-    length[j] = Norm(side[j]);
+    length[j] = Norm(x[j + 1 < n ? j + 1 : 0] - x[j]);
     if (length[j] == 0.0)
     {
       return -1.0;
@@ -69,9 +67,9 @@ inline double MinCornerSine(const Vec2* x, int n)
   double q = 1.0;
   for (int j = 0, p = n - 1; j < n; p = j++)
   {
-    // Counter-clockwise corner j: its outgoing side turns to the reversed incoming one
-    // counter-clockwise, Cross(side p, side j) > 0.
-    q = std::min(q, Cross(side[p], side[j]) / (length[p] * length[j]));
+    // Counter-clockwise corner j: b turns to a counter-clockwise, Cross(b, a) > 0.
+    const Vec2 a = x[p] - x[j], b = x[j + 1 < n ? j + 1 : 0] - x[j];
+    q = std::min(q, Cross(b, a) / (length[p] * length[j]));
   }
   return q;
 }

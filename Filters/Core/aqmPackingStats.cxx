@@ -130,12 +130,7 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
     {
       const Vec2 a = nodes.X[ids[k]], b = nodes.X[ids[(k + 1) % ids.size()]];
       spacing.push_back(metric(0.5 * (a + b)).Length(b - a));
-      double d = 1e300;
-      for (size_t q = 0; q < loops[l].size(); ++q)
-      {
-        d = std::min(d, DistanceToSegment(a, loops[l][q], loops[l][(q + 1) % loops[l].size()]));
-      }
-      s.BoundaryOffPolyline += d > tol;
+      s.BoundaryOffPolyline += !(domain.Nearest(a, tol).Distance <= tol);
     }
     for (int c : domain.Corners(static_cast<int>(l), featureAngle))
     {

@@ -19,13 +19,13 @@ constexpr double QuietShare = 0.01;
 constexpr double QuietAlignment = 3e-3;
 
 /// A smoothing move is made when it raises the worst metric scaled Jacobian of the node's quads by
-/// at least this. With any gain at all, on a nearly regular mesh most nodes moved in every sweep
-/// for changes in the last digits (a million quads, one thread: 78% of the nodes in each of the 4
-/// sweeps, 1.2 s); with this one, 2.4% in the first sweep and the sweeps stop after the third
-/// (0.45 s).
-/// Measured by BenchmarkMesher's cases over eight seeds against a gain of 1e-12: every figure
-/// within 0.1 (degrees, or in the third decimal); 1e-4 moved rect30's alignment median from 2.8
-/// to 3.0 degrees.
+/// more than this (any gain at all while that worst quad is inverted or degenerate). With any gain
+/// at all, on a nearly regular mesh most nodes moved in every sweep for changes in the last digits
+/// (a million quads, one thread: 78% of the nodes in each of the 4 sweeps, 1.2 s); with this
+/// one, 2.4% in the first sweep and the sweeps stop after the third (0.45 s). Measured by
+/// BenchmarkMesher's cases over eight seeds against a gain of 1e-12: every figure within 0.1
+/// (degrees, or in the third decimal); 1e-4 moved rect30's alignment median from 2.8 to 3.0
+/// degrees.
 constexpr double SmoothingGain = 3e-5;
 
 /// Nodes in more quads than this stay where they are.
@@ -583,28 +583,20 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       {
         continue;
       }
-      double best = 1e300;
-      bool atCorner = false;
-      for (size_t l = 0; l < loops.size(); ++l)
+      const Domain::BoundaryPoint b = domain->Nearest(mesh.Points[v], tol);
+      if (b.Loop < 0)
       {
-        const Loop& loop = loops[l];
-        for (size_t k = 0; k < loop.size(); ++k)
-        {
-          const Vec2 a = loop[k], b = loop[(k + 1) % loop.size()], d = b - a;
-          const double t = std::min(1.0, std::max(0.0, Dot(mesh.Points[v] - a, d) / Dot(d, d)));
-          const double dist = Norm(mesh.Points[v] - (a + t * d));
-          if (dist < best)
-          {
-            best = dist;
-            loopOf[v] = static_cast<int>(l);
-            arcOf[v] = loopArc[l][k] + t * (loopArc[l][k + 1] - loopArc[l][k]);
-            atCorner = (t == 0.0 && corner[l][k]) ||
-              (t == 1.0 && corner[l][(k + 1) % loop.size()]) ||
-              (Norm(mesh.Points[v] - a) <= tol && corner[l][k]) ||
-              (Norm(mesh.Points[v] - b) <= tol && corner[l][(k + 1) % loop.size()]);
-          }
-        }
+        continue;
       }
+      const int l = b.Loop, k = b.Index;
+      const Loop& loop = loops[l];
+      const int k1 = (k + 1) % static_cast<int>(loop.size());
+      loopOf[v] = l;
+      arcOf[v] = loopArc[l][k] + b.T * (loopArc[l][k + 1] - loopArc[l][k]);
+      const bool atCorner = (b.T == 0.0 && corner[l][k]) || (b.T == 1.0 && corner[l][k1]) ||
+        (Norm(mesh.Points[v] - loop[k]) <= tol && corner[l][k]) ||
+        (Norm(mesh.Points[v] - loop[k1]) <= tol && corner[l][k1]);
+      const double best = b.Distance;
       if (best <= tol && !atCorner)
       {
         fixed[v] = 0;
@@ -882,7 +874,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
               {
                 const double sNew = arcOf[v] + step * ds;
                 mesh.Points[v] = step == 1.0 ? full : onLoop(l, sNew);
-                if (worst(v, trial) > before + SmoothingGain)
+                if (worst(v, trial) > before + (before > 0.0 ? SmoothingGain : 1e-12))
                 {
                   accept();
                   arcOf[v] = std::fmod(sNew + length, length);
@@ -963,7 +955,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
             for (double step : { 1.0, 0.5 })
             {
               mesh.Points[v] = old + step * (target - old);
-              if (worst(v, trial) > before + SmoothingGain)
+              if (worst(v, trial) > before + (before > 0.0 ? SmoothingGain : 1e-12))
               {
                 accept();
                 break;

@@ -1,12 +1,13 @@
 // Beyond the paper: smoothing after the conversion to quads. The splitting leaves poorly shaped
 // quads around the leftover triangles and, where a boundary midpoint is moved onto a curved input
 // boundary, quads that may even be non-convex. Each interior node moves towards the mean of its
-// edge neighbours only when that raises the worst quality of its quads (by at least 3e-5), the
-// quality being the scaled Jacobian in metric space (the minimum over the corners of the sine of
-// the corner angle, after the quad is mapped by M^(1/2) at its centroid): a move never lowers the
-// worst quality, so a valid mesh stays valid and an invalid quad is pushed towards validity. Given
-// the domain, boundary nodes slide along the input boundary (to the point half way, along it,
-// between their two boundary neighbours), so they stay exactly on it; corners stay where they are.
+// edge neighbours only when that raises the worst quality of its quads (by more than 3e-5; by any
+// amount while that worst is not positive), the quality being the scaled Jacobian in metric space
+// (the minimum over the corners of the sine of the corner angle, after the quad is mapped by
+// M^(1/2) at its centroid): a move never lowers the worst quality, so a valid mesh stays valid and
+// an invalid quad is pushed towards validity. Given the domain, boundary nodes slide along the
+// input boundary (to the point half way, along it, between their two boundary neighbours), so they
+// stay exactly on it; corners stay where they are.
 #ifndef aqmQuadSmoothing_h
 #define aqmQuadSmoothing_h
 

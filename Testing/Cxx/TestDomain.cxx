@@ -90,6 +90,58 @@ int main()
     "leaving a hole's slanted segments outwards is no crossing (" << wrongFromHole << " of 256)");
   AQM_CHECK(missedThroughHole == 0,
     "crossing a hole to its far side is (" << missedThroughHole << " of 256 missed)");
+  // Nearest boundary point against a scan of every segment in loop order (the first nearest wins):
+  // points on the boundary (the raster path), near it, and far from it (the whole-boundary path),
+  // on a finely drawn hole (2000 segments) so that the raster matters.
+  {
+    const Domain fine({ outer, Circle({ 2.5, 2.5 }, 1.5, 2000, false) });
+    const auto& loops = fine.GetLoops();
+    auto scan = [&](Vec2 p)
+    {
+      Domain::BoundaryPoint b;
+      for (size_t l = 0; l < loops.size(); ++l)
+      {
+        for (size_t k = 0; k < loops[l].size(); ++k)
+        {
+          const Vec2 a = loops[l][k], c = loops[l][(k + 1) % loops[l].size()];
+          const double dist = DistanceToSegment(p, a, c);
+          if (dist < b.Distance)
+          {
+            b.Loop = static_cast<int>(l);
+            b.Index = static_cast<int>(k);
+            b.Distance = dist;
+          }
+        }
+      }
+      return b;
+    };
+    int mismatches = 0, onBoundary = 0;
+    std::uniform_real_distribution<double> t01(0.0, 1.0);
+    for (int k = 0; k < 6000; ++k)
+    {
+      Vec2 p{ u(rng), u(rng) };
+      double near = 0.05;
+      if (k % 3 == 0)
+      {
+        // On a segment of the hole or of the outer loop.
+        const Loop& l = loops[k % 2];
+        const size_t i = static_cast<size_t>(t01(rng) * l.size()) % l.size();
+        const double t = t01(rng);
+        p = (1.0 - t) * l[i] + t * l[(i + 1) % l.size()];
+        near = 1e-9;
+      }
+      const Domain::BoundaryPoint a = fine.Nearest(p, near), b = scan(p);
+      mismatches += a.Loop != b.Loop || a.Index != b.Index || a.Distance != b.Distance;
+      onBoundary += k % 3 == 0 && a.Distance <= 1e-9;
+    }
+    AQM_CHECK(mismatches == 0,
+      "nearest boundary point as a full scan finds it (" << mismatches << " of 6000 differ)");
+    AQM_CHECK(onBoundary == 2000, "points on the boundary are found on it (" << onBoundary << ")");
+    // At a vertex two segments are equally near: the earlier one in loop order.
+    const Domain::BoundaryPoint v = fine.Nearest(outer[2], 1e-9);
+    AQM_CHECK(v.Loop == 0 && v.Index == 1 && v.T == 1.0 && v.Distance == 0.0,
+      "a vertex's nearest point is on the earlier segment (" << v.Index << ")");
+  }
   AQM_CHECK(d.Corners(0, 30.0).size() == 6, "the L-shape has 6 corners");
   AQM_CHECK(d.Corners(1, 30.0).empty(), "a fine circle has no corner");
 

@@ -16,6 +16,10 @@ std::string MeshValidity::Describe() const
     << " non-manifold edges, " << MisorientedEdges << " misoriented edges, " << BoundaryOffDomain
     << " boundary nodes off the input boundary, " << MissingCorners << " missing corners, area "
     << Area << " for a domain of " << DomainArea;
+  if (DomainArea > 0.0)
+  {
+    o << " (" << SliverArea << " between the boundary edges and the input boundary)";
+  }
   return o.str();
 }
 
@@ -59,6 +63,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   std::sort(directed.begin(), directed.end(),
     [](const Directed& x, const Directed& y) { return x.Lo != y.Lo ? x.Lo < y.Lo : x.Hi < y.Hi; });
   std::vector<int> boundaryNodes;
+  std::vector<std::pair<int, int>> boundaryEdges; // directed: the mesh on the left
   for (size_t i = 0; i < directed.size();)
   {
     size_t j = i;
@@ -75,6 +80,8 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
     {
       boundaryNodes.push_back(directed[i].Lo);
       boundaryNodes.push_back(directed[i].Hi);
+      boundaryEdges.push_back(forward ? std::make_pair(directed[i].Lo, directed[i].Hi)
+                                      : std::make_pair(directed[i].Hi, directed[i].Lo));
     }
     i = j;
   }
@@ -101,6 +108,62 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
       }
       v.MissingCorners += !found;
     }
+  }
+  // The area: each boundary edge is a chord of the input boundary between its two nodes, which
+  // cuts off a sliver where the boundary is curved (a convex part: domain the mesh does not cover;
+  // a concave one, a hole's circle: mesh outside the domain). The elements' area plus the slivers'
+  // signed areas is the domain's.
+  std::vector<std::vector<double>> arc(loops.size());
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    arc[l].assign(loops[l].size() + 1, 0.0);
+    for (size_t k = 0; k < loops[l].size(); ++k)
+    {
+      arc[l][k + 1] = arc[l][k] + Norm(loops[l][(k + 1) % loops[l].size()] - loops[l][k]);
+    }
+  }
+  std::vector<Vec2> sliver;
+  for (const auto& e : boundaryEdges)
+  {
+    const Vec2 pa = mesh.Points[e.first], pb = mesh.Points[e.second];
+    const Domain::BoundaryPoint a = domain->Nearest(pa, tol), b = domain->Nearest(pb, tol);
+    if (!(a.Distance <= tol && b.Distance <= tol) || a.Loop != b.Loop)
+    {
+      v.SliverArea = NAN; // an edge not on one loop: counted above, no area to compare
+      continue;
+    }
+    const Loop& loop = loops[a.Loop];
+    const int n = static_cast<int>(loop.size());
+    const auto& s = arc[a.Loop];
+    const double sa = s[a.Index] + a.T * (s[a.Index + 1] - s[a.Index]),
+                 sb = s[b.Index] + b.T * (s[b.Index + 1] - s[b.Index]);
+    // Along the loop from a to b the shorter way: the loop's vertices passed on the way.
+    const double ahead = std::fmod(sb - sa + 2.0 * s[n], s[n]);
+    const bool forward = ahead <= s[n] - ahead;
+    sliver.assign(1, pa);
+    if (forward)
+    {
+      const int passed = (b.Index - a.Index + n) % n + (b.Index == a.Index && b.T < a.T ? n : 0);
+      for (int k = 1; k <= passed; ++k)
+      {
+        sliver.push_back(loop[(a.Index + k) % n]);
+      }
+    }
+    else
+    {
+      const int passed = (a.Index - b.Index + n) % n + (b.Index == a.Index && b.T > a.T ? n : 0);
+      for (int k = 0; k < passed; ++k)
+      {
+        sliver.push_back(loop[(a.Index - k + n) % n]);
+      }
+    }
+    sliver.push_back(pb);
+    double twice = 0.0;
+    for (size_t k = 0; k < sliver.size(); ++k)
+    {
+      twice += Cross(sliver[k], sliver[(k + 1) % sliver.size()]);
+    }
+    v.SliverArea += 0.5 * twice;
   }
   return v;
 }

@@ -1,13 +1,15 @@
 // The validity check that ships with the mesher (and runs in every test that makes a mesh): every
 // element strictly convex and counter-clockwise, every interior edge shared by exactly two elements
 // in opposite directions, boundary edges on the input boundary, every corner a node, the area that
-// of the domain.
+// of the domain (the elements' area plus the slivers between the boundary edges, chords of the
+// input boundary, and that boundary; relative error at most 1e-8).
 #ifndef aqmMeshCheck_h
 #define aqmMeshCheck_h
 
 #include "aqmDomain.h"
 #include "aqmQuadConversion.h"
 
+#include <cmath>
 #include <string>
 
 namespace aqm
@@ -23,10 +25,19 @@ struct MeshValidity
   int MissingCorners = 0; ///< corners of the input without a node
   double Area = 0.0;      ///< sum of the element areas
   double DomainArea = 0.0;
+  /// Signed area between the boundary edges and the input boundary between their nodes (positive
+  /// where the boundary bulges out of the mesh); Area + SliverArea is DomainArea for a mesh that
+  /// covers the domain once.
+  double SliverArea = 0.0;
+  /// |Area + SliverArea - DomainArea| / DomainArea (0 without a domain).
+  double AreaError() const
+  {
+    return DomainArea > 0.0 ? std::fabs(Area + SliverArea - DomainArea) / DomainArea : 0.0;
+  }
   bool Valid() const
   {
     return Elements > 0 && NotConvex == 0 && NonManifoldEdges == 0 && MisorientedEdges == 0 &&
-      BoundaryOffDomain == 0 && MissingCorners == 0;
+      BoundaryOffDomain == 0 && MissingCorners == 0 && AreaError() <= 1e-8;
   }
   std::string Describe() const;
 };

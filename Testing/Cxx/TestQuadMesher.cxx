@@ -354,6 +354,39 @@ int main(int argc, char* argv[])
     const double n = static_cast<double>(result.Mesh.Quads.size());
     AQM_CHECK(n >= 0.85 * quads && n <= 1.15 * quads, quads << " quads asked, " << n << " made");
   }
+  // The validity check's area: a ring of eight quads around a square hole is valid; the same ring
+  // with a ninth quad filling the hole has every other property (manifold, oriented, boundary
+  // nodes on the input; no corners with a feature angle of 95 degrees, as for a round hole) but
+  // covers the hole, and the area says so.
+  {
+    const aqm::Domain ring(
+      { { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 0, 3 } }, { { 1, 1 }, { 1, 2 }, { 2, 2 }, { 2, 1 } } });
+    aqm::MixedMesh m;
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        m.Points.push_back({ static_cast<double>(i), static_cast<double>(j) });
+      }
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        if (i != 1 || j != 1)
+        {
+          m.Quads.push_back({ { 4 * j + i, 4 * j + i + 1, 4 * j + i + 5, 4 * j + i + 4 } });
+        }
+      }
+    }
+    const aqm::MeshValidity ok = aqm::CheckMesh(m, &ring, 95.0);
+    AQM_CHECK(ok.Valid() && ok.AreaError() < 1e-12, "the ring is valid: " << ok.Describe());
+    m.Quads.push_back({ { 5, 6, 10, 9 } });
+    const aqm::MeshValidity filled = aqm::CheckMesh(m, &ring, 95.0);
+    AQM_CHECK(!filled.Valid() && filled.NonManifoldEdges == 0 && filled.MisorientedEdges == 0 &&
+        filled.BoundaryOffDomain == 0 && filled.MissingCorners == 0,
+      "the filled hole fails on its area alone: " << filled.Describe());
+  }
   HardDomains();
   return aqmtest::Finish("TestQuadMesher");
 }

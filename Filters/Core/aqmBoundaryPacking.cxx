@@ -10,6 +10,8 @@ namespace
 /// Sub-samples per segment so that each piece is at most a quarter of the local short size.
 constexpr double PieceFraction = 0.25;
 constexpr int MaxPieces = 256;
+/// How often a piece may be halved where the short size shrinks along it (2^30 pieces at most).
+constexpr int MaxHalvings = 30;
 
 struct ArcTable
 {
@@ -31,17 +33,28 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
     const Frame f = Decompose(metric(a));
     const int pieces = std::max(
       1, std::min(MaxPieces, static_cast<int>(std::ceil(Norm(d) / (PieceFraction * f.h2)))));
-    for (int p = 0; p < pieces; ++p)
+    // A piece longer than twice that, where the short size shrinks along the segment (a long
+    // side of a wall-resolved layer), is halved until it is not.
+    auto piece = [&](double t0, double t1, int depth, auto& self) -> void
     {
-      const double t0 = double(p) / pieces, t1 = double(p + 1) / pieces;
       const Vec2 mid = a + (0.5 * (t0 + t1)) * d;
-      const double len = metric(mid).Length((t1 - t0) * d);
+      const Metric m = metric(mid);
+      if (depth < MaxHalvings && (t1 - t0) * Norm(d) > 2.0 * PieceFraction * Decompose(m).h2)
+      {
+        self(t0, 0.5 * (t0 + t1), depth + 1, self);
+        self(0.5 * (t0 + t1), t1, depth + 1, self);
+        return;
+      }
       t.Segment.push_back(s);
       t.T0.push_back(t0);
       t.T1.push_back(t1);
       t.S0.push_back(t.Length);
-      t.Length += len;
+      t.Length += m.Length((t1 - t0) * d);
       t.S1.push_back(t.Length);
+    };
+    for (int p = 0; p < pieces; ++p)
+    {
+      piece(double(p) / pieces, double(p + 1) / pieces, 0, piece);
     }
   }
   return t;

@@ -170,7 +170,7 @@ Domain::Domain(std::vector<Loop> loops)
   }
 }
 
-Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near) const
+Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) const
 {
   BoundaryPoint best;
   int bestSegment = -1;
@@ -189,6 +189,10 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near) const
   };
   if (!(std::isfinite(p.x) && std::isfinite(p.y) && near >= 0.0 && near < 1e300))
   {
+    if (!wholeBoundary)
+    {
+      return best;
+    }
     for (size_t s = 0; s < this->Segments.size(); ++s)
     {
       consider(static_cast<int>(s));
@@ -214,6 +218,10 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near) const
   // Every segment closer than the one found lies in those cells too; none within `near`: all.
   if (!(best.Distance <= near))
   {
+    if (!wholeBoundary)
+    {
+      return BoundaryPoint();
+    }
     for (size_t s = 0; s < this->Segments.size(); ++s)
     {
       consider(static_cast<int>(s));

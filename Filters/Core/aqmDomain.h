@@ -48,9 +48,10 @@ public:
   };
   /// The point of the boundary nearest to p (ties: the earlier segment in loop order, as a scan of
   /// every loop in order finds it). The raster's cells within `near` of p are searched first, the
-  /// whole boundary only when no segment is that close: O(1) on average for points on or near the
-  /// boundary, however finely it is drawn.
-  BoundaryPoint Nearest(Vec2 p, double near) const;
+  /// whole boundary only when no segment is that close (or, with `wholeBoundary` false, not at
+  /// all: Loop is then -1): O(1) on average for points on or near the boundary, however finely it
+  /// is drawn.
+  BoundaryPoint Nearest(Vec2 p, double near, bool wholeBoundary = true) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
   std::vector<int> Corners(int l, double featureAngleDeg) const;
 

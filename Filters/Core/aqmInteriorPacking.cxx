@@ -70,6 +70,14 @@ constexpr double QuadtreeSplitArea = 1.5;
 constexpr double LatticeStiffness = 0.02;
 constexpr double LatticeFade = 1.25;
 constexpr double LatticeRange = 1.5;
+/// No free node is inserted, nor kept at the end of the packing, closer than this to the input
+/// boundary (its unit coordinates, L^4): the triangulation cannot recover a boundary segment
+/// through a node. Seen when the boundary nodes along a side were too far apart (the boundary
+/// packing under-resolved a size shrinking along a long segment, since fixed): the boundary nodes'
+/// own insertions along the side put 25 nodes exactly on it in a wall-resolved layer, and meshing
+/// stopped with "the boundary segment ... passes through node". Nodes next to the boundary cells
+/// are about one unit from it.
+constexpr double BoundaryClearance = 0.25;
 /// Amplitude of the seeded jitter of the initial configuration (unit coordinates).
 constexpr double Jitter = 0.02;
 
@@ -166,7 +174,7 @@ public:
       return -1;
     }
     const Frame fc = this->FrameAt(c);
-    if (this->Clearance(c, fc) < clearance)
+    if (this->Clearance(c, fc) < clearance || this->OnBoundary(c, fc))
     {
       return -1;
     }
@@ -690,7 +698,7 @@ public:
         if (this->Dom.Inside(c) && !this->Dom.Crosses(node.X, c))
         {
           const Frame fc = this->FrameAt(c);
-          if (this->Clearance(c, fc) >= insertClearance)
+          if (this->Clearance(c, fc) >= insertClearance && !this->OnBoundary(c, fc))
           {
             const int id = static_cast<int>(this->Nodes.size());
             this->Nodes.push_back({ c, fc, false, Interior });
@@ -703,6 +711,53 @@ public:
     }
     this->Compact();
     return changes;
+  }
+
+  /// Whether p, with frame f, is within BoundaryClearance of the input boundary (its units, L^4).
+  bool OnBoundary(Vec2 p, const Frame& f) const
+  {
+    const Domain::BoundaryPoint q =
+      this->Dom.Nearest(p, BoundaryClearance * std::max(f.h1, f.h2), false);
+    if (q.Loop < 0)
+    {
+      return false;
+    }
+    const Loop& loop = this->Dom.GetLoops()[q.Loop];
+    const Vec2 a = loop[q.Index], c = loop[(q.Index + 1) % loop.size()];
+    return SquareDistance(f.ToUnit(p - (a + q.T * (c - a)))) < BoundaryClearance;
+  }
+
+  /// Removes the free nodes within BoundaryClearance of the input boundary.
+  void RemoveNodesOnBoundary()
+  {
+    const int n = static_cast<int>(this->Nodes.size());
+    this->Removed.assign(n, 0);
+    int removed = 0;
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          const Node& node = this->Nodes[i];
+          if (node.Fixed)
+          {
+            continue;
+          }
+          this->Removed[i] = this->OnBoundary(node.X, this->FrameAt(node.X));
+        }
+      });
+    for (char r : this->Removed)
+    {
+      removed += r;
+    }
+    if (removed > 0)
+    {
+      this->Compact();
+    }
+    else
+    {
+      this->Removed.clear();
+    }
   }
 
   void Compact()
@@ -843,6 +898,7 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
       }
     }
   }
+  p.RemoveNodesOnBoundary();
   out.FinalSeconds = since(t0);
   out.Iterations = it;
   out.LastMove = move;

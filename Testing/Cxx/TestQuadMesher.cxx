@@ -251,6 +251,51 @@ void HardDomains()
   }
 }
 
+/// A wall-resolved boundary layer as CFD asks for it: the unit square, cells 0.02 along the wall
+/// y = 0 and h = 1e-5 + 0.05 y across it (aspect ratio 2000 at the wall, sizes graded by 5000),
+/// the metric on a background mesh of rows a quarter of the local size apart.
+void WallResolvedLayer()
+{
+  std::vector<double> ys{ 0.0 };
+  while (ys.back() < 1.0)
+  {
+    ys.push_back(std::min(1.0, ys.back() + 0.25 * (1e-5 + 0.05 * ys.back())));
+  }
+  const int nx = 21;
+  std::vector<aqm::Vec2> points;
+  std::vector<aqm::Metric> metrics;
+  std::vector<std::array<int, 3>> triangles;
+  for (size_t j = 0; j < ys.size(); ++j)
+  {
+    const double h = 1e-5 + 0.05 * ys[j];
+    for (int i = 0; i < nx; ++i)
+    {
+      points.push_back({ i / (nx - 1.0), ys[j] });
+      metrics.push_back({ 1.0 / (0.02 * 0.02), 0.0, 1.0 / (h * h) });
+      if (j > 0 && i > 0)
+      {
+        const int c = static_cast<int>(j) * nx + i;
+        triangles.push_back({ { c - nx - 1, c - nx, c } });
+        triangles.push_back({ { c - nx - 1, c, c - 1 } });
+      }
+    }
+  }
+  const aqm::MeshMetricField field(points, triangles, metrics);
+  const aqm::Domain square({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });
+  const aqm::QuadMesh result = aqm::MeshQuads(square, field, aqm::QuadMesherSettings());
+  const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, &square, 30.0);
+  const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, field);
+  std::cout << "wall-resolved layer: " << q.Quads << " quads, in band " << q.EdgesInBand
+            << ", alignment " << q.AlignmentMedian << "/" << q.AlignmentP90 << ", metric SJ "
+            << q.MetricJacobianMin << "/" << q.MetricJacobianMean << ", elements/area "
+            << q.ElementsOverMetricArea << ", irregular " << q.IrregularVertices << "\n";
+  AQM_CHECK(v.Valid(), "wall-resolved layer: " << v.Describe());
+  AQM_CHECK(q.EdgesInBand >= 0.95 && q.AlignmentP90 <= 5.0 && q.MetricJacobianMin >= 0.5 &&
+      q.ElementsOverMetricArea >= 0.9 && q.ElementsOverMetricArea <= 1.1 &&
+      q.IrregularVertices <= 0.02,
+    "wall-resolved layer (aspect ratio 2000 at the wall) meets the targets");
+}
+
 int main(int argc, char* argv[])
 {
   if (argc < 2)
@@ -388,5 +433,6 @@ int main(int argc, char* argv[])
       "the filled hole fails on its area alone: " << filled.Describe());
   }
   HardDomains();
+  WallResolvedLayer();
   return aqmtest::Finish("TestQuadMesher");
 }

@@ -95,7 +95,9 @@ int vtkAnisotropicQuadMesher::RequestData(
     const double checkSeconds = since(t0);
     if (!validity.Valid())
     {
-      throw aqm::InputError("the mesh failed the validity check: " + validity.Describe());
+      const std::string advice = validity.Advice();
+      throw aqm::InputError("the mesh failed the validity check: " + validity.Describe() +
+        (advice.empty() ? "" : "; " + advice));
     }
 
     // Port 0: the mesh, back in world coordinates, with the metric at its points.

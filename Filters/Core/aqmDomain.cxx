@@ -199,11 +199,14 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
     }
     return best;
   }
-  // The cells within `near` of p, and one more ring (a segment grazing a cell's side).
-  const int i0 = std::max(0, this->CellX(p.x - near) - 1);
-  const int i1 = std::min(this->Nx - 1, this->CellX(p.x + near) + 1);
-  const int j0 = std::max(0, this->CellY(p.y - near) - 1);
-  const int j1 = std::min(this->Ny - 1, this->CellY(p.y + near) + 1);
+  // The cells within `near` of p, and one more ring (a segment grazing a cell's side); the box
+  // clamped to the raster's, so that no cell index overflows.
+  auto clampX = [&](double x) { return std::min(this->Hi.x, std::max(this->Lo.x, x)); };
+  auto clampY = [&](double y) { return std::min(this->Hi.y, std::max(this->Lo.y, y)); };
+  const int i0 = std::max(0, this->CellX(clampX(p.x - near)) - 1);
+  const int i1 = std::min(this->Nx - 1, this->CellX(clampX(p.x + near)) + 1);
+  const int j0 = std::max(0, this->CellY(clampY(p.y - near)) - 1);
+  const int j1 = std::min(this->Ny - 1, this->CellY(clampY(p.y + near)) + 1);
   for (int j = j0; j <= j1; ++j)
   {
     for (int i = i0; i <= i1; ++i)

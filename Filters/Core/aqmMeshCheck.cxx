@@ -23,6 +23,21 @@ std::string MeshValidity::Describe() const
   return o.str();
 }
 
+std::string MeshValidity::Advice() const
+{
+  if (NotConvex > 0 && 2 * NotConvexAtBoundary >= NotConvex)
+  {
+    std::ostringstream o;
+    o << NotConvexAtBoundary << " of the " << NotConvex
+      << " elements that are not convex are at the boundary: cells this thin cannot follow a "
+         "curved boundary (over a cell of length L a curve of radius R leaves its chord by "
+         "L^2 / (8 R), which must stay well below the cell's height there); shorten the cells "
+         "along curved parts of the boundary";
+    return o.str();
+  }
+  return "";
+}
+
 MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle)
 {
   MeshValidity v;
@@ -35,6 +50,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   };
   std::vector<Directed> directed;
   directed.reserve(4 * mesh.Quads.size() + 3 * mesh.Triangles.size());
+  std::vector<std::pair<const int*, int>> notConvex;
   auto element = [&](const int* ids, int n)
   {
     ++v.Elements;
@@ -50,6 +66,10 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
       directed.push_back({ std::min(p, q), std::max(p, q), p < q });
     }
     v.NotConvex += !convex;
+    if (!convex)
+    {
+      notConvex.emplace_back(ids, n);
+    }
     v.Area += 0.5 * area;
   };
   for (const auto& q : mesh.Quads)
@@ -87,6 +107,11 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   }
   std::sort(boundaryNodes.begin(), boundaryNodes.end());
   boundaryNodes.erase(std::unique(boundaryNodes.begin(), boundaryNodes.end()), boundaryNodes.end());
+  for (const auto& [ids, n] : notConvex)
+  {
+    v.NotConvexAtBoundary += std::any_of(ids, ids + n,
+      [&](int id) { return std::binary_search(boundaryNodes.begin(), boundaryNodes.end(), id); });
+  }
   if (!domain)
   {
     return v;

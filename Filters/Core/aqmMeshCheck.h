@@ -17,9 +17,10 @@ namespace aqm
 struct MeshValidity
 {
   int Elements = 0;
-  int NotConvex = 0;        ///< elements with a corner that is not strictly convex (or inverted)
-  int NonManifoldEdges = 0; ///< edges used by more than two elements
-  int MisorientedEdges = 0; ///< edges used twice in the same direction
+  int NotConvex = 0;           ///< elements with a corner that is not strictly convex (or inverted)
+  int NotConvexAtBoundary = 0; ///< those of them with a node on the boundary
+  int NonManifoldEdges = 0;    ///< edges used by more than two elements
+  int MisorientedEdges = 0;    ///< edges used twice in the same direction
   int BoundaryOffDomain =
     0; ///< boundary-edge nodes farther than 1e-9 (relative) from the input boundary
   int MissingCorners = 0; ///< corners of the input without a node
@@ -40,6 +41,8 @@ struct MeshValidity
       BoundaryOffDomain == 0 && MissingCorners == 0 && AreaError() <= 1e-8;
   }
   std::string Describe() const;
+  /// What to change when the mesh is not valid, where that can be told (empty otherwise).
+  std::string Advice() const;
 };
 
 /// With no domain, the checks that need it (boundary on the input, corners, domain area) are

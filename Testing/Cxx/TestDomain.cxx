@@ -137,6 +137,14 @@ int main()
     AQM_CHECK(mismatches == 0,
       "nearest boundary point as a full scan finds it (" << mismatches << " of 6000 differ)");
     AQM_CHECK(onBoundary == 2000, "points on the boundary are found on it (" << onBoundary << ")");
+    // A radius far beyond the domain (the raster's cell indices once overflowed) and a point
+    // outside the domain's box.
+    for (const Vec2 p : { Vec2{ 2.5, 1.0 }, Vec2{ -50.0, 3.0 } })
+    {
+      const Domain::BoundaryPoint a = fine.Nearest(p, 1e9), b = scan(p);
+      AQM_CHECK(a.Loop == b.Loop && a.Index == b.Index && a.Distance == b.Distance,
+        "nearest with a huge radius (" << a.Distance << " against " << b.Distance << ")");
+    }
     // At a vertex two segments are equally near: the earlier one in loop order.
     const Domain::BoundaryPoint v = fine.Nearest(outer[2], 1e-9);
     AQM_CHECK(v.Loop == 0 && v.Index == 1 && v.T == 1.0 && v.Distance == 0.0,

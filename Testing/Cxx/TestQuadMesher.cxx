@@ -432,6 +432,36 @@ int main(int argc, char* argv[])
         filled.BoundaryOffDomain == 0 && filled.MissingCorners == 0,
       "the filled hole fails on its area alone: " << filled.Describe());
   }
+  // The advice on elements that are not convex: given when most of them touch the boundary (the
+  // thin cells on a curved wall), not for a fold inside. A 4 x 4 grid of quads on [0,4]^2.
+  {
+    const aqm::Domain box({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 } } });
+    aqm::MixedMesh grid;
+    for (int j = 0; j < 5; ++j)
+    {
+      for (int i = 0; i < 5; ++i)
+      {
+        grid.Points.push_back({ static_cast<double>(i), static_cast<double>(j) });
+      }
+    }
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        grid.Quads.push_back({ { 5 * j + i, 5 * j + i + 1, 5 * j + i + 6, 5 * j + i + 5 } });
+      }
+    }
+    aqm::MixedMesh inside = grid, atWall = grid;
+    inside.Points[12] = { 2.9, 2.9 }; // the centre node, in four quads of interior nodes only
+    atWall.Points[6] = { 0.2, 0.2 };  // a node of a corner quad, pushed into the corner
+    const aqm::MeshValidity vi = aqm::CheckMesh(inside, &box, 30.0),
+                            vw = aqm::CheckMesh(atWall, &box, 30.0);
+    AQM_CHECK(vi.NotConvex > 0 && vi.NotConvexAtBoundary == 0 && vi.Advice().empty(),
+      "a fold inside gets no boundary advice: " << vi.Describe());
+    AQM_CHECK(vw.NotConvex > 0 && 2 * vw.NotConvexAtBoundary >= vw.NotConvex &&
+        vw.Advice().find("curved boundary") != std::string::npos,
+      "quads folded at the boundary get the advice: " << vw.Describe());
+  }
   HardDomains();
   WallResolvedLayer();
   return aqmtest::Finish("TestQuadMesher");

@@ -10,8 +10,8 @@ namespace
 /// Sub-samples per segment so that each piece is at most a quarter of the local short size.
 constexpr double PieceFraction = 0.25;
 constexpr int MaxPieces = 256;
-/// How often a piece may be halved where the short size shrinks along it (2^30 pieces at most).
-constexpr int MaxHalvings = 30;
+/// How many pieces a segment may gain by halving where the short size changes along it.
+constexpr int MaxExtraPieces = 1 << 14;
 
 struct ArcTable
 {
@@ -33,16 +33,23 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
     const Frame f = Decompose(metric(a));
     const int pieces = std::max(
       1, std::min(MaxPieces, static_cast<int>(std::ceil(Norm(d) / (PieceFraction * f.h2)))));
-    // A piece longer than twice that, where the short size shrinks along the segment (a long
-    // side of a wall-resolved layer), is halved until it is not.
-    auto piece = [&](double t0, double t1, int depth, auto& self) -> void
+    // A piece longer than twice that, across which the short size changes by more than a tenth
+    // (a long side of a wall-resolved layer), is halved until it is not: the metric length of a
+    // piece is taken at its midpoint. Not where the size is merely small (a uniform metric is
+    // integrated exactly by any pieces), and at most MaxExtraPieces times per segment.
+    auto h2At = [&](double u) { return Decompose(metric(a + u * d)).h2; };
+    int extra = MaxExtraPieces;
+    auto piece = [&](double t0, double t1, double h0, double h1, auto& self) -> void
     {
-      const Vec2 mid = a + (0.5 * (t0 + t1)) * d;
-      const Metric m = metric(mid);
-      if (depth < MaxHalvings && (t1 - t0) * Norm(d) > 2.0 * PieceFraction * Decompose(m).h2)
+      const double tm = 0.5 * (t0 + t1);
+      const Metric m = metric(a + tm * d);
+      const double hm = Decompose(m).h2;
+      if (extra > 0 && (t1 - t0) * Norm(d) > 2.0 * PieceFraction * hm &&
+        std::max(h0, h1) > 1.1 * std::min(h0, h1))
       {
-        self(t0, 0.5 * (t0 + t1), depth + 1, self);
-        self(0.5 * (t0 + t1), t1, depth + 1, self);
+        --extra;
+        self(t0, tm, h0, hm, self);
+        self(tm, t1, hm, h1, self);
         return;
       }
       t.Segment.push_back(s);
@@ -52,9 +59,12 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
       t.Length += m.Length((t1 - t0) * d);
       t.S1.push_back(t.Length);
     };
+    double hPrev = h2At(0.0);
     for (int p = 0; p < pieces; ++p)
     {
-      piece(double(p) / pieces, double(p + 1) / pieces, 0, piece);
+      const double hNext = h2At(double(p + 1) / pieces);
+      piece(double(p) / pieces, double(p + 1) / pieces, hPrev, hNext, piece);
+      hPrev = hNext;
     }
   }
   return t;

@@ -713,11 +713,14 @@ public:
     return changes;
   }
 
-  /// Whether p, with frame f, is within BoundaryClearance of the input boundary (its units, L^4).
+  /// Whether p, with frame f, is within BoundaryClearance of the input boundary (its units, L^4),
+  /// measured to the boundary point nearest in physical distance (near a corner of anisotropic
+  /// cells another point may be nearer in units; a node on the boundary is always caught). The
+  /// search radius holds the L^4 ball: 2^(1/4) < 1.2 times its radius in units.
   bool OnBoundary(Vec2 p, const Frame& f) const
   {
     const Domain::BoundaryPoint q =
-      this->Dom.Nearest(p, BoundaryClearance * std::max(f.h1, f.h2), false);
+      this->Dom.Nearest(p, 1.2 * BoundaryClearance * std::max(f.h1, f.h2), false);
     if (q.Loop < 0)
     {
       return false;

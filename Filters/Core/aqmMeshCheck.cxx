@@ -137,15 +137,18 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   // The area: each boundary edge is a chord of the input boundary between its two nodes, which
   // cuts off a sliver where the boundary is curved (a convex part: domain the mesh does not cover;
   // a concave one, a hole's circle: mesh outside the domain). The elements' area plus the slivers'
-  // signed areas is the domain's.
-  std::vector<std::vector<double>> arc(loops.size());
+  // signed areas is the domain's. The sliver runs from a to b along the loop in the direction
+  // with the domain on its left (the mesh is on the left of a-b): each loop's stored order has
+  // it when the loop is an outer one (even depth) counter-clockwise or a hole clockwise.
+  std::vector<char> leftForward(loops.size());
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    arc[l].assign(loops[l].size() + 1, 0.0);
+    double twice = 0.0;
     for (size_t k = 0; k < loops[l].size(); ++k)
     {
-      arc[l][k + 1] = arc[l][k] + Norm(loops[l][(k + 1) % loops[l].size()] - loops[l][k]);
+      twice += Cross(loops[l][k], loops[l][(k + 1) % loops[l].size()]);
     }
+    leftForward[l] = (twice > 0.0) == (domain->GetDepths()[l] % 2 == 0);
   }
   std::vector<Vec2> sliver;
   for (const auto& e : boundaryEdges)
@@ -154,17 +157,13 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
     const Domain::BoundaryPoint a = domain->Nearest(pa, tol), b = domain->Nearest(pb, tol);
     if (!(a.Distance <= tol && b.Distance <= tol) || a.Loop != b.Loop)
     {
-      v.SliverArea = NAN; // an edge not on one loop: counted above, no area to compare
+      v.SliverArea = NAN; // an edge off the boundary or joining two loops: no area to compare
       continue;
     }
     const Loop& loop = loops[a.Loop];
     const int n = static_cast<int>(loop.size());
-    const auto& s = arc[a.Loop];
-    const double sa = s[a.Index] + a.T * (s[a.Index + 1] - s[a.Index]),
-                 sb = s[b.Index] + b.T * (s[b.Index + 1] - s[b.Index]);
-    // Along the loop from a to b the shorter way: the loop's vertices passed on the way.
-    const double ahead = std::fmod(sb - sa + 2.0 * s[n], s[n]);
-    const bool forward = ahead <= s[n] - ahead;
+    // The loop's vertices passed on the way from a to b.
+    const bool forward = leftForward[a.Loop];
     sliver.assign(1, pa);
     if (forward)
     {

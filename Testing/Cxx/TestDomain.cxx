@@ -132,10 +132,16 @@ int main()
       }
       const Domain::BoundaryPoint a = fine.Nearest(p, near), b = scan(p);
       mismatches += a.Loop != b.Loop || a.Index != b.Index || a.Distance != b.Distance;
+      // Within the radius only: the same point when one is that close, none otherwise.
+      const Domain::BoundaryPoint c = fine.Nearest(p, near, false);
+      mismatches += b.Distance <= near
+        ? c.Loop != b.Loop || c.Index != b.Index || c.Distance != b.Distance
+        : c.Loop != -1;
       onBoundary += k % 3 == 0 && a.Distance <= 1e-9;
     }
     AQM_CHECK(mismatches == 0,
-      "nearest boundary point as a full scan finds it (" << mismatches << " of 6000 differ)");
+      "nearest boundary point as a full scan finds it, and within a radius ("
+        << mismatches << " of 12000 differ)");
     AQM_CHECK(onBoundary == 2000, "points on the boundary are found on it (" << onBoundary << ")");
     // A radius far beyond the domain (the raster's cell indices once overflowed) and a point
     // outside the domain's box.

@@ -428,9 +428,53 @@ int main(int argc, char* argv[])
     AQM_CHECK(ok.Valid() && ok.AreaError() < 1e-12, "the ring is valid: " << ok.Describe());
     m.Quads.push_back({ { 5, 6, 10, 9 } });
     const aqm::MeshValidity filled = aqm::CheckMesh(m, &ring, 95.0);
-    AQM_CHECK(!filled.Valid() && filled.NonManifoldEdges == 0 && filled.MisorientedEdges == 0 &&
+    AQM_CHECK(!filled.Valid() && filled.AreaError() > 1e-8 && filled.NotConvex == 0 &&
+        filled.NonManifoldEdges == 0 && filled.MisorientedEdges == 0 &&
         filled.BoundaryOffDomain == 0 && filled.MissingCorners == 0,
       "the filled hole fails on its area alone: " << filled.Describe());
+  }
+  // Slivers on curved loops, whichever way the loops are stored: an annulus between two 32-gons
+  // meshed by 8 quads on every fourth vertex (each boundary edge a chord over 4 segments), and a
+  // triangle inscribed in a 360-gon whose one edge spans more than half the circle.
+  for (const bool reversed : { false, true })
+  {
+    auto circle = [&](double r, int n, bool ccw)
+    {
+      std::vector<aqm::Vec2> l;
+      for (int k = 0; k < n; ++k)
+      {
+        const double t = 2.0 * M_PI * k / n * (ccw != reversed ? 1.0 : -1.0);
+        l.push_back({ r * std::cos(t), r * std::sin(t) });
+      }
+      return l;
+    };
+    const aqm::Domain annulus({ circle(2.0, 32, true), circle(1.0, 32, false) });
+    aqm::MixedMesh m;
+    for (int k = 0; k < 8; ++k)
+    {
+      const double t = 2.0 * M_PI * k / 8;
+      m.Points.push_back({ 2.0 * std::cos(t), 2.0 * std::sin(t) });
+      m.Points.push_back({ std::cos(t), std::sin(t) });
+    }
+    for (int k = 0; k < 8; ++k)
+    {
+      const int j = (k + 1) % 8;
+      m.Quads.push_back({ { 2 * k + 1, 2 * k, 2 * j, 2 * j + 1 } });
+    }
+    const aqm::MeshValidity va = aqm::CheckMesh(m, &annulus, 95.0);
+    AQM_CHECK(va.Valid() && va.AreaError() < 1e-12 && std::fabs(va.SliverArea) > 0.1,
+      "annulus of chords (" << (reversed ? "reversed" : "as drawn") << "): " << va.Describe());
+    const aqm::Domain disk({ circle(1.0, 360, true) });
+    aqm::MixedMesh tri;
+    for (double deg : { 0.0, 90.0, 170.0 })
+    {
+      tri.Points.push_back({ std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0) });
+    }
+    tri.Triangles.push_back({ { 0, 1, 2 } });
+    const aqm::MeshValidity vt = aqm::CheckMesh(tri, &disk, 95.0);
+    AQM_CHECK(vt.Valid() && vt.AreaError() < 1e-12,
+      "triangle inscribed in a circle (" << (reversed ? "reversed" : "as drawn")
+                                         << "): " << vt.Describe());
   }
   // The advice on elements that are not convex: given when most of them touch the boundary (the
   // thin cells on a curved wall), not for a fold inside. A 4 x 4 grid of quads on [0,4]^2.

@@ -69,16 +69,6 @@ bool SegmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi)
   return !(pos == 4 || neg == 4);
 }
 
-double SignedArea(const Loop& l)
-{
-  double a = 0.0;
-  for (size_t i = 0; i < l.size(); ++i)
-  {
-    a += Cross(l[i], l[(i + 1) % l.size()]);
-  }
-  return 0.5 * a;
-}
-
 bool InsideLoop(const Loop& l, Vec2 p)
 {
   bool in = false;
@@ -96,6 +86,16 @@ bool InsideLoop(const Loop& l, Vec2 p)
   }
   return in;
 }
+}
+
+double SignedArea(const Loop& l)
+{
+  double a = 0.0;
+  for (size_t i = 0; i < l.size(); ++i)
+  {
+    a += Cross(l[i], l[(i + 1) % l.size()]);
+  }
+  return 0.5 * a;
 }
 
 Domain::Domain(std::vector<Loop> loops)

@@ -17,6 +17,9 @@ namespace aqm
 /// A closed polyline; the last point is joined to the first (it is not repeated).
 using Loop = std::vector<Vec2>;
 
+/// Signed area of a closed polyline (the shoelace formula): positive counter-clockwise.
+double SignedArea(const Loop& l);
+
 class Domain
 {
 public:

@@ -735,7 +735,6 @@ public:
   {
     const int n = static_cast<int>(this->Nodes.size());
     this->Removed.assign(n, 0);
-    int removed = 0;
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
       {
@@ -749,11 +748,7 @@ public:
           this->Removed[i] = this->OnBoundary(node.X, this->FrameAt(node.X));
         }
       });
-    for (char r : this->Removed)
-    {
-      removed += r;
-    }
-    if (removed > 0)
+    if (std::find(this->Removed.begin(), this->Removed.end(), 1) != this->Removed.end())
     {
       this->Compact();
     }

@@ -143,14 +143,9 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   std::vector<char> leftForward(loops.size());
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    double twice = 0.0;
-    for (size_t k = 0; k < loops[l].size(); ++k)
-    {
-      twice += Cross(loops[l][k], loops[l][(k + 1) % loops[l].size()]);
-    }
-    leftForward[l] = (twice > 0.0) == (domain->GetDepths()[l] % 2 == 0);
+    leftForward[l] = (SignedArea(loops[l]) > 0.0) == (domain->GetDepths()[l] % 2 == 0);
   }
-  std::vector<Vec2> sliver;
+  Loop sliver;
   for (const auto& e : boundaryEdges)
   {
     const Vec2 pa = mesh.Points[e.first], pb = mesh.Points[e.second];
@@ -163,9 +158,8 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
     const Loop& loop = loops[a.Loop];
     const int n = static_cast<int>(loop.size());
     // The loop's vertices passed on the way from a to b.
-    const bool forward = leftForward[a.Loop];
     sliver.assign(1, pa);
-    if (forward)
+    if (leftForward[a.Loop])
     {
       const int passed = (b.Index - a.Index + n) % n + (b.Index == a.Index && b.T < a.T ? n : 0);
       for (int k = 1; k <= passed; ++k)
@@ -182,12 +176,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
       }
     }
     sliver.push_back(pb);
-    double twice = 0.0;
-    for (size_t k = 0; k < sliver.size(); ++k)
-    {
-      twice += Cross(sliver[k], sliver[(k + 1) % sliver.size()]);
-    }
-    v.SliverArea += 0.5 * twice;
+    v.SliverArea += SignedArea(sliver);
   }
   return v;
 }

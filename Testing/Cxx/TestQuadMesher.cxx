@@ -251,6 +251,29 @@ void HardDomains()
   }
 }
 
+/// The n x n unit quads on [0, n]^2, counter-clockwise; point (i, j) is number (n + 1) j + i, the
+/// quads row by row.
+aqm::MixedMesh UnitGrid(int n)
+{
+  aqm::MixedMesh m;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.Points.push_back({ static_cast<double>(i), static_cast<double>(j) });
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int c = (n + 1) * j + i;
+      m.Quads.push_back({ { c, c + 1, c + n + 2, c + n + 1 } });
+    }
+  }
+  return m;
+}
+
 /// A wall-resolved boundary layer as CFD asks for it: the unit square, cells 0.02 along the wall
 /// y = 0 and h = 1e-5 + 0.05 y across it (aspect ratio 2000 at the wall, sizes graded by 5000),
 /// the metric on a background mesh of rows a quarter of the local size apart.
@@ -408,27 +431,12 @@ int main(int argc, char* argv[])
   {
     const aqm::Domain ring(
       { { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 0, 3 } }, { { 1, 1 }, { 1, 2 }, { 2, 2 }, { 2, 1 } } });
-    aqm::MixedMesh m;
-    for (int j = 0; j < 4; ++j)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        m.Points.push_back({ static_cast<double>(i), static_cast<double>(j) });
-      }
-    }
-    for (int j = 0; j < 3; ++j)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        if (i != 1 || j != 1)
-        {
-          m.Quads.push_back({ { 4 * j + i, 4 * j + i + 1, 4 * j + i + 5, 4 * j + i + 4 } });
-        }
-      }
-    }
+    aqm::MixedMesh m = UnitGrid(3);
+    const std::array<int, 4> centre = m.Quads[4];
+    m.Quads.erase(m.Quads.begin() + 4);
     const aqm::MeshValidity ok = aqm::CheckMesh(m, &ring, 95.0);
     AQM_CHECK(ok.Valid() && ok.AreaError() < 1e-12, "the ring is valid: " << ok.Describe());
-    m.Quads.push_back({ { 5, 6, 10, 9 } });
+    m.Quads.push_back(centre);
     const aqm::MeshValidity filled = aqm::CheckMesh(m, &ring, 95.0);
     AQM_CHECK(!filled.Valid() && filled.AreaError() > 1e-8 && filled.NotConvex == 0 &&
         filled.NonManifoldEdges == 0 && filled.MisorientedEdges == 0 &&
@@ -482,21 +490,7 @@ int main(int argc, char* argv[])
   // thin cells on a curved wall), not for a fold inside. A 4 x 4 grid of quads on [0,4]^2.
   {
     const aqm::Domain box({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 } } });
-    aqm::MixedMesh grid;
-    for (int j = 0; j < 5; ++j)
-    {
-      for (int i = 0; i < 5; ++i)
-      {
-        grid.Points.push_back({ static_cast<double>(i), static_cast<double>(j) });
-      }
-    }
-    for (int j = 0; j < 4; ++j)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        grid.Quads.push_back({ { 5 * j + i, 5 * j + i + 1, 5 * j + i + 6, 5 * j + i + 5 } });
-      }
-    }
+    const aqm::MixedMesh grid = UnitGrid(4);
     aqm::MixedMesh inside = grid, atWall = grid;
     inside.Points[12] = { 2.9, 2.9 }; // the centre node, in four quads of interior nodes only
     atWall.Points[6] = { 0.2, 0.2 };  // a node of a corner quad, pushed into the corner

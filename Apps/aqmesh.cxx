@@ -84,6 +84,9 @@ Options:
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
+  --sagitta-ratio R      along walls bulging into the domain, cells short enough that a chord
+                         of two leaves the wall by at most R times their height (0: off)
+                                                                        (default 0.5)
   --seed N               seed of the packing                            (default 1)
   --max-iterations N     dynamic-simulation steps at most               (default 200)
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
@@ -210,7 +213,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
-         maxTurn = 50.0;
+         maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
   bool slide = true, repairLengths = true, conversionOption = false;
@@ -378,6 +381,11 @@ int main(int argc, char* argv[])
       if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
         return bad("--max-boundary-turn needs a number in [5, 180]");
     }
+    else if (a == "--sagitta-ratio")
+    {
+      if (!number(sagittaRatio) || sagittaRatio < 0)
+        return bad("--sagitta-ratio needs a number >= 0");
+    }
     else if (!a.empty() && a[0] == '-')
     {
       return bad("unknown option " + a);
@@ -528,6 +536,7 @@ int main(int argc, char* argv[])
   filter->SetSizeScale(sizeScale);
   filter->SetFeatureAngle(featureAngle);
   filter->SetMaximumBoundaryTurn(maxTurn);
+  filter->SetBoundarySagittaRatio(sagittaRatio);
   filter->SetSeed(seed);
   filter->SetMaximumNumberOfIterations(maxIterations);
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
@@ -634,7 +643,8 @@ int main(int argc, char* argv[])
       return a ? a->GetValue(0) : "{}";
     };
     std::ostringstream o;
-    o << "{\"Packing\": " << field(packedCells, "PackingStatistics");
+    o << "{\"Packing\": " << field(packedCells, "PackingStatistics")
+      << ", \"CurvatureLimit\": " << field(packedCells, "CurvatureLimit");
     if (mode >= 0)
     {
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""

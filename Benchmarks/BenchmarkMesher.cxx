@@ -216,8 +216,9 @@ int main(int argc, char* argv[])
   // spread over seeds says which differences between variants are real.
   std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
   std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all),"
-              " without the triangle moves (valence cost 0) and without the edge-length"
-              " repair.\n\n");
+              " without the triangle moves (valence cost 0), without the edge-length"
+              " repair and without the metric's limit along curved walls (sagitta ratio 0; the"
+              " figures then measured against the metric as given).\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
   struct SpreadVariant
@@ -225,15 +226,24 @@ int main(int argc, char* argv[])
     const char* Name;
     double Valence;
     bool Repair;
+    double Sagitta;
   };
-  const SpreadVariant spreadVariants[] = { { "all", valence, true },
-    { "no triangle moves", 0.0, true }, { "no length repair", valence, false } };
+  const double sagitta = MetricOptions().SagittaRatio;
+  const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta },
+    { "no triangle moves", 0.0, true, sagitta }, { "no length repair", valence, false, sagitta },
+    { "no curvature limit", valence, true, 0.0 } };
   for (const auto& c : aqmcases::MesherCases)
   {
-    const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
     for (const SpreadVariant& variant : spreadVariants)
     {
+      const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode, 1.0, variant.Sagitta);
+      if (variant.Sagitta == 0.0 && pb.CurvatureLimit.LimitedVertices == 0 &&
+        aqmcases::Read(argv[1], c.File, c.Mode).CurvatureLimit.LimitedVertices == 0)
+      {
+        continue; // the limit changes nothing on this case
+      }
       std::vector<std::array<double, 5>> runs;
+      int invalid = 0;
       for (int seed = 1; seed <= 8; ++seed)
       {
         QuadMesherSettings settings;
@@ -242,10 +252,12 @@ int main(int argc, char* argv[])
         settings.RepairEdgeLengths = variant.Repair;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
+        invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();
         runs.push_back({ q.EdgesInBand, q.AlignmentMedian, q.AlignmentP90, q.MetricJacobianMin,
           100.0 * q.IrregularVertices });
       }
-      std::printf("| %s | %s |", c.File, variant.Name);
+      std::printf("| %s | %s%s |", c.File, variant.Name,
+        invalid ? (" (" + std::to_string(invalid) + " of 8 INVALID)").c_str() : "");
       for (int k = 0; k < 5; ++k)
       {
         double lo = 1e300, hi = -1e300, sum = 0.0;

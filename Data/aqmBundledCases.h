@@ -25,10 +25,11 @@ struct BundledCase
 constexpr BundledCase Cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
 
-/// The cases of the quad mesher (issue 3): those five and a thin anisotropic band (a shock).
+/// The cases of the quad mesher (issue 3): those five, a thin anisotropic band (a shock) and a
+/// wall-resolved layer around a cylinder (aspect ratio 50 on a curved wall).
 constexpr BundledCase MesherCases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 },
-  { "shock_band.vtp", 2 } };
+  { "shock_band.vtp", 2 }, { "cylinder_layer.vtp", 2 } };
 
 /// The metric options that read a bundled case's arrays in `mode`.
 inline aqm::MetricOptions Options(int mode)
@@ -43,9 +44,10 @@ inline aqm::MetricOptions Options(int mode)
 }
 
 /// Reads DATA_DIR/file and converts it to the core's problem (throws on a missing file), every
-/// size multiplied by `sizeScale`.
-inline aqm::Problem Read(
-  const std::string& dataDir, const char* file, int mode, double sizeScale = 1.0)
+/// size multiplied by `sizeScale`, the metric limited along curved walls by `sagittaRatio`
+/// (aqmCurvatureLimit.h; 0: not limited).
+inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode,
+  double sizeScale = 1.0, double sagittaRatio = aqm::MetricOptions().SagittaRatio)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
   const std::string path = dataDir + "/" + file;
@@ -57,6 +59,7 @@ inline aqm::Problem Read(
   }
   aqm::MetricOptions options = Options(mode);
   options.SizeScale = sizeScale;
+  options.SagittaRatio = sagittaRatio;
   return aqm::ReadProblem(reader->GetOutput(), options);
 }
 }

@@ -556,6 +556,49 @@ def case_shock_band():
     return make_polydata(pts, polys=quads, metric=metric)
 
 
+# ----------------------------------------------------------------------------------------------
+# case 8: a wall-resolved layer around a cylinder (a curved wall bulging into the domain)
+# ----------------------------------------------------------------------------------------------
+
+CYL_R = 0.5
+CYL_OUTER = 2.0
+CYL_N = 200
+
+
+def cylinder_law(x, y):
+    """Normal size 1e-3 + 0.1 d at distance d from the wall (aspect ratio 50 there), tangential
+    size 0.05 + 0.02 d, isotropic where the normal size would exceed the tangential one."""
+    r = math.hypot(x, y)
+    d = max(0.0, r - CYL_R)
+    ht = 0.05 + 0.02 * d
+    hn = min(1e-3 + 0.1 * d, ht)
+    return unit(x, y), hn, ht / hn
+
+
+def case_cylinder_layer():
+    radii = [CYL_R]
+    while radii[-1] < CYL_OUTER:
+        r = radii[-1]
+        radii.append(min(CYL_OUTER, r + cylinder_law(r, 0.0)[1]))
+    if CYL_OUTER - radii[-2] < 0.5 * (radii[-2] - radii[-3]):
+        del radii[-2]  # no sliver ring at the outer circle
+    pts = []
+    for r in radii:
+        for k in range(CYL_N):
+            t = 2.0 * math.pi * k / CYL_N
+            pts.append((r * math.cos(t), r * math.sin(t)))
+    quads = []
+    for i in range(len(radii) - 1):
+        for k in range(CYL_N):
+            a, b = i * CYL_N + k, i * CYL_N + (k + 1) % CYL_N
+            quads.append([a, a + CYL_N, b + CYL_N, b])  # counter-clockwise
+
+    def metric(i, x, y):
+        return cylinder_law(x, y)
+
+    return make_polydata(pts, polys=quads, metric=metric)
+
+
 CASES = [
     ("fig10_disk.vtp", case_fig10_disk),
     ("fig11_domain.vtp", case_fig11_domain),
@@ -564,6 +607,7 @@ CASES = [
     ("holes_reentrant.vtp", case_holes_reentrant),
     ("tiny_square.vtp", case_tiny_square),
     ("shock_band.vtp", case_shock_band),
+    ("cylinder_layer.vtp", case_cylinder_layer),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -594,6 +638,7 @@ EXPECTED_AREA = {
     "holes_reentrant.vtp": 7500.0 - _sampled_circle_area(8.0, 1.5) - _sampled_circle_area(6.0, 1.5) - 144.0,
     "tiny_square.vtp": 1.0,
     "shock_band.vtp": SHOCK_SIZE * SHOCK_SIZE,
+    "cylinder_layer.vtp": _ngon_area(CYL_OUTER, CYL_N) - _ngon_area(CYL_R, CYL_N),
 }
 
 # ----------------------------------------------------------------------------------------------
@@ -622,6 +667,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "holes_reentrant.vtp": lambda x, y: (c(110.0), 2.0 + 0.02 * x, 2.0),
         "tiny_square.vtp": lambda x, y: (None, 0.1, 1.0),
         "shock_band.vtp": shock_law,
+        "cylinder_layer.vtp": cylinder_law,
         "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 150.0, 3.0 - x / 750.0),
     }
     if name not in laws:

@@ -1,6 +1,7 @@
 """Where a mesh misses the metric, as pictures: the mesher's own per-cell quality arrays on two
 bundled cases, for the README's known limits (docs/images/fig10_alignment.png,
-docs/images/holes_edge_ratio.png).
+docs/images/holes_edge_ratio.png), and the cylinder's wall-resolved layer, whole and at its wall
+(docs/images/cylinder_layer.png, docs/images/cylinder_wall.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -23,7 +24,7 @@ import paraview.simple as pvs
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 
 
-def picture(mesher_cls, data, name, mode_args, array, limits, title, out):
+def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera=None):
     reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
     mesh = mesher_cls(Input=reader, **mode_args)
     mesh.UpdatePipeline()
@@ -48,6 +49,11 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out):
     shown.SetScalarBarVisibility(view, True)
     view.ResetCamera()
     view.CameraParallelProjection = 1
+    if camera:  # centre x, centre y, half height
+        view.CameraPosition = [camera[0], camera[1], 10.0]
+        view.CameraFocalPoint = [camera[0], camera[1], 0.0]
+        view.CameraViewUp = [0.0, 1.0, 0.0]
+        view.CameraParallelScale = camera[2]
     SaveScreenshot(out, view, ImageResolution=[900, 900])
     shown.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)
@@ -75,6 +81,11 @@ def main():
                     os.path.join(args.out, "holes_edge_ratio.png"))
     print("holes_reentrant: %d cells, %.1f%% with an edge outside the metric band"
           % (len(ratio), 100.0 * float((ratio > 2.0 ** 0.5).sum()) / len(ratio)))
+    for out, camera in (("cylinder_layer.png", (0.0, 0.0, 1.0)), ("cylinder_wall.png", (0.0, 0.52, 0.06))):
+        sj = picture(mesher, args.data, "cylinder_layer.vtp", mode, "MetricScaledJacobian",
+                     (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
+    print("cylinder_layer: %d cells, metric scaled Jacobian min %.3f"
+          % (len(sj), float(sj.min())))
 
 
 if __name__ == "__main__":

@@ -566,6 +566,10 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     }
     pb.Field.reset(new GridMetricField(pb.Dom->GetLo(), pb.Dom->GetHi(), pts, ms));
   }
+  CurvatureLimitOptions limit;
+  limit.SagittaRatio = options.SagittaRatio;
+  limit.FeatureAngle = options.FeatureAngle;
+  pb.Field = LimitBoundaryCurvature(*pb.Dom, std::move(pb.Field), limit, &pb.CurvatureLimit);
   return pb;
 }
 }

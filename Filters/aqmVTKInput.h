@@ -6,6 +6,7 @@
 #ifndef aqmVTKInput_h
 #define aqmVTKInput_h
 
+#include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmDomain.h"
 #include "Core/aqmMetricField.h"
 #include "aqmFiltersModule.h"
@@ -31,6 +32,10 @@ struct MetricOptions
   double UniformAspectRatio = 1.0;
   double UniformAngle = 0.0; ///< degrees, long side to the x axis
   double SizeScale = 1.0;
+  /// The meshing filters' limit along curved walls (aqmCurvatureLimit.h; 0: none) and the corner
+  /// angle it spares (degrees); ReadPointMetrics ignores both.
+  double SagittaRatio = 0.5;
+  double FeatureAngle = 30.0;
 };
 
 struct Problem
@@ -39,7 +44,8 @@ struct Problem
   double Scale = 1.0;
   double Z = 0.0;
   std::unique_ptr<Domain> Dom;        ///< in internal coordinates
-  std::unique_ptr<MetricField> Field; ///< in internal coordinates
+  std::unique_ptr<MetricField> Field; ///< in internal coordinates, limited along curved walls
+  CurvatureLimitReport CurvatureLimit;
 
   Vec2 ToWorld(Vec2 p) const { return Origin + Scale * p; }
   Vec2 ToInternal(Vec2 p) const { return (1.0 / Scale) * (p - Origin); }

@@ -18,6 +18,8 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <sstream>
+
 vtkAnisotropicMeshingBase::vtkAnisotropicMeshingBase()
 {
   this->SetNumberOfInputPorts(1);
@@ -49,9 +51,12 @@ vtkTypeBool vtkAnisotropicMeshingBase::ProcessRequest(
 
 aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
 {
-  return aqm::MakeMetricOptions(this->MetricMode, this->TensorArray, this->DirectionArray,
-    this->SizeArray, this->AspectRatioArray, this->UniformSize, this->UniformAspectRatio,
-    this->UniformAngle, this->SizeScale);
+  aqm::MetricOptions options = aqm::MakeMetricOptions(this->MetricMode, this->TensorArray,
+    this->DirectionArray, this->SizeArray, this->AspectRatioArray, this->UniformSize,
+    this->UniformAspectRatio, this->UniformAngle, this->SizeScale);
+  options.SagittaRatio = this->BoundarySagittaRatio;
+  options.FeatureAngle = this->FeatureAngle;
+  return options;
 }
 
 aqm::RectanglePackerSettings vtkAnisotropicMeshingBase::GetPackerSettings()
@@ -71,9 +76,21 @@ aqm::RectanglePackerSettings vtkAnisotropicMeshingBase::GetPackerSettings()
   return settings;
 }
 
+void vtkAnisotropicMeshingBase::AddCurvatureLimit(vtkDataObject* output, const aqm::Problem& pb)
+{
+  std::ostringstream o;
+  o << "{\"LimitedVertices\": " << pb.CurvatureLimit.LimitedVertices
+    << ", \"SmallestRatio\": " << pb.CurvatureLimit.SmallestRatio << "}";
+  vtkNew<vtkStringArray> json;
+  json->SetName("CurvatureLimit");
+  json->InsertNextValue(o.str());
+  output->GetFieldData()->AddArray(json);
+}
+
 void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,
   const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const
 {
+  vtkAnisotropicMeshingBase::AddCurvatureLimit(output, pb);
   const auto& nodes = packing.Nodes;
   const vtkIdType n = static_cast<vtkIdType>(nodes.X.size());
   // Points: the n centres, then four corners per node; cells: the n vertices, then the
@@ -163,6 +180,7 @@ void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
   aqm::PrintMetricOptions(os, indent, this->GetMetricOptions());
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaximumBoundaryTurn: " << this->MaximumBoundaryTurn << "\n";
+  os << indent << "BoundarySagittaRatio: " << this->BoundarySagittaRatio << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";

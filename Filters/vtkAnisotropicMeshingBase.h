@@ -32,6 +32,7 @@
 #include "aqmFiltersModule.h" // for export macro
 #include "vtkAlgorithm.h"
 
+class vtkDataObject;
 class vtkPolyData;
 
 namespace aqm
@@ -134,6 +135,19 @@ public:
 
   ///@{
   /**
+   * Thin cells along curved walls: where the boundary bulges into the domain (a hole's circle, an
+   * airfoil), the cells are shortened along it so that a chord of two cells leaves the wall by at
+   * most this fraction of the cells' height there (their size along the wall's normal); the
+   * limit grows back by a quarter of the distance from the wall. Without it the quads at such a
+   * wall fold once the sagitta nears their height (see Filters/Core/aqmCurvatureLimit.h). The
+   * output's "Metric" array is the metric so limited. 0 turns the limit off. Default 0.5.
+   */
+  vtkSetClampMacro(BoundarySagittaRatio, double, 0.0, 1e6);
+  vtkGetMacro(BoundarySagittaRatio, double);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the (deterministic) packing. Default 1.
    */
   vtkSetMacro(Seed, int);
@@ -191,6 +205,10 @@ protected:
   /// The core's view of the properties.
   aqm::MetricOptions GetMetricOptions() const;
   aqm::RectanglePackerSettings GetPackerSettings();
+  /// Field data "CurvatureLimit": how the metric was limited along curved walls, as JSON
+  /// ({"LimitedVertices": boundary vertices limited, "SmallestRatio": the smallest limit over the
+  /// size asked for, at those; 1 when none}).
+  static void AddCurvatureLimit(vtkDataObject* output, const aqm::Problem& problem);
   /// The packed cells as polydata: one rectangle and one vertex per node, with their arrays.
   void WritePacking(vtkPolyData* output, const aqm::Problem& problem,
     const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const;
@@ -206,6 +224,7 @@ protected:
   double SizeScale = 1.0;
   double FeatureAngle = 30.0;
   double MaximumBoundaryTurn = 50.0;
+  double BoundarySagittaRatio = 0.5;
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;

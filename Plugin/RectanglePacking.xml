@@ -297,6 +297,22 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="BoundarySagittaRatio"
+                            label="Boundary Sagitta Ratio"
+                            command="SetBoundarySagittaRatio"
+                            number_of_elements="1"
+                            default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>
+          Thin cells along curved walls: where the boundary bulges into the domain (a hole's
+          circle, an airfoil), the cells are shortened along it so that a chord of two cells leaves
+          the wall by at most this fraction of the cells' height there; the limit grows back by
+          a quarter of the distance from the wall. Without it the quads at such a wall fold once the
+          sagitta nears their height. The output metric is the limited one. 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -321,6 +337,7 @@
         <Property name="UniformAspectRatio"/>
         <Property name="UniformAngle"/>
         <Property name="SizeScale"/>
+        <Property name="BoundarySagittaRatio"/>
       </PropertyGroup>
       <PropertyGroup label="Packing">
         <Property name="FeatureAngle"/>

@@ -19,6 +19,7 @@ endfunction()
 
 aqm_add_cxx_test(TestMetric)
 aqm_add_cxx_test(TestDomain)
+aqm_add_cxx_test(TestCurvatureLimit ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingCases ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPackingBadInput)
 add_test(NAME TestMesherBadInput COMMAND TestPackingBadInput mesher)

@@ -2,9 +2,10 @@
 
 Each law gives, as expression strings in x and y, the (not necessarily unit) short-side
 direction X2 = (cx, cy), the short final edge length h2 along X2 and the long one h1 along
-e1 = X2 rotated by +90 degrees.  The strings use only numbers, x, y, + - * / and parentheses,
-so they mean the same thing to Gmsh's expression evaluator (MathEvalAniso field) and to
-Python's eval().  The tensor is the project's convention, the one Gmsh/BAMG also use:
+e1 = X2 rotated by +90 degrees.  The strings use only numbers, x, y, + - * /, parentheses and
+sqrt, so they mean the same thing to Gmsh's expression evaluator (MathEvalAniso field) and to
+Python's eval() (given math.sqrt); min(a, b) is written (a + b - sqrt((a - b)^2)) / 2.
+The tensor is the project's convention, the one Gmsh/BAMG also use:
 
     M = e1 e1^T / h1^2 + e2 e2^T / h2^2,   e2 = X2 / |X2|, e1 = (-e2y, e2x)
 
@@ -23,6 +24,14 @@ def _num(v):
 _C110 = (_num(math.cos(math.radians(110.0))), _num(math.sin(math.radians(110.0))))
 _C120 = (_num(math.cos(math.radians(120.0))), _num(math.sin(math.radians(120.0))))
 
+def _min(a, b):
+    return "((%s+%s-sqrt((%s-%s)*(%s-%s)))/2)" % (a, b, a, b, a, b)
+
+
+_CYL_D = "(sqrt(x*x+y*y)-0.5)"
+_CYL_HT = "(0.05+0.02*%s)" % _CYL_D
+_CYL_HN = "(0.001+0.1*%s)" % _CYL_D
+
 LAWS = {
     # X2 = normalize(y+80, x+80), h2 = 2.2, aspect 3 + x/50
     "fig10_disk": {"cx": "(y+80)", "cy": "(x+80)", "h2": "2.2", "h1": "(2.2*(3+x/50))"},
@@ -32,6 +41,9 @@ LAWS = {
     "boundary_layer": {"cx": "0.0", "cy": "1.0", "h2": "(0.1+0.06*y)", "h1": "2.5"},
     # X2 at 110 degrees, h2 = 2 + 0.02 x, aspect 2
     "holes_reentrant": {"cx": _C110[0], "cy": _C110[1], "h2": "(2+0.02*x)", "h1": "(2*(2+0.02*x))"},
+    # X2 radial; at d = r - 0.5 (>= 0 at every point of the file), h1 = 0.05 + 0.02 d and
+    # h2 = min(1e-3 + 0.1 d, h1)
+    "cylinder_layer": {"cx": "x", "cy": "y", "h1": _CYL_HT, "h2": _min(_CYL_HN, _CYL_HT)},
 }
 
 CASES = list(LAWS)
@@ -72,7 +84,7 @@ def tensor_function(case):
     codes = [compile(s, "<%s law>" % case, "eval") for s in tensor_strings(case)]
 
     def f(x, y):
-        env = {"x": float(x), "y": float(y)}
+        env = {"x": float(x), "y": float(y), "sqrt": math.sqrt}
         return tuple(eval(c, {"__builtins__": {}}, env) for c in codes)
 
     return f

@@ -18,7 +18,7 @@ build=${AQM_BUILD:-$top/build}
 out=${1:-$here/out}
 aqmesh=$build/bin/aqmesh
 plugin=$build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so
-cases=(fig10_disk rect30 boundary_layer holes_reentrant) # fig11_domain: metric from smoothing, no formula
+cases=(fig10_disk rect30 boundary_layer holes_reentrant cylinder_layer) # fig11_domain: metric from smoothing, no formula
 read -r -a variants <<< "${GMSH_BOUNDARY:-segments chains}"
 repeats=${GMSH_REPEATS:-4}
 

@@ -34,11 +34,12 @@ struct Case
   Bounds B;
   double MaximumBoundaryTurn = 50.0;
   double SizeScale = 1.0;
+  double SagittaRatio = MetricOptions().SagittaRatio;
 };
 
 void RunCase(const std::string& dir, const Case& c)
 {
-  const Problem pb = aqmcases::Read(dir, c.File, c.Mode, c.SizeScale);
+  const Problem pb = aqmcases::Read(dir, c.File, c.Mode, c.SizeScale, c.SagittaRatio);
   RectanglePackerSettings settings;
   settings.MaximumBoundaryTurn = c.MaximumBoundaryTurn;
   const RectanglePacking packing = PackRectangles(*pb.Dom, *pb.Field, settings);
@@ -87,9 +88,11 @@ int main(int argc, char* argv[])
     { "fig11_domain.vtp", 2, standard },
     { "rect30.vtp", 1, standard },
     { "boundary_layer.vtp", 1, standard },
-    // Its holes (radius 6 and 8) are small beside the cells (4 to 16): the curvature rule gives
-    // them shorter boundary cells than the metric asks for, by design; without it the figures hold.
-    { "holes_reentrant.vtp", 2, standard, 180.0 },
+    // Its holes (radius 6 and 8) are small beside the cells (4 to 16): the curvature rules (the
+    // boundary's turn over a cell, the sagitta's limit on the metric) give them shorter cells than
+    // the metric asks for, by design; without them the figures hold. (With the sagitta's limit the
+    // cells cover 0.88 of the limited metric's area: its sizes change fast near the holes.)
+    { "holes_reentrant.vtp", 2, standard, 180.0, 1.0, 0.0 },
     // The shock's band seeds the lattice, which cannot grow out into the coarse field across the
     // steep size gradient; the boundary's nodes must fill it. They did not while leaving a
     // boundary node along an axis-aligned side counted as crossing it: 41% of the nodes.

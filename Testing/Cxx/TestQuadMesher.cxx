@@ -152,7 +152,8 @@ void ConversionProperties(const std::string& dir)
 }
 
 /// Other seeds and sizes than the bundled ones: every mesh valid, the worst metric scaled Jacobian
-/// at least 0.3 (a sweep of 6 cases x 3 sizes x 10 seeds gave 0.386 at worst; this is a sample).
+/// at least 0.3 (BenchmarkMesher's sweep of 7 cases x 3 sizes x 10 seeds: 0.467 at worst without
+/// the cylinder, 0.275 on it at sizes x0.5 with seed 8, 0.50 to 0.53 at x0.7; this is a sample).
 void OtherSeedsAndSizes(const std::string& dir)
 {
   for (const auto& k : aqmcases::MesherCases)

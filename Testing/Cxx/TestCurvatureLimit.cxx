@@ -1,0 +1,201 @@
+// The metric's limit along curved walls (aqmCurvatureLimit.h): the limit's value on smooth and
+// coarsely drawn walls, its growth away from them, where it does not apply, and what it is for (the
+// cylinder's wall-resolved layer folds without it).
+#include "Core/aqmCurvatureLimit.h"
+#include "Core/aqmMeshCheck.h"
+#include "Core/aqmQuadMesher.h"
+#include "aqmBundledCases.h"
+#include "aqmTest.h"
+
+#include "vtkAnisotropicQuadMesher.h"
+#include "vtkFieldData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+
+using namespace aqm;
+
+namespace
+{
+Loop Circle(double r, int n, bool ccw)
+{
+  Loop l;
+  for (int k = 0; k < n; ++k)
+  {
+    const double a = (ccw ? 1 : -1) * 2 * M_PI * k / n;
+    l.push_back({ r * std::cos(a), r * std::sin(a) });
+  }
+  return l;
+}
+
+const Loop Square{ { -2, -2 }, { 2, -2 }, { 2, 2 }, { -2, 2 } };
+
+/// A wall-resolved layer around the origin: size Normal(r) along the radius, Along(r) across it.
+class RadialField : public MetricField
+{
+public:
+  static double Normal(double r) { return 1e-3 + 0.1 * std::max(0.0, r - 0.5); }
+  static double Along(double r) { return 0.05 + 0.02 * std::max(0.0, r - 0.5); }
+  Metric At(Vec2 p) const override
+  {
+    const double r = Norm(p);
+    Frame f;
+    f.e2 = (1.0 / r) * p;
+    f.e1 = { -f.e2.y, f.e2.x };
+    f.h1 = Along(r);
+    f.h2 = Normal(r);
+    return Compose(f);
+  }
+};
+
+/// Size of m along the unit vector t.
+double SizeAlong(const Metric& m, Vec2 t)
+{
+  return 1.0 / m.Length(t);
+}
+
+double Relative(double a, double b)
+{
+  return std::fabs(a - b) / std::fabs(b);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    return 2;
+  }
+  const CurvatureLimitOptions options; // sagitta ratio 0.5, growth 0.5
+  const double ratio = options.SagittaRatio, growth = options.Growth;
+
+  // A finely drawn hole of radius 0.5, stored either way round: the smooth limit sqrt(2 c R h).
+  for (bool ccw : { false, true })
+  {
+    const int n = 400;
+    const Domain domain({ Square, Circle(0.5, n, ccw) });
+    CurvatureLimitReport report;
+    auto field = LimitBoundaryCurvature(
+      domain, std::unique_ptr<MetricField>(new RadialField), options, &report);
+    const RadialField base;
+    const std::string name = ccw ? "hole stored counter-clockwise" : "hole stored clockwise";
+    // The discrete curvature of the n-gon: turning 2 pi / n over segments of 2 R sin(pi / n).
+    const double radius = 2 * 0.5 * std::sin(M_PI / n) / (2 * M_PI / n);
+    const double limit = std::sqrt(2 * ratio * radius * RadialField::Normal(0.5));
+    AQM_CHECK(report.LimitedVertices == n,
+      name << ": every vertex limited (" << report.LimitedVertices << ")");
+    AQM_CHECK(Relative(report.SmallestRatio, limit / RadialField::Along(0.5)) < 1e-9,
+      name << ": smallest ratio " << report.SmallestRatio);
+    const Loop& hole = domain.GetLoops()[1];
+    for (int k : { 0, 57, 311 })
+    {
+      const Vec2 p = hole[k], normal = (1.0 / Norm(p)) * p, t{ -normal.y, normal.x };
+      const Metric m = field->At(p);
+      AQM_CHECK(Relative(SizeAlong(m, t), limit) < 1e-9,
+        name << ", vertex " << k << ": size along the wall " << SizeAlong(m, t) << ", want "
+             << limit);
+      AQM_CHECK(Relative(SizeAlong(m, normal), RadialField::Normal(0.5)) < 1e-9,
+        name << ", vertex " << k << ": the size along the normal is the metric's");
+      // Away from the wall the limit grows by `growth` per unit distance, up to the metric's size.
+      for (double d : { 0.01, 0.04, 0.5 })
+      {
+        const Vec2 q = (1.0 + d / Norm(p)) * p;
+        const double want = std::min(RadialField::Along(0.5 + d), limit + growth * d);
+        // The nearest boundary point is on a chord, not the vertex: its interpolated limit and
+        // distance differ from the vertex's by less than the chord's sagitta.
+        AQM_CHECK(Relative(SizeAlong(field->At(q), t), want) < 2e-3,
+          name << ", vertex " << k << ", distance " << d << ": size along the wall "
+               << SizeAlong(field->At(q), t) << ", want " << want);
+      }
+      const Vec2 far = (3.0 / Norm(p)) * p; // outside the limit's reach: the metric as given
+      const Metric a = field->At(far), b = base.At(far);
+      AQM_CHECK(a.xx == b.xx && a.xy == b.xy && a.yy == b.yy, name << ": unchanged far away");
+    }
+  }
+
+  // A coarsely drawn hole (a 24-gon, segments longer than the cells): the kink's limit
+  // 2 c h / theta at the vertices.
+  {
+    const Domain domain({ Square, Circle(0.5, 24, false) });
+    auto field =
+      LimitBoundaryCurvature(domain, std::unique_ptr<MetricField>(new RadialField), options);
+    const Vec2 p = domain.GetLoops()[1][5], normal = (1.0 / Norm(p)) * p, t{ -normal.y, normal.x };
+    const double limit = 2 * ratio * RadialField::Normal(0.5) / (2 * M_PI / 24);
+    AQM_CHECK(Relative(SizeAlong(field->At(p), t), limit) < 1e-9,
+      "24-gon: size along the wall " << SizeAlong(field->At(p), t) << ", want " << limit);
+  }
+
+  // Where the limit does not apply, the field comes back unchanged (the same object).
+  {
+    auto unchanged =
+      [&](const std::vector<Loop>& loops, const CurvatureLimitOptions& o, const char* what)
+    {
+      const Domain domain(loops);
+      MetricField* base = new RadialField;
+      CurvatureLimitReport report;
+      auto field = LimitBoundaryCurvature(domain, std::unique_ptr<MetricField>(base), o, &report);
+      AQM_CHECK(field.get() == base && report.LimitedVertices == 0,
+        what << ": no limit (" << report.LimitedVertices << " vertices)");
+    };
+    // A disk seen from inside: its wall bulges out of the domain.
+    unchanged({ Circle(0.6, 400, true) }, options, "the inside of a circle");
+    // A square hole: its vertices are corners (nodes of the mesh), its sides straight.
+    unchanged({ Square, { { -0.5, -0.5 }, { -0.5, 0.5 }, { 0.5, 0.5 }, { 0.5, -0.5 } } }, options,
+      "a square hole");
+    CurvatureLimitOptions off;
+    off.SagittaRatio = 0.0;
+    unchanged({ Square, Circle(0.5, 400, false) }, off, "sagitta ratio 0");
+    // A hole so large for the cells that they already follow it.
+    CurvatureLimitOptions loose;
+    loose.SagittaRatio = 100.0;
+    unchanged({ Square, Circle(0.5, 400, false) }, loose, "sagitta ratio 100");
+  }
+
+  // What the limit is for: the bundled cylinder (aspect ratio 50 at a wall of radius 0.5) folds
+  // without it and meets the quality targets but the alignment's with it (TestQuadMesher).
+  {
+    aqm::MetricOptions mo = aqmcases::Options(2);
+    mo.SagittaRatio = 0.0;
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((std::string(argv[1]) + "/cylinder_layer.vtp").c_str());
+    reader->Update();
+    const Problem without = ReadProblem(reader->GetOutput(), mo);
+    const QuadMesh folded = MeshQuads(*without.Dom, *without.Field, QuadMesherSettings());
+    const MeshValidity v = CheckMesh(folded.Mesh, without.Dom.get(), 30.0);
+    AQM_CHECK(v.NotConvex > 0 && v.NotConvexAtBoundary * 2 >= v.NotConvex,
+      "the cylinder without the limit: quads folded at the wall (" << v.Describe() << ")");
+    const Problem with = aqmcases::Read(argv[1], "cylinder_layer.vtp", 2);
+    AQM_CHECK(with.CurvatureLimit.LimitedVertices == 200,
+      "the cylinder: every wall vertex limited (" << with.CurvatureLimit.LimitedVertices << ")");
+    const QuadMesh mesh = MeshQuads(*with.Dom, *with.Field, QuadMesherSettings());
+    const MeshValidity w = CheckMesh(mesh.Mesh, with.Dom.get(), 30.0);
+    AQM_CHECK(w.Valid(), "the cylinder with the limit: " << w.Describe());
+  }
+  // The filter's property reaches the core: by default the cylinder meshes and its field data
+  // says how the metric was limited; with the ratio 0 the mesh folds, an error and an empty output.
+  {
+    vtkNew<vtkAnisotropicQuadMesher> mesher;
+    AQM_CHECK(mesher->GetBoundarySagittaRatio() == aqm::MetricOptions().SagittaRatio,
+      "the filter's default sagitta ratio is the core's");
+    mesher->SetInputData(aqmtest::ReadCase(argv[1], "cylinder_layer.vtp"));
+    mesher->SetMetricMode(vtkAnisotropicQuadMesher::DIRECTION_SIZE_ASPECT);
+    mesher->SetDirectionArray("X2");
+    mesher->SetSizeArray("BaseSize");
+    mesher->SetAspectRatioArray("AspectRatio");
+    mesher->Update();
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    auto* limit =
+      vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("CurvatureLimit"));
+    AQM_CHECK(mesh->GetNumberOfCells() > 0 && limit &&
+        limit->GetValue(0).find("\"LimitedVertices\": 200,") != std::string::npos,
+      "the filter meshes the cylinder and reports the limit ("
+        << (limit ? limit->GetValue(0) : std::string("no CurvatureLimit")) << ")");
+    mesher->SetBoundarySagittaRatio(0.0);
+    std::cout << "an error about the folded mesh is expected:\n";
+    mesher->Update();
+    AQM_CHECK(mesher->GetOutput()->GetNumberOfCells() == 0,
+      "without the limit the filter's output is empty (the mesh folds)");
+  }
+  return aqmtest::Finish("TestCurvatureLimit");
+}

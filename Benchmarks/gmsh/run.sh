@@ -8,7 +8,8 @@
 # and the plugin), GMSH_BOUNDARY (default "segments chains": the Gmsh boundary variants to run, see
 # write_geo.py), GMSH_REPEATS (default 4): extra Gmsh runs per case and variant whose only difference
 # is the output file name; Gmsh 4.8.4's result depends on such incidental things (its heap layout),
-# so their spread is printed under the table.  Installs Debian's gmsh if it is missing.  Prints one Markdown table, also written
+# so their spread is printed under the table; GMSH_TIMEOUT (default 600): seconds per Gmsh run, a
+# run cut off counts as failed and its case and variant get no repeats.  Installs Debian's gmsh if it is missing.  Prints one Markdown table, also written
 # to OUTDIR/table.md; every .geo, mesh, log, time and JSON file stays in OUTDIR.
 set -euo pipefail
 
@@ -21,6 +22,7 @@ plugin=$build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMes
 cases=(fig10_disk rect30 boundary_layer holes_reentrant cylinder_layer) # fig11_domain: metric from smoothing, no formula
 read -r -a variants <<< "${GMSH_BOUNDARY:-segments chains}"
 repeats=${GMSH_REPEATS:-4}
+limit=${GMSH_TIMEOUT:-600} # seconds per Gmsh run; a run cut off counts as failed
 
 for f in "$aqmesh" "$plugin"; do
   [ -e "$f" ] || { echo "missing $f (build the ParaView flavour first, or set AQM_BUILD)" >&2; exit 1; }
@@ -68,13 +70,16 @@ for case in "${cases[@]}"; do
     name=$case.gmsh-$v
     pvpython --no-mpi "$here/write_geo.py" "$top/Data/$case.vtp" "$case" "$out/$name.geo" --boundary="$v" >&2
     # Gmsh writes line and vertex cells too; measure.py keeps only the quads and triangles
-    if run "$name" "$out/$name.log" gmsh -2 -format vtk "$out/$name.geo" -o "$out/$name.vtk"; then
+    if run "$name" "$out/$name.log" timeout "$limit" gmsh -2 -format vtk "$out/$name.geo" -o "$out/$name.vtk"; then
       measure "$name" "$out/$name.vtk" "$case"
+    else
+      echo "gmsh on $name: no mesh within ${limit} s or an error (see $out/$name.log); no repeats" >&2
+      continue
     fi
     for r in $(seq 1 "$repeats"); do
       rname=spread/$name.rep$r
       mesh=$out/$rname.$(printf "%${r}s" | tr ' ' x).vtk # output names of different lengths
-      if gmsh -2 -format vtk "$out/$name.geo" -o "$mesh" > "$out/$rname.log" 2>&1; then
+      if timeout "$limit" gmsh -2 -format vtk "$out/$name.geo" -o "$mesh" > "$out/$rname.log" 2>&1; then
         measure "$rname" "$mesh" "$case"
       else
         echo "FAILED: gmsh repeat $r of $name (see $out/$rname.log)" >&2

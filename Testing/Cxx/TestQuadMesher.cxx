@@ -368,6 +368,14 @@ int main(int argc, char* argv[])
     {
       AQM_CHECK(q.AlignmentP90 <= 10.0, name << ": alignment p90 " << q.AlignmentP90);
     }
+    if (name == "cylinder_layer.vtp")
+    {
+      // The targets it meets (eight seeds: median 2.6 to 2.9 degrees, irregular 4.2 to 4.5%),
+      // and a guard above its 90th percentile (20.7 to 22.5 degrees).
+      AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 25.0,
+        name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
+             << q.IrregularVertices);
+    }
     AQM_CHECK(q.IrregularVertices <= 0.11, name << ": irregular " << q.IrregularVertices);
 
     // The topological clean-up (triangle moves) leaves fewer irregular vertices than none

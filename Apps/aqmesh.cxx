@@ -84,8 +84,8 @@ Options:
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
-  --sagitta-ratio R      along walls bulging into the domain, cells short enough that a chord
-                         of two leaves the wall by at most R times their height (0: off)
+  --sagitta-ratio R      along curved walls, cells short enough that a chord of two leaves
+                         the wall by at most R times their height (0: off)
                                                                         (default 0.5)
   --seed N               seed of the packing                            (default 1)
   --max-iterations N     dynamic-simulation steps at most               (default 200)

@@ -135,12 +135,13 @@ public:
 
   ///@{
   /**
-   * Thin cells along curved walls: where the boundary bulges into the domain (a hole's circle, an
-   * airfoil), the cells are shortened along it so that a chord of two cells leaves the wall by at
-   * most this fraction of the cells' height there (their size along the wall's normal); the
-   * limit grows back by a quarter of the distance from the wall. Without it the quads at such a
-   * wall fold once the sagitta nears their height (see Filters/Core/aqmCurvatureLimit.h). The
-   * output's "Metric" array is the metric so limited. 0 turns the limit off. Default 0.5.
+   * Thin cells along curved walls: the cells are shortened along the boundary so that a chord of
+   * two cells leaves the wall by at most this fraction of the cells' height there (their size
+   * along the wall's normal); the limit grows back by a quarter of the distance from the wall.
+   * Without it the quads at such a wall fold once the sagitta nears their height where the wall
+   * bulges into the domain (a hole's circle, an airfoil), and shear where it bulges out (see
+   * Filters/Core/aqmCurvatureLimit.h). The output's "Metric" array is the metric so limited. 0
+   * turns the limit off. Default 0.5.
    */
   vtkSetClampMacro(BoundarySagittaRatio, double, 0.0, 1e6);
   vtkGetMacro(BoundarySagittaRatio, double);

@@ -305,11 +305,12 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="2"/>
         <Documentation>
-          Thin cells along curved walls: where the boundary bulges into the domain (a hole's
-          circle, an airfoil), the cells are shortened along it so that a chord of two cells leaves
-          the wall by at most this fraction of the cells' height there; the limit grows back by
-          a quarter of the distance from the wall. Without it the quads at such a wall fold once the
-          sagitta nears their height. The output metric is the limited one. 0 turns it off.
+          Thin cells along curved walls: the cells are shortened along the boundary so that a chord
+          of two cells leaves the wall by at most this fraction of the cells' height there; the
+          limit grows back by a quarter of the distance from the wall. Without it the quads at such
+          a wall fold once the sagitta nears their height where the wall bulges into the domain (a
+          hole, an airfoil), and shear where it bulges out (a pipe). The output metric is the
+          limited one. 0 turns it off.
         </Documentation>
       </DoubleVectorProperty>
 

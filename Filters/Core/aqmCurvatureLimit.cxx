@@ -120,17 +120,14 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   {
     const Loop& loop = loops[l];
     const int n = static_cast<int>(loop.size());
-    // +1 when the stored order has the domain on its left: counter-clockwise around an outer loop.
-    const bool domainInside = domain.GetDepths()[l] % 2 == 0;
-    const double leftSign = (SignedArea(loop) > 0.0) == domainInside ? 1.0 : -1.0;
     limits[l].assign(n, WallLimit());
     for (int k = 0; k < n; ++k)
     {
       const Vec2 u = loop[k] - loop[(k + n - 1) % n], v = loop[(k + 1) % n] - loop[k];
-      const double turn = std::atan2(Cross(u, v), Dot(u, v));
-      // A right turn with the domain on the left: the wall bulges into the domain.
-      const double bulge = -leftSign * turn;
-      if (!(bulge > 0.0) || std::abs(turn) > featureAngle)
+      // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
+      // it (concave walls).
+      const double turn = std::abs(std::atan2(Cross(u, v), Dot(u, v)));
+      if (!(turn > 0.0) || turn > featureAngle)
       {
         continue;
       }
@@ -138,7 +135,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       const Metric m = base->At(loop[k]);
       const double along = 1.0 / m.Length(t), across = 1.0 / m.Length(normal);
       const double limit =
-        LengthForSagitta(options.SagittaRatio * across, bulge, 0.5 * (Norm(u) + Norm(v)));
+        LengthForSagitta(options.SagittaRatio * across, turn, 0.5 * (Norm(u) + Norm(v)));
       limits[l][k] = { 1.0 / limit, t };
       smallestLimit = std::min(smallestLimit, limit);
       if (limit < along)

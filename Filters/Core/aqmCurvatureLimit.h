@@ -2,17 +2,21 @@
 // where its cells are too long for the wall's curvature.
 //
 // The split (paper section 4.5) puts the midpoint of every boundary edge of the quad-dominant mesh
-// on the input boundary. Where the wall bulges into the domain (a hole's circle, an airfoil), that
-// midpoint lies inside the domain by the sagitta of the edge's chord: s = (2L)^2 / (8 R) for quads
-// of final length L along a wall of radius R. The quads at the midpoint have height h (the metric's
-// size normal to the wall), so they fold once s approaches h, whatever the nodes' placement: a
-// wall-resolved layer around a cylinder of radius 0.5, h = 1e-3 and L = 0.05 (aspect ratio 50)
-// gives s = 2.5 h. No placement of nodes helps; the metric asks for cells too long for the wall.
+// on the input boundary, off the edge's chord by its sagitta: s = (2L)^2 / (8 R) for quads of final
+// length L along a wall of radius R. The quads at the midpoint have height h (the metric's size
+// normal to the wall). Where the wall bulges into the domain (a hole's circle, an airfoil), the
+// midpoint lies inside the domain and they fold once s approaches h, whatever the nodes' placement:
+// a wall-resolved layer around a cylinder of radius 0.5, h = 1e-3 and L = 0.05 (aspect ratio 50)
+// gives s = 2.5 h. Where the wall bulges out (a pipe seen from inside), the midpoint lies outside
+// and the quads' sides at the wall turn by about 2 s / L, which the aspect ratio magnifies in
+// metric space: the same layer inside a circle of radius 0.5 stays valid, but with 86% of its edges
+// in the metric band and a metric scaled Jacobian mean of 0.88 (0.96 and 0.93 with the limit). No
+// placement of nodes helps; the metric asks for cells too long for the wall.
 //
 // LimitBoundaryCurvature therefore limits the metric's size along the wall, as MMG and Gmsh
-// intersect a user's metric with a geometric one: at every boundary vertex v where the wall
-// bulges into the domain, the length L_v of the final quads is at most the one whose sagitta is
-// SagittaRatio * h_v (h_v the metric's size along the wall's normal at v):
+// intersect a user's metric with a geometric one: at every boundary vertex v that is not a corner,
+// the length L_v of the final quads is at most the one whose sagitta is SagittaRatio * h_v (h_v
+// the metric's size along the wall's normal at v):
 //   s(L) = (theta / 2) L max(1, L / l)   (theta the vertex's turning angle, l the mean length of
 //                                          its two segments),
 // which is the smooth L^2 / (2 R) with R = l / theta when the cells span several segments, and the
@@ -24,11 +28,9 @@
 // (t the wall's direction, interpolated along the segment between its vertices' bisectors): its
 // size along the wall is then at most L, its size along the wall's normal unchanged.
 //
-// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit; neither
-// do walls that bulge out of the domain (an outer circle seen from inside: there the midpoint
-// leaves the quads larger, never folded). Where the limit changes the metric nowhere (no
-// vertex has L_v below the metric's size along the wall), the field is returned unchanged, so
-// meshes that did not need it are the same bit for bit.
+// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit. Where
+// the limit changes the metric nowhere (no vertex has L_v below the metric's size along the wall),
+// the field is returned unchanged, so meshes that did not need it are the same bit for bit.
 //
 // Limits: the limit comes from the nearest boundary point alone, so it jumps where that point
 // jumps (on the medial axis between two walls). A query looks for that point only as far as the

@@ -3,12 +3,15 @@
 // cylinder's wall-resolved layer folds without it).
 #include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmMeshCheck.h"
+#include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"
 #include "aqmBundledCases.h"
 #include "aqmTest.h"
 
 #include "vtkAnisotropicQuadMesher.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -49,10 +52,65 @@ public:
   }
 };
 
+/// The same layer on the inside of the circle of radius 0.5.
+class PipeField : public RadialField
+{
+public:
+  Metric At(Vec2 p) const override
+  {
+    const double r = Norm(p);
+    const Vec2 unit = r > 0.0 ? (1.0 / r) * p : Vec2{ 1.0, 0.0 };
+    return RadialField::At((1.0 - std::min(r, 0.5)) * unit); // radius 1 - r: the wall at 0.5
+  }
+};
+
 /// Size of m along the unit vector t.
 double SizeAlong(const Metric& m, Vec2 t)
 {
   return 1.0 / m.Length(t);
+}
+
+/// A wall-resolved layer inside a pipe: the annulus 0.2 < r < 0.5 as a polar background mesh of
+/// 400 sectors, rings one normal size apart, with the tensor array "Metric" of PipeField.
+vtkSmartPointer<vtkPolyData> PipeLayer()
+{
+  std::vector<double> radii{ 0.5 };
+  while (radii.back() > 0.2)
+  {
+    radii.push_back(std::max(0.2, radii.back() - RadialField::Normal(1.0 - radii.back())));
+  }
+  const int n = 400;
+  std::vector<std::array<double, 3>> points;
+  for (double r : radii)
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      points.push_back({ r * std::cos(2 * M_PI * k / n), r * std::sin(2 * M_PI * k / n), 0.0 });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> quads;
+  for (size_t i = 0; i + 1 < radii.size(); ++i)
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      const vtkIdType a = static_cast<vtkIdType>(i * n + k),
+                      b = static_cast<vtkIdType>(i * n + (k + 1) % n);
+      quads.push_back({ a, b, b + n, a + n }); // counter-clockwise: outer ring first
+    }
+  }
+  auto pd = aqmtest::MakePolyData(points, quads, {});
+  vtkNew<vtkDoubleArray> tensors;
+  tensors->SetName("Metric");
+  tensors->SetNumberOfComponents(9);
+  const PipeField field;
+  for (const auto& x : points)
+  {
+    const Metric m = field.At({ x[0], x[1] });
+    const double t[9] = { m.xx, m.xy, 0, m.xy, m.yy, 0, 0, 0, 1 };
+    tensors->InsertNextTuple(t);
+  }
+  pd->GetPointData()->AddArray(tensors);
+  return pd;
 }
 
 double Relative(double a, double b)
@@ -114,6 +172,22 @@ int main(int argc, char* argv[])
     }
   }
 
+  // A wall that bulges out of the domain (a pipe seen from inside) is limited the same way: the
+  // quads there do not fold but shear in metric space.
+  {
+    const Domain domain({ Circle(0.5, 400, true) });
+    CurvatureLimitReport report;
+    auto field =
+      LimitBoundaryCurvature(domain, std::unique_ptr<MetricField>(new PipeField), options, &report);
+    const Vec2 p = domain.GetLoops()[0][123], normal = (1.0 / Norm(p)) * p,
+               t{ -normal.y, normal.x };
+    const double radius = 2 * 0.5 * std::sin(M_PI / 400) / (2 * M_PI / 400);
+    const double limit = std::sqrt(2 * ratio * radius * RadialField::Normal(0.5));
+    AQM_CHECK(report.LimitedVertices == 400 && Relative(SizeAlong(field->At(p), t), limit) < 1e-9,
+      "inside a circle: " << report.LimitedVertices << " vertices limited, size along the wall "
+                          << SizeAlong(field->At(p), t) << ", want " << limit);
+  }
+
   // A coarsely drawn hole (a 24-gon, segments longer than the cells): the kink's limit
   // 2 c h / theta at the vertices.
   {
@@ -138,8 +212,9 @@ int main(int argc, char* argv[])
       AQM_CHECK(field.get() == base && report.LimitedVertices == 0,
         what << ": no limit (" << report.LimitedVertices << " vertices)");
     };
-    // A disk seen from inside: its wall bulges out of the domain.
-    unchanged({ Circle(0.6, 400, true) }, options, "the inside of a circle");
+    // The inside of a circle of radius 0.6, where the field's cells are short enough for the wall
+    // (at r = 0.6: 0.052 along it, the limit sqrt(2 c R h) = 0.081).
+    unchanged({ Circle(0.6, 400, true) }, options, "the inside of a circle of radius 0.6");
     // A square hole: its vertices are corners (nodes of the mesh), its sides straight.
     unchanged({ Square, { { -0.5, -0.5 }, { -0.5, 0.5 }, { 0.5, 0.5 }, { 0.5, -0.5 } } }, options,
       "a square hole");
@@ -172,6 +247,28 @@ int main(int argc, char* argv[])
     const MeshValidity w = CheckMesh(mesh.Mesh, with.Dom.get(), 30.0);
     AQM_CHECK(w.Valid(), "the cylinder with the limit: " << w.Describe());
   }
+  // Inside a pipe (radius 0.5, aspect ratio 50 at the wall) the quads do not fold without the
+  // limit, but shear: measured 0.863 of the edges in the metric band and a metric scaled
+  // Jacobian mean of 0.88 without it, 0.963 and 0.93 with it.
+  {
+    auto pipe = PipeLayer();
+    for (double sagitta : { 0.5, 0.0 })
+    {
+      aqm::MetricOptions mo = aqmcases::Options(1);
+      mo.SagittaRatio = sagitta;
+      const Problem pb = ReadProblem(pipe, mo);
+      const QuadMesh mesh = MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings());
+      const MeshValidity v = CheckMesh(mesh.Mesh, pb.Dom.get(), 30.0);
+      const MeshQuality q = ComputeMeshQuality(mesh.Mesh, *pb.Field);
+      const std::string name = sagitta > 0 ? "the pipe with the limit" : "the pipe without it";
+      std::cout << name << ": " << q.ToJson() << "\n";
+      AQM_CHECK(v.Valid(), name << ": " << v.Describe());
+      AQM_CHECK(sagitta > 0 ? q.EdgesInBand >= 0.95 && q.MetricJacobianMean >= 0.92
+                            : q.EdgesInBand < 0.9 && q.MetricJacobianMean < 0.9,
+        name << ": in band " << q.EdgesInBand << ", metric SJ mean " << q.MetricJacobianMean);
+    }
+  }
+
   // The filter's property reaches the core: by default the cylinder meshes and its field data
   // says how the metric was limited; with the ratio 0 the mesh folds, an error and an empty output.
   {

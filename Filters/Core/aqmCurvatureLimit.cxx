@@ -40,6 +40,7 @@ public:
     , Limits(std::move(limits))
     , Growth(growth)
     , SmallestLimit(smallestLimit)
+    , Diagonal(Norm(domain.GetHi() - domain.GetLo()))
   {
   }
 
@@ -47,10 +48,12 @@ public:
   {
     Metric m = this->Base->At(p);
     // The limit binds only where it is below the metric's largest size h1: within
-    // (h1 - the smallest limit) / Growth of the wall.
+    // (h1 - the smallest limit) / Growth of the wall (no farther than the domain's diagonal). The
+    // smaller eigenvalue as det / larger, without the cancellation at high aspect ratios.
     const double half = 0.5 * (m.xx + m.yy), gap = 0.5 * (m.xx - m.yy);
-    const double smallest = half - std::sqrt(gap * gap + m.xy * m.xy);
-    const double reach = (1.0 / std::sqrt(smallest) - this->SmallestLimit) / this->Growth;
+    const double smallest = m.Det() / (half + std::sqrt(gap * gap + m.xy * m.xy));
+    const double reach =
+      std::min((1.0 / std::sqrt(smallest) - this->SmallestLimit) / this->Growth, this->Diagonal);
     if (!(reach > 0.0))
     {
       return m;
@@ -95,6 +98,7 @@ private:
   std::vector<std::vector<WallLimit>> Limits; ///< per loop and vertex
   double Growth;
   double SmallestLimit; ///< the smallest L_v
+  double Diagonal;      ///< of the domain's bounding box: no point is farther from the boundary
 };
 }
 
@@ -136,10 +140,12 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       const double along = 1.0 / m.Length(t), across = 1.0 / m.Length(normal);
       const double limit =
         LengthForSagitta(options.SagittaRatio * across, turn, 0.5 * (Norm(u) + Norm(v)));
-      limits[l][k] = { 1.0 / limit, t };
-      smallestLimit = std::min(smallestLimit, limit);
+      // Only where the limit binds at the wall: a vertex whose cells are short enough does not
+      // start a gradation (which could bind off the wall where the metric's size grows faster).
       if (limit < along)
       {
+        limits[l][k] = { 1.0 / limit, t };
+        smallestLimit = std::min(smallestLimit, limit);
         ++found.LimitedVertices;
         found.SmallestRatio = std::min(found.SmallestRatio, limit / along);
       }

@@ -14,23 +14,25 @@
 // placement of nodes helps; the metric asks for cells too long for the wall.
 //
 // LimitBoundaryCurvature therefore limits the metric's size along the wall, as MMG and Gmsh
-// intersect a user's metric with a geometric one: at every boundary vertex v that is not a corner,
-// the length L_v of the final quads is at most the one whose sagitta is SagittaRatio * h_v (h_v
-// the metric's size along the wall's normal at v):
+// intersect a user's metric with a geometric one: at every boundary vertex v that is not a corner
+// and where the metric's size along the wall exceeds it, the length L_v of the final quads is at
+// most the one whose sagitta is SagittaRatio * h_v (h_v the metric's size along the wall's normal
+// at v):
 //   s(L) = (theta / 2) L max(1, L / l)   (theta the vertex's turning angle, l the mean length of
 //                                          its two segments),
 // which is the smooth L^2 / (2 R) with R = l / theta when the cells span several segments, and the
 // kink's L theta / 2 when a cell is shorter than the segments of a coarsely drawn curve. Away from
 // the wall the limit grows linearly, L_v + Growth * d at distance d from the nearest boundary point
 // (a gradation in the manner of Borouchaki, Hecht and Frey, "Mesh gradation control", 1998), the
-// limit interpolated along that point's segment. The metric M becomes
+// limit interpolated along that point's segment as 1 / L (so that a segment between a limited and
+// an unlimited vertex ends unlimited). The metric M becomes
 //   M + max(0, 1/L^2 - t^T M t) t t^T
 // (t the wall's direction, interpolated along the segment between its vertices' bisectors): its
 // size along the wall is then at most L, its size along the wall's normal unchanged.
 //
-// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit. Where
-// the limit changes the metric nowhere (no vertex has L_v below the metric's size along the wall),
-// the field is returned unchanged, so meshes that did not need it are the same bit for bit.
+// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit. Where no
+// vertex has L_v below the metric's size along the wall, nothing starts a limit and the field is
+// returned unchanged, so meshes that did not need it are the same bit for bit.
 //
 // Limits: the limit comes from the nearest boundary point alone, so it jumps where that point
 // jumps (on the medial axis between two walls). A query looks for that point only as far as the
@@ -52,16 +54,16 @@ struct CurvatureLimitOptions
   /// Largest sagitta of a quad-dominant boundary edge over the final quads' height at the wall
   /// (0: no limit). 1 is where the quads fold even with the best placement of their nodes.
   /// Measured on the bundled cylinder (aspect ratio 50) and stress cases up to aspect ratio 500:
-  /// 1 folds, 0.5 gives valid meshes with metric SJ min 0.50-0.57; 0.25 and 0.35 raise the
-  /// SJ min slightly (0.55-0.66) for 15-50% more quads near the wall, and fold no case that 0.5
-  /// meshes (README.md, Known limits).
+  /// 1 folds; 0.5 gives valid meshes with metric SJ min 0.50-0.57; 0.35 raises the minimum a
+  /// little (0.51-0.61 over ten seeds) but takes the alignment's 90th percentile from 21 to 29
+  /// deg, for 15% more quads (README.md).
   double SagittaRatio = 0.5;
-  /// Growth of the limit per unit distance from the wall (the gradation). On the bundled
-  /// cylinder over four seeds, 0.25 against 0.5: 4% more quads, alignment median 2.7-2.9 against
-  /// 3.3-3.6 deg and 90th percentile 21-22.5 against 24-25 deg, irregular vertices 4.3 against
-  /// 5.0-5.3%, the band 0.966-0.970 against 0.965-0.974; at sizes x0.5, 0.5 gave a metric SJ min
-  /// of 0.22 (rows ending at the wall where the columns thin out fast), 0.25 0.50-0.52. 1 and 2
-  /// lower the band (0.96) and the minimum (0.40).
+  /// Growth of the limit per unit distance from the wall (the gradation; at least 1e-3). On the
+  /// bundled cylinder over four seeds, 0.25 against 0.5: 4% more quads, alignment median 2.7-2.9
+  /// against 3.3-3.6 deg and 90th percentile 21-22.5 against 24-25 deg, irregular vertices 4.3
+  /// against 5.0-5.3%, the band 0.966-0.970 against 0.965-0.974; at sizes x0.5, 0.5 gave a metric
+  /// SJ min of 0.22 (rows ending at the wall where the columns thin out fast), 0.25 0.50-0.52. 1
+  /// and 2 lower the band (0.96) and the minimum (0.40).
   double Growth = 0.25;
   /// Boundary vertices turning by more than this (degrees) are corners: no limit there.
   double FeatureAngle = 30.0;

@@ -32,7 +32,7 @@ Loop Circle(double r, int n, bool ccw)
   return l;
 }
 
-const Loop Square{ { -2, -2 }, { 2, -2 }, { 2, 2 }, { -2, 2 } };
+const Loop Square{ { -4, -4 }, { 4, -4 }, { 4, 4 }, { -4, 4 } };
 
 /// A wall-resolved layer around the origin: size Normal(r) along the radius, Along(r) across it.
 class RadialField : public MetricField
@@ -61,6 +61,23 @@ public:
     const double r = Norm(p);
     const Vec2 unit = r > 0.0 ? (1.0 / r) * p : Vec2{ 1.0, 0.0 };
     return RadialField::At((1.0 - std::min(r, 0.5)) * unit); // radius 1 - r: the wall at 0.5
+  }
+};
+
+/// A layer along the ellipse x^2 / 0.36 + y^2 / 0.16 = 1: size 1e-3 along the ellipse's normal
+/// direction (x / 0.36, y / 0.16) and 0.05 across it.
+class EllipseField : public MetricField
+{
+public:
+  Metric At(Vec2 p) const override
+  {
+    const Vec2 g{ p.x / 0.36, p.y / 0.16 };
+    Frame f;
+    f.e2 = (1.0 / Norm(g)) * g;
+    f.e1 = { -f.e2.y, f.e2.x };
+    f.h1 = 0.05;
+    f.h2 = 1e-3;
+    return Compose(f);
   }
 };
 
@@ -125,7 +142,7 @@ int main(int argc, char* argv[])
   {
     return 2;
   }
-  const CurvatureLimitOptions options; // sagitta ratio 0.5, growth 0.5
+  const CurvatureLimitOptions options; // sagitta ratio 0.5, growth 0.25
   const double ratio = options.SagittaRatio, growth = options.Growth;
 
   // A finely drawn hole of radius 0.5, stored either way round: the smooth limit sqrt(2 c R h).
@@ -155,21 +172,78 @@ int main(int argc, char* argv[])
              << limit);
       AQM_CHECK(Relative(SizeAlong(m, normal), RadialField::Normal(0.5)) < 1e-9,
         name << ", vertex " << k << ": the size along the normal is the metric's");
-      // Away from the wall the limit grows by `growth` per unit distance, up to the metric's size.
+      // Straight out from the vertex (its nearest boundary point) the limit grows by `growth` per
+      // unit distance, up to the metric's size.
       for (double d : { 0.01, 0.04, 0.5 })
       {
         const Vec2 q = (1.0 + d / Norm(p)) * p;
         const double want = std::min(RadialField::Along(0.5 + d), limit + growth * d);
-        // The nearest boundary point is on a chord, not the vertex: its interpolated limit and
-        // distance differ from the vertex's by less than the chord's sagitta.
-        AQM_CHECK(Relative(SizeAlong(field->At(q), t), want) < 2e-3,
+        AQM_CHECK(Relative(SizeAlong(field->At(q), t), want) < 1e-9,
           name << ", vertex " << k << ", distance " << d << ": size along the wall "
                << SizeAlong(field->At(q), t) << ", want " << want);
       }
-      const Vec2 far = (3.0 / Norm(p)) * p; // outside the limit's reach: the metric as given
+      // 1.1 from the hole (and 2.4 from the square), beyond the limit's reach: the metric as given.
+      const Vec2 far = (1.6 / Norm(p)) * p;
       const Metric a = field->At(far), b = base.At(far);
       AQM_CHECK(a.xx == b.xx && a.xy == b.xy && a.yy == b.yy, name << ": unchanged far away");
     }
+  }
+
+  // An elliptic hole (semi-axes 0.6 and 0.4, 300 points): its vertices' limits differ, and between
+  // them 1 / L and the wall's direction are interpolated along the segment.
+  {
+    const int n = 300;
+    Loop ellipse;
+    for (int k = 0; k < n; ++k)
+    {
+      const double a = -2 * M_PI * k / n;
+      ellipse.push_back({ 0.6 * std::cos(a), 0.4 * std::sin(a) });
+    }
+    const Domain domain({ Square, ellipse });
+    const EllipseField base;
+    auto field =
+      LimitBoundaryCurvature(domain, std::unique_ptr<MetricField>(new EllipseField), options);
+    // The vertex's limit and bisector, written out here as the header states them.
+    auto vertex = [&](int k, double& inverse, Vec2& tangent)
+    {
+      const Vec2 u = ellipse[k] - ellipse[(k + n - 1) % n], v = ellipse[(k + 1) % n] - ellipse[k];
+      const double theta = std::acos(Dot(u, v) / (Norm(u) * Norm(v))),
+                   l = 0.5 * (Norm(u) + Norm(v));
+      tangent = (1.0 / Norm((1.0 / Norm(u)) * u + (1.0 / Norm(v)) * v)) *
+        ((1.0 / Norm(u)) * u + (1.0 / Norm(v)) * v);
+      const Metric m = base.At(ellipse[k]);
+      const double h = SizeAlong(m, { -tangent.y, tangent.x });
+      const double kink = 2 * ratio * h / theta;
+      const double length = kink <= l ? kink : std::sqrt(2 * ratio * h * l / theta);
+      inverse = length < SizeAlong(m, tangent) ? 1.0 / length : 0.0;
+    };
+    int checked = 0;
+    for (int k : { 3, 70, 150, 222 })
+    {
+      double qa, qb;
+      Vec2 ta, tb;
+      vertex(k, qa, ta);
+      vertex((k + 1) % n, qb, tb);
+      AQM_CHECK(qa > 0.0 && qb > 0.0, "ellipse, segment " << k << ": both ends limited");
+      for (double T : { 0.25, 0.5, 0.9 })
+      {
+        const Vec2 a = ellipse[k], b = ellipse[(k + 1) % n], foot = a + T * (b - a);
+        const Vec2 out = (1.0 / Norm(b - a)) * Vec2{ b.y - a.y, a.x - b.x }; // into the domain
+        for (double d : { 0.0, 0.003, 0.02 })
+        {
+          const Vec2 q = foot + d * out;
+          const Vec2 t = (1.0 / Norm((1 - T) * ta + T * tb)) * ((1 - T) * ta + T * tb);
+          const double limit = 1.0 / ((1 - T) * qa + T * qb) + growth * d;
+          const double want = std::min(limit, SizeAlong(base.At(q), t));
+          AQM_CHECK(Relative(SizeAlong(field->At(q), t), want) < 1e-9,
+            "ellipse, segment " << k << ", T " << T << ", distance " << d
+                                << ": size along the wall " << SizeAlong(field->At(q), t)
+                                << ", want " << want);
+          checked += limit < SizeAlong(base.At(q), t);
+        }
+      }
+    }
+    AQM_CHECK(checked > 20, "ellipse: the limit binds at most of the points (" << checked << ")");
   }
 
   // A wall that bulges out of the domain (a pipe seen from inside) is limited the same way: the
@@ -249,9 +323,11 @@ int main(int argc, char* argv[])
   }
   // Inside a pipe (radius 0.5, aspect ratio 50 at the wall) the quads do not fold without the
   // limit, but shear: measured 0.863 of the edges in the metric band and a metric scaled
-  // Jacobian mean of 0.88 without it, 0.963 and 0.93 with it.
+  // Jacobian mean of 0.880 without it, 0.962 and 0.931 with it. Valid both ways; the limit must
+  // gain clearly.
   {
     auto pipe = PipeLayer();
+    double band[2], mean[2];
     for (double sagitta : { 0.5, 0.0 })
     {
       aqm::MetricOptions mo = aqmcases::Options(1);
@@ -263,10 +339,12 @@ int main(int argc, char* argv[])
       const std::string name = sagitta > 0 ? "the pipe with the limit" : "the pipe without it";
       std::cout << name << ": " << q.ToJson() << "\n";
       AQM_CHECK(v.Valid(), name << ": " << v.Describe());
-      AQM_CHECK(sagitta > 0 ? q.EdgesInBand >= 0.95 && q.MetricJacobianMean >= 0.92
-                            : q.EdgesInBand < 0.9 && q.MetricJacobianMean < 0.9,
-        name << ": in band " << q.EdgesInBand << ", metric SJ mean " << q.MetricJacobianMean);
+      band[sagitta > 0] = q.EdgesInBand;
+      mean[sagitta > 0] = q.MetricJacobianMean;
     }
+    AQM_CHECK(band[1] >= 0.95 && band[1] > band[0] + 0.05 && mean[1] > mean[0] + 0.02,
+      "the pipe: in band " << band[1] << " with the limit, " << band[0]
+                           << " without; metric SJ mean " << mean[1] << " and " << mean[0]);
   }
 
   // The filter's property reaches the core: by default the cylinder meshes and its field data

@@ -349,7 +349,7 @@ int main(int argc, char* argv[])
     const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, *pb.Field);
     const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
     const std::string name = k.File;
-    const double band = 0.9; // holes 0.913 (the edge-length repair; 0.888 without it)
+    const double band = 0.9; // holes 0.912 (the edge-length repair; 0.888 without it)
     std::cout << name << ": " << q.ToJson() << "\n";
     AQM_CHECK(v.Valid(), name << ": " << v.Describe());
     AQM_CHECK(q.EdgesInBand >= band, name << ": edges in band " << q.EdgesInBand);

@@ -137,7 +137,7 @@ public:
   /**
    * Thin cells along curved walls: the cells are shortened along the boundary so that a chord of
    * two cells leaves the wall by at most this fraction of the cells' height there (their size
-   * along the wall's normal); the limit grows back by a quarter of the distance from the wall.
+   * along the wall's normal); the limit grows back by a tenth of the distance from the wall.
    * Without it the quads at such a wall fold once the sagitta nears their height where the wall
    * bulges into the domain (a hole's circle, an airfoil), and shear where it bulges out (see
    * Filters/Core/aqmCurvatureLimit.h). The output's "Metric" array is the metric so limited. 0

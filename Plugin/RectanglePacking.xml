@@ -307,7 +307,7 @@
         <Documentation>
           Thin cells along curved walls: the cells are shortened along the boundary so that a chord
           of two cells leaves the wall by at most this fraction of the cells' height there; the
-          limit grows back by a quarter of the distance from the wall. Without it the quads at such
+          limit grows back by a tenth of the distance from the wall. Without it the quads at such
           a wall fold once the sagitta nears their height where the wall bulges into the domain (a
           hole, an airfoil), and shear where it bulges out (a pipe). The output metric is the
           limited one. 0 turns it off.

@@ -53,18 +53,20 @@ struct CurvatureLimitOptions
 {
   /// Largest sagitta of a quad-dominant boundary edge over the final quads' height at the wall
   /// (0: no limit). 1 is where the quads fold even with the best placement of their nodes.
-  /// Measured on the bundled cylinder (aspect ratio 50) and stress cases up to aspect ratio 500:
-  /// 1 folds; 0.5 gives valid meshes with metric SJ min 0.50-0.57; 0.35 raises the minimum a
-  /// little (0.51-0.61 over ten seeds) but takes the alignment's 90th percentile from 21 to 29
-  /// deg, for 15% more quads (README.md).
+  /// Measured on the bundled cylinder (aspect ratio 50) and stress cases up to aspect ratio 500
+  /// (at a growth of 0.25): 1 folds; 0.5 gives valid meshes with metric SJ min 0.50-0.57 (but
+  /// one of 0.275); 0.35 raises the minimum a little (0.51-0.61 over ten seeds) but takes the
+  /// alignment's 90th percentile from 21 to 29 deg, for 15% more quads (README.md).
   double SagittaRatio = 0.5;
   /// Growth of the limit per unit distance from the wall (the gradation; at least 1e-3). On the
-  /// bundled cylinder over four seeds, 0.25 against 0.5: 4% more quads, alignment median 2.7-2.9
-  /// against 3.3-3.6 deg and 90th percentile 21-22.5 against 24-25 deg, irregular vertices 4.3
-  /// against 5.0-5.3%, the band 0.966-0.970 against 0.965-0.974; at sizes x0.5, 0.5 gave a metric
-  /// SJ min of 0.22 (rows ending at the wall where the columns thin out fast), 0.25 0.50-0.52. 1
-  /// and 2 lower the band (0.96) and the minimum (0.40).
-  double Growth = 0.25;
+  /// bundled cylinder over ten seeds at sizes x1, x0.7 and x0.5, 0.1 against 0.25: metric SJ min
+  /// 0.50-0.57 against 0.275-0.57, alignment median 1.8-2.4 against 2.1-3.4 deg, 90th
+  /// percentile 15-23 against 14-28 deg, irregular vertices 2.0-3.8 against 2.6-5.3%, for 7.5%
+  /// more quads (the limit reaches farther: from 0.022 at the wall it meets the asked size
+  /// 0.35 from it instead of 0.12). 0.15 gave a minimum of 0.30 at x0.5, 0.5 one of 0.22 (rows
+  /// ending at the wall where the columns thin out fast), 1 and 2 a lower band (0.96) and minimum
+  /// (0.40).
+  double Growth = 0.1;
   /// Boundary vertices turning by more than this (degrees) are corners: no limit there.
   double FeatureAngle = 30.0;
 };

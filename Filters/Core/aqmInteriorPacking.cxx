@@ -678,7 +678,10 @@ public:
       {
         continue;
       }
-      const Node& node = this->Nodes[i];
+      // A copy: the insertions below grow Nodes, which may move it (a reference held here read
+      // freed memory after the first insertion that reallocated: a crash on a 24-gon hole in a
+      // wall-resolved layer).
+      const Node node = this->Nodes[i];
       across.clear();
       this->Grid.ForEachInBox(node.X, Extent(node.F, 2.0),
         [&](int j)

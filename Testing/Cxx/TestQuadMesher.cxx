@@ -152,8 +152,8 @@ void ConversionProperties(const std::string& dir)
 }
 
 /// Other seeds and sizes than the bundled ones: every mesh valid, the worst metric scaled Jacobian
-/// at least 0.3 (BenchmarkMesher's sweep of 7 cases x 3 sizes x 10 seeds: 0.467 at worst without
-/// the cylinder, 0.275 on it at sizes x0.5 with seed 8, 0.50 to 0.53 at x0.7; this is a sample).
+/// at least 0.3 (BenchmarkMesher's sweep of 7 cases x 3 sizes x 10 seeds: 0.467 at worst, the
+/// cylinder's runs 0.50 to 0.57; this is a sample).
 void OtherSeedsAndSizes(const std::string& dir)
 {
   for (const auto& k : aqmcases::MesherCases)
@@ -370,8 +370,8 @@ int main(int argc, char* argv[])
     }
     if (name == "cylinder_layer.vtp")
     {
-      // The targets it meets (eight seeds: median 2.6 to 2.9 degrees, irregular 4.2 to 4.5%),
-      // and a guard above its 90th percentile (20.7 to 22.5 degrees).
+      // The targets it meets (eight seeds: median 2.0 to 2.4 degrees, irregular 3.4 to 3.8%),
+      // and a guard above its 90th percentile (19.1 to 20.4 degrees).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 25.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);

@@ -10,7 +10,7 @@
 // gives s = 2.5 h. Where the wall bulges out (a pipe seen from inside), the midpoint lies outside
 // and the quads' sides at the wall turn by about 2 s / L, which the aspect ratio magnifies in
 // metric space: the same layer inside a circle of radius 0.5 stays valid, but with 86% of its edges
-// in the metric band and a metric scaled Jacobian mean of 0.88 (0.96 and 0.93 with the limit). No
+// in the metric band and a metric scaled Jacobian mean of 0.88 (0.99 and 0.95 with the limit). No
 // placement of nodes helps; the metric asks for cells too long for the wall.
 //
 // LimitBoundaryCurvature therefore limits the metric's size along the wall, as MMG and Gmsh

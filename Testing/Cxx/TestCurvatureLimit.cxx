@@ -323,7 +323,7 @@ int main(int argc, char* argv[])
   }
   // Inside a pipe (radius 0.5, aspect ratio 50 at the wall) the quads do not fold without the
   // limit, but shear: measured 0.863 of the edges in the metric band and a metric scaled
-  // Jacobian mean of 0.880 without it, 0.962 and 0.931 with it. Valid both ways; the limit must
+  // Jacobian mean of 0.880 without it, 0.987 and 0.947 with it. Valid both ways; the limit must
   // gain clearly.
   {
     auto pipe = PipeLayer();

@@ -32,7 +32,8 @@ std::string MeshValidity::Advice() const
       << " elements that are not convex are at the boundary: cells this thin cannot follow a "
          "curved boundary (over a cell of length L a curve of radius R leaves its chord by "
          "L^2 / (8 R), which must stay well below the cell's height there); shorten the cells "
-         "along curved parts of the boundary";
+         "along curved parts of the boundary (a smaller BoundarySagittaRatio, aqmesh "
+         "--sagitta-ratio: the metric's limit along curved walls)";
     return o.str();
   }
   return "";

@@ -129,7 +129,7 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       {
         const int v = (first + k) % n;
         const Vec2 a = loop[v] - loop[(v + n - 1) % n], b = loop[(v + 1) % n] - loop[v];
-        turn += std::fabs(std::atan2(Cross(a, b), Dot(a, b)));
+        turn += TurningAngle(a, b);
       }
       const int byTurn = static_cast<int>(std::ceil(turn / maxTurn - 1e-9));
       cells.push_back(std::max({ 1, byTurn, static_cast<int>(std::lround(tables.back().Length)) }));

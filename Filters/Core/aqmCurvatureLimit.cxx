@@ -107,31 +107,27 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   CurvatureLimitReport* report)
 {
   CurvatureLimitReport found;
-  if (!(options.SagittaRatio > 0.0))
-  {
-    if (report)
-    {
-      *report = found;
-    }
-    return base;
-  }
-  const double growth = std::max(options.Growth, 1e-3);
-  const double featureAngle = options.FeatureAngle * M_PI / 180.0;
   const auto& loops = domain.GetLoops();
   std::vector<std::vector<WallLimit>> limits(loops.size());
   double smallestLimit = 1e300;
-  for (size_t l = 0; l < loops.size(); ++l)
+  for (size_t l = 0; l < loops.size() && options.SagittaRatio > 0.0; ++l)
   {
     const Loop& loop = loops[l];
     const int n = static_cast<int>(loop.size());
     limits[l].assign(n, WallLimit());
+    // Corners as the packing finds them: they are nodes.
+    std::vector<char> corner(n, 0);
+    for (int k : domain.Corners(static_cast<int>(l), options.FeatureAngle))
+    {
+      corner[k] = 1;
+    }
     for (int k = 0; k < n; ++k)
     {
       const Vec2 u = loop[k] - loop[(k + n - 1) % n], v = loop[(k + 1) % n] - loop[k];
       // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
       // it (concave walls).
-      const double turn = std::abs(std::atan2(Cross(u, v), Dot(u, v)));
-      if (!(turn > 0.0) || turn > featureAngle)
+      const double turn = TurningAngle(u, v);
+      if (corner[k] || !(turn > 0.0))
       {
         continue;
       }
@@ -159,6 +155,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   {
     return base;
   }
+  const double growth = std::max(options.Growth, 1e-3);
   return std::unique_ptr<MetricField>(
     new CurvatureLimitedField(domain, std::move(base), std::move(limits), growth, smallestLimit));
 }

@@ -41,6 +41,13 @@ inline double Norm(Vec2 a)
   return std::sqrt(Dot(a, a));
 }
 
+/// Absolute turning angle (radians, in [0, pi]) from direction u to direction v: at a polyline
+/// vertex, u the incoming and v the outgoing segment.
+inline double TurningAngle(Vec2 u, Vec2 v)
+{
+  return std::fabs(std::atan2(Cross(u, v), Dot(u, v)));
+}
+
 /// Euclidean distance from p to the segment a-b.
 inline double DistanceToSegment(Vec2 p, Vec2 a, Vec2 b)
 {

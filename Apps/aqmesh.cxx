@@ -87,6 +87,9 @@ Options:
   --sagitta-ratio R      along curved walls, cells short enough that a chord of two leaves
                          the wall by at most R times their height (0: off)
                                                                         (default 0.5)
+  --no-cross-field       leave the axes of an isotropic metric as its decomposition gives them
+                         (default: a smooth cross field, from the boundary and the metric's
+                         axes where it has them)
   --seed N               seed of the packing                            (default 1)
   --max-iterations N     dynamic-simulation steps at most               (default 200)
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
@@ -216,7 +219,7 @@ int main(int argc, char* argv[])
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
-  bool slide = true, repairLengths = true, conversionOption = false;
+  bool slide = true, repairLengths = true, conversionOption = false, crossField = true;
   bool stats = false;
   auto bad = [](const std::string& m)
   {
@@ -365,6 +368,10 @@ int main(int argc, char* argv[])
       if (!number(v) || v < 0 || v > 1000 || v != std::floor(v))
         return bad(a + " needs an integer in [0, 1000]");
       (a == "--alignment" ? alignment : smoothing) = static_cast<int>(v);
+    }
+    else if (a == "--no-cross-field")
+    {
+      crossField = false;
     }
     else if (a == "--no-slide")
     {
@@ -537,6 +544,7 @@ int main(int argc, char* argv[])
   filter->SetFeatureAngle(featureAngle);
   filter->SetMaximumBoundaryTurn(maxTurn);
   filter->SetBoundarySagittaRatio(sagittaRatio);
+  filter->SetOrientIsotropicRegions(crossField);
   filter->SetSeed(seed);
   filter->SetMaximumNumberOfIterations(maxIterations);
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
@@ -644,7 +652,8 @@ int main(int argc, char* argv[])
     };
     std::ostringstream o;
     o << "{\"Packing\": " << field(packedCells, "PackingStatistics")
-      << ", \"CurvatureLimit\": " << field(packedCells, "CurvatureLimit");
+      << ", \"CurvatureLimit\": " << field(packedCells, "CurvatureLimit")
+      << ", \"CrossField\": " << field(packedCells, "CrossField");
     if (mode >= 0)
     {
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""

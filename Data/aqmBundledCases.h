@@ -45,9 +45,11 @@ inline aqm::MetricOptions Options(int mode)
 
 /// Reads DATA_DIR/file and converts it to the core's problem (throws on a missing file), every
 /// size multiplied by `sizeScale`, the metric limited along curved walls by `sagittaRatio`
-/// (aqmCurvatureLimit.h; 0: not limited).
+/// (aqmCurvatureLimit.h; 0: not limited), its isotropic regions oriented by a cross field unless
+/// `orient` is false (aqmCrossField.h).
 inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode,
-  double sizeScale = 1.0, double sagittaRatio = aqm::MetricOptions().SagittaRatio)
+  double sizeScale = 1.0, double sagittaRatio = aqm::MetricOptions().SagittaRatio,
+  bool orient = true)
 {
   vtkNew<vtkXMLPolyDataReader> reader;
   const std::string path = dataDir + "/" + file;
@@ -60,6 +62,7 @@ inline aqm::Problem Read(const std::string& dataDir, const char* file, int mode,
   aqm::MetricOptions options = Options(mode);
   options.SizeScale = sizeScale;
   options.SagittaRatio = sagittaRatio;
+  options.OrientIsotropic = orient;
   return aqm::ReadProblem(reader->GetOutput(), options);
 }
 }

@@ -9,6 +9,7 @@ set(classes
 set(private_sources
   Core/aqmMetric.cxx
   Core/aqmMetricField.cxx
+  Core/aqmCrossField.cxx
   Core/aqmCurvatureLimit.cxx
   Core/aqmDomain.cxx
   Core/aqmBoundaryPacking.cxx
@@ -27,6 +28,7 @@ set(private_sources
 set(headers
   Core/aqmMetric.h
   Core/aqmMetricField.h
+  Core/aqmCrossField.h
   Core/aqmCurvatureLimit.h
   Core/aqmDomain.h
   Core/aqmPointGrid.h

@@ -6,6 +6,7 @@
 #ifndef aqmVTKInput_h
 #define aqmVTKInput_h
 
+#include "Core/aqmCrossField.h"
 #include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmDomain.h"
 #include "Core/aqmMetricField.h"
@@ -36,6 +37,9 @@ struct MetricOptions
   /// angle it spares (degrees); ReadPointMetrics ignores both.
   double SagittaRatio = 0.5;
   double FeatureAngle = 30.0;
+  /// The meshing filters give isotropic regions the axes of a smooth cross field (aqmCrossField.h)
+  /// instead of the decomposition's arbitrary ones; ReadPointMetrics ignores it.
+  bool OrientIsotropic = true;
 };
 
 struct Problem
@@ -43,9 +47,11 @@ struct Problem
   Vec2 Origin;
   double Scale = 1.0;
   double Z = 0.0;
-  std::unique_ptr<Domain> Dom;        ///< in internal coordinates
-  std::unique_ptr<MetricField> Field; ///< in internal coordinates, limited along curved walls
+  std::unique_ptr<Domain> Dom; ///< in internal coordinates
+  /// In internal coordinates, limited along curved walls, its isotropic regions oriented.
+  std::unique_ptr<MetricField> Field;
   CurvatureLimitReport CurvatureLimit;
+  CrossFieldReport CrossField;
 
   Vec2 ToWorld(Vec2 p) const { return Origin + Scale * p; }
   Vec2 ToInternal(Vec2 p) const { return (1.0 / Scale) * (p - Origin); }

@@ -56,6 +56,7 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
     this->UniformAspectRatio, this->UniformAngle, this->SizeScale);
   options.SagittaRatio = this->BoundarySagittaRatio;
   options.FeatureAngle = this->FeatureAngle;
+  options.OrientIsotropic = this->OrientIsotropicRegions;
   return options;
 }
 
@@ -85,6 +86,14 @@ void vtkAnisotropicMeshingBase::AddCurvatureLimit(vtkDataObject* output, const a
   json->SetName("CurvatureLimit");
   json->InsertNextValue(o.str());
   output->GetFieldData()->AddArray(json);
+  std::ostringstream x;
+  x << "{\"GridNodes\": " << pb.CrossField.GridNodes
+    << ", \"IsotropicNodes\": " << pb.CrossField.IsotropicNodes
+    << ", \"Iterations\": " << pb.CrossField.Iterations << "}";
+  vtkNew<vtkStringArray> cross;
+  cross->SetName("CrossField");
+  cross->InsertNextValue(x.str());
+  output->GetFieldData()->AddArray(cross);
 }
 
 void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,
@@ -181,6 +190,7 @@ void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaximumBoundaryTurn: " << this->MaximumBoundaryTurn << "\n";
   os << indent << "BoundarySagittaRatio: " << this->BoundarySagittaRatio << "\n";
+  os << indent << "OrientIsotropicRegions: " << this->OrientIsotropicRegions << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";

@@ -149,6 +149,20 @@ public:
 
   ///@{
   /**
+   * Where the metric is isotropic it has no axes; on, such regions get the axes of a smooth cross
+   * field, fixed by the metric's axes where it has them and by the boundary's tangent elsewhere
+   * (Filters/Core/aqmCrossField.h), so that the lattice there follows the walls and the layers
+   * around it instead of the x axis or rounding noise. The output's "Metric" array carries those
+   * axes (its sizes differ by a relative 1e-8 along them; vtkQuadMeshQuality still counts it
+   * isotropic). Default on.
+   */
+  vtkSetMacro(OrientIsotropicRegions, bool);
+  vtkGetMacro(OrientIsotropicRegions, bool);
+  vtkBooleanMacro(OrientIsotropicRegions, bool);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the (deterministic) packing. Default 1.
    */
   vtkSetMacro(Seed, int);
@@ -209,6 +223,9 @@ protected:
   /// Field data "CurvatureLimit": how the metric was limited along curved walls, as JSON
   /// ({"LimitedVertices": boundary vertices limited, "SmallestRatio": the smallest limit over the
   /// size asked for, at those; 1 when none}).
+  /// and "CrossField" ({"GridNodes": nodes of its grid inside the domain, "IsotropicNodes": those
+  /// where the metric is isotropic, oriented by the field (0: the metric unchanged),
+  /// "Iterations": its relaxation sweeps}).
   static void AddCurvatureLimit(vtkDataObject* output, const aqm::Problem& problem);
   /// The packed cells as polydata: one rectangle and one vertex per node, with their arrays.
   void WritePacking(vtkPolyData* output, const aqm::Problem& problem,
@@ -226,6 +243,7 @@ protected:
   double FeatureAngle = 30.0;
   double MaximumBoundaryTurn = 50.0;
   double BoundarySagittaRatio = 0.5;
+  bool OrientIsotropicRegions = true;
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;

@@ -314,6 +314,21 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="OrientIsotropicRegions"
+                         label="Orient Isotropic Regions"
+                         command="SetOrientIsotropicRegions"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Where the metric is isotropic it has no axes: give such regions the axes of a smooth
+          cross field, fixed by the metric's axes where it has them and by the boundary's tangent
+          elsewhere, so that the cells there follow the walls and the layers around them. Off:
+          they follow the x axis or rounding noise.
+        </Documentation>
+      </IntVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -339,6 +354,7 @@
         <Property name="UniformAngle"/>
         <Property name="SizeScale"/>
         <Property name="BoundarySagittaRatio"/>
+        <Property name="OrientIsotropicRegions"/>
       </PropertyGroup>
       <PropertyGroup label="Packing">
         <Property name="FeatureAngle"/>

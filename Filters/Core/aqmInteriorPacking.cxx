@@ -173,8 +173,16 @@ public:
     {
       return -1;
     }
+    // Node i lies at unit distance in the frame half way, a little closer in c's own frame where
+    // the frames turn (at 5 degrees, 0.996 in L^4): for the boundary's clearance of exactly 1 that
+    // refuses every insertion where the frames turn at all, also by the last bits (an isotropic
+    // region oriented by a cross field, aqmCrossField.h), so i is allowed a relative 1e-6 less.
+    // More would let boundary nodes insert where the frames do turn: measured, worse (fig11's
+    // metric scaled Jacobian min 0.42 instead of 0.53 at one of eight seeds, holes' irregular
+    // vertices up).
     const Frame fc = this->FrameAt(c);
-    if (this->Clearance(c, fc) < clearance || this->OnBoundary(c, fc))
+    if (this->Clearance(c, fc, i) < clearance ||
+      SquareDistance(fc.ToUnit(n.X - c)) < clearance * (1.0 - 1e-6) || this->OnBoundary(c, fc))
     {
       return -1;
     }

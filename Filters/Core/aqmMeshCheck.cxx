@@ -29,7 +29,8 @@ std::string MeshValidity::Advice() const
   {
     std::ostringstream o;
     o << NotConvexAtBoundary << " of the " << NotConvex
-      << " elements that are not convex are at the boundary: cells this thin cannot follow a "
+      << " elements that are not convex are within two rows of the boundary: cells this thin "
+         "cannot follow a "
          "curved boundary (over a cell of length L a curve of radius R leaves its chord by "
          "L^2 / (8 R), which must stay well below the cell's height there); shorten the cells "
          "along curved parts of the boundary (a smaller BoundarySagittaRatio, aqmesh "
@@ -108,10 +109,36 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   }
   std::sort(boundaryNodes.begin(), boundaryNodes.end());
   boundaryNodes.erase(std::unique(boundaryNodes.begin(), boundaryNodes.end()), boundaryNodes.end());
-  for (const auto& [ids, n] : notConvex)
+  // At the boundary: a node in a cell of the first row (one with a node on the boundary); a fold
+  // at a curved wall also bends the second row (on the cylinder without the curvature limit, 33
+  // of its 64 folded quads, all within 0.01 of the wall of radius 0.5).
+  if (!notConvex.empty())
   {
-    v.NotConvexAtBoundary += std::any_of(ids, ids + n,
-      [&](int id) { return std::binary_search(boundaryNodes.begin(), boundaryNodes.end(), id); });
+    std::vector<char> firstRow(mesh.Points.size(), 0);
+    auto mark = [&](const int* ids, int n)
+    {
+      if (std::any_of(ids, ids + n,
+            [&](int id)
+            { return std::binary_search(boundaryNodes.begin(), boundaryNodes.end(), id); }))
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          firstRow[ids[j]] = 1;
+        }
+      }
+    };
+    for (const auto& q : mesh.Quads)
+    {
+      mark(q.data(), 4);
+    }
+    for (const auto& t : mesh.Triangles)
+    {
+      mark(t.data(), 3);
+    }
+    for (const auto& [ids, n] : notConvex)
+    {
+      v.NotConvexAtBoundary += std::any_of(ids, ids + n, [&](int id) { return firstRow[id]; });
+    }
   }
   if (!domain)
   {

@@ -18,7 +18,7 @@ struct MeshValidity
 {
   int Elements = 0;
   int NotConvex = 0;           ///< elements with a corner that is not strictly convex (or inverted)
-  int NotConvexAtBoundary = 0; ///< those of them with a node on the boundary
+  int NotConvexAtBoundary = 0; ///< those of them in the first two rows of cells at the boundary
   int NonManifoldEdges = 0;    ///< edges used by more than two elements
   int MisorientedEdges = 0;    ///< edges used twice in the same direction
   int BoundaryOffDomain =

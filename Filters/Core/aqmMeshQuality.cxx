@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 
 #include "vtkSMPTools.h"
@@ -155,7 +156,8 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
         const Metric m = Exp((logs[a] + logs[c]) * 0.5);
         const Vec2 d = mesh.Points[c] - mesh.Points[a];
         lengths[k] = m.Length(d);
-        angles[k] = AngleToAxes(d, Decompose(m));
+        const Frame f = Decompose(m);
+        angles[k] = f.Isotropic() ? -1.0 : AngleToAxes(d, f); // -1: no axes
       }
     });
   // Elements.
@@ -215,8 +217,16 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
     q.EdgeLengthMedian = Percentile(lengths, 0.5);
     q.EdgesInBand = static_cast<double>(inBand) / lengths.size();
   }
-  q.AlignmentMedian = Percentile(angles, 0.5);
-  q.AlignmentP90 = Percentile(angles, 0.9);
+  {
+    std::vector<double> aligned;
+    aligned.reserve(angles.size());
+    std::copy_if(
+      angles.begin(), angles.end(), std::back_inserter(aligned), [](double a) { return a >= 0.0; });
+    q.IsotropicEdges =
+      angles.empty() ? 0.0 : static_cast<double>(angles.size() - aligned.size()) / angles.size();
+    q.AlignmentMedian = Percentile(aligned, 0.5);
+    q.AlignmentP90 = Percentile(aligned, 0.9);
+  }
   // Over the quads (the first q.Quads cells).
   auto summarize = [&](const std::vector<double>& v, double& mn, double& mean, double& above)
   {
@@ -283,7 +293,7 @@ std::string MeshQuality::ToJson() const
     << ", \"PhysicalJacobianMean\": " << PhysicalJacobianMean
     << ", \"PhysicalJacobianAbove05\": " << PhysicalJacobianAbove05
     << ", \"AlignmentMedian\": " << AlignmentMedian << ", \"AlignmentP90\": " << AlignmentP90
-    << ", \"MetricArea\": " << MetricArea
+    << ", \"IsotropicEdges\": " << IsotropicEdges << ", \"MetricArea\": " << MetricArea
     << ", \"ElementsOverMetricArea\": " << ElementsOverMetricArea
     << ", \"IrregularVertices\": " << IrregularVertices << "}";
   return o.str();

@@ -5,7 +5,10 @@
 //  - scaled Jacobian of each quad (minimum over its corners of the sine of the corner angle,
 //  negative
 //    when not convex) after mapping it by M^(1/2) at its centroid, and the same in physical space;
-//  - alignment: for each edge, the angle to the nearer principal axis of M at its midpoint;
+//  - alignment: for each edge, the angle to the nearer principal axis of M at its midpoint; where
+//    M is isotropic (Frame::Isotropic, sizes equal to 1e-6) it has no axes, every direction being
+//    one, and the edge is left out of the alignment's median and 90th percentile (counted in
+//    IsotropicEdges instead; a cell's worst alignment is over its other edges, 0 if none);
 //  - element count over the metric area (the integral of sqrt(det M) over the mesh);
 //  - share of interior vertices whose valence is not 4.
 // M between points is the log-Euclidean mean of the points' tensors (aqmMetricField.h).
@@ -28,7 +31,8 @@ struct MeshQuality
   double EdgesInBand = 0.0; ///< share of edges with metric length in [1/sqrt(2), sqrt(2)]
   double MetricJacobianMin = 0.0, MetricJacobianMean = 0.0, MetricJacobianAbove05 = 0.0;
   double PhysicalJacobianMin = 0.0, PhysicalJacobianMean = 0.0, PhysicalJacobianAbove05 = 0.0;
-  double AlignmentMedian = 0.0, AlignmentP90 = 0.0; ///< degrees
+  double AlignmentMedian = 0.0, AlignmentP90 = 0.0; ///< degrees, over the anisotropic edges
+  double IsotropicEdges = 0.0; ///< share of edges where M is isotropic (no alignment measured)
   double MetricArea = 0.0;                          ///< integral of sqrt(det M) over the elements
   double ElementsOverMetricArea = 0.0;
   double IrregularVertices = 0.0; ///< share of interior vertices of valence other than 4

@@ -112,7 +112,19 @@ struct Frame
   /// Inverse of ToUnit.
   Vec2 FromUnit(Vec2 u) const { return (u.x * h1) * e1 + (u.y * h2) * e2; }
   double Aspect() const { return h1 / h2; }
+  /// No principal axes: the sizes agree to IsotropyTolerance (every direction is an eigenvector;
+  /// the decomposition's e1 is then an artefact of rounding).
+  bool Isotropic() const;
 };
+
+/// Relative difference of the two sizes up to which a metric counts as isotropic: far above the
+/// rounding of a composed or interpolated isotropic tensor (1e-15), far below any anisotropy a
+/// user asks for.
+constexpr double IsotropyTolerance = 1e-6;
+inline bool Frame::Isotropic() const
+{
+  return this->h1 <= this->h2 * (1.0 + IsotropyTolerance);
+}
 
 /// Eigen-decomposition of an SPD metric (closed form, via Eigen's direct 2x2 solver).
 Frame Decompose(const Metric& m);

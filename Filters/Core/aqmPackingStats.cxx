@@ -89,7 +89,7 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
           const double l = metric(nodes.X[i] + 0.5 * d).Length(d);
           nearestOf[i] = nearestOf[i] < 0.0 ? l : std::min(nearestOf[i], l);
         }
-        for (size_t k = 0; k < k4; ++k)
+        for (size_t k = 0; k < (f.Isotropic() ? 0 : k4); ++k) // isotropic: no axes
         {
           const Vec2 u = near[k].second;
           const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;

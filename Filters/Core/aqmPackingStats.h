@@ -23,7 +23,8 @@ struct PackingStatistics
   /// edges) to the nearest node.
   double NearestMedian = 0.0, NearestP05 = 0.0, NearestP95 = 0.0;
   /// Interior nodes: angle (degrees, in metric space) of the directions to the four nearest nodes
-  /// to the nearer principal axis.
+  /// to the nearer principal axis (nodes where the metric is isotropic, Frame::Isotropic, left out:
+  /// no axes).
   double AlignmentMedian = 0.0, AlignmentP90 = 0.0;
   /// Consecutive boundary nodes: metric distance (metric at the chord's midpoint).
   double BoundarySpacingMedian = 0.0, BoundarySpacingP05 = 0.0, BoundarySpacingP95 = 0.0;

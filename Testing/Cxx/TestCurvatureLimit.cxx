@@ -312,6 +312,8 @@ int main(int argc, char* argv[])
     const Problem without = ReadProblem(reader->GetOutput(), mo);
     const QuadMesh folded = MeshQuads(*without.Dom, *without.Field, QuadMesherSettings());
     const MeshValidity v = CheckMesh(folded.Mesh, without.Dom.get(), 30.0);
+    std::cout << "cylinder without the limit: " << v.NotConvex << " not convex, "
+              << v.NotConvexAtBoundary << " at the boundary\n";
     AQM_CHECK(v.NotConvex > 0 && v.NotConvexAtBoundary * 2 >= v.NotConvex,
       "the cylinder without the limit: quads folded at the wall (" << v.Describe() << ")");
     const Problem with = aqmcases::Read(argv[1], "cylinder_layer.vtp", 2);

@@ -118,6 +118,17 @@ int main()
   AQM_CHECK(Field(out, "MetricJacobianMean") < 0.9, "rotated metric: metric shape degraded");
   AQM_CHECK(std::fabs(Field(out, "PhysicalJacobianMean") - 1.0) < 1e-9,
     "rotated metric: physical shape still perfect");
+  // An isotropic metric has no axes: a grid at 30 degrees to the x axis, which the decomposition
+  // of an exact multiple of the identity returns, is not 30 degrees off (its edges are left out of
+  // the alignment); a metric only just anisotropic (sizes 1e-4 apart) still measures them.
+  out = Measure(Grid(6, 1.0, 1.0, M_PI / 6, [&](double* t) { Tensor(t, 1.0, 1.0, 0.0); }));
+  AQM_CHECK(Field(out, "IsotropicEdges") == 1.0 && Field(out, "AlignmentP90") == 0.0,
+    "isotropic metric: no edge aligned or not, got " << Field(out, "IsotropicEdges") << ", "
+                                                     << Field(out, "AlignmentP90"));
+  out = Measure(Grid(6, 1.0, 1.0, M_PI / 6, [&](double* t) { Tensor(t, 1.0001, 1.0, 0.0); }));
+  AQM_CHECK(
+    Field(out, "IsotropicEdges") == 0.0 && std::fabs(Field(out, "AlignmentMedian") - 30.0) < 1e-6,
+    "nearly isotropic metric: measured, got " << Field(out, "AlignmentMedian"));
   // Clockwise as a whole: measured as counter-clockwise.
   out = Measure(Grid(
     4, 1.0, 1.0, 0.0, [&](double* t) { Tensor(t, 1.0, 1.0, 0.0); }, true));

@@ -359,10 +359,12 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
     // Guards above today's figures (issue 3's target, 3 degrees, is met on rect30, the boundary
-    // layer and the band only; README): 4.9 and 4.1 degrees on fig10 and fig11 (at most 4.9 and
-    // 4.4 over eight seeds), holes 8.5 (8.1 to 8.5). The 90th percentile's target, 10 degrees, is
-    // met on the boundary layer (8.5; 7.2 to 9.3).
-    const double alignment = name == "holes_reentrant.vtp" ? 10.0 : 6.0;
+    // layer and the cylinder only; README): 4.9 and 4.1 degrees on fig10 and fig11 (at most 4.9
+    // and 4.4 over eight seeds), holes 8.7 (8.6 to 8.9), the band 7.5 (7.0 to 9.3, over the 41%
+    // of its edges where the metric has axes: the rest lie in its isotropic far field). The 90th
+    // percentile's target, 10 degrees, is met on the boundary layer (8.5; 7.2 to 9.3).
+    const double alignment =
+      name == "holes_reentrant.vtp" ? 10.0 : (name == "shock_band.vtp" ? 11.0 : 6.0);
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     if (name == "boundary_layer.vtp")
     {
@@ -495,14 +497,15 @@ int main(int argc, char* argv[])
       "triangle inscribed in a circle (" << (reversed ? "reversed" : "as drawn")
                                          << "): " << vt.Describe());
   }
-  // The advice on elements that are not convex: given when most of them touch the boundary (the
-  // thin cells on a curved wall), not for a fold inside. A 4 x 4 grid of quads on [0,4]^2.
+  // The advice on elements that are not convex: given when most of them lie within two rows of
+  // the boundary (the thin cells on a curved wall), not for a fold inside. An 8 x 8 grid of quads
+  // on [0,8]^2.
   {
-    const aqm::Domain box({ { { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 } } });
-    const aqm::MixedMesh grid = UnitGrid(4);
+    const aqm::Domain box({ { { 0, 0 }, { 8, 0 }, { 8, 8 }, { 0, 8 } } });
+    const aqm::MixedMesh grid = UnitGrid(8);
     aqm::MixedMesh inside = grid, atWall = grid;
-    inside.Points[12] = { 2.9, 2.9 }; // the centre node, in four quads of interior nodes only
-    atWall.Points[6] = { 0.2, 0.2 };  // a node of a corner quad, pushed into the corner
+    inside.Points[40] = { 4.9, 4.9 }; // the centre node, three rows from the boundary
+    atWall.Points[10] = { 0.2, 0.2 }; // a node of a corner quad, pushed into the corner
     const aqm::MeshValidity vi = aqm::CheckMesh(inside, &box, 30.0),
                             vw = aqm::CheckMesh(atWall, &box, 30.0);
     AQM_CHECK(vi.NotConvex > 0 && vi.NotConvexAtBoundary == 0 && vi.Advice().empty(),

@@ -217,8 +217,9 @@ int main(int argc, char* argv[])
   std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
   std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all),"
               " without the triangle moves (valence cost 0), without the edge-length"
-              " repair and without the metric's limit along curved walls (sagitta ratio 0; the"
-              " figures then measured against the metric as given).\n\n");
+              " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
+              " figures then measured against the metric as given) and without the cross field"
+              " that orients isotropic regions (each only where it changes the case).\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
   struct SpreadVariant
@@ -227,20 +228,31 @@ int main(int argc, char* argv[])
     double Valence;
     bool Repair;
     double Sagitta;
+    bool Orient;
   };
   const double sagitta = MetricOptions().SagittaRatio;
-  const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta },
-    { "no triangle moves", 0.0, true, sagitta }, { "no length repair", valence, false, sagitta },
-    { "no curvature limit", valence, true, 0.0 } };
+  const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
+    { "no triangle moves", 0.0, true, sagitta, true },
+    { "no length repair", valence, false, sagitta, true },
+    { "no curvature limit", valence, true, 0.0, true },
+    { "no cross field", valence, true, sagitta, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     for (const SpreadVariant& variant : spreadVariants)
     {
-      const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode, 1.0, variant.Sagitta);
+      const Problem pb =
+        aqmcases::Read(argv[1], c.File, c.Mode, 1.0, variant.Sagitta, variant.Orient);
+      const Problem reference = aqmcases::Read(argv[1], c.File, c.Mode);
       if (variant.Sagitta == 0.0 && pb.CurvatureLimit.LimitedVertices == 0 &&
-        aqmcases::Read(argv[1], c.File, c.Mode).CurvatureLimit.LimitedVertices == 0)
+        reference.CurvatureLimit.LimitedVertices == 0)
       {
         continue; // the limit changes nothing on this case
+      }
+      if (!variant.Orient &&
+        (reference.CrossField.IsotropicNodes == 0 ||
+          reference.CrossField.IsotropicNodes == reference.CrossField.GridNodes))
+      {
+        continue; // no cross field on this case
       }
       std::vector<std::array<double, 5>> runs;
       int invalid = 0;

@@ -173,16 +173,19 @@ public:
     {
       return -1;
     }
-    // Node i lies at unit distance in the frame half way, a little closer in c's own frame where
-    // the frames turn (at 5 degrees, 0.996 in L^4): for the boundary's clearance of exactly 1 that
-    // refuses every insertion where the frames turn at all, also by the last bits (an isotropic
-    // region oriented by a cross field, aqmCrossField.h), so i is allowed a relative 1e-6 less.
-    // More would let boundary nodes insert where the frames do turn: measured, worse (fig11's
-    // metric scaled Jacobian min 0.42 instead of 0.53 at one of eight seeds, holes' irregular
-    // vertices up).
+    // Clear of every node but i, which lies at unit distance in the frame half way (the packing's
+    // forces measure a pair half in each node's units, aqmInteriorPacking.h). Measured in c's own
+    // frame instead, i was closer wherever the frames turn or the sizes grade: at 5 degrees of
+    // turning 0.996 in L^4, which refused every boundary insertion (clearance exactly 1) wherever
+    // the frames turn along the boundary, and below InsertClearance for insertions outwards from
+    // a thin band. On the band with its isotropic far field oriented (aqmCrossField.h) a tenth of
+    // that far field was then left unfilled (elements over metric area 0.85, in band 0.93 over
+    // eight seeds; 0.96 and 0.97 now). Measured on the other cases, over eight seeds: fig10,
+    // rect30 and the boundary layer the same; fig11 metric SJ min 0.541 -> 0.520 (one seed 0.42),
+    // alignment median 3.66 -> 3.91 deg, irregular vertices 7.11 -> 7.41%; holes median 8.74 ->
+    // 8.97 deg, irregular 8.63 -> 8.67%.
     const Frame fc = this->FrameAt(c);
-    if (this->Clearance(c, fc, i) < clearance ||
-      SquareDistance(fc.ToUnit(n.X - c)) < clearance * (1.0 - 1e-6) || this->OnBoundary(c, fc))
+    if (this->Clearance(c, fc, i) < clearance || this->OnBoundary(c, fc))
     {
       return -1;
     }

@@ -31,6 +31,9 @@
 // alignment median 9.3 -> 6.8 deg and SJ min 0.604 -> 0.628, but irregular vertices 5.0 -> 5.8%
 // and SJ mean 0.958 -> 0.950: the field turns from the band's axes to the square's across the
 // isotropic region, and the lattice takes dislocations to follow it.
+//
+// Cost: the grid's metric queries (in parallel) and about 500 sweeps over its nodes (sequential):
+// 0.11 s on the band and 0.14 s on the cylinder (40,000 nodes), whatever the mesh's size.
 #ifndef aqmCrossField_h
 #define aqmCrossField_h
 

@@ -372,9 +372,10 @@ int main(int argc, char* argv[])
     }
     if (name == "cylinder_layer.vtp")
     {
-      // The targets it meets (eight seeds: median 2.0 to 2.4 degrees, irregular 3.4 to 3.8%),
-      // and a guard above its 90th percentile (19.1 to 20.4 degrees).
-      AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 25.0,
+      // The targets it meets (eight seeds: median 0.6 to 0.7 degrees, irregular 1.9 to 2.0%), and
+      // a guard above its 90th percentile (17.7 to 18.4 degrees; 19.1 to 20.4 before its isotropic
+      // far field was oriented, aqmCrossField.h).
+      AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 21.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);
     }

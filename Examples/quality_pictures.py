@@ -1,7 +1,9 @@
 """Where a mesh misses the metric, as pictures: the mesher's own per-cell quality arrays on two
 bundled cases, for the README's known limits (docs/images/fig10_alignment.png,
-docs/images/holes_edge_ratio.png), and the cylinder's wall-resolved layer, whole and at its wall
-(docs/images/cylinder_layer.png, docs/images/cylinder_wall.png).
+docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and at its wall
+(docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), and its isotropic far field with
+and without the cross field that orients it (docs/images/cylinder_far_field.png,
+docs/images/cylinder_far_field_off.png: the mesh's edges only).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -29,7 +31,7 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera
     mesh = mesher_cls(Input=reader, **mode_args)
     mesh.UpdatePipeline()
     grid = dsa.WrapDataObject(servermanager.Fetch(mesh))
-    values = grid.CellData[array]
+    values = grid.CellData[array] if array else None
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [900, 900]
     view.OrientationAxesVisibility = 0
@@ -38,24 +40,30 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera
     shown = Show(mesh, view)
     shown.SetRepresentationType("Surface With Edges")
     shown.EdgeColor = [0.2, 0.2, 0.2]
-    ColorBy(shown, ("CELLS", array))
-    lut = GetColorTransferFunction(array)
-    lut.ApplyPreset("Cool to Warm", True)
-    lut.RescaleTransferFunction(limits[0], limits[1])
-    bar = GetScalarBar(lut, view)
-    bar.Title = title
-    bar.ComponentTitle = ""
-    bar.TitleColor = bar.LabelColor = [0, 0, 0]
-    shown.SetScalarBarVisibility(view, True)
-    view.ResetCamera()
+    if array:
+        ColorBy(shown, ("CELLS", array))
+        lut = GetColorTransferFunction(array)
+        lut.ApplyPreset("Cool to Warm", True)
+        lut.RescaleTransferFunction(limits[0], limits[1])
+        bar = GetScalarBar(lut, view)
+        bar.Title = title
+        bar.ComponentTitle = ""
+        bar.TitleColor = bar.LabelColor = [0, 0, 0]
+        shown.SetScalarBarVisibility(view, True)
+    else:
+        shown.ColorArrayName = ["POINTS", ""]
+        shown.AmbientColor = shown.DiffuseColor = [0.85, 0.9, 1.0]
     view.CameraParallelProjection = 1
-    if camera:  # centre x, centre y, half height
+    if not camera:
+        view.ResetCamera()
+    else:  # centre x, centre y, half height (set as properties: a reset camera would keep them)
         view.CameraPosition = [camera[0], camera[1], 10.0]
         view.CameraFocalPoint = [camera[0], camera[1], 0.0]
         view.CameraViewUp = [0.0, 1.0, 0.0]
         view.CameraParallelScale = camera[2]
     SaveScreenshot(out, view, ImageResolution=[900, 900])
-    shown.SetScalarBarVisibility(view, False)
+    if array:
+        shown.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)
     return values
 
@@ -86,6 +94,9 @@ def main():
                      (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
     print("cylinder_layer: %d cells, metric scaled Jacobian min %.3f"
           % (len(sj), float(sj.min())))
+    for out, orient in (("cylinder_far_field.png", 1), ("cylinder_far_field_off.png", 0)):
+        picture(mesher, args.data, "cylinder_layer.vtp", dict(mode, OrientIsotropicRegions=orient),
+                None, None, None, os.path.join(args.out, out), (0.0, 1.2, 0.8))
 
 
 if __name__ == "__main__":

@@ -77,7 +77,7 @@ aqm::RectanglePackerSettings vtkAnisotropicMeshingBase::GetPackerSettings()
   return settings;
 }
 
-void vtkAnisotropicMeshingBase::AddCurvatureLimit(vtkDataObject* output, const aqm::Problem& pb)
+void vtkAnisotropicMeshingBase::AddMetricReports(vtkDataObject* output, const aqm::Problem& pb)
 {
   std::ostringstream o;
   o << "{\"LimitedVertices\": " << pb.CurvatureLimit.LimitedVertices
@@ -99,7 +99,7 @@ void vtkAnisotropicMeshingBase::AddCurvatureLimit(vtkDataObject* output, const a
 void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,
   const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const
 {
-  vtkAnisotropicMeshingBase::AddCurvatureLimit(output, pb);
+  vtkAnisotropicMeshingBase::AddMetricReports(output, pb);
   const auto& nodes = packing.Nodes;
   const vtkIdType n = static_cast<vtkIdType>(nodes.X.size());
   // Points: the n centres, then four corners per node; cells: the n vertices, then the

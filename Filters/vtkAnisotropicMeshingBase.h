@@ -222,11 +222,11 @@ protected:
   aqm::RectanglePackerSettings GetPackerSettings();
   /// Field data "CurvatureLimit": how the metric was limited along curved walls, as JSON
   /// ({"LimitedVertices": boundary vertices limited, "SmallestRatio": the smallest limit over the
-  /// size asked for, at those; 1 when none}).
-  /// and "CrossField" ({"GridNodes": nodes of its grid inside the domain, "IsotropicNodes": those
-  /// where the metric is isotropic, oriented by the field (0: the metric unchanged),
-  /// "Iterations": its relaxation sweeps}).
-  static void AddCurvatureLimit(vtkDataObject* output, const aqm::Problem& problem);
+  /// size asked for, at those; 1 when none}), and "CrossField": how its isotropic regions were
+  /// oriented ({"GridNodes": nodes of the field's grid inside the domain, "IsotropicNodes": those
+  /// where the metric is isotropic, "Iterations": the relaxation's sweeps, 0 when the metric was
+  /// left unchanged}).
+  static void AddMetricReports(vtkDataObject* output, const aqm::Problem& problem);
   /// The packed cells as polydata: one rectangle and one vertex per node, with their arrays.
   void WritePacking(vtkPolyData* output, const aqm::Problem& problem,
     const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const;

@@ -183,7 +183,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     check->SetName("MeshValidity");
     check->InsertNextValue(validity.Describe());
     mesh->GetFieldData()->AddArray(check);
-    vtkAnisotropicMeshingBase::AddCurvatureLimit(mesh, pb);
+    vtkAnisotropicMeshingBase::AddMetricReports(mesh, pb);
 
     // Port 1: the packed cells.
     this->WritePacking(packed, pb, result.Packing,

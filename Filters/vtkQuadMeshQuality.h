@@ -7,9 +7,11 @@
  * array (TensorArray, 9 or 6 components, the project's convention: final edge lengths, see
  * vtkAnisotropicMeshingBase). Output: the input with cell arrays "MetricScaledJacobian",
  * "PhysicalScaledJacobian", "EdgeLengthRatio" (worst max(l, 1/l) of the metric edge lengths l) and
- * "Alignment" (worst angle of an edge to the nearer principal axis, degrees), and field data
- * "MeshQuality" (JSON summary: share of edges in [1/sqrt(2), sqrt(2)], scaled Jacobians, alignment
- * median and 90th percentile, elements over metric area, irregular vertices) and "MeshValidity".
+ * "Alignment" (worst angle of an edge to the nearer principal axis, degrees; edges where the metric
+ * is isotropic have no axes and are left out, a cell with only such edges gets NaN), and field
+ * data "MeshQuality" (JSON summary: share of edges in [1/sqrt(2), sqrt(2)], scaled Jacobians,
+ * alignment median and 90th percentile over the edges with axes, the share of the others
+ * "IsotropicEdges", elements over metric area, irregular vertices) and "MeshValidity".
  * Definitions: Filters/Core/aqmMeshQuality.h. Cells oriented clockwise throughout are measured as
  * if counter-clockwise; mixed orientations count as invalid.
  */

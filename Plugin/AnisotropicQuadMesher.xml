@@ -152,8 +152,9 @@
         Adds per-cell arrays (metric and physical scaled Jacobians, worst metric edge-length ratio,
         worst alignment) and a field-data summary "MeshQuality": the share of edges whose metric
         length is in [1/sqrt(2), sqrt(2)], the scaled Jacobians, the alignment median and 90th
-        percentile, the element count over the metric area and the share of irregular interior
-        vertices; and "MeshValidity".
+        percentile (over the edges where the metric has axes; IsotropicEdges is the share of the
+        others, and a cell with only such edges has no alignment, NaN), the element count over the
+        metric area and the share of irregular interior vertices; and "MeshValidity".
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

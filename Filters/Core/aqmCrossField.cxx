@@ -12,7 +12,8 @@ namespace
 {
 /// Half the relative difference of the sizes an isotropic tensor is given along the field's axes.
 constexpr double Perturbation = 5e-9;
-/// The over-relaxation stops when no grid value changes by more than this in a sweep.
+/// The over-relaxation stops when no grid value's residual (its update before the over-relaxation
+/// factor) exceeds this in a sweep.
 constexpr double SweepTolerance = 1e-6;
 
 /// A direction's cross, (cos 4t, sin 4t): the same for t, t + 90, t + 180 and t + 270 degrees.
@@ -67,6 +68,10 @@ private:
   /// value).
   double AngleAt(Vec2 p) const
   {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y))
+    {
+      return 0.0;
+    }
     const double gx = std::min(std::max((p.x - this->Lo.x) / this->Cell, 0.0), this->Nx - 1.0);
     const double gy = std::min(std::max((p.y - this->Lo.y) / this->Cell, 0.0), this->Ny - 1.0);
     const int i = std::min(static_cast<int>(gx), this->Nx - 2);
@@ -146,9 +151,10 @@ std::unique_ptr<MetricField> OrientIsotropicRegions(
     return base;
   }
 
-  // The boundary's tangent at the corners of every cell it passes through (the mean of the crosses
-  // of the segments there; near a corner that is not square they cancel in part), unless the
-  // metric has axes at that node.
+  // The boundary's tangent at the corners of the cells it passes through (sampled every half cell:
+  // a cell it only clips at a corner may be missed, its nodes then simply solved for), the mean of
+  // the crosses of the segments there (near a corner that is not square they cancel in part),
+  // unless the metric has axes at that node.
   std::vector<Vec2> tangent(n, Vec2{ 0.0, 0.0 });
   std::vector<int> count(n, 0);
   for (const Loop& loop : domain.GetLoops())
@@ -265,6 +271,7 @@ std::unique_ptr<MetricField> OrientIsotropicRegions(
       break;
     }
   }
+  r.Iterations = std::min(r.Iterations, maxSweeps);
   return std::unique_ptr<MetricField>(
     new OrientedField(std::move(base), lo, cell, nx, ny, std::move(z), std::move(state)));
 }

@@ -25,12 +25,19 @@
 // are the same bit for bit.
 //
 // Measured (eight seeds each): on the cylinder's layer (anisotropic at the wall, isotropic beyond
-// 0.6 from it) irregular vertices 3.5% -> 2.0%, alignment median 1.35 -> 0.65 deg, metric band
-// 0.978 -> 0.987, metric scaled Jacobian mean 0.965 -> 0.977 (the far field was grains of x-axis
+// 0.6 from it) irregular vertices 3.5% -> 1.9%, alignment median 1.4 -> 0.6 deg, metric band
+// 0.976 -> 0.987, metric scaled Jacobian mean 0.965 -> 0.977 (the far field was grains of x-axis
 // and radial lattice; now rings). On the thin band (isotropic beyond 10 from it, in a square)
-// alignment median 9.3 -> 6.8 deg and SJ min 0.604 -> 0.628, but irregular vertices 5.0 -> 5.8%
+// alignment median 9.3 -> 6.7 deg and SJ min 0.604 -> 0.625, but irregular vertices 5.0 -> 5.8%
 // and SJ mean 0.958 -> 0.950: the field turns from the band's axes to the square's across the
 // isotropic region, and the lattice takes dislocations to follow it.
+//
+// Limit: a tensor's axes repeat every 180 degrees, a cross's every 90, so the field's e1 turns by
+// 90 degrees across some lines (on the cylinder, four rays), where the perturbations of the tensors
+// on either side cancel: a mean of such tensors is isotropic to rounding, its decomposition's axes
+// noise. Pointwise uses (the packing, the merge score, the sweeps' node frames) are unaffected; the
+// smoothing's alignment guard falls back to a node's own tensor there, and the quality measure
+// leaves such edges out anyway.
 //
 // Cost: the grid's metric queries (in parallel) and about 500 sweeps over its nodes (sequential):
 // 0.11 s on the band and 0.14 s on the cylinder (40,000 nodes), whatever the mesh's size.
@@ -47,8 +54,10 @@ namespace aqm
 struct CrossFieldReport
 {
   int GridNodes = 0;      ///< grid nodes inside the domain
-  int IsotropicNodes = 0; ///< of those, where the metric is isotropic (0: the field unchanged)
-  int Iterations = 0;     ///< over-relaxation sweeps until the largest change was below 1e-6
+  int IsotropicNodes = 0; ///< of those, where the metric is isotropic
+  /// Over-relaxation sweeps until the largest residual was below 1e-6; 0 when the field is returned
+  /// unchanged (no isotropic node, or no other).
+  int Iterations = 0;
 };
 
 /// The field with axes given to its isotropic tensors, or `base` itself when it has none at the

@@ -189,7 +189,7 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
         const double scale = n == 3 ? 2.0 / std::sqrt(3.0) : 1.0;
         q.CellMetricJacobian[c] = std::min(1.0, scale * sine);
         q.CellPhysicalJacobian[c] = std::min(1.0, scale * MinCornerSine(x, n));
-        double ratio = 1.0, align = 0.0;
+        double ratio = 1.0, align = -1.0; // -1: no edge with axes yet
         for (int j = 0; j < n; ++j)
         {
           const size_t k = sideEdge[4 * c + j];
@@ -197,7 +197,7 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
           align = std::max(align, angles[k]);
         }
         q.CellEdgeRatio[c] = ratio;
-        q.CellAlignment[c] = align;
+        q.CellAlignment[c] = align >= 0.0 ? align : std::nan(""); // NaN: no axes at all
       }
     });
   for (double a : area)

@@ -8,7 +8,7 @@
 //  - alignment: for each edge, the angle to the nearer principal axis of M at its midpoint; where
 //    M is isotropic (Frame::Isotropic, sizes equal to 1e-6) it has no axes, every direction being
 //    one, and the edge is left out of the alignment's median and 90th percentile (counted in
-//    IsotropicEdges instead; a cell's worst alignment is over its other edges, 0 if none);
+//    IsotropicEdges instead; a cell's worst alignment is over its other edges, NaN if none);
 //  - element count over the metric area (the integral of sqrt(det M) over the mesh);
 //  - share of interior vertices whose valence is not 4.
 // M between points is the log-Euclidean mean of the points' tensors (aqmMetricField.h).

@@ -449,7 +449,14 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
       std::vector<int> aligned;
       auto angleOf = [&](Vec2 x, const Metric& lx, int u)
       {
-        const Frame f = Decompose(Exp((lx + search.LogAt(u)) * 0.5));
+        // Where the mean is isotropic (a region oriented by the cross field, aqmCrossField.h),
+        // its decomposition's axes are noise: across a line where the field's e1 turns by 90
+        // degrees the two ends' perturbations cancel. The node's own axes are the field's.
+        Frame f = Decompose(Exp((lx + search.LogAt(u)) * 0.5));
+        if (f.Isotropic())
+        {
+          f = Decompose(Exp(lx));
+        }
         const Vec2 d = mesh.Points[u] - x;
         const double l = Norm(d);
         const double c = std::max(std::fabs(Dot(d, f.e1)), std::fabs(Dot(d, f.e2))) / l;

@@ -10,6 +10,7 @@
 
 #include "vtkAnisotropicQuadMesher.h"
 #include "vtkFieldData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -136,6 +137,8 @@ int main(int argc, char* argv[])
     AQM_CHECK(arbitrary > 30,
       "the far field's own axes should be arbitrary, " << arbitrary << " of 100 off");
     CrossFieldReport report;
+    vtkSMPTools::SetBackend("STDThread");
+    vtkSMPTools::Initialize(2);
     auto field =
       OrientIsotropicRegions(annulus, std::unique_ptr<MetricField>(new LayerField), &report);
     AQM_CHECK(report.IsotropicNodes > 0 && report.IsotropicNodes < report.GridNodes &&
@@ -168,8 +171,11 @@ int main(int argc, char* argv[])
     AQM_CHECK(isotropic, "oriented tensors stay isotropic to the tolerance (and are not exact)");
     AQM_CHECK(sizeError < 1e-12, "the size kept, error " << sizeError);
 
-    // Deterministic: a second field gives the same tensors.
+    // Deterministic for any thread count (the grid's metric is sampled in parallel; the field above
+    // on two threads).
+    vtkSMPTools::Initialize(1);
     auto again = OrientIsotropicRegions(annulus, std::unique_ptr<MetricField>(new LayerField));
+    vtkSMPTools::Initialize(2);
     bool equal = true;
     for (int k = 0; k < 50; ++k)
     {
@@ -177,7 +183,7 @@ int main(int argc, char* argv[])
       const Metric m = field->At(p), n = again->At(p);
       equal = equal && m.xx == n.xx && m.xy == n.xy && m.yy == n.yy;
     }
-    AQM_CHECK(equal, "the same field twice");
+    AQM_CHECK(equal, "the same field on 1 thread as on 2");
   }
 
   // Both kinds of data: in a square around a patch at 30 degrees, the axes follow the patch next
@@ -242,8 +248,8 @@ int main(int argc, char* argv[])
       mesher->Update();
       auto* json = vtkStringArray::SafeDownCast(
         mesher->GetOutput()->GetFieldData()->GetAbstractArray("CrossField"));
-      AQM_CHECK(json &&
-          (json->GetValue(0).find("\"IsotropicNodes\": 0,") == std::string::npos) == (on == 1),
+      AQM_CHECK(
+        json && (json->GetValue(0).find("\"Iterations\": 0}") == std::string::npos) == (on == 1),
         "field data CrossField (on " << on << "): " << (json ? json->GetValue(0) : "none"));
       AQM_CHECK(mesher->GetOutput()->GetNumberOfCells() > 5000, "the cylinder meshed");
     }

@@ -125,6 +125,8 @@ int main()
   AQM_CHECK(Field(out, "IsotropicEdges") == 1.0 && Field(out, "AlignmentP90") == 0.0,
     "isotropic metric: no edge aligned or not, got " << Field(out, "IsotropicEdges") << ", "
                                                      << Field(out, "AlignmentP90"));
+  AQM_CHECK(std::isnan(out->GetCellData()->GetArray("Alignment")->GetComponent(0, 0)),
+    "isotropic metric: a cell's alignment is undefined (NaN)");
   out = Measure(Grid(6, 1.0, 1.0, M_PI / 6, [&](double* t) { Tensor(t, 1.0001, 1.0, 0.0); }));
   AQM_CHECK(
     Field(out, "IsotropicEdges") == 0.0 && std::fabs(Field(out, "AlignmentMedian") - 30.0) < 1e-6,

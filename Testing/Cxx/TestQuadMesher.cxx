@@ -359,10 +359,10 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
     // Guards above today's figures (issue 3's target, 3 degrees, is met on rect30, the boundary
-    // layer and the cylinder only; README): 4.9 and 4.1 degrees on fig10 and fig11 (at most 4.9
-    // and 4.4 over eight seeds), holes 8.7 (8.6 to 8.9), the band 7.5 (7.0 to 9.3, over the 41%
+    // layer and the cylinder only; README): 4.7 and 3.6 degrees on fig10 and fig11 (at most 4.9
+    // and 4.2 over eight seeds), holes 9.3 (8.5 to 9.3), the band 6.7 (5.7 to 7.8, over the 41%
     // of its edges where the metric has axes: the rest lie in its isotropic far field). The 90th
-    // percentile's target, 10 degrees, is met on the boundary layer (8.5; 7.2 to 9.3).
+    // percentile's target, 10 degrees, is met on the boundary layer (8.4; 7.1 to 9.3).
     const double alignment =
       name == "holes_reentrant.vtp" ? 10.0 : (name == "shock_band.vtp" ? 11.0 : 6.0);
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);

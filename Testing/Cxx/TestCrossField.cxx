@@ -71,6 +71,21 @@ public:
   }
 };
 
+/// Aspect 3 at 30 degrees in a strip along the bottom of the square [-4, 4]^2 one grid cell high
+/// (the grid's cells are 0.04), isotropic above it.
+class StripField : public MetricField
+{
+public:
+  Metric At(Vec2 p) const override
+  {
+    if (p.y < -3.95)
+    {
+      return FromDirectionSizeAspect({ -std::sin(M_PI / 6), std::cos(M_PI / 6) }, 0.1, 3.0);
+    }
+    return Metric{ 100.0, 0.0, 100.0 };
+  }
+};
+
 class UniformField : public MetricField
 {
 public:
@@ -208,6 +223,16 @@ int main(int argc, char* argv[])
     AQM_CHECK(nearPatch < 4.0, "next to the patch, its axes: worst " << nearPatch << " deg");
     AQM_CHECK(nearSide < 4.0, "next to the sides, theirs: worst " << nearSide << " deg");
     AQM_CHECK(between > 3.0 && between < 27.0, "half way, in between: " << between << " deg");
+  }
+
+  // Where the metric has axes on the boundary, they win over the tangent: the strip's nodes next
+  // to the bottom side hold 30 degrees, and the isotropic region just above follows them.
+  {
+    const Domain square({ Loop{ { -4, -4 }, { 4, -4 }, { 4, 4 }, { -4, 4 } } });
+    auto field = OrientIsotropicRegions(square, std::unique_ptr<MetricField>(new StripField));
+    const Vec2 at30{ std::cos(M_PI / 6), std::sin(M_PI / 6) };
+    const double above = CrossAngle(Decompose(field->At({ 0.0, -3.9 })).e1, at30);
+    AQM_CHECK(above < 5.0, "above the strip, its axes: " << above << " deg off 30");
   }
 
   // What it is for: the cylinder's far field (isotropic beyond 0.6 from the wall) in rings that

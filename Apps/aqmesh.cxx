@@ -87,6 +87,8 @@ Options:
   --sagitta-ratio R      along curved walls, cells short enough that a chord of two leaves
                          the wall by at most R times their height (0: off)
                                                                         (default 0.5)
+  --interpolate-scattered  a metric at loops' points and vertex cells: interpolate it over
+                         their Delaunay triangulation (default: Laplacian smoothing on a grid)
   --no-cross-field       leave the axes of an isotropic metric as its decomposition gives them
                          (default: a smooth cross field, from the boundary and the metric's
                          axes where it has them)
@@ -219,7 +221,8 @@ int main(int argc, char* argv[])
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
-  bool slide = true, repairLengths = true, conversionOption = false, crossField = true;
+  bool slide = true, repairLengths = true, conversionOption = false, crossField = true,
+       interpolateScattered = false;
   bool stats = false;
   auto bad = [](const std::string& m)
   {
@@ -372,6 +375,10 @@ int main(int argc, char* argv[])
     else if (a == "--no-cross-field")
     {
       crossField = false;
+    }
+    else if (a == "--interpolate-scattered")
+    {
+      interpolateScattered = true;
     }
     else if (a == "--no-slide")
     {
@@ -545,6 +552,7 @@ int main(int argc, char* argv[])
   filter->SetMaximumBoundaryTurn(maxTurn);
   filter->SetBoundarySagittaRatio(sagittaRatio);
   filter->SetOrientIsotropicRegions(crossField);
+  filter->SetInterpolateScatteredMetric(interpolateScattered);
   filter->SetSeed(seed);
   filter->SetMaximumNumberOfIterations(maxIterations);
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));

@@ -1,6 +1,7 @@
 #include "aqmVTKInput.h"
 
 #include "Core/aqmError.h"
+#include "Core/aqmTriangulation.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -556,15 +557,72 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
         used[ids[k]] = 1;
       }
     }
-    for (vtkIdType i = 0; i < np; ++i)
+    if (!options.InterpolateScattered)
     {
-      if (used[i])
+      for (vtkIdType i = 0; i < np; ++i)
       {
-        pts.push_back(internalPoint(i));
-        ms.push_back(internalMetric(i));
+        if (used[i])
+        {
+          pts.push_back(internalPoint(i));
+          ms.push_back(internalMetric(i));
+        }
       }
+      pb.Field.reset(new GridMetricField(pb.Dom->GetLo(), pb.Dom->GetHi(), pts, ms));
     }
-    pb.Field.reset(new GridMetricField(pb.Dom->GetLo(), pb.Dom->GetHi(), pts, ms));
+    else
+    {
+      // The loops' points, then the vertex cells' (skipping one at a point already taken or on
+      // the boundary, where the triangulation could not keep the boundary's segments), joined by
+      // the Delaunay triangulation constrained by the loops: the metric interpolated linearly (in
+      // log space) over it, each data point's tensor exact.
+      std::vector<int> index(np, -1);
+      std::map<std::pair<double, double>, int> at;
+      auto add = [&](vtkIdType id)
+      {
+        const Vec2 p = internalPoint(id);
+        const auto key = std::make_pair(p.x, p.y);
+        const auto found = at.find(key);
+        if (found != at.end())
+        {
+          return found->second;
+        }
+        at[key] = static_cast<int>(pts.size());
+        pts.push_back(p);
+        ms.push_back(internalMetric(id));
+        return static_cast<int>(pts.size()) - 1;
+      };
+      std::vector<std::array<int, 2>> segments;
+      for (const auto& l : loops)
+      {
+        for (size_t k = 0; k < l.size(); ++k)
+        {
+          index[l[k]] = add(l[k]);
+        }
+        for (size_t k = 0; k < l.size(); ++k)
+        {
+          const int a = index[l[k]], b = index[l[(k + 1) % l.size()]];
+          if (a != b)
+          {
+            segments.push_back({ a, b });
+          }
+        }
+      }
+      const double tol = 1e-9 * Norm(pb.Dom->GetHi() - pb.Dom->GetLo());
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        if (used[i] && index[i] < 0 && pb.Dom->Nearest(internalPoint(i), 10.0 * tol).Distance > tol)
+        {
+          index[i] = add(i);
+        }
+      }
+      Triangulation tri(pts, segments);
+      std::vector<std::array<int, 3>> tris;
+      for (const auto& t : tri.Triangles())
+      {
+        tris.push_back(t.V);
+      }
+      pb.Field.reset(new MeshMetricField(std::move(pts), std::move(tris), ms));
+    }
   }
   CurvatureLimitOptions limit;
   limit.SagittaRatio = options.SagittaRatio;

@@ -40,6 +40,10 @@ struct MetricOptions
   /// The meshing filters give isotropic regions the axes of a smooth cross field (aqmCrossField.h)
   /// instead of the decomposition's arbitrary ones; ReadPointMetrics ignores it.
   bool OrientIsotropic = true;
+  /// A metric at closed loops' points and vertex cells: interpolated linearly over the Delaunay
+  /// triangulation of those points (constrained by the loops) instead of spread over a 128 x 128
+  /// grid by Laplacian smoothing (the paper's section 4.3, the default).
+  bool InterpolateScattered = false;
 };
 
 struct Problem

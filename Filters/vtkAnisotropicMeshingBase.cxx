@@ -57,6 +57,7 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
   options.SagittaRatio = this->BoundarySagittaRatio;
   options.FeatureAngle = this->FeatureAngle;
   options.OrientIsotropic = this->OrientIsotropicRegions;
+  options.InterpolateScattered = this->InterpolateScatteredMetric;
   return options;
 }
 
@@ -191,6 +192,7 @@ void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumBoundaryTurn: " << this->MaximumBoundaryTurn << "\n";
   os << indent << "BoundarySagittaRatio: " << this->BoundarySagittaRatio << "\n";
   os << indent << "OrientIsotropicRegions: " << this->OrientIsotropicRegions << "\n";
+  os << indent << "InterpolateScatteredMetric: " << this->InterpolateScatteredMetric << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";

@@ -163,6 +163,20 @@ public:
 
   ///@{
   /**
+   * For a domain given as closed loops, with the metric at their points and at vertex cells: on,
+   * the metric is interpolated linearly (log-Euclidean) over the Delaunay triangulation of those
+   * points constrained by the loops, each point's tensor exact; off (default), it is spread over a
+   * 128 x 128 grid by Laplacian smoothing (the paper's section 4.3), which suits a few data points
+   * but blurs dense ones, and cannot resolve a layer thinner than the grid (a wall-resolved metric
+   * given at scattered points). Vertex cells at a loop's point or on the boundary are skipped.
+   */
+  vtkSetMacro(InterpolateScatteredMetric, bool);
+  vtkGetMacro(InterpolateScatteredMetric, bool);
+  vtkBooleanMacro(InterpolateScatteredMetric, bool);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the (deterministic) packing. Default 1.
    */
   vtkSetMacro(Seed, int);
@@ -244,6 +258,7 @@ protected:
   double MaximumBoundaryTurn = 50.0;
   double BoundarySagittaRatio = 0.5;
   bool OrientIsotropicRegions = true;
+  bool InterpolateScatteredMetric = false;
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;

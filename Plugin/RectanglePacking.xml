@@ -329,6 +329,21 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="InterpolateScatteredMetric"
+                         label="Interpolate Scattered Metric"
+                         command="SetInterpolateScatteredMetric"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          For a domain given as closed loops with the metric at their points and at vertex cells:
+          interpolate it linearly over the Delaunay triangulation of those points, each point's
+          tensor exact. Off: spread it over a 128 x 128 grid by Laplacian smoothing (the paper's
+          method), which blurs dense data and cannot resolve layers thinner than the grid.
+        </Documentation>
+      </IntVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -355,6 +370,7 @@
         <Property name="SizeScale"/>
         <Property name="BoundarySagittaRatio"/>
         <Property name="OrientIsotropicRegions"/>
+        <Property name="InterpolateScatteredMetric"/>
       </PropertyGroup>
       <PropertyGroup label="Packing">
         <Property name="FeatureAngle"/>

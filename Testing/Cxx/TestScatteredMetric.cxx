@@ -88,7 +88,7 @@ int main()
 {
   // Exact at the data: a size growing across a square, aspect 3 at 30 degrees, at the corners,
   // along the sides and at 49 interior points (plus one at a loop's point and one on a side, both
-  // skipped by the interpolation).
+  // skipped by the interpolation, and one outside).
   {
     const std::vector<Vec2> square{ { 0, 0 }, { 5, 0 }, { 10, 0 }, { 10, 5 }, { 10, 10 }, { 5, 10 },
       { 0, 10 }, { 0, 5 } };
@@ -102,13 +102,14 @@ int main()
     }
     verts.push_back({ 10, 10 }); // a loop's point
     verts.push_back({ 2.5, 0 }); // on the boundary
+    verts.push_back({ 12, 5 });  // outside: triangulated, then left out with the outside
     auto law = [](Vec2 p) {
       return FromDirectionSizeAspect({ -0.5, std::sqrt(0.75) }, 0.2 + 0.1 * p.x, 3.0);
     };
     auto pd = Scattered({ square }, verts, law);
     const Problem smooth = ReadProblem(pd, Options(false)), linear = ReadProblem(pd, Options(true));
     double worstSmooth = 0.0, worstLinear = 0.0;
-    for (size_t k = 0; k + 2 < verts.size(); ++k)
+    for (size_t k = 0; k + 3 < verts.size(); ++k)
     {
       const Metric want = law(verts[k]) * (linear.Scale * linear.Scale);
       worstLinear =

@@ -66,6 +66,10 @@ constexpr double ConvergedMove = 4e-3;
 constexpr double MovePercentile = 0.99;
 /// Quadtree leaves have a metric area at most this.
 constexpr double QuadtreeSplitArea = 1.5;
+/// A boundary node starts the initial lattice (a boundary layer's wall) where its metric's aspect
+/// ratio is at least LayerAspect and its long axis within LayerAngle degrees of the wall.
+constexpr double LayerAspect = 4.0;
+constexpr double LayerAngle = 10.0;
 /// Lattice force: stiffness, and the L-infinity range over which it fades out to zero.
 constexpr double LatticeStiffness = 0.02;
 constexpr double LatticeFade = 1.25;
@@ -135,6 +139,18 @@ public:
   void AddFixed(const BoundaryNode& b)
   {
     this->Nodes.push_back({ b.X, this->FrameAt(b.X), true, b.Corner ? Corner : Boundary });
+    const Loop& l = this->Dom.GetLoops()[b.Loop];
+    const Vec2 t = l[(b.Segment + 1) % l.size()] - l[b.Segment];
+    this->WallTangents.push_back((1.0 / Norm(t)) * t);
+  }
+
+  /// Whether boundary node b lies in a boundary layer: its metric anisotropic (aspect ratio at
+  /// least LayerAspect) with its long axis along the wall (within LayerAngle).
+  bool InLayer(int b) const
+  {
+    const Node& n = this->Nodes[b];
+    return n.Kind == Boundary && n.F.Aspect() >= LayerAspect &&
+      std::fabs(Cross(n.F.e1, this->WallTangents[b])) <= std::sin(LayerAngle * M_PI / 180.0);
   }
 
   /// Smallest L^p distance, in frame f, from p to a node (ignoring `self`); 1e300 if none near.
@@ -249,12 +265,37 @@ public:
         }
       }
     }
-    // The gaps it leaves (along the boundary, and parts it cannot climb into across a steep size
-    // gradient) are filled by the population control, which inserts from every node, the
-    // boundary ones included. Growing from the boundary here too was measured: it starts lattices
-    // of the boundary's own frames that meet the seed's with seams (holes_reentrant: metric
-    // scaled Jacobian minimum 0.63 to 0.35; fig10: irregular vertices 6.1 to 7.3%).
-    if (bestClear >= InsertClearance)
+    // Boundary layers grow first, from their wall: where the metric is anisotropic along the wall
+    // its nodes lie on one row of the lattice the metric asks for, so the rows grown from them
+    // agree, and the columns start with the wall's count instead of the one the seed's lattice
+    // brings from farther out (on the cylinder 122 columns 0.01 from the wall for the wall's 144:
+    // 22 of them ended within 0.01 of it, in cells of aspect ratio 20). Measured: the boundary
+    // layer's alignment 0.7 / 8.4 to 0.1 / 1.4 degrees, its metric scaled Jacobian min 0.75 to
+    // 1.00, no irregular vertex; the cylinder's 0.6 / 18.7 to 0.4 / 5.4 degrees (README). Growing
+    // from every wall was measured worse: lattices of the boundary's own frames that meet the
+    // seed's with seams where the metric is at an angle to the wall (holes_reentrant: metric
+    // scaled Jacobian minimum 0.63 to 0.35; fig10: irregular vertices 6.1 to 7.3%; rect30, aspect
+    // 4 at 30 degrees to its sides: alignment median 2.9 to 4.9 degrees). The gaps left (along
+    // the boundary, and parts the lattice cannot climb into across a steep size gradient) are
+    // filled by the population control, which inserts from every node, the boundary ones
+    // included.
+    {
+      std::deque<int> queue;
+      for (int b = 0; b < nFixed; ++b)
+      {
+        if (this->InLayer(b))
+        {
+          queue.push_back(b);
+        }
+      }
+      this->Grow(queue);
+      // Not jittered: in cells of aspect ratio 2000 the jitter's 0.02 units across are 40 times
+      // their height, and the relaxation does not bring such columns back straight (the
+      // wall-resolved square's alignment p90 16.8 degrees with it, against 2.6 without).
+      this->Unjittered = static_cast<int>(this->Nodes.size());
+    }
+    if (bestClear >= InsertClearance &&
+      this->Clearance(seed, this->FrameAt(seed)) >= InsertClearance)
     {
       std::deque<int> queue;
       this->Nodes.push_back({ seed, this->FrameAt(seed), false, Interior });
@@ -305,8 +346,9 @@ public:
   void ApplyJitter()
   {
     std::uniform_real_distribution<double> u(-Jitter, Jitter);
-    for (Node& n : this->Nodes)
+    for (size_t i = static_cast<size_t>(this->Unjittered); i < this->Nodes.size(); ++i)
     {
+      Node& n = this->Nodes[i];
       if (!n.Fixed)
       {
         const Vec2 d = n.F.FromUnit({ u(this->Random), u(this->Random) });
@@ -797,6 +839,8 @@ public:
   const PackingOptions& Opt;
   std::mt19937 Random;
   std::vector<Node> Nodes;
+  std::vector<Vec2> WallTangents; // per boundary node (they come first), its segment's direction
+  int Unjittered = 0;             ///< nodes before this index keep their places (the layers')
   std::vector<Vec2> Velocity;
   std::vector<char> Removed;
   std::vector<int> Neighbours;

@@ -398,14 +398,15 @@ int main(int argc, char* argv[])
         name << ": valid without the triangle moves");
     }
 
-    // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.003
-    // on the boundary layer to +0.038 on fig11), and its mesh is valid.
+    // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.015
+    // on fig10 to +0.038 on fig11), and its mesh is valid; the boundary layer, grown from its
+    // wall, has every edge in the band either way.
     {
       aqm::QuadMesherSettings settings;
       settings.RepairEdgeLengths = false;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
-      AQM_CHECK(q.EdgesInBand > oq.EdgesInBand,
+      AQM_CHECK(q.EdgesInBand > oq.EdgesInBand || (q.EdgesInBand == 1.0 && oq.EdgesInBand == 1.0),
         name << ": in band " << q.EdgesInBand << " with the length repair, " << oq.EdgesInBand
              << " without");
     }

@@ -25,12 +25,14 @@
 // are the same bit for bit.
 //
 // Measured (eight seeds each): on the cylinder's layer (anisotropic at the wall, isotropic beyond
-// 0.6 from it) irregular vertices 3.5% -> 1.9%, alignment median 1.4 -> 0.6 deg, metric band
-// 0.976 -> 0.987, metric scaled Jacobian mean 0.965 -> 0.977 (the far field was grains of x-axis
-// and radial lattice; now rings). On the thin band (isotropic beyond 10 from it, in a square)
-// alignment median 9.3 -> 6.7 deg and SJ min 0.604 -> 0.625, but irregular vertices 5.0 -> 5.8%
-// and SJ mean 0.958 -> 0.950: the field turns from the band's axes to the square's across the
-// isotropic region, and the lattice takes dislocations to follow it.
+// 0.6 from it) irregular vertices 3.2% -> 2.2%, alignment median 0.4 -> 0.2 deg and p90 6.6 ->
+// 4.3 deg, metric band 0.944 -> 0.941 (the far field was grains of x-axis and radial lattice; now
+// rings; before the layer grew from its wall, aqmInteriorPacking.h: irregular 3.5% -> 1.9%,
+// median 1.4 -> 0.6 deg, band 0.976 -> 0.987, metric scaled Jacobian mean 0.965 -> 0.977). On the
+// thin band (isotropic beyond 10 from it, in a square) alignment median 9.3 -> 6.7 deg and SJ min
+// 0.604 -> 0.625, but irregular vertices 5.0 -> 5.8% and SJ mean 0.958 -> 0.950: the field turns
+// from the band's axes to the square's across the isotropic region, and the lattice takes
+// dislocations to follow it.
 //
 // Limit: a tensor's axes repeat every 180 degrees, a cross's every 90, so the field's e1 turns by
 // 90 degrees across some lines (on the cylinder, four rays), where the perturbations of the tensors

@@ -36,10 +36,13 @@
 // are kept while no node has moved by more than half their skin.
 //
 // Initial configuration: either
-//  - Lattice (default): frontal insertion along the metric's axes from a seed far from the
-//    boundary (close to Gmsh's "packing of parallelograms"): a candidate at unit distance 1 along
-//    +-e1, +-e2 is kept when it is inside and no node is within w < InsertClearance; what it
-//    leaves empty, the population control fills from every node, boundary nodes included;
+//  - Lattice (default): frontal insertion along the metric's axes (close to Gmsh's "packing of
+//    parallelograms"), first from the walls of boundary layers (boundary nodes whose metric has
+//    aspect ratio >= 4 with its long axis within 10 degrees of the wall: they lie on one row of
+//    the lattice, so the rows grown from them agree; those nodes are not jittered), then from a
+//    seed far from the boundary: a candidate at unit distance 1 along +-e1, +-e2 (from node i, in
+//    the frame half way) is kept when it is inside and no node but i is within w < InsertClearance;
+//    what it leaves empty, the population control fills from every node, boundary nodes included;
 //  - Quadtree (the paper's octree in 2D): the bounding box is split while a cell's metric area
 //    exceeds QuadtreeSplitArea; one node per leaf centre inside the domain.
 // The free nodes are then ordered along a Z-order curve (memory locality).

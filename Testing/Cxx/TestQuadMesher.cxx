@@ -362,7 +362,7 @@ int main(int argc, char* argv[])
     // layer and the cylinder only; README): 4.7 and 3.6 degrees on fig10 and fig11 (at most 4.9
     // and 4.2 over eight seeds), holes 9.3 (8.5 to 9.3), the band 6.7 (5.7 to 7.8, over the 41%
     // of its edges where the metric has axes: the rest lie in its isotropic far field). The 90th
-    // percentile's target, 10 degrees, is met on the boundary layer (8.4; 7.1 to 9.3).
+    // percentile's target, 10 degrees, is met on the boundary layer (0.1, grown from its wall).
     const double alignment =
       name == "holes_reentrant.vtp" ? 10.0 : (name == "shock_band.vtp" ? 11.0 : 6.0);
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
@@ -372,10 +372,10 @@ int main(int argc, char* argv[])
     }
     if (name == "cylinder_layer.vtp")
     {
-      // The targets it meets (eight seeds: median 0.6 to 0.7 degrees, irregular 1.9 to 2.0%), and
-      // a guard above its 90th percentile (17.7 to 18.4 degrees; 19.1 to 20.4 before its isotropic
-      // far field was oriented, aqmCrossField.h).
-      AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 21.0,
+      // Every target (median 0.2 degrees, p90 4.3, irregular 2.2%; one mesh for every seed, its
+      // layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before its
+      // isotropic far field was oriented, aqmCrossField.h).
+      AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);
     }

@@ -314,8 +314,8 @@ void WallResolvedLayer()
             << q.MetricJacobianMin << "/" << q.MetricJacobianMean << ", elements/area "
             << q.ElementsOverMetricArea << ", irregular " << q.IrregularVertices << "\n";
   AQM_CHECK(v.Valid(), "wall-resolved layer: " << v.Describe());
-  // Guards near today's figures (band 1.000, p90 2.6 degrees, SJ min 0.99, count 0.998, irregular
-  // 0).
+  // Guards near today's figures (band 1.000, p90 0.7 degrees since the layer grows from its wall,
+  // 2.6 before; SJ min 0.99, count 0.998, irregular 0).
   AQM_CHECK(q.EdgesInBand >= 0.98 && q.AlignmentP90 <= 4.0 && q.MetricJacobianMin >= 0.8 &&
       q.ElementsOverMetricArea >= 0.95 && q.ElementsOverMetricArea <= 1.05 &&
       q.IrregularVertices <= 0.01,

@@ -270,8 +270,8 @@ public:
     // agree, and the columns start with the wall's count instead of the one the seed's lattice
     // brings from farther out (on the cylinder 122 columns 0.01 from the wall for the wall's 144:
     // 22 of them ended within 0.01 of it, in cells of aspect ratio 20). Measured: the boundary
-    // layer's alignment 0.7 / 8.4 to 0.1 / 1.4 degrees, its metric scaled Jacobian min 0.75 to
-    // 1.00, no irregular vertex; the cylinder's 0.6 / 18.7 to 0.4 / 5.4 degrees (README). Growing
+    // layer's alignment 0.7 / 8.4 to 0.0 / 0.1 degrees, its metric scaled Jacobian min 0.75 to
+    // 1.00, no irregular vertex; the cylinder's 0.6 / 17.8 to 0.2 / 4.3 degrees (README). Growing
     // from every wall was measured worse: lattices of the boundary's own frames that meet the
     // seed's with seams where the metric is at an angle to the wall (holes_reentrant: metric
     // scaled Jacobian minimum 0.63 to 0.35; fig10: irregular vertices 6.1 to 7.3%; rect30, aspect
@@ -291,7 +291,9 @@ public:
       this->Grow(queue);
       // Not jittered: in cells of aspect ratio 2000 the jitter's 0.02 units across are 40 times
       // their height, and the relaxation does not bring such columns back straight (the
-      // wall-resolved square's alignment p90 16.8 degrees with it, against 2.6 without).
+      // wall-resolved square's alignment p90 16.8 degrees with it, 0.7 without; 2.6 before the
+      // layers grew from their walls). The seed then starts only if it is still clear (what the
+      // layers' lattice left empty the population control fills).
       this->Unjittered = static_cast<int>(this->Nodes.size());
     }
     if (bestClear >= InsertClearance &&

@@ -362,13 +362,14 @@ int main(int argc, char* argv[])
     // layer and the cylinder only; README): 4.7 and 3.6 degrees on fig10 and fig11 (at most 4.9
     // and 4.2 over eight seeds), holes 9.3 (8.5 to 9.3), the band 6.7 (5.7 to 7.8, over the 41%
     // of its edges where the metric has axes: the rest lie in its isotropic far field). The 90th
-    // percentile's target, 10 degrees, is met on the boundary layer (0.1, grown from its wall).
+    // percentile's target, 10 degrees, is met on the boundary layer (0.1, grown from its wall; the
+    // guard below, 2 degrees, fails if it is not: 8.4 then) and the cylinder (below).
     const double alignment =
       name == "holes_reentrant.vtp" ? 10.0 : (name == "shock_band.vtp" ? 11.0 : 6.0);
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     if (name == "boundary_layer.vtp")
     {
-      AQM_CHECK(q.AlignmentP90 <= 10.0, name << ": alignment p90 " << q.AlignmentP90);
+      AQM_CHECK(q.AlignmentP90 <= 2.0, name << ": alignment p90 " << q.AlignmentP90);
     }
     if (name == "cylinder_layer.vtp")
     {
@@ -388,7 +389,8 @@ int main(int argc, char* argv[])
       settings.ValenceCost = 0.0;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
-      // Strictly fewer but on the boundary layer (0.5% either way: its six triangles find no move).
+      // Strictly fewer but on the boundary layer (0% either way: grown from its wall, it leaves no
+      // triangle).
       const bool fewer = name == "boundary_layer.vtp" ? q.IrregularVertices <= oq.IrregularVertices
                                                       : q.IrregularVertices < oq.IrregularVertices;
       AQM_CHECK(fewer,

@@ -6,13 +6,16 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
+#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <array>
@@ -607,10 +610,13 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
           }
         }
       }
+      // (Only the raster's cells near the point are searched: a point with no segment that near
+      // is kept without scanning the whole boundary.)
       const double tol = 1e-9 * Norm(pb.Dom->GetHi() - pb.Dom->GetLo());
       for (vtkIdType i = 0; i < np; ++i)
       {
-        if (used[i] && index[i] < 0 && pb.Dom->Nearest(internalPoint(i), 10.0 * tol).Distance > tol)
+        if (used[i] && index[i] < 0 &&
+          pb.Dom->Nearest(internalPoint(i), 10.0 * tol, false).Distance > tol)
         {
           index[i] = add(i);
         }
@@ -633,5 +639,13 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     pb.Field = OrientIsotropicRegions(*pb.Dom, std::move(pb.Field), &pb.CrossField);
   }
   return pb;
+}
+
+void AddFieldString(vtkDataObject* output, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  output->GetFieldData()->AddArray(a);
 }
 }

@@ -20,6 +20,7 @@
 
 #include <vector>
 
+class vtkDataObject;
 class vtkDataSet;
 class vtkPolyData;
 
@@ -89,6 +90,11 @@ AQMFILTERS_EXPORT void PrintMetricOptions(
 
 /// True when an array-name property means "no array, use the constant".
 AQMFILTERS_EXPORT bool IsNoArray(const std::string& name);
+
+/// Adds to `output`'s field data a string array `name` holding the one value `value` (the filters'
+/// JSON summaries and descriptions).
+AQMFILTERS_EXPORT void AddFieldString(
+  vtkDataObject* output, const char* name, const std::string& value);
 }
 
 #endif

@@ -16,7 +16,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkStringArray.h"
 
 #include <sstream>
 
@@ -83,18 +82,12 @@ void vtkAnisotropicMeshingBase::AddMetricReports(vtkDataObject* output, const aq
   std::ostringstream o;
   o << "{\"LimitedVertices\": " << pb.CurvatureLimit.LimitedVertices
     << ", \"SmallestRatio\": " << pb.CurvatureLimit.SmallestRatio << "}";
-  vtkNew<vtkStringArray> json;
-  json->SetName("CurvatureLimit");
-  json->InsertNextValue(o.str());
-  output->GetFieldData()->AddArray(json);
+  aqm::AddFieldString(output, "CurvatureLimit", o.str());
   std::ostringstream x;
   x << "{\"GridNodes\": " << pb.CrossField.GridNodes
     << ", \"IsotropicNodes\": " << pb.CrossField.IsotropicNodes
     << ", \"Iterations\": " << pb.CrossField.Iterations << "}";
-  vtkNew<vtkStringArray> cross;
-  cross->SetName("CrossField");
-  cross->InsertNextValue(x.str());
-  output->GetFieldData()->AddArray(cross);
+  aqm::AddFieldString(output, "CrossField", x.str());
 }
 
 void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,
@@ -174,10 +167,7 @@ void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Pro
   output->GetPointData()->AddArray(kind);
   output->GetCellData()->AddArray(cellKind);
   output->GetCellData()->AddArray(cellType);
-  vtkNew<vtkStringArray> json;
-  json->SetName("PackingStatistics");
-  json->InsertNextValue(aqm::ToJson(stats));
-  output->GetFieldData()->AddArray(json);
+  aqm::AddFieldString(output, "PackingStatistics", aqm::ToJson(stats));
   vtkNew<vtkDoubleArray> predicted;
   predicted->SetName("PredictedNodeCount");
   predicted->InsertNextValue(stats.PredictedCount);

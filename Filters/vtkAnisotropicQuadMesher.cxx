@@ -11,7 +11,6 @@
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -21,7 +20,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
-#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -179,10 +177,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     mesh->GetPointData()->AddArray(metric);
     aqm::AddQualityArrays(mesh, std::move(quality));
     mesh->GetPointData()->SetActiveTensors("Metric");
-    vtkNew<vtkStringArray> check;
-    check->SetName("MeshValidity");
-    check->InsertNextValue(validity.Describe());
-    mesh->GetFieldData()->AddArray(check);
+    aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());
     vtkAnisotropicMeshingBase::AddMetricReports(mesh, pb);
 
     // Port 1: the packed cells.
@@ -197,10 +192,7 @@ int vtkAnisotropicQuadMesher::RequestData(
             << ", \"Merge\": " << result.MergeSeconds << ", \"Split\": " << result.SplitSeconds
             << ", \"Smoothing\": " << result.SmoothSeconds << ", \"Check\": " << checkSeconds
             << ", \"QualityAndOutputs\": " << outputSeconds << "}";
-    vtkNew<vtkStringArray> stages;
-    stages->SetName("Timings");
-    stages->InsertNextValue(timings.str());
-    mesh->GetFieldData()->AddArray(stages);
+    aqm::AddFieldString(mesh, "Timings", timings.str());
   }
   catch (const aqm::Aborted&)
   {

@@ -2,6 +2,7 @@
 
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
+#include "aqmVTKInput.h"
 
 #include "vtkCell.h"
 #include "vtkCellData.h"
@@ -15,7 +16,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkStringArray.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -40,10 +40,7 @@ void AddQualityArrays(vtkDataSet* output, MeshQuality&& q)
   add("PhysicalScaledJacobian", q.CellPhysicalJacobian);
   add("EdgeLengthRatio", q.CellEdgeRatio);
   add("Alignment", q.CellAlignment);
-  vtkNew<vtkStringArray> json;
-  json->SetName("MeshQuality");
-  json->InsertNextValue(q.ToJson());
-  output->GetFieldData()->AddArray(json);
+  AddFieldString(output, "MeshQuality", q.ToJson());
 }
 }
 
@@ -145,10 +142,7 @@ int vtkQuadMeshQuality::RequestData(
       *a = inOrder;
     }
     aqm::AddQualityArrays(output, std::move(q));
-    vtkNew<vtkStringArray> check;
-    check->SetName("MeshValidity");
-    check->InsertNextValue(aqm::CheckMesh(mesh, nullptr, 0.0).Describe());
-    output->GetFieldData()->AddArray(check);
+    aqm::AddFieldString(output, "MeshValidity", aqm::CheckMesh(mesh, nullptr, 0.0).Describe());
   }
   catch (const std::exception& e)
   {

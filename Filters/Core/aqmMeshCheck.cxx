@@ -74,14 +74,19 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
     }
     v.Area += 0.5 * area;
   };
-  for (const auto& q : mesh.Quads)
+  // Every cell's node ids and count, quads then triangles.
+  auto forEachCell = [&](const auto& visit)
   {
-    element(q.data(), 4);
-  }
-  for (const auto& t : mesh.Triangles)
-  {
-    element(t.data(), 3);
-  }
+    for (const auto& q : mesh.Quads)
+    {
+      visit(q.data(), 4);
+    }
+    for (const auto& t : mesh.Triangles)
+    {
+      visit(t.data(), 3);
+    }
+  };
+  forEachCell(element);
   std::sort(directed.begin(), directed.end(),
     [](const Directed& x, const Directed& y) { return x.Lo != y.Lo ? x.Lo < y.Lo : x.Hi < y.Hi; });
   std::vector<int> boundaryNodes;
@@ -127,14 +132,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
         }
       }
     };
-    for (const auto& q : mesh.Quads)
-    {
-      mark(q.data(), 4);
-    }
-    for (const auto& t : mesh.Triangles)
-    {
-      mark(t.data(), 3);
-    }
+    forEachCell(mark);
     for (const auto& [ids, n] : notConvex)
     {
       v.NotConvexAtBoundary += std::any_of(ids, ids + n, [&](int id) { return firstRow[id]; });

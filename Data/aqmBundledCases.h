@@ -25,11 +25,12 @@ struct BundledCase
 constexpr BundledCase Cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 } };
 
-/// The cases of the quad mesher (issue 3): those five, a thin anisotropic band (a shock) and a
-/// wall-resolved layer around a cylinder (aspect ratio 50 on a curved wall).
+/// The cases of the quad mesher (issue 3): those five, a thin anisotropic band (a shock), a
+/// wall-resolved layer around a cylinder (aspect ratio 50 on a curved wall) and one around an
+/// airfoil (aspect ratio 40, a sharp trailing edge).
 constexpr BundledCase MesherCases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 },
-  { "shock_band.vtp", 2 }, { "cylinder_layer.vtp", 2 } };
+  { "shock_band.vtp", 2 }, { "cylinder_layer.vtp", 2 }, { "airfoil_layer.vtp", 2 } };
 
 /// The metric options that read a bundled case's arrays in `mode`.
 inline aqm::MetricOptions Options(int mode)

@@ -18,6 +18,7 @@ eigenvector e_i, and M = sum_i e_i e_i^T / h_i^2.  Point-data arrays on every ca
 The output is deterministic: same input numbers, same writer settings, no timestamps.
 """
 
+import cmath
 import math
 import os
 import sys
@@ -599,6 +600,99 @@ def case_cylinder_layer():
     return make_polydata(pts, polys=quads, metric=metric)
 
 
+# ----------------------------------------------------------------------------------------------
+# case 9: a wall-resolved layer around an airfoil (curved walls and a sharp trailing edge)
+# ----------------------------------------------------------------------------------------------
+
+AF_BETA = math.radians(12.0)  # trailing-edge angle
+AF_MU = complex(-0.08, 0.03)  # centre of the Karman-Trefftz circle: thickness and camber
+AF_N = 240  # points around the airfoil and around every ring
+AF_OUTER = 3.0  # the outer ring's distance from mid-chord
+
+
+def _karman_trefftz(zeta, n):
+    a = (zeta + 1.0) ** n
+    b = (zeta - 1.0) ** n
+    return n * (a + b) / (a - b)
+
+
+def airfoil_map():
+    """(rho, k) -> the point of ring rho (1: the wall) at angle step k of a Karman-Trefftz O-grid,
+    scaled so that the chord runs from (0, 0) to (1, 0): the map is conformal, so the grid is
+    orthogonal; the trailing edge (k = 0 on the wall) is a corner of angle AF_BETA."""
+    n = 2.0 - AF_BETA / math.pi
+    r = abs(1.0 - AF_MU)
+    t0 = cmath.phase(1.0 - AF_MU)
+    zte = complex(n, 0.0)  # the map's limit at zeta = 1
+    wall = [_karman_trefftz(AF_MU + r * cmath.exp(1j * (t0 + 2.0 * math.pi * k / 4096)), n)
+            for k in range(1, 4096)]
+    zle = max(wall, key=lambda z: abs(z - zte))
+    scale = 1.0 / (zte - zle)
+
+    def point(rho, k):
+        if rho == 1.0 and k == 0:
+            return (1.0, 0.0)
+        zeta = AF_MU + rho * r * cmath.exp(1j * (t0 + 2.0 * math.pi * k / AF_N))
+        z = (_karman_trefftz(zeta, n) - zle) * scale
+        return (z.real, z.imag)
+
+    return point
+
+
+def _nearest_on_segment(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    t = min(1.0, max(0.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)))
+    q = (a[0] + t * dx, a[1] + t * dy)
+    return math.hypot(p[0] - q[0], p[1] - q[1]), q
+
+
+def airfoil_law(wall):
+    """The law at distance d from the airfoil polygon `wall`: normal size 5e-4 + 0.12 d (the
+    short side along the direction from the nearest wall point; at the wall, the bisector of its
+    segments' normals), tangential size 0.02 + 0.08 d (aspect ratio 40 at the wall), isotropic
+    from d = 0.49 on."""
+    m = len(wall)
+    normals = []
+    for k in range(m):
+        a, b, c = wall[k - 1], wall[k], wall[(k + 1) % m]
+        n1 = unit(b[1] - a[1], a[0] - b[0])
+        n2 = unit(c[1] - b[1], b[0] - c[0])
+        normals.append(unit(n1[0] + n2[0], n1[1] + n2[1]))
+
+    def law(i, x, y):
+        if i < m:
+            d, nrm = 0.0, normals[i]
+        else:
+            d, q = min(_nearest_on_segment((x, y), wall[k], wall[(k + 1) % m]) for k in range(m))
+            nrm = unit(x - q[0], y - q[1])
+        ht = 0.02 + 0.08 * d
+        hn = min(5e-4 + 0.12 * d, ht)
+        return nrm, hn, ht / hn
+
+    return law
+
+
+def airfoil_rings():
+    point = airfoil_map()
+    rhos = [1.0]
+    step = 4e-4
+    while math.hypot(point(rhos[-1], AF_N // 2)[0] - 0.5, point(rhos[-1], AF_N // 2)[1]) < AF_OUTER:
+        rhos.append(rhos[-1] + step)
+        step *= 1.12
+    return [[point(rho, k) for k in range(AF_N)] for rho in rhos]
+
+
+def case_airfoil_layer():
+    rings = airfoil_rings()
+    pts = [p for ring in rings for p in ring]
+    quads = []
+    for i in range(len(rings) - 1):
+        for k in range(AF_N):
+            a, b = i * AF_N + k, i * AF_N + (k + 1) % AF_N
+            quads.append(ccw(pts, [a, b, b + AF_N, a + AF_N]))
+    return make_polydata(pts, polys=quads, metric=airfoil_law(rings[0]))
+
+
 CASES = [
     ("fig10_disk.vtp", case_fig10_disk),
     ("fig11_domain.vtp", case_fig11_domain),
@@ -608,6 +702,7 @@ CASES = [
     ("tiny_square.vtp", case_tiny_square),
     ("shock_band.vtp", case_shock_band),
     ("cylinder_layer.vtp", case_cylinder_layer),
+    ("airfoil_layer.vtp", case_airfoil_layer),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -639,6 +734,7 @@ EXPECTED_AREA = {
     "tiny_square.vtp": 1.0,
     "shock_band.vtp": SHOCK_SIZE * SHOCK_SIZE,
     "cylinder_layer.vtp": _ngon_area(CYL_OUTER, CYL_N) - _ngon_area(CYL_R, CYL_N),
+    "airfoil_layer.vtp": abs(polygon_area(airfoil_rings()[-1])) - abs(polygon_area(airfoil_rings()[0])),
 }
 
 # ----------------------------------------------------------------------------------------------

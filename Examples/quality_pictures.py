@@ -1,7 +1,8 @@
 """Where a mesh misses the metric, as pictures: the mesher's own per-cell quality arrays on two
 bundled cases, for the README's known limits (docs/images/fig10_alignment.png,
 docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and at its wall
-(docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), and its isotropic far field with
+(docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), the airfoil's, whole and at its
+trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the cylinder's isotropic far field with
 and without the cross field that orients it (docs/images/cylinder_far_field.png,
 docs/images/cylinder_far_field_off.png: the mesh's edges only).
 
@@ -94,6 +95,11 @@ def main():
                      (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
     print("cylinder_layer: %d cells, metric scaled Jacobian min %.3f"
           % (len(sj), float(sj.min())))
+    for out, camera in (("airfoil_layer.png", (0.5, 0.0, 0.7)),
+                        ("airfoil_trailing_edge.png", (0.997, 0.0, 0.006))):
+        sj = picture(mesher, args.data, "airfoil_layer.vtp", mode, "MetricScaledJacobian",
+                     (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
+    print("airfoil_layer: %d cells, metric scaled Jacobian min %.3f" % (len(sj), float(sj.min())))
     for out, orient in (("cylinder_far_field.png", 1), ("cylinder_far_field_off.png", 0)):
         picture(mesher, args.data, "cylinder_layer.vtp", dict(mode, OrientIsotropicRegions=orient),
                 None, None, None, os.path.join(args.out, out), (0.0, 1.2, 0.8))

@@ -8,6 +8,10 @@ namespace aqm
 {
 namespace
 {
+/// Corners whose walls turn around the domain by more than this (radians; 100 degrees) are limited
+/// like curved walls (see the header).
+constexpr double SharpCornerTurn = 100.0 * M_PI / 180.0;
+
 Vec2 Unit(Vec2 v)
 {
   const double n = Norm(v);
@@ -22,12 +26,26 @@ double LengthForSagitta(double sagitta, double theta, double l)
   return kink <= l ? kink : std::sqrt(2.0 * sagitta * l / theta);
 }
 
+/// The wall's direction at a vertex between segments u and v (up to sign): the bisector of the
+/// two, computed from their sum where the turn is small and from their difference past a right
+/// angle, where the sum vanishes (a cusp).
+Vec2 WallDirection(Vec2 u, Vec2 v, double turn)
+{
+  if (turn <= 0.5 * M_PI)
+  {
+    return Unit(Unit(u) + Unit(v));
+  }
+  const Vec2 w = Unit(v) - Unit(u);
+  return Unit(Vec2{ -w.y, w.x });
+}
+
 /// A boundary vertex's limit: 1 / L_v (0: none) and the wall's direction there (the bisector of
 /// its segments).
 struct WallLimit
 {
   double Inverse = 0.0;
   Vec2 Tangent;
+  bool Sharp = false; ///< a sharp corner (see the header)
 };
 
 class CurvatureLimitedField : public MetricField
@@ -79,11 +97,21 @@ public:
     }
     const double limit = 1.0 / inverse + this->Growth * b.Distance;
     // The wall's direction, from one vertex's bisector to the next (the segment's own direction
-    // at a vertex without a limit).
+    // at a vertex without a limit, or at a sharp corner, whose bisector is no wall's direction).
+    // Where the nearest boundary point is a sharp corner itself, the cells wrap around it: the
+    // direction is across the one from the corner.
     const Loop& loop = this->Dom.GetLoops()[b.Loop];
     const Vec2 segment = Unit(loop[(b.Index + 1) % n] - loop[b.Index]);
-    const Vec2 t = Unit((1.0 - b.T) * (from.Inverse > 0.0 ? from.Tangent : segment) +
-      b.T * (to.Inverse > 0.0 ? to.Tangent : segment));
+    Vec2 t = Unit((1.0 - b.T) * (from.Inverse > 0.0 && !from.Sharp ? from.Tangent : segment) +
+      b.T * (to.Inverse > 0.0 && !to.Sharp ? to.Tangent : segment));
+    if ((from.Sharp && b.T <= 0.0) || (to.Sharp && b.T >= 1.0))
+    {
+      const Vec2 r = p - loop[b.T <= 0.0 ? b.Index : (b.Index + 1) % n];
+      if (Norm(r) > 0.0)
+      {
+        t = Unit(Vec2{ -r.y, r.x });
+      }
+    }
     const double add = 1.0 / (limit * limit) - m.Length2(t);
     if (add > 0.0)
     {
@@ -110,11 +138,15 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   const auto& loops = domain.GetLoops();
   std::vector<std::vector<WallLimit>> limits(loops.size());
   double smallestLimit = 1e300;
+  const double growth = std::max(options.Growth, 1e-3);
   for (size_t l = 0; l < loops.size() && options.SagittaRatio > 0.0; ++l)
   {
     const Loop& loop = loops[l];
     const int n = static_cast<int>(loop.size());
     limits[l].assign(n, WallLimit());
+    // The domain lies on the loop's left where it runs counter-clockwise around an outer loop or
+    // clockwise around a hole.
+    const bool domainLeft = (SignedArea(loop) > 0.0) == (domain.GetDepths()[l] % 2 == 0);
     // Corners as the packing finds them: they are nodes.
     std::vector<char> corner(n, 0);
     for (int k : domain.Corners(static_cast<int>(l), options.FeatureAngle))
@@ -127,11 +159,13 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
       // it (concave walls).
       const double turn = TurningAngle(u, v);
-      if (corner[k] || !(turn > 0.0))
+      const bool sharp =
+        turn > SharpCornerTurn && (domainLeft ? Cross(u, v) < 0.0 : Cross(u, v) > 0.0);
+      if ((corner[k] && !sharp) || !(turn > 0.0))
       {
         continue;
       }
-      const Vec2 t = Unit(Unit(u) + Unit(v)), normal{ -t.y, t.x };
+      const Vec2 t = WallDirection(u, v, turn), normal{ -t.y, t.x };
       const Metric m = base->At(loop[k]);
       const double along = 1.0 / m.Length(t), across = 1.0 / m.Length(normal);
       const double limit =
@@ -140,10 +174,48 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       // start a gradation (which could bind off the wall where the metric's size grows faster).
       if (limit < along)
       {
-        limits[l][k] = { 1.0 / limit, t };
+        limits[l][k] = { 1.0 / limit, t, corner[k] != 0 };
         smallestLimit = std::min(smallestLimit, limit);
         ++found.LimitedVertices;
         found.SmallestRatio = std::min(found.SmallestRatio, limit / along);
+      }
+    }
+    // A sharp corner's limit grades along its walls too, at the growth rate, as far as it binds:
+    // it is far below its neighbours' (none, on straight walls), and cells the metric's length at
+    // the wall next to the corner's fan made slivers there.
+    for (int c = 0; c < n; ++c)
+    {
+      if (!limits[l][c].Sharp)
+      {
+        continue;
+      }
+      for (const int step : { 1, n - 1 })
+      {
+        double arc = 0.0;
+        for (int j = c, next = (c + step) % n; next != c && !corner[next];
+             j = next, next = (next + step) % n)
+        {
+          arc += Norm(loop[next] - loop[j]);
+          const double limit = 1.0 / limits[l][c].Inverse + growth * arc;
+          const Vec2 u = loop[next] - loop[(next + n - 1) % n],
+                     v = loop[(next + 1) % n] - loop[next];
+          const Vec2 t = WallDirection(u, v, TurningAngle(u, v));
+          const double along = 1.0 / base->At(loop[next]).Length(t);
+          if (!(limit < along))
+          {
+            break;
+          }
+          WallLimit& w = limits[l][next];
+          if (w.Inverse == 0.0)
+          {
+            ++found.LimitedVertices;
+          }
+          if (1.0 / limit > w.Inverse)
+          {
+            w = { 1.0 / limit, t, false };
+            found.SmallestRatio = std::min(found.SmallestRatio, limit / along);
+          }
+        }
       }
     }
   }
@@ -155,7 +227,6 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   {
     return base;
   }
-  const double growth = std::max(options.Growth, 1e-3);
   return std::unique_ptr<MetricField>(
     new CurvatureLimitedField(domain, std::move(base), std::move(limits), growth, smallestLimit));
 }

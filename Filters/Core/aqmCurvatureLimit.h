@@ -30,7 +30,15 @@
 // (t the wall's direction, interpolated along the segment between its vertices' bisectors): its
 // size along the wall is then at most L, its size along the wall's normal unchanged.
 //
-// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit. Where no
+// Corners (turning angle above the feature angle) are nodes of the mesh and get no limit, but for
+// sharp ones that the domain wraps around (a trailing edge, a wedge: the walls turn away from the
+// domain by more than 100 degrees): there the cells wrap around the corner as around a wall of
+// radius their distance from it (two walls' first cells and one quad of a right angle cover a
+// corner up to a turn of 90 degrees; a reentrant right-angled corner, limited, measured worse:
+// holes_reentrant's alignment median 9.3 -> 10.5 deg and irregular vertices 8.5 -> 10.1%), and
+// its kink limit applies, along the bisector of its walls. On an airfoil's layer (aspect ratio 40,
+// a trailing edge turning by 168 degrees; Data/airfoil_layer.vtp) the worst quads at the trailing
+// edge went from a metric scaled Jacobian of 0.25 to 0.42. Where no
 // vertex has L_v below the metric's size along the wall, nothing starts a limit and the field is
 // returned unchanged, so meshes that did not need it are the same bit for bit.
 //

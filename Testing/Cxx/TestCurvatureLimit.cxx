@@ -274,6 +274,57 @@ int main(int argc, char* argv[])
       "24-gon: size along the wall " << SizeAlong(field->At(p), t) << ", want " << limit);
   }
 
+  // A sharp corner that the domain wraps around (a wedge-shaped hole, its tip turning the wall by
+  // 177 degrees; its sides drawn every 0.01): limited like a coarsely drawn wall, 2 c h / theta at
+  // the tip, across the direction from the tip in its fan, and graded along both sides.
+  {
+    const Vec2 tip{ 1.0, 0.0 };
+    // Short side 5e-4 along the sides' normals, along the direction from the tip behind it.
+    class TipField : public MetricField
+    {
+    public:
+      Metric At(Vec2 p) const override
+      {
+        const Vec2 d = p - Vec2{ 1.0, 0.0 };
+        Frame f;
+        f.e2 = d.x >= 0.0 ? (Norm(d) > 0.0 ? (1.0 / Norm(d)) * d : Vec2{ 1.0, 0.0 })
+                          : (1.0 / std::hypot(0.03, 1.0)) * Vec2{ 0.03, p.y >= 0.0 ? 1.0 : -1.0 };
+        f.e1 = { -f.e2.y, f.e2.x };
+        f.h1 = 0.02;
+        f.h2 = 5e-4;
+        return Compose(f);
+      }
+    };
+    Loop wedge;
+    for (int k = 0; k <= 100; ++k) // clockwise (a hole): lower side out to the tip, upper back
+    {
+      wedge.push_back({ 0.01 * k, -0.03 * (1.0 - 0.01 * k) });
+    }
+    for (int k = 99; k > 0; --k)
+    {
+      wedge.push_back({ 0.01 * k, 0.03 * (1.0 - 0.01 * k) });
+    }
+    const Domain domain({ { { -1, -1 }, { 3, -1 }, { 3, 1 }, { -1, 1 } }, wedge });
+    const double theta = TurningAngle(wedge[100] - wedge[99], wedge[101] - wedge[100]);
+    const double kink = 2.0 * 0.5 * 5e-4 / theta;
+    CurvatureLimitReport report;
+    auto field = LimitBoundaryCurvature(
+      domain, std::unique_ptr<MetricField>(new TipField), CurvatureLimitOptions(), &report);
+    AQM_CHECK(report.LimitedVertices > 0 && std::fabs(report.SmallestRatio - kink / 0.02) < 1e-9,
+      "wedge: the tip is limited (" << report.LimitedVertices << " vertices, smallest ratio "
+                                    << report.SmallestRatio << ")");
+    const double fan = SizeAlong(field->At(tip + Vec2{ 0.01, 0.0 }), { 0.0, 1.0 });
+    AQM_CHECK(Relative(fan, kink + 0.1 * 0.01) < 1e-9,
+      "wedge: across its fan 0.01 behind the tip " << fan << ", not " << kink + 0.1 * 0.01);
+    const Vec2 side = wedge[105], along = (1.0 / Norm(tip - side)) * (tip - side);
+    const double graded = SizeAlong(field->At(side), along);
+    AQM_CHECK(Relative(graded, kink + 0.1 * Norm(tip - side)) < 1e-9,
+      "wedge: along its side 0.05 from the tip " << graded << ", not "
+                                                 << kink + 0.1 * Norm(tip - side));
+    const double far = SizeAlong(field->At(wedge[140]), along);
+    AQM_CHECK(Relative(far, 0.02) < 1e-9, "wedge: along its side 0.4 from the tip " << far);
+  }
+
   // Where the limit does not apply, the field comes back unchanged (the same object).
   {
     auto unchanged =
@@ -289,7 +340,8 @@ int main(int argc, char* argv[])
     // The inside of a circle of radius 0.6, where the field's cells are short enough for the wall
     // (at r = 0.6: 0.052 along it, the limit sqrt(2 c R h) = 0.081).
     unchanged({ Circle(0.6, 400, true) }, options, "the inside of a circle of radius 0.6");
-    // A square hole: its vertices are corners (nodes of the mesh), its sides straight.
+    // A square hole: its vertices are corners (nodes of the mesh) that turn by 90 degrees, not
+    // sharp ones; its sides straight.
     unchanged({ Square, { { -0.5, -0.5 }, { -0.5, 0.5 }, { 0.5, 0.5 }, { 0.5, -0.5 } } }, options,
       "a square hole");
     CurvatureLimitOptions off;

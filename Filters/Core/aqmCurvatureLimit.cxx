@@ -144,28 +144,38 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
     const Loop& loop = loops[l];
     const int n = static_cast<int>(loop.size());
     limits[l].assign(n, WallLimit());
-    // The domain lies on the loop's left where it runs counter-clockwise around an outer loop or
-    // clockwise around a hole.
-    const bool domainLeft = (SignedArea(loop) > 0.0) == (domain.GetDepths()[l] % 2 == 0);
+    const bool domainLeft = domain.DomainOnLeft(static_cast<int>(l));
     // Corners as the packing finds them: they are nodes.
     std::vector<char> corner(n, 0);
     for (int k : domain.Corners(static_cast<int>(l), options.FeatureAngle))
     {
       corner[k] = 1;
     }
-    for (int k = 0; k < n; ++k)
+    // A vertex's segments in and out, their turning angle and the wall's direction there.
+    struct Vertex
+    {
+      Vec2 u, v;
+      double turn;
+      Vec2 t;
+    };
+    auto vertex = [&](int k)
     {
       const Vec2 u = loop[k] - loop[(k + n - 1) % n], v = loop[(k + 1) % n] - loop[k];
+      const double turn = TurningAngle(u, v);
+      return Vertex{ u, v, turn, WallDirection(u, v, turn) };
+    };
+    for (int k = 0; k < n; ++k)
+    {
       // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
       // it (concave walls).
-      const double turn = TurningAngle(u, v);
+      const auto [u, v, turn, t] = vertex(k);
       const bool sharp =
         turn > SharpCornerTurn && (domainLeft ? Cross(u, v) < 0.0 : Cross(u, v) > 0.0);
       if ((corner[k] && !sharp) || !(turn > 0.0))
       {
         continue;
       }
-      const Vec2 t = WallDirection(u, v, turn), normal{ -t.y, t.x };
+      const Vec2 normal{ -t.y, t.x };
       const Metric m = base->At(loop[k]);
       const double along = 1.0 / m.Length(t), across = 1.0 / m.Length(normal);
       const double limit =
@@ -197,9 +207,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
         {
           arc += Norm(loop[next] - loop[j]);
           const double limit = 1.0 / limits[l][c].Inverse + growth * arc;
-          const Vec2 u = loop[next] - loop[(next + n - 1) % n],
-                     v = loop[(next + 1) % n] - loop[next];
-          const Vec2 t = WallDirection(u, v, TurningAngle(u, v));
+          const Vec2 t = vertex(next).t;
           const double along = 1.0 / base->At(loop[next]).Length(t);
           if (!(limit < along))
           {

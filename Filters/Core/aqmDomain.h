@@ -28,6 +28,12 @@ public:
   const std::vector<Loop>& GetLoops() const { return this->Loops; }
   /// Nesting depth of each loop (0 for outer loops, 1 for holes in them, ...).
   const std::vector<int>& GetDepths() const { return this->Depths; }
+  /// Whether the domain lies on the left of loop l as its points run: an outer loop (even depth)
+  /// stored counter-clockwise, a hole clockwise.
+  bool DomainOnLeft(int l) const
+  {
+    return (SignedArea(this->Loops[l]) > 0.0) == (this->Depths[l] % 2 == 0);
+  }
   Vec2 GetLo() const { return this->Lo; }
   Vec2 GetHi() const { return this->Hi; }
   double GetArea() const { return this->Area; }

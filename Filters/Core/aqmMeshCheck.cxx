@@ -169,7 +169,7 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
   std::vector<char> leftForward(loops.size());
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    leftForward[l] = (SignedArea(loops[l]) > 0.0) == (domain->GetDepths()[l] % 2 == 0);
+    leftForward[l] = domain->DomainOnLeft(static_cast<int>(l));
   }
   Loop sliver;
   for (const auto& e : boundaryEdges)

@@ -81,6 +81,8 @@ Options:
                          (default: they slide along the boundary)
   --no-length-repair     no edge-length repair after the smoothing (default: nodes with an
                          edge outside the metric band move to bring it in)
+  --no-global-alignment  no global alignment solve at the very end (default: one sparse
+                         least-squares solve aligns the edges with the metric's axes)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
@@ -221,8 +223,8 @@ int main(int argc, char* argv[])
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
   int score = 0, augment = 6, alignment = 5, smoothing = 4;
-  bool slide = true, repairLengths = true, conversionOption = false, crossField = true,
-       interpolateScattered = false;
+  bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
+       crossField = true, interpolateScattered = false;
   bool stats = false;
   auto bad = [](const std::string& m)
   {
@@ -390,6 +392,11 @@ int main(int argc, char* argv[])
       conversionOption = true;
       repairLengths = false;
     }
+    else if (a == "--no-global-alignment")
+    {
+      conversionOption = true;
+      globalAlignment = false;
+    }
     else if (a == "--max-boundary-turn")
     {
       if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
@@ -443,8 +450,8 @@ int main(int argc, char* argv[])
   }
   if (outputs.empty() && conversionOption)
   {
-    return bad("--score, --augment, --valence-cost, --alignment, --smoothing, --no-slide and "
-               "--no-length-repair need an OUTPUT mesh file");
+    return bad("--score, --augment, --valence-cost, --alignment, --smoothing, --no-slide, "
+               "--no-length-repair and --no-global-alignment need an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {
@@ -488,6 +495,7 @@ int main(int argc, char* argv[])
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);
     mesher->SetRepairEdgeLengths(repairLengths);
+    mesher->SetGlobalAlignment(globalAlignment);
     filter = mesher.GetPointer();
   }
   else

@@ -156,7 +156,7 @@ int main(int argc, char* argv[])
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
     " the gain test), no augmenting paths, no triangle moves (valence cost 0), no edge-length"
-    " repair, no alignment sweeps, no sliding (neither in the"
+    " repair, no global alignment solve, no alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
@@ -173,6 +173,7 @@ int main(int argc, char* argv[])
     int Align;
     double Valence;
     bool Repair = true;
+    bool Global = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -184,11 +185,13 @@ int main(int argc, char* argv[])
     { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align, valence },
     { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
     { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
+    { "no global alignment", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
+      false },
     { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0, valence },
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -203,6 +206,7 @@ int main(int argc, char* argv[])
       settings.Alignment.Sweeps = variant.Align;
       settings.ValenceCost = variant.Valence;
       settings.RepairEdgeLengths = variant.Repair;
+      settings.Alignment.Global.Enabled = variant.Global;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -219,7 +223,8 @@ int main(int argc, char* argv[])
               " without the triangle moves (valence cost 0), without the edge-length"
               " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
               " figures then measured against the metric as given) and without the cross field"
-              " that orients isotropic regions (each only where it changes the case).\n\n");
+              " that orients isotropic regions (each only where it changes the case), and without"
+              " the global alignment solve.\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
   struct SpreadVariant
@@ -229,13 +234,15 @@ int main(int argc, char* argv[])
     bool Repair;
     double Sagitta;
     bool Orient;
+    bool Global = true;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
     { "no triangle moves", 0.0, true, sagitta, true },
     { "no length repair", valence, false, sagitta, true },
     { "no curvature limit", valence, true, 0.0, true },
-    { "no cross field", valence, true, sagitta, false } };
+    { "no cross field", valence, true, sagitta, false },
+    { "no global alignment", valence, true, sagitta, true, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     for (const SpreadVariant& variant : spreadVariants)
@@ -262,6 +269,7 @@ int main(int argc, char* argv[])
         settings.Packing.Packing.Seed = seed;
         settings.ValenceCost = variant.Valence;
         settings.RepairEdgeLengths = variant.Repair;
+        settings.Alignment.Global.Enabled = variant.Global;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

@@ -21,6 +21,7 @@ set(private_sources
   Core/aqmQuadConversion.cxx
   Core/aqmMeshCheck.cxx
   Core/aqmQuadMesher.cxx
+  Core/aqmAlignmentSolve.cxx
   Core/aqmQuadSmoothing.cxx
   Core/aqmMeshQuality.cxx
   Core/aqmGmshWriter.cxx
@@ -42,6 +43,7 @@ set(headers
   Core/aqmQuadConversion.h
   Core/aqmMeshCheck.h
   Core/aqmQuadMesher.h
+  Core/aqmAlignmentSolve.h
   Core/aqmQuadSmoothing.h
   Core/aqmMeshQuality.h
   Core/aqmGmshWriter.h

@@ -74,6 +74,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
     settings.RepairEdgeLengths = this->RepairEdgeLengths;
+    settings.Alignment.Global.Enabled = this->GlobalAlignment;
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = [this](const char* stage, double fraction)
     {
@@ -222,4 +223,5 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "RepairEdgeLengths: " << this->RepairEdgeLengths << "\n";
+  os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
 }

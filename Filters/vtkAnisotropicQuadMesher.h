@@ -136,6 +136,19 @@ public:
   vtkBooleanMacro(RepairEdgeLengths, bool);
   ///@}
 
+  ///@{
+  /**
+   * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
+   * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
+   * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
+   * lower) nor an edge out of the metric band. Default on; meshes with more than 30,000 free
+   * nodes skip it.
+   */
+  vtkSetMacro(GlobalAlignment, bool);
+  vtkGetMacro(GlobalAlignment, bool);
+  vtkBooleanMacro(GlobalAlignment, bool);
+  ///@}
+
   /// The mesh (port 0).
   vtkUnstructuredGrid* GetOutput();
   /// The packed cells (port 1).
@@ -156,6 +169,7 @@ protected:
   int SmoothingIterations = 4;
   bool SlideBoundary = true;
   bool RepairEdgeLengths = true;
+  bool GlobalAlignment = true;
 
 private:
   vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;

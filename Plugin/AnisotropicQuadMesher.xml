@@ -126,6 +126,19 @@
           (unless it was lower) nor an aligned edge more than 3 degrees off its axis.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GlobalAlignment"
+                         label="Global Alignment"
+                         command="SetGlobalAlignment"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Very last, one global least-squares solve aligns the edges with the metric's axes (the
+          misfit goes to few edges near the lattice's defects), never taking a quad's metric
+          scaled Jacobian below 0.5 (unless it was lower) nor an edge out of the metric band.
+          Meshes with more than 30,000 free nodes skip it.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Conversion">
         <Property name="MergeScore"/>
         <Property name="AugmentDepth"/>
@@ -134,6 +147,7 @@
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>
         <Property name="RepairEdgeLengths"/>
+        <Property name="GlobalAlignment"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

@@ -1,5 +1,6 @@
 #include "aqmQuadSmoothing.h"
 
+#include "aqmAlignmentSolve.h"
 #include "aqmMeshQuality.h"
 
 #include <algorithm>
@@ -1034,6 +1035,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       moves += RepairEdgeLengths(search, mesh, neighbours, movable);
     }
+    // Very last, the global alignment solve (it keeps every quad's quality and edge in the band
+    // that the repairs gave).
+    AlignGlobally(mesh, metric, movable, alignment.Global);
   }
   return moves;
 }

@@ -11,6 +11,7 @@
 #ifndef aqmQuadSmoothing_h
 #define aqmQuadSmoothing_h
 
+#include "aqmAlignmentSolve.h"
 #include "aqmDomain.h"
 #include "aqmQuadConversion.h"
 
@@ -46,6 +47,8 @@ struct AlignmentOptions
   double Anchor = 0.05; ///< pull to the start, relative to an edge's length weight
   double Weight = 0.5;  ///< weight of an edge's physical slope across its axis, against its length
   double Guard = 0.6;
+  /// Before the sweeps, the global solve (aqmAlignmentSolve.h).
+  GlobalAlignmentOptions Global;
 };
 
 /// Smooths the interior nodes of an all-quad mesh in place; returns the number of moves made.

@@ -77,7 +77,8 @@ void ConversionProperties(const std::string& dir)
       mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary &&
-      mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths,
+      mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths &&
+      mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled,
     "the filter's conversion defaults are the core's");
   const auto& k = aqmcases::MesherCases[0];
   auto input = aqmtest::ReadCase(dir, k.File);
@@ -330,6 +331,7 @@ int main(int argc, char* argv[])
   }
   ConversionProperties(argv[1]);
   OtherSeedsAndSizes(argv[1]);
+  double mediansWith = 0.0, mediansWithout = 0.0;
   for (const auto& k : aqmcases::MesherCases)
   {
     auto input = aqmtest::ReadCase(argv[1], k.File);
@@ -358,14 +360,12 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is met on rect30, the boundary
-    // layer and the cylinder only; README): 4.7 and 3.6 degrees on fig10 and fig11 (at most 4.9
-    // and 4.2 over eight seeds), holes 9.3 (8.5 to 9.3), the band 6.7 (5.7 to 7.8, over the 41%
-    // of its edges where the metric has axes: the rest lie in its isotropic far field). The 90th
-    // percentile's target, 10 degrees, is met on the boundary layer (0.1, grown from its wall; the
-    // guard below, 2 degrees, fails if it is not: 8.4 then) and the cylinder (below).
-    const double alignment =
-      name == "holes_reentrant.vtp" ? 10.0 : (name == "shock_band.vtp" ? 11.0 : 6.0);
+    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig11 (2.2), rect30
+    // (1.9), the boundary layer, the band (2.5), the cylinder and the airfoil; README): fig10 3.1,
+    // holes 4.7 (9.3 and 4.7 before the global alignment solve). The 90th percentile's target, 10
+    // degrees, is met on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees,
+    // fails if it is not: 8.4 then) and the cylinder (below).
+    const double alignment = name == "holes_reentrant.vtp" ? 6.0 : 4.0;
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     if (name == "boundary_layer.vtp")
     {
@@ -373,7 +373,7 @@ int main(int argc, char* argv[])
     }
     if (name == "cylinder_layer.vtp")
     {
-      // Every target (median 0.2 degrees, p90 4.3, irregular 2.2%; one mesh for every seed, its
+      // Every target (median 0.4 degrees, p90 3.3, irregular 2.2%; one mesh for every seed, its
       // layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before its
       // isotropic far field was oriented, aqmCrossField.h).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,
@@ -400,16 +400,32 @@ int main(int argc, char* argv[])
         name << ": valid without the triangle moves");
     }
 
+    // Without the global alignment solve (it runs after the edge-length repair): the solve takes
+    // no median more than 0.3 degrees higher nor a 90th percentile more than 2 higher (they fall
+    // by up to 4.6 and 6 degrees; the cylinder's median rises 0.2 as its 90th percentile falls
+    // 1.0), and lowers the mean of the medians.
+    aqm::QuadMesherSettings noGlobal;
+    noGlobal.Alignment.Global.Enabled = false;
+    const aqm::QuadMesh local = aqm::MeshQuads(*pb.Dom, *pb.Field, noGlobal);
+    const aqm::MeshQuality lq = aqm::ComputeMeshQuality(local.Mesh, *pb.Field);
+    AQM_CHECK(
+      q.AlignmentMedian <= lq.AlignmentMedian + 0.3 && q.AlignmentP90 <= lq.AlignmentP90 + 2.0,
+      name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+           << " with the global solve, " << lq.AlignmentMedian << " / " << lq.AlignmentP90
+           << " without");
+    mediansWith += q.AlignmentMedian;
+    mediansWithout += lq.AlignmentMedian;
+
     // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.015
     // on fig10 to +0.038 on fig11), and its mesh is valid; the boundary layer, grown from its
-    // wall, has every edge in the band either way.
+    // wall, has every edge in the band either way. Both without the global solve.
     {
-      aqm::QuadMesherSettings settings;
+      aqm::QuadMesherSettings settings = noGlobal;
       settings.RepairEdgeLengths = false;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
-      AQM_CHECK(q.EdgesInBand > oq.EdgesInBand || (q.EdgesInBand == 1.0 && oq.EdgesInBand == 1.0),
-        name << ": in band " << q.EdgesInBand << " with the length repair, " << oq.EdgesInBand
+      AQM_CHECK(lq.EdgesInBand > oq.EdgesInBand || (lq.EdgesInBand == 1.0 && oq.EdgesInBand == 1.0),
+        name << ": in band " << lq.EdgesInBand << " with the length repair, " << oq.EdgesInBand
              << " without");
     }
 
@@ -425,6 +441,9 @@ int main(int argc, char* argv[])
         name << " (augment " << augment << ", align " << align << "): " << ov.Describe());
     }
   }
+  AQM_CHECK(mediansWith < mediansWithout - 1.0,
+    "the global alignment solve lowers the alignment medians: their sum "
+      << mediansWith << " with it, " << mediansWithout << " without");
   // A sweep of sizes on the unit square (a population control right before the last step once read
   // stale neighbour lists and crashed at one of these sizes): every mesh valid, the count as asked.
   const aqm::Domain square({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });

@@ -1,0 +1,379 @@
+#include "aqmAlignmentSolve.h"
+
+#include "aqmQuadSmoothing.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <cmath>
+
+#include "vtkSMPTools.h"
+
+namespace aqm
+{
+namespace
+{
+/// A quad below the guard may lose this much: it moves with its neighbours even when held, and
+/// its metric, taken at its centroid, with it.
+constexpr double FloorSlack = 0.01;
+/// The largest weight holding an edge to its vector: a quad still poor with its edges held so hard
+/// has its nodes held where they start (beyond it the normal equations lose their digits).
+constexpr double MaxStiffness = 243.0;
+/// An edge that starts in the metric band [1/sqrt 2, sqrt 2] and would leave this slightly
+/// narrower one gets its length weighted three times more in the next round (up to MaxStiffness).
+constexpr double BandLow = 0.72, BandHigh = 1.39;
+/// A round is kept only if at most this share of the edges left the band itself.
+constexpr double MaxLeftShare = 0.01;
+
+/// An edge of the mesh with what its residuals are linearised with, all taken at the start.
+struct Edge
+{
+  int A, B;
+  Frame F;      // the metric's frame at the midpoint
+  Vec2 Along;   // unit vector of the axis the edge should follow (signed as the edge runs)
+  double Size;  // the metric's size along it
+  Vec2 Across;  // the other axis, over the edge's length (zero where the metric is isotropic)
+  Vec2 Start;   // the edge vector x_B - x_A
+  double Stiff; // weight holding the edge to Start (0: free)
+  double LengthWeight;
+  double AlignmentScale; // the robust reweighting of its angle (1 while the angle is small)
+  bool InBand;           // its metric length in the band where it starts
+};
+
+/// The metric length of the edge vector d in the edge's frame.
+double MetricLength(const Edge& e, Vec2 d)
+{
+  return Norm(e.F.ToUnit(d));
+}
+
+/// Rows of the least-squares system, each c . (x_B - x_A) = r over the two end nodes' unknowns,
+/// accumulated straight into the normal equations.
+class NormalEquations
+{
+public:
+  NormalEquations(const std::vector<int>& unknown, const std::vector<Vec2>& x, size_t rows)
+    : Unknown(unknown)
+    , X(x)
+    , Rhs(Eigen::VectorXd::Zero(2 * Count(unknown)))
+  {
+    this->Entries.reserve(16 * rows); // a row couples four unknowns at most
+  }
+
+  /// Adds w * (c . (x_b - x_a) - r) to the sum of squares.
+  void AddEdgeRow(int a, int b, Vec2 c, double r, double w)
+  {
+    const int nodes[2] = { b, a };
+    const double sign[2] = { 1.0, -1.0 };
+    double known = 0.0;
+    int col[4];
+    double val[4];
+    int n = 0;
+    for (int i = 0; i < 2; ++i)
+    {
+      const int u = this->Unknown[nodes[i]];
+      if (u < 0)
+      {
+        known += sign[i] * Dot(c, this->X[nodes[i]]);
+        continue;
+      }
+      col[n] = 2 * u;
+      val[n++] = w * sign[i] * c.x;
+      col[n] = 2 * u + 1;
+      val[n++] = w * sign[i] * c.y;
+    }
+    this->AddRow(col, val, n, w * (r - known));
+  }
+
+  /// Adds w^2 (c . x_v - r)^2 for a free node v.
+  void AddNodeRow(int v, Vec2 c, double r, double w)
+  {
+    const int u = this->Unknown[v];
+    const int col[2] = { 2 * u, 2 * u + 1 };
+    const double val[2] = { w * c.x, w * c.y };
+    this->AddRow(col, val, 2, w * r);
+  }
+
+  /// Solves; false when the factorisation fails.
+  bool Solve(Eigen::VectorXd& x)
+  {
+    Eigen::SparseMatrix<double> m(this->Rhs.size(), this->Rhs.size());
+    m.setFromTriplets(this->Entries.begin(), this->Entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
+    if (solver.info() != Eigen::Success)
+    {
+      return false;
+    }
+    x = solver.solve(this->Rhs);
+    return solver.info() == Eigen::Success;
+  }
+
+private:
+  static size_t Count(const std::vector<int>& unknown)
+  {
+    int n = 0;
+    for (int u : unknown)
+    {
+      n = std::max(n, u + 1);
+    }
+    return static_cast<size_t>(n);
+  }
+
+  void AddRow(const int* col, const double* val, int n, double rhs)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      this->Rhs[col[i]] += val[i] * rhs;
+      for (int j = 0; j < n; ++j)
+      {
+        this->Entries.emplace_back(col[i], col[j], val[i] * val[j]);
+      }
+    }
+  }
+
+  const std::vector<int>& Unknown;
+  const std::vector<Vec2>& X;
+  Eigen::VectorXd Rhs;
+  std::vector<Eigen::Triplet<double>> Entries;
+};
+
+/// The mesh's edges, each once (a < b), in a fixed order.
+std::vector<std::pair<int, int>> UniqueEdges(const std::vector<std::array<int, 4>>& quads)
+{
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(4 * quads.size());
+  for (const auto& q : quads)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = q[k], b = q[(k + 1) % 4];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  return edges;
+}
+}
+
+int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options)
+{
+  if (!options.Enabled || mesh.Quads.empty())
+  {
+    return 0;
+  }
+  const size_t np = mesh.Points.size();
+  // Nodes held where they start: those not movable, and the nodes of quads that stay poor with
+  // their edges held as hard as MaxStiffness.
+  std::vector<char> held(np);
+  size_t free = 0;
+  for (size_t v = 0; v < np; ++v)
+  {
+    held[v] = !movable[v];
+    free += movable[v] ? 1 : 0;
+  }
+  if (free == 0 || free > options.MaxNodes)
+  {
+    return 0;
+  }
+  std::vector<int> unknown(np, -1);
+  const std::vector<Vec2> start = mesh.Points;
+
+  // The edges, linearised where the nodes start.
+  const auto pairs = UniqueEdges(mesh.Quads);
+  std::vector<Edge> edges(pairs.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+      {
+        Edge& edge = edges[i];
+        edge.A = pairs[i].first;
+        edge.B = pairs[i].second;
+        edge.Start = start[edge.B] - start[edge.A];
+        edge.F = Decompose(metric(0.5 * (start[edge.A] + start[edge.B])));
+        edge.Stiff = 0.0;
+        edge.LengthWeight = options.LengthWeight;
+        edge.AlignmentScale = 1.0;
+        const double length = Norm(edge.Start);
+        const double ml = MetricLength(edge, edge.Start);
+        edge.InBand = ml >= BandLow && ml <= BandHigh;
+        if (edge.F.Isotropic() || length == 0.0)
+        {
+          // No axes to align with: held to its vector (the cross field's lattice stays).
+          edge.Along = Vec2{ 0.0, 0.0 };
+          edge.Size = edge.F.h2;
+          edge.Across = Vec2{ 0.0, 0.0 };
+          edge.Stiff = 1.0;
+          continue;
+        }
+        const double c1 = Dot(edge.Start, edge.F.e1), c2 = Dot(edge.Start, edge.F.e2);
+        const bool first = std::fabs(c1) >= std::fabs(c2);
+        const Vec2 axis = first ? edge.F.e1 : edge.F.e2;
+        const double sign = (first ? c1 : c2) >= 0.0 ? 1.0 : -1.0;
+        edge.Along = sign * axis;
+        edge.Size = first ? edge.F.h1 : edge.F.h2;
+        edge.Across = (1.0 / length) * (first ? edge.F.e2 : edge.F.e1);
+      }
+    });
+  // The nodes' own frames, for the anchor.
+  std::vector<Frame> nodeFrames(np);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        if (movable[v])
+        {
+          nodeFrames[v] = Decompose(metric(start[v]));
+        }
+      }
+    });
+  // Each quad's floor: the guard, or its quality before if lower.
+  auto quality = [&](const std::vector<Vec2>& x, int q)
+  {
+    const auto& ids = mesh.Quads[q];
+    const std::array<Vec2, 4> c{ { x[ids[0]], x[ids[1]], x[ids[2]], x[ids[3]] } };
+    return MetricScaledJacobian(c, metric(0.25 * (c[0] + c[1] + c[2] + c[3])));
+  };
+  const int nq = static_cast<int>(mesh.Quads.size());
+  std::vector<double> floor(nq);
+  vtkSMPTools::For(0, nq,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType q = b; q < e; ++q)
+      {
+        floor[q] = std::min(options.Guard, quality(start, static_cast<int>(q)) - FloorSlack);
+      }
+    });
+  // Which edge each quad side is.
+  auto edgeIndex = [&](int a, int b)
+  {
+    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+    return static_cast<size_t>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
+  };
+
+  std::vector<Vec2> trial = start;
+  std::vector<char> poor(nq, 0);
+  // The last trial without a poor quad (kept if the rounds run out with edges still leaving the
+  // band or the reweighting unfinished).
+  std::vector<Vec2> lastGood;
+  int lastGoodRound = 0;
+  for (int round = 1; round <= options.MaxRounds; ++round)
+  {
+    int count = 0;
+    for (size_t v = 0; v < np; ++v)
+    {
+      unknown[v] = held[v] ? -1 : count++;
+    }
+    if (count == 0)
+    {
+      return 0;
+    }
+    NormalEquations system(unknown, start, 4 * edges.size() + 2 * np);
+    for (const Edge& e : edges)
+    {
+      if (e.Along.x != 0.0 || e.Along.y != 0.0)
+      {
+        system.AddEdgeRow(e.A, e.B, (1.0 / e.Size) * e.Along, 1.0, e.LengthWeight);
+      }
+      if (e.Across.x != 0.0 || e.Across.y != 0.0)
+      {
+        system.AddEdgeRow(e.A, e.B, e.Across, 0.0, options.AlignmentWeight * e.AlignmentScale);
+      }
+      if (e.Stiff > 0.0)
+      {
+        // Held to its vector, in the metric's units at its midpoint.
+        const Vec2 u1 = (1.0 / e.F.h1) * e.F.e1, u2 = (1.0 / e.F.h2) * e.F.e2;
+        system.AddEdgeRow(e.A, e.B, u1, Dot(u1, e.Start), e.Stiff);
+        system.AddEdgeRow(e.A, e.B, u2, Dot(u2, e.Start), e.Stiff);
+      }
+    }
+    for (size_t v = 0; v < np; ++v)
+    {
+      if (unknown[v] >= 0)
+      {
+        const Frame& f = nodeFrames[v];
+        const Vec2 u1 = (1.0 / f.h1) * f.e1, u2 = (1.0 / f.h2) * f.e2;
+        system.AddNodeRow(static_cast<int>(v), u1, Dot(u1, start[v]), options.Anchor);
+        system.AddNodeRow(static_cast<int>(v), u2, Dot(u2, start[v]), options.Anchor);
+      }
+    }
+    Eigen::VectorXd x;
+    if (!system.Solve(x))
+    {
+      return 0;
+    }
+    for (size_t v = 0; v < np; ++v)
+    {
+      trial[v] = unknown[v] >= 0 ? Vec2{ x[2 * unknown[v]], x[2 * unknown[v] + 1] } : start[v];
+    }
+    // The quads that fall below their floor; their edges are held harder in the next round.
+    vtkSMPTools::For(0, nq,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType q = b; q < e; ++q)
+        {
+          poor[q] = quality(trial, static_cast<int>(q)) < floor[q];
+        }
+      });
+    bool any = false;
+    for (int q = 0; q < nq; ++q)
+    {
+      if (!poor[q])
+      {
+        continue;
+      }
+      any = true;
+      const auto& ids = mesh.Quads[q];
+      bool hardest = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        Edge& e = edges[edgeIndex(ids[k], ids[(k + 1) % 4])];
+        hardest = hardest || e.Stiff >= MaxStiffness;
+        e.Stiff = std::min(MaxStiffness, std::max(1.0, 3.0 * e.Stiff));
+      }
+      for (int k = 0; hardest && k < 4; ++k)
+      {
+        held[ids[k]] = 1;
+      }
+    }
+    // The edges that would leave the band.
+    int leaving = 0, left = 0;
+    for (Edge& e : edges)
+    {
+      const double ml = MetricLength(e, trial[e.B] - trial[e.A]);
+      left += e.InBand && (ml < std::sqrt(0.5) || ml > std::sqrt(2.0));
+      if (e.InBand && (ml < BandLow || ml > BandHigh) && e.LengthWeight < MaxStiffness)
+      {
+        e.LengthWeight = std::min(MaxStiffness, 3.0 * e.LengthWeight);
+        ++leaving;
+      }
+    }
+    // Robust reweighting: an edge's angle costs its square up to RobustSlope, then linearly.
+    if (options.RobustSlope > 0.0)
+    {
+      for (Edge& e : edges)
+      {
+        const double r = std::fabs(Dot(e.Across, trial[e.B] - trial[e.A]));
+        e.AlignmentScale = r > options.RobustSlope ? std::sqrt(options.RobustSlope / r) : 1.0;
+      }
+    }
+    if (!any && left <= static_cast<int>(MaxLeftShare * edges.size()))
+    {
+      lastGood = trial;
+      lastGoodRound = round;
+    }
+    if (!any && leaving == 0 && round >= options.MinRounds)
+    {
+      break;
+    }
+  }
+  if (lastGoodRound > 0)
+  {
+    mesh.Points = lastGood;
+  }
+  return lastGoodRound;
+}
+}

@@ -1,0 +1,72 @@
+// Beyond the paper: a global least-squares alignment of an all-quad mesh's edges with the metric's
+// axes, the very last move of the smoothing. The local alignment sweeps (aqmQuadSmoothing.h) move
+// one node at a time towards where its edges would be lattice edges; the shear a lattice takes
+// between its defects spans many cells and they do not remove it (20 or 100 sweeps instead of 5
+// left every median within 0.4 degrees; a larger weight on the angle made them worse). Here all
+// free nodes move at once.
+//
+// Each edge (a, b), with the metric's frame at its midpoint, is asked to lie along its nearer axis
+// e_k: its component across it over its length (its physical angle to the axis, to first order) is
+// weighted by AlignmentWeight, its component along it by LengthWeight against the metric's size
+// there (unit metric length); where the metric is isotropic only its length counts. Every free
+// node is pulled to where it starts by Anchor, in its own metric units. The residuals are linear in
+// the positions (frames, lengths and signs taken where the nodes start): each round is one sparse
+// symmetric solve (Eigen's SimplicialLDLT; the same result for any thread count).
+//
+// The rounds: the angles are reweighted (robustly: an angle costs its square up to RobustSlope,
+// then grows linearly, so that a lattice's misfit is taken up by few edges near its defects rather
+// than spread as a shear over all: the median is what the quality measures), the edges of quads
+// whose metric scaled Jacobian would fall below min(Guard, its value before - 0.01) are held
+// to their vectors (three times harder each round, then their nodes fixed), and the edges that
+// start in the metric band and would leave it get their lengths weighted three times more. The
+// last round with no such quad, after MinRounds and once no edge leaves the band (or after
+// MaxRounds), is kept; without one, nothing moves. So the quads keep their quality and the band
+// its edges (to the slack of the centroid's metric moving with a quad).
+//
+// Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
+// instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
+// radial), and a round is kept only if at most 1% of the edges left the band (with no such limit,
+// the pipe of TestCurvatureLimit lost 0.037 of its band; with 0.2% most cases kept nothing).
+//
+// Measured (aqmesh, seed 1, before -> after; fig10/fig11/rect30/holes/shock_band/cylinder/
+// airfoil): alignment median 4.7/3.6/2.9/9.3/6.7/0.2/2.7 -> 3.1/2.2/1.9/4.7/2.5/0.4/1.4 degrees,
+// 90th percentile 26.7/24.2/30.0/27.8/34.0/4.3/20.3 -> 28.2/24.8/30.0/28.3/33.7/3.3/14.0, share in
+// the band 0.955/0.972/0.942/0.913/0.962/0.941/0.995 -> 0.945/0.964/0.943/0.920/0.956/0.935/0.992,
+// metric scaled Jacobian min 0.47/0.53/0.52/0.64/0.68/0.62/0.42 -> 0.47/0.47/0.52/0.50/0.59/0.52/
+// 0.40; the boundary layer the same. The thin band at sizes x0.5 and x0.25: 4.2/26.2 -> 1.4/16.3 and
+// 2.4/18.7 -> 0.8/5.5 degrees, for 0.5 and 3.5 s more (one LDLT factorisation per round, 5 to 20
+// rounds). Plain least squares (no reweighting): medians 3.7/3.1/3.2/6.6/3.8/0.5 and 90th
+// percentiles 24.3/19.8/30.0/25.0/30.4/5.8 (it spreads the misfit); RobustSlope 0.1: medians
+// 4.2/3.6/2.5/5.2/2.9.
+#ifndef aqmAlignmentSolve_h
+#define aqmAlignmentSolve_h
+
+#include "aqmQuadConversion.h"
+
+#include <functional>
+#include <vector>
+
+namespace aqm
+{
+struct GlobalAlignmentOptions
+{
+  bool Enabled = true;
+  double AlignmentWeight = 5.0; ///< per unit of an edge's physical slope across its axis
+  double LengthWeight = 1.0;    ///< per unit of metric length along its axis
+  double Anchor = 0.05;         ///< per unit of metric displacement of a node
+  double Guard = 0.5;           ///< floor of the metric scaled Jacobian (or its value before)
+  double RobustSlope = 0.05;    ///< tan(2.9 deg): above it an angle costs linearly (0: squares)
+  int MinRounds = 5;            ///< rounds of reweighting at least
+  int MaxRounds = 20;           ///< rounds at most
+  /// Meshes with more free nodes than this are left as they are: the rounds' factorisations grow
+  /// faster than the node count (the thin band at sizes x0.25, 13,286 quads: 3.5 s of 4.6).
+  size_t MaxNodes = 30000;
+};
+
+/// Moves the nodes flagged in `movable` (the others stay) of the quads of `mesh`; returns the
+/// number of rounds solved (0: nothing moved).
+int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options = {});
+}
+
+#endif

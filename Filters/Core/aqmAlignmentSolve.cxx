@@ -52,10 +52,12 @@ double MetricLength(const Edge& e, Vec2 d)
 class NormalEquations
 {
 public:
-  NormalEquations(const std::vector<int>& unknown, const std::vector<Vec2>& x, size_t rows)
+  /// `unknown`: each node's index among the `count` free ones (-1: held at x).
+  NormalEquations(
+    const std::vector<int>& unknown, int count, const std::vector<Vec2>& x, size_t rows)
     : Unknown(unknown)
     , X(x)
-    , Rhs(Eigen::VectorXd::Zero(2 * Count(unknown)))
+    , Rhs(Eigen::VectorXd::Zero(2 * count))
   {
     this->Entries.reserve(16 * rows); // a row couples four unknowns at most
   }
@@ -109,16 +111,6 @@ public:
   }
 
 private:
-  static size_t Count(const std::vector<int>& unknown)
-  {
-    int n = 0;
-    for (int u : unknown)
-    {
-      n = std::max(n, u + 1);
-    }
-    return static_cast<size_t>(n);
-  }
-
   void AddRow(const int* col, const double* val, int n, double rhs)
   {
     for (int i = 0; i < n; ++i)
@@ -203,7 +195,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         {
           // No axes to align with: held to its vector (the cross field's lattice stays).
           edge.Along = Vec2{ 0.0, 0.0 };
-          edge.Size = edge.F.h2;
+          edge.Size = 0.0;
           edge.Across = Vec2{ 0.0, 0.0 };
           edge.Stiff = 1.0;
           continue;
@@ -271,7 +263,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     {
       return 0;
     }
-    NormalEquations system(unknown, start, 4 * edges.size() + 2 * np);
+    NormalEquations system(unknown, count, start, 4 * edges.size() + 2 * np);
     for (const Edge& e : edges)
     {
       if (e.Along.x != 0.0 || e.Along.y != 0.0)

@@ -25,6 +25,9 @@ constexpr double MaxStiffness = 243.0;
 constexpr double BandLow = 0.72, BandHigh = 1.39;
 /// A round is kept only if at most this share of the edges left the band itself.
 constexpr double MaxLeftShare = 0.01;
+/// Rounds after the last that hold the nodes of the quads still poor (when no round was free of
+/// them).
+constexpr int RepairRounds = 8;
 
 /// An edge of the mesh with what its residuals are linearised with, all taken at the start.
 struct Edge
@@ -47,44 +50,85 @@ double MetricLength(const Edge& e, Vec2 d)
   return Norm(e.F.ToUnit(d));
 }
 
-/// Rows of the least-squares system, each c . (x_B - x_A) = r over the two end nodes' unknowns,
-/// accumulated straight into the normal equations.
+/// A row of the least-squares system over an edge's two end nodes: w (c . (x_B - x_A) - r).
+struct EdgeRow
+{
+  Vec2 C;
+  double R, W;
+};
+
+/// The least-squares system's normal equations, accumulated an edge (all of its rows) or a node
+/// at a time; only their lower triangle is stored (what the factorisation reads).
 class NormalEquations
 {
 public:
   /// `unknown`: each node's index among the `count` free ones (-1: held at x).
   NormalEquations(
-    const std::vector<int>& unknown, int count, const std::vector<Vec2>& x, size_t rows)
+    const std::vector<int>& unknown, int count, const std::vector<Vec2>& x, size_t blocks)
     : Unknown(unknown)
     , X(x)
     , Rhs(Eigen::VectorXd::Zero(2 * count))
   {
-    this->Entries.reserve(16 * rows); // a row couples four unknowns at most
+    this->Entries.reserve(10 * blocks); // an edge couples four unknowns at most
   }
 
-  /// Adds w * (c . (x_b - x_a) - r) to the sum of squares.
-  void AddEdgeRow(int a, int b, Vec2 c, double r, double w)
+  /// Adds the squares of the rows of edge (a, b).
+  void AddEdge(int a, int b, const EdgeRow* rows, int n)
   {
+    // The edge's 4 x 4 block over (x_b, y_b, x_a, y_a) and its right-hand side.
+    double h[4][4] = {}, g[4] = {};
+    for (int k = 0; k < n; ++k)
+    {
+      const EdgeRow& row = rows[k];
+      const double v[4] = { row.W * row.C.x, row.W * row.C.y, -row.W * row.C.x, -row.W * row.C.y };
+      for (int i = 0; i < 4; ++i)
+      {
+        g[i] += v[i] * row.W * row.R;
+        for (int j = 0; j <= i; ++j)
+        {
+          h[i][j] += v[i] * v[j];
+        }
+      }
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        h[i][j] = h[j][i];
+      }
+    }
+    // Held nodes go to the right-hand side.
     const int nodes[2] = { b, a };
-    const double sign[2] = { 1.0, -1.0 };
-    double known = 0.0;
     int col[4];
-    double val[4];
-    int n = 0;
+    double z[4];
     for (int i = 0; i < 2; ++i)
     {
       const int u = this->Unknown[nodes[i]];
-      if (u < 0)
+      col[2 * i] = u < 0 ? -1 : 2 * u;
+      col[2 * i + 1] = u < 0 ? -1 : 2 * u + 1;
+      z[2 * i] = this->X[nodes[i]].x;
+      z[2 * i + 1] = this->X[nodes[i]].y;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (col[i] < 0)
       {
-        known += sign[i] * Dot(c, this->X[nodes[i]]);
         continue;
       }
-      col[n] = 2 * u;
-      val[n++] = w * sign[i] * c.x;
-      col[n] = 2 * u + 1;
-      val[n++] = w * sign[i] * c.y;
+      double rhs = g[i];
+      for (int j = 0; j < 4; ++j)
+      {
+        if (col[j] < 0)
+        {
+          rhs -= h[i][j] * z[j];
+        }
+        else if (col[j] <= col[i])
+        {
+          this->Entries.emplace_back(col[i], col[j], h[i][j]);
+        }
+      }
+      this->Rhs[col[i]] += rhs;
     }
-    this->AddRow(col, val, n, w * (r - known));
   }
 
   /// Adds w^2 (c . x_v - r)^2 for a free node v.
@@ -96,12 +140,18 @@ public:
     this->AddRow(col, val, 2, w * r);
   }
 
-  /// Solves; false when the factorisation fails.
-  bool Solve(Eigen::VectorXd& x)
+  /// Solves with `solver`, whose ordering is computed again only if `analyse` (the unknowns
+  /// changed); false when the factorisation fails.
+  bool Solve(
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>& solver, bool analyse, Eigen::VectorXd& x)
   {
     Eigen::SparseMatrix<double> m(this->Rhs.size(), this->Rhs.size());
     m.setFromTriplets(this->Entries.begin(), this->Entries.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
+    if (analyse)
+    {
+      solver.analyzePattern(m);
+    }
+    solver.factorize(m);
     if (solver.info() != Eigen::Success)
     {
       return false;
@@ -118,7 +168,10 @@ private:
       this->Rhs[col[i]] += val[i] * rhs;
       for (int j = 0; j < n; ++j)
       {
-        this->Entries.emplace_back(col[i], col[j], val[i] * val[j]);
+        if (col[j] <= col[i])
+        {
+          this->Entries.emplace_back(col[i], col[j], val[i] * val[j]);
+        }
       }
     }
   }
@@ -246,41 +299,43 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     return static_cast<size_t>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
   };
 
-  std::vector<Vec2> trial = start;
-  std::vector<char> poor(nq, 0);
-  // The last trial without a poor quad (kept if the rounds run out with edges still leaving the
-  // band or the reweighting unfinished).
-  std::vector<Vec2> lastGood;
-  int lastGoodRound = 0;
-  for (int round = 1; round <= options.MaxRounds; ++round)
+  // One round: the system of the edges' current weights, solved for the nodes not held (the
+  // matrix's pattern, and so the factorisation's ordering, changes only with them).
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  std::vector<char> analysed;
+  auto solve =
+    [&](const std::vector<Edge>& weights, const std::vector<char>& fixed, std::vector<Vec2>& trial)
   {
     int count = 0;
     for (size_t v = 0; v < np; ++v)
     {
-      unknown[v] = held[v] ? -1 : count++;
+      unknown[v] = fixed[v] ? -1 : count++;
     }
     if (count == 0)
     {
-      return 0;
+      return false;
     }
-    NormalEquations system(unknown, count, start, 4 * edges.size() + 2 * np);
-    for (const Edge& e : edges)
+    NormalEquations system(unknown, count, start, weights.size() + np);
+    for (const Edge& e : weights)
     {
+      EdgeRow rows[4];
+      int n = 0;
       if (e.Along.x != 0.0 || e.Along.y != 0.0)
       {
-        system.AddEdgeRow(e.A, e.B, (1.0 / e.Size) * e.Along, 1.0, e.LengthWeight);
+        rows[n++] = { (1.0 / e.Size) * e.Along, 1.0, e.LengthWeight };
       }
       if (e.Across.x != 0.0 || e.Across.y != 0.0)
       {
-        system.AddEdgeRow(e.A, e.B, e.Across, 0.0, options.AlignmentWeight * e.AlignmentScale);
+        rows[n++] = { e.Across, 0.0, options.AlignmentWeight * e.AlignmentScale };
       }
       if (e.Stiff > 0.0)
       {
         // Held to its vector, in the metric's units at its midpoint.
         const Vec2 u1 = (1.0 / e.F.h1) * e.F.e1, u2 = (1.0 / e.F.h2) * e.F.e2;
-        system.AddEdgeRow(e.A, e.B, u1, Dot(u1, e.Start), e.Stiff);
-        system.AddEdgeRow(e.A, e.B, u2, Dot(u2, e.Start), e.Stiff);
+        rows[n++] = { u1, Dot(u1, e.Start), e.Stiff };
+        rows[n++] = { u2, Dot(u2, e.Start), e.Stiff };
       }
+      system.AddEdge(e.A, e.B, rows, n);
     }
     for (size_t v = 0; v < np; ++v)
     {
@@ -293,15 +348,22 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       }
     }
     Eigen::VectorXd x;
-    if (!system.Solve(x))
+    const bool analyse = fixed != analysed;
+    analysed = fixed;
+    if (!system.Solve(solver, analyse, x))
     {
-      return 0;
+      return false;
     }
     for (size_t v = 0; v < np; ++v)
     {
       trial[v] = unknown[v] >= 0 ? Vec2{ x[2 * unknown[v]], x[2 * unknown[v] + 1] } : start[v];
     }
-    // The quads that fall below their floor; their edges are held harder in the next round.
+    return true;
+  };
+  // The quads of a trial below their floor, and their count.
+  std::vector<char> poor(nq, 0);
+  auto findPoor = [&](const std::vector<Vec2>& trial)
+  {
     vtkSMPTools::For(0, nq,
       [&](vtkIdType b, vtkIdType e)
       {
@@ -310,14 +372,51 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
           poor[q] = quality(trial, static_cast<int>(q)) < floor[q];
         }
       });
-    bool any = false;
+    return static_cast<int>(std::count(poor.begin(), poor.end(), 1));
+  };
+  // How many edges of a trial left the band (the rule's count).
+  auto leftBand = [&](const std::vector<Vec2>& trial)
+  {
+    int left = 0;
+    for (const Edge& e : edges)
+    {
+      const double ml = MetricLength(e, trial[e.B] - trial[e.A]);
+      left += e.InBand && (ml < std::sqrt(0.5) || ml > std::sqrt(2.0));
+    }
+    return left;
+  };
+  const int maxLeft = static_cast<int>(MaxLeftShare * edges.size());
+
+  std::vector<Vec2> trial = start;
+  // The last trial without a poor quad (kept if the rounds run out with edges still leaving the
+  // band or the reweighting unfinished).
+  std::vector<Vec2> lastGood;
+  int lastGoodRound = 0;
+  // Without one, the round with the fewest poor quads within the band's limit (the later on a
+  // tie): its weights, with the nodes of its poor quads held, for the repair rounds below.
+  std::vector<Edge> repairEdges;
+  std::vector<char> repairHeld;
+  int fewestPoor = nq + 1, fewestPoorRound = 0;
+  for (int round = 1; round <= options.MaxRounds; ++round)
+  {
+    if (!solve(edges, held, trial))
+    {
+      return 0;
+    }
+    // The quads that fall below their floor; their edges are held harder in the next round.
+    const int poorCount = findPoor(trial);
+    const int left = leftBand(trial);
+    const bool repairable = poorCount > 0 && left <= maxLeft && poorCount <= fewestPoor;
+    if (repairable)
+    {
+      repairHeld = held;
+    }
     for (int q = 0; q < nq; ++q)
     {
       if (!poor[q])
       {
         continue;
       }
-      any = true;
       const auto& ids = mesh.Quads[q];
       bool hardest = false;
       for (int k = 0; k < 4; ++k)
@@ -326,17 +425,20 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         hardest = hardest || e.Stiff >= MaxStiffness;
         e.Stiff = std::min(MaxStiffness, std::max(1.0, 3.0 * e.Stiff));
       }
-      for (int k = 0; hardest && k < 4; ++k)
+      for (int k = 0; k < 4; ++k)
       {
-        held[ids[k]] = 1;
+        held[ids[k]] = held[ids[k]] || hardest;
+        if (repairable)
+        {
+          repairHeld[ids[k]] = 1;
+        }
       }
     }
     // The edges that would leave the band.
-    int leaving = 0, left = 0;
+    int leaving = 0;
     for (Edge& e : edges)
     {
       const double ml = MetricLength(e, trial[e.B] - trial[e.A]);
-      left += e.InBand && (ml < std::sqrt(0.5) || ml > std::sqrt(2.0));
       if (e.InBand && (ml < BandLow || ml > BandHigh) && e.LengthWeight < MaxStiffness)
       {
         e.LengthWeight = std::min(MaxStiffness, 3.0 * e.LengthWeight);
@@ -352,14 +454,48 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         e.AlignmentScale = r > options.RobustSlope ? std::sqrt(options.RobustSlope / r) : 1.0;
       }
     }
-    if (!any && left <= static_cast<int>(MaxLeftShare * edges.size()))
+    if (poorCount == 0 && left <= maxLeft)
     {
       lastGood = trial;
       lastGoodRound = round;
     }
-    if (!any && leaving == 0 && round >= options.MinRounds)
+    if (repairable)
+    {
+      repairEdges = edges;
+      fewestPoor = poorCount;
+      fewestPoorRound = round;
+    }
+    if (poorCount == 0 && leaving == 0 && round >= options.MinRounds)
     {
       break;
+    }
+  }
+  // No round without a poor quad: from the one with the fewest, rounds that hold the nodes of
+  // the quads still poor where they start (the others adapt to them), until none is.
+  for (int repair = 1; lastGoodRound == 0 && fewestPoorRound > 0 && repair <= RepairRounds;
+       ++repair)
+  {
+    if (!solve(repairEdges, repairHeld, trial))
+    {
+      return 0;
+    }
+    const int poorCount = findPoor(trial);
+    const int left = leftBand(trial);
+    if (left > maxLeft)
+    {
+      break;
+    }
+    if (poorCount == 0)
+    {
+      lastGood = trial;
+      lastGoodRound = fewestPoorRound;
+    }
+    for (int q = 0; q < nq; ++q)
+    {
+      for (int k = 0; poor[q] && k < 4; ++k)
+      {
+        repairHeld[mesh.Quads[q][k]] = 1;
+      }
     }
   }
   if (lastGoodRound > 0)

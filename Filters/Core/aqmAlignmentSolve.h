@@ -20,8 +20,22 @@
 // to their vectors (three times harder each round, then their nodes fixed), and the edges that
 // start in the metric band and would leave it get their lengths weighted three times more. The
 // last round with no such quad, after MinRounds and once no edge leaves the band (or after
-// MaxRounds), is kept; without one, nothing moves. So the quads keep their quality and the band
-// its edges (to the slack of the centroid's metric moving with a quad).
+// MaxRounds), is kept. Without one (larger meshes: fig10 at sizes x0.25 has 3 to 152 such quads in
+// every round, the cylinder at x0.5 5 to 1544), up to 8 repair rounds start from the round with
+// the fewest, with the nodes of its poor quads held where they start and the others adapting to
+// them, then also those of the quads poor in the repair round before; the first repair round with
+// none is kept, and if none is, nothing moves. So the quads keep their quality and the band its
+// edges (to the slack of the centroid's metric moving with a quad). Before the repair rounds such
+// meshes were left as they were: fig10 at x0.25 alignment 2.0 / 13.9 -> 1.3 / 9.9 degrees with
+// them, the cylinder at x0.5 1.6 / 16.7 -> 1.0 / 13.2 (in band 0.989 -> 0.982, metric scaled
+// Jacobian min 0.541 -> 0.502); the bundled sizes keep a round of the first kind, unchanged.
+// Nodes moved back to their start by a halving search instead (no new solve) touched 1002 of the
+// cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
+//
+// Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
+// factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held
+// nodes change: the cylinder at x0.5 (22,476 quads, 28 rounds) 13.8 -> 6.6 s end to end for the
+// same mesh (3.1 s without the solve), the thin band at x0.25 4.6 -> 2.1 s (1.1 s without).
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
@@ -33,9 +47,9 @@
 // 90th percentile 26.7/24.2/30.0/27.8/34.0/4.3/20.3 -> 28.2/24.8/30.0/28.3/33.7/3.3/14.0, share in
 // the band 0.955/0.972/0.942/0.913/0.962/0.941/0.995 -> 0.945/0.964/0.943/0.920/0.956/0.935/0.992,
 // metric scaled Jacobian min 0.47/0.53/0.52/0.64/0.68/0.62/0.42 -> 0.47/0.47/0.52/0.50/0.59/0.52/
-// 0.40; the boundary layer the same. The thin band at sizes x0.5 and x0.25: 4.2/26.2 -> 1.4/16.3 and
-// 2.4/18.7 -> 0.8/5.5 degrees, for 0.5 and 3.5 s more (one LDLT factorisation per round, 5 to 20
-// rounds). Plain least squares (no reweighting): medians 3.7/3.1/3.2/6.6/3.8/0.5 and 90th
+// 0.40; the boundary layer the same. The thin band at sizes x0.5 and x0.25: 4.2/26.2 -> 1.4/16.3
+// and 2.4/18.7 -> 0.8/5.5 degrees, for 0.5 and 1.0 s more (one LDLT factorisation per round, 5 to
+// 28 rounds). Plain least squares (no reweighting): medians 3.7/3.1/3.2/6.6/3.8/0.5 and 90th
 // percentiles 24.3/19.8/30.0/25.0/30.4/5.8 (it spreads the misfit); RobustSlope 0.1: medians
 // 4.2/3.6/2.5/5.2/2.9.
 #ifndef aqmAlignmentSolve_h
@@ -59,12 +73,12 @@ struct GlobalAlignmentOptions
   int MinRounds = 5;            ///< rounds of reweighting at least
   int MaxRounds = 20;           ///< rounds at most
   /// Meshes with more free nodes than this are left as they are: the rounds' factorisations grow
-  /// faster than the node count (the thin band at sizes x0.25, 13,286 quads: 3.5 s of 4.6).
+  /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6).
   size_t MaxNodes = 30000;
 };
 
 /// Moves the nodes flagged in `movable` (the others stay) of the quads of `mesh`; returns the
-/// number of rounds solved (0: nothing moved).
+/// round kept (0: nothing moved).
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<char>& movable, const GlobalAlignmentOptions& options = {});
 }

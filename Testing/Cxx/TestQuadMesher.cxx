@@ -175,6 +175,34 @@ void OtherSeedsAndSizes(const std::string& dir)
   }
 }
 
+/// The global alignment solve on a mesh where none of its rounds is free of quads below their floor
+/// (fig10 at sizes x0.25, 8,826 quads: 3 to 152 such quads a round): the repair rounds from the
+/// round with the fewest, holding their nodes, still give an aligned mesh (it was left as it was
+/// before them: alignment 2.0 / 13.9 degrees, 1.3 / 9.9 with them), valid and no poorer than the
+/// guard lets it be.
+void GlobalAlignmentRepair(const std::string& dir)
+{
+  const aqm::Problem pb =
+    aqmcases::Read(dir, aqmcases::MesherCases[0].File, aqmcases::MesherCases[0].Mode, 0.25);
+  aqm::QuadMesherSettings noGlobal;
+  noGlobal.Alignment.Global.Enabled = false;
+  const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+  const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, noGlobal);
+  const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+  const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+  const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+  AQM_CHECK(v.Valid(), "fig10 x0.25: " << v.Describe());
+  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.3 && q.AlignmentP90 < lq.AlignmentP90 - 2.0,
+    "fig10 x0.25: alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+                              << " with the global solve, " << lq.AlignmentMedian << " / "
+                              << lq.AlignmentP90 << " without");
+  AQM_CHECK(q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01) &&
+      q.EdgesInBand >= lq.EdgesInBand - 0.02,
+    "fig10 x0.25: metric SJ min " << q.MetricJacobianMin << " (" << lq.MetricJacobianMin
+                                  << " without the solve), in band " << q.EdgesInBand << " ("
+                                  << lq.EdgesInBand << ")");
+}
+
 /// Closed polylines from point loops (the loops-only input mode).
 vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops)
 {
@@ -331,6 +359,7 @@ int main(int argc, char* argv[])
   }
   ConversionProperties(argv[1]);
   OtherSeedsAndSizes(argv[1]);
+  GlobalAlignmentRepair(argv[1]);
   double mediansWith = 0.0, mediansWithout = 0.0;
   for (const auto& k : aqmcases::MesherCases)
   {

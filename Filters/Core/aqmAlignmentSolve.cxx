@@ -1,5 +1,6 @@
 #include "aqmAlignmentSolve.h"
 
+#include "aqmMeshQuality.h"
 #include "aqmQuadSmoothing.h"
 
 #include <Eigen/Sparse>
@@ -275,15 +276,37 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         }
       }
     });
-  // Each quad's floor: the guard, or its quality before if lower.
+  // A quad's quality: its metric scaled Jacobian with the metric at its centroid, as the smoothing
+  // measures it, or, if lower, as the quality measure does, with the mean of its nodes' metrics
+  // (log-Euclidean, aqmMeshQuality.h; they differ where the metric changes within a quad: a
+  // corner quad of fig11 at sizes x0.5, seed 10, went from 0.55 to 0.35 by that measure while
+  // the first stayed above its floor); `logs` holds log M at the nodes of x.
+  std::vector<Metric> logs(np);
+  auto nodeLogs = [&](const std::vector<Vec2>& x)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          logs[v] = Log(metric(x[v]));
+        }
+      });
+  };
   auto quality = [&](const std::vector<Vec2>& x, int q)
   {
     const auto& ids = mesh.Quads[q];
     const std::array<Vec2, 4> c{ { x[ids[0]], x[ids[1]], x[ids[2]], x[ids[3]] } };
-    return MetricScaledJacobian(c, metric(0.25 * (c[0] + c[1] + c[2] + c[3])));
+    const double atCentroid = MetricScaledJacobian(c, metric(0.25 * (c[0] + c[1] + c[2] + c[3])));
+    Metric m;
+    const double ofNodes = CellMetricSine(
+      c.data(), 4, (logs[ids[0]] + logs[ids[1]] + logs[ids[2]] + logs[ids[3]]) * 0.25, m);
+    return std::min(atCentroid, ofNodes);
   };
+  // Each quad's floor: the guard, or its quality before if lower.
   const int nq = static_cast<int>(mesh.Quads.size());
   std::vector<double> floor(nq);
+  nodeLogs(start);
   vtkSMPTools::For(0, nq,
     [&](vtkIdType b, vtkIdType e)
     {
@@ -364,6 +387,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   std::vector<char> poor(nq, 0);
   auto findPoor = [&](const std::vector<Vec2>& trial)
   {
+    nodeLogs(trial);
     vtkSMPTools::For(0, nq,
       [&](vtkIdType b, vtkIdType e)
       {

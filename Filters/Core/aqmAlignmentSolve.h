@@ -16,19 +16,21 @@
 // The rounds: the angles are reweighted (robustly: an angle costs its square up to RobustSlope,
 // then grows linearly, so that a lattice's misfit is taken up by few edges near its defects rather
 // than spread as a shear over all: the median is what the quality measures), the edges of quads
-// whose metric scaled Jacobian would fall below min(Guard, its value before - 0.01) are held
-// to their vectors (three times harder each round, then their nodes fixed), and the edges that
-// start in the metric band and would leave it get their lengths weighted three times more. The
-// last round with no such quad, after MinRounds and once no edge leaves the band (or after
-// MaxRounds), is kept. Without one (larger meshes: fig10 at sizes x0.25 has 3 to 152 such quads in
-// every round, the cylinder at x0.5 5 to 1544), up to 8 repair rounds start from the round with
-// the fewest, with the nodes of its poor quads held where they start and the others adapting to
-// them, then also those of the quads poor in the repair round before; the first repair round with
-// none is kept, and if none is, nothing moves. So the quads keep their quality and the band its
-// edges (to the slack of the centroid's metric moving with a quad). Before the repair rounds such
-// meshes were left as they were: fig10 at x0.25 alignment 2.0 / 13.9 -> 1.3 / 9.9 degrees with
-// them, the cylinder at x0.5 1.6 / 16.7 -> 1.0 / 13.2 (in band 0.989 -> 0.982, metric scaled
-// Jacobian min 0.541 -> 0.502); the bundled sizes keep a round of the first kind, unchanged.
+// whose metric scaled Jacobian (the lower of the metric at the centroid's and of the mean of the
+// nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its value
+// before - 0.01) are held to their vectors (three times harder each round, then their nodes
+// fixed), and the edges that start in the metric band and would leave it get their lengths
+// weighted three times more. The last round with no such quad, after MinRounds and once no edge
+// leaves the band (or after MaxRounds), is kept. Without one (larger meshes: fig10 at sizes x0.25
+// has 3 to 152 such quads in every round, the cylinder at x0.5 5 to 1544), up to 8 repair rounds
+// start from the round with the fewest, with the nodes of its poor quads held where they start and
+// the others adapting to them, then also those of the quads poor in the repair round before; the
+// first repair round with none is kept, and if none is, nothing moves. So the quads keep their
+// quality and the band its edges (to the slack of the centroid's metric moving with a quad).
+// Before the repair rounds such meshes were left as they were: fig10 at x0.25 alignment
+// 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5 1.6 / 16.7 -> 1.0 / 12.7 (in
+// band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51); the bundled sizes keep a round
+// of the first kind.
 // Nodes moved back to their start by a halving search instead (no new solve) touched 1002 of the
 // cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
 //

@@ -175,32 +175,47 @@ void OtherSeedsAndSizes(const std::string& dir)
   }
 }
 
-/// The global alignment solve on a mesh where none of its rounds is free of quads below their floor
-/// (fig10 at sizes x0.25, 8,826 quads: 3 to 152 such quads a round): the repair rounds from the
-/// round with the fewest, holding their nodes, still give an aligned mesh (it was left as it was
-/// before them: alignment 2.0 / 13.9 degrees, 1.3 / 9.9 with them), valid and no poorer than the
-/// guard lets it be.
+/// The global alignment solve on meshes where none of its rounds is free of quads below their
+/// floor: fig10 at sizes x0.25 (8,826 quads: 3 to 152 such quads a round), whose repair rounds from
+/// the round with the fewest, holding their nodes, still give an aligned mesh (it was left as it
+/// was before them: alignment 2.0 / 13.9 degrees, 1.3 / 9.9 with them); and fig11 at x0.5, seed
+/// 10, where a corner quad fell from a metric scaled Jacobian of 0.55 to 0.35 by the quality
+/// measure's metric (the mean of its nodes') while the solve guarded only the one at its centroid.
+/// Each valid, aligned better and no poorer than the guard lets it be.
 void GlobalAlignmentRepair(const std::string& dir)
 {
-  const aqm::Problem pb =
-    aqmcases::Read(dir, aqmcases::MesherCases[0].File, aqmcases::MesherCases[0].Mode, 0.25);
-  aqm::QuadMesherSettings noGlobal;
-  noGlobal.Alignment.Global.Enabled = false;
-  const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
-  const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, noGlobal);
-  const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
-  const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
-  const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
-  AQM_CHECK(v.Valid(), "fig10 x0.25: " << v.Describe());
-  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.3 && q.AlignmentP90 < lq.AlignmentP90 - 2.0,
-    "fig10 x0.25: alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
-                              << " with the global solve, " << lq.AlignmentMedian << " / "
-                              << lq.AlignmentP90 << " without");
-  AQM_CHECK(q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01) &&
-      q.EdgesInBand >= lq.EdgesInBand - 0.02,
-    "fig10 x0.25: metric SJ min " << q.MetricJacobianMin << " (" << lq.MetricJacobianMin
-                                  << " without the solve), in band " << q.EdgesInBand << " ("
-                                  << lq.EdgesInBand << ")");
+  struct Case
+  {
+    int Index; // in aqmcases::MesherCases
+    double Scale;
+    int Seed;
+  };
+  for (const Case& c : { Case{ 0, 0.25, 1 }, Case{ 1, 0.5, 10 } })
+  {
+    const auto& k = aqmcases::MesherCases[c.Index];
+    const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode, c.Scale);
+    aqm::QuadMesherSettings settings;
+    settings.Packing.Packing.Seed = c.Seed;
+    aqm::QuadMesherSettings noGlobal = settings;
+    noGlobal.Alignment.Global.Enabled = false;
+    const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+    const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, noGlobal);
+    const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+    const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+    const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+    const std::string name = std::string(k.File) + " (sizes x" + std::to_string(c.Scale) +
+      ", seed " + std::to_string(c.Seed) + ")";
+    AQM_CHECK(v.Valid(), name << ": " << v.Describe());
+    AQM_CHECK(
+      q.AlignmentMedian < lq.AlignmentMedian - 0.3 && q.AlignmentP90 < lq.AlignmentP90 - 2.0,
+      name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+           << " with the global solve, " << lq.AlignmentMedian << " / " << lq.AlignmentP90
+           << " without");
+    AQM_CHECK(q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01) &&
+        q.EdgesInBand >= lq.EdgesInBand - 0.02,
+      name << ": metric SJ min " << q.MetricJacobianMin << " (" << lq.MetricJacobianMin
+           << " without the solve), in band " << q.EdgesInBand << " (" << lq.EdgesInBand << ")");
+  }
 }
 
 /// Closed polylines from point loops (the loops-only input mode).
@@ -389,9 +404,9 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig11 (2.2), rect30
+    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig11 (2.1), rect30
     // (1.9), the boundary layer, the band (2.5), the cylinder and the airfoil; README): fig10 3.1,
-    // holes 4.7 (9.3 and 4.7 before the global alignment solve). The 90th percentile's target, 10
+    // holes 4.8 (9.3 and 4.7 before the global alignment solve). The 90th percentile's target, 10
     // degrees, is met on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees,
     // fails if it is not: 8.4 then) and the cylinder (below).
     const double alignment = name == "holes_reentrant.vtp" ? 6.0 : 4.0;

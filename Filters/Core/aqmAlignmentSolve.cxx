@@ -29,6 +29,9 @@ constexpr double MaxLeftShare = 0.01;
 /// Rounds after the last that hold the nodes of the quads still poor (when no round was free of
 /// them).
 constexpr int RepairRounds = 8;
+/// The weight holding a sliding boundary node on the boundary's tangent, per unit of its metric
+/// displacement across it (the boundary takes it back there anyway).
+constexpr double NormalStiffness = 30.0;
 
 /// An edge of the mesh with what its residuals are linearised with, all taken at the start.
 struct Edge
@@ -183,41 +186,58 @@ private:
   std::vector<Eigen::Triplet<double>> Entries;
 };
 
-/// The mesh's edges, each once (a < b), in a fixed order.
-std::vector<std::pair<int, int>> UniqueEdges(const std::vector<std::array<int, 4>>& quads)
+/// The mesh's edges, each once (a < b), in a fixed order; `boundary` flags those of one quad only.
+std::vector<std::pair<int, int>> UniqueEdges(
+  const std::vector<std::array<int, 4>>& quads, std::vector<char>& boundary)
 {
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(4 * quads.size());
+  std::vector<std::pair<int, int>> all;
+  all.reserve(4 * quads.size());
   for (const auto& q : quads)
   {
     for (int k = 0; k < 4; ++k)
     {
       const int a = q[k], b = q[(k + 1) % 4];
-      edges.emplace_back(std::min(a, b), std::max(a, b));
+      all.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::sort(all.begin(), all.end());
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(all.size() / 2 + 16);
+  boundary.clear();
+  for (size_t i = 0; i < all.size();)
+  {
+    size_t j = i + 1;
+    while (j < all.size() && all[j] == all[i])
+    {
+      ++j;
+    }
+    edges.push_back(all[i]);
+    boundary.push_back(j - i == 1 ? 1 : 0);
+    i = j;
+  }
   return edges;
 }
 }
 
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
-  const std::vector<char>& movable, const GlobalAlignmentOptions& options)
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options,
+  const GlobalSliding* sliding)
 {
   if (!options.Enabled || mesh.Quads.empty())
   {
     return 0;
   }
   const size_t np = mesh.Points.size();
-  // Nodes held where they start: those not movable, and the nodes of quads that stay poor with
-  // their edges held as hard as MaxStiffness.
+  auto slides = [&](size_t v)
+  { return sliding && (sliding->Tangent[v].x != 0.0 || sliding->Tangent[v].y != 0.0); };
+  // Nodes held where they start: those neither movable nor sliding, and the nodes of quads that
+  // stay poor with their edges held as hard as MaxStiffness.
   std::vector<char> held(np);
   size_t free = 0;
   for (size_t v = 0; v < np; ++v)
   {
-    held[v] = !movable[v];
-    free += movable[v] ? 1 : 0;
+    held[v] = !movable[v] && !slides(v);
+    free += held[v] ? 0 : 1;
   }
   if (free == 0 || free > options.MaxNodes)
   {
@@ -227,7 +247,8 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<Vec2> start = mesh.Points;
 
   // The edges, linearised where the nodes start.
-  const auto pairs = UniqueEdges(mesh.Quads);
+  std::vector<char> onBoundary;
+  const auto pairs = UniqueEdges(mesh.Quads, onBoundary);
   std::vector<Edge> edges(pairs.size());
   vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()),
     [&](vtkIdType b, vtkIdType e)
@@ -254,6 +275,14 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
           edge.Stiff = 1.0;
           continue;
         }
+        if (onBoundary[i])
+        {
+          // Along the boundary, whatever the axes: only its metric length (along itself) counts.
+          edge.Along = (1.0 / length) * edge.Start;
+          edge.Size = length / ml; // its unit metric length
+          edge.Across = Vec2{ 0.0, 0.0 };
+          continue;
+        }
         const double c1 = Dot(edge.Start, edge.F.e1), c2 = Dot(edge.Start, edge.F.e2);
         const bool first = std::fabs(c1) >= std::fabs(c2);
         const Vec2 axis = first ? edge.F.e1 : edge.F.e2;
@@ -270,7 +299,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     {
       for (vtkIdType v = b; v < e; ++v)
       {
-        if (movable[v])
+        if (!held[v])
         {
           nodeFrames[v] = Decompose(metric(start[v]));
         }
@@ -368,6 +397,15 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         const Vec2 u1 = (1.0 / f.h1) * f.e1, u2 = (1.0 / f.h2) * f.e2;
         system.AddNodeRow(static_cast<int>(v), u1, Dot(u1, start[v]), options.Anchor);
         system.AddNodeRow(static_cast<int>(v), u2, Dot(u2, start[v]), options.Anchor);
+        if (slides(v))
+        {
+          // Off the boundary's tangent: held (in the metric's units across it).
+          const Vec2 t = sliding->Tangent[v];
+          const Vec2 n{ -t.y, t.x };
+          const double across = Norm(f.ToUnit(n));
+          system.AddNodeRow(
+            static_cast<int>(v), across * n, across * Dot(n, start[v]), NormalStiffness);
+        }
       }
     }
     Eigen::VectorXd x;
@@ -380,6 +418,15 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     for (size_t v = 0; v < np; ++v)
     {
       trial[v] = unknown[v] >= 0 ? Vec2{ x[2 * unknown[v]], x[2 * unknown[v] + 1] } : start[v];
+    }
+    for (size_t v = 0; sliding && v < np; ++v)
+    {
+      if (unknown[v] >= 0 && slides(v))
+      {
+        // Back on the boundary, as far along it as the solve moved it along its tangent.
+        trial[v] =
+          sliding->Place(static_cast<int>(v), Dot(sliding->Tangent[v], trial[v] - start[v]));
+      }
     }
     return true;
   };

@@ -67,6 +67,7 @@ namespace aqm
 struct GlobalAlignmentOptions
 {
   bool Enabled = true;
+  bool Slide = true;            ///< boundary nodes that the smoothing slides slide in the solve too
   double AlignmentWeight = 5.0; ///< per unit of an edge's physical slope across its axis
   double LengthWeight = 1.0;    ///< per unit of metric length along its axis
   double Anchor = 0.05;         ///< per unit of metric displacement of a node
@@ -79,10 +80,23 @@ struct GlobalAlignmentOptions
   size_t MaxNodes = 30000;
 };
 
-/// Moves the nodes flagged in `movable` (the others stay) of the quads of `mesh`; returns the
-/// round kept (0: nothing moved).
+/// Boundary nodes that slide along the input boundary in the solve: each moves along the
+/// boundary's tangent where it starts (its normal component held), then is put back on the
+/// boundary by Place.
+struct GlobalSliding
+{
+  /// Per node: the unit tangent of the boundary where it starts, zero for nodes that do not slide.
+  std::vector<Vec2> Tangent;
+  /// The point of the boundary a displacement t along the boundary from node v's start reaches
+  /// (the displacement limited so that boundary nodes keep their order).
+  std::function<Vec2(int v, double t)> Place;
+};
+
+/// Moves the nodes flagged in `movable` (the others stay) of the quads of `mesh`, and those that
+/// `sliding` lets slide along the boundary; returns the round kept (0: nothing moved).
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
-  const std::vector<char>& movable, const GlobalAlignmentOptions& options = {});
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options = {},
+  const GlobalSliding* sliding = nullptr);
 }
 
 #endif

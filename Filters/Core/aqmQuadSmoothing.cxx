@@ -1014,6 +1014,42 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       movable[v] = colour[v] >= 0 && !sliding[v];
     }
+    // The global solve's sliding nodes: the tangent of the boundary where each is, and how far it
+    // may go along it (0.3 of the arc to its nearer boundary neighbour: two neighbours moving
+    // towards each other keep their order).
+    GlobalSliding slide;
+    std::vector<double> reach(np, 0.0);
+    if (alignment.Global.Slide && domain)
+    {
+      slide.Tangent.assign(np, Vec2{ 0.0, 0.0 });
+      for (size_t v = 0; v < np; ++v)
+      {
+        if (!sliding[v] || colour[v] < 0)
+        {
+          continue;
+        }
+        const int l = loopOf[v];
+        const Loop& loop = domain->GetLoops()[l];
+        const auto& arc = loopArc[l];
+        size_t k =
+          static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), arcOf[v]) - arc.begin());
+        k = std::min(std::max<size_t>(k, 1), loop.size()) - 1;
+        const Vec2 d = loop[(k + 1) % loop.size()] - loop[k];
+        const double length = arc.back();
+        auto gap = [&](int u)
+        {
+          const double ds = std::fabs(arcOf[u] - arcOf[v]);
+          return std::min(ds, length - ds);
+        };
+        reach[v] = 0.3 * std::min(gap(boundaryNeighbours[v][0]), gap(boundaryNeighbours[v][1]));
+        if (Norm(d) > 0.0 && reach[v] > 0.0)
+        {
+          slide.Tangent[v] = (1.0 / Norm(d)) * d;
+        }
+      }
+      slide.Place = [&, arcs = arcOf, loops = loopOf](int v, double t)
+      { return onLoop(loops[v], arcs[v] + std::max(-reach[v], std::min(reach[v], t))); };
+    }
     // The sweeps' arrays are done with: freed before the searches allocate theirs (about 100 MB
     // at a million quads).
     Release(frames);
@@ -1037,7 +1073,10 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
     // Very last, the global alignment solve (it keeps every quad's quality and edge in the band
     // that the repairs gave).
-    AlignGlobally(mesh, metric, movable, alignment.Global);
+    if (!slide.Place || AlignGlobally(mesh, metric, movable, alignment.Global, &slide) == 0)
+    {
+      AlignGlobally(mesh, metric, movable, alignment.Global);
+    }
   }
   return moves;
 }

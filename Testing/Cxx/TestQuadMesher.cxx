@@ -218,6 +218,29 @@ void GlobalAlignmentRepair(const std::string& dir)
   }
 }
 
+/// Boundary nodes sliding in the global alignment solve (GlobalAlignmentOptions::Slide): on fig11
+/// its alignment median falls (2.1 to 1.8 degrees for seed 1; 1.9-2.0 to 1.4-1.7 for seeds 2 to
+/// 4), every boundary node stays on the input boundary (the validity check) and no quad falls
+/// below the solve's floor.
+void GlobalSliding(const std::string& dir)
+{
+  const auto& k = aqmcases::MesherCases[1];
+  const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
+  aqm::QuadMesherSettings fixedBoundary;
+  fixedBoundary.Alignment.Global.Slide = false;
+  const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+  const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, fixedBoundary);
+  const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+  const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+  const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+  AQM_CHECK(v.Valid(), k.File << " (boundary sliding in the solve): " << v.Describe());
+  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.2 &&
+      q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01),
+    k.File << ": alignment median " << q.AlignmentMedian << ", metric SJ min "
+           << q.MetricJacobianMin << " with the boundary sliding in the solve, "
+           << lq.AlignmentMedian << " and " << lq.MetricJacobianMin << " without");
+}
+
 /// Closed polylines from point loops (the loops-only input mode).
 vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops)
 {
@@ -375,6 +398,7 @@ int main(int argc, char* argv[])
   ConversionProperties(argv[1]);
   OtherSeedsAndSizes(argv[1]);
   GlobalAlignmentRepair(argv[1]);
+  GlobalSliding(argv[1]);
   double mediansWith = 0.0, mediansWithout = 0.0;
   for (const auto& k : aqmcases::MesherCases)
   {

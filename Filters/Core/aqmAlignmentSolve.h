@@ -29,15 +29,26 @@
 // quality and the band its edges (to the slack of the centroid's metric moving with a quad).
 // Before the repair rounds such meshes were left as they were: fig10 at x0.25 alignment
 // 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5 1.6 / 16.7 -> 1.0 / 12.7 (in
-// band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51); the bundled sizes keep a round
-// of the first kind.
-// Nodes moved back to their start by a halving search instead (no new solve) touched 1002 of the
+// band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51; 1.3 / 10.1 and 0.9 / 11.1 with
+// the boundary sliding below); the bundled sizes keep a round of the first kind. Nodes moved back to their start by a halving search instead (no new solve) touched 1002 of the
 // cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
 //
 // Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
 // factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held
 // nodes change: the cylinder at x0.5 (22,476 quads, 28 rounds) 13.8 -> 6.6 s end to end for the
 // same mesh (3.1 s without the solve), the thin band at x0.25 4.6 -> 2.1 s (1.1 s without).
+//
+// Boundary nodes that the smoothing slides (GlobalSliding; not corners) slide here too: each
+// moves along the boundary's tangent where it starts (held across it by a row of weight 30 in its
+// metric units), then goes back onto the input boundary as far along it as it moved along the
+// tangent, at most 0.3 of the arc to its nearer boundary neighbour (so neighbours keep their
+// order). A boundary edge follows the boundary whatever the metric's axes: it keeps only a row
+// asking for unit metric length along itself. When no round is kept with the boundary sliding, the
+// solve runs again with it fixed. Seeds 1 to 4, against fixed boundary nodes: alignment median
+// fig10 2.97 -> 2.77, fig11 2.00 -> 1.62, airfoil 1.4 -> 1.2 degrees (90th percentile 14.1 ->
+// 11.1), holes 5.07 -> 5.20, the others within 0.05; the band 0.001 to 0.008 lower. With length
+// rows along the metric's axes on boundary edges too, rect30 kept no round (13 of its 810 edges
+// left the band); without any row on them, fig10, fig11 and holes kept none.
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of

@@ -178,7 +178,7 @@ void OtherSeedsAndSizes(const std::string& dir)
 /// The global alignment solve on meshes where none of its rounds is free of quads below their
 /// floor: fig10 at sizes x0.25 (8,826 quads: 3 to 152 such quads a round), whose repair rounds from
 /// the round with the fewest, holding their nodes, still give an aligned mesh (it was left as it
-/// was before them: alignment 2.0 / 13.9 degrees, 1.3 / 9.9 with them); and fig11 at x0.5, seed
+/// was before them: alignment 2.0 / 13.9 degrees, 1.3 / 10.1 with them); and fig11 at x0.5, seed
 /// 10, where a corner quad fell from a metric scaled Jacobian of 0.55 to 0.35 by the quality
 /// measure's metric (the mean of its nodes') while the solve guarded only the one at its centroid.
 /// Each valid, aligned better and no poorer than the guard lets it be.
@@ -428,9 +428,9 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig11 (2.1), rect30
-    // (1.9), the boundary layer, the band (2.5), the cylinder and the airfoil; README): fig10 3.1,
-    // holes 4.8 (9.3 and 4.7 before the global alignment solve). The 90th percentile's target, 10
+    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig10 (2.5), fig11
+    // (1.8), rect30 (2.4), the boundary layer, the band (2.6), the cylinder and the airfoil;
+    // README), holes 5.1 (9.3 before the global alignment solve). The 90th percentile's target, 10
     // degrees, is met on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees,
     // fails if it is not: 8.4 then) and the cylinder (below).
     const double alignment = name == "holes_reentrant.vtp" ? 6.0 : 4.0;

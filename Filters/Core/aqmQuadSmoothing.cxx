@@ -613,6 +613,13 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
   }
   // The point at arc length s of loop l.
+  // The segment of loop l that holds arc length s (in [0, the loop's length)).
+  auto segmentAt = [&](int l, double s)
+  {
+    const auto& arc = loopArc[l];
+    const size_t k = static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
+    return std::min(std::max<size_t>(k, 1), domain->GetLoops()[l].size()) - 1;
+  };
   auto onLoop = [&](int l, double s)
   {
     const Loop& loop = domain->GetLoops()[l];
@@ -623,8 +630,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       s += length;
     }
-    size_t k = static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
-    k = std::min(std::max<size_t>(k, 1), loop.size()) - 1;
+    const size_t k = segmentAt(l, s);
     const double span = arc[k + 1] - arc[k];
     const double f = span > 0.0 ? (s - arc[k]) / span : 0.0;
     return loop[k] + f * (loop[(k + 1) % loop.size()] - loop[k]);
@@ -1017,10 +1023,15 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     // The global solve's sliding nodes: the tangent of the boundary where each is, and how far it
     // may go along it (0.3 of the arc to its nearer boundary neighbour: two neighbours moving
     // towards each other keep their order).
+    // (Not built where the solve would not run with them: it then runs with the boundary fixed.)
     GlobalSliding slide;
-    std::vector<double> reach(np, 0.0);
-    if (alignment.Global.Slide && domain)
+    std::vector<double> reach;
+    const size_t solveNodes = static_cast<size_t>(
+      std::count_if(colour.begin(), colour.end(), [](int c) { return c >= 0; }));
+    if (alignment.Global.Enabled && alignment.Global.Slide && domain &&
+      solveNodes <= alignment.Global.MaxNodes)
     {
+      reach.assign(np, 0.0);
       slide.Tangent.assign(np, Vec2{ 0.0, 0.0 });
       for (size_t v = 0; v < np; ++v)
       {
@@ -1030,12 +1041,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
         }
         const int l = loopOf[v];
         const Loop& loop = domain->GetLoops()[l];
-        const auto& arc = loopArc[l];
-        size_t k =
-          static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), arcOf[v]) - arc.begin());
-        k = std::min(std::max<size_t>(k, 1), loop.size()) - 1;
+        const size_t k = segmentAt(l, arcOf[v]);
         const Vec2 d = loop[(k + 1) % loop.size()] - loop[k];
-        const double length = arc.back();
+        const double length = loopArc[l].back();
         auto gap = [&](int u)
         {
           const double ds = std::fabs(arcOf[u] - arcOf[v]);

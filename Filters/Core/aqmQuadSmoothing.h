@@ -47,7 +47,7 @@ struct AlignmentOptions
   double Anchor = 0.05; ///< pull to the start, relative to an edge's length weight
   double Weight = 0.5;  ///< weight of an edge's physical slope across its axis, against its length
   double Guard = 0.6;
-  /// Before the sweeps, the global solve (aqmAlignmentSolve.h).
+  /// The global solve, the smoothing's very last move (aqmAlignmentSolve.h).
   GlobalAlignmentOptions Global;
 };
 

@@ -83,6 +83,9 @@ Options:
                          edge outside the metric band move to bring it in)
   --no-global-alignment  no global alignment solve at the very end (default: one sparse
                          least-squares solve aligns the edges with the metric's axes)
+  --global-alignment-max-nodes N  meshes with more free nodes skip the global solve; its cost
+                         grows faster than the node count (83k quads: 59 s with it, 7 s
+                         without)                                      (default 30000)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
@@ -222,7 +225,7 @@ int main(int argc, char* argv[])
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 0;
-  int score = 0, augment = 6, alignment = 5, smoothing = 4;
+  int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
        crossField = true, interpolateScattered = false;
   bool stats = false;
@@ -397,6 +400,13 @@ int main(int argc, char* argv[])
       conversionOption = true;
       globalAlignment = false;
     }
+    else if (a == "--global-alignment-max-nodes")
+    {
+      conversionOption = true;
+      if (!number(v) || v < 0 || v > 2e9 || v != std::floor(v))
+        return bad("--global-alignment-max-nodes needs a non-negative integer");
+      globalMaxNodes = static_cast<int>(v);
+    }
     else if (a == "--max-boundary-turn")
     {
       if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
@@ -451,7 +461,8 @@ int main(int argc, char* argv[])
   if (outputs.empty() && conversionOption)
   {
     return bad("--score, --augment, --valence-cost, --alignment, --smoothing, --no-slide, "
-               "--no-length-repair and --no-global-alignment need an OUTPUT mesh file");
+               "--no-length-repair, --no-global-alignment and --global-alignment-max-nodes need "
+               "an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {
@@ -496,6 +507,7 @@ int main(int argc, char* argv[])
     mesher->SetSlideBoundary(slide);
     mesher->SetRepairEdgeLengths(repairLengths);
     mesher->SetGlobalAlignment(globalAlignment);
+    mesher->SetGlobalAlignmentMaxNodes(globalMaxNodes);
     filter = mesher.GetPointer();
   }
   else

@@ -75,6 +75,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.SlideBoundary = this->SlideBoundary;
     settings.RepairEdgeLengths = this->RepairEdgeLengths;
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
+    settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = [this](const char* stage, double fraction)
     {
@@ -224,4 +225,5 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "RepairEdgeLengths: " << this->RepairEdgeLengths << "\n";
   os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
+  os << indent << "GlobalAlignmentMaxNodes: " << this->GlobalAlignmentMaxNodes << "\n";
 }

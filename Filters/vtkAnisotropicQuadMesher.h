@@ -141,12 +141,23 @@ public:
    * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
    * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
    * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
-   * lower) nor an edge out of the metric band. Default on; meshes with more than 30,000 free
-   * nodes skip it.
+   * lower) nor an edge out of the metric band. Default on; meshes with more free nodes than
+   * GlobalAlignmentMaxNodes skip it.
    */
   vtkSetMacro(GlobalAlignment, bool);
   vtkGetMacro(GlobalAlignment, bool);
   vtkBooleanMacro(GlobalAlignment, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Meshes with more free nodes than this skip the global alignment solve (default 30,000). Its
+   * cost grows faster than the node count: the cylinder at sizes x0.25 (83,035 quads) takes 59 s
+   * and 403 MB with it (7 s and 87 MB without), and meets every target of the issue there
+   * (alignment 0.4 / 3.6 degrees against 0.5 / 11.6).
+   */
+  vtkSetClampMacro(GlobalAlignmentMaxNodes, int, 0, VTK_INT_MAX);
+  vtkGetMacro(GlobalAlignmentMaxNodes, int);
   ///@}
 
   /// The mesh (port 0).
@@ -170,6 +181,7 @@ protected:
   bool SlideBoundary = true;
   bool RepairEdgeLengths = true;
   bool GlobalAlignment = true;
+  int GlobalAlignmentMaxNodes = 30000;
 
 private:
   vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;

@@ -136,7 +136,21 @@
           Very last, one global least-squares solve aligns the edges with the metric's axes (the
           misfit goes to few edges near the lattice's defects), never taking a quad's metric
           scaled Jacobian below 0.5 (unless it was lower) nor an edge out of the metric band.
-          Meshes with more than 30,000 free nodes skip it.
+          Meshes with more free nodes than Global Alignment Max Nodes skip it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GlobalAlignmentMaxNodes"
+                         label="Global Alignment Max Nodes"
+                         command="SetGlobalAlignmentMaxNodes"
+                         number_of_elements="1"
+                         default_values="30000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Meshes with more free nodes than this skip the global alignment solve. Its cost grows
+          faster than the node count: the cylinder case at sizes x0.25 (83,035 quads) takes 59 s
+          with it and 7 s without, and is aligned better (90th percentile 3.6 degrees against
+          11.6).
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Conversion">
@@ -148,6 +162,7 @@
         <Property name="SlideBoundary"/>
         <Property name="RepairEdgeLengths"/>
         <Property name="GlobalAlignment"/>
+        <Property name="GlobalAlignmentMaxNodes"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

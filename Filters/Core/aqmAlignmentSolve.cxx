@@ -24,6 +24,13 @@ constexpr double MaxStiffness = 243.0;
 /// An edge that starts in the metric band [1/sqrt 2, sqrt 2] and would leave this slightly
 /// narrower one gets its length weighted three times more in the next round (up to MaxStiffness).
 constexpr double BandLow = 0.72, BandHigh = 1.39;
+/// Such an edge is then asked for its metric length where it starts, brought into
+/// [HeldLengthLow, 1 / HeldLengthLow], instead of 1. Asked for 1 ever harder, edges of a row whose
+/// count of edges does not fit its length (between the defects of a lattice whose sizes grade)
+/// pushed their neighbours out in turn: on the cylinder at sizes x0.25 with no node cap, the
+/// quads below their floor went from 115 in round 6 to 3002 in round 16 (whole rows of the layer
+/// sliding along the wall) and no round was kept.
+constexpr double HeldLengthLow = 0.8;
 /// A round is kept only if at most this share of the edges left the band itself.
 constexpr double MaxLeftShare = 0.01;
 /// Rounds after the last that hold the nodes of the quads still poor (when no round was free of
@@ -44,6 +51,7 @@ struct Edge
   Vec2 Start;   // the edge vector x_B - x_A
   double Stiff; // weight holding the edge to Start (0: free)
   double LengthWeight;
+  double LengthTarget;   // the metric length asked for along the axis
   double AlignmentScale; // the robust reweighting of its angle (1 while the angle is small)
   bool InBand;           // its metric length in the band where it starts
 };
@@ -262,6 +270,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         edge.F = Decompose(metric(0.5 * (start[edge.A] + start[edge.B])));
         edge.Stiff = 0.0;
         edge.LengthWeight = options.LengthWeight;
+        edge.LengthTarget = 1.0;
         edge.AlignmentScale = 1.0;
         const double length = Norm(edge.Start);
         const double ml = MetricLength(edge, edge.Start);
@@ -374,7 +383,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       int n = 0;
       if (e.Along.x != 0.0 || e.Along.y != 0.0)
       {
-        rows[n++] = { (1.0 / e.Size) * e.Along, 1.0, e.LengthWeight };
+        rows[n++] = { (1.0 / e.Size) * e.Along, e.LengthTarget, e.LengthWeight };
       }
       if (e.Across.x != 0.0 || e.Across.y != 0.0)
       {
@@ -513,6 +522,8 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       if (e.InBand && (ml < BandLow || ml > BandHigh) && e.LengthWeight < MaxStiffness)
       {
         e.LengthWeight = std::min(MaxStiffness, 3.0 * e.LengthWeight);
+        e.LengthTarget =
+          std::clamp(Dot(e.Along, e.Start) / e.Size, HeldLengthLow, 1.0 / HeldLengthLow);
         ++leaving;
       }
     }

@@ -20,7 +20,8 @@
 // nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its value
 // before - 0.01) are held to their vectors (three times harder each round, then their nodes
 // fixed), and the edges that start in the metric band and would leave it get their lengths
-// weighted three times more. The last round with no such quad, after MinRounds and once no edge
+// weighted three times more and are asked, from then on, for the metric length they start with
+// (brought into [0.8, 1.25]) rather than 1 (see below). The last round with no such quad, after MinRounds and once no edge
 // leaves the band (or after MaxRounds), is kept. Without one (larger meshes: fig10 at sizes x0.25
 // has 3 to 152 such quads in every round, the cylinder at x0.5 5 to 1544), up to 8 repair rounds
 // start from the round with the fewest, with the nodes of its poor quads held where they start and
@@ -33,6 +34,22 @@
 // the boundary sliding below); the bundled sizes keep a round of the first kind. Nodes moved back
 // to their start by a halving search instead (no new solve) touched 1002 of the cylinder's nodes,
 // as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
+//
+// Edges leaving the band held near their start lengths, not at 1: asked for unit length ever
+// harder, the edges of a row whose count of edges does not fit its length (between the defects of
+// a lattice whose sizes grade) pushed their neighbours out of the band in turn; on the cylinder at
+// sizes x0.25 with no node cap, the quads below their floor went from 115 in round 6 to 3002 in
+// round 16 (whole rows of its layer sliding along the wall) and no round was kept (as without the
+// length reweighting: then stable, but 1.25% of the edges left the band). Measured with aqmesh
+// over seeds 1 to 4 (means; before -> after; fig10/fig11/rect30/holes/shock_band/cylinder/
+// airfoil): alignment median 2.81/1.61/2.37/5.19/2.39/0.38/1.21 -> 2.34/1.42/1.50/4.28/1.95/0.19/
+// 1.07 degrees, 90th percentile 29.1/24.2/30.0/28.5/32.7/3.3/11.1 -> 24.6/20.1/30.0/25.4/30.4/1.8/
+// 8.5 (the airfoil now meets every target), share in the band +0.000 to +0.014, metric scaled
+// Jacobian mean +0.003 to +0.012, its minimum over the four seeds 0.466/0.515/0.505/0.523/0.508/
+// 0.552/0.418 -> 0.471/0.502/0.524/0.533/0.513/0.562/0.417; the boundary layer the same. With the
+// start length not brought into a narrower range, fig11 kept no round (38 edges left the band, 33
+// allowed); [0.75, 1.33] and [0.85, 1.18] gave about the same figures, [0.9, 1.11] medians up to
+// 0.5 degrees higher.
 //
 // Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
 // factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held
@@ -88,7 +105,8 @@ struct GlobalAlignmentOptions
   int MinRounds = 5;            ///< rounds of reweighting at least
   int MaxRounds = 20;           ///< rounds at most
   /// Meshes with more free nodes than this are left as they are: the rounds' factorisations grow
-  /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6).
+  /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the cylinder
+  /// at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the solve).
   size_t MaxNodes = 30000;
 };
 

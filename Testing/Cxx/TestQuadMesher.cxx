@@ -78,7 +78,8 @@ void ConversionProperties(const std::string& dir)
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary &&
       mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths &&
-      mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled,
+      mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled &&
+      static_cast<size_t>(mesher->GetGlobalAlignmentMaxNodes()) == core.Alignment.Global.MaxNodes,
     "the filter's conversion defaults are the core's");
   const auto& k = aqmcases::MesherCases[0];
   auto input = aqmtest::ReadCase(dir, k.File);
@@ -90,12 +91,14 @@ void ConversionProperties(const std::string& dir)
     double Valence;
     int Align, Smooth;
     bool Slide, Repair;
+    int MaxNodes = 30000; // fig10 has about 500 free nodes: 100 skips the global solve
   };
   for (const Combination& c :
     { Combination{ 1, 0, 0.3, 5, 4, true, true }, Combination{ 0, 1, 0.3, 5, 4, true, true },
       Combination{ 0, 6, 0.0, 5, 4, true, true }, Combination{ 0, 6, 0.05, 5, 4, true, true },
       Combination{ 0, 0, 0.3, 0, 4, true, true }, Combination{ 0, 0, 0.3, 5, 0, true, true },
-      Combination{ 0, 0, 0.3, 5, 4, false, true }, Combination{ 0, 6, 0.3, 5, 4, true, false } })
+      Combination{ 0, 0, 0.3, 5, 4, false, true }, Combination{ 0, 6, 0.3, 5, 4, true, false },
+      Combination{ 0, 6, 0.3, 5, 4, true, true, 100 } })
   {
     aqm::QuadMesherSettings settings;
     settings.Score = static_cast<aqm::MergeScore>(c.Score);
@@ -105,6 +108,7 @@ void ConversionProperties(const std::string& dir)
     settings.SmoothingIterations = c.Smooth;
     settings.SlideBoundary = c.Slide;
     settings.RepairEdgeLengths = c.Repair;
+    settings.Alignment.Global.MaxNodes = static_cast<size_t>(c.MaxNodes);
     const aqm::QuadMesh expected = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
     // Each combination's mesh differs from the defaults' (else a property the filter dropped
     // would go unseen).
@@ -115,7 +119,7 @@ void ConversionProperties(const std::string& dir)
     }
     AQM_CHECK(differs,
       "combination " << c.Score << " " << c.Augment << " " << c.Valence << " " << c.Align << " "
-                     << c.Smooth << " " << c.Slide << " " << c.Repair
+                     << c.Smooth << " " << c.Slide << " " << c.Repair << " " << c.MaxNodes
                      << ": a mesh other than the defaults'");
     mesher->SetInputData(input);
     mesher->SetMetricMode(k.Mode);
@@ -129,12 +133,14 @@ void ConversionProperties(const std::string& dir)
     mesher->SetSmoothingIterations(c.Smooth);
     mesher->SetSlideBoundary(c.Slide);
     mesher->SetRepairEdgeLengths(c.Repair);
+    mesher->SetGlobalAlignmentMaxNodes(c.MaxNodes);
     mesher->Update();
     vtkUnstructuredGrid* mesh = mesher->GetOutput();
     const std::string name = "score " + std::to_string(c.Score) + ", augment " +
       std::to_string(c.Augment) + ", valence cost " + std::to_string(c.Valence) + ", alignment " +
       std::to_string(c.Align) + ", smoothing " + std::to_string(c.Smooth) +
-      (c.Slide ? ", sliding" : ", fixed boundary") + (c.Repair ? "" : ", no length repair");
+      (c.Slide ? ", sliding" : ", fixed boundary") + (c.Repair ? "" : ", no length repair") +
+      ", global solve up to " + std::to_string(c.MaxNodes) + " nodes";
     AQM_CHECK(mesh->GetNumberOfPoints() == static_cast<vtkIdType>(expected.Mesh.Points.size()) &&
         mesh->GetNumberOfCells() == static_cast<vtkIdType>(expected.Mesh.Quads.size()),
       name << ": the filter's mesh has the core's counts");
@@ -428,22 +434,25 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig10 (2.5), fig11
-    // (1.8), rect30 (2.4), the boundary layer, the band (2.6), the cylinder and the airfoil;
-    // README), holes 5.1 (9.3 before the global alignment solve). The 90th percentile's target, 10
-    // degrees, is met on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees,
-    // fails if it is not: 8.4 then) and the cylinder (below).
-    const double alignment = name == "holes_reentrant.vtp" ? 6.0 : 4.0;
+    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig10 (2.4), fig11
+    // (1.4), rect30 (1.5), the boundary layer, the band (2.1), the cylinder and the airfoil;
+    // README), holes 4.1 (9.3 before the global alignment solve, 5.1 before it held the edges
+    // leaving the band near their start lengths). The 90th percentile's target, 10 degrees, is met
+    // on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees, fails if it is
+    // not: 8.4 then), the cylinder and the airfoil (below).
+    const double alignment = name == "holes_reentrant.vtp" ? 5.0 : 4.0;
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     if (name == "boundary_layer.vtp")
     {
       AQM_CHECK(q.AlignmentP90 <= 2.0, name << ": alignment p90 " << q.AlignmentP90);
     }
-    if (name == "cylinder_layer.vtp")
+    if (name == "cylinder_layer.vtp" || name == "airfoil_layer.vtp")
     {
-      // Every target (median 0.4 degrees, p90 3.3, irregular 2.2%; one mesh for every seed, its
-      // layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before its
-      // isotropic far field was oriented, aqmCrossField.h).
+      // Every target (the cylinder: median 0.2 degrees, p90 1.8, irregular 2.2%, one mesh for every
+      // seed, its layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before
+      // its isotropic far field was oriented, aqmCrossField.h; the airfoil: 1.1 / 8.5 degrees,
+      // 2.3%, its p90 11.1 before the global solve held the edges leaving the band near their
+      // start lengths).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);

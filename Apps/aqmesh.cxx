@@ -686,7 +686,8 @@ int main(int argc, char* argv[])
     {
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""
         << field(mesher->GetOutput(), "MeshValidity")
-        << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings");
+        << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings")
+        << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment");
     }
     o << ", \"Seconds\": " << seconds
       << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";

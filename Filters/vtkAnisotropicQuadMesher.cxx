@@ -195,6 +195,7 @@ int vtkAnisotropicQuadMesher::RequestData(
             << ", \"Smoothing\": " << result.SmoothSeconds << ", \"Check\": " << checkSeconds
             << ", \"QualityAndOutputs\": " << outputSeconds << "}";
     aqm::AddFieldString(mesh, "Timings", timings.str());
+    aqm::AddFieldString(mesh, "GlobalAlignment", result.GlobalAlignment.ToJson());
   }
   catch (const aqm::Aborted&)
   {

@@ -16,7 +16,9 @@
  * larger in-plane eigenvalue as ZZ). Cell data: "MetricScaledJacobian", "PhysicalScaledJacobian",
  * "EdgeLengthRatio", "Alignment". Field data "MeshQuality" (JSON summary), "MeshValidity" (the
  * result of the validity check, which the filter enforces: an invalid mesh is an error, never an
- * output) and "Timings" (seconds per stage). Output port 1: the packed cells, as the output of
+ * output), "Timings" (seconds per stage) and "GlobalAlignment" (JSON: whether the global alignment
+ * solve ran, its free nodes, whether it skipped them past GlobalAlignmentMaxNodes, the round it
+ * kept). Output port 1: the packed cells, as the output of
  * vtkRectanglePacking.
  *
  * Progress: the stage's name (SetProgressText) and its fraction, from the calling thread, within

@@ -227,13 +227,35 @@ std::vector<std::pair<int, int>> UniqueEdges(
 }
 }
 
+std::string GlobalAlignmentReport::ToJson() const
+{
+  return "{\"Enabled\": " + std::string(this->Enabled ? "true" : "false") +
+    ", \"FreeNodes\": " + std::to_string(this->FreeNodes) +
+    ", \"MaxNodes\": " + std::to_string(this->MaxNodes) +
+    ", \"Skipped\": " + std::string(this->Skipped ? "true" : "false") +
+    ", \"RoundKept\": " + std::to_string(this->Round) + "}";
+}
+
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<char>& movable, const GlobalAlignmentOptions& options,
-  const GlobalSliding* sliding)
+  const GlobalSliding* sliding, GlobalAlignmentReport* report)
 {
+  size_t free = 0;
+  auto done = [&](int round)
+  {
+    if (report)
+    {
+      report->Enabled = options.Enabled;
+      report->FreeNodes = free;
+      report->MaxNodes = options.MaxNodes;
+      report->Skipped = options.Enabled && free > options.MaxNodes;
+      report->Round = round;
+    }
+    return round;
+  };
   if (!options.Enabled || mesh.Quads.empty())
   {
-    return 0;
+    return done(0);
   }
   const size_t np = mesh.Points.size();
   auto slides = [&](size_t v)
@@ -241,7 +263,6 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   // Nodes held where they start: those neither movable nor sliding, and the nodes of quads that
   // stay poor with their edges held as hard as MaxStiffness.
   std::vector<char> held(np);
-  size_t free = 0;
   for (size_t v = 0; v < np; ++v)
   {
     held[v] = !movable[v] && !slides(v);
@@ -249,7 +270,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   }
   if (free == 0 || free > options.MaxNodes)
   {
-    return 0;
+    return done(0);
   }
   std::vector<int> unknown(np, -1);
   const std::vector<Vec2> start = mesh.Points;
@@ -481,7 +502,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   {
     if (!solve(edges, held, trial))
     {
-      return 0;
+      return done(0);
     }
     // The quads that fall below their floor; their edges are held harder in the next round.
     const int poorCount = findPoor(trial);
@@ -559,7 +580,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   {
     if (!solve(repairEdges, repairHeld, trial))
     {
-      return 0;
+      return done(0);
     }
     const int poorCount = findPoor(trial);
     const int left = leftBand(trial);
@@ -584,6 +605,6 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   {
     mesh.Points = lastGood;
   }
-  return lastGoodRound;
+  return done(lastGoodRound);
 }
 }

@@ -21,19 +21,19 @@
 // before - 0.01) are held to their vectors (three times harder each round, then their nodes
 // fixed), and the edges that start in the metric band and would leave it get their lengths
 // weighted three times more and are asked, from then on, for the metric length they start with
-// (brought into [0.8, 1.25]) rather than 1 (see below). The last round with no such quad, after MinRounds and once no edge
-// leaves the band (or after MaxRounds), is kept. Without one (larger meshes: fig10 at sizes x0.25
-// has 3 to 152 such quads in every round, the cylinder at x0.5 5 to 1544), up to 8 repair rounds
-// start from the round with the fewest, with the nodes of its poor quads held where they start and
-// the others adapting to them, then also those of the quads poor in the repair round before; the
-// first repair round with none is kept, and if none is, nothing moves. So the quads keep their
-// quality and the band its edges (to the slack of the centroid's metric moving with a quad).
-// Before the repair rounds such meshes were left as they were: fig10 at x0.25 alignment
-// 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5 1.6 / 16.7 -> 1.0 / 12.7 (in
-// band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51; 1.3 / 10.1 and 0.9 / 11.1 with
-// the boundary sliding below); the bundled sizes keep a round of the first kind. Nodes moved back
-// to their start by a halving search instead (no new solve) touched 1002 of the cylinder's nodes,
-// as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
+// (brought into [0.8, 1.25]) rather than 1 (see below). The last round with no such quad, after
+// MinRounds and once no edge leaves the band (or after MaxRounds), is kept. Without one (larger
+// meshes: fig10 at sizes x0.25 has 3 to 152 such quads in every round, the cylinder at x0.5 5 to
+// 1544), up to 8 repair rounds start from the round with the fewest, with the nodes of its poor
+// quads held where they start and the others adapting to them, then also those of the quads poor in
+// the repair round before; the first repair round with none is kept, and if none is, nothing moves.
+// So the quads keep their quality and the band its edges (to the slack of the centroid's metric
+// moving with a quad). Before the repair rounds such meshes were left as they were: fig10 at x0.25
+// alignment 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5 1.6 / 16.7 -> 1.0
+// / 12.7 (in band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51; 1.3 / 10.1 and 0.9
+// / 11.1 with the boundary sliding below); the bundled sizes keep a round of the first kind. Nodes
+// moved back to their start by a halving search instead (no new solve) touched 1002 of the
+// cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
 //
 // Edges leaving the band held near their start lengths, not at 1: asked for unit length ever
 // harder, the edges of a row whose count of edges does not fit its length (between the defects of
@@ -89,6 +89,7 @@
 #include "aqmQuadConversion.h"
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace aqm
@@ -110,6 +111,20 @@ struct GlobalAlignmentOptions
   size_t MaxNodes = 30000;
 };
 
+/// What the solve did, for the user: whether it was asked for, the free nodes it saw, whether it
+/// skipped them (more than MaxNodes), and the round it kept (0: none, the mesh as the smoothing
+/// left it).
+struct GlobalAlignmentReport
+{
+  bool Enabled = false;
+  size_t FreeNodes = 0;
+  size_t MaxNodes = 0;
+  bool Skipped = false;
+  int Round = 0;
+  /// {"Enabled": ..., "FreeNodes": ..., "MaxNodes": ..., "Skipped": ..., "RoundKept": ...}
+  std::string ToJson() const;
+};
+
 /// Boundary nodes that slide along the input boundary in the solve: each moves along the
 /// boundary's tangent where it starts (its normal component held), then is put back on the
 /// boundary by Place.
@@ -123,10 +138,11 @@ struct GlobalSliding
 };
 
 /// Moves the nodes flagged in `movable` (the others stay) of the quads of `mesh`, and those that
-/// `sliding` lets slide along the boundary; returns the round kept (0: nothing moved).
+/// `sliding` lets slide along the boundary; returns the round kept (0: nothing moved), and writes
+/// what it did to `report` when given.
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<char>& movable, const GlobalAlignmentOptions& options = {},
-  const GlobalSliding* sliding = nullptr);
+  const GlobalSliding* sliding = nullptr, GlobalAlignmentReport* report = nullptr);
 }
 
 #endif

@@ -129,7 +129,7 @@ QuadMesh MeshQuads(
       out.Mesh, metric, settings.SmoothingIterations, settings.SlideBoundary ? &domain : nullptr,
       settings.Packing.FeatureAngle,
       [&report](double f) { return report("Smoothing the quads", 0.8 + 0.1 * f); },
-      settings.Alignment, settings.RepairEdgeLengths);
+      settings.Alignment, settings.RepairEdgeLengths, &out.GlobalAlignment);
   }
   out.SmoothSeconds = since(t0);
   return out;

@@ -75,6 +75,7 @@ struct QuadMesh
   MixedMesh Mesh;
   int MetricFlips = 0;
   int SmoothingMoves = 0;
+  GlobalAlignmentReport GlobalAlignment; ///< all-quad mode: what the global solve did
   double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
          SmoothSeconds = 0.0;
 };

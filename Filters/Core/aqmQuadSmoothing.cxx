@@ -515,7 +515,7 @@ double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
 
 int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations,
   const Domain* domain, double featureAngle, const std::function<void(double)>& progress,
-  const AlignmentOptions& alignment, bool repairLengths)
+  const AlignmentOptions& alignment, bool repairLengths, GlobalAlignmentReport* report)
 {
   const size_t np = mesh.Points.size();
   // Node-to-quad incidences and node neighbours in compressed rows; an edge met once (one quad) is
@@ -1081,9 +1081,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
     // Very last, the global alignment solve (it keeps every quad's quality and edge in the band
     // that the repairs gave).
-    if (!slide.Place || AlignGlobally(mesh, metric, movable, alignment.Global, &slide) == 0)
+    if (!slide.Place || AlignGlobally(mesh, metric, movable, alignment.Global, &slide, report) == 0)
     {
-      AlignGlobally(mesh, metric, movable, alignment.Global);
+      AlignGlobally(mesh, metric, movable, alignment.Global, nullptr, report);
     }
   }
   return moves;

@@ -72,11 +72,12 @@ struct AlignmentOptions
 /// alignment median at most 0.2 degrees lower or higher, its 90th percentile up to 1.5 higher.
 /// Nodes in more than 16 quads (none in the meshes the templates make) stay where they are.
 /// With a domain, boundary nodes other than its corners (turning more than `featureAngle`) slide.
-/// `progress`, when set, is called after each sweep with the fraction of sweeps done.
+/// `progress`, when set, is called after each sweep with the fraction of sweeps done; `report`,
+/// when set, receives what the global alignment solve did.
 int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int iterations,
   const Domain* domain = nullptr, double featureAngle = 30.0,
   const std::function<void(double)>& progress = {}, const AlignmentOptions& alignment = {},
-  bool repairLengths = true);
+  bool repairLengths = true, GlobalAlignmentReport* report = nullptr);
 }
 
 #endif

@@ -155,6 +155,15 @@ void ConversionProperties(const std::string& dir)
       worst = std::max(worst, std::max(std::fabs(x[0] - w.x), std::fabs(x[1] - w.y)));
     }
     AQM_CHECK(worst < 1e-9, name << ": the filter's points are the core's (" << worst << ")");
+    // The summary says whether the global solve ran: skipped past the node limit, a round kept
+    // (fig10 keeps one) when it ran.
+    auto* report =
+      vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("GlobalAlignment"));
+    const std::string said = report && report->GetNumberOfValues() ? report->GetValue(0) : "";
+    const bool ran = c.Smooth > 0 && c.MaxNodes >= 1000;
+    AQM_CHECK((said.find("\"Skipped\": true") != std::string::npos) == (c.MaxNodes < 1000) &&
+        (said.find("\"RoundKept\": 0}") == std::string::npos) == ran,
+      name << ": the global solve's report " << said);
   }
 }
 

@@ -29,11 +29,12 @@
 // the repair round before; the first repair round with none is kept, and if none is, nothing moves.
 // So the quads keep their quality and the band its edges (to the slack of the centroid's metric
 // moving with a quad). Before the repair rounds such meshes were left as they were: fig10 at x0.25
-// alignment 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5 1.6 / 16.7 -> 1.0
-// / 12.7 (in band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51; 1.3 / 10.1 and 0.9
-// / 11.1 with the boundary sliding below); the bundled sizes keep a round of the first kind. Nodes
-// moved back to their start by a halving search instead (no new solve) touched 1002 of the
-// cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its edges left the band.
+// alignment 2.0 / 13.9 -> 1.3 / 9.9 degrees with them, the cylinder at x0.5
+// 1.6 / 16.7 -> 1.0 / 12.7 (in band 0.989 -> 0.982, metric scaled Jacobian min 0.541 -> 0.51;
+// 1.3 / 10.1 and 0.9 / 11.1 with the boundary sliding below); the bundled sizes keep a round of
+// the first kind. Nodes moved back to their start by a halving search instead (no new solve)
+// touched 1002 of the cylinder's nodes, as its thin cells' neighbours turned poor, and 1.5% of its
+// edges left the band.
 //
 // Edges leaving the band held near their start lengths, not at 1: asked for unit length ever
 // harder, the edges of a row whose count of edges does not fit its length (between the defects of

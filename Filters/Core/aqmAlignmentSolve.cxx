@@ -548,8 +548,17 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
         ++leaving;
       }
     }
-    // Robust reweighting: an edge's angle costs its square up to RobustSlope, then linearly.
-    if (options.RobustSlope > 0.0)
+    // Robust reweighting of the angles (the scale multiplies the row, so its square weighs).
+    if (options.Reweighting == GlobalAlignmentOptions::Robust::Cauchy && options.CauchyScale > 0.0)
+    {
+      for (Edge& e : edges)
+      {
+        const double t = Dot(e.Across, trial[e.B] - trial[e.A]) / options.CauchyScale;
+        e.AlignmentScale = 1.0 / std::sqrt(1.0 + t * t);
+      }
+    }
+    else if (options.Reweighting == GlobalAlignmentOptions::Robust::Linear &&
+      options.RobustSlope > 0.0)
     {
       for (Edge& e : edges)
       {

@@ -103,9 +103,20 @@ struct GlobalAlignmentOptions
   double LengthWeight = 1.0;    ///< per unit of metric length along its axis
   double Anchor = 0.05;         ///< per unit of metric displacement of a node
   double Guard = 0.5;           ///< floor of the metric scaled Jacobian (or its value before)
-  double RobustSlope = 0.05;    ///< tan(2.9 deg): above it an angle costs linearly (0: squares)
-  int MinRounds = 5;            ///< rounds of reweighting at least
-  int MaxRounds = 20;           ///< rounds at most
+  /// The robust reweighting of the angles: Cauchy's, an angle of slope t weighted by
+  /// 1 / (1 + (t / CauchyScale)^2) (its cost grows as log(1 + (t / c)^2), so that few edges take
+  /// a lattice's misfit near its defects while the rest align), or Linear (the square up to
+  /// RobustSlope, then linear), or none (plain least squares, RobustSlope 0 with Linear).
+  enum class Robust
+  {
+    Cauchy = 0,
+    Linear = 1
+  };
+  Robust Reweighting = Robust::Cauchy;
+  double CauchyScale = 0.08; ///< tan(4.6 deg)
+  double RobustSlope = 0.05; ///< Linear: tan(2.9 deg), above it an angle costs linearly
+  int MinRounds = 5;         ///< rounds of reweighting at least
+  int MaxRounds = 20;        ///< rounds at most
   /// Meshes with more free nodes than this are left as they are: the rounds' factorisations grow
   /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the cylinder
   /// at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the solve).

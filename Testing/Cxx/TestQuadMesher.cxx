@@ -234,9 +234,10 @@ void GlobalAlignmentRepair(const std::string& dir)
 }
 
 /// Boundary nodes sliding in the global alignment solve (GlobalAlignmentOptions::Slide): on fig11
-/// its alignment median falls (2.1 to 1.8 degrees for seed 1; 1.9-2.0 to 1.4-1.7 for seeds 2 to
-/// 4), every boundary node stays on the input boundary (the validity check) and no quad falls
-/// below the solve's floor.
+/// its alignment median falls (1.45 to 1.31 degrees for seed 1 with Cauchy's reweighting; 2.1 to
+/// 1.8 with the linear one before the edges leaving the band were held near their start lengths),
+/// every boundary node stays on the input boundary (the validity check) and no quad falls below
+/// the solve's floor.
 void GlobalSliding(const std::string& dir)
 {
   const auto& k = aqmcases::MesherCases[1];
@@ -249,7 +250,7 @@ void GlobalSliding(const std::string& dir)
   const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
   const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
   AQM_CHECK(v.Valid(), k.File << " (boundary sliding in the solve): " << v.Describe());
-  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.2 &&
+  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.1 &&
       q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01),
     k.File << ": alignment median " << q.AlignmentMedian << ", metric SJ min "
            << q.MetricJacobianMin << " with the boundary sliding in the solve, "

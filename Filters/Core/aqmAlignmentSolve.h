@@ -13,12 +13,12 @@
 // the positions (frames, lengths and signs taken where the nodes start): each round is one sparse
 // symmetric solve (Eigen's SimplicialLDLT; the same result for any thread count).
 //
-// The rounds: the angles are reweighted (robustly: an angle costs its square up to RobustSlope,
-// then grows linearly, so that a lattice's misfit is taken up by few edges near its defects rather
-// than spread as a shear over all: the median is what the quality measures), the edges of quads
-// whose metric scaled Jacobian (the lower of the metric at the centroid's and of the mean of the
-// nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its value
-// before - 0.01) are held to their vectors (three times harder each round, then their nodes
+// The rounds: the angles are reweighted (robustly, by Cauchy's weights: an angle of slope t costs
+// log(1 + (t / 0.08)^2), so that a lattice's misfit is taken up by few edges near its defects
+// rather than spread as a shear over all: the median is what the quality measures), the edges of
+// quads whose metric scaled Jacobian (the lower of the metric at the centroid's and of the mean of
+// the nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its
+// value before - 0.01) are held to their vectors (three times harder each round, then their nodes
 // fixed), and the edges that start in the metric band and would leave it get their lengths
 // weighted three times more and are asked, from then on, for the metric length they start with
 // (brought into [0.8, 1.25]) rather than 1 (see below). The last round with no such quad, after
@@ -51,6 +51,16 @@
 // start length not brought into a narrower range, fig11 kept no round (38 edges left the band, 33
 // allowed); [0.75, 1.33] and [0.85, 1.18] gave about the same figures, [0.9, 1.11] medians up to
 // 0.5 degrees higher.
+//
+// Cauchy's weights, against the square up to a slope of 0.05 and linear beyond (the default
+// before; with the 1% band rule, fig10 and fig11 kept no round with Cauchy's until the edges
+// leaving the band were held near their start lengths), seeds 1 to 4 (means; fig10/fig11/rect30/
+// holes/shock_band/cylinder/airfoil): alignment median 2.34/1.42/1.50/4.28/1.95/0.19/1.07 ->
+// 1.51/1.22/1.07/2.60/1.63/0.10/0.89 degrees (holes 2.56 to 2.66 on every seed), 90th percentile
+// 24.6/20.1/30.0/25.4/30.4/1.8/8.5 -> 28.2/22.5/30.0/27.9/32.5/1.1/7.9, the band within 0.004,
+// metric scaled Jacobian mean up to 0.005 lower; at sizes x0.25 (seed 1) the 90th percentile
+// fig10 7.0 -> 4.2, fig11 3.4 -> 3.0, the band 4.2 -> 3.4, holes 12.2 -> 14.1. Scale 0.1: medians
+// 1.64/1.29/1.20/3.02/1.80/0.13/0.96.
 //
 // Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
 // factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held

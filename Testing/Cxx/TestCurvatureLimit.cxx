@@ -376,8 +376,8 @@ int main(int argc, char* argv[])
     AQM_CHECK(w.Valid(), "the cylinder with the limit: " << w.Describe());
   }
   // Inside a pipe (radius 0.5, aspect ratio 50 at the wall) the quads do not fold without the
-  // limit, but shear: measured 0.944 of the edges in the metric band and a metric scaled
-  // Jacobian mean of 0.952 without it, 0.975 and 0.977 with it (0.863 and 0.880 without it
+  // limit, but shear: measured 0.943 of the edges in the metric band and a metric scaled
+  // Jacobian mean of 0.948 without it, 0.973 and 0.975 with it (0.863 and 0.880 without it
   // before the global alignment solve held escalated edges near their start lengths). Valid both
   // ways; the limit must gain clearly.
   {

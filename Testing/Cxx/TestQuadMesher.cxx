@@ -444,13 +444,13 @@ int main(int argc, char* argv[])
     AQM_CHECK(q.MetricJacobianAbove05 >= 0.98, name << ": SJ > 0.5 " << q.MetricJacobianAbove05);
     AQM_CHECK(q.ElementsOverMetricArea >= 0.85 && q.ElementsOverMetricArea <= 1.15,
       name << ": elements / metric area " << q.ElementsOverMetricArea);
-    // Guards above today's figures (issue 3's target, 3 degrees, is met on fig10 (2.4), fig11
-    // (1.4), rect30 (1.5), the boundary layer, the band (2.1), the cylinder and the airfoil;
-    // README), holes 4.1 (9.3 before the global alignment solve, 5.1 before it held the edges
-    // leaving the band near their start lengths). The 90th percentile's target, 10 degrees, is met
-    // on the boundary layer (0.0, grown from its wall; the guard below, 2 degrees, fails if it is
-    // not: 8.4 then), the cylinder and the airfoil (below).
-    const double alignment = name == "holes_reentrant.vtp" ? 5.0 : 4.0;
+    // Issue 3's target for the median, 3 degrees, on every case (fig10 1.7, fig11 1.3, rect30 1.1,
+    // holes 2.6, the band 1.7, the cylinder 0.1, the airfoil 0.9; holes was 9.3 before the global
+    // alignment solve, 5.1 before it held the edges leaving the band near their start lengths,
+    // 4.1 before Cauchy's weights). The 90th percentile's target, 10 degrees, is met on the
+    // boundary layer (0.0, grown from its wall; the guard below, 2 degrees, fails if it is not:
+    // 8.4 then), the cylinder and the airfoil (below).
+    const double alignment = 3.0;
     AQM_CHECK(q.AlignmentMedian <= alignment, name << ": alignment median " << q.AlignmentMedian);
     if (name == "boundary_layer.vtp")
     {
@@ -458,9 +458,9 @@ int main(int argc, char* argv[])
     }
     if (name == "cylinder_layer.vtp" || name == "airfoil_layer.vtp")
     {
-      // Every target (the cylinder: median 0.2 degrees, p90 1.8, irregular 2.2%, one mesh for every
+      // Every target (the cylinder: median 0.1 degrees, p90 1.1, irregular 2.2%, one mesh for every
       // seed, its layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before
-      // its isotropic far field was oriented, aqmCrossField.h; the airfoil: 1.1 / 8.5 degrees,
+      // its isotropic far field was oriented, aqmCrossField.h; the airfoil: 0.9 / 7.9 degrees,
       // 2.3%, its p90 11.1 before the global solve held the edges leaving the band near their
       // start lengths).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,

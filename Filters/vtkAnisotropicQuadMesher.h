@@ -154,9 +154,9 @@ public:
   ///@{
   /**
    * Meshes with more free nodes than this skip the global alignment solve (default 30,000). Its
-   * cost grows faster than the node count: the cylinder at sizes x0.25 (83,035 quads) takes 59 s
-   * and 403 MB with it (7 s and 87 MB without), and meets every target of the issue there
-   * (alignment 0.4 / 3.6 degrees against 0.5 / 11.6).
+   * cost grows faster than the node count: the cylinder at sizes x0.25 (83,035 quads) took 59 s
+   * and 403 MB with it (7 s and 87 MB without; measured before Cauchy's weights), and meets every
+   * target of the issue there (alignment 0.3 / 3.1 degrees against 0.5 / 11.6).
    */
   vtkSetClampMacro(GlobalAlignmentMaxNodes, int, 0, VTK_INT_MAX);
   vtkGetMacro(GlobalAlignmentMaxNodes, int);

@@ -148,8 +148,8 @@
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Meshes with more free nodes than this skip the global alignment solve. Its cost grows
-          faster than the node count: the cylinder case at sizes x0.25 (83,035 quads) takes 59 s
-          with it and 7 s without, and is aligned better (90th percentile 3.6 degrees against
+          faster than the node count: the cylinder case at sizes x0.25 (83,035 quads) took 59 s
+          with it and 7 s without, and is aligned better (90th percentile 3.1 degrees against
           11.6).
         </Documentation>
       </IntVectorProperty>

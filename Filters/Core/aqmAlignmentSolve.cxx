@@ -543,8 +543,11 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       if (e.InBand && (ml < BandLow || ml > BandHigh) && e.LengthWeight < MaxStiffness)
       {
         e.LengthWeight = std::min(MaxStiffness, 3.0 * e.LengthWeight);
-        e.LengthTarget =
-          std::clamp(Dot(e.Along, e.Start) / e.Size, HeldLengthLow, 1.0 / HeldLengthLow);
+        if (e.Size > 0.0) // isotropic edges have no length row
+        {
+          e.LengthTarget =
+            std::clamp(Dot(e.Along, e.Start) / e.Size, HeldLengthLow, 1.0 / HeldLengthLow);
+        }
         ++leaving;
       }
     }

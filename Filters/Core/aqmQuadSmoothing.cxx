@@ -612,7 +612,6 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
       }
     }
   }
-  // The point at arc length s of loop l.
   // The segment of loop l that holds arc length s (in [0, the loop's length)).
   auto segmentAt = [&](int l, double s)
   {
@@ -620,6 +619,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     const size_t k = static_cast<size_t>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin());
     return std::min(std::max<size_t>(k, 1), domain->GetLoops()[l].size()) - 1;
   };
+  // The point at arc length s of loop l.
   auto onLoop = [&](int l, double s)
   {
     const Loop& loop = domain->GetLoops()[l];

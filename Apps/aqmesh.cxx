@@ -100,7 +100,10 @@ Options:
   --seed N               seed of the packing                            (default 1)
   --max-iterations N     dynamic-simulation steps at most               (default 200)
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
-  --initial lattice|quadtree  initial configuration                      (default lattice)
+  --initial phase|lattice|quadtree  initial configuration: a periodic global parametrization's
+                         lattice (falls back to lattice where the metric is isotropic somewhere
+                         or the domain too fine for its grid), frontal insertion along the
+                         metric's axes, or the paper's quadtree           (default phase)
   --threads N            worker threads (same result for any N)         (default: all cores)
   --png FILE             also render the result (the mesh, or else the packing) to a PNG, 800x800;
                          needs an X display (run under xvfb-run on a headless machine)
@@ -224,7 +227,7 @@ int main(int argc, char* argv[])
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
-  int seed = 1, maxIterations = 200, threads = 0, initial = 0;
+  int seed = 1, maxIterations = 200, threads = 0, initial = 2;
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
        crossField = true, interpolateScattered = false;
@@ -334,9 +337,9 @@ int main(int argc, char* argv[])
     else if (a == "--initial")
     {
       std::string s;
-      if (!value(s) || (s != "lattice" && s != "quadtree"))
-        return bad("--initial needs 'lattice' or 'quadtree'");
-      initial = s == "quadtree" ? 1 : 0;
+      if (!value(s) || (s != "lattice" && s != "quadtree" && s != "phase"))
+        return bad("--initial needs 'phase', 'lattice' or 'quadtree'");
+      initial = s == "quadtree" ? 1 : s == "phase" ? 2 : 0;
     }
     else if (a == "--stats")
     {

@@ -150,8 +150,8 @@ int main(int argc, char* argv[])
   for (const auto& c : aqmcases::Cases)
   {
     const Problem pb = aqmcases::Read(dataDir, c.File, c.Mode);
-    for (InitialConfiguration init :
-      { InitialConfiguration::Lattice, InitialConfiguration::Quadtree })
+    for (InitialConfiguration init : { InitialConfiguration::Phase, InitialConfiguration::Lattice,
+           InitialConfiguration::Quadtree })
     {
       for (ForceModel force : { ForceModel::Lattice, ForceModel::Bubble })
       {
@@ -163,7 +163,9 @@ int main(int argc, char* argv[])
         const double t = Since(t0);
         const PackingStatistics s = ComputePackingStatistics(*pb.Dom, *pb.Field, packing, 30.0);
         std::printf("| %s | %s | %s | %.3f | %.2f/%.2f/%.2f | %.1f/%.1f | %d | %.2f |\n", c.File,
-          init == InitialConfiguration::Lattice ? "lattice" : "quadtree",
+          init == InitialConfiguration::Phase ? (s.PhaseGridNodes > 0 ? "phase" : "phase (lattice)")
+            : init == InitialConfiguration::Lattice ? "lattice"
+                                                    : "quadtree",
           force == ForceModel::Lattice ? "lattice" : "bubble", s.CountOverPredicted, s.NearestP05,
           s.NearestMedian, s.NearestP95, s.AlignmentMedian, s.AlignmentP90, s.Iterations, t);
       }

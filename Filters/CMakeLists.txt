@@ -14,6 +14,7 @@ set(private_sources
   Core/aqmDomain.cxx
   Core/aqmBoundaryPacking.cxx
   Core/aqmInteriorPacking.cxx
+  Core/aqmPhaseLattice.cxx
   Core/aqmRectanglePacker.cxx
   Core/aqmPackingStats.cxx
   Core/aqmPredicates.cxx
@@ -35,6 +36,7 @@ set(headers
   Core/aqmPointGrid.h
   Core/aqmBoundaryPacking.h
   Core/aqmInteriorPacking.h
+  Core/aqmPhaseLattice.h
   Core/aqmRectanglePacker.h
   Core/aqmPackingStats.h
   Core/aqmStatistics.h

@@ -202,10 +202,12 @@ public:
 
   ///@{
   /**
-   * Initial configuration: 0 lattice (frontal insertion along the metric axes, default), 1 quadtree
-   * (the paper's choice). See Filters/Core/aqmInteriorPacking.h.
+   * Initial configuration: 0 lattice (frontal insertion along the metric axes), 1 quadtree (the
+   * paper's choice), 2 phase lattice (default: the lattice from a periodic global parametrization
+   * where the metric has axes everywhere and the domain is not too fine for its grid, else 0;
+   * the "Packing" summary's "PhaseLattice" says which). See Filters/Core/aqmInteriorPacking.h.
    */
-  vtkSetClampMacro(InitialConfiguration, int, 0, 1);
+  vtkSetClampMacro(InitialConfiguration, int, 0, 2);
   vtkGetMacro(InitialConfiguration, int);
   ///@}
 
@@ -262,7 +264,7 @@ protected:
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;
-  int InitialConfiguration = 0;
+  int InitialConfiguration = 2;
   bool OutputRectangles = true;
 
 private:

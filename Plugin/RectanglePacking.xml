@@ -238,14 +238,19 @@
                          label="Initial Configuration"
                          command="SetInitialConfiguration"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Lattice"/>
           <Entry value="1" text="Quadtree"/>
+          <Entry value="2" text="Phase lattice"/>
         </EnumerationDomain>
         <Documentation>
           Initial configuration of the interior nodes before the dynamic simulation. Lattice:
-          frontal insertion along the metric axes. Quadtree: the paper's choice.
+          frontal insertion along the metric axes. Quadtree: the paper's choice. Phase lattice
+          (default): the lattice of a periodic global parametrization of the metric's axes, which
+          leaves no seams where frontal insertion's fronts meet out of step; it falls back to
+          Lattice where the metric is isotropic somewhere or the domain is too fine for its grid
+          (the summary's PhaseLattice says which).
         </Documentation>
       </IntVectorProperty>
 

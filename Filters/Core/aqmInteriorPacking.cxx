@@ -1,6 +1,7 @@
 #include "aqmInteriorPacking.h"
 
 #include "aqmError.h"
+#include "aqmPhaseLattice.h"
 #include "aqmPointGrid.h"
 
 #include "vtkSMPTools.h"
@@ -234,7 +235,8 @@ public:
     }
   }
 
-  void InitialLattice(int nFixed)
+  /// `phase`: the seed's lattice from the phase lattice (aqmPhaseLattice.h) where it applies.
+  void InitialLattice(int nFixed, bool phase)
   {
     // Seed: among sample points inside, the one farthest (in its own unit coordinates, L^p) from
     // every boundary node.
@@ -295,6 +297,43 @@ public:
       // layers grew from their walls). The seed then starts only if it is still clear (what the
       // layers' lattice left empty the population control fills).
       this->Unjittered = static_cast<int>(this->Nodes.size());
+    }
+    if (phase)
+    {
+      PhaseLatticeOptions po;
+      po.Seed = static_cast<unsigned>(this->Opt.Seed);
+      const PhaseLattice pl = ComputePhaseLattice(
+        this->Dom, [this](Vec2 x) { return this->FrameAt(x); }, po);
+      this->PhaseStatus = pl.Status;
+      std::deque<int> queue;
+      for (const Vec2& c : pl.Points)
+      {
+        if (!this->Dom.Inside(c))
+        {
+          continue;
+        }
+        const Frame fc = this->FrameAt(c);
+        if (this->Clearance(c, fc) < InsertClearance || this->OnBoundary(c, fc))
+        {
+          continue;
+        }
+        const int id = static_cast<int>(this->Nodes.size());
+        this->Nodes.push_back({ c, fc, false, Interior });
+        this->Grid.Insert(id, c);
+        queue.push_back(id);
+      }
+      if (queue.empty() && pl.GridNodes > 0)
+      {
+        this->PhaseStatus = "no point clear";
+      }
+      if (!queue.empty())
+      {
+        this->PhaseGridNodes = pl.GridNodes;
+        // What the points left empty (near the phases' singularities, where no grid node
+        // proposes one) fills from them, on their lattice.
+        this->Grow(queue);
+        return;
+      }
     }
     if (bestClear >= InsertClearance &&
       this->Clearance(seed, this->FrameAt(seed)) >= InsertClearance)
@@ -843,6 +882,8 @@ public:
   std::vector<Node> Nodes;
   std::vector<Vec2> WallTangents; // per boundary node (they come first), its segment's direction
   int Unjittered = 0;             ///< nodes before this index keep their places (the layers')
+  int PhaseGridNodes = 0;         ///< the phase lattice's grid nodes (0: not used)
+  const char* PhaseStatus = "not asked for";
   std::vector<Vec2> Velocity;
   std::vector<char> Removed;
   std::vector<int> Neighbours;
@@ -894,9 +935,9 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
   }
   p.RebuildGrid();
-  if (options.Initial == InitialConfiguration::Lattice)
+  if (options.Initial != InitialConfiguration::Quadtree)
   {
-    p.InitialLattice(nFixed);
+    p.InitialLattice(nFixed, options.Initial == InitialConfiguration::Phase);
   }
   else
   {
@@ -906,6 +947,8 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
   p.SortFreeNodes(nFixed);
   p.RebuildGrid();
   out.InitialCount = static_cast<int>(p.Nodes.size()) - nFixed;
+  out.PhaseGridNodes = p.PhaseGridNodes;
+  out.PhaseStatus = p.PhaseStatus;
   out.InitialSeconds = since(t0);
   progress(0.05);
 

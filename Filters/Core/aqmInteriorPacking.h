@@ -43,6 +43,19 @@
 //    seed far from the boundary: a candidate at unit distance 1 along +-e1, +-e2 (from node i, in
 //    the frame half way) is kept when it is inside and no node but i is within w < InsertClearance;
 //    what it leaves empty, the population control fills from every node, boundary nodes included;
+//  - Phase (default): as Lattice, but the seed's frontal insertion is replaced by the points of a
+//    periodic global parametrization (aqmPhaseLattice.h) inserted where clear, then grown from
+//    where they leave gaps. Frontal insertion from one seed follows the local axes step by step;
+//    where the frames turn or the sizes grade, fronts that went round a region meet out of step and
+//    leave a seam (a row shifted along its neighbour) that the relaxation turns into a row of
+//    sheared cells, or defects; the phase lattice spreads that misfit over the whole domain.
+//    Measured with BenchmarkMesher's cases (seeds 1 and 2, the cases where it applies: fig10,
+//    fig11, rect30, holes_reentrant; README): alignment's 90th percentile at sizes x0.5 fig10
+//    12.7 -> 9.2, fig11 8.8 -> 5.9 degrees; at x0.25 holes 14.0 -> 7.4, fig10 4.2 -> 2.3; at
+//    the bundled sizes (seeds 1-4) medians and irregular vertices down a little (fig11 1.22 ->
+//    1.04 deg, 7.6 -> 6.6%), the 90th percentile -1 to -2 deg on fig10 and fig11. It falls back to
+//    Lattice where the metric is isotropic somewhere (the band's far field, the cylinder's, the
+//    airfoil's) or its grid would be too large (aqmPhaseLattice.h); PackedNodes says which;
 //  - Quadtree (the paper's octree in 2D): the bounding box is split while a cell's metric area
 //    exceeds QuadtreeSplitArea; one node per leaf centre inside the domain.
 // The free nodes are then ordered along a Z-order curve (memory locality).
@@ -71,8 +84,9 @@ namespace aqm
 {
 enum class InitialConfiguration
 {
-  Lattice = 0,
-  Quadtree = 1
+  Lattice = 0,  ///< frontal insertion from the layers' walls, then from one seed
+  Quadtree = 1, ///< the paper's octree in 2D
+  Phase = 2     ///< Lattice with the seed's lattice replaced by the phase lattice, where it applies
 };
 
 /// The inter-cell force (see above).
@@ -87,7 +101,7 @@ struct PackingOptions
   ForceModel Force = ForceModel::Lattice;
   int MaximumIterations = 200;
   int Seed = 1;
-  InitialConfiguration Initial = InitialConfiguration::Lattice;
+  InitialConfiguration Initial = InitialConfiguration::Phase;
   /// Called with a fraction in [0, 1] from the calling thread; returning false aborts
   /// (aqm::Aborted).
   std::function<bool(double)> Progress;
@@ -108,6 +122,9 @@ struct PackedNodes
   std::vector<int> Kind;
   int Iterations = 0;
   int InitialCount = 0;
+  /// InitialConfiguration::Phase: the phase lattice's grid nodes (0: not used, and why).
+  int PhaseGridNodes = 0;
+  const char* PhaseStatus = "not asked for";
   double LastMove = 0.0; ///< 99th-percentile move of the last step, unit coordinates
   /// Wall time of the stages, seconds: initial configuration, dynamics (RK4 steps with frames and
   /// neighbour lists), population control, final clean-up.

@@ -19,6 +19,8 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   PackingStatistics s;
   s.Nodes = static_cast<int>(nodes.X.size());
   s.Iterations = nodes.Iterations;
+  s.PhaseGridNodes = nodes.PhaseGridNodes;
+  s.PhaseLattice = nodes.PhaseStatus;
   for (int k : nodes.Kind)
   {
     s.Corners += k == Corner;
@@ -165,7 +167,9 @@ std::string ToJson(const PackingStatistics& s)
     << ", \"BoundarySpacingP95\": " << s.BoundarySpacingP95
     << ", \"InteriorOutside\": " << s.InteriorOutside
     << ", \"BoundaryOffPolyline\": " << s.BoundaryOffPolyline
-    << ", \"MissingCorners\": " << s.MissingCorners << ", \"Iterations\": " << s.Iterations << "}";
+    << ", \"MissingCorners\": " << s.MissingCorners << ", \"Iterations\": " << s.Iterations
+    << ", \"PhaseLattice\": \"" << s.PhaseLattice << "\", \"PhaseGridNodes\": " << s.PhaseGridNodes
+    << "}";
   return o.str();
 }
 }

@@ -33,6 +33,10 @@ struct PackingStatistics
   int BoundaryOffPolyline = 0; ///< boundary nodes farther than 1e-9 (relative) from their loop
   int MissingCorners = 0;      ///< corner vertices of the input without a node
   int Iterations = 0;
+  /// The initial configuration's phase lattice (aqmInteriorPacking.h): its grid nodes (0: not
+  /// used) and "used" or why not.
+  int PhaseGridNodes = 0;
+  std::string PhaseLattice;
 };
 
 PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricField& field,

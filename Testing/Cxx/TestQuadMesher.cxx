@@ -257,6 +257,44 @@ void GlobalSliding(const std::string& dir)
            << lq.AlignmentMedian << " and " << lq.MetricJacobianMin << " without");
 }
 
+/// The initial configuration's phase lattice (aqmInteriorPacking.h) against the frontal one, where
+/// it applies and the difference shows: fig10 at sizes x0.5 (alignment's 90th percentile 8.4
+/// against 13.5 degrees, seed 1) and holes_reentrant at x0.25 (7.2 against 14.1).
+void PhaseInitial(const std::string& dir)
+{
+  struct Case
+  {
+    int Index; // in aqmcases::MesherCases
+    double Scale;
+  };
+  for (const Case& c : { Case{ 0, 0.5 }, Case{ 4, 0.25 } })
+  {
+    const auto& k = aqmcases::MesherCases[c.Index];
+    const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode, c.Scale);
+    aqm::QuadMesherSettings frontal;
+    frontal.Packing.Packing.Initial = aqm::InitialConfiguration::Lattice;
+    const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+    const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, frontal);
+    const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+    const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+    const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+    const std::string name = std::string(k.File) + " (sizes x" + std::to_string(c.Scale) + ")";
+    AQM_CHECK(v.Valid(), name << ": " << v.Describe());
+    AQM_CHECK(with.Packing.Nodes.PhaseGridNodes > 0,
+      name << ": phase lattice not used (" << with.Packing.Nodes.PhaseStatus << ")");
+    AQM_CHECK(q.AlignmentP90 <= 10.0 && q.AlignmentP90 < lq.AlignmentP90 - 3.0 &&
+        q.AlignmentMedian <= lq.AlignmentMedian + 0.2,
+      name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+           << " from the phase lattice, " << lq.AlignmentMedian << " / " << lq.AlignmentP90
+           << " from the frontal one");
+    AQM_CHECK(q.MetricJacobianMin >= 0.3 && q.EdgesInBand >= lq.EdgesInBand - 0.01 &&
+        q.IrregularVertices <= lq.IrregularVertices + 0.01,
+      name << ": metric SJ min " << q.MetricJacobianMin << ", in band " << q.EdgesInBand << " ("
+           << lq.EdgesInBand << "), irregular " << q.IrregularVertices << " ("
+           << lq.IrregularVertices << ")");
+  }
+}
+
 /// Closed polylines from point loops (the loops-only input mode).
 vtkSmartPointer<vtkPolyData> Loops(const std::vector<std::vector<std::array<double, 2>>>& loops)
 {
@@ -415,6 +453,7 @@ int main(int argc, char* argv[])
   OtherSeedsAndSizes(argv[1]);
   GlobalAlignmentRepair(argv[1]);
   GlobalSliding(argv[1]);
+  PhaseInitial(argv[1]);
   double mediansWith = 0.0, mediansWithout = 0.0;
   for (const auto& k : aqmcases::MesherCases)
   {

@@ -102,8 +102,9 @@ Options:
   --max-nodes N          refuse metrics predicting more nodes           (default 5000000)
   --initial phase|lattice|quadtree  initial configuration: a periodic global parametrization's
                          lattice (falls back to lattice where the metric is isotropic somewhere
-                         or the domain too fine for its grid), frontal insertion along the
-                         metric's axes, or the paper's quadtree           (default phase)
+                         or uniform, or the domain too fine for its grid; --stats: PhaseLattice),
+                         frontal insertion along the metric's axes, or the paper's quadtree
+                                                                        (default phase)
   --threads N            worker threads (same result for any N)         (default: all cores)
   --png FILE             also render the result (the mesh, or else the packing) to a PNG, 800x800;
                          needs an X display (run under xvfb-run on a headless machine)

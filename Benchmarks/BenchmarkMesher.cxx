@@ -223,8 +223,9 @@ int main(int argc, char* argv[])
               " without the triangle moves (valence cost 0), without the edge-length"
               " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
               " figures then measured against the metric as given) and without the cross field"
-              " that orients isotropic regions (each only where it changes the case), and without"
-              " the global alignment solve.\n\n");
+              " that orients isotropic regions (each only where it changes the case), without"
+              " the global alignment solve, and with the frontal lattice instead of the phase"
+              " lattice as the initial configuration (where the phase lattice is used).\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
   struct SpreadVariant
@@ -235,6 +236,7 @@ int main(int argc, char* argv[])
     double Sagitta;
     bool Orient;
     bool Global = true;
+    InitialConfiguration Initial = InitialConfiguration::Phase;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
@@ -242,7 +244,8 @@ int main(int argc, char* argv[])
     { "no length repair", valence, false, sagitta, true },
     { "no curvature limit", valence, true, 0.0, true },
     { "no cross field", valence, true, sagitta, false },
-    { "no global alignment", valence, true, sagitta, true, false } };
+    { "no global alignment", valence, true, sagitta, true, false },
+    { "frontal lattice", valence, true, sagitta, true, true, InitialConfiguration::Lattice } };
   for (const auto& c : aqmcases::MesherCases)
   {
     for (const SpreadVariant& variant : spreadVariants)
@@ -261,6 +264,11 @@ int main(int argc, char* argv[])
       {
         continue; // no cross field on this case
       }
+      if (variant.Initial != InitialConfiguration::Phase &&
+        MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings()).Packing.Nodes.PhaseGridNodes == 0)
+      {
+        continue; // the phase lattice is not used on this case
+      }
       std::vector<std::array<double, 5>> runs;
       int invalid = 0;
       for (int seed = 1; seed <= 8; ++seed)
@@ -270,6 +278,7 @@ int main(int argc, char* argv[])
         settings.ValenceCost = variant.Valence;
         settings.RepairEdgeLengths = variant.Repair;
         settings.Alignment.Global.Enabled = variant.Global;
+        settings.Packing.Packing.Initial = variant.Initial;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

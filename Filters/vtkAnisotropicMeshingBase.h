@@ -204,8 +204,9 @@ public:
   /**
    * Initial configuration: 0 lattice (frontal insertion along the metric axes), 1 quadtree (the
    * paper's choice), 2 phase lattice (default: the lattice from a periodic global parametrization
-   * where the metric has axes everywhere and the domain is not too fine for its grid, else 0;
-   * the "Packing" summary's "PhaseLattice" says which). See Filters/Core/aqmInteriorPacking.h.
+   * where the metric has axes everywhere, is not uniform and the domain is not too fine for its
+   * grid, else 0; the "PackingStatistics" field's "PhaseLattice" says which). See
+   * Filters/Core/aqmInteriorPacking.h.
    */
   vtkSetClampMacro(InitialConfiguration, int, 0, 2);
   vtkGetMacro(InitialConfiguration, int);

@@ -249,8 +249,8 @@
           frontal insertion along the metric axes. Quadtree: the paper's choice. Phase lattice
           (default): the lattice of a periodic global parametrization of the metric's axes, which
           leaves no seams where frontal insertion's fronts meet out of step; it falls back to
-          Lattice where the metric is isotropic somewhere or the domain is too fine for its grid
-          (the summary's PhaseLattice says which).
+          Lattice where the metric is isotropic somewhere or uniform, or the domain is too fine
+          for its grid (PackingStatistics' PhaseLattice says which).
         </Documentation>
       </IntVectorProperty>
 

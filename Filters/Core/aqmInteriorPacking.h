@@ -53,9 +53,10 @@
 //    fig11, rect30, holes_reentrant; README): alignment's 90th percentile at sizes x0.5 fig10
 //    12.7 -> 9.2, fig11 8.8 -> 5.9 degrees; at x0.25 holes 14.0 -> 7.4, fig10 4.2 -> 2.3; at
 //    the bundled sizes (seeds 1-4) medians and irregular vertices down a little (fig11 1.22 ->
-//    1.04 deg, 7.6 -> 6.6%), the 90th percentile -1 to -2 deg on fig10 and fig11. It falls back to
+//    1.05 deg, 7.6 -> 6.5%), the 90th percentile -1 to -2 deg on fig10 and fig11. It falls back to
 //    Lattice where the metric is isotropic somewhere (the band's far field, the cylinder's, the
-//    airfoil's) or its grid would be too large (aqmPhaseLattice.h); PackedNodes says which;
+//    airfoil's), uniform (rect30, the boundary layer: the frontal lattice is exact) or its grid
+//    would be too large (aqmPhaseLattice.h); PackedNodes says which;
 //  - Quadtree (the paper's octree in 2D): the bounding box is split while a cell's metric area
 //    exceeds QuadtreeSplitArea; one node per leaf centre inside the domain.
 // The free nodes are then ordered along a Z-order curve (memory locality).

@@ -37,7 +37,15 @@ SparseMatrix ConnectionLaplacian(const PhaseGraph& g, int axis)
   std::vector<double> degree(n, 0.0);
   for (const auto& [i, j] : g.Edges)
   {
-    const double s = Dot(g.F[i].e1, g.F[j].e1) >= 0.0 ? 1.0 : -1.0;
+    // Frames more than 45 degrees apart (a nearly isotropic metric whose long axis swaps): one
+    // end's u is the other's v, which these per-coordinate problems cannot say; such an edge
+    // relates nothing.
+    const double c1 = Dot(g.F[i].e1, g.F[j].e1);
+    if (std::fabs(c1) < M_SQRT1_2)
+    {
+      continue;
+    }
+    const double s = c1 >= 0.0 ? 1.0 : -1.0;
     const double w = TwoPi * Dot(g.X[j] - g.X[i], 0.5 * (frequency(i) + s * frequency(j)));
     const double c = std::cos(w), sn = std::sin(w);
     // The block (j, i) is -S R, the block (i, j) its transpose.
@@ -241,6 +249,22 @@ PhaseLattice ComputePhaseLattice(const Domain& domain, const std::function<Frame
       g.F.push_back(f);
     }
   }
+  if (g.X.empty())
+  {
+    out.Status = "no grid node inside the domain";
+    return out;
+  }
+  // Cells finer than the sampling found: the grid would not resolve their phases.
+  double finest = 1e300;
+  for (const Frame& f : g.F)
+  {
+    finest = std::min(finest, f.h2);
+  }
+  if (finest < 0.75 * smallest)
+  {
+    out.Status = "cells finer than the grid";
+    return out;
+  }
   // A uniform metric: the frontal insertion's lattice is exact already.
   bool uniform = true;
   for (size_t k = 1; k < g.F.size() && uniform; ++k)
@@ -280,7 +304,7 @@ PhaseLattice ComputePhaseLattice(const Domain& domain, const std::function<Frame
   const PhaseOffsets po = ComputePhaseOffsets(g, options);
   if (po.Offset.empty())
   {
-    out.Status = n == 0 ? "no grid node inside the domain" : "factorisation failed";
+    out.Status = "factorisation failed";
     return out;
   }
   struct Proposal

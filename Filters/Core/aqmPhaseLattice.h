@@ -20,9 +20,21 @@
 // them in order of that offset (the nearest first) where clear. Nodes near a singularity (modulus
 // below a fraction of the typical one) propose nothing.
 //
-// Not applicable (no points; the packer then grows its lattice from one seed) where the metric has
-// no axes somewhere (an isotropic region: its frames are arbitrary) or where the grid, spaced by
-// the smallest cell size over Divisions, would have more nodes than MaxGridNodes.
+// Not applicable (no points; the packer then grows its lattice from one seed, and Status says why)
+// where the metric has no axes somewhere (an isotropic region: its frames are arbitrary), where it
+// is uniform (the frontal lattice is exact), or where the grid, spaced by the smallest cell size
+// (sampled on 48 x 48 points) over Divisions, would have more nodes than MaxGridNodes or would not
+// resolve cells finer than the sampling found. The frames must be Frame's (e2 = e1 turned by +90
+// degrees, as Decompose gives them): a sign flip is read from e1 alone. The solve reports no
+// progress; MaxGridNodes bounds it (about 1.5 s on these machines).
+//
+// Measured, and not kept: a weight on grid edges across an axis (x4, x16: worse alignment);
+// Gauss-Seidel sweeps in place of the exact Ginzburg-Landau solves (50 sweeps lost the gains at
+// sizes x0.25, 1,000 kept them at a higher cost); one factorisation for both steps (a shift of
+// 0.01: holes_reentrant's median 2.6 -> 2.7 deg over four seeds); the phases on the frontal
+// lattice's own nodes, moved to their nearest lattice point (cheap, but holes at x0.25 10.8 deg,
+// fig10 at x0.5 17.3); the long lines' phase integrated along a spanning tree (holes at x0.25
+// 12.1 deg).
 #ifndef aqmPhaseLattice_h
 #define aqmPhaseLattice_h
 
@@ -42,7 +54,8 @@ struct PhaseLatticeOptions
   /// 90th percentile of alignment 7.6 deg against 7.3 and 8.1) at a quarter of the nodes; 1 lost
   /// nodes (fig10: elements over the metric area 0.98 to 0.92).
   double Divisions = 1.5;
-  /// Largest number of grid nodes (the bounding box's); beyond it no points. The two
+  /// Largest number of grid nodes inside the domain (the bounding box's grid may have 8 times as
+  /// many); beyond it no points. The two
   /// factorisations per coordinate grow faster than the node count (a square, 42,436 nodes:
   /// 5.0 s on one thread per coordinate; 18,248 nodes on fig11: 1.3 s).
   int MaxGridNodes = 20000;

@@ -63,8 +63,14 @@ void GradedField()
   const std::vector<Vec2> kept = Clear(pl.Points, frameAt);
   // About (ln 3 / 0.2) x 20 = 110 lattice points; those at least one cell from the sides, where
   // the phases are not bent by the boundary.
+  // The lattice's shift from the point nearest the centre, where the boundary does not bend it.
+  Vec2 ref = kept.front();
+  for (const Vec2& p : kept)
+  {
+    ref = Norm(p - Vec2{ 1.0, 0.5 }) < Norm(ref - Vec2{ 1.0, 0.5 }) ? p : ref;
+  }
   int inner = 0, onLattice = 0;
-  const double u0 = std::log(1.0 + kept.front().x) / 0.2, v0 = kept.front().y / 0.05;
+  const double u0 = std::log(1.0 + ref.x) / 0.2, v0 = ref.y / 0.05;
   for (const Vec2& p : kept)
   {
     if (p.x < 0.4 || p.x > 1.4 || p.y < 0.1 || p.y > 0.9)
@@ -111,15 +117,39 @@ void Declines()
   AQM_CHECK(std::string(uni.Status) == "uniform metric" && uni.Points.empty(),
     "uniform metric: status " << uni.Status);
   PhaseLatticeOptions small;
-  small.MaxGridNodes = 100;
+  small.MaxGridNodes = 100; // the bounding box's grid beyond 8 x 100 nodes
   const PhaseLattice big = ComputePhaseLattice(square, graded(-1.0), small);
   AQM_CHECK(std::string(big.Status) == "grid too large" && big.Points.empty(),
     "grid beyond the limit: status " << big.Status);
+  // A disk fills 79% of its box: 961 nodes in the box, about 700 inside, for a limit of 600.
+  Loop circle;
+  for (int k = 0; k < 64; ++k)
+  {
+    const double a = 2.0 * M_PI * k / 64;
+    circle.push_back({ 0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a) });
+  }
+  const Domain disk({ circle });
+  small.MaxGridNodes = 600;
+  const PhaseLattice inside = ComputePhaseLattice(disk, graded(-1.0), small);
+  AQM_CHECK(std::string(inside.Status) == "grid too large" && inside.Points.empty(),
+    "grid inside beyond the limit: status " << inside.Status);
+  // Cells finer than the 48 x 48 samples see (they fall either side of x = 0.5, at 0.4896 and
+  // 0.5104): a strip 0.018 wide of cells 0.005 across, on the grid's middle column.
+  auto strip = [](Vec2 p)
+  {
+    Frame f;
+    f.h1 = 0.1;
+    f.h2 = std::fabs(p.x - 0.5) < 0.009 ? 0.005 : 0.05;
+    return f;
+  };
+  const PhaseLattice fine = ComputePhaseLattice(square, strip, PhaseLatticeOptions());
+  AQM_CHECK(std::string(fine.Status) == "cells finer than the grid" && fine.Points.empty(),
+    "cells finer than the samples: status " << fine.Status);
 }
 
 /// A curved field (fig10's: the long side along the hyperbolas (x + 80)(y + 80) = c, scaled to a
-/// disk of radius 1): the points the same for one thread and two, and most of them with a
-/// neighbour one cell away along each axis.
+/// disk of radius 1): the points the same for one thread and two (the two coordinates are solved
+/// in parallel), and most of them with a neighbour one cell away along each axis.
 void CurvedFieldAndThreads()
 {
   Loop circle;

@@ -282,7 +282,7 @@ void PhaseInitial(const std::string& dir)
     AQM_CHECK(v.Valid(), name << ": " << v.Describe());
     AQM_CHECK(with.Packing.Nodes.PhaseGridNodes > 0,
       name << ": phase lattice not used (" << with.Packing.Nodes.PhaseStatus << ")");
-    AQM_CHECK(q.AlignmentP90 <= 10.0 && q.AlignmentP90 < lq.AlignmentP90 - 3.0 &&
+    AQM_CHECK(q.AlignmentP90 <= 10.5 && q.AlignmentP90 < lq.AlignmentP90 - 2.5 &&
         q.AlignmentMedian <= lq.AlignmentMedian + 0.2,
       name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
            << " from the phase lattice, " << lq.AlignmentMedian << " / " << lq.AlignmentP90

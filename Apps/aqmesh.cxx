@@ -117,21 +117,22 @@ Options:
                          (default: off)
   --help                 this text
 
-Exit codes: 0 success; 1 bad input or meshing error (message on stderr, no output file left
-behind); 2 bad command line.
+Exit codes: 0 success (warnings, "aqmesh: warning: ...", on stderr); 1 bad input or meshing error
+(message on stderr, no output file left behind); 2 bad command line.
 )";
 
-/// Collects VTK's error messages so that they reach stderr once, without the VTK banner.
+/// Collects VTK's error messages so that they reach stderr once, without the VTK banner; warnings
+/// apart (they are printed, and the run goes on).
 class ErrorCollector : public vtkOutputWindow
 {
 public:
   static ErrorCollector* New();
   vtkTypeMacro(ErrorCollector, vtkOutputWindow);
   void DisplayErrorText(const char* t) override { this->Text += t; }
-  void DisplayWarningText(const char* t) override { this->Text += t; }
-  void DisplayGenericWarningText(const char* t) override { this->Text += t; }
+  void DisplayWarningText(const char* t) override { this->Warnings += t; }
+  void DisplayGenericWarningText(const char* t) override { this->Warnings += t; }
   void DisplayText(const char*) override {}
-  std::string Text;
+  std::string Text, Warnings;
 };
 vtkStandardNewMacro(ErrorCollector);
 
@@ -588,6 +589,10 @@ int main(int argc, char* argv[])
     const std::string msg = Message(errors->Text);
     std::cerr << "aqmesh: " << (msg.empty() ? "meshing produced nothing" : msg) << "\n";
     return 1;
+  }
+  if (!errors->Warnings.empty())
+  {
+    std::cerr << "aqmesh: warning: " << Message(errors->Warnings) << "\n";
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -81,7 +81,8 @@ void vtkAnisotropicMeshingBase::AddMetricReports(vtkDataObject* output, const aq
 {
   std::ostringstream o;
   o << "{\"LimitedVertices\": " << pb.CurvatureLimit.LimitedVertices
-    << ", \"SmallestRatio\": " << pb.CurvatureLimit.SmallestRatio << "}";
+    << ", \"SmallestRatio\": " << pb.CurvatureLimit.SmallestRatio
+    << ", \"SagittaRatio\": " << pb.CurvatureLimit.SagittaRatio << "}";
   aqm::AddFieldString(output, "CurvatureLimit", o.str());
   std::ostringstream x;
   x << "{\"GridNodes\": " << pb.CrossField.GridNodes

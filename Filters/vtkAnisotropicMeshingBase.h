@@ -141,7 +141,9 @@ public:
    * Without it the quads at such a wall fold once the sagitta nears their height where the wall
    * bulges into the domain (a hole's circle, an airfoil), and shear where it bulges out (see
    * Filters/Core/aqmCurvatureLimit.h). The output's "Metric" array is the metric so limited. 0
-   * turns the limit off. Default 0.5.
+   * turns the limit off. Default 0.5. Where quads fold at the boundary all the same (cells
+   * oblique to a curved wall), vtkAnisotropicQuadMesher halves it, up to three times, with a
+   * warning; the "CurvatureLimit" summary in the outputs' field data gives the ratio used.
    */
   vtkSetClampMacro(BoundarySagittaRatio, double, 0.0, 1e6);
   vtkGetMacro(BoundarySagittaRatio, double);

@@ -61,9 +61,6 @@ int vtkAnisotropicQuadMesher::RequestData(
   packed->Initialize();
   try
   {
-    this->SetProgressText("Reading the domain and the metric");
-    this->UpdateProgress(0.0);
-    const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());
     aqm::QuadMesherSettings settings;
     settings.Packing = this->GetPackerSettings();
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
@@ -86,22 +83,51 @@ int vtkAnisotropicQuadMesher::RequestData(
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t)
     { return std::chrono::duration<double>(Clock::now() - t).count(); };
-    const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
-    auto t0 = Clock::now();
-    this->SetProgressText("Checking the mesh");
-    this->UpdateProgress(0.9);
-    const aqm::MeshValidity validity =
-      aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->FeatureAngle);
-    const double checkSeconds = since(t0);
+    // A mesh whose only flaw is quads folded at the boundary (cells too long for a curved wall,
+    // mostly where the metric's axes are oblique to it, which the limit's estimate from the sizes
+    // along the wall and across it misses) is made again with the limit along curved walls
+    // halved, up to three times (BoundarySagittaRatio 0.5 -> 0.25 -> 0.125 -> 0.0625), and a
+    // warning says so. On 300 random inputs (TestRandomInputs 300 1) 7 were folded at 0.5, all
+    // with aspect ratios of 20 or 40; 5 of them were valid at 0.25, the other 2 at 0.125.
+    aqm::MetricOptions metricOptions = this->GetMetricOptions();
+    aqm::Problem pb;
+    aqm::QuadMesh result;
+    aqm::MeshValidity validity;
+    double checkSeconds = 0.0;
+    for (int retry = 0;; ++retry)
+    {
+      this->SetProgressText("Reading the domain and the metric");
+      this->UpdateProgress(0.0);
+      pb = aqm::ReadProblem(input, metricOptions);
+      result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      auto t0 = Clock::now();
+      this->SetProgressText("Checking the mesh");
+      this->UpdateProgress(0.9);
+      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->FeatureAngle);
+      checkSeconds += since(t0);
+      if (validity.Valid() || !validity.FoldsAtBoundary() || !(metricOptions.SagittaRatio > 0.0) ||
+        retry == MaximumCurvatureRetries)
+      {
+        break;
+      }
+      metricOptions.SagittaRatio *= 0.5;
+    }
     if (!validity.Valid())
     {
       const std::string advice = validity.Advice();
       throw aqm::InputError("the mesh failed the validity check: " + validity.Describe() +
         (advice.empty() ? "" : "; " + advice));
     }
+    if (metricOptions.SagittaRatio != this->BoundarySagittaRatio)
+    {
+      vtkWarningMacro(<< "with BoundarySagittaRatio " << this->BoundarySagittaRatio
+                      << " quads folded at the boundary (cells too long for a curved wall); "
+                         "meshed with the limit along curved walls at "
+                      << metricOptions.SagittaRatio << " instead");
+    }
 
     // Port 0: the mesh, back in world coordinates, with the metric at its points.
-    t0 = Clock::now();
+    auto t0 = Clock::now();
     this->SetProgressText("Measuring the mesh and building the outputs");
     this->UpdateProgress(0.92);
     const auto& m = result.Mesh;

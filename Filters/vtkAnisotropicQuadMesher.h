@@ -167,6 +167,10 @@ public:
   /// The packed cells (port 1).
   vtkPolyData* GetPackedCells();
 
+  /// How many times a mesh whose only flaw is quads folded at the boundary is made again, each
+  /// time with the limit along curved walls (BoundarySagittaRatio) halved; see RequestData.
+  static constexpr int MaximumCurvatureRetries = 3;
+
 protected:
   vtkAnisotropicQuadMesher();
   ~vtkAnisotropicQuadMesher() override;

@@ -29,6 +29,7 @@ add_test(NAME TestMesherBadInput COMMAND TestPackingBadInput mesher)
 set_tests_properties(TestMesherBadInput PROPERTIES TIMEOUT 120 LABELS "cxx")
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
@@ -58,6 +59,13 @@ add_test(NAME CLI.MissingArrayMessage COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp" --tensors NoSuchArray)
 set_tests_properties(CLI.MissingArrayMessage PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuchArray'")
+# Quads folded at a curved wall at the default limit along it: meshed again, a warning, exit 0.
+add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --stats)
+set_tests_properties(CLI.CurvatureRetry PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: warning: with BoundarySagittaRatio 0.5 quads folded at the boundary.*at 0.25 instead")
+add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
+  "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp")
 set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)

@@ -83,6 +83,7 @@ struct CurvatureLimitReport
 {
   int LimitedVertices = 0;  ///< boundary vertices where the limit is below the metric's size
   double SmallestRatio = 1; ///< smallest limit over the metric's size along the wall, at those
+  double SagittaRatio = 0;  ///< the options' SagittaRatio the limit was made with
 };
 
 /// The field limited along curved walls, or `base` itself when the limit changes it nowhere.

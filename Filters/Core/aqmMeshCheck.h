@@ -41,6 +41,14 @@ struct MeshValidity
       BoundaryOffDomain == 0 && MissingCorners == 0 && AreaError() <= 1e-8;
   }
   std::string Describe() const;
+  /// Whether the mesh's only flaw is elements that are not convex, most of them in the first two
+  /// rows at the boundary (cells too long for a curved wall): what a stricter limit along curved
+  /// walls mends.
+  bool FoldsAtBoundary() const
+  {
+    return NotConvex > 0 && 2 * NotConvexAtBoundary >= NotConvex && NonManifoldEdges == 0 &&
+      MisorientedEdges == 0 && BoundaryOffDomain == 0 && MissingCorners == 0;
+  }
   /// What to change when the mesh is not valid, where that can be told (empty otherwise).
   std::string Advice() const;
 };

@@ -87,17 +87,19 @@ public:
   {
     this->Callback->SetClientData(this);
     this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* cd, void* data)
+      [](vtkObject*, unsigned long event, void* cd, void* data)
       {
         auto* self = static_cast<ErrorCapture*>(cd);
         self->Text += data ? static_cast<const char*>(data) : "";
         ++self->Count;
+        self->Warnings += event == vtkCommand::WarningEvent;
       });
     o->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     o->AddObserver(vtkCommand::WarningEvent, this->Callback);
   }
   std::string Text;
-  int Count = 0;
+  int Count = 0;    ///< errors and warnings
+  int Warnings = 0; ///< warnings alone
 
 private:
   vtkNew<vtkCallbackCommand> Callback;

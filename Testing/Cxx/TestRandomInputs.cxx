@@ -1,0 +1,477 @@
+// Random inputs, drawn from a seeded generator, through vtkAnisotropicQuadMesher: domains of three
+// kinds (star-shaped loops with holes, the metric given at the loop points only; a deformed square
+// as a background mesh of quads, a block of it cut out; an annulus between two wavy curves as a
+// background mesh) at scales from 1e-3 to 1e3 and offsets up to 1e4, each with a metric field whose
+// long side turns across the domain, whose sizes grade by up to 8 and whose aspect ratio runs from
+// 1 (isotropic patches, where the cross field orients the lattice) up to 40 (boundary layers along
+// a line). Every run must end in a valid all-quad mesh (the mesher's own validity check, written to
+// MeshValidity, and every cell a VTK_QUAD) or in a clear error with an empty output; never a crash
+// or a hang (ctest's timeout); and since none of these inputs is invalid, every one must mesh
+// (seed 40 only after the quad mesher lowered its limit along curved walls). Where the field's long
+// side turns by less than 0.2 radians over one cell (Field::Turn; more, and rows of rectangles that
+// long cannot follow it), the quality must stay within loose bounds that only a gross failure
+// misses. Measured over seeds 1 to 300 (README.md): every input meshed, 7 of them (all at aspect
+// ratios 20 or 40) after the quad mesher lowered its limit along curved walls; with turns below 0.2
+// (163 inputs) the share of edges in the metric band was 0.63 or more, the metric scaled Jacobian's
+// minimum 0.048 or more, the elements over the metric area in [0.90, 1.26].
+//
+//   TestRandomInputs [COUNT [FIRST_SEED [DIR]]]   (defaults 48 and 1; prints one line per input;
+//   with DIR, writes each input there as seed_N.vtp, its metric the point array "Metric", for
+//   aqmesh)
+#include "aqmTest.h"
+#include "vtkAnisotropicQuadMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+
+namespace
+{
+/// Uniform numbers from the generator's raw output (std's distributions differ between standard
+/// libraries; these do not).
+struct Random
+{
+  explicit Random(uint64_t seed)
+    : Engine(seed)
+  {
+  }
+  double Uniform(double a, double b)
+  {
+    return a + (b - a) * (static_cast<double>(this->Engine() >> 11) * 0x1.0p-53);
+  }
+  int Integer(int a, int b) { return a + static_cast<int>(this->Uniform(0.0, b - a + 1 - 1e-9)); }
+  std::mt19937_64 Engine;
+};
+
+/// A metric field on the unit-sized reference domain (about [-1, 1]^2): the long side at angle
+/// Theta0 + K . x + Wave sin(Omega x), the short size H exp(Grade . x), the aspect ratio either
+/// MaxAspect throughout, fading from it to 1 across the domain, or a layer along a line (MaxAspect
+/// at the line, 1 beyond Width from it, the short size smallest at the line).
+struct Field
+{
+  double Theta0, Kx, Ky, Wave, Omega, H, Gx, Gy, MaxAspect;
+  int Kind; // 0 constant aspect, 1 fading, 2 layer
+  double LineAngle, LineOffset, Width;
+
+  static Field Draw(Random& r)
+  {
+    Field f;
+    f.Theta0 = r.Uniform(0.0, M_PI);
+    f.Kx = r.Uniform(-1.0, 1.0);
+    f.Ky = r.Uniform(-1.0, 1.0);
+    f.Wave = r.Uniform(0.0, 0.4);
+    f.Omega = r.Uniform(1.0, 4.0);
+    f.H = 1.0; // scaled to the wanted element count later
+    const double grade = std::log(r.Uniform(1.0, 8.0)) / 2.0, angle = r.Uniform(0.0, 2.0 * M_PI);
+    f.Gx = grade * std::cos(angle);
+    f.Gy = grade * std::sin(angle);
+    const double aspects[] = { 1.0, 2.0, 4.0, 10.0, 20.0, 40.0 };
+    f.MaxAspect = aspects[r.Integer(0, 5)];
+    f.Kind = r.Integer(0, 2);
+    f.LineAngle = r.Uniform(0.0, M_PI);
+    f.LineOffset = r.Uniform(-0.5, 0.5);
+    f.Width = r.Uniform(0.2, 0.8);
+    return f;
+  }
+
+  /// (short size, aspect ratio, angle of the long side) at x, y.
+  void At(double x, double y, double& h, double& aspect, double& theta) const
+  {
+    theta = this->Theta0 + this->Kx * x + this->Ky * y + this->Wave * std::sin(this->Omega * x);
+    h = this->H * std::exp(this->Gx * x + this->Gy * y);
+    aspect = this->MaxAspect;
+    if (this->Kind == 1)
+    {
+      aspect = 1.0 + (this->MaxAspect - 1.0) * 0.5 * (1.0 + std::tanh(2.0 * x));
+    }
+    else if (this->Kind == 2)
+    {
+      const double c = std::cos(this->LineAngle), s = std::sin(this->LineAngle);
+      const double d = std::abs(-s * x + c * y - this->LineOffset) / this->Width;
+      const double t = std::min(1.0, d);
+      aspect = 1.0 + (this->MaxAspect - 1.0) * (1.0 - t) * (1.0 - t);
+      h *= 1.0 + 3.0 * t;      // smallest at the line
+      theta = this->LineAngle; // the long side along the line
+    }
+  }
+
+  /// The metric tensor (row-major 3x3; the xy block holds M) at x, y.
+  void Tensor(double x, double y, double t[9]) const
+  {
+    double h, a, theta;
+    this->At(x, y, h, a, theta);
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double l1 = 1.0 / (a * h * a * h), l2 = 1.0 / (h * h); // along e1 = (c, s), e2
+    const double xx = l1 * c * c + l2 * s * s, xy = (l1 - l2) * c * s, yy = l1 * s * s + l2 * c * c;
+    const double v[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, l2 };
+    std::copy(v, v + 9, t);
+  }
+
+  /// The largest turn of the long side over one cell's length (radians: h1 |grad theta|) where
+  /// the aspect ratio is 2 or more. Above about 0.2 the field asks for rectangles it cannot have:
+  /// rows of cells that long must bend (see main).
+  double Turn(const std::vector<std::array<double, 3>>& samples) const
+  {
+    double turn = 0.0;
+    for (const auto& s : samples)
+    {
+      double h, a, theta;
+      this->At(s[0], s[1], h, a, theta);
+      if (a >= 2.0 && this->Kind != 2)
+      {
+        const double gx = this->Kx + this->Wave * this->Omega * std::cos(this->Omega * s[0]);
+        turn = std::max(turn, a * h * std::hypot(gx, this->Ky));
+      }
+    }
+    return turn;
+  }
+
+  /// Integral of 1 / (h1 h2) over the points given with their areas (the element count asked for).
+  double Count(const std::vector<std::array<double, 3>>& samples) const
+  {
+    double n = 0.0;
+    for (const auto& s : samples)
+    {
+      double h, a, theta;
+      this->At(s[0], s[1], h, a, theta);
+      n += s[2] / (a * h * h);
+    }
+    return n;
+  }
+};
+
+/// A generated input in reference coordinates, before scaling: points, polygons (a background mesh)
+/// or closed lines (loops), and area samples for sizing.
+struct Shape
+{
+  std::string Name;
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::vector<vtkIdType>> Polys, Lines;
+  std::vector<std::array<double, 3>> Samples; // x, y, area
+};
+
+double Wavy(const std::vector<std::array<double, 3>>& harmonics, double t)
+{
+  double r = 1.0;
+  for (const auto& k : harmonics)
+  {
+    r += k[1] * std::cos(k[0] * t + k[2]);
+  }
+  return r;
+}
+
+std::vector<std::array<double, 3>> Harmonics(Random& r, double amplitude)
+{
+  std::vector<std::array<double, 3>> h;
+  const int n = r.Integer(0, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    const double k = r.Integer(2, 6);
+    h.push_back({ k, r.Uniform(0.0, amplitude) / k, r.Uniform(0.0, 2.0 * M_PI) });
+  }
+  return h;
+}
+
+/// Star-shaped outer loop (3 to 80 vertices) with up to three holes (polygons of 3 to 40
+/// vertices), loops only. Holes may come close to each other and to the outer loop.
+Shape StarWithHoles(Random& r)
+{
+  Shape s;
+  s.Name = "star loops";
+  const auto outer = Harmonics(r, 0.5);
+  const int n = r.Integer(3, 80);
+  std::vector<vtkIdType> ids;
+  for (int i = 0; i < n; ++i)
+  {
+    const double t = 2.0 * M_PI * i / n, rad = Wavy(outer, t);
+    ids.push_back(static_cast<vtkIdType>(s.Points.size()));
+    s.Points.push_back({ rad * std::cos(t), rad * std::sin(t), 0.0 });
+  }
+  ids.push_back(ids.front());
+  s.Lines.push_back(ids);
+  // The outer loop's smallest radius bounds where holes can go.
+  double inner = 1e300;
+  for (int i = 0; i < 720; ++i)
+  {
+    inner = std::min(inner, Wavy(outer, 2.0 * M_PI * i / 720));
+  }
+  inner *= std::cos(M_PI / n);              // the polygon's chords
+  std::vector<std::array<double, 3>> holes; // centre, radius
+  const int nh = r.Integer(0, 3);
+  for (int tries = 0; tries < 50 && static_cast<int>(holes.size()) < nh; ++tries)
+  {
+    const double rad = r.Uniform(0.03, 0.3) * inner, d = r.Uniform(0.0, inner - rad * 1.05),
+                 a = r.Uniform(0.0, 2.0 * M_PI);
+    const std::array<double, 3> h{ d * std::cos(a), d * std::sin(a), rad };
+    bool clear = true;
+    for (const auto& o : holes)
+    {
+      clear = clear && std::hypot(h[0] - o[0], h[1] - o[1]) > 1.02 * (h[2] + o[2]);
+    }
+    if (!clear)
+    {
+      continue;
+    }
+    holes.push_back(h);
+    const int m = r.Integer(3, 40);
+    std::vector<vtkIdType> hid;
+    for (int i = 0; i < m; ++i)
+    {
+      const double t = 2.0 * M_PI * i / m;
+      hid.push_back(static_cast<vtkIdType>(s.Points.size()));
+      s.Points.push_back({ h[0] + h[2] * std::cos(t), h[1] + h[2] * std::sin(t), 0.0 });
+    }
+    hid.push_back(hid.front());
+    s.Lines.push_back(hid);
+  }
+  for (int j = 0; j < 60; ++j)
+  {
+    for (int i = 0; i < 60; ++i)
+    {
+      const double x = -2.0 + 4.0 * (i + 0.5) / 60, y = -2.0 + 4.0 * (j + 0.5) / 60;
+      const double t = std::atan2(y, x);
+      bool in = std::hypot(x, y) < Wavy(outer, t);
+      for (const auto& h : holes)
+      {
+        in = in && std::hypot(x - h[0], y - h[1]) > h[2];
+      }
+      if (in)
+      {
+        s.Samples.push_back({ x, y, (4.0 / 60) * (4.0 / 60) });
+      }
+    }
+  }
+  return s;
+}
+
+/// Adds the quads of a structured (nu + 1) x (nv + 1) block of points numbered from `first`, row
+/// by row, skipping those for which `skip(i, j)` holds; records their areas as samples.
+void AddGridQuads(
+  Shape& s, int first, int nu, int nv, bool periodicU, const std::function<bool(int, int)>& skip)
+{
+  const int rowLength = periodicU ? nu : nu + 1;
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      if (skip(i, j))
+      {
+        continue;
+      }
+      const int i1 = periodicU ? (i + 1) % nu : i + 1;
+      const vtkIdType a = first + j * rowLength + i, b = first + j * rowLength + i1,
+                      c = first + (j + 1) * rowLength + i1, d = first + (j + 1) * rowLength + i;
+      s.Polys.push_back({ a, b, c, d });
+      const auto &pa = s.Points[a], &pb = s.Points[b], &pc = s.Points[c], &pd = s.Points[d];
+      const double area =
+        0.5 * ((pc[0] - pa[0]) * (pd[1] - pb[1]) - (pd[0] - pb[0]) * (pc[1] - pa[1]));
+      s.Samples.push_back({ 0.25 * (pa[0] + pb[0] + pc[0] + pd[0]),
+        0.25 * (pa[1] + pb[1] + pc[1] + pd[1]), std::abs(area) });
+    }
+  }
+}
+
+/// The square [-1, 1]^2 deformed by a smooth displacement (folding nowhere; its sides bend), as a
+/// background mesh
+/// of n x n quads, a rectangular block of them cut out (a hole with four corners) half the time.
+Shape DeformedSquare(Random& r)
+{
+  Shape s;
+  s.Name = "deformed square";
+  const int n = r.Integer(8, 30);
+  const double ax = r.Uniform(0.0, 0.12), ay = r.Uniform(0.0, 0.12), kx = r.Integer(1, 2),
+               ky = r.Integer(1, 2);
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const double u = -1.0 + 2.0 * i / n, v = -1.0 + 2.0 * j / n;
+      s.Points.push_back({ u + ax * std::sin(kx * M_PI * v) * (1.0 - 0.5 * u * u),
+        v + ay * std::sin(ky * M_PI * u) * (1.0 - 0.5 * v * v), 0.0 });
+    }
+  }
+  int i0 = 0, i1 = -1, j0 = 0, j1 = -1;
+  if (r.Uniform(0.0, 1.0) < 0.5)
+  {
+    i0 = r.Integer(2, n / 2);
+    i1 = r.Integer(i0 + 1, n - 3);
+    j0 = r.Integer(2, n / 2);
+    j1 = r.Integer(j0 + 1, n - 3);
+    s.Name += " with a hole";
+  }
+  AddGridQuads(
+    s, 0, n, n, false, [&](int i, int j) { return i >= i0 && i <= i1 && j >= j0 && j <= j1; });
+  return s;
+}
+
+/// An annulus between two wavy closed curves, as a background mesh of quads (nu around, nv
+/// across).
+Shape WavyAnnulus(Random& r)
+{
+  Shape s;
+  s.Name = "wavy annulus";
+  const auto outer = Harmonics(r, 0.3), inner = Harmonics(r, 0.3);
+  // The inner curve inside the outer one everywhere, at least a tenth of the outer's size off it.
+  double smallest = 1e300, largest = 0.0;
+  for (int i = 0; i < 720; ++i)
+  {
+    smallest = std::min(smallest, Wavy(outer, 2.0 * M_PI * i / 720));
+    largest = std::max(largest, Wavy(inner, 2.0 * M_PI * i / 720));
+  }
+  const double ri = r.Uniform(0.15, 0.9) * smallest / largest;
+  const int nu = r.Integer(24, 96), nv = r.Integer(3, 12);
+  for (int j = 0; j <= nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const double t = 2.0 * M_PI * i / nu, w = static_cast<double>(j) / nv;
+      const double rad = (1.0 - w) * ri * Wavy(inner, t) + w * Wavy(outer, t);
+      s.Points.push_back({ rad * std::cos(t), rad * std::sin(t), 0.0 });
+    }
+  }
+  AddGridQuads(s, 0, nu, nv, true, [](int, int) { return false; });
+  return s;
+}
+
+double JsonNumber(const std::string& json, const std::string& key)
+{
+  const size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? std::nan("")
+                                 : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
+}
+
+std::string FieldString(vtkDataObject* o, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+struct Tally
+{
+  int Meshed = 0, Errors = 0;
+};
+
+void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
+{
+  Random r(seed);
+  const int kind = r.Integer(0, 2);
+  Shape shape = kind == 0 ? StarWithHoles(r) : kind == 1 ? DeformedSquare(r) : WavyAnnulus(r);
+  Field field = Field::Draw(r);
+  // Sizes for 150 to 3000 quads asked for (the count scales as 1 / H^2).
+  const double wanted = std::exp(r.Uniform(std::log(150.0), std::log(3000.0)));
+  field.H = std::sqrt(field.Count(shape.Samples) / wanted);
+  const double turn = field.Turn(shape.Samples);
+  const double scale = std::pow(10.0, r.Integer(-3, 3)), ox = r.Uniform(-1e4, 1e4) * (kind == 0),
+               oy = r.Uniform(-1e4, 1e4) * (kind == 0);
+
+  std::vector<std::array<double, 3>> world;
+  for (const auto& p : shape.Points)
+  {
+    world.push_back({ ox + scale * p[0], oy + scale * p[1], 0.0 });
+  }
+  vtkSmartPointer<vtkPolyData> input = aqmtest::MakePolyData(world, shape.Polys, shape.Lines);
+  vtkNew<vtkDoubleArray> metric;
+  metric->SetName("Metric");
+  metric->SetNumberOfComponents(9);
+  metric->SetNumberOfTuples(static_cast<vtkIdType>(shape.Points.size()));
+  for (size_t i = 0; i < shape.Points.size(); ++i)
+  {
+    double t[9];
+    field.Tensor(shape.Points[i][0], shape.Points[i][1], t);
+    for (double& v : t)
+    {
+      v /= scale * scale;
+    }
+    metric->SetTuple(static_cast<vtkIdType>(i), t);
+  }
+  input->GetPointData()->AddArray(metric);
+  if (!dumpDir.empty())
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(input);
+    w->SetFileName((dumpDir + "/seed_" + std::to_string(seed) + ".vtp").c_str());
+    w->Write();
+  }
+
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture errors(mesher);
+  mesher->SetInputData(input);
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  mesher->SetTensorArray("Metric");
+  mesher->SetSeed(static_cast<int>(seed % 1000));
+  const auto t0 = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  std::ostringstream what;
+  what << "seed " << seed << ": " << shape.Name << " (" << shape.Points.size()
+       << " points), aspect " << field.MaxAspect << " kind " << field.Kind << ", scale " << scale
+       << ", " << static_cast<int>(wanted) << " quads asked, turn " << turn;
+  std::cout << what.str();
+  if (errors.Count > errors.Warnings)
+  {
+    ++tally.Errors;
+    std::cout << ": error: " << errors.Text.substr(errors.Text.find("): ") + 3, 400) << "\n";
+    AQM_CHECK(mesh->GetNumberOfCells() == 0 && mesher->GetPackedCells()->GetNumberOfPoints() == 0,
+      what.str() << ": an error leaves both outputs empty");
+    // None of these inputs is invalid (holes inside the outer loop and apart, no crossing).
+    AQM_CHECK(false, what.str() << ": every input here meshes");
+    return;
+  }
+  ++tally.Meshed;
+  const std::string validity = FieldString(mesh, "MeshValidity"),
+                    quality = FieldString(mesh, "MeshQuality");
+  bool allQuads = mesh->GetNumberOfCells() > 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    allQuads = allQuads && mesh->GetCellType(c) == VTK_QUAD;
+  }
+  const double sjMin = JsonNumber(quality, "MetricJacobianMin"),
+               band = JsonNumber(quality, "EdgesInBand"),
+               count = JsonNumber(quality, "ElementsOverMetricArea"),
+               median = JsonNumber(quality, "AlignmentMedian");
+  const double sagitta = JsonNumber(FieldString(mesh, "CurvatureLimit"), "SagittaRatio");
+  AQM_CHECK(errors.Warnings > 0 ? sagitta < 0.5 : sagitta == 0.5,
+    what.str() << ": the warning says the limit along curved walls was lowered, to " << sagitta);
+  std::cout << ": " << mesh->GetNumberOfCells() << " quads, " << seconds << " s, in band " << band
+            << ", metric SJ min " << sjMin << ", elements / metric area " << count
+            << ", alignment median " << median
+            << (errors.Warnings ? ", sagitta ratio " + std::to_string(sagitta) : "") << "\n";
+  AQM_CHECK(allQuads, what.str() << ": every cell a quad");
+  AQM_CHECK(
+    validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
+                  "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
+    what.str() << ": a valid mesh, got " << validity);
+  if (turn < 0.2)
+  {
+    AQM_CHECK(sjMin >= 0.03 && band >= 0.6 && count >= 0.85 && count <= 1.3,
+      what.str() << ": quality far off: " << quality);
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const int count = argc > 1 ? std::atoi(argv[1]) : 48;
+  const uint64_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 1;
+  Tally tally;
+  for (int i = 0; i < count; ++i)
+  {
+    RunOne(first + static_cast<uint64_t>(i), argc > 3 ? argv[3] : "", tally);
+  }
+  std::cout << tally.Meshed << " meshed, " << tally.Errors << " errors\n";
+  return aqmtest::Finish("TestRandomInputs");
+}

@@ -315,7 +315,9 @@
           limit grows back by a tenth of the distance from the wall. Without it the quads at such
           a wall fold once the sagitta nears their height where the wall bulges into the domain (a
           hole, an airfoil), and shear where it bulges out (a pipe). The output metric is the
-          limited one. 0 turns it off.
+          limited one. 0 turns it off. Where quads fold at the boundary all the same (cells
+          oblique to a curved wall), the quad mesher halves it, up to three times, with a warning
+          (the ratio used is in the CurvatureLimit field data).
         </Documentation>
       </DoubleVectorProperty>
 

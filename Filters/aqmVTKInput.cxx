@@ -634,7 +634,6 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   limit.SagittaRatio = options.SagittaRatio;
   limit.FeatureAngle = options.FeatureAngle;
   pb.Field = LimitBoundaryCurvature(*pb.Dom, std::move(pb.Field), limit, &pb.CurvatureLimit);
-  pb.CurvatureLimit.SagittaRatio = options.SagittaRatio;
   if (options.OrientIsotropic)
   {
     pb.Field = OrientIsotropicRegions(*pb.Dom, std::move(pb.Field), &pb.CrossField);

@@ -135,6 +135,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
   CurvatureLimitReport* report)
 {
   CurvatureLimitReport found;
+  found.SagittaRatio = options.SagittaRatio;
   const auto& loops = domain.GetLoops();
   std::vector<std::vector<WallLimit>> limits(loops.size());
   double smallestLimit = 1e300;

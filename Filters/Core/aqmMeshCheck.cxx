@@ -25,7 +25,7 @@ std::string MeshValidity::Describe() const
 
 std::string MeshValidity::Advice() const
 {
-  if (NotConvex > 0 && 2 * NotConvexAtBoundary >= NotConvex)
+  if (NotConvexMostlyAtBoundary())
   {
     std::ostringstream o;
     o << NotConvexAtBoundary << " of the " << NotConvex

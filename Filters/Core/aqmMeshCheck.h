@@ -46,8 +46,13 @@ struct MeshValidity
   /// walls mends.
   bool FoldsAtBoundary() const
   {
-    return NotConvex > 0 && 2 * NotConvexAtBoundary >= NotConvex && NonManifoldEdges == 0 &&
-      MisorientedEdges == 0 && BoundaryOffDomain == 0 && MissingCorners == 0;
+    return NotConvexMostlyAtBoundary() && NonManifoldEdges == 0 && MisorientedEdges == 0 &&
+      BoundaryOffDomain == 0 && MissingCorners == 0;
+  }
+  /// Some elements are not convex, at least half of them in the first two rows at the boundary.
+  bool NotConvexMostlyAtBoundary() const
+  {
+    return NotConvex > 0 && 2 * NotConvexAtBoundary >= NotConvex;
   }
   /// What to change when the mesh is not valid, where that can be told (empty otherwise).
   std::string Advice() const;

@@ -112,6 +112,9 @@ struct Field
   {
     double h, a, theta;
     this->At(x, y, h, a, theta);
+    // Written out rather than aqm::Compose + aqm::MetricToTensor9: those round differently in
+    // the last bits, which moves the meshes of these inputs (150 of the 300 differ) and so the
+    // figures README.md gives for them.
     const double c = std::cos(theta), s = std::sin(theta);
     const double l1 = 1.0 / (a * h * a * h), l2 = 1.0 / (h * h); // along e1 = (c, s), e2
     const double xx = l1 * c * c + l2 * s * s, xy = (l1 - l2) * c * s, yy = l1 * s * s + l2 * c * c;
@@ -121,7 +124,7 @@ struct Field
 
   /// The largest turn of the long side over one cell's length (radians: h1 |grad theta|) where
   /// the aspect ratio is 2 or more. Above about 0.2 the field asks for rectangles it cannot have:
-  /// rows of cells that long must bend (see main).
+  /// rows of cells that long must bend (see the top of this file).
   double Turn(const std::vector<std::array<double, 3>>& samples) const
   {
     double turn = 0.0;
@@ -172,6 +175,19 @@ double Wavy(const std::vector<std::array<double, 3>>& harmonics, double t)
   return r;
 }
 
+/// Smallest and largest radius of a wavy closed curve (sampled at 720 angles).
+std::pair<double, double> RadiusRange(const std::vector<std::array<double, 3>>& harmonics)
+{
+  double lo = 1e300, hi = 0.0;
+  for (int i = 0; i < 720; ++i)
+  {
+    const double r = Wavy(harmonics, 2.0 * M_PI * i / 720);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  return { lo, hi };
+}
+
 std::vector<std::array<double, 3>> Harmonics(Random& r, double amplitude)
 {
   std::vector<std::array<double, 3>> h;
@@ -202,13 +218,8 @@ Shape StarWithHoles(Random& r)
   ids.push_back(ids.front());
   s.Lines.push_back(ids);
   // The outer loop's smallest radius bounds where holes can go.
-  double inner = 1e300;
-  for (int i = 0; i < 720; ++i)
-  {
-    inner = std::min(inner, Wavy(outer, 2.0 * M_PI * i / 720));
-  }
-  inner *= std::cos(M_PI / n);              // the polygon's chords
-  std::vector<std::array<double, 3>> holes; // centre, radius
+  const double inner = RadiusRange(outer).first * std::cos(M_PI / n); // the polygon's chords
+  std::vector<std::array<double, 3>> holes;                           // centre, radius
   const int nh = r.Integer(0, 3);
   for (int tries = 0; tries < 50 && static_cast<int>(holes.size()) < nh; ++tries)
   {
@@ -324,13 +335,7 @@ Shape WavyAnnulus(Random& r)
   s.Name = "wavy annulus";
   const auto outer = Harmonics(r, 0.3), inner = Harmonics(r, 0.3);
   // The inner curve inside the outer one everywhere, at least a tenth of the outer's size off it.
-  double smallest = 1e300, largest = 0.0;
-  for (int i = 0; i < 720; ++i)
-  {
-    smallest = std::min(smallest, Wavy(outer, 2.0 * M_PI * i / 720));
-    largest = std::max(largest, Wavy(inner, 2.0 * M_PI * i / 720));
-  }
-  const double ri = r.Uniform(0.15, 0.9) * smallest / largest;
+  const double ri = r.Uniform(0.15, 0.9) * RadiusRange(outer).first / RadiusRange(inner).second;
   const int nu = r.Integer(24, 96), nv = r.Integer(3, 12);
   for (int j = 0; j <= nv; ++j)
   {

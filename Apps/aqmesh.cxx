@@ -113,7 +113,8 @@ Options:
                          at about 300 mesh points, the ellipse whose axes are the requested edge
                          lengths (the paper's Figures 10a and 11a); needs an OUTPUT and a display
                          (default: no image)
-  --stats                print the figures as JSON on stdout: packing, and mesh quality and validity
+  --stats                print the figures as JSON on stdout: packing, the metric (its limit along
+                         curved walls, cross field and turn), and mesh quality and validity
                          (default: off)
   --help                 this text
 
@@ -129,10 +130,11 @@ public:
   static ErrorCollector* New();
   vtkTypeMacro(ErrorCollector, vtkOutputWindow);
   void DisplayErrorText(const char* t) override { this->Text += t; }
-  void DisplayWarningText(const char* t) override { this->Warnings += t; }
-  void DisplayGenericWarningText(const char* t) override { this->Warnings += t; }
+  void DisplayWarningText(const char* t) override { this->Warnings.emplace_back(t); }
+  void DisplayGenericWarningText(const char* t) override { this->Warnings.emplace_back(t); }
   void DisplayText(const char*) override {}
-  std::string Text, Warnings;
+  std::string Text;
+  std::vector<std::string> Warnings; ///< one per warning
 };
 vtkStandardNewMacro(ErrorCollector);
 
@@ -590,9 +592,9 @@ int main(int argc, char* argv[])
     std::cerr << "aqmesh: " << (msg.empty() ? "meshing produced nothing" : msg) << "\n";
     return 1;
   }
-  if (!errors->Warnings.empty())
+  for (const std::string& warning : errors->Warnings)
   {
-    std::cerr << "aqmesh: warning: " << Message(errors->Warnings) << "\n";
+    std::cerr << "aqmesh: warning: " << Message(warning) << "\n";
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -690,7 +692,8 @@ int main(int argc, char* argv[])
     std::ostringstream o;
     o << "{\"Packing\": " << field(packedCells, "PackingStatistics")
       << ", \"CurvatureLimit\": " << field(packedCells, "CurvatureLimit")
-      << ", \"CrossField\": " << field(packedCells, "CrossField");
+      << ", \"CrossField\": " << field(packedCells, "CrossField")
+      << ", \"MetricTurn\": " << field(packedCells, "MetricTurn");
     if (mode >= 0)
     {
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""

@@ -10,6 +10,7 @@ set(private_sources
   Core/aqmMetric.cxx
   Core/aqmMetricField.cxx
   Core/aqmCrossField.cxx
+  Core/aqmMetricTurn.cxx
   Core/aqmCurvatureLimit.cxx
   Core/aqmDomain.cxx
   Core/aqmBoundaryPacking.cxx
@@ -31,6 +32,7 @@ set(headers
   Core/aqmMetric.h
   Core/aqmMetricField.h
   Core/aqmCrossField.h
+  Core/aqmMetricTurn.h
   Core/aqmCurvatureLimit.h
   Core/aqmDomain.h
   Core/aqmPointGrid.h

@@ -630,6 +630,7 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       pb.Field.reset(new MeshMetricField(std::move(pts), std::move(tris), ms));
     }
   }
+  pb.MetricTurn = MeasureMetricTurn(*pb.Dom, *pb.Field);
   CurvatureLimitOptions limit;
   limit.SagittaRatio = options.SagittaRatio;
   limit.FeatureAngle = options.FeatureAngle;

@@ -10,6 +10,7 @@
 #include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmDomain.h"
 #include "Core/aqmMetricField.h"
+#include "Core/aqmMetricTurn.h"
 #include "aqmFiltersModule.h"
 
 #include "vtkIndent.h"
@@ -57,6 +58,7 @@ struct Problem
   std::unique_ptr<MetricField> Field;
   CurvatureLimitReport CurvatureLimit;
   CrossFieldReport CrossField;
+  MetricTurnReport MetricTurn; ///< of Field, in internal coordinates
 
   Vec2 ToWorld(Vec2 p) const { return Origin + Scale * p; }
   Vec2 ToInternal(Vec2 p) const { return (1.0 / Scale) * (p - Origin); }

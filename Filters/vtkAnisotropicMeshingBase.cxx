@@ -17,6 +17,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
 #include <sstream>
 
 vtkAnisotropicMeshingBase::vtkAnisotropicMeshingBase()
@@ -89,6 +90,36 @@ void vtkAnisotropicMeshingBase::AddMetricReports(vtkDataObject* output, const aq
     << ", \"IsotropicNodes\": " << pb.CrossField.IsotropicNodes
     << ", \"Iterations\": " << pb.CrossField.Iterations << "}";
   aqm::AddFieldString(output, "CrossField", x.str());
+  const aqm::MetricTurnReport& t = pb.MetricTurn;
+  const aqm::Vec2 at = pb.ToWorld(t.MaxAt);
+  std::ostringstream turn;
+  turn << "{\"Samples\": " << t.Samples << ", \"DomainSamples\": " << t.DomainSamples
+       << ", \"Median\": " << t.Median << ", \"P90\": " << t.P90 << ", \"Max\": " << t.Max
+       << ", \"MaxAt\": [" << at.x << ", " << at.y << "], \"ShareAbove\": " << t.ShareAbove
+       << ", \"PoorTurn\": " << t.PoorTurn << ", \"WarnShare\": " << t.WarnShare
+       << ", \"Warn\": " << (t.Warn ? "true" : "false") << "}";
+  aqm::AddFieldString(output, "MetricTurn", turn.str());
+}
+
+void vtkAnisotropicMeshingBase::WarnOfMetricTurn(const aqm::Problem& pb)
+{
+  const aqm::MetricTurnReport& t = pb.MetricTurn;
+  if (t.Warn)
+  {
+    const aqm::Vec2 at = pb.ToWorld(t.MaxAt);
+    std::ostringstream o;
+    o.precision(2);
+    o << "the metric's long side turns by more than " << t.PoorTurn
+      << " radians over one cell's length on " << std::lround(100.0 * t.ShareAbove)
+      << "% of the area where its aspect ratio is 2 or more (median " << t.Median << ", largest "
+      << t.Max;
+    o.precision(6);
+    o << " at (" << at.x << ", " << at.y << "))";
+    vtkWarningMacro(<< o.str()
+                    << ": rows of cells that long cannot follow it, expect edges outside the "
+                       "metric band and poorly shaped quads there (a smaller size scale or a "
+                       "smoother direction field help; field data \"MetricTurn\")");
+  }
 }
 
 void vtkAnisotropicMeshingBase::WritePacking(vtkPolyData* output, const aqm::Problem& pb,

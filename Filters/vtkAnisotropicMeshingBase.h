@@ -244,8 +244,15 @@ protected:
   /// size asked for, at those; 1 when none}), and "CrossField": how its isotropic regions were
   /// oriented ({"GridNodes": nodes of the field's grid inside the domain, "IsotropicNodes": those
   /// where the metric is isotropic, "Iterations": the relaxation's sweeps, 0 when the metric was
-  /// left unchanged}).
+  /// left unchanged}), and "MetricTurn": how far the metric's long side turns over one cell's
+  /// length, h1 |grad theta| in radians, sampled where its aspect ratio is 2 or more
+  /// (aqmMetricTurn.h: {"Samples", "DomainSamples": samples there and inside the domain,
+  /// "Median", "P90", "Max", "MaxAt": its statistics and where the largest is, "ShareAbove": the
+  /// share of the samples above "PoorTurn" (0.2), "Warn": whether that is at least "WarnShare"}).
   static void AddMetricReports(vtkDataObject* output, const aqm::Problem& problem);
+  /// A warning when the metric turns too fast for its cells over much of the domain (the
+  /// "MetricTurn" report's Warn).
+  void WarnOfMetricTurn(const aqm::Problem& problem);
   /// The packed cells as polydata: one rectangle and one vertex per node, with their arrays.
   void WritePacking(vtkPolyData* output, const aqm::Problem& problem,
     const aqm::RectanglePacking& packing, const aqm::PackingStatistics& stats) const;

@@ -40,6 +40,7 @@ int vtkRectanglePacking::RequestData(
   {
     this->SetProgressText("Reading the domain and the metric");
     const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());
+    this->WarnOfMetricTurn(pb);
     this->SetProgressText("Packing rectangular cells");
     const aqm::RectanglePacking packing =
       aqm::PackRectangles(*pb.Dom, *pb.Field, this->GetPackerSettings());

@@ -21,6 +21,7 @@ aqm_add_cxx_test(TestMetric)
 aqm_add_cxx_test(TestDomain)
 aqm_add_cxx_test(TestCurvatureLimit ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestCrossField ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestMetricTurn)
 aqm_add_cxx_test(TestPhaseLattice)
 aqm_add_cxx_test(TestScatteredMetric)
 aqm_add_cxx_test(TestPackingCases ARGS "${AQM_DATA_DIR}")
@@ -64,6 +65,12 @@ add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_sta
   "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --stats)
 set_tests_properties(CLI.CurvatureRetry PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: warning: with BoundarySagittaRatio 0.5 quads folded at the boundary.*at 0.25 instead")
+# The same input's metric turns too fast for its cells (aqmMetricTurn.h): each warning on its own
+# line, prefixed.
+add_test(NAME CLI.MetricTurnWarning COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_turn.vtu" --tensors Metric)
+set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 0.5")
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed

@@ -161,6 +161,81 @@ Metric MeshMetricField::At(Vec2 p) const
   return Exp(l);
 }
 
+namespace
+{
+/// Laplace's equation on an nx x ny grid (five-point stencil, Neumann at the grid's border) for
+/// each column of `value`, its nodes with `fixed` set Dirichlet data, the others solved for.
+void SolveLaplace(
+  int nx, int ny, const std::vector<char>& fixed, std::vector<std::array<double, 2>>& value)
+{
+  const int n = nx * ny;
+  std::vector<int> unknown(n, -1);
+  int nu = 0;
+  for (int c = 0; c < n; ++c)
+  {
+    if (!fixed[c])
+    {
+      unknown[c] = nu++;
+    }
+  }
+  if (nu == 0)
+  {
+    return;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<size_t>(nu) * 5);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, 2);
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const int c = j * nx + i;
+      const int r = unknown[c];
+      if (r < 0)
+      {
+        continue;
+      }
+      const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
+      double diag = 0.0;
+      for (const auto& q : nb)
+      {
+        if (q[0] < 0 || q[1] < 0 || q[0] >= nx || q[1] >= ny)
+        {
+          continue;
+        }
+        diag += 1.0;
+        const int cq = q[1] * nx + q[0];
+        if (unknown[cq] >= 0)
+        {
+          triplets.emplace_back(r, unknown[cq], -1.0);
+        }
+        else
+        {
+          rhs(r, 0) += value[cq][0];
+          rhs(r, 1) += value[cq][1];
+        }
+      }
+      triplets.emplace_back(r, r, diag);
+    }
+  }
+  Eigen::SparseMatrix<double> a(nu, nu);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
+  if (solver.info() != Eigen::Success)
+  {
+    throw InputError("the Laplacian smoothing of the metric failed");
+  }
+  const Eigen::MatrixXd x = solver.solve(rhs);
+  for (int c = 0; c < n; ++c)
+  {
+    if (unknown[c] >= 0)
+    {
+      value[c] = { x(unknown[c], 0), x(unknown[c], 1) };
+    }
+  }
+}
+}
+
 GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& points,
   const std::vector<Metric>& metrics, int resolution)
 {
@@ -176,124 +251,69 @@ GridMetricField::GridMetricField(Vec2 lo, Vec2 hi, const std::vector<Vec2>& poin
   this->Lo = { lo.x - d, lo.y - d };
   const int n = this->Nx * this->Ny;
 
-  // Smoothed quantities, four per node: the direction as a line field (cos 2t, sin 2t) of the long
-  // side's angle t, so that opposite directions agree, and the logarithms of the two sizes.
-  // Smoothing log M instead would average differently oriented tensors into isotropic ones and lose
-  // the anisotropy between boundaries of different directions; the line field keeps it everywhere
-  // but at its singular points.
-  constexpr int nq = 4;
-  auto quantities = [](const Metric& m, double* q)
-  {
-    const Frame f = Decompose(m);
-    const double t = std::atan2(f.e1.y, f.e1.x);
-    q[0] = std::cos(2.0 * t);
-    q[1] = std::sin(2.0 * t);
-    q[2] = std::log(f.h1);
-    q[3] = std::log(f.h2);
-  };
-  // Dirichlet data: the average of the data nearest to each grid node.
-  std::vector<std::array<double, nq>> value(n, std::array<double, nq>{ 0, 0, 0, 0 });
-  std::vector<int> count(n, 0);
+  // Smoothed quantities: the direction as a line field (cos 2t, sin 2t) of the long side's angle
+  // t, so that opposite directions agree, and the logarithms of the two sizes. Smoothing log M
+  // instead would average differently oriented tensors into isotropic ones and lose the anisotropy
+  // between boundaries of different directions; the line field keeps it everywhere but at its
+  // singular points. Dirichlet data: the average of the data nearest to each grid node; for the
+  // direction, of the data with axes only. An isotropic tensor has none (its decomposition's e1 is
+  // the x axis or rounding noise), and counted, it pulled the directions of a layer whose aspect
+  // ratio fades to 1 towards x across the domain: a layer along a line at 30 degrees, its
+  // metric given at the loop points (TestRandomInputs, seed 1), turned by up to 0.45 radians
+  // over one cell (aqmMetricTurn.h) where it keeps one direction.
+  std::vector<std::array<double, 2>> direction(n, { 0.0, 0.0 }), sizes(n, { 0.0, 0.0 });
+  std::vector<int> count(n, 0), withAxes(n, 0);
   for (size_t k = 0; k < points.size(); ++k)
   {
     const int i =
       std::min(this->Nx - 1, std::max(0, int(std::lround((points[k].x - this->Lo.x) / d))));
     const int j =
       std::min(this->Ny - 1, std::max(0, int(std::lround((points[k].y - this->Lo.y) / d))));
-    double q[nq];
-    quantities(metrics[k], q);
-    for (int c = 0; c < nq; ++c)
+    const int c = j * this->Nx + i;
+    const Frame f = Decompose(metrics[k]);
+    sizes[c][0] += std::log(f.h1);
+    sizes[c][1] += std::log(f.h2);
+    ++count[c];
+    if (!f.Isotropic())
     {
-      value[j * this->Nx + i][c] += q[c];
+      const double t = std::atan2(f.e1.y, f.e1.x);
+      direction[c][0] += std::cos(2.0 * t);
+      direction[c][1] += std::sin(2.0 * t);
+      ++withAxes[c];
     }
-    ++count[j * this->Nx + i];
   }
-  // Unknowns: the free nodes. Five-point Laplacian (Neumann at the grid border).
-  std::vector<int> unknown(n, -1);
-  int nu = 0;
+  std::vector<char> fixedSizes(n), fixedDirection(n);
+  bool anyAxes = false;
   for (int c = 0; c < n; ++c)
   {
-    if (count[c] == 0)
+    fixedSizes[c] = count[c] > 0;
+    fixedDirection[c] = withAxes[c] > 0;
+    anyAxes = anyAxes || withAxes[c] > 0;
+    for (int q = 0; q < 2; ++q)
     {
-      unknown[c] = nu++;
-    }
-    else
-    {
-      for (int q = 0; q < nq; ++q)
-      {
-        value[c][q] /= count[c];
-      }
+      sizes[c][q] /= std::max(1, count[c]);
+      direction[c][q] /= std::max(1, withAxes[c]);
     }
   }
-  if (nu > 0)
+  SolveLaplace(this->Nx, this->Ny, fixedSizes, sizes);
+  if (anyAxes)
   {
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(static_cast<size_t>(nu) * 5);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(nu, nq);
-    for (int j = 0; j < this->Ny; ++j)
-    {
-      for (int i = 0; i < this->Nx; ++i)
-      {
-        const int c = j * this->Nx + i;
-        const int r = unknown[c];
-        if (r < 0)
-        {
-          continue;
-        }
-        const int nb[4][2] = { { i - 1, j }, { i + 1, j }, { i, j - 1 }, { i, j + 1 } };
-        double diag = 0.0;
-        for (const auto& q : nb)
-        {
-          if (q[0] < 0 || q[1] < 0 || q[0] >= this->Nx || q[1] >= this->Ny)
-          {
-            continue;
-          }
-          diag += 1.0;
-          const int cq = q[1] * this->Nx + q[0];
-          if (unknown[cq] >= 0)
-          {
-            triplets.emplace_back(r, unknown[cq], -1.0);
-          }
-          else
-          {
-            for (int k = 0; k < nq; ++k)
-            {
-              rhs(r, k) += value[cq][k];
-            }
-          }
-        }
-        triplets.emplace_back(r, r, diag);
-      }
-    }
-    Eigen::SparseMatrix<double> a(nu, nu);
-    a.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-    if (solver.info() != Eigen::Success)
-    {
-      throw InputError("the Laplacian smoothing of the metric failed");
-    }
-    const Eigen::MatrixXd x = solver.solve(rhs);
-    for (int c = 0; c < n; ++c)
-    {
-      if (unknown[c] >= 0)
-      {
-        for (int k = 0; k < nq; ++k)
-        {
-          value[c][k] = x(unknown[c], k);
-        }
-      }
-    }
+    SolveLaplace(this->Nx, this->Ny, fixedDirection, direction);
+  }
+  else
+  {
+    std::fill(direction.begin(), direction.end(), std::array<double, 2>{ 1.0, 0.0 });
   }
   // Back to tensors (stored as log M for the bilinear interpolation).
   this->LogMetrics.resize(n);
   for (int c = 0; c < n; ++c)
   {
-    const double t = 0.5 * std::atan2(value[c][1], value[c][0]);
+    const double t = 0.5 * std::atan2(direction[c][1], direction[c][0]);
     Frame f;
     f.e1 = { std::cos(t), std::sin(t) };
     f.e2 = { -f.e1.y, f.e1.x };
-    f.h1 = std::exp(value[c][2]);
-    f.h2 = std::exp(value[c][3]);
+    f.h1 = std::exp(sizes[c][0]);
+    f.h2 = std::exp(sizes[c][1]);
     this->LogMetrics[c] = Log(Compose(f));
   }
 }

@@ -9,11 +9,15 @@
 // or a hang (ctest's timeout); and since none of these inputs is invalid, every one must mesh
 // (seed 40 only after the quad mesher lowered its limit along curved walls). Where the field's long
 // side turns by less than 0.2 radians over one cell (Field::Turn; more, and rows of rectangles that
-// long cannot follow it), the quality must stay within loose bounds that only a gross failure
-// misses. Measured over seeds 1 to 300 (README.md): every input meshed, 7 of them (all at aspect
-// ratios 20 or 40) after the quad mesher lowered its limit along curved walls; with turns below 0.2
-// (163 inputs) the share of edges in the metric band was 0.63 or more, the metric scaled Jacobian's
-// minimum 0.048 or more, the elements over the metric area in [0.90, 1.26].
+// long cannot follow it) and its longest cell is at most half the domain's diameter (longer, and
+// no quad of that shape fits in it), the quality must stay within loose bounds that only a gross
+// failure misses. The filter's own measure of the turn (the "MetricTurn" report) must warn exactly
+// when the report says so, and find no turn where the long side keeps one direction. Measured
+// over seeds 1 to 300 (README.md): every input meshed, 6 of them (all at aspect ratios 20 or 40)
+// after the quad mesher lowered its limit along curved walls; with turns below 0.2 and cells that
+// fit (155 inputs) the share of edges in the metric band was 0.64 or more, the metric scaled
+// Jacobian's minimum 0.048 or more, the elements over the metric area in [0.91, 1.26]; 82 warned
+// of the metric's turn.
 //
 //   TestRandomInputs [COUNT [FIRST_SEED [DIR]]]   (defaults 48 and 1; prints one line per input;
 //   with DIR, writes each input there as seed_N.vtp, its metric the point array "Metric", for
@@ -139,6 +143,19 @@ struct Field
       }
     }
     return turn;
+  }
+
+  /// The longest cell (the largest h1) at the points given.
+  double LongestCell(const std::vector<std::array<double, 3>>& samples) const
+  {
+    double longest = 0.0;
+    for (const auto& s : samples)
+    {
+      double h, a, theta;
+      this->At(s[0], s[1], h, a, theta);
+      longest = std::max(longest, a * h);
+    }
+    return longest;
   }
 
   /// Integral of 1 / (h1 h2) over the points given with their areas (the element count asked for).
@@ -366,6 +383,7 @@ std::string FieldString(vtkDataObject* o, const char* name)
 struct Tally
 {
   int Meshed = 0, Errors = 0;
+  int Poor = 0, Warned = 0, PoorWarned = 0; ///< poor: band < 0.85 or metric SJ min < 0.15
 };
 
 void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
@@ -378,6 +396,17 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
   const double wanted = std::exp(r.Uniform(std::log(150.0), std::log(3000.0)));
   field.H = std::sqrt(field.Count(shape.Samples) / wanted);
   const double turn = field.Turn(shape.Samples);
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (const auto& p : shape.Points)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  const double longest =
+    field.LongestCell(shape.Samples) / std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
   const double scale = std::pow(10.0, r.Integer(-3, 3)), ox = r.Uniform(-1e4, 1e4) * (kind == 0),
                oy = r.Uniform(-1e4, 1e4) * (kind == 0);
 
@@ -424,7 +453,8 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
   std::ostringstream what;
   what << "seed " << seed << ": " << shape.Name << " (" << shape.Points.size()
        << " points), aspect " << field.MaxAspect << " kind " << field.Kind << ", scale " << scale
-       << ", " << static_cast<int>(wanted) << " quads asked, turn " << turn;
+       << ", " << static_cast<int>(wanted) << " quads asked, turn " << turn << ", longest cell "
+       << longest;
   std::cout << what.str();
   if (errors.Count > errors.Warnings)
   {
@@ -449,18 +479,32 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
                count = JsonNumber(quality, "ElementsOverMetricArea"),
                median = JsonNumber(quality, "AlignmentMedian");
   const double sagitta = JsonNumber(FieldString(mesh, "CurvatureLimit"), "SagittaRatio");
-  AQM_CHECK(errors.Warnings > 0 ? sagitta < 0.5 : sagitta == 0.5,
-    what.str() << ": the warning says the limit along curved walls was lowered, to " << sagitta);
+  const bool lowered = errors.Text.find("folded at the boundary") != std::string::npos;
+  AQM_CHECK(lowered ? sagitta < 0.5 : sagitta == 0.5,
+    what.str() << ": a warning says the limit along curved walls was lowered, to " << sagitta);
+  // The metric's turn, measured by the filter on the user's field: a warning iff the report says
+  // so; and none where the long side keeps one direction (a layer along a line).
+  const std::string turnReport = FieldString(mesh, "MetricTurn");
+  const bool turnWarning = errors.Text.find("over one cell's length") != std::string::npos;
+  AQM_CHECK(turnWarning == (turnReport.find("\"Warn\": true") != std::string::npos) &&
+      errors.Warnings == lowered + turnWarning,
+    what.str() << ": the warnings " << errors.Text << " and the report " << turnReport);
+  AQM_CHECK(field.Kind != 2 || JsonNumber(turnReport, "Max") < 1e-6,
+    what.str() << ": a direction that does not turn, measured " << turnReport);
+  const bool poor = JsonNumber(quality, "EdgesInBand") < 0.85 || sjMin < 0.15;
+  tally.Poor += poor;
+  tally.Warned += turnWarning;
+  tally.PoorWarned += poor && turnWarning;
   std::cout << ": " << mesh->GetNumberOfCells() << " quads, " << seconds << " s, in band " << band
             << ", metric SJ min " << sjMin << ", elements / metric area " << count
-            << ", alignment median " << median
-            << (errors.Warnings ? ", sagitta ratio " + std::to_string(sagitta) : "") << "\n";
+            << ", alignment median " << median << ", metric turn " << turnReport
+            << (lowered ? ", sagitta ratio " + std::to_string(sagitta) : "") << "\n";
   AQM_CHECK(allQuads, what.str() << ": every cell a quad");
   AQM_CHECK(
     validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
                   "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
     what.str() << ": a valid mesh, got " << validity);
-  if (turn < 0.2)
+  if (turn < 0.2 && longest <= 0.5)
   {
     AQM_CHECK(sjMin >= 0.03 && band >= 0.6 && count >= 0.85 && count <= 1.3,
       what.str() << ": quality far off: " << quality);
@@ -477,6 +521,8 @@ int main(int argc, char* argv[])
   {
     RunOne(first + static_cast<uint64_t>(i), argc > 3 ? argv[3] : "", tally);
   }
-  std::cout << tally.Meshed << " meshed, " << tally.Errors << " errors\n";
+  std::cout << tally.Meshed << " meshed, " << tally.Errors << " errors; " << tally.Poor
+            << " poor (in band < 0.85 or metric SJ min < 0.15), " << tally.Warned
+            << " warned of the metric's turn, " << tally.PoorWarned << " of them poor\n";
   return aqmtest::Finish("TestRandomInputs");
 }

@@ -1,6 +1,7 @@
 #include "aqmVTKInput.h"
 
 #include "Core/aqmError.h"
+#include "Core/aqmPredicates.h"
 #include "Core/aqmTriangulation.h"
 
 #include "vtkCellArray.h"
@@ -433,6 +434,14 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   if (!triangles.empty())
   {
     std::map<std::pair<vtkIdType, vtkIdType>, int> edgeCount;
+    // Per edge, the side of it on which the first triangle at it lies (+1 or -1; 0 degenerate).
+    std::map<std::pair<vtkIdType, vtkIdType>, int> firstSide;
+    auto xy = [&](vtkIdType id)
+    {
+      double x[3];
+      pd->GetPoint(id, x);
+      return Vec2{ x[0], x[1] };
+    };
     for (const auto& t : triangles)
     {
       for (int k = 0; k < 3; ++k)
@@ -442,7 +451,24 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
         {
           continue;
         }
-        ++edgeCount[{ std::min(a, b), std::max(a, b) }];
+        const std::pair<vtkIdType, vtkIdType> e{ std::min(a, b), std::max(a, b) };
+        // Two cells at an edge lie on either side of it, whatever their orientations; on the
+        // same side they overlap, and the metric there has two values (a background mesh
+        // folded by a point moved across its neighbours' edges, TestFuzzInputs).
+        const int side = Orient2D(xy(e.first), xy(e.second), xy(t[(k + 2) % 3]));
+        if (++edgeCount[e] == 1)
+        {
+          firstSide[e] = side;
+        }
+        else if (side != 0 && side == firstSide[e])
+        {
+          double x[3], y[3];
+          pd->GetPoint(e.first, x);
+          pd->GetPoint(e.second, y);
+          throw InputError("the polygonal cells fold over at the edge from " +
+            PointName(e.first, x) + " to " + PointName(e.second, y) +
+            ": the two cells at it lie on the same side of it and overlap");
+        }
       }
     }
     std::vector<std::pair<vtkIdType, vtkIdType>> boundary;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <deque>
 #include <random>
+#include <sstream>
 
 namespace aqm
 {
@@ -137,6 +138,25 @@ public:
 
   Frame FrameAt(Vec2 p) const { return Decompose(this->MetricAt(p)); }
 
+  /// Appends an interior node at c, or throws InputError past NodeCap: where the metric's sizes
+  /// change far faster than the integral that predicted the count samples them (a tensor a
+  /// hundred thousand times smaller at one point of a loop, found by TestFuzzInputs), the
+  /// insertion would go on filling that spot for as long as anyone waits.
+  void AddInterior(Vec2 c, const Frame& f)
+  {
+    if (static_cast<double>(this->Nodes.size()) >= this->NodeCap)
+    {
+      std::ostringstream msg;
+      msg << "the packing exceeded " << std::llround(this->NodeCap) << " nodes, far more than the "
+          << std::llround(this->Predicted)
+          << " that the metric's integral predicts: its sizes change far faster somewhere than "
+             "the prediction sees (at the last node, a size "
+          << f.h2 / this->TypicalSize << " times the typical one; look for outliers in the metric)";
+      throw InputError(msg.str());
+    }
+    this->Nodes.push_back({ c, f, false, Interior });
+  }
+
   void AddFixed(const BoundaryNode& b)
   {
     this->Nodes.push_back({ b.X, this->FrameAt(b.X), true, b.Corner ? Corner : Boundary });
@@ -207,7 +227,7 @@ public:
       return -1;
     }
     const int id = static_cast<int>(this->Nodes.size());
-    this->Nodes.push_back({ c, fc, false, Interior });
+    this->AddInterior(c, fc);
     if (!this->Removed.empty())
     {
       this->Removed.push_back(0);
@@ -318,7 +338,7 @@ public:
           continue;
         }
         const int id = static_cast<int>(this->Nodes.size());
-        this->Nodes.push_back({ c, fc, false, Interior });
+        this->AddInterior(c, fc);
         this->Grid.Insert(id, c);
         queue.push_back(id);
       }
@@ -339,7 +359,7 @@ public:
       this->Clearance(seed, this->FrameAt(seed)) >= InsertClearance)
     {
       std::deque<int> queue;
-      this->Nodes.push_back({ seed, this->FrameAt(seed), false, Interior });
+      this->AddInterior(seed, this->FrameAt(seed));
       this->Grid.Insert(static_cast<int>(this->Nodes.size()) - 1, seed);
       queue.push_back(static_cast<int>(this->Nodes.size()) - 1);
       this->Grow(queue);
@@ -380,7 +400,7 @@ public:
       {
         continue;
       }
-      this->Nodes.push_back({ c, f, false, Interior });
+      this->AddInterior(c, f);
     }
   }
 
@@ -798,7 +818,7 @@ public:
           if (this->Clearance(c, fc) >= insertClearance && !this->OnBoundary(c, fc))
           {
             const int id = static_cast<int>(this->Nodes.size());
-            this->Nodes.push_back({ c, fc, false, Interior });
+            this->AddInterior(c, fc);
             this->Removed.push_back(0);
             this->Grid.Insert(id, c);
             ++changes;
@@ -894,6 +914,9 @@ public:
   std::vector<Vec2> X0, Xs, Dx, Dv, Vs, NextX, NextV;
   PointGrid Grid;
   double BinSize = 1.0;
+  double NodeCap = 1e300;   ///< AddInterior throws past this many nodes
+  double Predicted = 0.0;   ///< nodes the metric's integral predicts, for its message
+  double TypicalSize = 1.0; ///< for its message: sqrt(area / predicted count)
 };
 }
 
@@ -934,6 +957,11 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
     p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
   }
+  // Packings hold 0.9 to 1.1 times the prediction (README.md); twice it, and more than 1000
+  // nodes past it, is a metric the prediction does not see.
+  p.Predicted = expected + nFixed;
+  p.NodeCap = std::max(2.0 * p.Predicted, p.Predicted + 1000.0);
+  p.TypicalSize = std::sqrt(domain.GetArea() / std::max(1.0, expected));
   p.RebuildGrid();
   if (options.Initial != InitialConfiguration::Quadtree)
   {

@@ -156,6 +156,11 @@ int main(int argc, char* argv[])
   }
   ExpectError("open polyline",
     aqmtest::MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 } }, {}, { { 0, 1, 2 } }), "open");
+  // A fan of four triangles whose centre lies outside the square: its cells overlap.
+  ExpectError("folded background mesh",
+    aqmtest::MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 1.5, 0.5, 0 } },
+      { { 0, 1, 4 }, { 1, 2, 4 }, { 2, 3, 4 }, { 3, 0, 4 } }, {}),
+    "fold over at the edge from point");
   ExpectError("self-intersecting loop",
     aqmtest::MakePolyData(
       { { 0, 0, 0 }, { 2, 2, 0 }, { 2, 0, 0 }, { 0, 1, 0 } }, {}, { { 0, 1, 2, 3, 0 } }),

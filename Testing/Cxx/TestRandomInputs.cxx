@@ -43,21 +43,7 @@
 
 namespace
 {
-/// Uniform numbers from the generator's raw output (std's distributions differ between standard
-/// libraries; these do not).
-struct Random
-{
-  explicit Random(uint64_t seed)
-    : Engine(seed)
-  {
-  }
-  double Uniform(double a, double b)
-  {
-    return a + (b - a) * (static_cast<double>(this->Engine() >> 11) * 0x1.0p-53);
-  }
-  int Integer(int a, int b) { return a + static_cast<int>(this->Uniform(0.0, b - a + 1 - 1e-9)); }
-  std::mt19937_64 Engine;
-};
+using aqmtest::Random;
 
 /// A metric field on the unit-sized reference domain (about [-1, 1]^2): the long side at angle
 /// Theta0 + K . x + Wave sin(Omega x), the short size H exp(Grade . x), the aspect ratio either

@@ -1,5 +1,5 @@
 // Small helpers shared by the C++ tests: a CHECK that reports and counts, readers for the bundled
-// cases, and an observer that captures a filter's error message.
+// cases, an observer that captures a filter's error message, and a seeded generator.
 #ifndef aqmTest_h
 #define aqmTest_h
 
@@ -13,8 +13,10 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -103,6 +105,22 @@ public:
 
 private:
   vtkNew<vtkCallbackCommand> Callback;
+};
+
+/// Uniform numbers from the generator's raw output (std's distributions differ between standard
+/// libraries; these do not), for the randomized tests.
+struct Random
+{
+  explicit Random(uint64_t seed)
+    : Engine(seed)
+  {
+  }
+  double Uniform(double a, double b)
+  {
+    return a + (b - a) * (static_cast<double>(this->Engine() >> 11) * 0x1.0p-53);
+  }
+  int Integer(int a, int b) { return a + static_cast<int>(this->Uniform(0.0, b - a + 1 - 1e-9)); }
+  std::mt19937_64 Engine;
 };
 
 inline int Finish(const char* name)

@@ -1,0 +1,379 @@
+// Mutated inputs (a seeded fuzzer) through vtkAnisotropicQuadMesher: the bundled cases of every
+// input kind (background meshes of triangles and of quads, closed loops with and without vertex
+// cells), each with one to three random mutations of the kinds a user's data or a broken exporter
+// produce: points moved (a little, so that loops cross or cells fold, or far, a spike), points
+// made to coincide, pushed off the plane, or given a NaN; loop points repeated, a loop or a cell
+// reversed, cells removed or duplicated, a stray cell added across the domain, an open polyline or
+// a vertex outside; metric tensors made NaN, negative, non-symmetric, huge, tiny or extremely
+// anisotropic at a point, or scaled everywhere. Each run must end either in a valid all-quad mesh
+// (the mesher's validity check: strictly convex counter-clockwise quads, conformity, boundary on
+// the input, corners, area) or in an error with a message and both outputs empty; never a crash
+// or a hang (ctest's timeout), never a mesh that fails its check.
+//
+//   TestFuzzInputs DATA_DIR [COUNT [FIRST_SEED]]   (defaults 96 and 1; one line per run)
+#include "aqmTest.h"
+#include "vtkAnisotropicQuadMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+using aqmtest::Random;
+
+/// The input's cells as id lists, by kind, to mutate and rebuild.
+struct Cells
+{
+  std::vector<std::vector<vtkIdType>> Verts, Lines, Polys;
+
+  explicit Cells(vtkPolyData* pd)
+  {
+    auto read = [](vtkCellArray* a, std::vector<std::vector<vtkIdType>>& out)
+    {
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
+      {
+        a->GetCellAtId(c, ids);
+        out.emplace_back(ids->begin(), ids->end());
+      }
+    };
+    read(pd->GetVerts(), this->Verts);
+    read(pd->GetLines(), this->Lines);
+    read(pd->GetPolys(), this->Polys);
+  }
+
+  void Write(vtkPolyData* pd) const
+  {
+    auto write = [](const std::vector<std::vector<vtkIdType>>& in)
+    {
+      vtkNew<vtkCellArray> a;
+      for (const auto& c : in)
+      {
+        a->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
+      }
+      return a;
+    };
+    pd->SetVerts(write(this->Verts));
+    pd->SetLines(write(this->Lines));
+    pd->SetPolys(write(this->Polys));
+  }
+};
+
+/// One random mutation of pd (its points, cells or "Metric" array); returns what it did.
+std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
+{
+  vtkPoints* pts = pd->GetPoints();
+  vtkDataArray* metric = pd->GetPointData()->GetArray("Metric");
+  const vtkIdType np = pd->GetNumberOfPoints();
+  double b[6];
+  pd->GetBounds(b);
+  const double diag = std::hypot(b[1] - b[0], b[3] - b[2]);
+  auto anyPoint = [&] { return static_cast<vtkIdType>(r.Integer(0, static_cast<int>(np) - 1)); };
+  auto& loopsOrPolys = cells.Polys.empty() ? cells.Lines : cells.Polys;
+  auto anyCell = [&](std::vector<std::vector<vtkIdType>>& v)
+  { return static_cast<size_t>(r.Integer(0, static_cast<int>(v.size()) - 1)); };
+  auto tensorAt = [&](vtkIdType i, const double t[9])
+  {
+    if (metric->GetNumberOfComponents() == 9)
+    {
+      metric->SetTuple(i, t);
+    }
+  };
+  std::ostringstream what;
+  switch (r.Integer(0, 17))
+  {
+    case 0:
+    case 1:
+    {
+      const vtkIdType i = anyPoint();
+      const double s = diag * std::pow(10.0, r.Integer(-6, 0));
+      double x[3];
+      pts->GetPoint(i, x);
+      x[0] += r.Uniform(-s, s);
+      x[1] += r.Uniform(-s, s);
+      pts->SetPoint(i, x);
+      what << "point " << i << " moved by up to " << s;
+      break;
+    }
+    case 2:
+    {
+      const vtkIdType i = anyPoint(), j = anyPoint();
+      pts->SetPoint(i, pts->GetPoint(j));
+      what << "point " << i << " moved onto point " << j;
+      break;
+    }
+    case 3:
+    {
+      const vtkIdType i = anyPoint();
+      double x[3];
+      pts->GetPoint(i, x);
+      x[2] += diag * std::pow(10.0, r.Integer(-12, -2));
+      pts->SetPoint(i, x);
+      what << "point " << i << " off the plane by " << x[2];
+      break;
+    }
+    case 4:
+    {
+      const vtkIdType i = anyPoint();
+      double x[3];
+      pts->GetPoint(i, x);
+      x[r.Integer(0, 1)] = r.Integer(0, 1) ? std::numeric_limits<double>::quiet_NaN()
+                                           : std::numeric_limits<double>::infinity();
+      pts->SetPoint(i, x);
+      what << "point " << i << " not finite";
+      break;
+    }
+    case 5:
+    {
+      if (cells.Lines.empty())
+      {
+        return Mutate(pd, cells, r);
+      }
+      auto& l = cells.Lines[anyCell(cells.Lines)];
+      const size_t k = static_cast<size_t>(r.Integer(0, static_cast<int>(l.size()) - 1));
+      l.insert(l.begin() + static_cast<long>(k), l[k]);
+      what << "a loop point repeated";
+      break;
+    }
+    case 6:
+    {
+      auto& c = loopsOrPolys[anyCell(loopsOrPolys)];
+      std::reverse(c.begin(), c.end());
+      what << "a cell reversed";
+      break;
+    }
+    case 7:
+    {
+      if (loopsOrPolys.size() < 2)
+      {
+        return Mutate(pd, cells, r);
+      }
+      loopsOrPolys.erase(loopsOrPolys.begin() + static_cast<long>(anyCell(loopsOrPolys)));
+      what << "a cell removed";
+      break;
+    }
+    case 8:
+    {
+      loopsOrPolys.push_back(loopsOrPolys[anyCell(loopsOrPolys)]);
+      what << "a cell duplicated";
+      break;
+    }
+    case 9:
+    {
+      // A stray triangle (or loop) through random points.
+      std::vector<vtkIdType> c{ anyPoint(), anyPoint(), anyPoint() };
+      if (cells.Polys.empty())
+      {
+        c.push_back(c[0]);
+      }
+      loopsOrPolys.push_back(c);
+      what << "a stray cell " << c[0] << " " << c[1] << " " << c[2];
+      break;
+    }
+    case 10:
+    {
+      // An open polyline, or a vertex far outside.
+      if (r.Integer(0, 1))
+      {
+        cells.Lines.push_back({ anyPoint(), anyPoint() });
+        what << "an open polyline";
+      }
+      else
+      {
+        const vtkIdType id = pts->InsertNextPoint(b[1] + diag, b[3] + diag, b[4]);
+        cells.Verts.push_back({ id });
+        double t[9];
+        metric->GetTuple(0, t);
+        metric->InsertNextTuple(t);
+        what << "a vertex outside";
+      }
+      break;
+    }
+    case 11:
+    case 12:
+    {
+      const vtkIdType i = anyPoint();
+      const int kind = r.Integer(0, 2);
+      const double v = kind == 0 ? std::numeric_limits<double>::quiet_NaN()
+        : kind == 1              ? -1.0
+                                 : 0.0;
+      const double t[9] = { v, 0, 0, 0, v, 0, 0, 0, 1 };
+      tensorAt(i, t);
+      what << "metric at " << i << (kind == 0 ? " NaN" : kind == 1 ? " negative" : " zero");
+      break;
+    }
+    case 13:
+    {
+      const vtkIdType i = anyPoint();
+      double t[9];
+      metric->GetTuple(i, t);
+      t[1] += 0.5 * (std::fabs(t[0]) + std::fabs(t[4]));
+      tensorAt(i, t);
+      what << "metric at " << i << " not symmetric";
+      break;
+    }
+    case 14:
+    {
+      const vtkIdType i = anyPoint();
+      const double f = std::pow(10.0, r.Integer(0, 1) ? r.Integer(4, 12) : -r.Integer(4, 12));
+      double t[9];
+      metric->GetTuple(i, t);
+      for (double& x : t)
+      {
+        x *= f;
+      }
+      tensorAt(i, t);
+      what << "metric at " << i << " times " << f;
+      break;
+    }
+    case 15:
+    {
+      const vtkIdType i = anyPoint();
+      double t[9];
+      metric->GetTuple(i, t);
+      const double a = std::pow(10.0, r.Integer(2, 6)), c = std::cos(r.Uniform(0, M_PI)),
+                   s = std::sin(std::acos(c));
+      const double l1 = t[0] / (a * a), l2 = t[0];
+      const double m[9] = { l1 * c * c + l2 * s * s, (l1 - l2) * c * s, 0, (l1 - l2) * c * s,
+        l1 * s * s + l2 * c * c, 0, 0, 0, l2 };
+      tensorAt(i, m);
+      what << "metric at " << i << " of aspect ratio " << a;
+      break;
+    }
+    default:
+    {
+      // Every tensor scaled: cells far larger than the domain, or far too many of them.
+      const double f = std::pow(10.0, r.Integer(-8, 4));
+      for (vtkIdType i = 0; i < metric->GetNumberOfTuples(); ++i)
+      {
+        double t[9];
+        metric->GetTuple(i, t);
+        for (double& x : t)
+        {
+          x *= f;
+        }
+        tensorAt(i, t);
+      }
+      what << "every metric times " << f;
+      break;
+    }
+  }
+  return what.str();
+}
+
+std::string FieldString(vtkDataObject* o, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+struct Tally
+{
+  int Meshed = 0, Errors = 0;
+};
+
+void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
+{
+  Random r(seed);
+  const char* cases[] = { "tiny_square.vtp", "rect30.vtp", "holes_reentrant.vtp",
+    "fig11_domain.vtp", "fig10_disk.vtp" };
+  const std::string name = cases[r.Integer(0, 4)];
+  vtkSmartPointer<vtkPolyData> input = vtkSmartPointer<vtkPolyData>::New();
+  input->DeepCopy(aqmtest::ReadCase(dataDir, name));
+  // The metric alone: the mutations add points, and the other arrays would not follow.
+  for (int k = input->GetPointData()->GetNumberOfArrays() - 1; k >= 0; --k)
+  {
+    const char* array = input->GetPointData()->GetArrayName(k);
+    if (!array || std::string(array) != "Metric")
+    {
+      input->GetPointData()->RemoveArray(k);
+    }
+  }
+  Cells cells(input);
+  std::ostringstream what;
+  what << "seed " << seed << ": " << name;
+  const int mutations = r.Integer(1, 3);
+  for (int k = 0; k < mutations; ++k)
+  {
+    what << (k ? "; " : ": ") << Mutate(input, cells, r);
+  }
+  cells.Write(input);
+  input->GetPoints()->Modified();
+  input->GetPointData()->GetArray("Metric")->Modified();
+
+  std::cout << what.str() << std::flush; // before the run: a hang shows which input
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture errors(mesher);
+  mesher->SetInputData(input);
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  mesher->SetTensorArray("Metric");
+  mesher->SetMaximumNumberOfNodes(5000);
+  mesher->SetSeed(static_cast<int>(seed % 1000));
+  const auto t0 = std::chrono::steady_clock::now();
+  mesher->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  vtkPolyData* packed = mesher->GetPackedCells();
+  std::cout << ": " << seconds << " s: ";
+  if (errors.Count > errors.Warnings)
+  {
+    ++tally.Errors;
+    const size_t at = errors.Text.find("): ");
+    std::string message = at == std::string::npos ? errors.Text : errors.Text.substr(at + 3);
+    while (!message.empty() && message.back() == '\n')
+    {
+      message.pop_back();
+    }
+    std::cout << "error: " << message.substr(0, 300) << std::endl;
+    AQM_CHECK(message.size() > 10, what.str() << ": the error says what is wrong");
+    AQM_CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0 &&
+        packed->GetNumberOfPoints() == 0 && packed->GetNumberOfCells() == 0,
+      what.str() << ": an error leaves both outputs empty");
+    return;
+  }
+  ++tally.Meshed;
+  const std::string validity = FieldString(mesh, "MeshValidity");
+  bool allQuads = mesh->GetNumberOfCells() > 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    allQuads = allQuads && mesh->GetCellType(c) == VTK_QUAD;
+  }
+  std::cout << mesh->GetNumberOfCells() << " quads" << std::endl;
+  AQM_CHECK(allQuads, what.str() << ": every cell a quad, and some");
+  AQM_CHECK(
+    validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
+                  "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
+    what.str() << ": a valid mesh, got " << validity);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestFuzzInputs DATA_DIR [COUNT [FIRST_SEED]]\n";
+    return 2;
+  }
+  const int count = argc > 2 ? std::atoi(argv[2]) : 96;
+  const uint64_t first = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1;
+  Tally tally;
+  for (int i = 0; i < count; ++i)
+  {
+    RunOne(argv[1], first + static_cast<uint64_t>(i), tally);
+  }
+  std::cout << tally.Meshed << " meshed, " << tally.Errors << " errors\n";
+  return aqmtest::Finish("TestFuzzInputs");
+}

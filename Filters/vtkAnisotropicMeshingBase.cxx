@@ -55,7 +55,7 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
     this->DirectionArray, this->SizeArray, this->AspectRatioArray, this->UniformSize,
     this->UniformAspectRatio, this->UniformAngle, this->SizeScale);
   options.SagittaRatio = this->BoundarySagittaRatio;
-  options.FeatureAngle = this->FeatureAngle;
+  options.FeatureAngle = this->CornerAngle();
   options.OrientIsotropic = this->OrientIsotropicRegions;
   options.InterpolateScattered = this->InterpolateScatteredMetric;
   return options;
@@ -64,7 +64,7 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
 aqm::RectanglePackerSettings vtkAnisotropicMeshingBase::GetPackerSettings()
 {
   aqm::RectanglePackerSettings settings;
-  settings.FeatureAngle = this->FeatureAngle;
+  settings.FeatureAngle = this->CornerAngle();
   settings.MaximumBoundaryTurn = this->MaximumBoundaryTurn;
   settings.MaximumNodes = static_cast<double>(this->MaximumNumberOfNodes);
   settings.Packing.MaximumIterations = this->MaximumNumberOfIterations;

@@ -32,6 +32,8 @@
 #include "aqmFiltersModule.h" // for export macro
 #include "vtkAlgorithm.h"
 
+#include <algorithm> // for std::min
+
 class vtkDataObject;
 class vtkPolyData;
 
@@ -117,7 +119,8 @@ public:
   ///@{
   /**
    * Boundary vertices whose turning angle exceeds this (degrees) are corners and become nodes.
-   * Default 30.
+   * Default 30. Those turning by more than MaximumBoundaryTurn are corners whatever this is: no
+   * boundary cell may turn by more than that, so a node must lie there.
    */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);
@@ -236,6 +239,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   virtual int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) = 0;
 
+  /// The turning angle above which a boundary vertex is a corner: the lower of FeatureAngle and
+  /// MaximumBoundaryTurn. With FeatureAngle 180 (no corners) a right-angled corner of
+  /// holes_reentrant was spanned by a boundary cell, which no cell may turn by, and three quads
+  /// there were not convex (TestFuzzInputs).
+  double CornerAngle() const { return std::min(this->FeatureAngle, this->MaximumBoundaryTurn); }
   /// The core's view of the properties.
   aqm::MetricOptions GetMetricOptions() const;
   aqm::RectanglePackerSettings GetPackerSettings();

@@ -104,7 +104,7 @@ int vtkAnisotropicQuadMesher::RequestData(
       auto t0 = Clock::now();
       this->SetProgressText("Checking the mesh");
       this->UpdateProgress(0.9);
-      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->FeatureAngle);
+      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle());
       checkSeconds += since(t0);
       if (validity.Valid() || !validity.FoldsAtBoundary() || !(metricOptions.SagittaRatio > 0.0) ||
         retry == MaximumCurvatureRetries)
@@ -212,7 +212,7 @@ int vtkAnisotropicQuadMesher::RequestData(
 
     // Port 1: the packed cells.
     this->WritePacking(packed, pb, result.Packing,
-      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, result.Packing, this->FeatureAngle));
+      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, result.Packing, this->CornerAngle()));
     const double outputSeconds = since(t0);
 
     // Time per stage, seconds.

@@ -45,7 +45,7 @@ int vtkRectanglePacking::RequestData(
     const aqm::RectanglePacking packing =
       aqm::PackRectangles(*pb.Dom, *pb.Field, this->GetPackerSettings());
     this->WritePacking(output, pb, packing,
-      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, packing, this->FeatureAngle));
+      aqm::ComputePackingStatistics(*pb.Dom, *pb.Field, packing, this->CornerAngle()));
   }
   catch (const aqm::Aborted&)
   {

@@ -230,7 +230,8 @@
         <DoubleRangeDomain name="range" min="0" max="180"/>
         <Documentation>
           Boundary vertices whose turning angle exceeds this (degrees) are corners and become
-          nodes.
+          nodes. Those turning by more than the Maximum Boundary Turn are corners whatever this
+          is.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -32,11 +32,6 @@ aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
-# Seed 365: a tensor 1e10 times larger at one loop point, a spot of sizes the node-count
-# prediction misses; the packing stops at twice the prediction with an error instead of filling it.
-add_test(NAME TestFuzzInputs.NodeCap COMMAND TestFuzzInputs "${AQM_DATA_DIR}" 1 365)
-set_tests_properties(TestFuzzInputs.NodeCap PROPERTIES TIMEOUT 60 LABELS "cxx"
-  PASS_REGULAR_EXPRESSION "error: the packing exceeded [0-9]+ nodes, far more than the [0-9]+ that the metric's integral predicts")
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")

@@ -5,10 +5,16 @@
 // made to coincide, pushed off the plane, or given a NaN; loop points repeated, a loop or a cell
 // reversed, cells removed or duplicated, a stray cell added across the domain, an open polyline or
 // a vertex outside; metric tensors made NaN, negative, non-symmetric, huge, tiny or extremely
-// anisotropic at a point, or scaled everywhere. Each run must end either in a valid all-quad mesh
-// (the mesher's validity check: strictly convex counter-clockwise quads, conformity, boundary on
-// the input, corners, area) or in an error with a message and both outputs empty; never a crash
-// or a hang (ctest's timeout), never a mesh that fails its check.
+// anisotropic at a point, or scaled everywhere; and, on a third of the runs instead and on a third
+// besides, one to four of the mesher's properties set at random within their ranges (output mode,
+// merge score, augmenting depth, valence cost, sweeps, smoothing, boundary sliding, length repair,
+// global alignment, size scale, feature angle, boundary turn, sagitta ratio, cross field, scattered
+// interpolation, seed, iterations, initial configuration, the metric as direction/size/aspect
+// arrays or uniform). Each run must end either in a valid mesh of the mode's cells (the mesher's
+// validity check: strictly convex counter-clockwise cells, conformity, boundary on the input,
+// corners, area) or in an error with a message and both outputs empty; never a crash or a hang
+// (ctest's timeout), never a mesh that fails its check; and a bundled input left as it is must
+// mesh with any options (or ask for more nodes than the limit).
 //
 //   TestFuzzInputs DATA_DIR [COUNT [FIRST_SEED]]   (defaults 96 and 1; one line per run)
 #include "aqmTest.h"
@@ -194,9 +200,11 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
       {
         const vtkIdType id = pts->InsertNextPoint(b[1] + diag, b[3] + diag, b[4]);
         cells.Verts.push_back({ id });
-        double t[9];
-        metric->GetTuple(0, t);
-        metric->InsertNextTuple(t);
+        for (int k = 0; k < pd->GetPointData()->GetNumberOfArrays(); ++k)
+        {
+          vtkDataArray* a = pd->GetPointData()->GetArray(k);
+          a->InsertNextTuple(a->GetTuple(0));
+        }
         what << "a vertex outside";
       }
       break;
@@ -273,6 +281,105 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
   return what.str();
 }
 
+/// One random setting of the mesher's properties (the ParaView panel's and aqmesh's options),
+/// within their documented ranges; returns what it set.
+std::string SetOption(vtkAnisotropicQuadMesher* m, Random& r)
+{
+  std::ostringstream what;
+  switch (r.Integer(0, 19))
+  {
+    case 0:
+      m->SetOutputMode(r.Integer(0, 2));
+      what << "output mode " << m->GetOutputMode();
+      break;
+    case 1:
+      m->SetMergeScore(r.Integer(0, 1));
+      m->SetAugmentDepth(r.Integer(0, 20));
+      what << "merge score " << m->GetMergeScore() << ", augment " << m->GetAugmentDepth();
+      break;
+    case 2:
+      m->SetValenceCost(r.Uniform(0.0, 10.0));
+      what << "valence cost " << m->GetValenceCost();
+      break;
+    case 3:
+      m->SetAlignmentSweeps(r.Integer(0, 40));
+      m->SetSmoothingIterations(r.Integer(0, 40));
+      what << "sweeps " << m->GetAlignmentSweeps() << ", smoothing " << m->GetSmoothingIterations();
+      break;
+    case 4:
+      m->SetSlideBoundary(r.Integer(0, 1));
+      m->SetRepairEdgeLengths(r.Integer(0, 1));
+      what << "slide " << m->GetSlideBoundary() << ", repair " << m->GetRepairEdgeLengths();
+      break;
+    case 5:
+      m->SetGlobalAlignment(r.Integer(0, 1));
+      m->SetGlobalAlignmentMaxNodes(r.Integer(0, 3) * 1000);
+      what << "global alignment " << m->GetGlobalAlignment() << " up to "
+           << m->GetGlobalAlignmentMaxNodes();
+      break;
+    case 6:
+      m->SetSizeScale(std::pow(2.0, r.Uniform(-1.5, 3.0)));
+      what << "size scale " << m->GetSizeScale();
+      break;
+    case 7:
+      m->SetFeatureAngle(r.Integer(0, 1) ? r.Uniform(0.0, 180.0) : 180.0 * r.Integer(0, 1));
+      what << "feature angle " << m->GetFeatureAngle();
+      break;
+    case 8:
+      m->SetMaximumBoundaryTurn(
+        r.Integer(0, 1) ? r.Uniform(5.0, 180.0) : 5.0 + 175.0 * r.Integer(0, 1));
+      what << "maximum boundary turn " << m->GetMaximumBoundaryTurn();
+      break;
+    case 9:
+      // Within the range that keeps quads at curved walls valid (README.md: 0, the limit off, and
+      // 1 fold them; 0.5, the default, is valid everywhere measured).
+      m->SetBoundarySagittaRatio(r.Uniform(0.05, 0.5));
+      what << "sagitta ratio " << m->GetBoundarySagittaRatio();
+      break;
+    case 10:
+      m->SetOrientIsotropicRegions(r.Integer(0, 1));
+      m->SetInterpolateScatteredMetric(r.Integer(0, 1));
+      what << "cross field " << m->GetOrientIsotropicRegions() << ", interpolate scattered "
+           << m->GetInterpolateScatteredMetric();
+      break;
+    case 11:
+      m->SetSeed(r.Integer(-1000, 1000000));
+      what << "seed " << m->GetSeed();
+      break;
+    case 12:
+      m->SetMaximumNumberOfIterations(r.Integer(0, 3) * r.Integer(0, 200));
+      what << "iterations " << m->GetMaximumNumberOfIterations();
+      break;
+    case 13:
+      m->SetInitialConfiguration(r.Integer(0, 2));
+      what << "initial " << m->GetInitialConfiguration();
+      break;
+    case 14:
+      m->SetOutputRectangles(r.Integer(0, 1));
+      what << "rectangles " << m->GetOutputRectangles();
+      break;
+    case 15:
+    case 16:
+      m->SetMetricMode(vtkAnisotropicMeshingBase::DIRECTION_SIZE_ASPECT);
+      m->SetDirectionArray("X2");
+      m->SetSizeArray(r.Integer(0, 3) ? "BaseSize" : "(constant)");
+      m->SetAspectRatioArray(r.Integer(0, 3) ? "AspectRatio" : "(constant)");
+      m->SetUniformSize(r.Uniform(0.5, 20.0));
+      m->SetUniformAspectRatio(std::pow(10.0, r.Uniform(0.0, 2.0)));
+      what << "direction/size/aspect " << m->GetSizeArray() << " " << m->GetAspectRatioArray();
+      break;
+    default:
+      m->SetMetricMode(vtkAnisotropicMeshingBase::UNIFORM);
+      m->SetUniformSize(r.Integer(0, 3) ? 0.0 : r.Uniform(0.5, 20.0)); // 0: the default size
+      m->SetUniformAspectRatio(std::pow(10.0, r.Uniform(0.0, 2.0)));
+      m->SetUniformAngle(r.Uniform(-360.0, 360.0));
+      what << "uniform " << m->GetUniformSize() << " " << m->GetUniformAspectRatio() << " "
+           << m->GetUniformAngle();
+      break;
+  }
+  return what.str();
+}
+
 std::string FieldString(vtkDataObject* o, const char* name)
 {
   auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
@@ -292,19 +399,12 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   const std::string name = cases[r.Integer(0, 4)];
   vtkSmartPointer<vtkPolyData> input = vtkSmartPointer<vtkPolyData>::New();
   input->DeepCopy(aqmtest::ReadCase(dataDir, name));
-  // The metric alone: the mutations add points, and the other arrays would not follow.
-  for (int k = input->GetPointData()->GetNumberOfArrays() - 1; k >= 0; --k)
-  {
-    const char* array = input->GetPointData()->GetArrayName(k);
-    if (!array || std::string(array) != "Metric")
-    {
-      input->GetPointData()->RemoveArray(k);
-    }
-  }
   Cells cells(input);
   std::ostringstream what;
   what << "seed " << seed << ": " << name;
-  const int mutations = r.Integer(1, 3);
+  // The input mutated, the options changed, or both.
+  const int kind = r.Integer(0, 2);
+  const int mutations = kind == 1 ? 0 : r.Integer(1, 3);
   for (int k = 0; k < mutations; ++k)
   {
     what << (k ? "; " : ": ") << Mutate(input, cells, r);
@@ -313,7 +413,6 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   input->GetPoints()->Modified();
   input->GetPointData()->GetArray("Metric")->Modified();
 
-  std::cout << what.str() << std::flush; // before the run: a hang shows which input
   vtkNew<vtkAnisotropicQuadMesher> mesher;
   aqmtest::ErrorCapture errors(mesher);
   mesher->SetInputData(input);
@@ -321,6 +420,12 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   mesher->SetTensorArray("Metric");
   mesher->SetMaximumNumberOfNodes(5000);
   mesher->SetSeed(static_cast<int>(seed % 1000));
+  const int options = kind == 0 ? 0 : r.Integer(1, 4);
+  for (int k = 0; k < options; ++k)
+  {
+    what << (k || mutations ? "; " : ": ") << SetOption(mesher, r);
+  }
+  std::cout << what.str() << std::flush; // before the run: a hang shows which input
   const auto t0 = std::chrono::steady_clock::now();
   mesher->Update();
   const double seconds =
@@ -339,6 +444,9 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
     }
     std::cout << "error: " << message.substr(0, 300) << std::endl;
     AQM_CHECK(message.size() > 10, what.str() << ": the error says what is wrong");
+    // A valid input with options in their ranges meshes, unless it asks for too many nodes.
+    AQM_CHECK(mutations > 0 || message.find("more than the limit") != std::string::npos,
+      what.str() << ": a bundled input with options in range meshes, got " << message);
     AQM_CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0 &&
         packed->GetNumberOfPoints() == 0 && packed->GetNumberOfCells() == 0,
       what.str() << ": an error leaves both outputs empty");
@@ -346,18 +454,53 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   }
   ++tally.Meshed;
   const std::string validity = FieldString(mesh, "MeshValidity");
-  bool allQuads = mesh->GetNumberOfCells() > 0;
+  const int mode = mesher->GetOutputMode();
+  bool typesRight = mesh->GetNumberOfCells() > 0;
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
   {
-    allQuads = allQuads && mesh->GetCellType(c) == VTK_QUAD;
+    const int type = mesh->GetCellType(c);
+    typesRight = typesRight &&
+      (mode == vtkAnisotropicQuadMesher::ALL_QUAD       ? type == VTK_QUAD
+          : mode == vtkAnisotropicQuadMesher::TRIANGLES ? type == VTK_TRIANGLE
+                                                        : type == VTK_QUAD || type == VTK_TRIANGLE);
   }
-  std::cout << mesh->GetNumberOfCells() << " quads" << std::endl;
-  AQM_CHECK(allQuads, what.str() << ": every cell a quad, and some");
+  std::cout << mesh->GetNumberOfCells() << " cells" << std::endl;
+  AQM_CHECK(
+    typesRight, what.str() << ": cells of the mode's types (all quads by default), and some");
   AQM_CHECK(
     validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
                   "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
     what.str() << ": a valid mesh, got " << validity);
 }
+}
+
+/// The case that hung before the packing's node cap (a fuzzed input): holes_reentrant with the
+/// tensor at loop point 35 1e8 times larger, a spot of sizes 1e-4 that the node-count prediction
+/// (the metric's integral, sampled) misses; the frontal insertion went on filling it.
+void CheckNodeCap(const std::string& dataDir)
+{
+  vtkSmartPointer<vtkPolyData> input = vtkSmartPointer<vtkPolyData>::New();
+  input->DeepCopy(aqmtest::ReadCase(dataDir, "holes_reentrant.vtp"));
+  vtkDataArray* metric = input->GetPointData()->GetArray("Metric");
+  double t[9];
+  metric->GetTuple(35, t);
+  for (double& x : t)
+  {
+    x *= 1e8;
+  }
+  metric->SetTuple(35, t);
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture errors(mesher);
+  mesher->SetInputData(input);
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  mesher->SetTensorArray("Metric");
+  mesher->Update();
+  AQM_CHECK(errors.Text.find("the packing exceeded") != std::string::npos &&
+      errors.Text.find("that the metric's integral predicts") != std::string::npos,
+    "a spot of tiny sizes the prediction misses: an error, got " << errors.Text);
+  AQM_CHECK(mesher->GetOutput()->GetNumberOfCells() == 0 &&
+      mesher->GetPackedCells()->GetNumberOfPoints() == 0,
+    "a spot of tiny sizes: both outputs empty");
 }
 
 int main(int argc, char* argv[])
@@ -369,6 +512,7 @@ int main(int argc, char* argv[])
   }
   const int count = argc > 2 ? std::atoi(argv[2]) : 96;
   const uint64_t first = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1;
+  CheckNodeCap(argv[1]);
   Tally tally;
   for (int i = 0; i < count; ++i)
   {

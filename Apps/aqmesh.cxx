@@ -87,7 +87,8 @@ Options:
                          grows faster than the node count (83k quads: 59 s with it, 7 s
                          without)                                      (default 30000)
   --size-scale S         multiply every size by S                       (default 1)
-  --feature-angle DEG    corner threshold on the boundary's turning angle (default 30)
+  --feature-angle DEG    corner threshold on the boundary's turning angle (default 30; vertices
+                         turning by more than --max-boundary-turn are corners too)
   --max-boundary-turn DEG  largest turning of the boundary over one cell (default 50)
   --sagitta-ratio R      along curved walls, cells short enough that a chord of two leaves
                          the wall by at most R times their height (0: off)

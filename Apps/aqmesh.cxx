@@ -260,6 +260,10 @@ int main(int argc, char* argv[])
       std::string s;
       return value(s) && ParseNumber(s, out);
     };
+    // An integral number in [lo, hi] (NaN and infinities fail the comparisons): converted to int
+    // only then, since converting a double out of range is undefined.
+    auto integer = [&](double& out, double lo, double hi)
+    { return number(out) && out >= lo && out <= hi && out == std::floor(out); };
     double v = 0.0;
     if (a == "--help" || a == "-h")
     {
@@ -303,8 +307,8 @@ int main(int argc, char* argv[])
     }
     else if (a == "--angle")
     {
-      if (!number(angle))
-        return bad("--angle needs a number");
+      if (!number(angle) || !(std::fabs(angle) <= 360.0))
+        return bad("--angle needs a number in [-360, 360]");
     }
     else if (a == "--size-scale")
     {
@@ -313,30 +317,30 @@ int main(int argc, char* argv[])
     }
     else if (a == "--feature-angle")
     {
-      if (!number(featureAngle) || featureAngle < 0 || featureAngle > 180)
+      if (!number(featureAngle) || !(featureAngle >= 0 && featureAngle <= 180))
         return bad("--feature-angle needs a number in [0, 180]");
     }
     else if (a == "--seed")
     {
-      if (!number(v))
+      if (!integer(v, -2147483648.0, 2147483647.0))
         return bad("--seed needs an integer");
       seed = static_cast<int>(v);
     }
     else if (a == "--max-iterations")
     {
-      if (!number(v) || v < 0)
-        return bad("--max-iterations needs a non-negative integer");
+      if (!integer(v, 0.0, 100000.0))
+        return bad("--max-iterations needs an integer in [0, 100000]");
       maxIterations = static_cast<int>(v);
     }
     else if (a == "--max-nodes")
     {
-      if (!number(maxNodes) || maxNodes < 1)
+      if (!integer(maxNodes, 1.0, 1e15))
         return bad("--max-nodes needs a positive integer");
     }
     else if (a == "--threads")
     {
-      if (!number(v) || v < 1)
-        return bad("--threads needs a positive integer");
+      if (!integer(v, 1.0, 4096.0))
+        return bad("--threads needs an integer in [1, 4096]");
       threads = static_cast<int>(v);
     }
     else if (a == "--initial")
@@ -368,7 +372,7 @@ int main(int argc, char* argv[])
     else if (a == "--augment")
     {
       conversionOption = true;
-      if (!number(v) || v < 0 || v > 20 || v != std::floor(v))
+      if (!integer(v, 0.0, 20.0))
         return bad("--augment needs an integer in [0, 20]");
       augment = static_cast<int>(v);
     }
@@ -381,7 +385,7 @@ int main(int argc, char* argv[])
     else if (a == "--alignment" || a == "--smoothing")
     {
       conversionOption = true;
-      if (!number(v) || v < 0 || v > 1000 || v != std::floor(v))
+      if (!integer(v, 0.0, 1000.0))
         return bad(a + " needs an integer in [0, 1000]");
       (a == "--alignment" ? alignment : smoothing) = static_cast<int>(v);
     }
@@ -411,19 +415,19 @@ int main(int argc, char* argv[])
     else if (a == "--global-alignment-max-nodes")
     {
       conversionOption = true;
-      if (!number(v) || v < 0 || v > 2e9 || v != std::floor(v))
+      if (!integer(v, 0.0, 2147483647.0))
         return bad("--global-alignment-max-nodes needs a non-negative integer");
       globalMaxNodes = static_cast<int>(v);
     }
     else if (a == "--max-boundary-turn")
     {
-      if (!number(maxTurn) || maxTurn < 5 || maxTurn > 180)
+      if (!number(maxTurn) || !(maxTurn >= 5 && maxTurn <= 180))
         return bad("--max-boundary-turn needs a number in [5, 180]");
     }
     else if (a == "--sagitta-ratio")
     {
-      if (!number(sagittaRatio) || sagittaRatio < 0)
-        return bad("--sagitta-ratio needs a number >= 0");
+      if (!number(sagittaRatio) || !(sagittaRatio >= 0 && sagittaRatio <= 1e6))
+        return bad("--sagitta-ratio needs a number in [0, 1e6]");
     }
     else if (!a.empty() && a[0] == '-')
     {

@@ -364,11 +364,24 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   const MetricReader reader(pd, options, diag);
   // World metric at final size, to internal units and the size scale: M' = M * scale^2 / s^2.
   const double toInternal = diag * diag / (options.SizeScale * options.SizeScale);
+  // A tensor valid as given can leave double precision's range once scaled to the domain (a size
+  // of 1e300 on a unit square underflows to a zero tensor; aqmesh's fuzzed options): an error, not
+  // a packing of a zero metric.
+  auto inRange = [&](const Metric& m, const std::string& where)
+  {
+    if (!m.IsSPD())
+    {
+      throw InputError("the metric " + where +
+        " leaves double precision's range once scaled to the domain (its sizes are too large or "
+        "too small for the domain's extent)");
+    }
+    return m;
+  };
   auto internalMetric = [&](vtkIdType id)
   {
     double x[3];
     pd->GetPoint(id, x);
-    return reader.At(id, x) * toInternal;
+    return inRange(reader.At(id, x) * toInternal, "at " + PointName(id, x));
   };
   auto internalPoint = [&](vtkIdType id)
   {
@@ -433,9 +446,24 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   std::vector<std::vector<vtkIdType>> loops;
   if (!triangles.empty())
   {
-    std::map<std::pair<vtkIdType, vtkIdType>, int> edgeCount;
-    // Per edge, the side of it on which the first triangle at it lies (+1 or -1; 0 degenerate).
-    std::map<std::pair<vtkIdType, vtkIdType>, int> firstSide;
+    // A triangle with a repeated point (merged coordinates, a strip's restart) has no area, and its
+    // remaining edge would count twice.
+    triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
+                      [](const std::array<vtkIdType, 3>& t)
+                      { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }),
+      triangles.end());
+    if (triangles.empty())
+    {
+      throw InputError("every polygon of the input is degenerate (repeated points)");
+    }
+    // Per edge, the cells at it and the side of it on which the first two lie (+1, -1; 0 when
+    // the triangle is flat to 1e-12 of the edge's length: vtkPolygon's ear cutting rounds).
+    struct EdgeUse
+    {
+      int Count = 0;
+      int Side[2] = { 0, 0 };
+    };
+    std::map<std::pair<vtkIdType, vtkIdType>, EdgeUse> edges;
     auto xy = [&](vtkIdType id)
     {
       double x[3];
@@ -446,44 +474,51 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     {
       for (int k = 0; k < 3; ++k)
       {
-        vtkIdType a = t[k], b = t[(k + 1) % 3];
-        if (a == b)
-        {
-          continue;
-        }
+        const vtkIdType a = t[k], b = t[(k + 1) % 3];
         const std::pair<vtkIdType, vtkIdType> e{ std::min(a, b), std::max(a, b) };
-        // Two cells at an edge lie on either side of it, whatever their orientations; on the
-        // same side they overlap, and the metric there has two values (a background mesh
-        // folded by a point moved across its neighbours' edges, TestFuzzInputs).
-        const int side = Orient2D(xy(e.first), xy(e.second), xy(t[(k + 2) % 3]));
-        if (++edgeCount[e] == 1)
+        const Vec2 p = xy(e.first), q = xy(e.second), c = xy(t[(k + 2) % 3]);
+        const double l2 = Dot(q - p, q - p);
+        const int side = std::fabs(Cross(q - p, c - p)) <= 1e-12 * l2 ? 0 : Orient2D(p, q, c);
+        EdgeUse& use = edges[e];
+        if (use.Count < 2)
         {
-          firstSide[e] = side;
+          use.Side[use.Count] = side;
         }
-        else if (side != 0 && side == firstSide[e])
-        {
-          double x[3], y[3];
-          pd->GetPoint(e.first, x);
-          pd->GetPoint(e.second, y);
-          throw InputError("the polygonal cells fold over at the edge from " +
-            PointName(e.first, x) + " to " + PointName(e.second, y) +
-            ": the two cells at it lie on the same side of it and overlap");
-        }
+        ++use.Count;
       }
     }
-    std::vector<std::pair<vtkIdType, vtkIdType>> boundary;
-    for (const auto& e : edgeCount)
+    auto edgeName = [&](const std::pair<vtkIdType, vtkIdType>& e)
     {
-      if (e.second > 2)
+      double x[3], y[3];
+      pd->GetPoint(e.first, x);
+      pd->GetPoint(e.second, y);
+      return "the edge from " + PointName(e.first, x) + " to " + PointName(e.second, y);
+    };
+    std::vector<std::pair<vtkIdType, vtkIdType>> boundary;
+    for (const auto& e : edges)
+    {
+      if (e.second.Count > 2)
       {
         double x[3];
         pd->GetPoint(e.first.first, x);
         throw InputError("the polygonal cells are non-manifold: an edge at " +
-          PointName(e.first.first, x) + " is shared by " + std::to_string(e.second) + " cells");
+          PointName(e.first.first, x) + " is shared by " + std::to_string(e.second.Count) +
+          " cells");
       }
-      if (e.second == 1)
+      if (e.second.Count == 1)
       {
         boundary.push_back(e.first);
+      }
+    }
+    // Two cells at an edge lie on either side of it, whatever their orientations; on the same
+    // side they overlap, and the metric there has two values (a background mesh folded by a point
+    // moved across its neighbours' edges, TestFuzzInputs).
+    for (const auto& e : edges)
+    {
+      if (e.second.Count == 2 && e.second.Side[0] != 0 && e.second.Side[0] == e.second.Side[1])
+      {
+        throw InputError("the polygonal cells fold over at " + edgeName(e.first) +
+          ": the two cells at it lie on the same side of it and overlap");
       }
     }
     loops = ChainLoops(boundary, pd, "boundary of the polygonal cells");
@@ -538,7 +573,7 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   // The metric field.
   if (reader.IsUniform())
   {
-    pb.Field.reset(new UniformMetricField(reader.Uniform() * toInternal));
+    pb.Field.reset(new UniformMetricField(inRange(reader.Uniform() * toInternal, "(uniform)")));
   }
   else if (!triangles.empty())
   {

@@ -1,5 +1,6 @@
 #include "vtkAnisotropicMeshingBase.h"
 
+#include "Core/aqmError.h"
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmRectanglePacker.h"
 #include "aqmVTKInput.h"
@@ -19,6 +20,8 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <utility>
 
 vtkAnisotropicMeshingBase::vtkAnisotropicMeshingBase()
 {
@@ -47,6 +50,22 @@ vtkTypeBool vtkAnisotropicMeshingBase::ProcessRequest(
     return this->RequestData(request, inputVector, outputVector);
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+void vtkAnisotropicMeshingBase::CheckProperties() const
+{
+  const std::pair<const char*, double> values[] = { { "UniformSize", this->UniformSize },
+    { "UniformAspectRatio", this->UniformAspectRatio }, { "UniformAngle", this->UniformAngle },
+    { "SizeScale", this->SizeScale }, { "FeatureAngle", this->FeatureAngle },
+    { "MaximumBoundaryTurn", this->MaximumBoundaryTurn },
+    { "BoundarySagittaRatio", this->BoundarySagittaRatio } };
+  for (const auto& v : values)
+  {
+    if (std::isnan(v.second))
+    {
+      throw aqm::InputError(std::string(v.first) + " is not a number (NaN)");
+    }
+  }
 }
 
 aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const

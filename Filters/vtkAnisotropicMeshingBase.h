@@ -244,6 +244,9 @@ protected:
   /// holes_reentrant was spanned by a boundary cell, which no cell may turn by, and three quads
   /// there were not convex (TestFuzzInputs).
   double CornerAngle() const { return std::min(this->FeatureAngle, this->MaximumBoundaryTurn); }
+  /// Throws aqm::InputError naming the first property that is not a number (the clamping setters
+  /// keep NaN; from Python or a state file it reaches the core otherwise).
+  virtual void CheckProperties() const;
   /// The core's view of the properties.
   aqm::MetricOptions GetMetricOptions() const;
   aqm::RectanglePackerSettings GetPackerSettings();
@@ -254,7 +257,8 @@ protected:
   /// where the metric is isotropic, "Iterations": the relaxation's sweeps, 0 when the metric was
   /// left unchanged}), and "MetricTurn": how far the metric's long side turns over one cell's
   /// length, h1 |grad theta| in radians, sampled where its aspect ratio is 2 or more
-  /// (aqmMetricTurn.h: {"Samples", "DomainSamples": samples there and inside the domain,
+  /// (aqmMetricTurn.h: {"Samples", "DomainSamples": a grid's cell centres there and inside the
+  /// domain,
   /// "Median", "P90", "Max", "MaxAt": its statistics and where the largest is, "ShareAbove": the
   /// share of the samples above "PoorTurn" (0.2), "Warn": whether that is at least "WarnShare"}).
   static void AddMetricReports(vtkDataObject* output, const aqm::Problem& problem);

@@ -24,6 +24,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkAnisotropicQuadMesher);
@@ -61,6 +62,7 @@ int vtkAnisotropicQuadMesher::RequestData(
   packed->Initialize();
   try
   {
+    this->CheckProperties();
     aqm::QuadMesherSettings settings;
     settings.Packing = this->GetPackerSettings();
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);
@@ -240,6 +242,15 @@ int vtkAnisotropicQuadMesher::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkAnisotropicQuadMesher::CheckProperties() const
+{
+  this->Superclass::CheckProperties();
+  if (std::isnan(this->ValenceCost))
+  {
+    throw aqm::InputError("ValenceCost is not a number (NaN)");
+  }
 }
 
 void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)

@@ -177,6 +177,8 @@ protected:
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The base's check, and ValenceCost.
+  void CheckProperties() const override;
 
   int OutputMode = ALL_QUAD;
   int MergeScore = METRIC_SCORE;

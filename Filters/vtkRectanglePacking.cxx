@@ -38,6 +38,7 @@ int vtkRectanglePacking::RequestData(
   output->Initialize();
   try
   {
+    this->CheckProperties();
     this->SetProgressText("Reading the domain and the metric");
     const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());
     this->WarnOfMetricTurn(pb);

@@ -29,7 +29,9 @@ aqm_add_cxx_test(TestPackingBadInput)
 add_test(NAME TestMesherBadInput COMMAND TestPackingBadInput mesher)
 set_tests_properties(TestMesherBadInput PROPERTIES TIMEOUT 120 LABELS "cxx")
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
-aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}")
+# About 100 s alone on these 2-core machines (93 to 108 s measured), near the default 120 s limit
+# once other tests share the cores.
+aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
@@ -77,6 +79,11 @@ add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp")
 set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)
+add_test(NAME CLI.NaNOption COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --feature-angle nan)
+set_tests_properties(CLI.NaNOption PROPERTIES WILL_FAIL ON)
+add_test(NAME CLI.NaNOptionMessage COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --feature-angle nan)
+set_tests_properties(CLI.NaNOptionMessage PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: --feature-angle needs a number in \\[0, 180\\]")
 add_test(NAME CLI.BadOption COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed out.vtp --frobnicate)
 set_tests_properties(CLI.BadOption PROPERTIES WILL_FAIL ON)
 # Other input formats: the Figure 11 case (closed loops) as .vtu and as legacy .vtk.
@@ -150,6 +157,18 @@ add_test(NAME CLI.PngMetricNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/fig11_d
   --packed "${AQM_TEST_OUTPUT_DIR}/cli_fig11.vtp" --png-metric "${AQM_TEST_OUTPUT_DIR}/none.png")
 set_tests_properties(CLI.PngMetricNeedsMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "--png-metric needs an OUTPUT mesh file")
+
+# Random command lines (Python/FuzzCommandLine.py): exit codes 0, 1 or 2, a message, no file left.
+if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif ()
+find_package(Python3 COMPONENTS Interpreter)
+if (Python3_Interpreter_FOUND)
+  add_test(NAME CLI.Fuzz COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/FuzzCommandLine.py" ${_aqmesh} "${AQM_DATA_DIR}"
+    "${AQM_TEST_OUTPUT_DIR}/fuzz_cli" 100 1)
+  set_tests_properties(CLI.Fuzz PROPERTIES TIMEOUT 300 LABELS "cli" FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+endif ()
 
 # No half-written output after an error: the script runs a failing command and checks no file exists.
 add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}

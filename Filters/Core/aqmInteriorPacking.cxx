@@ -138,20 +138,21 @@ public:
 
   Frame FrameAt(Vec2 p) const { return Decompose(this->MetricAt(p)); }
 
-  /// Appends an interior node at c, or throws InputError past NodeCap: where the metric's sizes
-  /// change far faster than the integral that predicted the count samples them (a tensor a
-  /// hundred thousand times smaller at one point of a loop, found by TestFuzzInputs), the
-  /// insertion would go on filling that spot for as long as anyone waits.
+  /// Appends an interior node at c, or throws InputError once the live nodes reach NodeCap: where
+  /// the metric's sizes change far faster than the integral that predicted the count samples them
+  /// (a tensor 1e10 times larger, sizes 1e5 times smaller, at one point of a loop, found by
+  /// TestFuzzInputs), the insertion would go on filling that spot for as long as anyone waits.
   void AddInterior(Vec2 c, const Frame& f)
   {
-    if (static_cast<double>(this->Nodes.size()) >= this->NodeCap)
+    if (static_cast<double>(this->Nodes.size() - this->RemovedCount) >= this->NodeCap)
     {
       std::ostringstream msg;
-      msg << "the packing exceeded " << std::llround(this->NodeCap) << " nodes, far more than the "
-          << std::llround(this->Predicted)
+      msg << "the packing exceeded " << std::llround(this->NodeCap)
+          << " nodes, far more than the about " << std::llround(this->Predicted)
           << " that the metric's integral predicts: its sizes change far faster somewhere than "
-             "the prediction sees (at the last node, a size "
-          << f.h2 / this->TypicalSize << " times the typical one; look for outliers in the metric)";
+             "the prediction sees (at the last node, cells of "
+          << std::sqrt(f.h1 * f.h2) / this->TypicalSize
+          << " times the typical size; look for outliers in the metric)";
       throw InputError(msg.str());
     }
     this->Nodes.push_back({ c, f, false, Interior });
@@ -704,6 +705,7 @@ public:
     this->UpdateFramesAndNeighbours();
     const int n = static_cast<int>(this->Nodes.size());
     this->Removed.assign(n, 0);
+    this->RemovedCount = 0;
     int changes = 0;
     // In parallel, from the neighbour lists: for every free node, its overlapping partners (earlier
     // or fixed nodes), which of its four axis sites are already taken, and whether a node lies
@@ -766,6 +768,7 @@ public:
       if (overlap)
       {
         this->Removed[i] = 1;
+        ++this->RemovedCount;
         ++changes;
       }
     }
@@ -892,6 +895,7 @@ public:
     this->Velocity.resize(k);
     this->ListsValid = false;
     this->Removed.clear();
+    this->RemovedCount = 0;
     this->RebuildGrid();
   }
 
@@ -914,7 +918,8 @@ public:
   std::vector<Vec2> X0, Xs, Dx, Dv, Vs, NextX, NextV;
   PointGrid Grid;
   double BinSize = 1.0;
-  double NodeCap = 1e300;   ///< AddInterior throws past this many nodes
+  double NodeCap = 1e300;   ///< AddInterior throws past this many live nodes
+  size_t RemovedCount = 0;  ///< nodes flagged in Removed, not yet compacted away
   double Predicted = 0.0;   ///< nodes the metric's integral predicts, for its message
   double TypicalSize = 1.0; ///< for its message: sqrt(area / predicted count)
 };
@@ -957,10 +962,13 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
     p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
   }
-  // Packings hold 0.9 to 1.1 times the prediction (README.md); twice it, and more than 1000
-  // nodes past it, is a metric the prediction does not see.
+  // Final packings hold 0.9 to 1.1 times the prediction (README.md, CountOverPredicted); the
+  // quadtree start 0.67 to 2.67 times (its leaves end with S^2 / (h1 h2) in [0.375, 1.5]), and
+  // the population control moves from there. Three times the prediction, and 1000 nodes past it,
+  // during the start, then also 1.5 times the start's count, is a metric the prediction does not
+  // see.
   p.Predicted = expected + nFixed;
-  p.NodeCap = std::max(2.0 * p.Predicted, p.Predicted + 1000.0);
+  p.NodeCap = std::max(3.0 * p.Predicted, p.Predicted + 1000.0);
   p.TypicalSize = std::sqrt(domain.GetArea() / std::max(1.0, expected));
   p.RebuildGrid();
   if (options.Initial != InitialConfiguration::Quadtree)
@@ -974,6 +982,7 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
   p.ApplyJitter();
   p.SortFreeNodes(nFixed);
   p.RebuildGrid();
+  p.NodeCap = std::max(p.NodeCap, 1.5 * static_cast<double>(p.Nodes.size()));
   out.InitialCount = static_cast<int>(p.Nodes.size()) - nFixed;
   out.PhaseGridNodes = p.PhaseGridNodes;
   out.PhaseStatus = p.PhaseStatus;

@@ -17,7 +17,9 @@
 // its bounding box) at the cells' centres inside it where the aspect ratio is at least MinAspect
 // (near 1 the axes hardly matter and, at 1, are an artefact); a difference with an end whose
 // aspect ratio is below EndAspect counts as 0. A layer thinner than the grid's cells is seen by
-// few samples (the airfoil's: 65 of 7,739).
+// few samples (the airfoil's: 65 of 7,739). The ends of a difference can lie outside the domain
+// (in a hole, across a slit), where the field extends its nearest data: a turn measured there
+// is the extension's.
 //
 // What it tells, on the 300 random inputs of Testing/Cxx/TestRandomInputs.cxx (README.md, "Random
 // inputs"; a mesh counted poor with less than 0.85 of its edges in the metric band or a metric
@@ -52,12 +54,12 @@ struct MetricTurnOptions
 
 struct MetricTurnReport
 {
-  int Samples = 0;         ///< grid nodes inside the domain with an aspect ratio >= MinAspect
-  int DomainSamples = 0;   ///< grid nodes inside the domain
+  int Samples = 0;         ///< grid cell centres inside the domain, aspect >= MinAspect
+  int DomainSamples = 0;   ///< grid cell centres inside the domain
   double Median = 0.0;     ///< of the turn over the Samples
   double P90 = 0.0;        ///< its 90th percentile
   double Max = 0.0;        ///< its largest value
-  Vec2 MaxAt{ 0.0, 0.0 };  ///< where that is (the field's coordinates)
+  Vec2 MaxAt{ 0.0, 0.0 };  ///< where that is (field coordinates; 0, 0 without samples)
   double ShareAbove = 0.0; ///< share of the Samples with a turn above PoorTurn
   double PoorTurn = 0.0;   ///< the options' PoorTurn
   double WarnShare = 0.0;  ///< the options' WarnShare

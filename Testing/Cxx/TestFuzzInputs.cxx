@@ -77,9 +77,12 @@ struct Cells
   }
 };
 
-/// One random mutation of pd (its points, cells or "Metric" array); returns what it did.
-std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
+/// One random mutation of pd (its points, cells or "Metric" array); returns what it did, and
+/// clears `harmless` unless it leaves a valid input valid (a cell or loop reversed, a loop point
+/// repeated, a vertex added outside, a point moved onto itself, the metric times 1).
+std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r, bool& harmless)
 {
+  bool keep = false; // this mutation is harmless
   vtkPoints* pts = pd->GetPoints();
   vtkDataArray* metric = pd->GetPointData()->GetArray("Metric");
   const vtkIdType np = pd->GetNumberOfPoints();
@@ -118,6 +121,7 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
       const vtkIdType i = anyPoint(), j = anyPoint();
       pts->SetPoint(i, pts->GetPoint(j));
       what << "point " << i << " moved onto point " << j;
+      keep = i == j;
       break;
     }
     case 3:
@@ -145,12 +149,13 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
     {
       if (cells.Lines.empty())
       {
-        return Mutate(pd, cells, r);
+        return Mutate(pd, cells, r, harmless);
       }
       auto& l = cells.Lines[anyCell(cells.Lines)];
       const size_t k = static_cast<size_t>(r.Integer(0, static_cast<int>(l.size()) - 1));
       l.insert(l.begin() + static_cast<long>(k), l[k]);
       what << "a loop point repeated";
+      keep = true;
       break;
     }
     case 6:
@@ -158,13 +163,14 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
       auto& c = loopsOrPolys[anyCell(loopsOrPolys)];
       std::reverse(c.begin(), c.end());
       what << "a cell reversed";
+      keep = true;
       break;
     }
     case 7:
     {
       if (loopsOrPolys.size() < 2)
       {
-        return Mutate(pd, cells, r);
+        return Mutate(pd, cells, r, harmless);
       }
       loopsOrPolys.erase(loopsOrPolys.begin() + static_cast<long>(anyCell(loopsOrPolys)));
       what << "a cell removed";
@@ -206,6 +212,7 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
           a->InsertNextTuple(a->GetTuple(0));
         }
         what << "a vertex outside";
+        keep = true;
       }
       break;
     }
@@ -275,9 +282,11 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r)
         tensorAt(i, t);
       }
       what << "every metric times " << f;
+      keep = f == 1.0;
       break;
     }
   }
+  harmless = harmless && keep;
   return what.str();
 }
 
@@ -380,11 +389,7 @@ std::string SetOption(vtkAnisotropicQuadMesher* m, Random& r)
   return what.str();
 }
 
-std::string FieldString(vtkDataObject* o, const char* name)
-{
-  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
-  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
-}
+using aqmtest::FieldString;
 
 struct Tally
 {
@@ -405,9 +410,10 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   // The input mutated, the options changed, or both.
   const int kind = r.Integer(0, 2);
   const int mutations = kind == 1 ? 0 : r.Integer(1, 3);
+  bool harmless = true; // every mutation leaves the input valid
   for (int k = 0; k < mutations; ++k)
   {
-    what << (k ? "; " : ": ") << Mutate(input, cells, r);
+    what << (k ? "; " : ": ") << Mutate(input, cells, r, harmless);
   }
   cells.Write(input);
   input->GetPoints()->Modified();
@@ -444,9 +450,10 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
     }
     std::cout << "error: " << message.substr(0, 300) << std::endl;
     AQM_CHECK(message.size() > 10, what.str() << ": the error says what is wrong");
-    // A valid input with options in their ranges meshes, unless it asks for too many nodes.
-    AQM_CHECK(mutations > 0 || message.find("more than the limit") != std::string::npos,
-      what.str() << ": a bundled input with options in range meshes, got " << message);
+    // A valid input (a bundled one, or one changed harmlessly) with options in their ranges
+    // meshes, unless it asks for too many nodes.
+    AQM_CHECK(!harmless || message.find("more than the limit") != std::string::npos,
+      what.str() << ": a valid input with options in range meshes, got " << message);
     AQM_CHECK(mesh->GetNumberOfPoints() == 0 && mesh->GetNumberOfCells() == 0 &&
         packed->GetNumberOfPoints() == 0 && packed->GetNumberOfCells() == 0,
       what.str() << ": an error leaves both outputs empty");

@@ -160,8 +160,7 @@ vtkSmartPointer<vtkPolyData> TurningSquare(double k, double h2, double aspect)
 
 std::string Report(vtkDataObject* o)
 {
-  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray("MetricTurn"));
-  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+  return aqmtest::FieldString(o, "MetricTurn");
 }
 
 void CheckFilters()

@@ -298,6 +298,24 @@ int main(int argc, char* argv[])
   }
   ExpectError("node count over the limit", Square(), "more than the limit",
     [](vtkAnisotropicMeshingBase* f) { f->SetUniformSize(1e-4); });
+  // Properties that are not numbers: the clamping setters keep NaN.
+  ExpectError("NaN feature angle", Square(), "FeatureAngle is not a number",
+    [](vtkAnisotropicMeshingBase* f) { f->SetFeatureAngle(nan); });
+  ExpectError("NaN boundary turn", Square(), "MaximumBoundaryTurn is not a number",
+    [](vtkAnisotropicMeshingBase* f) { f->SetMaximumBoundaryTurn(nan); });
+  ExpectError("NaN sagitta ratio", Square(), "BoundarySagittaRatio is not a number",
+    [](vtkAnisotropicMeshingBase* f) { f->SetBoundarySagittaRatio(nan); });
+  ExpectError("NaN uniform angle", Square(), "UniformAngle is not a number",
+    [](vtkAnisotropicMeshingBase* f) { f->SetUniformAngle(nan); });
+  if (UseMesher)
+  {
+    ExpectError("NaN valence cost", Square(), "ValenceCost is not a number",
+      [](vtkAnisotropicMeshingBase* f)
+      { static_cast<vtkAnisotropicQuadMesher*>(f)->SetValenceCost(nan); });
+  }
+  // A size valid as given whose tensor underflows to zero on the domain.
+  ExpectError("size out of double range", Square(), "leaves double precision's range",
+    [](vtkAnisotropicMeshingBase* f) { f->SetUniformSize(1e200); });
   ExpectError("node count over a set limit", Square(), "nodes",
     [](vtkAnisotropicMeshingBase* f)
     {

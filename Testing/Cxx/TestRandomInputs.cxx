@@ -360,11 +360,7 @@ double JsonNumber(const std::string& json, const std::string& key)
                                  : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
 }
 
-std::string FieldString(vtkDataObject* o, const char* name)
-{
-  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
-  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
-}
+using aqmtest::FieldString;
 
 struct Tally
 {

@@ -6,10 +6,13 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <array>
@@ -106,6 +109,14 @@ public:
 private:
   vtkNew<vtkCallbackCommand> Callback;
 };
+
+/// The first value of a string array in o's field data ("" when there is none): the filters'
+/// JSON summaries.
+inline std::string FieldString(vtkDataObject* o, const char* name)
+{
+  auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
+  return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
 
 /// Uniform numbers from the generator's raw output (std's distributions differ between standard
 /// libraries; these do not), for the randomized tests.

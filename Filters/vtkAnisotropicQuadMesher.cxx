@@ -115,13 +115,14 @@ int vtkAnisotropicQuadMesher::RequestData(
       }
       metricOptions.SagittaRatio *= 0.5;
     }
+    // Before a failed check's error too: a metric turning too fast is a likely cause.
+    this->WarnOfMetricTurn(pb);
     if (!validity.Valid())
     {
       const std::string advice = validity.Advice();
       throw aqm::InputError("the mesh failed the validity check: " + validity.Describe() +
         (advice.empty() ? "" : "; " + advice));
     }
-    this->WarnOfMetricTurn(pb);
     if (metricOptions.SagittaRatio != this->BoundarySagittaRatio)
     {
       vtkWarningMacro(<< "with BoundarySagittaRatio " << this->BoundarySagittaRatio

@@ -95,6 +95,14 @@ Metric Compose(const Frame& f)
 
 Metric FromDirectionSizeAspect(Vec2 x2, double h, double a)
 {
+  // A direction far from unit length (1e-300 or 1e300 per component: its squares under- or
+  // overflow) is first scaled by a power of two, exactly; others are used as they are.
+  const double m = std::max(std::fabs(x2.x), std::fabs(x2.y));
+  if (m > 0.0 && (m < 1e-150 || m > 1e150))
+  {
+    const int e = std::ilogb(m);
+    x2 = { std::ldexp(x2.x, -e), std::ldexp(x2.y, -e) };
+  }
   const double n = Norm(x2);
   Frame f;
   f.e2 = (1.0 / n) * x2;

@@ -325,6 +325,29 @@ int main(int argc, char* argv[])
 
   // Far from the origin and tiny: these must work, and give the same packing as the unit square.
   const vtkIdType reference = ExpectWorks("unit square", Square(), 0.1);
+  // A direction is a direction however long: components of 1e-300 and 1e300 (their squares
+  // under- and overflow) give the unit vector's mesh.
+  for (const double scale : { 1e-300, 1e300 })
+  {
+    auto pd = Square();
+    AddTensor(pd, "X2", 3,
+      [=](vtkIdType, double* t)
+      {
+        t[0] = 0.6 * scale;
+        t[1] = 0.8 * scale;
+        t[2] = 0;
+      });
+    const vtkIdType n = ExpectWorks("direction vectors of length 1e-300 or 1e300", pd, 0.1,
+      [](vtkAnisotropicMeshingBase* f)
+      {
+        f->SetMetricMode(vtkRectanglePacking::DIRECTION_SIZE_ASPECT);
+        f->SetDirectionArray("X2");
+        f->SetSizeArray("(constant)");
+        f->SetAspectRatioArray("(constant)");
+        f->SetUniformAspectRatio(2.0);
+      });
+    AQM_CHECK(n > 10, "a direction of any length: a packing, " << n << " nodes");
+  }
   const vtkIdType offset = ExpectWorks("square offset by 1e9", Square(1e9), 0.1);
   const vtkIdType tiny = ExpectWorks("square scaled by 1e-9", Square(0.0, 1e-9), 1e-10);
   // Round-off differs, and the population control may decide one node either way.

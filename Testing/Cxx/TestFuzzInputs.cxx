@@ -5,16 +5,18 @@
 // made to coincide, pushed off the plane, or given a NaN; loop points repeated, a loop or a cell
 // reversed, cells removed or duplicated, a stray cell added across the domain, an open polyline or
 // a vertex outside; metric tensors made NaN, negative, non-symmetric, huge, tiny or extremely
-// anisotropic at a point, or scaled everywhere; and, on a third of the runs instead and on a third
-// besides, one to four of the mesher's properties set at random within their ranges (output mode,
-// merge score, augmenting depth, valence cost, sweeps, smoothing, boundary sliding, length repair,
-// global alignment, size scale, feature angle, boundary turn, sagitta ratio, cross field, scattered
-// interpolation, seed, iterations, initial configuration, the metric as direction/size/aspect
-// arrays or uniform). Each run must end either in a valid mesh of the mode's cells (the mesher's
-// validity check: strictly convex counter-clockwise cells, conformity, boundary on the input,
-// corners, area) or in an error with a message and both outputs empty; never a crash or a hang
-// (ctest's timeout), never a mesh that fails its check; and a bundled input left as it is must
-// mesh with any options (or ask for more nodes than the limit).
+// anisotropic at a point, or scaled everywhere; a direction vector scaled by 1e-300 to 1e300, zero,
+// NaN or along z, a size or an aspect ratio zero, negative, NaN, infinite or extreme; and, on a
+// third of the runs instead and on a third besides, one to four of the mesher's properties set at
+// random within their ranges (output mode, merge score, augmenting depth, valence cost, sweeps,
+// smoothing, boundary sliding, length repair, global alignment, size scale, feature angle, boundary
+// turn, sagitta ratio, cross field, scattered interpolation, seed, iterations, initial
+// configuration, the metric as direction/size/aspect arrays or uniform). Each run must end either
+// in a valid mesh of the mode's cells (the mesher's validity check: strictly convex
+// counter-clockwise cells, conformity, boundary on the input, corners, area) or in an error with a
+// message and both outputs empty; never a crash or a hang (ctest's timeout), never a mesh that
+// fails its check; and a bundled input left as it is must mesh with any options (or ask for more
+// nodes than the limit).
 //
 //   TestFuzzInputs DATA_DIR [COUNT [FIRST_SEED]]   (defaults 96 and 1; one line per run)
 #include "aqmTest.h"
@@ -101,7 +103,7 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r, bool& harmless)
     }
   };
   std::ostringstream what;
-  switch (r.Integer(0, 17))
+  switch (r.Integer(0, 19))
   {
     case 0:
     case 1:
@@ -265,6 +267,40 @@ std::string Mutate(vtkPolyData* pd, Cells& cells, Random& r, bool& harmless)
         l1 * s * s + l2 * c * c, 0, 0, 0, l2 };
       tensorAt(i, m);
       what << "metric at " << i << " of aspect ratio " << a;
+      break;
+    }
+    case 16:
+    {
+      // The direction array (read in the direction/size/aspect mode): a vector scaled by any
+      // positive factor is the same direction; zero, NaN or out of the plane is not.
+      vtkDataArray* x2 = pd->GetPointData()->GetArray("X2");
+      const vtkIdType i = anyPoint();
+      double d[3];
+      x2->GetTuple(i, d);
+      const int kind = r.Integer(0, 3);
+      const double f = std::pow(10.0, r.Integer(-300, 300));
+      const double v[4][3] = { { d[0] * f, d[1] * f, d[2] * f }, { 0.0, 0.0, 0.0 },
+        { std::numeric_limits<double>::quiet_NaN(), d[1], d[2] }, { 0.0, 0.0, 1.0 } };
+      x2->SetTuple(i, v[kind]);
+      what << "direction at " << i
+           << (kind == 0      ? " times " + std::to_string(f)
+                  : kind == 1 ? " zero"
+                  : kind == 2 ? " NaN"
+                              : " along z");
+      keep = kind == 0;
+      break;
+    }
+    case 17:
+    {
+      // The size or aspect ratio arrays.
+      const bool size = r.Integer(0, 1);
+      vtkDataArray* a = pd->GetPointData()->GetArray(size ? "BaseSize" : "AspectRatio");
+      const vtkIdType i = anyPoint();
+      const double values[] = { 0.0, -1.0, 0.5, std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::infinity(), 1e-300, 1e300, 1e6 };
+      const double v = values[r.Integer(0, 7)];
+      a->SetTuple1(i, v);
+      what << (size ? "size" : "aspect ratio") << " at " << i << " " << v;
       break;
     }
     default:

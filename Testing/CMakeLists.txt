@@ -132,13 +132,14 @@ set_tests_properties(CLI.AlignmentNeedsMesh PROPERTIES
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge
 # counts (Python/CheckGmshReadBack.py). gmsh is a test-only dependency: nothing links it.
+# The interpreter of the Python-driven tests below: Debian's, the one that sees the VTK's
+# vtkmodules (see the top-level CMakeLists).
+if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif ()
+find_package(Python3 COMPONENTS Interpreter)
 find_program(AQM_GMSH_EXECUTABLE NAMES gmsh DOC "Gmsh, to read the written .msh files back (tests only)")
 if (AQM_GMSH_EXECUTABLE)
-  if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    # Debian's interpreter, the one that sees the VTK's vtkmodules (see the top-level CMakeLists).
-    set(Python3_EXECUTABLE /usr/bin/python3)
-  endif ()
-  find_package(Python3 COMPONENTS Interpreter)
   if (Python3_Interpreter_FOUND)
     add_test(NAME CLI.GmshReadBack COMMAND "${Python3_EXECUTABLE}"
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
@@ -159,10 +160,6 @@ set_tests_properties(CLI.PngMetricNeedsMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "--png-metric needs an OUTPUT mesh file")
 
 # Random command lines (Python/FuzzCommandLine.py): exit codes 0, 1 or 2, a message, no file left.
-if (NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(Python3_EXECUTABLE /usr/bin/python3)
-endif ()
-find_package(Python3 COMPONENTS Interpreter)
 if (Python3_Interpreter_FOUND)
   add_test(NAME CLI.Fuzz COMMAND "${Python3_EXECUTABLE}"
     "${CMAKE_CURRENT_SOURCE_DIR}/Python/FuzzCommandLine.py" ${_aqmesh} "${AQM_DATA_DIR}"

@@ -35,6 +35,7 @@ set(headers
   Core/aqmMetricTurn.h
   Core/aqmCurvatureLimit.h
   Core/aqmDomain.h
+  Core/aqmBoxTree.h
   Core/aqmPointGrid.h
   Core/aqmBoundaryPacking.h
   Core/aqmInteriorPacking.h

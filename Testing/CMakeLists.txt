@@ -18,6 +18,7 @@ function(aqm_add_cxx_test name)
 endfunction()
 
 aqm_add_cxx_test(TestMetric)
+aqm_add_cxx_test(TestSpatialSearch)
 aqm_add_cxx_test(TestDomain)
 aqm_add_cxx_test(TestCurvatureLimit ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestCrossField ARGS "${AQM_DATA_DIR}")

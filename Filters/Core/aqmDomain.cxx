@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace aqm
@@ -199,36 +200,118 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
     }
     return best;
   }
-  // The cells within `near` of p, and one more ring (a segment grazing a cell's side); the box
-  // clamped to the raster's, so that no cell index overflows.
-  auto clampX = [&](double x) { return std::min(this->Hi.x, std::max(this->Lo.x, x)); };
-  auto clampY = [&](double y) { return std::min(this->Hi.y, std::max(this->Lo.y, y)); };
-  const int i0 = std::max(0, this->CellX(clampX(p.x - near)) - 1);
-  const int i1 = std::min(this->Nx - 1, this->CellX(clampX(p.x + near)) + 1);
-  const int j0 = std::max(0, this->CellY(clampY(p.y - near)) - 1);
-  const int j1 = std::min(this->Ny - 1, this->CellY(clampY(p.y + near)) + 1);
-  for (int j = j0; j <= j1; ++j)
+  // A quadtree node is skipped when its segments' box is farther than the nearest found (with a
+  // margin for the rounding of the segment distance: a tie must still be seen).
+  auto farther = [&](const BoxTree::Node& n)
   {
-    for (int i = i0; i <= i1; ++i)
+    const double dx = std::max({ n.Bounds[0] - p.x, 0.0, p.x - n.Bounds[2] });
+    const double dy = std::max({ n.Bounds[1] - p.y, 0.0, p.y - n.Bounds[3] });
+    return std::sqrt(dx * dx + dy * dy) > best.Distance * (1.0 + 1e-12);
+  };
+  auto visitTree = [&](int root)
+  {
+    int stack[4 * 32];
+    int top = 0;
+    stack[top++] = root;
+    while (top > 0)
     {
-      const size_t c = this->Cell(i, j);
-      for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+      const BoxTree::Node& n = this->SegmentTree.Nodes[stack[--top]];
+      if (farther(n))
       {
-        consider(this->CellSegments[k]);
+        continue;
+      }
+      if (n.Child < 0)
+      {
+        for (int k = n.Start; k < n.Start + n.Count; ++k)
+        {
+          consider(this->SegmentTree.Items[k]);
+        }
+        continue;
+      }
+      for (int q = 0; q < 4; ++q)
+      {
+        stack[top++] = n.Child + q;
       }
     }
-  }
-  // Every segment closer than the one found lies in those cells too; none within `near`: all.
+  };
+  auto visitCell = [&](int i, int j)
+  {
+    const size_t c = this->Cell(i, j);
+    if (this->CellTree[c] >= 0)
+    {
+      visitTree(this->CellTree[c]);
+      return;
+    }
+    for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+    {
+      consider(this->CellSegments[k]);
+    }
+  };
+  // Rings of cells around p's cell, within the cells [u0, u1] x [v0, v1] (indices unclipped).
+  // A segment is stored in every cell it passes through or, grazing a cell's side, in its
+  // neighbour: once ring r is searched, a segment not yet seen passes through none of the cells
+  // within ring r - 1 and one cell inside the bounds, and is at least as far as that box's side
+  // (the raster's own sides excepted: no segment lies beyond them).
+  auto clampX = [&](double x) { return std::min(this->Hi.x, std::max(this->Lo.x, x)); };
+  auto clampY = [&](double y) { return std::min(this->Hi.y, std::max(this->Lo.y, y)); };
+  const int ci = this->CellX(clampX(p.x)), cj = this->CellY(clampY(p.y));
+  auto search = [&](int u0, int u1, int v0, int v1)
+  {
+    const int i0 = std::max(0, u0), i1 = std::min(this->Nx - 1, u1);
+    const int j0 = std::max(0, v0), j1 = std::min(this->Ny - 1, v1);
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int r = 0;; ++r)
+    {
+      for (int j = std::max(j0, cj - r); j <= std::min(j1, cj + r); ++j)
+      {
+        if (j == cj - r || j == cj + r)
+        {
+          for (int i = std::max(i0, ci - r); i <= std::min(i1, ci + r); ++i)
+          {
+            visitCell(i, j);
+          }
+          continue;
+        }
+        if (ci - r >= i0)
+        {
+          visitCell(ci - r, j);
+        }
+        if (ci + r <= i1)
+        {
+          visitCell(ci + r, j);
+        }
+      }
+      if (ci - r <= i0 && ci + r >= i1 && cj - r <= j0 && cj + r >= j1)
+      {
+        return;
+      }
+      const int l = std::max(ci - r + 1, u0 + 1), h = std::min(ci + r - 1, u1 - 1);
+      const int b = std::max(cj - r + 1, v0 + 1), t = std::min(cj + r - 1, v1 - 1);
+      if (r >= 1 && l <= h && b <= t)
+      {
+        const double gap = std::min({ l <= 0 ? inf : p.x - (this->Lo.x + l * this->Dx),
+          h >= this->Nx - 1 ? inf : this->Lo.x + (h + 1) * this->Dx - p.x,
+          b <= 0 ? inf : p.y - (this->Lo.y + b * this->Dy),
+          t >= this->Ny - 1 ? inf : this->Lo.y + (t + 1) * this->Dy - p.y });
+        if (best.Distance < gap)
+        {
+          return;
+        }
+      }
+    }
+  };
+  // The cells within `near` of p, and one more ring; the box clamped to the raster's, so that no
+  // cell index overflows.
+  search(this->CellX(clampX(p.x - near)) - 1, this->CellX(clampX(p.x + near)) + 1,
+    this->CellY(clampY(p.y - near)) - 1, this->CellY(clampY(p.y + near)) + 1);
+  // None within `near`: the whole raster.
   if (!(best.Distance <= near))
   {
     if (!wholeBoundary)
     {
       return BoundaryPoint();
     }
-    for (size_t s = 0; s < this->Segments.size(); ++s)
-    {
-      consider(static_cast<int>(s));
-    }
+    search(-1, this->Nx, -1, this->Ny);
   }
   return best;
 }
@@ -289,6 +372,8 @@ void Domain::BuildRaster()
     this->CellSegments.insert(this->CellSegments.end(), c.begin(), c.end());
   }
 
+  this->BuildSegmentTrees();
+
   // Inside status of every cell centre, by a scanline along each row's centre line.
   this->CentreInside.assign(cells.size(), 0);
   std::vector<int> stamp(this->Segments.size(), -1);
@@ -325,6 +410,34 @@ void Domain::BuildRaster()
         ++k;
       }
       this->CentreInside[this->Cell(i, j)] = static_cast<char>(k % 2);
+    }
+  }
+}
+
+void Domain::BuildSegmentTrees()
+{
+  constexpr int leafSize = 16, maxDepth = 12;
+  this->CellTree.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
+  this->SegmentTree = BoxTree();
+  std::vector<BoxTree::Box> boxes(this->Segments.size());
+  for (size_t s = 0; s < this->Segments.size(); ++s)
+  {
+    const Vec2 a = this->A(this->Segments[s]), b = this->B(this->Segments[s]);
+    boxes[s] = { std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y) };
+  }
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      if (this->CellStart[c + 1] - this->CellStart[c] > leafSize)
+      {
+        this->CellTree[c] =
+          this->SegmentTree.Add(std::vector<int>(this->CellSegments.begin() + this->CellStart[c],
+                                  this->CellSegments.begin() + this->CellStart[c + 1]),
+            boxes, { this->Lo.x + i * this->Dx, this->Lo.y + j * this->Dy }, this->Dx, this->Dy,
+            leafSize, maxDepth);
+      }
     }
   }
 }

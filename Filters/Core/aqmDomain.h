@@ -7,6 +7,7 @@
 #ifndef aqmDomain_h
 #define aqmDomain_h
 
+#include "aqmBoxTree.h"
 #include "aqmMetric.h"
 
 #include <functional>
@@ -56,10 +57,10 @@ public:
     double Distance = 1e300;
   };
   /// The point of the boundary nearest to p (ties: the earlier segment in loop order, as a scan of
-  /// every loop in order finds it). The raster's cells within `near` of p are searched first, the
-  /// whole boundary only when no segment is that close (or, with `wholeBoundary` false, not at
-  /// all: Loop is then -1): O(1) on average for points on or near the boundary, however finely it
-  /// is drawn.
+  /// every loop in order finds it), when one is within `near`; else the nearest anywhere, or with
+  /// `wholeBoundary` false none (Loop is then -1). The raster's cells are searched in rings around
+  /// p until no farther segment can be nearer (crowded cells as quadtrees): O(1) on average for
+  /// points on or near the boundary, however finely it is drawn.
   BoundaryPoint Nearest(Vec2 p, double near, bool wholeBoundary = true) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
   std::vector<int> Corners(int l, double featureAngleDeg) const;
@@ -94,6 +95,12 @@ private:
   std::vector<int> CellStart;
   std::vector<int> CellSegments;
   std::vector<char> CentreInside;
+  // For Nearest: a cell holding many segments (a finely drawn wall in a large domain: the
+  // airfoil's) is split as a quadtree (aqmBoxTree.h); the search skips its nodes farther than
+  // the nearest found. CellTree: per cell, its root in SegmentTree, or -1.
+  void BuildSegmentTrees();
+  std::vector<int> CellTree;
+  BoxTree SegmentTree;
 };
 }
 

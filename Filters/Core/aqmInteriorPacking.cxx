@@ -812,6 +812,15 @@ public:
             }
           }
         });
+      // The insertions below depend on this order; every other query's result is a set or a
+      // minimum. The order is the one a uniform grid visits them in (bins row-major, the later
+      // inserted first), which the grid's subdivision of crowded bins does not change.
+      std::sort(across.begin(), across.end(),
+        [&](int a, int b)
+        {
+          const size_t ba = this->Grid.BinOf(a), bb = this->Grid.BinOf(b);
+          return ba != bb ? ba < bb : a > b;
+        });
       for (int j : across)
       {
         const Vec2 c = 0.5 * (node.X + this->Nodes[j].X);

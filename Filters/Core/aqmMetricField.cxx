@@ -11,7 +11,7 @@
 namespace aqm
 {
 MeshMetricField::MeshMetricField(std::vector<Vec2> points,
-  std::vector<std::array<int, 3>> triangles, const std::vector<Metric>& metrics)
+  std::vector<std::array<int, 3>> triangles, const std::vector<Metric>& metrics, int leafSize)
   : Points(std::move(points))
   , Triangles(std::move(triangles))
 {
@@ -86,6 +86,66 @@ MeshMetricField::MeshMetricField(std::vector<Vec2> points,
     this->BinStart[c] = this->BinStart[c - 1];
   }
   this->BinStart[0] = 0;
+  this->BuildTrees(leafSize);
+}
+
+namespace
+{
+constexpr int TreeDepth = 12; ///< cells split down to this depth below their bin at most
+}
+
+void MeshMetricField::BuildTrees(int leafSize)
+{
+  this->BinTree.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
+  std::vector<BoxTree::Box> boxes(this->Triangles.size());
+  for (size_t t = 0; t < this->Triangles.size(); ++t)
+  {
+    const Vec2 a = this->Points[this->Triangles[t][0]], b = this->Points[this->Triangles[t][1]],
+               c = this->Points[this->Triangles[t][2]];
+    boxes[t] = { std::min({ a.x, b.x, c.x }), std::min({ a.y, b.y, c.y }),
+      std::max({ a.x, b.x, c.x }), std::max({ a.y, b.y, c.y }) };
+  }
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const size_t bin = static_cast<size_t>(j) * this->Nx + i;
+      if (this->BinStart[bin + 1] - this->BinStart[bin] > leafSize)
+      {
+        this->BinTree[bin] =
+          this->Tree.Add(std::vector<int>(this->BinTriangles.begin() + this->BinStart[bin],
+                           this->BinTriangles.begin() + this->BinStart[bin + 1]),
+            boxes, { this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin }, this->Bin, this->Bin,
+            leafSize, TreeDepth);
+      }
+    }
+  }
+}
+
+void MeshMetricField::Scan(
+  Vec2 p, const int* begin, const int* end, double& best, int& bestT, double* bw) const
+{
+  for (const int* k = begin; k < end; ++k)
+  {
+    const auto& tri = this->Triangles[*k];
+    const Vec2 a = this->Points[tri[0]], b = this->Points[tri[1]], c = this->Points[tri[2]];
+    const double area = Cross(b - a, c - a);
+    if (area == 0.0)
+    {
+      continue;
+    }
+    const double w0 = Cross(b - p, c - p) / area, w1 = Cross(c - p, a - p) / area;
+    const double w2 = 1.0 - w0 - w1;
+    const double m = std::min({ w0, w1, w2 });
+    if (m > best)
+    {
+      best = m;
+      bestT = *k;
+      bw[0] = w0;
+      bw[1] = w1;
+      bw[2] = w2;
+    }
+  }
 }
 
 Metric MeshMetricField::At(Vec2 p) const
@@ -95,12 +155,27 @@ Metric MeshMetricField::At(Vec2 p) const
   auto by = [&](double y)
   { return std::min(this->Ny - 1, std::max(0, int((y - this->Lo.y) / this->Bin))); };
   // Search the bin, then widening rings of bins, for the triangle with the best (largest) minimum
-  // barycentric coordinate: inside when >= 0, else the nearest extension.
+  // barycentric coordinate: inside when >= 0, else the nearest extension. Ties go to the first in
+  // index order. A split bin's leaf holding p holds every triangle that contains p, in index
+  // order, so it finds the same triangle when p is inside; otherwise the rings are searched.
   const int ci = bx(p.x), cj = by(p.y);
   double best = -std::numeric_limits<double>::infinity();
   int bestT = -1;
   double bw[3] = { 1.0, 0.0, 0.0 };
-  for (int ring = 0; ring <= std::max(this->Nx, this->Ny); ++ring)
+  const size_t home = static_cast<size_t>(cj) * this->Nx + ci;
+  if (this->BinTree[home] >= 0)
+  {
+    const BoxTree::Node& leaf = this->Tree.Locate(this->BinTree[home],
+      { this->Lo.x + ci * this->Bin, this->Lo.y + cj * this->Bin }, this->Bin, this->Bin, p);
+    const int* items = this->Tree.Items.data() + leaf.Start;
+    this->Scan(p, items, items + leaf.Count, best, bestT, bw);
+    if (!(best >= 0.0))
+    {
+      best = -std::numeric_limits<double>::infinity();
+      bestT = -1;
+    }
+  }
+  for (int ring = 0; !(best >= 0.0) && ring <= std::max(this->Nx, this->Ny); ++ring)
   {
     for (int j = cj - ring; j <= cj + ring; ++j)
     {
@@ -112,27 +187,9 @@ Metric MeshMetricField::At(Vec2 p) const
           continue;
         }
         const size_t cell = static_cast<size_t>(j) * this->Nx + i;
-        for (int k = this->BinStart[cell]; k < this->BinStart[cell + 1]; ++k)
-        {
-          const auto& tri = this->Triangles[this->BinTriangles[k]];
-          const Vec2 a = this->Points[tri[0]], b = this->Points[tri[1]], c = this->Points[tri[2]];
-          const double area = Cross(b - a, c - a);
-          if (area == 0.0)
-          {
-            continue;
-          }
-          const double w0 = Cross(b - p, c - p) / area, w1 = Cross(c - p, a - p) / area;
-          const double w2 = 1.0 - w0 - w1;
-          const double m = std::min({ w0, w1, w2 });
-          if (m > best)
-          {
-            best = m;
-            bestT = this->BinTriangles[k];
-            bw[0] = w0;
-            bw[1] = w1;
-            bw[2] = w2;
-          }
-        }
+        const int* list = this->BinTriangles.data();
+        this->Scan(
+          p, list + this->BinStart[cell], list + this->BinStart[cell + 1], best, bestT, bw);
       }
     }
     if (bestT >= 0 && (best >= 0.0 || ring >= 1))

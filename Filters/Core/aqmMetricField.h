@@ -9,6 +9,7 @@
 #ifndef aqmMetricField_h
 #define aqmMetricField_h
 
+#include "aqmBoxTree.h"
 #include "aqmMetric.h"
 #include "aqmPointGrid.h"
 
@@ -44,19 +45,31 @@ private:
 class MeshMetricField : public MetricField
 {
 public:
+  /// `leafSize`: bins and quadtree cells with more triangles are split (see Tree below); the
+  /// field is the same, bit for bit, for any value (TestSpatialSearch).
   MeshMetricField(std::vector<Vec2> points, std::vector<std::array<int, 3>> triangles,
-    const std::vector<Metric>& metrics);
+    const std::vector<Metric>& metrics, int leafSize = 16);
   Metric At(Vec2 p) const override;
 
 private:
   std::vector<Vec2> Points;
   std::vector<std::array<int, 3>> Triangles;
   std::vector<Metric> LogMetrics;
+  /// Scans triangles [begin, end) for the best minimum barycentric coordinate of p.
+  void Scan(Vec2 p, const int* begin, const int* end, double& best, int& bestT, double* bw) const;
+  /// Splits crowded bins into quadtrees (see At).
+  void BuildTrees(int leafSize);
+
   // Triangles binned by their bounding boxes.
   Vec2 Lo;
   double Bin = 1.0;
   int Nx = 1, Ny = 1;
   std::vector<int> BinStart, BinTriangles;
+  // A bin holding more than a few triangles (a background mesh graded by 100 and more: the
+  // airfoil's held 260 on average where a query fell) is also split as a quadtree
+  // (aqmBoxTree.h): a point inside the mesh lies in a triangle of its leaf.
+  std::vector<int> BinTree; ///< per bin, its root in Tree or -1
+  BoxTree Tree;
 };
 
 /// Metric given at scattered points (boundary points, interior vertices), spread over a regular

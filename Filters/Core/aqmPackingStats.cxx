@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 namespace aqm
 {
@@ -50,7 +51,9 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
   vtkSMPTools::For(0, s.Nodes,
     [&](int b, int e)
     {
-      std::vector<std::pair<double, Vec2>> near; // (distance, unit offset)
+      // (distance, index, unit offset); only the points inside the box, ordered by distance and
+      // then index, so that the figures do not depend on the order the grid visits points in.
+      std::vector<std::tuple<double, int, Vec2>> near;
       for (int i = b; i < e; ++i)
       {
         if (nodes.Kind[i] != Interior)
@@ -67,10 +70,10 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
           grid.ForEachInBox(nodes.X[i], ext,
             [&](int j)
             {
-              if (j != i)
+              const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
+              if (j != i && std::max(std::fabs(u.x), std::fabs(u.y)) <= r)
               {
-                const Vec2 u = f.ToUnit(nodes.X[j] - nodes.X[i]);
-                near.emplace_back(Norm(u), u);
+                near.emplace_back(Norm(u), j, u);
               }
             });
           if (near.size() >= 4)
@@ -84,16 +87,19 @@ PackingStatistics ComputePackingStatistics(const Domain& domain, const MetricFie
         // the sizes grade), over the nearest few in the node's own metric.
         const size_t k8 = std::min<size_t>(8, near.size());
         std::partial_sort(near.begin(), near.begin() + k8, near.end(),
-          [](const auto& x, const auto& y) { return x.first < y.first; });
+          [](const auto& x, const auto& y) {
+            return std::tie(std::get<0>(x), std::get<1>(x)) <
+              std::tie(std::get<0>(y), std::get<1>(y));
+          });
         for (size_t k = 0; k < k8; ++k)
         {
-          const Vec2 d = f.FromUnit(near[k].second);
+          const Vec2 d = f.FromUnit(std::get<2>(near[k]));
           const double l = metric(nodes.X[i] + 0.5 * d).Length(d);
           nearestOf[i] = nearestOf[i] < 0.0 ? l : std::min(nearestOf[i], l);
         }
         for (size_t k = 0; k < (f.Isotropic() ? 0 : k4); ++k) // isotropic: no axes
         {
-          const Vec2 u = near[k].second;
+          const Vec2 u = std::get<2>(near[k]);
           const double a = std::atan2(std::fabs(u.y), std::fabs(u.x)) * 180.0 / M_PI;
           anglesOf[4 * static_cast<size_t>(i) + k] = std::min(a, 90.0 - a);
         }

@@ -1,6 +1,15 @@
-// A uniform bin grid over points, for neighbour queries in O(1) per query. Points are stored by
-// index in per-bin linked lists (head/next arrays), so insertion is O(1) and a full rebuild O(n).
-// Iteration order is fixed by the insertion order: queries are deterministic.
+// A bin grid over points for neighbour queries: uniform bins, each subdivided as a quadtree once
+// it holds more than a few points, so that graded point sets (sizes varying by 1000 and more)
+// keep queries short. Points are stored by index in per-cell linked lists (head/next arrays), so
+// insertion is O(1) but for the splits, and a full rebuild O(n log n) at worst.
+//
+// A query visits every point whose cell overlaps the box, a superset of the points in the box;
+// callers filter by their own distance. The visit order is fixed by the insertion order and the
+// coordinates (deterministic), but callers must not depend on it: which points a query visits
+// beyond the box, and in what order, changes with the subdivision.
+//
+// Measured on a unit square graded from a size of 1e-5 at a corner by 0.02 per unit of distance
+// (25k final quads): 1125 points visited per query with uniform bins alone, packing 2.7 s.
 #ifndef aqmPointGrid_h
 #define aqmPointGrid_h
 
@@ -27,7 +36,7 @@ public:
     this->Bin = std::max(binSize, minBin);
     this->Nx = std::max(1, static_cast<int>(std::ceil(w / this->Bin)));
     this->Ny = std::max(1, static_cast<int>(std::ceil(h / this->Bin)));
-    this->Head.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
+    this->Cells.assign(static_cast<size_t>(this->Nx) * this->Ny, Cell{});
     this->Next.clear();
   }
 
@@ -38,9 +47,27 @@ public:
     {
       this->Next.resize(static_cast<size_t>(id) + 1, -1);
     }
-    const size_t b = this->BinOf(p);
-    this->Next[id] = this->Head[b];
-    this->Head[b] = id;
+    if (this->Points.size() < this->Next.size())
+    {
+      this->Points.resize(this->Next.size());
+    }
+    this->Points[id] = p;
+    const int i = this->BinX(p.x), j = this->BinY(p.y);
+    Square s{ this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin, this->Bin };
+    // The top bin is a cell of Cells' first Nx * Ny; its subcells follow, four at a time.
+    int c = j * this->Nx + i;
+    int depth = 0;
+    while (this->Cells[c].Child >= 0)
+    {
+      c = this->Cells[c].Child + s.Quadrant(p);
+      s = s.Sub(p);
+      ++depth;
+    }
+    this->Push(c, id);
+    if (this->Cells[c].Count > SplitCount && depth < MaxDepth)
+    {
+      this->Split(c, s, depth);
+    }
   }
 
   int BinX(double x) const
@@ -53,37 +80,129 @@ public:
     return std::min(
       this->Ny - 1, std::max(0, static_cast<int>(std::floor((y - this->Lo.y) / this->Bin))));
   }
-  size_t BinOf(Vec2 p) const
+
+  /// Index of the uniform bin that holds point `id` (row-major), as inserted.
+  size_t BinOf(int id) const
   {
+    const Vec2 p = this->Points[id];
     return static_cast<size_t>(this->BinY(p.y)) * this->Nx + this->BinX(p.x);
   }
 
-  /// Call f(id) for every point in the bins overlapping the box [p - ext, p + ext].
+  /// Call f(id) for every point in the cells overlapping the box [p - ext, p + ext].
   template <typename F>
   void ForEachInBox(Vec2 p, Vec2 ext, F&& f) const
   {
-    const int x0 = this->BinX(p.x - ext.x), x1 = this->BinX(p.x + ext.x);
-    const int y0 = this->BinY(p.y - ext.y), y1 = this->BinY(p.y + ext.y);
+    const Vec2 qlo{ p.x - ext.x, p.y - ext.y }, qhi{ p.x + ext.x, p.y + ext.y };
+    const int x0 = this->BinX(qlo.x), x1 = this->BinX(qhi.x);
+    const int y0 = this->BinY(qlo.y), y1 = this->BinY(qhi.y);
     for (int j = y0; j <= y1; ++j)
     {
       for (int i = x0; i <= x1; ++i)
       {
-        for (int id = this->Head[static_cast<size_t>(j) * this->Nx + i]; id >= 0;
-             id = this->Next[id])
-        {
-          f(id);
-        }
+        // The top bin's own sides are open: the clamping above chose it, and its points may lie
+        // outside it (clamped, or an ulp across its side by the rounding of BinX).
+        const Square s{ this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin, this->Bin };
+        this->Visit(j * this->Nx + i, s, qlo, qhi, f);
       }
     }
   }
 
 private:
+  /// A leaf holds at most this many points unless MaxDepth levels below its top bin.
+  static constexpr int SplitCount = 16;
+  static constexpr int MaxDepth = 20;
+
+  struct Cell
+  {
+    int Head = -1;  ///< first point of a leaf's list
+    int Count = 0;  ///< points in a leaf
+    int Child = -1; ///< first of the four subcells (x-major: 0 = low x low y, 1 = high x, ...)
+  };
+
+  /// A cell's square: the midlines decide the quadrants.
+  struct Square
+  {
+    double X0, Y0, Size;
+    double MidX() const { return this->X0 + 0.5 * this->Size; }
+    double MidY() const { return this->Y0 + 0.5 * this->Size; }
+    int Quadrant(Vec2 p) const
+    {
+      return (p.x >= this->MidX() ? 1 : 0) + (p.y >= this->MidY() ? 2 : 0);
+    }
+    Square Sub(Vec2 p) const { return this->Child(this->Quadrant(p)); }
+    Square Child(int q) const
+    {
+      const double h = 0.5 * this->Size;
+      return { (q & 1) ? this->MidX() : this->X0, (q & 2) ? this->MidY() : this->Y0, h };
+    }
+  };
+
+  void Push(int c, int id)
+  {
+    this->Next[id] = this->Cells[c].Head;
+    this->Cells[c].Head = id;
+    ++this->Cells[c].Count;
+  }
+
+  /// Moves a leaf's points into four new subcells (splitting those again while needed).
+  void Split(int c, const Square& s, int depth)
+  {
+    const int first = static_cast<int>(this->Cells.size());
+    this->Cells.resize(this->Cells.size() + 4);
+    int id = this->Cells[c].Head;
+    this->Cells[c] = Cell{ -1, 0, first };
+    // Pushed in reverse of the list's order, so that each subcell keeps the order of its parent.
+    std::vector<int> ids;
+    for (; id >= 0; id = this->Next[id])
+    {
+      ids.push_back(id);
+    }
+    for (auto it = ids.rbegin(); it != ids.rend(); ++it)
+    {
+      this->Push(first + s.Quadrant(this->Points[*it]), *it);
+    }
+    for (int q = 0; q < 4; ++q)
+    {
+      if (this->Cells[first + q].Count > SplitCount && depth + 1 < MaxDepth)
+      {
+        this->Split(first + q, s.Child(q), depth + 1);
+      }
+    }
+  }
+
+  /// Visits the points of cell c (square s) and of its subcells that may lie in [qlo, qhi].
+  template <typename F>
+  void Visit(int c, const Square& s, Vec2 qlo, Vec2 qhi, F& f) const
+  {
+    const Cell& cell = this->Cells[c];
+    if (cell.Child < 0)
+    {
+      for (int id = cell.Head; id >= 0; id = this->Next[id])
+      {
+        f(id);
+      }
+      return;
+    }
+    // Low children hold points below the midline, high children points at or above it: the
+    // outer sides are those of c, already known to overlap.
+    const bool lowX = qlo.x < s.MidX(), highX = qhi.x >= s.MidX();
+    const bool lowY = qlo.y < s.MidY(), highY = qhi.y >= s.MidY();
+    for (int q = 0; q < 4; ++q)
+    {
+      if (((q & 1) ? highX : lowX) && ((q & 2) ? highY : lowY))
+      {
+        this->Visit(cell.Child + q, s.Child(q), qlo, qhi, f);
+      }
+    }
+  }
+
   Vec2 Lo;
   double Bin = 1.0;
   int Nx = 1;
   int Ny = 1;
-  std::vector<int> Head;
+  std::vector<Cell> Cells;
   std::vector<int> Next;
+  std::vector<Vec2> Points;
 };
 }
 

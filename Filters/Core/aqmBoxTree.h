@@ -1,0 +1,115 @@
+// A static quadtree of items with bounding boxes (segments, triangles), for the bins of a uniform
+// raster that hold too many: graded input (a finely drawn wall in a large domain, a background
+// mesh graded by 100 and more) crowds a few bins with hundreds of items.
+//
+// A tree splits one bin's rectangle at its midlines; an item goes to every quarter its box
+// overlaps (closed). The bin's own sides are open: its items were binned by rounded indices, so
+// their boxes may end an ulp short of it. Each node's Box bounds its items' boxes, for searches
+// that skip nodes farther than what they found.
+#ifndef aqmBoxTree_h
+#define aqmBoxTree_h
+
+#include "aqmMetric.h"
+
+#include <algorithm>
+#include <array>
+#include <functional>
+#include <limits>
+#include <vector>
+
+namespace aqm
+{
+class BoxTree
+{
+public:
+  /// An item's box: lo x, lo y, hi x, hi y.
+  using Box = std::array<double, 4>;
+  struct Node
+  {
+    int Child = -1; ///< first of the four children (bit 0: the high x half, bit 1: high y)
+    int Start = 0;  ///< a leaf's items: Items[Start, Start + Count)
+    int Count = 0;
+    Box Bounds{ 0.0, 0.0, 0.0, 0.0 }; ///< of the items below
+  };
+
+  /// Builds the tree of `items` (boxes[item]) over the rectangle at lo of size (w, h): nodes
+  /// with more than leafSize items are split, down to maxDepth, unless a quarter would keep them
+  /// all. Returns its root. Leaves list their items in the order given.
+  int Add(std::vector<int> items, const std::vector<Box>& boxes, Vec2 lo, double w, double h,
+    int leafSize, int maxDepth)
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    const int root = static_cast<int>(this->Nodes.size());
+    this->Nodes.emplace_back();
+    std::function<void(int, std::vector<int>&, Vec2, double, double, Box, int)> build =
+      [&](int k, std::vector<int>& list, Vec2 at, double cw, double ch, Box open, int depth)
+    {
+      Box b{ inf, inf, -inf, -inf };
+      for (int i : list)
+      {
+        b = { std::min(b[0], boxes[i][0]), std::min(b[1], boxes[i][1]), std::max(b[2], boxes[i][2]),
+          std::max(b[3], boxes[i][3]) };
+      }
+      this->Nodes[k].Bounds = b;
+      const double mx = at.x + 0.5 * cw, my = at.y + 0.5 * ch;
+      std::array<std::vector<int>, 4> sub;
+      std::array<Box, 4> quarter;
+      size_t largest = 0;
+      const bool split = static_cast<int>(list.size()) > leafSize && depth < maxDepth;
+      for (int q = 0; split && q < 4; ++q)
+      {
+        quarter[q] = { (q & 1) ? mx : open[0], (q & 2) ? my : open[1], (q & 1) ? open[2] : mx,
+          (q & 2) ? open[3] : my };
+        for (int i : list)
+        {
+          const Box& c = boxes[i];
+          if (c[0] <= quarter[q][2] && c[2] >= quarter[q][0] && c[1] <= quarter[q][3] &&
+            c[3] >= quarter[q][1])
+          {
+            sub[q].push_back(i);
+          }
+        }
+        largest = std::max(largest, sub[q].size());
+      }
+      if (!split || largest == list.size())
+      {
+        this->Nodes[k].Start = static_cast<int>(this->Items.size());
+        this->Nodes[k].Count = static_cast<int>(list.size());
+        this->Items.insert(this->Items.end(), list.begin(), list.end());
+        return;
+      }
+      std::vector<int>().swap(list);
+      const int first = static_cast<int>(this->Nodes.size());
+      this->Nodes[k].Child = first;
+      this->Nodes.resize(this->Nodes.size() + 4);
+      for (int q = 0; q < 4; ++q)
+      {
+        build(first + q, sub[q], { (q & 1) ? mx : at.x, (q & 2) ? my : at.y }, 0.5 * cw, 0.5 * ch,
+          quarter[q], depth + 1);
+      }
+    };
+    build(root, items, lo, w, h, { -inf, -inf, inf, inf }, 0);
+    return root;
+  }
+
+  /// The leaf of the tree at root (over the rectangle at lo of size (w, h)) that holds p.
+  const Node& Locate(int root, Vec2 lo, double w, double h, Vec2 p) const
+  {
+    int k = root;
+    while (this->Nodes[k].Child >= 0)
+    {
+      w *= 0.5;
+      h *= 0.5;
+      const int q = (p.x >= lo.x + w ? 1 : 0) + (p.y >= lo.y + h ? 2 : 0);
+      lo = { (q & 1) ? lo.x + w : lo.x, (q & 2) ? lo.y + h : lo.y };
+      k = this->Nodes[k].Child + q;
+    }
+    return this->Nodes[k];
+  }
+
+  std::vector<Node> Nodes;
+  std::vector<int> Items;
+};
+}
+
+#endif

@@ -122,9 +122,13 @@ void MeshMetricField::BuildTrees(int leafSize)
   }
 }
 
-void MeshMetricField::Scan(
+inline void MeshMetricField::Scan(
   Vec2 p, const int* begin, const int* end, double& best, int& bestT, double* bw) const
 {
+  // Locals in the loop (the references would be stored to on every improvement).
+  double m0 = best;
+  int t0 = bestT;
+  double w[3] = { bw[0], bw[1], bw[2] };
   for (const int* k = begin; k < end; ++k)
   {
     const auto& tri = this->Triangles[*k];
@@ -137,15 +141,20 @@ void MeshMetricField::Scan(
     const double w0 = Cross(b - p, c - p) / area, w1 = Cross(c - p, a - p) / area;
     const double w2 = 1.0 - w0 - w1;
     const double m = std::min({ w0, w1, w2 });
-    if (m > best)
+    if (m > m0)
     {
-      best = m;
-      bestT = *k;
-      bw[0] = w0;
-      bw[1] = w1;
-      bw[2] = w2;
+      m0 = m;
+      t0 = *k;
+      w[0] = w0;
+      w[1] = w1;
+      w[2] = w2;
     }
   }
+  best = m0;
+  bestT = t0;
+  bw[0] = w[0];
+  bw[1] = w[1];
+  bw[2] = w[2];
 }
 
 Metric MeshMetricField::At(Vec2 p) const

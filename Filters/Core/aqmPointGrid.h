@@ -36,7 +36,8 @@ public:
     this->Bin = std::max(binSize, minBin);
     this->Nx = std::max(1, static_cast<int>(std::ceil(w / this->Bin)));
     this->Ny = std::max(1, static_cast<int>(std::ceil(h / this->Bin)));
-    this->Cells.assign(static_cast<size_t>(this->Nx) * this->Ny, Cell{});
+    this->Head.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
+    this->Count.assign(this->Head.size(), 0);
     this->Next.clear();
   }
 
@@ -54,17 +55,17 @@ public:
     this->Points[id] = p;
     const int i = this->BinX(p.x), j = this->BinY(p.y);
     Square s{ this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin, this->Bin };
-    // The top bin is a cell of Cells' first Nx * Ny; its subcells follow, four at a time.
+    // The top bin is one of the first Nx * Ny cells; subcells follow, four at a time.
     int c = j * this->Nx + i;
     int depth = 0;
-    while (this->Cells[c].Child >= 0)
+    while (this->Head[c] < -1)
     {
-      c = this->Cells[c].Child + s.Quadrant(p);
+      c = ChildOf(this->Head[c]) + s.Quadrant(p);
       s = s.Sub(p);
       ++depth;
     }
     this->Push(c, id);
-    if (this->Cells[c].Count > SplitCount && depth < MaxDepth)
+    if (this->Count[c] > SplitCount && depth < MaxDepth)
     {
       this->Split(c, s, depth);
     }
@@ -99,6 +100,15 @@ public:
     {
       for (int i = x0; i <= x1; ++i)
       {
+        const int head = this->Head[static_cast<size_t>(j) * this->Nx + i];
+        if (head >= -1) // most bins: a list
+        {
+          for (int id = head; id >= 0; id = this->Next[id])
+          {
+            f(id);
+          }
+          continue;
+        }
         // The top bin's own sides are open: the clamping above chose it, and its points may lie
         // outside it (clamped, or an ulp across its side by the rounding of BinX).
         const Square s{ this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin, this->Bin };
@@ -112,12 +122,8 @@ private:
   static constexpr int SplitCount = 16;
   static constexpr int MaxDepth = 20;
 
-  struct Cell
-  {
-    int Head = -1;  ///< first point of a leaf's list
-    int Count = 0;  ///< points in a leaf
-    int Child = -1; ///< first of the four subcells (x-major: 0 = low x low y, 1 = high x, ...)
-  };
+  /// The first child of a split cell, from its Head.
+  static int ChildOf(int head) { return -2 - head; }
 
   /// A cell's square: the midlines decide the quadrants.
   struct Square
@@ -139,18 +145,20 @@ private:
 
   void Push(int c, int id)
   {
-    this->Next[id] = this->Cells[c].Head;
-    this->Cells[c].Head = id;
-    ++this->Cells[c].Count;
+    this->Next[id] = this->Head[c];
+    this->Head[c] = id;
+    ++this->Count[c];
   }
 
   /// Moves a leaf's points into four new subcells (splitting those again while needed).
   void Split(int c, const Square& s, int depth)
   {
-    const int first = static_cast<int>(this->Cells.size());
-    this->Cells.resize(this->Cells.size() + 4);
-    int id = this->Cells[c].Head;
-    this->Cells[c] = Cell{ -1, 0, first };
+    const int first = static_cast<int>(this->Head.size());
+    this->Head.resize(this->Head.size() + 4, -1);
+    this->Count.resize(this->Head.size(), 0);
+    int id = this->Head[c];
+    this->Head[c] = -2 - first;
+    this->Count[c] = 0;
     // Pushed in reverse of the list's order, so that each subcell keeps the order of its parent.
     std::vector<int> ids;
     for (; id >= 0; id = this->Next[id])
@@ -163,7 +171,7 @@ private:
     }
     for (int q = 0; q < 4; ++q)
     {
-      if (this->Cells[first + q].Count > SplitCount && depth + 1 < MaxDepth)
+      if (this->Count[first + q] > SplitCount && depth + 1 < MaxDepth)
       {
         this->Split(first + q, s.Child(q), depth + 1);
       }
@@ -174,10 +182,10 @@ private:
   template <typename F>
   void Visit(int c, const Square& s, Vec2 qlo, Vec2 qhi, F& f) const
   {
-    const Cell& cell = this->Cells[c];
-    if (cell.Child < 0)
+    const int head = this->Head[c];
+    if (head >= -1)
     {
-      for (int id = cell.Head; id >= 0; id = this->Next[id])
+      for (int id = head; id >= 0; id = this->Next[id])
       {
         f(id);
       }
@@ -191,7 +199,7 @@ private:
     {
       if (((q & 1) ? highX : lowX) && ((q & 2) ? highY : lowY))
       {
-        this->Visit(cell.Child + q, s.Child(q), qlo, qhi, f);
+        this->Visit(ChildOf(head) + q, s.Child(q), qlo, qhi, f);
       }
     }
   }
@@ -200,7 +208,10 @@ private:
   double Bin = 1.0;
   int Nx = 1;
   int Ny = 1;
-  std::vector<Cell> Cells;
+  /// Per cell: a leaf's first point (-1: none), or for a split cell -2 - its first child.
+  std::vector<int> Head;
+  std::vector<int> Count; ///< points in a leaf
+
   std::vector<int> Next;
   std::vector<Vec2> Points;
 };

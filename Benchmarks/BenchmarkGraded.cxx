@@ -8,8 +8,8 @@
 // background mesh's bins and the boundary's raster all see sizes varying by 1000 and more. Each
 // row is run end to end through vtkAnisotropicQuadMesher, as a user runs it, in its own process
 // (peak: that process's maximum resident set), side by side with the same square at a uniform
-// size giving about as many quads; last, the bundled airfoil (a wall-resolved layer whose
-// background mesh and wall are finely drawn near the wall only).
+// size giving about as many quads (on a uniform background mesh); last, the bundled airfoil (a
+// wall-resolved layer whose background mesh and wall are finely drawn near the wall only).
 #include "aqmBenchmark.h"
 
 #include "vtkAnisotropicQuadMesher.h"
@@ -39,9 +39,10 @@
 namespace
 {
 /// The graded square, its metric 1 / h^2 (isotropic) at each background point; grading 0: a
-/// uniform size h0 instead.
+/// uniform size h0 on a uniform background mesh instead.
 vtkSmartPointer<vtkPolyData> Square(double h0, double grading)
 {
+  const double power = grading > 0.0 ? 2.0 : 1.0;
   const int n = 80;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -52,8 +53,8 @@ vtkSmartPointer<vtkPolyData> Square(double h0, double grading)
   {
     for (int i = 0; i <= n; ++i)
     {
-      const double x = std::pow(static_cast<double>(i) / n, 2.0);
-      const double y = std::pow(static_cast<double>(j) / n, 2.0);
+      const double x = std::pow(static_cast<double>(i) / n, power);
+      const double y = std::pow(static_cast<double>(j) / n, power);
       points->InsertNextPoint(x, y, 0.0);
       const double h = h0 + grading * std::hypot(x, y), m = 1.0 / (h * h);
       const double t[9] = { m, 0, 0, 0, m, 0, 0, 0, 1 };
@@ -92,11 +93,17 @@ std::string Run(const std::string& name, vtkPolyData* input)
   getrusage(RUSAGE_SELF, &u);
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   auto* timings = vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("Timings"));
-  char row[1024];
+  char row[4096];
   std::snprintf(row, sizeof(row), "| %s | %lld | %.2f | %.0f | %.0f | %s |", name.c_str(),
     static_cast<long long>(mesh->GetNumberOfCells()), total, mesh->GetNumberOfCells() / total,
     u.ru_maxrss / 1024.0, timings ? timings->GetValue(0).c_str() : "(no timings: failed)");
   return row;
+}
+
+/// A child's row, or a row saying it failed (a crash leaves none).
+std::string Row(const std::string& name, const std::string& row)
+{
+  return row.empty() ? "| " + name + " | (failed: no row) | | | | |" : row;
 }
 
 /// Quads of a run's row (its second column).
@@ -121,8 +128,22 @@ int main(int argc, char* argv[])
     std::stringstream list(argv[3]);
     for (std::string item; std::getline(list, item, ',');)
     {
-      gradings.push_back(std::atof(item.c_str()));
+      char* end = nullptr;
+      const double g = std::strtod(item.c_str(), &end);
+      // Below 1e-3 the square would need tens of millions of quads.
+      if (end == item.c_str() || *end != '\0' || !(g >= 1e-3 && g <= 10.0))
+      {
+        std::fprintf(stderr, "BenchmarkGraded: --grading takes numbers in [0.001, 10], got '%s'\n",
+          item.c_str());
+        return 2;
+      }
+      gradings.push_back(g);
     }
+  }
+  else if (argc != 2)
+  {
+    std::fprintf(stderr, "usage: BenchmarkGraded DATA_DIR [--grading G1,G2,...]\n");
+    return 2;
   }
   vtkSMPTools::SetBackend("STDThread");
   std::printf("## Graded metrics, end to end through vtkAnisotropicQuadMesher, %d threads\n\n",
@@ -142,20 +163,20 @@ int main(int argc, char* argv[])
     {
       const double h = 1.0 / std::sqrt(static_cast<double>(quads));
       std::snprintf(name, sizeof(name), "square, uniform size %.3g (as many quads)", h);
-      std::printf("%s\n", aqmbench::InChild([&] { return Run(name, Square(h, 0.0)); }).c_str());
+      std::printf(
+        "%s\n", Row(name, aqmbench::InChild([&] { return Run(name, Square(h, 0.0)); })).c_str());
       std::fflush(stdout);
     }
   }
   const std::string airfoil = std::string(argv[1]) + "/airfoil_layer.vtp";
-  std::printf("%s\n",
-    aqmbench::InChild(
-      [&]
-      {
-        vtkNew<vtkXMLPolyDataReader> reader;
-        reader->SetFileName(airfoil.c_str());
-        reader->Update();
-        return Run("airfoil_layer (bundled)", reader->GetOutput());
-      })
-      .c_str());
+  const std::string row = aqmbench::InChild(
+    [&]
+    {
+      vtkNew<vtkXMLPolyDataReader> reader;
+      reader->SetFileName(airfoil.c_str());
+      reader->Update();
+      return Run("airfoil_layer (bundled)", reader->GetOutput());
+    });
+  std::printf("%s\n", Row("airfoil_layer (bundled)", row).c_str());
   return 0;
 }

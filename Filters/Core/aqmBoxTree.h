@@ -2,10 +2,15 @@
 // raster that hold too many: graded input (a finely drawn wall in a large domain, a background
 // mesh graded by 100 and more) crowds a few bins with hundreds of items.
 //
-// A tree splits one bin's rectangle at its midlines; an item goes to every quarter its box
-// overlaps (closed). The bin's own sides are open: its items were binned by rounded indices, so
-// their boxes may end an ulp short of it. Each node's Box bounds its items' boxes, for searches
-// that skip nodes farther than what they found.
+// A tree splits one bin's rectangle at its midlines; an item goes to every quarter its box,
+// widened by a rounding margin, overlaps (closed): a query an ulp outside an item's box (a point
+// that a sliver's rounded barycentric coordinates put inside it) finds it in its leaf. The bin's
+// own sides are open: its items were binned by rounded indices, so their boxes may end an ulp
+// short of it. Each node's Bounds bound its items' boxes, for searches that skip nodes farther
+// than what they found. Items larger than their node are copied into several quarters (stacked
+// slivers spanning a bin would be copied about N 2^depth times): a node stays a leaf when the
+// tree would hold more than 16 times the bin's items. (A node kept a leaf when its quarters hold
+// more than 1.5 times its items: the airfoil took 2.6 s instead of 2.44 s.)
 #ifndef aqmBoxTree_h
 #define aqmBoxTree_h
 
@@ -13,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -40,6 +46,14 @@ public:
   {
     const double inf = std::numeric_limits<double>::infinity();
     const int root = static_cast<int>(this->Nodes.size());
+    size_t budget = 16 * items.size();
+    auto widened = [&](int i)
+    {
+      const Box& c = boxes[i];
+      const double m = 1e-9 * std::max(c[2] - c[0], c[3] - c[1]) +
+        1e-15 * (std::fabs(c[0]) + std::fabs(c[1]) + std::fabs(c[2]) + std::fabs(c[3]));
+      return Box{ c[0] - m, c[1] - m, c[2] + m, c[3] + m };
+    };
     this->Nodes.emplace_back();
     std::function<void(int, std::vector<int>&, Vec2, double, double, Box, int)> build =
       [&](int k, std::vector<int>& list, Vec2 at, double cw, double ch, Box open, int depth)
@@ -54,7 +68,7 @@ public:
       const double mx = at.x + 0.5 * cw, my = at.y + 0.5 * ch;
       std::array<std::vector<int>, 4> sub;
       std::array<Box, 4> quarter;
-      size_t largest = 0;
+      size_t largest = 0, total = 0;
       const bool split = static_cast<int>(list.size()) > leafSize && depth < maxDepth;
       for (int q = 0; split && q < 4; ++q)
       {
@@ -62,7 +76,7 @@ public:
           (q & 2) ? open[3] : my };
         for (int i : list)
         {
-          const Box& c = boxes[i];
+          const Box c = widened(i);
           if (c[0] <= quarter[q][2] && c[2] >= quarter[q][0] && c[1] <= quarter[q][3] &&
             c[3] >= quarter[q][1])
           {
@@ -70,14 +84,16 @@ public:
           }
         }
         largest = std::max(largest, sub[q].size());
+        total += sub[q].size();
       }
-      if (!split || largest == list.size())
+      if (!split || largest == list.size() || total > budget)
       {
         this->Nodes[k].Start = static_cast<int>(this->Items.size());
         this->Nodes[k].Count = static_cast<int>(list.size());
         this->Items.insert(this->Items.end(), list.begin(), list.end());
         return;
       }
+      budget -= total;
       std::vector<int>().swap(list);
       const int first = static_cast<int>(this->Nodes.size());
       this->Nodes[k].Child = first;

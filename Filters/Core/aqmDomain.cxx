@@ -3,7 +3,9 @@
 #include "aqmError.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -171,12 +173,17 @@ Domain::Domain(std::vector<Loop> loops)
   }
 }
 
-Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) const
+Domain::BoundaryPoint Domain::Nearest(
+  Vec2 p, double near, bool wholeBoundary, int* considered) const
 {
   BoundaryPoint best;
   int bestSegment = -1;
   auto consider = [&](int s)
   {
+    if (considered)
+    {
+      ++*considered;
+    }
     const Vec2 a = this->A(this->Segments[s]), d = this->B(this->Segments[s]) - a;
     const double l2 = Dot(d, d);
     // As DistanceToSegment measures it.
@@ -200,13 +207,18 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
     }
     return best;
   }
-  // A quadtree node is skipped when its segments' box is farther than the nearest found (with a
-  // margin for the rounding of the segment distance: a tie must still be seen).
-  auto farther = [&](const BoxTree::Node& n)
+  // The nearest found, with a margin for the rounding of distances (a tie, with a lower segment
+  // index, must still be seen): relative to it, and to the coordinates' size where it is 0.
+  const double ulps = 1e-15 *
+    (std::fabs(p.x) + std::fabs(p.y) + std::fabs(this->Lo.x) + std::fabs(this->Lo.y) +
+      std::fabs(this->Hi.x) + std::fabs(this->Hi.y));
+  auto reach = [&] { return best.Distance * (1.0 + 1e-12) + ulps; };
+  // A quadtree node is skipped when its segments' box is farther than that.
+  auto boxDistance = [&](const BoxTree::Node& n)
   {
     const double dx = std::max({ n.Bounds[0] - p.x, 0.0, p.x - n.Bounds[2] });
     const double dy = std::max({ n.Bounds[1] - p.y, 0.0, p.y - n.Bounds[3] });
-    return std::sqrt(dx * dx + dy * dy) > best.Distance * (1.0 + 1e-12);
+    return std::sqrt(dx * dx + dy * dy);
   };
   auto visitTree = [&](int root)
   {
@@ -216,7 +228,7 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
     while (top > 0)
     {
       const BoxTree::Node& n = this->SegmentTree.Nodes[stack[--top]];
-      if (farther(n))
+      if (boxDistance(n) > reach())
       {
         continue;
       }
@@ -228,9 +240,16 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
         }
         continue;
       }
+      // The nearest child on top, so that the nearest segment is found early and prunes.
+      std::array<std::pair<double, int>, 4> children;
       for (int q = 0; q < 4; ++q)
       {
-        stack[top++] = n.Child + q;
+        children[q] = { boxDistance(this->SegmentTree.Nodes[n.Child + q]), n.Child + q };
+      }
+      std::sort(children.begin(), children.end(), std::greater<>());
+      for (const auto& c : children)
+      {
+        stack[top++] = c.second;
       }
     }
   };
@@ -293,7 +312,7 @@ Domain::BoundaryPoint Domain::Nearest(Vec2 p, double near, bool wholeBoundary) c
           h >= this->Nx - 1 ? inf : this->Lo.x + (h + 1) * this->Dx - p.x,
           b <= 0 ? inf : p.y - (this->Lo.y + b * this->Dy),
           t >= this->Ny - 1 ? inf : this->Lo.y + (t + 1) * this->Dy - p.y });
-        if (best.Distance < gap)
+        if (reach() < gap)
         {
           return;
         }

@@ -61,7 +61,10 @@ public:
   /// `wholeBoundary` false none (Loop is then -1). The raster's cells are searched in rings around
   /// p until no farther segment can be nearer (crowded cells as quadtrees): O(1) on average for
   /// points on or near the boundary, however finely it is drawn.
-  BoundaryPoint Nearest(Vec2 p, double near, bool wholeBoundary = true) const;
+  /// A `near` not below 1e300 (or not finite) is no margin: the whole boundary, or none.
+  /// `considered` (if given) counts the segments measured (for the tests).
+  BoundaryPoint Nearest(
+    Vec2 p, double near, bool wholeBoundary = true, int* considered = nullptr) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
   std::vector<int> Corners(int l, double featureAngleDeg) const;
 

@@ -159,53 +159,8 @@ inline void MeshMetricField::Scan(
 
 Metric MeshMetricField::At(Vec2 p) const
 {
-  auto bx = [&](double x)
-  { return std::min(this->Nx - 1, std::max(0, int((x - this->Lo.x) / this->Bin))); };
-  auto by = [&](double y)
-  { return std::min(this->Ny - 1, std::max(0, int((y - this->Lo.y) / this->Bin))); };
-  // Search the bin, then widening rings of bins, for the triangle with the best (largest) minimum
-  // barycentric coordinate: inside when >= 0, else the nearest extension. Ties go to the first in
-  // index order. A split bin's leaf holding p holds every triangle that contains p, in index
-  // order, so it finds the same triangle when p is inside; otherwise the rings are searched.
-  const int ci = bx(p.x), cj = by(p.y);
-  double best = -std::numeric_limits<double>::infinity();
-  int bestT = -1;
-  double bw[3] = { 1.0, 0.0, 0.0 };
-  const size_t home = static_cast<size_t>(cj) * this->Nx + ci;
-  if (this->BinTree[home] >= 0)
-  {
-    const BoxTree::Node& leaf = this->Tree.Locate(this->BinTree[home],
-      { this->Lo.x + ci * this->Bin, this->Lo.y + cj * this->Bin }, this->Bin, this->Bin, p);
-    const int* items = this->Tree.Items.data() + leaf.Start;
-    this->Scan(p, items, items + leaf.Count, best, bestT, bw);
-    if (!(best >= 0.0))
-    {
-      best = -std::numeric_limits<double>::infinity();
-      bestT = -1;
-    }
-  }
-  for (int ring = 0; !(best >= 0.0) && ring <= std::max(this->Nx, this->Ny); ++ring)
-  {
-    for (int j = cj - ring; j <= cj + ring; ++j)
-    {
-      for (int i = ci - ring; i <= ci + ring; ++i)
-      {
-        if (i < 0 || j < 0 || i >= this->Nx || j >= this->Ny ||
-          (std::abs(i - ci) != ring && std::abs(j - cj) != ring))
-        {
-          continue;
-        }
-        const size_t cell = static_cast<size_t>(j) * this->Nx + i;
-        const int* list = this->BinTriangles.data();
-        this->Scan(
-          p, list + this->BinStart[cell], list + this->BinStart[cell + 1], best, bestT, bw);
-      }
-    }
-    if (bestT >= 0 && (best >= 0.0 || ring >= 1))
-    {
-      break;
-    }
-  }
+  double bw[3];
+  const int bestT = this->Find(p, bw, nullptr);
   if (bestT < 0)
   {
     return Exp(this->LogMetrics[0]);
@@ -225,6 +180,74 @@ Metric MeshMetricField::At(Vec2 p) const
     l = l + this->LogMetrics[tri[k]] * (w[k] / s);
   }
   return Exp(l);
+}
+
+int MeshMetricField::Scanned(Vec2 p) const
+{
+  double bw[3];
+  int scanned = 0;
+  this->Find(p, bw, &scanned);
+  return scanned;
+}
+
+int MeshMetricField::Find(Vec2 p, double* bw, int* scanned) const
+{
+  auto bx = [&](double x)
+  { return std::min(this->Nx - 1, std::max(0, int((x - this->Lo.x) / this->Bin))); };
+  auto by = [&](double y)
+  { return std::min(this->Ny - 1, std::max(0, int((y - this->Lo.y) / this->Bin))); };
+  // Search the bin, then widening rings of bins, for the triangle with the best (largest) minimum
+  // barycentric coordinate: inside when >= 0, else the nearest extension. Ties go to the first in
+  // index order. A split bin's leaf holding p holds every triangle that contains p, in index
+  // order, so it finds the same triangle when p is inside; otherwise the rings are searched.
+  const int ci = bx(p.x), cj = by(p.y);
+  double best = -std::numeric_limits<double>::infinity();
+  int bestT = -1;
+  bw[0] = 1.0;
+  bw[1] = bw[2] = 0.0;
+  auto scan = [&](const int* begin, const int* end)
+  {
+    this->Scan(p, begin, end, best, bestT, bw);
+    if (scanned)
+    {
+      *scanned += static_cast<int>(end - begin);
+    }
+  };
+  const size_t home = static_cast<size_t>(cj) * this->Nx + ci;
+  if (this->BinTree[home] >= 0)
+  {
+    const BoxTree::Node& leaf = this->Tree.Locate(this->BinTree[home],
+      { this->Lo.x + ci * this->Bin, this->Lo.y + cj * this->Bin }, this->Bin, this->Bin, p);
+    const int* items = this->Tree.Items.data() + leaf.Start;
+    scan(items, items + leaf.Count);
+    if (!(best >= 0.0))
+    {
+      best = -std::numeric_limits<double>::infinity();
+      bestT = -1;
+    }
+  }
+  for (int ring = 0; !(best >= 0.0) && ring <= std::max(this->Nx, this->Ny); ++ring)
+  {
+    for (int j = cj - ring; j <= cj + ring; ++j)
+    {
+      for (int i = ci - ring; i <= ci + ring; ++i)
+      {
+        if (i < 0 || j < 0 || i >= this->Nx || j >= this->Ny ||
+          (std::abs(i - ci) != ring && std::abs(j - cj) != ring))
+        {
+          continue;
+        }
+        const size_t cell = static_cast<size_t>(j) * this->Nx + i;
+        const int* list = this->BinTriangles.data();
+        scan(list + this->BinStart[cell], list + this->BinStart[cell + 1]);
+      }
+    }
+    if (bestT >= 0 && (best >= 0.0 || ring >= 1))
+    {
+      break;
+    }
+  }
+  return bestT;
 }
 
 namespace

@@ -50,8 +50,13 @@ public:
   MeshMetricField(std::vector<Vec2> points, std::vector<std::array<int, 3>> triangles,
     const std::vector<Metric>& metrics, int leafSize = 16);
   Metric At(Vec2 p) const override;
+  /// How many triangles At(p) scans (for the tests: a crowded bin's quadtree keeps it small).
+  int Scanned(Vec2 p) const;
 
 private:
+  /// The triangle At(p) interpolates over (-1: none) and p's barycentric coordinates in it;
+  /// `scanned` (if given) counts the triangles scanned.
+  int Find(Vec2 p, double* bw, int* scanned) const;
   std::vector<Vec2> Points;
   std::vector<std::array<int, 3>> Triangles;
   std::vector<Metric> LogMetrics;

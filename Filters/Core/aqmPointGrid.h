@@ -93,7 +93,10 @@ public:
   template <typename F>
   void ForEachInBox(Vec2 p, Vec2 ext, F&& f) const
   {
-    const Vec2 qlo{ p.x - ext.x, p.y - ext.y }, qhi{ p.x + ext.x, p.y + ext.y };
+    // Widened by a rounding margin: the callers' filters measure points at the box's edge in
+    // their own units, and a uniform bin, which holds such points too, visited them.
+    const double m = 1e-12 * (ext.x + ext.y) + 1e-15 * (std::fabs(p.x) + std::fabs(p.y));
+    const Vec2 qlo{ p.x - ext.x - m, p.y - ext.y - m }, qhi{ p.x + ext.x + m, p.y + ext.y + m };
     const int x0 = this->BinX(qlo.x), x1 = this->BinX(qhi.x);
     const int y0 = this->BinY(qlo.y), y1 = this->BinY(qhi.y);
     for (int j = y0; j <= y1; ++j)

@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 using namespace aqm;
@@ -174,6 +175,19 @@ void CheckMeshMetricField()
     probe({ random.Uniform(-0.3, 1.3), random.Uniform(-0.3, 1.3) }); // outside too
   }
   AQM_CHECK(differ == 0, differ << " of " << probes << " probes differ with the bins split");
+  // Inside the mesh the leaf answers: near the origin a bin holds 392 triangles.
+  const MeshMetricField byDefault(points, triangles, metrics);
+  double scannedSplit = 0.0, scannedPlain = 0.0;
+  for (int k = 0; k < 1000; ++k)
+  {
+    const Vec2 p{ random.Uniform(0, 0.01), random.Uniform(0, 0.01) };
+    scannedSplit += byDefault.Scanned(p) / 1000.0;
+    scannedPlain += plain.Scanned(p) / 1000.0;
+  }
+  std::cout << "background mesh: " << scannedSplit << " triangles scanned per lookup near the "
+            << "origin, " << scannedPlain << " with its bins unsplit\n";
+  AQM_CHECK(scannedSplit <= 48.0 && scannedPlain >= 200.0,
+    "triangles scanned per lookup: " << scannedSplit << " split, " << scannedPlain << " unsplit");
 }
 
 /// The nearest boundary point by a scan of every segment in order, as Domain::Nearest documents.
@@ -195,7 +209,9 @@ Domain::BoundaryPoint ScanNearest(const Domain& d, Vec2 p, double near, bool who
       }
     }
   }
-  return best.Distance <= near || wholeBoundary ? best : Domain::BoundaryPoint();
+  // A margin not below 1e300 (or not finite) is none: the whole boundary or nothing.
+  const bool within = near < 1e300 && best.Distance <= near;
+  return within || wholeBoundary ? best : Domain::BoundaryPoint();
 }
 
 void CheckNearest()
@@ -243,7 +259,29 @@ void CheckNearest()
     const Loop& l = loops[k % 3];
     probe(l[static_cast<size_t>(k) % l.size()], near, whole); // vertices
   }
-  std::cout << "nearest: " << found << " of " << probes << " probes found a boundary point\n";
+  // Edge cases: no margin, non-finite points, points far outside the raster.
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const Vec2 p : { Vec2{ 2.1, 0.0 }, Vec2{ inf, 0.0 }, Vec2{ 0.0, -inf }, Vec2{ 1e6, -3e6 },
+         Vec2{ -1e-300, 1e-300 }, loops[1][17], 0.5 * (loops[1][17] + loops[1][18]) })
+  {
+    for (const double near : { 0.0, 1e-9, 1.0, 1e299, inf })
+    {
+      probe(p, near, true);
+      probe(p, near, false);
+    }
+  }
+  // Near the fine loop, the quadtree measures few of its 3000 segments.
+  double considered = 0.0;
+  for (int k = 0; k < 1000; ++k)
+  {
+    const double a = random.Uniform(0, 2 * M_PI), r = random.Uniform(0.08, 0.13);
+    int n = 0;
+    d.Nearest({ 2 + r * std::cos(a), r * std::sin(a) }, 1e-3, false, &n);
+    considered += n / 1000.0;
+  }
+  std::cout << "nearest: " << found << " of " << probes << " probes found a boundary point; "
+            << considered << " segments measured per query near the fine loop\n";
+  AQM_CHECK(considered <= 150.0, considered << " segments measured per query near the fine loop");
   AQM_CHECK(differ == 0, differ << " of " << probes << " nearest points differ from the scan's");
 }
 }

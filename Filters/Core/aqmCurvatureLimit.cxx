@@ -76,12 +76,10 @@ public:
     {
       return m;
     }
-    // Near the wall first (most queries), then as far as the limit reaches.
-    Domain::BoundaryPoint b = this->Dom.Nearest(p, 0.125 * reach, false);
-    if (b.Loop < 0)
-    {
-      b = this->Dom.Nearest(p, reach, false);
-    }
+    // The nearest wall point as far as the limit reaches (the search stops at the rings of
+    // cells that hold it, however far `reach` is; it was asked within an eighth of it first when
+    // it scanned every cell within its margin).
+    const Domain::BoundaryPoint b = this->Dom.Nearest(p, reach, false);
     if (b.Loop < 0)
     {
       return m;

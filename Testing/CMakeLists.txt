@@ -30,9 +30,11 @@ aqm_add_cxx_test(TestPackingBadInput)
 add_test(NAME TestMesherBadInput COMMAND TestPackingBadInput mesher)
 set_tests_properties(TestMesherBadInput PROPERTIES TIMEOUT 120 LABELS "cxx")
 aqm_add_cxx_test(TestPackingDeterminism ARGS "${AQM_DATA_DIR}")
-# About 100 s alone on these 2-core machines (93 to 108 s measured), near the default 120 s limit
-# once other tests share the cores.
-aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
+# The suite's longest (63 s alone on these 2-core machines; 93 to 108 s in earlier sessions): run
+# as two tests, the bundled cases (28 s) and the rest (35 s), which ctest can run side by side.
+aqm_add_cxx_test(TestQuadMesher ARGS "${AQM_DATA_DIR}" cases TIMEOUT 300)
+add_test(NAME TestQuadMesherSettings COMMAND TestQuadMesher "${AQM_DATA_DIR}" settings)
+set_tests_properties(TestQuadMesherSettings PROPERTIES TIMEOUT 300 LABELS "cxx")
 aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)

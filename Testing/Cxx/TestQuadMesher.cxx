@@ -443,21 +443,14 @@ void WallResolvedLayer()
     "wall-resolved layer (aspect ratio 2000 at the wall) meets the targets");
 }
 
-int main(int argc, char* argv[])
+/// The bundled cases: every stage's counts, issue 3's targets where they are met, and each
+/// addition past the paper against none.
+void BundledCases(const char* dir)
 {
-  if (argc < 2)
-  {
-    return 2;
-  }
-  ConversionProperties(argv[1]);
-  OtherSeedsAndSizes(argv[1]);
-  GlobalAlignmentRepair(argv[1]);
-  GlobalSliding(argv[1]);
-  PhaseInitial(argv[1]);
   double mediansWith = 0.0, mediansWithout = 0.0;
   for (const auto& k : aqmcases::MesherCases)
   {
-    auto input = aqmtest::ReadCase(argv[1], k.File);
+    auto input = aqmtest::ReadCase(dir, k.File);
     const Counts tri = Run(input, k.Mode, vtkAnisotropicQuadMesher::TRIANGLES, k.File);
     const Counts dom = Run(input, k.Mode, vtkAnisotropicQuadMesher::QUAD_DOMINANT, k.File);
     const Counts all = Run(input, k.Mode, vtkAnisotropicQuadMesher::ALL_QUAD, k.File);
@@ -469,7 +462,7 @@ int main(int argc, char* argv[])
     AQM_CHECK(all.Triangles == 0, k.File << ": all-quad has no triangle");
     AQM_CHECK(all.Quads == 4 * dom.Quads + 3 * dom.Triangles, k.File << ": the templates' counts");
 
-    const aqm::Problem pb = aqmcases::Read(argv[1], k.File, k.Mode);
+    const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
     const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
     const aqm::MeshQuality q = aqm::ComputeMeshQuality(result.Mesh, *pb.Field);
     const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -570,6 +563,36 @@ int main(int argc, char* argv[])
   AQM_CHECK(mediansWith < mediansWithout - 1.0,
     "the global alignment solve lowers the alignment medians: their sum "
       << mediansWith << " with it, " << mediansWithout << " without");
+}
+
+// TestQuadMesher DATA [cases|settings]: the bundled cases, or everything else (the filter's
+// settings, other seeds and sizes, hard domains); both without a part. ctest runs the two parts as
+// two tests (28 s and 35 s alone), which it can run side by side.
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    return 2;
+  }
+  const std::string part = argc > 2 ? argv[2] : "";
+  if (part != "" && part != "cases" && part != "settings")
+  {
+    std::cerr << "usage: TestQuadMesher DATA [cases|settings]\n";
+    return 2;
+  }
+  if (part != "settings")
+  {
+    BundledCases(argv[1]);
+  }
+  if (part == "cases")
+  {
+    return aqmtest::Finish("TestQuadMesher cases");
+  }
+  ConversionProperties(argv[1]);
+  OtherSeedsAndSizes(argv[1]);
+  GlobalAlignmentRepair(argv[1]);
+  GlobalSliding(argv[1]);
+  PhaseInitial(argv[1]);
   // A sweep of sizes on the unit square (a population control right before the last step once read
   // stale neighbour lists and crashed at one of these sizes): every mesh valid, the count as asked.
   const aqm::Domain square({ { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } } });

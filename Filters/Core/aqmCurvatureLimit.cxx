@@ -79,7 +79,8 @@ public:
     // The nearest wall point as far as the limit reaches (the search stops at the rings of
     // cells that hold it, however far `reach` is; it was asked within an eighth of it first when
     // it scanned every cell within its margin).
-    const Domain::BoundaryPoint b = this->Dom.Nearest(p, reach, false);
+    // (Nearest takes a margin of 1e300 or more as no margin.)
+    const Domain::BoundaryPoint b = this->Dom.Nearest(p, std::min(reach, 1e299), false);
     if (b.Loop < 0)
     {
       return m;

@@ -222,7 +222,9 @@ Domain::BoundaryPoint Domain::Nearest(
   };
   auto visitTree = [&](int root)
   {
-    int stack[4 * 32];
+    // Each node taken off adds its four children: 1 + 3 per level at most.
+    int stack[1 + 3 * SegmentTreeDepth + 1];
+    static_assert(SegmentTreeDepth <= 40, "the stack lives on the call stack");
     int top = 0;
     stack[top++] = root;
     while (top > 0)
@@ -435,7 +437,7 @@ void Domain::BuildRaster()
 
 void Domain::BuildSegmentTrees()
 {
-  constexpr int leafSize = 16, maxDepth = 12;
+  constexpr int leafSize = 16;
   this->CellTree.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
   this->SegmentTree = BoxTree();
   std::vector<BoxTree::Box> boxes(this->Segments.size());
@@ -455,7 +457,7 @@ void Domain::BuildSegmentTrees()
           this->SegmentTree.Add(std::vector<int>(this->CellSegments.begin() + this->CellStart[c],
                                   this->CellSegments.begin() + this->CellStart[c + 1]),
             boxes, { this->Lo.x + i * this->Dx, this->Lo.y + j * this->Dy }, this->Dx, this->Dy,
-            leafSize, maxDepth);
+            leafSize, SegmentTreeDepth);
       }
     }
   }

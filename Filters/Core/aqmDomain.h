@@ -102,6 +102,7 @@ private:
   // airfoil's) is split as a quadtree (aqmBoxTree.h); the search skips its nodes farther than
   // the nearest found. CellTree: per cell, its root in SegmentTree, or -1.
   void BuildSegmentTrees();
+  static constexpr int SegmentTreeDepth = 12; ///< levels below a raster cell at most
   std::vector<int> CellTree;
   BoxTree SegmentTree;
 };

@@ -72,7 +72,10 @@ private:
   std::vector<int> BinStart, BinTriangles;
   // A bin holding more than a few triangles (a background mesh graded by 100 and more: the
   // airfoil's held 260 on average where a query fell) is also split as a quadtree
-  // (aqmBoxTree.h): a point inside the mesh lies in a triangle of its leaf.
+  // (aqmBoxTree.h): a point inside the mesh lies in a triangle of its leaf. (Not proven for a
+  // triangle so flat, its smallest angle a few ulps, that rounding decides its barycentric
+  // coordinates' signs far beyond its widened box: the leaf may then pick another triangle that
+  // holds p, as exact as the bin's choice; none such in the tests.)
   std::vector<int> BinTree; ///< per bin, its root in Tree or -1
   BoxTree Tree;
 };

@@ -9,7 +9,8 @@
 // beyond the box, and in what order, changes with the subdivision.
 //
 // Measured on a unit square graded from a size of 1e-5 at a corner by 0.02 per unit of distance
-// (25k final quads): 1125 points visited per query with uniform bins alone, packing 2.7 s.
+// (25k final quads): 1125 points visited per query with uniform bins alone, packing 2.8 s; 0.87 s
+// with the splits (BenchmarkGraded).
 #ifndef aqmPointGrid_h
 #define aqmPointGrid_h
 

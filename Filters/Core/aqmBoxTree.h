@@ -108,6 +108,30 @@ public:
     return root;
   }
 
+  /// A tree for every bin of an nx x ny raster (bin (i, j) at lo + (i dx, j dy), its items
+  /// items[start[b], start[b + 1]) for b = j nx + i) that holds more than leafSize items.
+  /// Returns each bin's root, or -1 for a bin left as it is.
+  std::vector<int> AddBins(const std::vector<int>& start, const std::vector<int>& items, int nx,
+    int ny, Vec2 lo, double dx, double dy, const std::vector<Box>& boxes, int leafSize,
+    int maxDepth)
+  {
+    std::vector<int> roots(static_cast<size_t>(nx) * ny, -1);
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const size_t b = static_cast<size_t>(j) * nx + i;
+        if (start[b + 1] - start[b] > leafSize)
+        {
+          roots[b] =
+            this->Add(std::vector<int>(items.begin() + start[b], items.begin() + start[b + 1]),
+              boxes, { lo.x + i * dx, lo.y + j * dy }, dx, dy, leafSize, maxDepth);
+        }
+      }
+    }
+    return roots;
+  }
+
   /// The leaf of the tree at root (over the rectangle at lo of size (w, h)) that holds p.
   const Node& Locate(int root, Vec2 lo, double w, double h, Vec2 p) const
   {

@@ -437,8 +437,6 @@ void Domain::BuildRaster()
 
 void Domain::BuildSegmentTrees()
 {
-  constexpr int leafSize = 16;
-  this->CellTree.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
   this->SegmentTree = BoxTree();
   std::vector<BoxTree::Box> boxes(this->Segments.size());
   for (size_t s = 0; s < this->Segments.size(); ++s)
@@ -446,21 +444,8 @@ void Domain::BuildSegmentTrees()
     const Vec2 a = this->A(this->Segments[s]), b = this->B(this->Segments[s]);
     boxes[s] = { std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y) };
   }
-  for (int j = 0; j < this->Ny; ++j)
-  {
-    for (int i = 0; i < this->Nx; ++i)
-    {
-      const size_t c = this->Cell(i, j);
-      if (this->CellStart[c + 1] - this->CellStart[c] > leafSize)
-      {
-        this->CellTree[c] =
-          this->SegmentTree.Add(std::vector<int>(this->CellSegments.begin() + this->CellStart[c],
-                                  this->CellSegments.begin() + this->CellStart[c + 1]),
-            boxes, { this->Lo.x + i * this->Dx, this->Lo.y + j * this->Dy }, this->Dx, this->Dy,
-            leafSize, SegmentTreeDepth);
-      }
-    }
-  }
+  this->CellTree = this->SegmentTree.AddBins(this->CellStart, this->CellSegments, this->Nx,
+    this->Ny, this->Lo, this->Dx, this->Dy, boxes, 16, SegmentTreeDepth);
 }
 
 void Domain::CheckIntersections() const

@@ -96,7 +96,6 @@ constexpr int TreeDepth = 12; ///< cells split down to this depth below their bi
 
 void MeshMetricField::BuildTrees(int leafSize)
 {
-  this->BinTree.assign(static_cast<size_t>(this->Nx) * this->Ny, -1);
   std::vector<BoxTree::Box> boxes(this->Triangles.size());
   for (size_t t = 0; t < this->Triangles.size(); ++t)
   {
@@ -105,21 +104,8 @@ void MeshMetricField::BuildTrees(int leafSize)
     boxes[t] = { std::min({ a.x, b.x, c.x }), std::min({ a.y, b.y, c.y }),
       std::max({ a.x, b.x, c.x }), std::max({ a.y, b.y, c.y }) };
   }
-  for (int j = 0; j < this->Ny; ++j)
-  {
-    for (int i = 0; i < this->Nx; ++i)
-    {
-      const size_t bin = static_cast<size_t>(j) * this->Nx + i;
-      if (this->BinStart[bin + 1] - this->BinStart[bin] > leafSize)
-      {
-        this->BinTree[bin] =
-          this->Tree.Add(std::vector<int>(this->BinTriangles.begin() + this->BinStart[bin],
-                           this->BinTriangles.begin() + this->BinStart[bin + 1]),
-            boxes, { this->Lo.x + i * this->Bin, this->Lo.y + j * this->Bin }, this->Bin, this->Bin,
-            leafSize, TreeDepth);
-      }
-    }
-  }
+  this->BinTree = this->Tree.AddBins(this->BinStart, this->BinTriangles, this->Nx, this->Ny,
+    this->Lo, this->Bin, this->Bin, boxes, leafSize, TreeDepth);
 }
 
 inline void MeshMetricField::Scan(

@@ -4,6 +4,21 @@
 // in metric arc length. So, instead of simulating the 1D dynamics, every chain of boundary between
 // two consecutive corners (or a whole loop without corners) gets n = round(L) cells, L its metric
 // length, placed at metric arc lengths k L / n. Nodes lie exactly on the input polyline.
+//
+// The length is the one the interior's forces measure (aqmInteriorPacking.h): the L^4 norm of the
+// unit coordinates (SquareDistance, aqmMetric.h), not their Euclidean one. Where the boundary runs
+// at an angle to the metric's axes, the lattice meets it once per column (or per row, whichever
+// crosses it more often): cells a unit apart in L^4 are 2^(1/4) = 1.19 apart in the metric at 45
+// degrees, near one per column, while a unit apart in the metric they are 1.19 times as many as
+// the columns there, and the surplus ended as triangles left over at the wall (each an irregular
+// vertex of the all-quad mesh and three edges off the axes). Along the axes both are the same.
+// Measured over seeds 1 to 8 (aqmesh; Euclidean -> L^4; fig10/fig11/rect30/holes/shock_band):
+// irregular vertices 5.40/6.65/6.15/8.12/5.82% -> 4.87/6.55/4.95/6.63/5.79%, alignment median
+// 1.35/0.98/1.09/2.34/1.80 -> 1.13/1.00/0.94/1.82/1.77 degrees, 90th percentile
+// 26.9/20.1/30.0/27.7/32.0 -> 25.1/19.9/30.0/26.3/30.3, the band within 0.006, the lowest metric
+// scaled Jacobian 0.46/0.50/0.52/0.51/0.51 -> 0.40/0.43/0.51/0.50/0.52. The L^3 and L^6 norms and
+// the L^inf norm (one cell per column: 1.41 apart at 45 degrees, beyond the packing's boundary
+// spacing bound of 1.2) measured the same within the seeds' spread.
 #ifndef aqmBoundaryPacking_h
 #define aqmBoundaryPacking_h
 
@@ -36,7 +51,7 @@ struct BoundaryPacking
 BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
   double featureAngleDeg, double maxTurnDeg = 180.0);
 
-/// Metric length of the boundary of the domain (for the node-count prediction).
+/// Length of the boundary of the domain, as the cells are spaced (for the node-count prediction).
 double BoundaryMetricLength(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric);
 }
 

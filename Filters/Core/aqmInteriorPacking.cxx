@@ -19,9 +19,6 @@ namespace aqm
 namespace
 {
 // --- Constants of the force field and the dynamics (see the header for their meaning) ------------
-/// Exponent of the L^p distance: 4 gives rounded-square level sets (diagonal neighbours at
-/// 2^(1/4)), and w = sqrt(sqrt(w^4)) costs two square roots.
-constexpr int NormExponent = 4;
 /// The bubble-mesh cubic is used up to its rest length 1 only: with its attractive part (up to 1.5)
 /// the nearest-neighbour median on the bundled cases was 0.85 to 0.90 instead of 0.96 to 1.0.
 constexpr double AttractionEnd = 1.0;
@@ -932,13 +929,6 @@ public:
   double Predicted = 0.0;   ///< nodes the metric's integral predicts, for its message
   double TypicalSize = 1.0; ///< for its message: sqrt(area / predicted count)
 };
-}
-
-double SquareDistance(Vec2 u)
-{
-  static_assert(NormExponent == 4, "SquareDistance computes the L^4 norm");
-  const double a2 = u.x * u.x, b2 = u.y * u.y;
-  return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
 }
 
 PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,

@@ -136,8 +136,6 @@ struct PackedNodes
 PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
   const BoundaryPacking& boundary, const PackingOptions& options);
 
-/// The L^p distance used by the force field (exposed for the statistics and the tests).
-double SquareDistance(Vec2 u);
 }
 
 #endif

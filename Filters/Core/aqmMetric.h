@@ -126,6 +126,16 @@ inline bool Frame::Isotropic() const
   return this->h1 <= this->h2 * (1.0 + IsotropyTolerance);
 }
 
+/// The packing's distance of unit coordinates u (Frame::ToUnit): their L^4 norm, whose level sets
+/// are rounded squares (Levy and Liu's L^p "square bubbles"; diagonal neighbours at 2^(1/4)), at a
+/// cost of two square roots. The forces measure with it (aqmInteriorPacking.h), and the boundary's
+/// cells are spaced by it (aqmBoundaryPacking.h), so that both ask for the same lattice.
+inline double SquareDistance(Vec2 u)
+{
+  const double a2 = u.x * u.x, b2 = u.y * u.y;
+  return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
+}
+
 /// Eigen-decomposition of an SPD metric (closed form, via Eigen's direct 2x2 solver).
 Frame Decompose(const Metric& m);
 /// M from a frame: e1 e1^T / h1^2 + e2 e2^T / h2^2.

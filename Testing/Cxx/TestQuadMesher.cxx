@@ -160,9 +160,12 @@ void ConversionProperties(const std::string& dir)
     auto* report =
       vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("GlobalAlignment"));
     const std::string said = report && report->GetNumberOfValues() ? report->GetValue(0) : "";
+    // With the paper's Omega (score 1) the solve may keep no round (fig10 keeps none since the
+    // boundary is spaced in L^4): its quads are poorer, and a round that worsens one is dropped.
     const bool ran = c.Smooth > 0 && c.MaxNodes >= 1000;
+    const bool kept = said.find("\"RoundKept\": 0}") == std::string::npos;
     AQM_CHECK((said.find("\"Skipped\": true") != std::string::npos) == (c.MaxNodes < 1000) &&
-        (said.find("\"RoundKept\": 0}") == std::string::npos) == ran,
+        (ran || !kept) && (!ran || c.Score != 0 || kept),
       name << ": the global solve's report " << said);
   }
 }
@@ -258,8 +261,9 @@ void GlobalSliding(const std::string& dir)
 }
 
 /// The initial configuration's phase lattice (aqmInteriorPacking.h) against the frontal one, where
-/// it applies and the difference shows: fig10 at sizes x0.5 (alignment's 90th percentile 8.4
-/// against 13.5 degrees, seed 1) and holes_reentrant at x0.25 (7.2 against 14.1).
+/// it applies and the difference shows: fig10 at sizes x0.5 (alignment's 90th percentile 8.5
+/// against 10.8 degrees, seed 1; 13.5 before the boundary was spaced in L^4) and holes_reentrant
+/// at x0.25 (5.0 against 11.3).
 void PhaseInitial(const std::string& dir)
 {
   struct Case
@@ -282,7 +286,7 @@ void PhaseInitial(const std::string& dir)
     AQM_CHECK(v.Valid(), name << ": " << v.Describe());
     AQM_CHECK(with.Packing.Nodes.PhaseGridNodes > 0,
       name << ": phase lattice not used (" << with.Packing.Nodes.PhaseStatus << ")");
-    AQM_CHECK(q.AlignmentP90 <= 10.5 && q.AlignmentP90 < lq.AlignmentP90 - 2.5 &&
+    AQM_CHECK(q.AlignmentP90 <= 10.5 && q.AlignmentP90 < lq.AlignmentP90 - 2.0 &&
         q.AlignmentMedian <= lq.AlignmentMedian + 0.2,
       name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
            << " from the phase lattice, " << lq.AlignmentMedian << " / " << lq.AlignmentP90

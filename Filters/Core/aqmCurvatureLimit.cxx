@@ -26,6 +26,33 @@ double LengthForSagitta(double sagitta, double theta, double l)
   return kink <= l ? kink : std::sqrt(2.0 * sagitta * l / theta);
 }
 
+/// How far apart the boundary's cells are along the wall's direction t where the metric is m: the
+/// packing spaces them a unit apart in its L^4 distance (aqmBoundaryPacking.h), between 1 and
+/// 2^(1/4) times the metric's size along t.
+double SpacingAlong(const Metric& m, Vec2 t)
+{
+  return 1.0 / SquareDistance(Decompose(m).ToUnit(t));
+}
+
+/// SquareDistance(Decompose(m).ToUnit(t))^4 for a unit t, in closed form: with m's eigenvalues
+/// l1 >= l2 and c = (t.m t - l2) / (l1 - l2) the squared cosine of t with l1's eigenvector, the
+/// unit coordinates are u_i^2 = c_i l_i, so it is (c l1)^2 + ((1 - c) l2)^2. Where the two
+/// eigenvalues agree (no axes) through Decompose, whose axes the packing takes there.
+double WallLength4(const Metric& m, Vec2 t)
+{
+  const double half = 0.5 * (m.xx + m.yy), gap = 0.5 * (m.xx - m.yy);
+  const double root = std::sqrt(gap * gap + m.xy * m.xy);
+  const double l1 = half + root, l2 = m.Det() / l1;
+  if (!(l1 - l2 > 1e-6 * l1))
+  {
+    const double d = SquareDistance(Decompose(m).ToUnit(t));
+    return d * d * d * d;
+  }
+  const double c = std::min(1.0, std::max(0.0, (m.Length2(t) - l2) / (l1 - l2)));
+  const double a = c * l1, b = (1.0 - c) * l2;
+  return a * a + b * b;
+}
+
 /// The wall's direction at a vertex between segments u and v (up to sign): the bisector of the
 /// two, computed from their sum where the turn is small and from their difference past a right
 /// angle, where the sum vanishes (a cusp).
@@ -65,13 +92,15 @@ public:
   Metric At(Vec2 p) const override
   {
     Metric m = this->Base->At(p);
-    // The limit binds only where it is below the metric's largest size h1: within
-    // (h1 - the smallest limit) / Growth of the wall (no farther than the domain's diagonal). The
-    // smaller eigenvalue as det / larger, without the cancellation at high aspect ratios.
+    // The limit binds only where it is below the cells' largest spacing, 2^(1/4) h1 (h1 the
+    // metric's largest size; SpacingAlong): within (that - the smallest limit) / Growth of the
+    // wall (no farther than the domain's diagonal). The smaller eigenvalue as det / larger,
+    // without the cancellation at high aspect ratios.
     const double half = 0.5 * (m.xx + m.yy), gap = 0.5 * (m.xx - m.yy);
     const double smallest = m.Det() / (half + std::sqrt(gap * gap + m.xy * m.xy));
     const double reach =
-      std::min((1.0 / std::sqrt(smallest) - this->SmallestLimit) / this->Growth, this->Diagonal);
+      std::min((std::pow(2.0, 0.25) / std::sqrt(smallest) - this->SmallestLimit) / this->Growth,
+        this->Diagonal);
     if (!(reach > 0.0))
     {
       return m;
@@ -111,12 +140,48 @@ public:
         t = Unit(Vec2{ -r.y, r.x });
       }
     }
-    const double add = 1.0 / (limit * limit) - m.Length2(t);
-    if (add > 0.0)
+    return AlongWall(m, t, limit);
+  }
+
+  /// M + a t t^T with the smallest a >= 0 that spaces the boundary's cells at most `limit` apart
+  /// along t (SpacingAlong). The L^4 length is at most the metric length and at least 2^(-1/4)
+  /// of it, so a lies between the a that makes the metric length 1 / limit (enough where t is an
+  /// axis of the result) and the one that makes it 2^(1/4) / limit; the Illinois variant of
+  /// regula falsi between them (a few steps), keeping the end that suffices.
+  static Metric AlongWall(const Metric& m, Vec2 t, double limit)
+  {
+    const double need = 1.0 / limit, need4 = need * need * need * need;
+    auto with = [&](double a) { return m + Metric{ a * t.x * t.x, a * t.x * t.y, a * t.y * t.y }; };
+    auto excess = [&](double a) { return WallLength4(with(a), t) - need4; };
+    const double now = m.Length2(t);
+    double lo = std::max(0.0, need * need - now), glo = excess(lo);
+    if (glo >= 0.0)
     {
-      m = m + Metric{ add * t.x * t.x, add * t.x * t.y, add * t.y * t.y };
+      return lo > 0.0 ? with(lo) : m;
     }
-    return m;
+    double hi = (std::sqrt(2.0) * need * need - now) * (1.0 + 1e-9), ghi = excess(hi);
+    for (int k = 0, side = 0; k < 100 && ghi > 0.0 && hi - lo > 1e-13 * hi; ++k)
+    {
+      double c = (lo * ghi - hi * glo) / (ghi - glo);
+      if (!(c > lo && c < hi))
+      {
+        c = 0.5 * (lo + hi);
+      }
+      const double gc = excess(c);
+      if (gc >= 0.0)
+      {
+        hi = c, ghi = gc;
+        glo *= side == 1 ? 0.5 : 1.0;
+        side = 1;
+      }
+      else
+      {
+        lo = c, glo = gc;
+        ghi *= side == -1 ? 0.5 : 1.0;
+        side = -1;
+      }
+    }
+    return with(hi);
   }
 
 private:
@@ -177,7 +242,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       }
       const Vec2 normal{ -t.y, t.x };
       const Metric m = base->At(loop[k]);
-      const double along = 1.0 / m.Length(t), across = 1.0 / m.Length(normal);
+      const double along = SpacingAlong(m, t), across = 1.0 / m.Length(normal);
       const double limit =
         LengthForSagitta(options.SagittaRatio * across, turn, 0.5 * (Norm(u) + Norm(v)));
       // Only where the limit binds at the wall: a vertex whose cells are short enough does not
@@ -208,7 +273,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
           arc += Norm(loop[next] - loop[j]);
           const double limit = 1.0 / limits[l][c].Inverse + growth * arc;
           const Vec2 t = vertex(next).t;
-          const double along = 1.0 / base->At(loop[next]).Length(t);
+          const double along = SpacingAlong(base->At(loop[next]), t);
           if (!(limit < along))
           {
             break;

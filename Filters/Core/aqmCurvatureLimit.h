@@ -26,9 +26,18 @@
 // (a gradation in the manner of Borouchaki, Hecht and Frey, "Mesh gradation control", 1998), the
 // limit interpolated along that point's segment as 1 / L (so that a segment between a limited and
 // an unlimited vertex ends unlimited). The metric M becomes
-//   M + max(0, 1/L^2 - t^T M t) t t^T
+//   M + a t t^T,  a >= 0 the smallest that spaces the boundary's cells at most L apart along t
 // (t the wall's direction, interpolated along the segment between its vertices' bisectors): its
-// size along the wall is then at most L, its size along the wall's normal unchanged.
+// size along the wall's normal is unchanged. The boundary's cells are a unit apart in the
+// packing's L^4 distance (aqmBoundaryPacking.h), 1 to 2^(1/4) times the metric's size along t
+// (the latter at 45 degrees to its axes), so a is at least max(0, 1/L^2 - t^T M t) (the metric's
+// size along t at most L; enough where t is an axis) and at most the a that makes that size
+// L / 2^(1/4), found between the two by regula falsi. With the first alone, as before the
+// boundary was spaced in L^4, the walls at an angle to the metric's axes got cells up to 1.19
+// times longer than L: over 300 random inputs (TestRandomInputs 300 1) 12 folded at the default
+// ratio and were meshed again (6 before the L^4 spacing, 7 now), and two wavy annuli at aspect
+// ratios 10 and 20 had a metric scaled Jacobian minimum of 0.11 and 0.07 (0.60 and 0.52 before,
+// 0.18 and 0.61 now); the airfoil's 0.36 (0.41 before, 0.46 now).
 //
 // Corners (turning angle above the feature angle) are nodes of the mesh and get no limit, but for
 // sharp ones that the domain wraps around (a trailing edge, a wedge: the walls turn away from the
@@ -81,7 +90,7 @@ struct CurvatureLimitOptions
 
 struct CurvatureLimitReport
 {
-  int LimitedVertices = 0;  ///< boundary vertices where the limit is below the metric's size
+  int LimitedVertices = 0;  ///< boundary vertices where the limit is below the cells' spacing
   double SmallestRatio = 1; ///< smallest limit over the metric's size along the wall, at those
   double SagittaRatio = 0;  ///< the options' SagittaRatio the limit was made with
 };

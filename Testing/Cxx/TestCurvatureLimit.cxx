@@ -87,6 +87,13 @@ double SizeAlong(const Metric& m, Vec2 t)
   return 1.0 / m.Length(t);
 }
 
+/// The boundary cells' spacing along t: a unit apart in the packing's L^4 distance (what the limit
+/// bounds; the metric's size along t where t is one of its axes).
+double Spacing(const Metric& m, Vec2 t)
+{
+  return 1.0 / SquareDistance(Decompose(m).ToUnit(t));
+}
+
 /// A wall-resolved layer inside a pipe: the annulus 0.2 < r < 0.5 as a polar background mesh of
 /// 400 sectors, rings one normal size apart, with the tensor array "Metric" of PipeField.
 vtkSmartPointer<vtkPolyData> PipeLayer()
@@ -215,7 +222,7 @@ int main(int argc, char* argv[])
       const double h = SizeAlong(m, { -tangent.y, tangent.x });
       const double kink = 2 * ratio * h / theta;
       const double length = kink <= l ? kink : std::sqrt(2 * ratio * h * l / theta);
-      inverse = length < SizeAlong(m, tangent) ? 1.0 / length : 0.0;
+      inverse = length < Spacing(m, tangent) ? 1.0 / length : 0.0;
     };
     int checked = 0;
     for (int k : { 3, 70, 150, 222 })
@@ -234,12 +241,12 @@ int main(int argc, char* argv[])
           const Vec2 q = foot + d * out;
           const Vec2 t = (1.0 / Norm((1 - T) * ta + T * tb)) * ((1 - T) * ta + T * tb);
           const double limit = 1.0 / ((1 - T) * qa + T * qb) + growth * d;
-          const double want = std::min(limit, SizeAlong(base.At(q), t));
-          AQM_CHECK(Relative(SizeAlong(field->At(q), t), want) < 1e-9,
+          const double want = std::min(limit, Spacing(base.At(q), t));
+          AQM_CHECK(Relative(Spacing(field->At(q), t), want) < 1e-9,
             "ellipse, segment " << k << ", T " << T << ", distance " << d
-                                << ": size along the wall " << SizeAlong(field->At(q), t)
+                                << ": cells' spacing along the wall " << Spacing(field->At(q), t)
                                 << ", want " << want);
-          checked += limit < SizeAlong(base.At(q), t);
+          checked += limit < Spacing(base.At(q), t);
         }
       }
     }

@@ -237,8 +237,9 @@ void GlobalAlignmentRepair(const std::string& dir)
 }
 
 /// Boundary nodes sliding in the global alignment solve (GlobalAlignmentOptions::Slide): on fig11
-/// its alignment median falls (1.45 to 1.31 degrees for seed 1 with Cauchy's reweighting; 2.1 to
-/// 1.8 with the linear one before the edges leaving the band were held near their start lengths),
+/// its alignment median falls (0.95 to 0.86 degrees for seed 1 since the boundary is spaced in L^4,
+/// 1.45 to 1.31 before, with Cauchy's reweighting; 2.1 to 1.8 with the linear one before the edges
+/// leaving the band were held near their start lengths),
 /// every boundary node stays on the input boundary (the validity check) and no quad falls below
 /// the solve's floor.
 void GlobalSliding(const std::string& dir)
@@ -253,7 +254,7 @@ void GlobalSliding(const std::string& dir)
   const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
   const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
   AQM_CHECK(v.Valid(), k.File << " (boundary sliding in the solve): " << v.Describe());
-  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.1 &&
+  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian - 0.05 &&
       q.MetricJacobianMin >= std::min(0.49, lq.MetricJacobianMin - 0.01),
     k.File << ": alignment median " << q.AlignmentMedian << ", metric SJ min "
            << q.MetricJacobianMin << " with the boundary sliding in the solve, "

@@ -252,7 +252,8 @@ protected:
   aqm::RectanglePackerSettings GetPackerSettings();
   /// Field data "CurvatureLimit": how the metric was limited along curved walls, as JSON
   /// ({"LimitedVertices": boundary vertices limited, "SmallestRatio": the smallest limit over the
-  /// size asked for, at those; 1 when none}), and "CrossField": how its isotropic regions were
+  /// cells' spacing the metric asked for along the wall, at those; 1 when none}), and
+  /// "CrossField": how its isotropic regions were
   /// oriented ({"GridNodes": nodes of the field's grid inside the domain, "IsotropicNodes": those
   /// where the metric is isotropic, "Iterations": the relaxation's sweeps, 0 when the metric was
   /// left unchanged}), and "MetricTurn": how far the metric's long side turns over one cell's

@@ -42,7 +42,8 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
     auto piece = [&](double t0, double t1, double h0, double h1, auto& self) -> void
     {
       const double tm = 0.5 * (t0 + t1);
-      const Frame fm = Decompose(metric(a + tm * d));
+      const Metric m = metric(a + tm * d);
+      const Frame fm = Decompose(m);
       const double hm = fm.h2;
       if (extra > 0 && (t1 - t0) * Norm(d) > 2.0 * PieceFraction * hm &&
         std::max(h0, h1) > 1.1 * std::min(h0, h1))
@@ -56,7 +57,10 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
       t.T0.push_back(t0);
       t.T1.push_back(t1);
       t.S0.push_back(t.Length);
-      t.Length += SquareDistance(fm.ToUnit((t1 - t0) * d));
+      // No axes where the metric is isotropic (the cross field gives them later, along the
+      // walls): the metric length there.
+      const Vec2 v = (t1 - t0) * d;
+      t.Length += fm.Isotropic() ? m.Length(v) : SquareDistance(fm.ToUnit(v));
       t.S1.push_back(t.Length);
     };
     double hPrev = h2At(0.0);

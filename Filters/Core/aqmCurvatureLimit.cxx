@@ -31,22 +31,24 @@ double LengthForSagitta(double sagitta, double theta, double l)
 /// 2^(1/4) times the metric's size along t.
 double SpacingAlong(const Metric& m, Vec2 t)
 {
-  return 1.0 / SquareDistance(Decompose(m).ToUnit(t));
+  const Frame f = Decompose(m);
+  return f.Isotropic() ? 1.0 / m.Length(t) : 1.0 / SquareDistance(f.ToUnit(t));
 }
 
-/// SquareDistance(Decompose(m).ToUnit(t))^4 for a unit t, in closed form: with m's eigenvalues
-/// l1 >= l2 and c = (t.m t - l2) / (l1 - l2) the squared cosine of t with l1's eigenvector, the
-/// unit coordinates are u_i^2 = c_i l_i, so it is (c l1)^2 + ((1 - c) l2)^2. Where the two
-/// eigenvalues agree (no axes) through Decompose, whose axes the packing takes there.
+/// SpacingAlong's inverse to the fourth power, in closed form: with m's eigenvalues l1 >= l2 and
+/// c = (t.m t - l2) / (l1 - l2) the squared cosine of t with l1's eigenvector, the unit
+/// coordinates are u_i^2 = c_i l_i, so it is (c l1)^2 + ((1 - c) l2)^2; where m is isotropic
+/// (Frame::Isotropic), (t.m t)^2.
 double WallLength4(const Metric& m, Vec2 t)
 {
   const double half = 0.5 * (m.xx + m.yy), gap = 0.5 * (m.xx - m.yy);
   const double root = std::sqrt(gap * gap + m.xy * m.xy);
   const double l1 = half + root, l2 = m.Det() / l1;
-  if (!(l1 - l2 > 1e-6 * l1))
+  constexpr double tolerance = (1.0 + IsotropyTolerance) * (1.0 + IsotropyTolerance);
+  if (!(l1 > l2 * tolerance))
   {
-    const double d = SquareDistance(Decompose(m).ToUnit(t));
-    return d * d * d * d;
+    const double l = m.Length2(t);
+    return l * l;
   }
   const double c = std::min(1.0, std::max(0.0, (m.Length2(t) - l2) / (l1 - l2)));
   const double a = c * l1, b = (1.0 - c) * l2;

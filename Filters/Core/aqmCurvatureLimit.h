@@ -13,9 +13,9 @@
 // in the metric band and a metric scaled Jacobian mean of 0.88 (0.99 and 0.95 with the limit). No
 // placement of nodes helps; the metric asks for cells too long for the wall.
 //
-// LimitBoundaryCurvature therefore limits the metric's size along the wall, as MMG and Gmsh
+// LimitBoundaryCurvature therefore limits the cells' length along the wall, as MMG and Gmsh
 // intersect a user's metric with a geometric one: at every boundary vertex v that is not a corner
-// and where the metric's size along the wall exceeds it, the length L_v of the final quads is at
+// and where the cells' spacing along the wall (below) exceeds it, the length L_v of the quads is at
 // most the one whose sagitta is SagittaRatio * h_v (h_v the metric's size along the wall's normal
 // at v):
 //   s(L) = (theta / 2) L max(1, L / l)   (theta the vertex's turning angle, l the mean length of
@@ -47,15 +47,19 @@
 // holes_reentrant's alignment median 9.3 -> 10.5 deg and irregular vertices 8.5 -> 10.1%), and
 // its kink limit applies, along the bisector of its walls. On an airfoil's layer (aspect ratio 40,
 // a trailing edge turning by 168 degrees; Data/airfoil_layer.vtp) the worst quads at the trailing
-// edge went from a metric scaled Jacobian of 0.25 to 0.42. Where no
-// vertex has L_v below the metric's size along the wall, nothing starts a limit and the field is
+// edge went from a metric scaled Jacobian of 0.25 to 0.42 (0.46 with the spacing in L^4). Where no
+// vertex has L_v below the cells' spacing along the wall, nothing starts a limit and the field is
 // returned unchanged, so meshes that did not need it are the same bit for bit.
 //
 // Limits: the limit comes from the nearest boundary point alone, so it jumps where that point
 // jumps (on the medial axis between two walls). A query looks for that point only as far as the
-// limit could be below the metric's largest size there, (h1 - min L_v) / Growth: 0.25 to 0.3 us
-// more per query than the field it limits (random points of a cylinder's layer), and none at all
-// where nothing is limited (the field is then the user's).
+// limit could be below the cells' largest spacing there, (2^(1/4) h1 - min L_v) / Growth (0.25 to
+// 0.3 us more per query than the field it limits on random points of a cylinder's layer, measured
+// before the spacing was in L^4), and not at all where nothing is limited (the field is then the
+// user's). Where the metric is isotropic it has no axes (the cross field gives them later,
+// along the walls): its spacing there is its size. The L^4 length of M + a t t^T need not grow
+// with a everywhere (it dips where the eigenvalues cross near t), so the a found always suffices
+// but, rarely, is larger than the smallest that does (cells up to about 12% shorter than L).
 #ifndef aqmCurvatureLimit_h
 #define aqmCurvatureLimit_h
 
@@ -91,7 +95,7 @@ struct CurvatureLimitOptions
 struct CurvatureLimitReport
 {
   int LimitedVertices = 0;  ///< boundary vertices where the limit is below the cells' spacing
-  double SmallestRatio = 1; ///< smallest limit over the metric's size along the wall, at those
+  double SmallestRatio = 1; ///< smallest limit over the cells' spacing along the wall, at those
   double SagittaRatio = 0;  ///< the options' SagittaRatio the limit was made with
 };
 

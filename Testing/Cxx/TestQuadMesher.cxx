@@ -155,17 +155,20 @@ void ConversionProperties(const std::string& dir)
       worst = std::max(worst, std::max(std::fabs(x[0] - w.x), std::fabs(x[1] - w.y)));
     }
     AQM_CHECK(worst < 1e-9, name << ": the filter's points are the core's (" << worst << ")");
-    // The summary says whether the global solve ran: skipped past the node limit, a round kept
-    // (fig10 keeps one) when it ran.
+    // The summary says whether the global solve ran: enabled with the smoothing, skipped past the
+    // node limit, on free nodes and keeping a round when it ran. With the paper's Omega (score 1)
+    // it may keep none (fig10 keeps none since the boundary is spaced in L^4): its quads are
+    // poorer, and a round that worsens one is dropped.
     auto* report =
       vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("GlobalAlignment"));
     const std::string said = report && report->GetNumberOfValues() ? report->GetValue(0) : "";
-    // With the paper's Omega (score 1) the solve may keep no round (fig10 keeps none since the
-    // boundary is spaced in L^4): its quads are poorer, and a round that worsens one is dropped.
+    auto has = [&](const char* s) { return said.find(s) != std::string::npos; };
     const bool ran = c.Smooth > 0 && c.MaxNodes >= 1000;
-    const bool kept = said.find("\"RoundKept\": 0}") == std::string::npos;
-    AQM_CHECK((said.find("\"Skipped\": true") != std::string::npos) == (c.MaxNodes < 1000) &&
-        (ran || !kept) && (!ran || c.Score != 0 || kept),
+    const bool kept = !has("\"RoundKept\": 0}");
+    const bool freeNodes = has("\"FreeNodes\": ") && !has("\"FreeNodes\": 0,");
+    AQM_CHECK(has("\"Enabled\": true") == (c.Smooth > 0) && freeNodes == (c.Smooth > 0) &&
+        has("\"Skipped\": true") == (c.MaxNodes < 1000) && (ran || !kept) &&
+        (!ran || c.Score != 0 || kept),
       name << ": the global solve's report " << said);
   }
 }

@@ -11,6 +11,9 @@ namespace
 /// Corners whose walls turn around the domain by more than this (radians; 100 degrees) are limited
 /// like curved walls (see the header).
 constexpr double SharpCornerTurn = 100.0 * M_PI / 180.0;
+/// 2^(1/4): the boundary's cells are at most this many times the metric's size apart
+/// (SpacingAlong).
+constexpr double FourthRootOfTwo = 1.189207115002721;
 
 Vec2 Unit(Vec2 v)
 {
@@ -100,9 +103,8 @@ public:
     // without the cancellation at high aspect ratios.
     const double half = 0.5 * (m.xx + m.yy), gap = 0.5 * (m.xx - m.yy);
     const double smallest = m.Det() / (half + std::sqrt(gap * gap + m.xy * m.xy));
-    const double reach =
-      std::min((std::pow(2.0, 0.25) / std::sqrt(smallest) - this->SmallestLimit) / this->Growth,
-        this->Diagonal);
+    const double reach = std::min(
+      (FourthRootOfTwo / std::sqrt(smallest) - this->SmallestLimit) / this->Growth, this->Diagonal);
     if (!(reach > 0.0))
     {
       return m;
@@ -146,10 +148,11 @@ public:
   }
 
   /// M + a t t^T with the smallest a >= 0 that spaces the boundary's cells at most `limit` apart
-  /// along t (SpacingAlong). The L^4 length is at most the metric length and at least 2^(-1/4)
-  /// of it, so a lies between the a that makes the metric length 1 / limit (enough where t is an
-  /// axis of the result) and the one that makes it 2^(1/4) / limit; the Illinois variant of
-  /// regula falsi between them (a few steps), keeping the end that suffices.
+  /// along t (SpacingAlong; rarely a larger one, see the header). The L^4 length is at most the
+  /// metric length and at least 2^(-1/4) of it, so a lies between the a that makes the metric
+  /// length 1 / limit (enough where t is an axis of the result) and the one that makes it 2^(1/4) /
+  /// limit; the Illinois variant of regula falsi between them (a few steps), keeping the end that
+  /// suffices.
   static Metric AlongWall(const Metric& m, Vec2 t, double limit)
   {
     const double need = 1.0 / limit, need4 = need * need * need * need;
@@ -161,7 +164,8 @@ public:
     {
       return lo > 0.0 ? with(lo) : m;
     }
-    double hi = (std::sqrt(2.0) * need * need - now) * (1.0 + 1e-9), ghi = excess(hi);
+    const double twice = std::sqrt(2.0) * need * need - now;
+    double hi = std::max(lo, twice * (1.0 + 1e-9)), ghi = excess(hi);
     for (int k = 0, side = 0; k < 100 && ghi > 0.0 && hi - lo > 1e-13 * hi; ++k)
     {
       double c = (lo * ghi - hi * glo) / (ghi - glo);

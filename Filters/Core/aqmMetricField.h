@@ -11,7 +11,6 @@
 
 #include "aqmBoxTree.h"
 #include "aqmMetric.h"
-#include "aqmPointGrid.h"
 
 #include <array>
 #include <memory>

@@ -57,10 +57,7 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
       t.T0.push_back(t0);
       t.T1.push_back(t1);
       t.S0.push_back(t.Length);
-      // No axes where the metric is isotropic (the cross field gives them later, along the
-      // walls): the metric length there.
-      const Vec2 v = (t1 - t0) * d;
-      t.Length += fm.Isotropic() ? m.Length(v) : SquareDistance(fm.ToUnit(v));
+      t.Length += SpacingLength(m, fm, (t1 - t0) * d);
       t.S1.push_back(t.Length);
     };
     double hPrev = h2At(0.0);

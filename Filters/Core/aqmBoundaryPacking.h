@@ -6,7 +6,7 @@
 // length, placed at metric arc lengths k L / n. Nodes lie exactly on the input polyline.
 //
 // The length is the one the interior's forces measure (aqmInteriorPacking.h): the L^4 norm of the
-// unit coordinates (SquareDistance, aqmMetric.h), not their Euclidean one. Where the boundary runs
+// unit coordinates (SpacingLength, aqmMetric.h), not their Euclidean one. Where the boundary runs
 // at an angle to the metric's axes, the lattice meets it once per column (or per row, whichever
 // crosses it more often): cells a unit apart in L^4 are 2^(1/4) = 1.19 apart in the metric at 45
 // degrees, near one per column, while a unit apart in the metric they are 1.19 times as many as

@@ -29,13 +29,12 @@ double LengthForSagitta(double sagitta, double theta, double l)
   return kink <= l ? kink : std::sqrt(2.0 * sagitta * l / theta);
 }
 
-/// How far apart the boundary's cells are along the wall's direction t where the metric is m: the
-/// packing spaces them a unit apart in its L^4 distance (aqmBoundaryPacking.h), between 1 and
-/// 2^(1/4) times the metric's size along t.
+/// How far apart the boundary's cells are along the wall's direction t where the metric is m: a
+/// unit apart in SpacingLength (aqmMetric.h), between 1 and 2^(1/4) times the metric's size
+/// along t.
 double SpacingAlong(const Metric& m, Vec2 t)
 {
-  const Frame f = Decompose(m);
-  return f.Isotropic() ? 1.0 / m.Length(t) : 1.0 / SquareDistance(f.ToUnit(t));
+  return 1.0 / SpacingLength(m, Decompose(m), t);
 }
 
 /// SpacingAlong's inverse to the fourth power, in closed form: with m's eigenvalues l1 >= l2 and

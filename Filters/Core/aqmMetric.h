@@ -136,6 +136,15 @@ inline double SquareDistance(Vec2 u)
   return std::sqrt(std::sqrt(a2 * a2 + b2 * b2));
 }
 
+/// The length of v as the packing spaces the boundary's cells (aqmBoundaryPacking.h; the curvature
+/// limit bounds that spacing, aqmCurvatureLimit.h): the SquareDistance of its unit coordinates in
+/// f, the frame of m; the metric length where m is isotropic (no axes: the cross field,
+/// aqmCrossField.h, gives them later, along the walls).
+inline double SpacingLength(const Metric& m, const Frame& f, Vec2 v)
+{
+  return f.Isotropic() ? m.Length(v) : SquareDistance(f.ToUnit(v));
+}
+
 /// Eigen-decomposition of an SPD metric (closed form, via Eigen's direct 2x2 solver).
 Frame Decompose(const Metric& m);
 /// M from a frame: e1 e1^T / h1^2 + e2 e2^T / h2^2.

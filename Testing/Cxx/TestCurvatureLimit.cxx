@@ -87,11 +87,11 @@ double SizeAlong(const Metric& m, Vec2 t)
   return 1.0 / m.Length(t);
 }
 
-/// The boundary cells' spacing along t: a unit apart in the packing's L^4 distance (what the limit
-/// bounds; the metric's size along t where t is one of its axes).
+/// The boundary cells' spacing along t: a unit apart in the packing's SpacingLength (what the
+/// limit bounds; the metric's size along t where t is one of its axes).
 double Spacing(const Metric& m, Vec2 t)
 {
-  return 1.0 / SquareDistance(Decompose(m).ToUnit(t));
+  return 1.0 / SpacingLength(m, Decompose(m), t);
 }
 
 /// A wall-resolved layer inside a pipe: the annulus 0.2 < r < 0.5 as a polar background mesh of

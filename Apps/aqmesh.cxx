@@ -12,6 +12,7 @@
 #include "vtkDataSetReader.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
@@ -124,13 +125,21 @@ Exit codes: 0 success (warnings, "aqmesh: warning: ...", on stderr); 1 bad input
 )";
 
 /// Collects VTK's error messages so that they reach stderr once, without the VTK banner; warnings
-/// apart (they are printed, and the run goes on).
+/// apart (they are printed, and the run goes on). Only the first error is kept: the one that says
+/// what is wrong (a reader's, the filter's); the pipeline's executive follows it with its own
+/// ("Algorithm ... returned failure for request: ..."), which says nothing more.
 class ErrorCollector : public vtkOutputWindow
 {
 public:
   static ErrorCollector* New();
   vtkTypeMacro(ErrorCollector, vtkOutputWindow);
-  void DisplayErrorText(const char* t) override { this->Text += t; }
+  void DisplayErrorText(const char* t) override
+  {
+    if (this->Text.empty())
+    {
+      this->Text = t;
+    }
+  }
   void DisplayWarningText(const char* t) override { this->Warnings.emplace_back(t); }
   void DisplayGenericWarningText(const char* t) override { this->Warnings.emplace_back(t); }
   void DisplayText(const char*) override {}
@@ -226,6 +235,9 @@ int main(int argc, char* argv[])
 {
   vtkNew<ErrorCollector> errors;
   vtkOutputWindow::SetInstance(errors);
+  // VTK's logger would print every error and warning to stderr a second time, coloured and
+  // time-stamped; the collector prints them once.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
   std::string input, packed, png, pngMetric, tensors, direction, size, aspect;
   std::vector<std::string> outputs;

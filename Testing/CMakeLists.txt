@@ -64,8 +64,12 @@ add_test(NAME CLI.MissingArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" -
 set_tests_properties(CLI.MissingArray PROPERTIES WILL_FAIL ON)
 add_test(NAME CLI.MissingArrayMessage COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp" --tensors NoSuchArray)
+# Each message once, prefixed: neither VTK's logger (its coloured "ERR|" and "WARN|" lines) nor the
+# pipeline executive's "Algorithm ... returned failure" error repeats it.
+set(_aqm_vtk_noise "ERR\\||WARN\\||ERROR: In|returned failure")
 set_tests_properties(CLI.MissingArrayMessage PROPERTIES
-  PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuchArray'")
+  PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuchArray'"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 # Quads folded at a curved wall at the default limit along it: meshed again, a warning, exit 0.
 add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --stats)
@@ -76,7 +80,8 @@ set_tests_properties(CLI.CurvatureRetry PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME CLI.MetricTurnWarning COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_turn.vtu" --tensors Metric)
 set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
-  "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 0.5")
+  "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 0.5"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed

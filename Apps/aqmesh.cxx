@@ -8,6 +8,8 @@
 #include "vtkGmshMeshWriter.h"
 #include "vtkRectanglePacking.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkCommand.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
 #include "vtkFieldData.h"
@@ -36,6 +38,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace
 {
@@ -118,6 +122,10 @@ Options:
   --stats                print the figures as JSON on stdout: packing, the metric (its limit along
                          curved walls, cross field and turn), and mesh quality and validity
                          (default: off)
+  --progress             print the stage and the share of the work done on stderr: on a terminal
+                         one line rewritten in place, otherwise a line per stage and per tenth
+                         of the work                 (default: on when stderr is a terminal)
+  --no-progress          no progress, even on a terminal
   --help                 this text
 
 Exit codes: 0 success (warnings, "aqmesh: warning: ...", on stderr); 1 bad input or meshing error
@@ -147,6 +155,53 @@ public:
   std::vector<std::string> Warnings; ///< one per warning
 };
 vtkStandardNewMacro(ErrorCollector);
+
+/// Prints a filter's progress events on stderr (--progress): its progress text (the stage) and
+/// the share done. On a terminal one line, rewritten in place and cleared by Finish; otherwise a
+/// line whenever the stage changes or another tenth of the work is done.
+class ProgressPrinter : public vtkCommand
+{
+public:
+  static ProgressPrinter* New() { return new ProgressPrinter; }
+  bool Terminal = false;
+
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+    const char* text = algorithm ? algorithm->GetProgressText() : nullptr;
+    const std::string stage = text && *text ? text : this->Stage.empty() ? "Starting" : this->Stage;
+    const int percent = static_cast<int>(100.0 * *static_cast<double*>(data));
+    if (this->Terminal)
+    {
+      const std::string line = "aqmesh: " + stage + " " + std::to_string(percent) + "%";
+      std::cerr << "\r" << line
+                << std::string(this->Width > line.size() ? this->Width - line.size() : 0, ' ')
+                << std::flush;
+      this->Width = line.size();
+    }
+    else if (stage != this->Stage || percent / 10 != this->Tenth)
+    {
+      std::cerr << "aqmesh: " << stage << " " << percent << "%\n";
+    }
+    this->Stage = stage;
+    this->Tenth = percent / 10;
+  }
+
+  /// Clears the terminal's line, so that what follows starts on a clean one.
+  void Finish()
+  {
+    if (this->Terminal && this->Width > 0)
+    {
+      std::cerr << "\r" << std::string(this->Width, ' ') << "\r" << std::flush;
+      this->Width = 0;
+    }
+  }
+
+private:
+  std::string Stage;
+  int Tenth = -1;
+  size_t Width = 0;
+};
 
 bool EndsWith(const std::string& s, const std::string& e)
 {
@@ -249,6 +304,7 @@ int main(int argc, char* argv[])
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
        crossField = true, interpolateScattered = false;
   bool stats = false;
+  int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -365,6 +421,10 @@ int main(int argc, char* argv[])
     else if (a == "--stats")
     {
       stats = true;
+    }
+    else if (a == "--progress" || a == "--no-progress")
+    {
+      progress = a == "--progress" ? 1 : 0;
     }
     else if (a == "--mode")
     {
@@ -601,7 +661,14 @@ int main(int argc, char* argv[])
   filter->SetMaximumNumberOfIterations(maxIterations);
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
   filter->SetInitialConfiguration(initial);
+  vtkNew<ProgressPrinter> printer;
+  printer->Terminal = isatty(fileno(stderr)) != 0;
+  if (progress == 1 || (progress < 0 && printer->Terminal))
+  {
+    filter->AddObserver(vtkCommand::ProgressEvent, printer);
+  }
   filter->Update();
+  printer->Finish();
   vtkPolyData* packedCells = mode >= 0 ? mesher->GetPackedCells() : packingFilter->GetOutput();
   if (!errors->Text.empty() || packedCells->GetNumberOfPoints() == 0)
   {

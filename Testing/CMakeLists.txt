@@ -111,7 +111,14 @@ endforeach ()
 add_test(NAME CLI.Mesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/fig10_disk.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_fig10.vtu"
   --packed "${AQM_TEST_OUTPUT_DIR}/cli_fig10_packed.vtp" --direction X2 --size BaseSize --aspect AspectRatio --stats)
 set_tests_properties(CLI.Mesh PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"Mesh\": {\"Quads\": [1-9][0-9]+, \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners")
+  PASS_REGULAR_EXPRESSION "\"Mesh\": {\"Quads\": [1-9][0-9]+, \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
+  FAIL_REGULAR_EXPRESSION "aqmesh: Packing")
+# Progress on stderr with --progress (a line per stage and per tenth when not on a terminal); none
+# by default off a terminal (CLI.Mesh).
+add_test(NAME CLI.Progress COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_progress.vtu" --tensors Metric --progress)
+set_tests_properties(CLI.Progress PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: Packing rectangular cells [0-9]+%\n.*aqmesh: Smoothing the quads [0-9]+%\n.*aqmesh: Measuring the mesh and building the outputs 100%\n")
 add_test(NAME CLI.MeshLegacy COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_rect30.vtk"
   --tensors Metric --mode quad-dominant --stats)
 set_tests_properties(CLI.MeshLegacy PROPERTIES PASS_REGULAR_EXPRESSION "\"Triangles\": [0-9]+")

@@ -124,7 +124,7 @@ Options:
                          (default: off)
   --progress             print the stage and the share of the work done on stderr: on a terminal
                          one line rewritten in place, otherwise a line per stage and per tenth
-                         of the work                 (default: on when stderr is a terminal)
+                         of the work (default: on when stderr is a terminal)
   --no-progress          no progress, even on a terminal
   --help                 this text
 

@@ -1,6 +1,7 @@
 #include "vtkAnisotropicQuadMesher.h"
 
 #include "Core/aqmError.h"
+#include "Core/aqmGmshWriter.h"
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmPackingStats.h"
@@ -14,20 +15,55 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
 vtkStandardNewMacro(vtkAnisotropicQuadMesher);
+
+namespace
+{
+/// The "BoundaryLoop" point array: 0 at interior points, k on the k-th of the loops that the
+/// boundary edges (directed, the mesh on their left) make, numbered as vtkGmshMeshWriter numbers
+/// its groups "boundary_k" (aqm::ChainBoundaryLoops; `xyz` the output's points, 3 per point).
+vtkSmartPointer<vtkIntArray> BoundaryLoopArray(
+  const std::vector<std::pair<int, int>>& boundaryEdges, const double* xyz, vtkIdType np)
+{
+  std::vector<int> next(static_cast<size_t>(np), -1);
+  for (const auto& [from, to] : boundaryEdges)
+  {
+    next[from] = to;
+  }
+  auto loop = vtkSmartPointer<vtkIntArray>::New();
+  loop->SetName("BoundaryLoop");
+  loop->SetNumberOfValues(np);
+  loop->FillValue(0);
+  const std::vector<aqm::BoundaryLoop> loops = aqm::ChainBoundaryLoops(next,
+    [xyz](int i) {
+      return std::array<double, 2>{ xyz[3 * i], xyz[3 * i + 1] };
+    });
+  for (size_t k = 0; k < loops.size(); ++k)
+  {
+    for (const int p : loops[k].Nodes)
+    {
+      loop->SetValue(p, static_cast<int>(k + 1));
+    }
+  }
+  return loop;
+}
+}
 
 vtkAnisotropicQuadMesher::vtkAnisotropicQuadMesher()
 {
@@ -96,6 +132,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::Problem pb;
     aqm::QuadMesh result;
     aqm::MeshValidity validity;
+    std::vector<std::pair<int, int>> boundaryEdges;
     double checkSeconds = 0.0;
     for (int retry = 0;; ++retry)
     {
@@ -106,7 +143,7 @@ int vtkAnisotropicQuadMesher::RequestData(
       auto t0 = Clock::now();
       this->SetProgressText("Checking the mesh");
       this->UpdateProgress(0.9);
-      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle());
+      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle(), &boundaryEdges);
       checkSeconds += since(t0);
       if (validity.Valid() || !validity.FoldsAtBoundary() || !(metricOptions.SagittaRatio > 0.0) ||
         retry == MaximumCurvatureRetries)
@@ -208,6 +245,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     cells->SetData(offsets, connectivity);
     mesh->SetCells(types, cells);
     mesh->GetPointData()->AddArray(metric);
+    mesh->GetPointData()->AddArray(BoundaryLoopArray(boundaryEdges, xyz, np));
     aqm::AddQualityArrays(mesh, std::move(quality));
     mesh->GetPointData()->SetActiveTensors("Metric");
     aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());

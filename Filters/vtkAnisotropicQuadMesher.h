@@ -13,13 +13,15 @@
  * in the ALL_QUAD mode (default), VTK_QUAD and VTK_TRIANGLE in QUAD_DOMINANT, VTK_TRIANGLE in
  * TRIANGLES (the stages of the paper's Figures 10 and 11). Point data "Metric": the metric tensor
  * (9 components, final size, the size scale applied; the in-plane block M, zero XZ and YZ, and the
- * larger in-plane eigenvalue as ZZ). Cell data: "MetricScaledJacobian", "PhysicalScaledJacobian",
- * "EdgeLengthRatio", "Alignment". Field data "MeshQuality" (JSON summary), "MeshValidity" (the
- * result of the validity check, which the filter enforces: an invalid mesh is an error, never an
- * output), "Timings" (seconds per stage) and "GlobalAlignment" (JSON: whether the global alignment
- * solve ran, its free nodes, whether it skipped them past GlobalAlignmentMaxNodes, the round it
- * kept). Output port 1: the packed cells, as the output of
- * vtkRectanglePacking.
+ * larger in-plane eigenvalue as ZZ) and "BoundaryLoop" (int: 0 at an interior point, k >= 1 on
+ * the k-th boundary loop, the loops numbered by decreasing |area| as vtkGmshMeshWriter numbers its
+ * physical groups "boundary_k": loop 1 is the outer boundary; for boundary conditions). Cell data:
+ * "MetricScaledJacobian", "PhysicalScaledJacobian", "EdgeLengthRatio", "Alignment". Field data
+ * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
+ * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage) and
+ * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
+ * skipped them past GlobalAlignmentMaxNodes, the round it kept). Output port 1: the packed cells,
+ * as the output of vtkRectanglePacking.
  *
  * Progress: the stage's name (SetProgressText) and its fraction, from the calling thread, within
  * the packing iterations and the smoothing sweeps too. Abort (AbortExecuteOn from a progress

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -27,19 +28,25 @@ std::string PointName(const PlanarCellMesh& mesh, int p)
 }
 
 /// Twice the signed area, in the xy plane, of the polygon through `ids` (relative to the first
-/// point, for precision far from the origin).
-template <typename Ids>
-double TwiceSignedArea(const PlanarCellMesh& mesh, const Ids& ids, size_t n)
+/// point, for precision far from the origin); xy(i) gives point i's coordinates.
+template <typename XY, typename Ids>
+double TwiceSignedArea(const XY& xy, const Ids& ids, size_t n)
 {
-  const auto& o = mesh.Points[ids[0]];
+  const auto o = xy(ids[0]);
   double a = 0.0;
   for (size_t i = 1; i + 1 < n; ++i)
   {
-    const auto& p = mesh.Points[ids[i]];
-    const auto& q = mesh.Points[ids[i + 1]];
+    const auto p = xy(ids[i]);
+    const auto q = xy(ids[i + 1]);
     a += (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0]);
   }
   return a;
+}
+
+/// The points of `mesh`, for TwiceSignedArea.
+auto MeshXY(const PlanarCellMesh& mesh)
+{
+  return [&mesh](int i) -> const std::array<double, 3>& { return mesh.Points[i]; };
 }
 
 /// Throws unless every cell has 3 or 4 distinct valid indices and a positive area.
@@ -70,7 +77,7 @@ void CheckCells(const PlanarCellMesh& mesh)
         }
       }
     }
-    if (!(TwiceSignedArea(mesh, cell, n) > 0.0))
+    if (!(TwiceSignedArea(MeshXY(mesh), cell, n) > 0.0))
     {
       throw InputError("cell " + std::to_string(c) +
         " is clockwise or degenerate in the xy plane; Gmsh output needs counter-clockwise cells");
@@ -187,10 +194,9 @@ std::array<double, 6> Bounds(const PlanarCellMesh& mesh, const std::vector<int>&
 }
 }
 
-std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
+std::vector<BoundaryLoop> ChainBoundaryLoops(
+  const std::vector<int>& next, const std::function<std::array<double, 2>(int)>& xy)
 {
-  CheckCells(mesh);
-  const std::vector<int> next = BoundaryNext(mesh);
   std::vector<char> visited(next.size(), 0);
   std::vector<BoundaryLoop> loops;
   for (size_t start = 0; start < next.size(); ++start)
@@ -206,13 +212,15 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
     {
       if (next[p] < 0)
       {
-        throw InputError("the boundary is not closed at " + PointName(mesh, p));
+        const std::array<double, 2> x = xy(p);
+        throw InputError("the boundary is not closed at point " + std::to_string(p) + " (" +
+          std::to_string(x[0]) + ", " + std::to_string(x[1]) + ")");
       }
       visited[p] = 1;
       loop.Nodes.push_back(p);
       p = next[p];
     } while (p != static_cast<int>(start));
-    loop.SignedArea = 0.5 * TwiceSignedArea(mesh, loop.Nodes, loop.Nodes.size());
+    loop.SignedArea = 0.5 * TwiceSignedArea(xy, loop.Nodes, loop.Nodes.size());
     loops.push_back(std::move(loop));
   }
   if (loops.empty())
@@ -226,6 +234,15 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
       return sa != sb ? sa > sb : a.Nodes[0] < b.Nodes[0];
     });
   return loops;
+}
+
+std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
+{
+  CheckCells(mesh);
+  return ChainBoundaryLoops(BoundaryNext(mesh),
+    [&mesh](int i) {
+      return std::array<double, 2>{ mesh.Points[i][0], mesh.Points[i][1] };
+    });
 }
 
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)

@@ -37,6 +37,7 @@
 #define aqmGmshWriter_h
 
 #include <array>
+#include <functional>
 #include <iosfwd>
 #include <vector>
 
@@ -59,6 +60,14 @@ struct BoundaryLoop
 
 /// The boundary loops of `mesh`, ordered as in the file (see above). Throws aqm::InputError.
 std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh);
+
+/// The boundary loops of a mesh whose boundary edges run from p to next[p] (the mesh on their
+/// left; next[p] < 0 where p is not on the boundary), xy(p) the point's coordinates, ordered and
+/// numbered as FindBoundaryLoops does (it calls this): for a caller that knows its boundary edges
+/// already (vtkAnisotropicQuadMesher's "BoundaryLoop" array). Throws aqm::InputError where a chain
+/// does not close or there is no boundary.
+std::vector<BoundaryLoop> ChainBoundaryLoops(
+  const std::vector<int>& next, const std::function<std::array<double, 2>(int)>& xy);
 
 /// What WriteGmsh wrote.
 struct GmshSummary

@@ -40,7 +40,8 @@ std::string MeshValidity::Advice() const
   return "";
 }
 
-MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle)
+MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle,
+  std::vector<std::pair<int, int>>* boundaryEdgesOut)
 {
   MeshValidity v;
   v.DomainArea = domain ? domain->GetArea() : 0.0;
@@ -111,6 +112,10 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
                                       : std::make_pair(directed[i].Hi, directed[i].Lo));
     }
     i = j;
+  }
+  if (boundaryEdgesOut)
+  {
+    *boundaryEdgesOut = boundaryEdges;
   }
   std::sort(boundaryNodes.begin(), boundaryNodes.end());
   boundaryNodes.erase(std::unique(boundaryNodes.begin(), boundaryNodes.end()), boundaryNodes.end());

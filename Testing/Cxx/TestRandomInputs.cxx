@@ -22,6 +22,7 @@
 //   TestRandomInputs [COUNT [FIRST_SEED [DIR]]]   (defaults 48 and 1; prints one line per input;
 //   with DIR, writes each input there as seed_N.vtp, its metric the point array "Metric", for
 //   aqmesh)
+#include "Core/aqmGmshWriter.h"
 #include "aqmTest.h"
 #include "vtkAnisotropicQuadMesher.h"
 
@@ -29,6 +30,7 @@
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -368,6 +370,51 @@ struct Tally
   int Poor = 0, Warned = 0, PoorWarned = 0; ///< poor: band < 0.85 or metric SJ min < 0.15
 };
 
+/// The mesh's "BoundaryLoop" point array is the loop numbering of vtkGmshMeshWriter's groups
+/// "boundary_k" (aqm::FindBoundaryLoops, from the cells alone): k on every point of the k-th loop
+/// by decreasing |area|, 0 elsewhere.
+void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
+{
+  auto* labels = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray("BoundaryLoop"));
+  AQM_CHECK(labels && labels->GetNumberOfValues() == mesh->GetNumberOfPoints(),
+    what << ": a BoundaryLoop point array");
+  if (!labels)
+  {
+    return;
+  }
+  aqm::PlanarCellMesh planar;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    planar.Points.push_back({ x[0], x[1], x[2] });
+  }
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, n, ids);
+    planar.Cells.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
+      static_cast<int>(ids[2]), n > 3 ? static_cast<int>(ids[3]) : -1 });
+  }
+  const std::vector<aqm::BoundaryLoop> loops = aqm::FindBoundaryLoops(planar);
+  std::vector<int> expected(planar.Points.size(), 0);
+  for (size_t k = 0; k < loops.size(); ++k)
+  {
+    for (const int p : loops[k].Nodes)
+    {
+      expected[p] = static_cast<int>(k + 1);
+    }
+  }
+  int wrong = 0;
+  for (vtkIdType p = 0; p < labels->GetNumberOfValues(); ++p)
+  {
+    wrong += labels->GetValue(p) != expected[p];
+  }
+  AQM_CHECK(wrong == 0 && !loops.empty(),
+    what << ": BoundaryLoop differs from the loops by decreasing area at " << wrong << " points");
+}
+
 void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
 {
   Random r(seed);
@@ -486,6 +533,7 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
     validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
                   "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
     what.str() << ": a valid mesh, got " << validity);
+  CheckBoundaryLoops(mesh, what.str());
   if (turn < 0.2 && longest <= 0.5)
   {
     AQM_CHECK(sjMin >= 0.03 && band >= 0.6 && count >= 0.85 && count <= 1.3,

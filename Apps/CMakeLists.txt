@@ -16,5 +16,6 @@ add_executable(aqmesh aqmesh.cxx)
 target_link_libraries(aqmesh PRIVATE AQM::Filters aqmRender VTK::IOXML VTK::IOLegacy VTK::FiltersGeometry
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2)
 target_include_directories(aqmesh PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_compile_definitions(aqmesh PRIVATE AQM_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS aqmesh MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 install(TARGETS aqmesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -24,6 +24,7 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridWriter.h"
+#include "vtkVersion.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLUnstructuredGridReader.h"
@@ -127,6 +128,7 @@ Options:
                          of the work (default: on when stderr is a terminal)
   --no-progress          no progress, even on a terminal
   --help                 this text
+  --version              the version, and the VTK's it runs on
 
 Exit codes: 0 success (warnings, "aqmesh: warning: ...", on stderr); 1 bad input or meshing error
 (message on stderr, no output file left behind); 2 bad command line.
@@ -336,6 +338,11 @@ int main(int argc, char* argv[])
     if (a == "--help" || a == "-h")
     {
       std::cout << Usage;
+      return 0;
+    }
+    else if (a == "--version")
+    {
+      std::cout << "aqmesh " << AQM_VERSION << " (VTK " << vtkVersion::GetVTKVersion() << ")\n";
       return 0;
     }
     else if (a == "--packed")

@@ -53,6 +53,9 @@ set_tests_properties(TestMeshImages PROPERTIES LABELS "cxx;image")
 
 # Command line: usage, a real run with --stats, bad input and bad options.
 set(_aqmesh "$<TARGET_FILE:aqmesh>")
+add_test(NAME CLI.Version COMMAND ${_aqmesh} --version)
+set_tests_properties(CLI.Version PROPERTIES
+  PASS_REGULAR_EXPRESSION "^aqmesh ${PROJECT_VERSION} \\(VTK [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME CLI.Help COMMAND ${_aqmesh} --help)
 set_tests_properties(CLI.Help PROPERTIES PASS_REGULAR_EXPRESSION "--tensors NAME.*Exit codes")
 add_test(NAME CLI.Stats COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed

@@ -5,6 +5,7 @@ the bounds the C++ tests use; write it with vtkGmshMeshWriter.
 Usage: python3 TestPython.py DATA_DIR   (with <build>/lib/python3/dist-packages on PYTHONPATH)
 """
 import json
+import math
 import os
 import sys
 import tempfile
@@ -43,6 +44,24 @@ def main(data_dir):
     check(0.85 <= quality["ElementsOverMetricArea"] <= 1.15,
           "elements over metric area %.3f" % quality["ElementsOverMetricArea"])
     check(mesher.GetPackedCells().GetNumberOfVerts() > 100, "packed cells on port 1")
+    # Boundary conditions: "BoundaryLoop" marks the disk's one loop, every point of it on the
+    # circle of radius 50, and nothing inside (the mesh has as many boundary points as edges of one
+    # cell).
+    loop = mesh.GetPointData().GetArray("BoundaryLoop")
+    labels = [int(loop.GetValue(i)) for i in range(mesh.GetNumberOfPoints())] if loop else []
+    uses = {}
+    for c in range(n):
+        ids = mesh.GetCell(c).GetPointIds()
+        for k in range(4):
+            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % 4))))
+            uses[e] = uses.get(e, 0) + 1
+    boundary = set(p for e, u in uses.items() if u == 1 for p in e)
+    # (on the input's polygon of the circle: within its sagitta, 0.004, inside)
+    on_circle = all(49.99 < math.hypot(*mesh.GetPoint(i)[:2]) < 50.0 + 1e-9
+                    for i, label in enumerate(labels) if label == 1)
+    check(len(labels) == mesh.GetNumberOfPoints() and set(labels) == {0, 1} and
+          set(i for i, label in enumerate(labels) if label == 1) == boundary and on_circle,
+          "BoundaryLoop is 1 on the %d boundary points, all on the circle, 0 inside" % len(boundary))
     # The quality filter on the mesh gives the same summary.
     measure = aqm.vtkQuadMeshQuality()
     measure.SetInputData(mesh)

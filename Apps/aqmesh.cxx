@@ -55,7 +55,8 @@ INPUT is .vtp, .vtu or legacy .vtk: polygonal cells covering the domain (a backg
 the metric), or closed polylines only (outer loops and holes by even-odd nesting).
 
 OUTPUT: one or more files, each written in the format of its extension (the same mesh in each):
-  .vtu   VTK XML unstructured grid (appended), with the metric and the quality arrays
+  .vtu   VTK XML unstructured grid (appended), with the metric, the quality arrays and
+         BoundaryLoop (at each point: 0 inside, k on the boundary loop k of the .msh below)
   .vtk   legacy VTK, binary, the same arrays
   .msh   Gmsh MSH 4.1 ASCII, for deal.II, FEniCS/dolfinx, MFEM: nodes and elements only, the 2D
          physical group 1 "domain" (every cell) and one 1D physical group per boundary loop,
@@ -128,7 +129,7 @@ Options:
                          of the work (default: on when stderr is a terminal)
   --no-progress          no progress, even on a terminal
   --help                 this text
-  --version              the version, and the VTK's it runs on
+  --version              the version, and that of the VTK it was built against
 
 Exit codes: 0 success (warnings, "aqmesh: warning: ...", on stderr); 1 bad input or meshing error
 (message on stderr, no output file left behind); 2 bad command line.
@@ -160,26 +161,36 @@ vtkStandardNewMacro(ErrorCollector);
 
 /// Prints a filter's progress events on stderr (--progress): its progress text (the stage) and
 /// the share done. On a terminal one line, rewritten in place and cleared by Finish; otherwise a
-/// line whenever the stage changes or another tenth of the work is done.
+/// line whenever the stage changes or another tenth of the work is done. Nothing once an error
+/// was collected (the executive still reports 100% after a failed request).
 class ProgressPrinter : public vtkCommand
 {
 public:
   static ProgressPrinter* New() { return new ProgressPrinter; }
-  bool Terminal = false;
+  vtkTypeMacro(ProgressPrinter, vtkCommand);
+
+  void Start(bool terminal, const ErrorCollector* errors)
+  {
+    this->Terminal = terminal;
+    this->Errors = errors;
+  }
 
   void Execute(vtkObject* caller, unsigned long, void* data) override
   {
+    if (this->Errors && !this->Errors->Text.empty())
+    {
+      return;
+    }
     auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
     const char* text = algorithm ? algorithm->GetProgressText() : nullptr;
     const std::string stage = text && *text ? text : this->Stage.empty() ? "Starting" : this->Stage;
     const int percent = static_cast<int>(100.0 * *static_cast<double*>(data));
     if (this->Terminal)
     {
-      const std::string line = "aqmesh: " + stage + " " + std::to_string(percent) + "%";
-      std::cerr << "\r" << line
-                << std::string(this->Width > line.size() ? this->Width - line.size() : 0, ' ')
-                << std::flush;
-      this->Width = line.size();
+      // Back to the line's start, the line cleared to its end ("\033[K"): no leftovers of a
+      // longer line, however wide the terminal.
+      std::cerr << "\r\033[Kaqmesh: " << stage << " " << percent << "%" << std::flush;
+      this->Shown = true;
     }
     else if (stage != this->Stage || percent / 10 != this->Tenth)
     {
@@ -192,17 +203,19 @@ public:
   /// Clears the terminal's line, so that what follows starts on a clean one.
   void Finish()
   {
-    if (this->Terminal && this->Width > 0)
+    if (this->Terminal && this->Shown)
     {
-      std::cerr << "\r" << std::string(this->Width, ' ') << "\r" << std::flush;
-      this->Width = 0;
+      std::cerr << "\r\033[K" << std::flush;
+      this->Shown = false;
     }
   }
 
 private:
+  bool Terminal = false;
+  const ErrorCollector* Errors = nullptr;
   std::string Stage;
   int Tenth = -1;
-  size_t Width = 0;
+  bool Shown = false;
 };
 
 bool EndsWith(const std::string& s, const std::string& e)
@@ -580,7 +593,7 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkPolyData> data = Read(input, error);
   if (!data || !errors->Text.empty())
   {
-    std::cerr << "aqmesh: " << (error.empty() ? errors->Text : error) << "\n";
+    std::cerr << "aqmesh: " << (error.empty() ? Message(errors->Text) : error) << "\n";
     return 1;
   }
 
@@ -669,23 +682,26 @@ int main(int argc, char* argv[])
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
   filter->SetInitialConfiguration(initial);
   vtkNew<ProgressPrinter> printer;
-  printer->Terminal = isatty(fileno(stderr)) != 0;
-  if (progress == 1 || (progress < 0 && printer->Terminal))
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  printer->Start(terminal, errors);
+  if (progress == 1 || (progress < 0 && terminal))
   {
     filter->AddObserver(vtkCommand::ProgressEvent, printer);
   }
   filter->Update();
   printer->Finish();
   vtkPolyData* packedCells = mode >= 0 ? mesher->GetPackedCells() : packingFilter->GetOutput();
+  // The warnings first, on failure too (the metric's turn, said before the meshing, can tell why it
+  // failed).
+  for (const std::string& warning : errors->Warnings)
+  {
+    std::cerr << "aqmesh: warning: " << Message(warning) << "\n";
+  }
   if (!errors->Text.empty() || packedCells->GetNumberOfPoints() == 0)
   {
     const std::string msg = Message(errors->Text);
     std::cerr << "aqmesh: " << (msg.empty() ? "meshing produced nothing" : msg) << "\n";
     return 1;
-  }
-  for (const std::string& warning : errors->Warnings)
-  {
-    std::cerr << "aqmesh: warning: " << Message(warning) << "\n";
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

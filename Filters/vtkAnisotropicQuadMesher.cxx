@@ -44,6 +44,11 @@ vtkSmartPointer<vtkIntArray> BoundaryLoopArray(
   std::vector<int> next(static_cast<size_t>(np), -1);
   for (const auto& [from, to] : boundaryEdges)
   {
+    if (next[from] >= 0)
+    {
+      // Not in a mesh that passed the validity check; said rather than chained wrongly.
+      throw aqm::InputError("the mesh's boundary touches itself at point " + std::to_string(from));
+    }
     next[from] = to;
   }
   auto loop = vtkSmartPointer<vtkIntArray>::New();

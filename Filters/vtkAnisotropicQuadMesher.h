@@ -15,7 +15,8 @@
  * (9 components, final size, the size scale applied; the in-plane block M, zero XZ and YZ, and the
  * larger in-plane eigenvalue as ZZ) and "BoundaryLoop" (int: 0 at an interior point, k >= 1 on
  * the k-th boundary loop, the loops numbered by decreasing |area| as vtkGmshMeshWriter numbers its
- * physical groups "boundary_k": loop 1 is the outer boundary; for boundary conditions). Cell data:
+ * physical groups "boundary_k": loop 1 is the outer boundary of a connected domain; for boundary
+ * conditions). Cell data:
  * "MetricScaledJacobian", "PhysicalScaledJacobian", "EdgeLengthRatio", "Alignment". Field data
  * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
  * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage) and

@@ -40,6 +40,7 @@ int vtkRectanglePacking::RequestData(
   {
     this->CheckProperties();
     this->SetProgressText("Reading the domain and the metric");
+    this->UpdateProgress(0.0);
     const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());
     this->WarnOfMetricTurn(pb);
     this->SetProgressText("Packing rectangular cells");

@@ -17,8 +17,9 @@
         the worst metric quality below 0.5 (or below its value, if lower). Output port 0: the mesh
         (counter-clockwise VTK_QUAD cells in the default mode), with the metric tensor as point
         data "Metric" (9 components; ZZ is the larger in-plane eigenvalue) and "BoundaryLoop" (0
-        inside, k on the k-th boundary loop by decreasing area: 1 the outer boundary, as the Gmsh
-        writer's groups boundary_k; Threshold on it selects a boundary for boundary conditions),
+        inside, k on the k-th boundary loop by decreasing area, as the Gmsh writer's groups
+        boundary_k: for a connected domain 1 is the outer boundary; Find Data on it selects a
+        boundary's points for boundary conditions),
         per-cell quality arrays ("MetricScaledJacobian", "PhysicalScaledJacobian",
         "EdgeLengthRatio", "Alignment") and field data "MeshQuality" and "MeshValidity". Output
         port 1: the packed cells. The mesh always passes the validity check: an invalid result is

@@ -73,6 +73,21 @@ set(_aqm_vtk_noise "ERR\\||WARN\\||ERROR: In|returned failure")
 set_tests_properties(CLI.MissingArrayMessage PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuchArray'"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+# A truncated input file (the XML text's first 800 bytes): the reader's error once, prefixed.
+file(READ "${AQM_DATA_DIR}/rect30.vtp" _aqm_head LIMIT 800)
+file(WRITE "${AQM_TEST_OUTPUT_DIR}/truncated.vtp" "${_aqm_head}")
+add_test(NAME CLI.TruncatedInputMessage COMMAND ${_aqmesh} "${AQM_TEST_OUTPUT_DIR}/truncated.vtp"
+  --packed "${AQM_TEST_OUTPUT_DIR}/cli_truncated.vtp")
+set_tests_properties(CLI.TruncatedInputMessage PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: Error parsing XML"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+# A failed run with --progress: no progress after the error (the executive reports 100% even
+# then), and the message once.
+add_test(NAME CLI.ProgressOnError COMMAND ${_aqmesh} "${AQM_DATA_DIR}/cylinder_layer.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_progress_error.vtu" --tensors Metric --sagitta-ratio 0 --progress)
+set_tests_properties(CLI.ProgressOnError PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: Checking the mesh 90%\naqmesh: the mesh failed the validity check"
+  FAIL_REGULAR_EXPRESSION "100%;${_aqm_vtk_noise}")
 # Quads folded at a curved wall at the default limit along it: meshed again, a warning, exit 0.
 add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --stats)

@@ -20,11 +20,14 @@ int CellSize(const std::array<int, 4>& cell)
   return cell[3] < 0 ? 3 : 4;
 }
 
+std::string PointName(int p, double x, double y)
+{
+  return "point " + std::to_string(p) + " (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+}
+
 std::string PointName(const PlanarCellMesh& mesh, int p)
 {
-  const auto& x = mesh.Points[p];
-  return "point " + std::to_string(p) + " (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) +
-    ")";
+  return PointName(p, mesh.Points[p][0], mesh.Points[p][1]);
 }
 
 /// Twice the signed area, in the xy plane, of the polygon through `ids` (relative to the first
@@ -210,11 +213,14 @@ std::vector<BoundaryLoop> ChainBoundaryLoops(
     int p = static_cast<int>(start);
     do
     {
-      if (next[p] < 0)
+      if (next[p] < 0 || visited[p])
       {
+        // A chain that ends, or runs into another loop (a successor shared: the boundary
+        // touches itself there), instead of coming back to its start.
         const std::array<double, 2> x = xy(p);
-        throw InputError("the boundary is not closed at point " + std::to_string(p) + " (" +
-          std::to_string(x[0]) + ", " + std::to_string(x[1]) + ")");
+        throw InputError(std::string(next[p] < 0 ? "the boundary is not closed at "
+                                                 : "the boundary touches itself at ") +
+          PointName(p, x[0], x[1]));
       }
       visited[p] = 1;
       loop.Nodes.push_back(p);

@@ -65,7 +65,8 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh);
 /// left; next[p] < 0 where p is not on the boundary), xy(p) the point's coordinates, ordered and
 /// numbered as FindBoundaryLoops does (it calls this): for a caller that knows its boundary edges
 /// already (vtkAnisotropicQuadMesher's "BoundaryLoop" array). Throws aqm::InputError where a chain
-/// does not close or there is no boundary.
+/// does not close or runs into another one (two points with one successor), or there is no
+/// boundary.
 std::vector<BoundaryLoop> ChainBoundaryLoops(
   const std::vector<int>& next, const std::function<std::array<double, 2>(int)>& xy);
 

@@ -61,10 +61,10 @@ struct MeshValidity
 };
 
 /// With no domain, the checks that need it (boundary on the input, corners, domain area) are
-/// skipped. With `boundaryEdges`, it receives the edges used by one element, directed with their
-/// element on the left, in the order of their smaller node.
+/// skipped. With `boundaryEdgesOut`, it receives the edges used by one element, directed with
+/// their element on the left, in the order of their smaller node.
 MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle,
-  std::vector<std::pair<int, int>>* boundaryEdges = nullptr);
+  std::vector<std::pair<int, int>>* boundaryEdgesOut = nullptr);
 }
 
 #endif

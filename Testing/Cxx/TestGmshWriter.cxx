@@ -448,6 +448,25 @@ void TestCore()
     { 1, 2, 0 } };
   pinch.Cells = { { 0, 1, 2, 3 }, { 2, 4, 5, 6 } };
   fails("boundary touching itself", pinch, "touches itself");
+  // ChainBoundaryLoops given successors directly (the mesher's BoundaryLoop array): a chain that
+  // runs into a loop already made, or that ends, is an error, never an endless walk.
+  auto chainFails = [](const char* what, const std::vector<int>& next, const std::string& keyword)
+  {
+    std::string message;
+    try
+    {
+      aqm::ChainBoundaryLoops(next, [](int i) { return std::array<double, 2>{ 1.0 * i, 0.0 }; });
+    }
+    catch (const aqm::InputError& e)
+    {
+      message = e.what();
+    }
+    AQM_CHECK(message.find(keyword) != std::string::npos,
+      what << ": error naming '" << keyword << "' (got '" << message << "')");
+  };
+  chainFails("a chain into a loop", { 1, 2, 0, 1 }, "touches itself at point 1");
+  chainFails("an open chain", { 1, 2, -1 }, "not closed at point 2");
+  chainFails("no boundary", { -1, -1 }, "no boundary");
   // The same quad twice.
   aqm::PlanarCellMesh twice = m;
   twice.Cells.push_back(m.Cells[0]);

@@ -40,6 +40,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <random>
 #include <sstream>
 
@@ -397,7 +398,16 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
     planar.Cells.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
       static_cast<int>(ids[2]), n > 3 ? static_cast<int>(ids[3]) : -1 });
   }
-  const std::vector<aqm::BoundaryLoop> loops = aqm::FindBoundaryLoops(planar);
+  std::vector<aqm::BoundaryLoop> loops;
+  try
+  {
+    loops = aqm::FindBoundaryLoops(planar);
+  }
+  catch (const std::exception& e)
+  {
+    AQM_CHECK(false, what << ": the mesh's boundary loops: " << e.what());
+    return;
+  }
   std::vector<int> expected(planar.Points.size(), 0);
   for (size_t k = 0; k < loops.size(); ++k)
   {

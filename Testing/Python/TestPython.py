@@ -20,6 +20,26 @@ from aqmchecks import check, summary
 VTK_QUAD = 9
 
 
+def check_boundary_loop(mesh, mode):
+    loop = mesh.GetPointData().GetArray("BoundaryLoop")
+    labels = [int(loop.GetValue(i)) for i in range(mesh.GetNumberOfPoints())] if loop else []
+    uses = {}
+    for c in range(mesh.GetNumberOfCells()):
+        ids = mesh.GetCell(c).GetPointIds()
+        m = ids.GetNumberOfIds()
+        for k in range(m):
+            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % m))))
+            uses[e] = uses.get(e, 0) + 1
+    boundary = set(p for e, u in uses.items() if u == 1 for p in e)
+    # (on the input's polygon of the circle: within its sagitta, 0.004, inside)
+    on_circle = all(49.99 < math.hypot(*mesh.GetPoint(i)[:2]) < 50.0 + 1e-9
+                    for i, label in enumerate(labels) if label == 1)
+    check(len(labels) == mesh.GetNumberOfPoints() and set(labels) == {0, 1} and
+          set(i for i, label in enumerate(labels) if label == 1) == boundary and on_circle,
+          "%s: BoundaryLoop is 1 on the %d boundary points, all on the circle, 0 inside"
+          % (mode, len(boundary)))
+
+
 def main(data_dir):
     print("VTK %s, vtkmodules from %s, aqm from %s" % (vtkVersion.GetVTKVersion(),
           os.path.dirname(vtkmodules.__file__), os.path.dirname(aqm.__file__)))
@@ -45,23 +65,15 @@ def main(data_dir):
           "elements over metric area %.3f" % quality["ElementsOverMetricArea"])
     check(mesher.GetPackedCells().GetNumberOfVerts() > 100, "packed cells on port 1")
     # Boundary conditions: "BoundaryLoop" marks the disk's one loop, every point of it on the
-    # circle of radius 50, and nothing inside (the mesh has as many boundary points as edges of one
-    # cell).
-    loop = mesh.GetPointData().GetArray("BoundaryLoop")
-    labels = [int(loop.GetValue(i)) for i in range(mesh.GetNumberOfPoints())] if loop else []
-    uses = {}
-    for c in range(n):
-        ids = mesh.GetCell(c).GetPointIds()
-        for k in range(4):
-            e = tuple(sorted((ids.GetId(k), ids.GetId((k + 1) % 4))))
-            uses[e] = uses.get(e, 0) + 1
-    boundary = set(p for e, u in uses.items() if u == 1 for p in e)
-    # (on the input's polygon of the circle: within its sagitta, 0.004, inside)
-    on_circle = all(49.99 < math.hypot(*mesh.GetPoint(i)[:2]) < 50.0 + 1e-9
-                    for i, label in enumerate(labels) if label == 1)
-    check(len(labels) == mesh.GetNumberOfPoints() and set(labels) == {0, 1} and
-          set(i for i, label in enumerate(labels) if label == 1) == boundary and on_circle,
-          "BoundaryLoop is 1 on the %d boundary points, all on the circle, 0 inside" % len(boundary))
+    # circle of radius 50, and nothing inside: 1 exactly on the points of the edges used by one
+    # cell. The same in the quad-dominant mode (quads and triangles).
+    check_boundary_loop(mesh, "all-quad")
+    mesher.SetOutputMode(mesher.QUAD_DOMINANT)
+    mesher.Update()
+    check_boundary_loop(mesher.GetOutput(), "quad-dominant")
+    mesher.SetOutputMode(mesher.ALL_QUAD)
+    mesher.Update()
+    mesh = mesher.GetOutput()
     # The quality filter on the mesh gives the same summary.
     measure = aqm.vtkQuadMeshQuality()
     measure.SetInputData(mesh)

@@ -6,6 +6,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
@@ -21,8 +23,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -709,5 +713,46 @@ void AddFieldString(vtkDataObject* output, const char* name, const std::string& 
   a->SetName(name);
   a->InsertNextValue(value);
   output->GetFieldData()->AddArray(a);
+}
+
+PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints > std::numeric_limits<int>::max())
+  {
+    throw InputError("too many points for the writer (" + std::to_string(numPoints) + ")");
+  }
+  PlanarCellMesh mesh;
+  mesh.Points.resize(static_cast<size_t>(numPoints));
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    input->GetPoint(i, mesh.Points[static_cast<size_t>(i)].data());
+  }
+  const vtkIdType numCells = input->GetNumberOfCells();
+  mesh.Cells.resize(static_cast<size_t>(numCells));
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    input->GetCellPoints(c, ids);
+    const vtkIdType n = ids->GetNumberOfIds();
+    const bool supported =
+      type == VTK_TRIANGLE || type == VTK_QUAD || (type == VTK_POLYGON && (n == 3 || n == 4));
+    if (!supported)
+    {
+      throw InputError("cell " + std::to_string(c) + " is a " +
+        vtkCellTypes::GetClassNameFromTypeId(type) +
+        (type == VTK_POLYGON ? " of " + std::to_string(n) + " points" : std::string()) +
+        "; Gmsh output takes triangles and quads (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 "
+        "points) only");
+    }
+    auto& cell = mesh.Cells[static_cast<size_t>(c)];
+    cell = { -1, -1, -1, -1 };
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      cell[k] = static_cast<int>(ids->GetId(k));
+    }
+  }
+  return mesh;
 }
 }

@@ -1,4 +1,5 @@
-// From a vtkPolyData and the metric options of the filters to the core's domain and metric field.
+// From a vtkPolyData and the metric options of the filters to the core's domain and metric field,
+// and the few conversions back (field strings, tensors, a dataset's cells for the Gmsh writer).
 //
 // Coordinates are moved to the bounding box's centre and divided by its diagonal before meshing,
 // and mapped back afterwards, so that domains offset by 1e9 or scaled by 1e-9 mesh like any other;
@@ -9,6 +10,7 @@
 #include "Core/aqmCrossField.h"
 #include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmDomain.h"
+#include "Core/aqmGmshWriter.h"
 #include "Core/aqmMetricField.h"
 #include "Core/aqmMetricTurn.h"
 #include "aqmFiltersModule.h"
@@ -97,6 +99,10 @@ AQMFILTERS_EXPORT bool IsNoArray(const std::string& name);
 /// JSON summaries and descriptions).
 AQMFILTERS_EXPORT void AddFieldString(
   vtkDataObject* output, const char* name, const std::string& value);
+
+/// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
+/// of `input`, as vtkGmshMeshWriter hands them to the core; throws aqm::InputError on other cells.
+AQMFILTERS_EXPORT PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input);
 }
 
 #endif

@@ -2,67 +2,19 @@
 
 #include "Core/aqmError.h"
 #include "Core/aqmGmshWriter.h"
+#include "aqmVTKInput.h"
 
-#include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkDataSet.h"
 #include "vtkErrorCode.h"
-#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <string>
 
 vtkStandardNewMacro(vtkGmshMeshWriter);
-
-namespace
-{
-/// The points and the quad/triangle cells of `input`; throws aqm::InputError on other cells.
-aqm::PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
-{
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (numPoints > std::numeric_limits<int>::max())
-  {
-    throw aqm::InputError("too many points for the writer (" + std::to_string(numPoints) + ")");
-  }
-  aqm::PlanarCellMesh mesh;
-  mesh.Points.resize(static_cast<size_t>(numPoints));
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    input->GetPoint(i, mesh.Points[static_cast<size_t>(i)].data());
-  }
-  const vtkIdType numCells = input->GetNumberOfCells();
-  mesh.Cells.resize(static_cast<size_t>(numCells));
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    const int type = input->GetCellType(c);
-    input->GetCellPoints(c, ids);
-    const vtkIdType n = ids->GetNumberOfIds();
-    const bool supported =
-      type == VTK_TRIANGLE || type == VTK_QUAD || (type == VTK_POLYGON && (n == 3 || n == 4));
-    if (!supported)
-    {
-      throw aqm::InputError("cell " + std::to_string(c) + " is a " +
-        vtkCellTypes::GetClassNameFromTypeId(type) +
-        (type == VTK_POLYGON ? " of " + std::to_string(n) + " points" : std::string()) +
-        "; Gmsh output takes triangles and quads (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 "
-        "points) only");
-    }
-    auto& cell = mesh.Cells[static_cast<size_t>(c)];
-    cell = { -1, -1, -1, -1 };
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      cell[k] = static_cast<int>(ids->GetId(k));
-    }
-  }
-  return mesh;
-}
-}
 
 vtkGmshMeshWriter::vtkGmshMeshWriter() = default;
 
@@ -104,7 +56,7 @@ void vtkGmshMeshWriter::WriteData()
   aqm::PlanarCellMesh mesh;
   try
   {
-    mesh = ToPlanarCellMesh(input);
+    mesh = aqm::ToPlanarCellMesh(input);
   }
   catch (const std::exception& e)
   {

@@ -46,10 +46,10 @@ double TwiceSignedArea(const XY& xy, const Ids& ids, size_t n)
   return a;
 }
 
-/// The points of `mesh`, for TwiceSignedArea.
+/// The points of `mesh` in the xy plane, for TwiceSignedArea and ChainBoundaryLoops.
 auto MeshXY(const PlanarCellMesh& mesh)
 {
-  return [&mesh](int i) -> const std::array<double, 3>& { return mesh.Points[i]; };
+  return [&mesh](int i) { return std::array<double, 2>{ mesh.Points[i][0], mesh.Points[i][1] }; };
 }
 
 /// Throws unless every cell has 3 or 4 distinct valid indices and a positive area.
@@ -245,10 +245,7 @@ std::vector<BoundaryLoop> ChainBoundaryLoops(
 std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
 {
   CheckCells(mesh);
-  return ChainBoundaryLoops(BoundaryNext(mesh),
-    [&mesh](int i) {
-      return std::array<double, 2>{ mesh.Points[i][0], mesh.Points[i][1] };
-    });
+  return ChainBoundaryLoops(BoundaryNext(mesh), MeshXY(mesh));
 }
 
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)

@@ -24,6 +24,7 @@
 //   aqmesh)
 #include "Core/aqmGmshWriter.h"
 #include "aqmTest.h"
+#include "aqmVTKInput.h"
 #include "vtkAnisotropicQuadMesher.h"
 
 #include "vtkCellArray.h"
@@ -372,8 +373,8 @@ struct Tally
 };
 
 /// The mesh's "BoundaryLoop" point array is the loop numbering of vtkGmshMeshWriter's groups
-/// "boundary_k" (aqm::FindBoundaryLoops, from the cells alone): k on every point of the k-th loop
-/// by decreasing |area|, 0 elsewhere.
+/// "boundary_k" (aqm::FindBoundaryLoops on the cells as the writer reads them): k on every point of
+/// the k-th loop by decreasing |area|, 0 elsewhere.
 void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
 {
   auto* labels = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray("BoundaryLoop"));
@@ -383,32 +384,17 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
   {
     return;
   }
-  aqm::PlanarCellMesh planar;
-  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    mesh->GetPoint(p, x);
-    planar.Points.push_back({ x[0], x[1], x[2] });
-  }
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    mesh->GetCellPoints(c, n, ids);
-    planar.Cells.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
-      static_cast<int>(ids[2]), n > 3 ? static_cast<int>(ids[3]) : -1 });
-  }
   std::vector<aqm::BoundaryLoop> loops;
   try
   {
-    loops = aqm::FindBoundaryLoops(planar);
+    loops = aqm::FindBoundaryLoops(aqm::ToPlanarCellMesh(mesh));
   }
   catch (const std::exception& e)
   {
     AQM_CHECK(false, what << ": the mesh's boundary loops: " << e.what());
     return;
   }
-  std::vector<int> expected(planar.Points.size(), 0);
+  std::vector<int> expected(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
   for (size_t k = 0; k < loops.size(); ++k)
   {
     for (const int p : loops[k].Nodes)

@@ -6,6 +6,7 @@
 #include "aqmRender.h"
 #include "vtkAnisotropicQuadMesher.h"
 #include "vtkGmshMeshWriter.h"
+#include "vtkHessianMetric.h"
 #include "vtkRectanglePacking.h"
 
 #include "vtkAlgorithm.h"
@@ -70,7 +71,19 @@ Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^
   --size NAME|NUMBER     base size along X2: point array or constant   (default: bbox diagonal/30)
   --aspect NAME|NUMBER   aspect ratio >= 1: point array or constant    (default 1)
   --angle DEGREES        uniform metric only: angle of the long side    (default 0)
-  (no --tensors/--direction: a uniform metric from --size, --aspect, --angle)
+  (no --tensors/--direction/--hessian: a uniform metric from --size, --aspect, --angle)
+
+Metric from a solution (INPUT the mesh it was computed on: the same domain is meshed again):
+  --hessian NAME         scalar point array: the metric optimal for its linear interpolation
+                         error in the L^p norm, from its Hessian (least-squares quadratic fits)
+                         (default: none)
+  --elements N           the number of quads asked (the metric's complexity) (default 2000)
+  --error-norm P|inf     the p of that norm, >= 1; smaller p refines weak features too
+                                                                        (default 2)
+  --min-size H, --max-size H  bounds of the sizes      (default 1e-5 and 1/4 of the bbox diagonal)
+  --max-aspect A         largest aspect ratio                           (default 100)
+  --gradation B          sizes grow by at most about B per element (1: no gradation)
+                                                                        (default 1.5)
 
 Options:
   --packed FILE          also write the packed cells (.vtp): one rectangle and one vertex per node
@@ -309,7 +322,7 @@ int main(int argc, char* argv[])
   // time-stamped; the collector prints them once.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
-  std::string input, packed, png, pngMetric, tensors, direction, size, aspect;
+  std::string input, packed, png, pngMetric, tensors, direction, size, aspect, hessian;
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
@@ -319,7 +332,10 @@ int main(int argc, char* argv[])
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
        crossField = true, interpolateScattered = false;
   bool stats = false;
-  int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
+  double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
+         gradation = 1.5;
+  bool hessianOption = false; // one of --elements ... --max-aspect given
+  int progress = -1;          // --progress 1, --no-progress 0, else on a terminal only
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -382,6 +398,47 @@ int main(int argc, char* argv[])
     {
       if (!value(direction))
         return bad("--direction needs an array name");
+    }
+    else if (a == "--hessian")
+    {
+      if (!value(hessian))
+        return bad("--hessian needs an array name");
+    }
+    else if (a == "--elements")
+    {
+      hessianOption = true;
+      if (!number(elements) || !(elements >= 1 && elements <= 1e9))
+        return bad("--elements needs a number in [1, 1e9]");
+    }
+    else if (a == "--error-norm")
+    {
+      hessianOption = true;
+      std::string s;
+      if (!value(s))
+        return bad("--error-norm needs a number >= 1 or 'inf'");
+      if (s == "inf")
+        errorNorm = 0.0;
+      else if (!ParseNumber(s, errorNorm) || !(errorNorm >= 1 && errorNorm <= 1e6))
+        return bad("--error-norm needs a number in [1, 1e6] or 'inf'");
+    }
+    else if (a == "--min-size" || a == "--max-size")
+    {
+      hessianOption = true;
+      double& bound = a == "--min-size" ? minSize : maxSize;
+      if (!number(bound) || !(bound > 0 && bound < 1e300))
+        return bad(a + " needs a positive number");
+    }
+    else if (a == "--gradation")
+    {
+      hessianOption = true;
+      if (!number(gradation) || !(gradation >= 1 && gradation <= 1e6))
+        return bad("--gradation needs a number in [1, 1e6]");
+    }
+    else if (a == "--max-aspect")
+    {
+      hessianOption = true;
+      if (!number(maxAspect) || !(maxAspect >= 1 && maxAspect <= 1e6))
+        return bad("--max-aspect needs a number in [1, 1e6]");
     }
     else if (a == "--size")
     {
@@ -584,6 +641,15 @@ int main(int argc, char* argv[])
   {
     return bad("--tensors and --direction exclude each other");
   }
+  if (!hessian.empty() && (!tensors.empty() || !direction.empty()))
+  {
+    return bad("--hessian excludes --tensors and --direction");
+  }
+  if (hessian.empty() && hessianOption)
+  {
+    return bad("--elements, --error-norm, --min-size, --max-size, --max-aspect and --gradation "
+               "need --hessian");
+  }
   // The STDThread backend is built into Debian's VTKs; Sequential is their default.
   vtkSMPTools::SetBackend("STDThread");
   vtkSMPTools::Initialize(threads);
@@ -595,6 +661,28 @@ int main(int argc, char* argv[])
   {
     std::cerr << "aqmesh: " << (error.empty() ? Message(errors->Text) : error) << "\n";
     return 1;
+  }
+
+  // A metric from the solution's Hessian, on the input's points; the mesher reads it as a tensor.
+  vtkNew<vtkHessianMetric> hessianMetric;
+  if (!hessian.empty())
+  {
+    hessianMetric->SetInputData(data);
+    hessianMetric->SetSolutionArray(hessian.c_str());
+    hessianMetric->SetTargetElements(elements);
+    hessianMetric->SetErrorNorm(errorNorm);
+    hessianMetric->SetMinimumSize(minSize);
+    hessianMetric->SetMaximumSize(maxSize);
+    hessianMetric->SetMaximumAspectRatio(maxAspect);
+    hessianMetric->SetGradation(gradation);
+    hessianMetric->Update();
+    if (!errors->Text.empty())
+    {
+      std::cerr << "aqmesh: " << Message(errors->Text) << "\n";
+      return 1;
+    }
+    data = vtkPolyData::SafeDownCast(hessianMetric->GetOutput());
+    tensors = "Metric";
   }
 
   vtkSmartPointer<vtkAnisotropicMeshingBase> filter;
@@ -797,7 +885,12 @@ int main(int argc, char* argv[])
       return a ? a->GetValue(0) : "{}";
     };
     std::ostringstream o;
-    o << "{\"Packing\": " << field(packedCells, "PackingStatistics")
+    o << "{";
+    if (!hessian.empty())
+    {
+      o << "\"HessianMetric\": " << field(hessianMetric->GetOutput(), "HessianMetric") << ", ";
+    }
+    o << "\"Packing\": " << field(packedCells, "PackingStatistics")
       << ", \"CurvatureLimit\": " << field(packedCells, "CurvatureLimit")
       << ", \"CrossField\": " << field(packedCells, "CrossField")
       << ", \"MetricTurn\": " << field(packedCells, "MetricTurn");

@@ -693,6 +693,74 @@ def case_airfoil_layer():
     return make_polydata(pts, polys=quads, metric=airfoil_law(rings[0]))
 
 
+# ----------------------------------------------------------------------------------------------
+# a solution instead of a metric: the input of the metric from a Hessian (vtkHessianMetric)
+# ----------------------------------------------------------------------------------------------
+
+FRONT_N = 31
+
+
+def front_law(x, y):
+    """A front along y = 0.5 + 0.15 sin(2 pi x), of width about 0.1."""
+    return math.tanh(10.0 * (y - 0.5 - 0.15 * math.sin(2.0 * math.pi * x)))
+
+
+def case_front_solution():
+    """The unit square as FRONT_N x FRONT_N points, each square split into two triangles (the
+    diagonals alternating), carrying the point array u = front_law and no metric: an analytic
+    stand-in for a coarse first solve."""
+    pts = [(i / (FRONT_N - 1.0), j / (FRONT_N - 1.0)) for j in range(FRONT_N) for i in range(FRONT_N)]
+    tris = []
+    for j in range(FRONT_N - 1):
+        for i in range(FRONT_N - 1):
+            a = j * FRONT_N + i
+            b, c, d = a + 1, a + FRONT_N + 1, a + FRONT_N
+            tris += [[a, b, c], [a, c, d]] if (i + j) % 2 == 0 else [[a, b, d], [b, c, d]]
+    pd = vtkPolyData()
+    vp = vtkPoints()
+    vp.SetDataTypeToDouble()
+    u = vtkDoubleArray()
+    u.SetName("u")
+    for x, y in pts:
+        vp.InsertNextPoint(x, y, 0.0)
+        u.InsertNextValue(front_law(x, y))
+    pd.SetPoints(vp)
+    ca = vtkCellArray()
+    for t in tris:
+        ca.InsertNextCell(3)
+        for pid in t:
+            ca.InsertCellPoint(pid)
+    pd.SetPolys(ca)
+    pd.GetPointData().AddArray(u)
+    pd.GetPointData().SetActiveScalars("u")
+    return pd
+
+
+def check_solution(path):
+    """The front's file: its u against the law, its triangles' area."""
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    pd = r.GetOutput()
+    u = pd.GetPointData().GetArray("u")
+    problems = []
+    if u is None:
+        return ["no array u"]
+    worst = max(abs(u.GetValue(i) - front_law(*pd.GetPoint(i)[:2])) for i in range(pd.GetNumberOfPoints()))
+    area = 0.0
+    for ids in cell_lists(pd.GetPolys()):
+        area += polygon_area([pd.GetPoint(k)[:2] for k in ids])
+    print("%s: %d points, %d triangles, area %.12g, u off its law by %.3g"
+          % (os.path.basename(path), pd.GetNumberOfPoints(), pd.GetNumberOfPolys(), area, worst))
+    if worst > 1e-12:
+        problems.append("u off its law")
+    if abs(area - 1.0) > 1e-12:
+        problems.append("area %g, not 1" % area)
+    return problems
+
+
+SOLUTIONS = [("front_solution.vtp", case_front_solution)]
+
 CASES = [
     ("fig10_disk.vtp", case_fig10_disk),
     ("fig11_domain.vtp", case_fig11_domain),
@@ -958,7 +1026,7 @@ def check_file(path):
 
 
 def write_all(outdir):
-    for name, fn in CASES:
+    for name, fn in CASES + SOLUTIONS:
         write(fn(), os.path.join(outdir, name))
 
 
@@ -969,20 +1037,20 @@ def main(argv):
     if "--check" not in argv:
         os.makedirs(outdir, exist_ok=True)
         write_all(outdir)
-        for name, _ in CASES:
+        for name, _ in CASES + SOLUTIONS:
             p = os.path.join(outdir, name)
             print("wrote %s (%d bytes)" % (p, os.path.getsize(p)))
         return 0
     failures = 0
     with tempfile.TemporaryDirectory() as tmp:
         write_all(tmp)
-        for name, _ in CASES:
+        for name, _ in CASES + SOLUTIONS:
             path = os.path.join(outdir, name)
             if not os.path.exists(path):
                 print("%s: MISSING" % name)
                 failures += 1
                 continue
-            problems = check_file(path)
+            problems = check_solution(path) if (name, _) in SOLUTIONS else check_file(path)
             with open(path, "rb") as f1, open(os.path.join(tmp, name), "rb") as f2:
                 same = f1.read() == f2.read()
             print("  file identical to a fresh regeneration: %s" % same)
@@ -990,7 +1058,7 @@ def main(argv):
                 problems.append("not reproducible")
             print("  => %s" % ("OK" if not problems else "PROBLEMS: " + "; ".join(problems)))
             failures += bool(problems)
-    print("%d of %d files with problems" % (failures, len(CASES)))
+    print("%d of %d files with problems" % (failures, len(CASES) + len(SOLUTIONS)))
     return 1 if failures else 0
 
 

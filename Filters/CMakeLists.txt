@@ -4,6 +4,7 @@ set(classes
   vtkAnisotropicMetricTensor
   vtkAnisotropicQuadMesher
   vtkGmshMeshWriter
+  vtkHessianMetric
   vtkQuadMeshQuality
   vtkRectanglePacking)
 set(private_sources
@@ -27,6 +28,7 @@ set(private_sources
   Core/aqmQuadSmoothing.cxx
   Core/aqmMeshQuality.cxx
   Core/aqmGmshWriter.cxx
+  Core/aqmHessianMetric.cxx
   aqmVTKInput.cxx)
 set(headers
   Core/aqmMetric.h
@@ -52,6 +54,7 @@ set(headers
   Core/aqmQuadSmoothing.h
   Core/aqmMeshQuality.h
   Core/aqmGmshWriter.h
+  Core/aqmHessianMetric.h
   Core/aqmError.h
   aqmVTKInput.h)
 vtk_module_add_module(AQM::Filters

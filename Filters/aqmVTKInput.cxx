@@ -4,6 +4,7 @@
 #include "Core/aqmPredicates.h"
 #include "Core/aqmTriangulation.h"
 
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -11,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
@@ -713,6 +715,104 @@ void AddFieldString(vtkDataObject* output, const char* name, const std::string& 
   a->SetName(name);
   a->InsertNextValue(value);
   output->GetFieldData()->AddArray(a);
+}
+
+void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
+  const std::string& name, const std::string& ellipseName)
+{
+  const vtkIdType n = static_cast<vtkIdType>(metrics.size());
+  vtkNew<vtkDoubleArray> tensor, ellipse;
+  tensor->SetName(name.c_str());
+  tensor->SetNumberOfComponents(9);
+  tensor->SetNumberOfTuples(n);
+  ellipse->SetName(ellipseName.c_str());
+  ellipse->SetNumberOfComponents(9);
+  ellipse->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double t[9];
+    MetricToTensor9(metrics[i], t);
+    tensor->SetTypedTuple(i, t);
+    const Frame f = Decompose(metrics[i]);
+    const Vec2 a = f.e1, b = f.e2;
+    const double xx = f.h1 * a.x * a.x + f.h2 * b.x * b.x;
+    const double xy = f.h1 * a.x * a.y + f.h2 * b.x * b.y;
+    const double yy = f.h1 * a.y * a.y + f.h2 * b.y * b.y;
+    const double e[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 0.01 * f.h2 };
+    ellipse->SetTypedTuple(i, e);
+  }
+  output->GetPointData()->AddArray(tensor);
+  if (!ellipseName.empty())
+  {
+    output->GetPointData()->AddArray(ellipse);
+  }
+  output->GetPointData()->SetActiveTensors(name.c_str());
+}
+
+SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    throw InputError("the input has no points");
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints > std::numeric_limits<int>::max())
+  {
+    throw InputError("too many points (" + std::to_string(numPoints) + ")");
+  }
+  vtkDataArray* u = FindPointArray(input, arrayName, "solution");
+  if (u->GetNumberOfComponents() != 1)
+  {
+    throw InputError("the solution array '" + arrayName + "' has " +
+      std::to_string(u->GetNumberOfComponents()) + " components; a scalar is needed");
+  }
+  double b[6];
+  input->GetBounds(b);
+  for (const double v : b)
+  {
+    if (!std::isfinite(v))
+    {
+      throw InputError("the input has a NaN or infinite coordinate");
+    }
+  }
+  const double diag = std::hypot(b[1] - b[0], b[3] - b[2]);
+  if (b[5] - b[4] > 1e-9 * std::max({ diag, std::fabs(b[4]), std::fabs(b[5]) }))
+  {
+    throw InputError("the input is not planar in the XY plane: z varies from " +
+      std::to_string(b[4]) + " to " + std::to_string(b[5]));
+  }
+  const Vec2 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) };
+  SampledField f;
+  f.X.resize(numPoints);
+  f.U.resize(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    f.X[i] = Vec2{ x[0], x[1] } - centre;
+    f.U[i] = u->GetComponent(i, 0);
+  }
+  vtkNew<vtkIdList> ids;
+  vtkNew<vtkPoints> points;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = input->GetCell(c);
+    if (cell->GetCellDimension() != 2)
+    {
+      continue;
+    }
+    cell->Triangulate(0, ids, points);
+    for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); k += 3)
+    {
+      f.Cells.push_back({ static_cast<int>(ids->GetId(k)), static_cast<int>(ids->GetId(k + 1)),
+        static_cast<int>(ids->GetId(k + 2)) });
+    }
+  }
+  if (f.Cells.empty())
+  {
+    throw InputError("the input has no 2D cells: the Hessian needs the mesh the solution is on");
+  }
+  return f;
 }
 
 PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)

@@ -11,6 +11,7 @@
 #include "Core/aqmCurvatureLimit.h"
 #include "Core/aqmDomain.h"
 #include "Core/aqmGmshWriter.h"
+#include "Core/aqmHessianMetric.h"
 #include "Core/aqmMetricField.h"
 #include "Core/aqmMetricTurn.h"
 #include "aqmFiltersModule.h"
@@ -99,6 +100,17 @@ AQMFILTERS_EXPORT bool IsNoArray(const std::string& name);
 /// JSON summaries and descriptions).
 AQMFILTERS_EXPORT void AddFieldString(
   vtkDataObject* output, const char* name, const std::string& value);
+
+/// Adds to `output`'s point data the metric as the 9-component tensor `name` (MetricToTensor9),
+/// made the active tensors, and, unless `ellipseName` is empty, its ellipse tensor M^(-1/2) with a
+/// thin z extent (1% of the short size), for Tensor Glyph.
+AQMFILTERS_EXPORT void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
+  const std::string& name, const std::string& ellipseName);
+
+/// The scalar point array `arrayName` of `input` on its 2D cells (each triangulated), for
+/// aqm::HessianMetric; the points relative to the bounding box's centre. Throws aqm::InputError
+/// naming what is wrong (the array, a point off the XY plane, no 2D cell).
+AQMFILTERS_EXPORT SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName);
 
 /// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
 /// of `input`, as vtkGmshMeshWriter hands them to the core; throws aqm::InputError on other cells.

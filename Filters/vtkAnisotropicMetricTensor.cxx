@@ -4,7 +4,6 @@
 #include "aqmVTKInput.h"
 
 #include "vtkDataSet.h"
-#include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -53,34 +52,8 @@ int vtkAnisotropicMetricTensor::RequestData(
     }
     const std::vector<aqm::Metric> metrics = aqm::ReadPointMetrics(input, this->GetMetricOptions());
 
-    const vtkIdType n = static_cast<vtkIdType>(metrics.size());
-    vtkNew<vtkDoubleArray> tensor, ellipse;
-    tensor->SetName(name.c_str());
-    tensor->SetNumberOfComponents(9);
-    tensor->SetNumberOfTuples(n);
-    ellipse->SetName(aqm::FromProperty(this->EllipseArrayName).c_str());
-    ellipse->SetNumberOfComponents(9);
-    ellipse->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      double t[9];
-      aqm::MetricToTensor9(metrics[i], t);
-      tensor->SetTypedTuple(i, t);
-      const aqm::Frame f = aqm::Decompose(metrics[i]);
-      const aqm::Vec2 a = f.e1, b = f.e2;
-      const double xx = f.h1 * a.x * a.x + f.h2 * b.x * b.x;
-      const double xy = f.h1 * a.x * a.y + f.h2 * b.x * b.y;
-      const double yy = f.h1 * a.y * a.y + f.h2 * b.y * b.y;
-      const double e[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 0.01 * f.h2 };
-      ellipse->SetTypedTuple(i, e);
-    }
     output->ShallowCopy(input);
-    output->GetPointData()->AddArray(tensor);
-    if (!aqm::FromProperty(this->EllipseArrayName).empty())
-    {
-      output->GetPointData()->AddArray(ellipse);
-    }
-    output->GetPointData()->SetActiveTensors(name.c_str());
+    aqm::AddMetricArrays(output, metrics, name, aqm::FromProperty(this->EllipseArrayName));
   }
   catch (const std::exception& e)
   {

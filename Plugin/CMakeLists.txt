@@ -1,6 +1,6 @@
 # ParaView plugin AnisotropicQuadMesher: the filter proxies "Rectangle Packing" (RectanglePacking.xml),
 # "Anisotropic Quad Mesher" and "Quad Mesh Quality" (AnisotropicQuadMesher.xml), "Metric Tensor"
-# (MetricTensor.xml), and the writer
+# (MetricTensor.xml), "Metric From Hessian" (HessianMetric.xml), and the writer
 # proxy "Gmsh MSH 4.1" (GmshWriter.xml, File > Save Data as *.msh), of the module AQM::Filters.
 #
 # This directory is added by paraview_plugin_build() in the top-level CMakeLists.txt, not by
@@ -30,6 +30,7 @@ paraview_add_plugin(AnisotropicQuadMesher
   REQUIRED_ON_SERVER
   VERSION "0.1"
   MODULES AQM::Filters
-  SERVER_MANAGER_XML RectanglePacking.xml AnisotropicQuadMesher.xml MetricTensor.xml GmshWriter.xml
+  SERVER_MANAGER_XML RectanglePacking.xml AnisotropicQuadMesher.xml MetricTensor.xml HessianMetric.xml
+    GmshWriter.xml
   # ON needs Qt5Help and a working xmlpatterns, which Debian's paraview-dev does not bring.
   XML_DOCUMENTATION OFF)

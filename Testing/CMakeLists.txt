@@ -40,6 +40,7 @@ aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
+aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestProgressAbort ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestGmshWriter ARGS "${AQM_TEST_OUTPUT_DIR}")
 aqm_add_cxx_test(TestPackingImage
@@ -100,6 +101,25 @@ add_test(NAME CLI.MetricTurnWarning COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_
 set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 0.5"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+# A metric from a solution's Hessian (vtkHessianMetric), on the bundled front: the complexity asked
+# (to the gradation's 1e-4), about that many quads, a valid mesh, no VTK noise.
+add_test(NAME CLI.Hessian COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_front.vtu" --hessian u --elements 800 --stats)
+set_tests_properties(CLI.Hessian PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\{\"HessianMetric\": \\{\"TargetElements\": 800, \"Complexity\": (799\\.9[0-9]*|800(\\.0[0-9]*)?),.*\"TargetReached\": true\\}.*\"Quads\": ([6-9][0-9][0-9]|1000), \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+add_test(NAME CLI.HessianMissingArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian NoSuch)
+set_tests_properties(CLI.HessianMissingArray PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: the input has no point array named 'NoSuch' \\(solution\\)"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+add_test(NAME CLI.HessianOptionAlone COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --elements 500)
+set_tests_properties(CLI.HessianOptionAlone PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: --elements, --error-norm, --min-size, --max-size, --max-aspect and --gradation need --hessian")
+add_test(NAME CLI.HessianExit COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian u --tensors u)
+set_tests_properties(CLI.HessianExit PROPERTIES WILL_FAIL ON)
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed

@@ -510,10 +510,7 @@ void RunOne(const std::string& dataDir, uint64_t seed, Tally& tally)
   std::cout << mesh->GetNumberOfCells() << " cells" << std::endl;
   AQM_CHECK(
     typesRight, what.str() << ": cells of the mode's types (all quads by default), and some");
-  AQM_CHECK(
-    validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
-                  "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
-    what.str() << ": a valid mesh, got " << validity);
+  AQM_CHECK(aqmtest::IsValidMesh(validity), what.str() << ": a valid mesh, got " << validity);
 }
 }
 

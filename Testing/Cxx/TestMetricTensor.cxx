@@ -122,10 +122,7 @@ int main(int argc, char* argv[])
     std::cout << file << ": " << n1 << " quads through the helper, " << n2 << " directly; " << v1
               << "\n";
     AQM_CHECK(n1 > 100, file << ": a mesh through the helper");
-    AQM_CHECK(
-      v1.find("0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
-              "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
-      file << ": valid mesh, got " << v1);
+    AQM_CHECK(aqmtest::IsValidMesh(v1), file << ": valid mesh, got " << v1);
     // Log-Euclidean interpolation of the same tensors: the same mesh up to rounding.
     AQM_CHECK(std::abs(n1 - n2) <= n2 / 50, file << ": " << n1 << " vs " << n2 << " quads");
   }

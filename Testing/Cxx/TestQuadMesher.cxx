@@ -372,10 +372,7 @@ void HardDomains()
         AQM_CHECK(mesh->GetNumberOfCells() == 0, name << ": an error leaves the output empty");
         continue;
       }
-      AQM_CHECK(mesh->GetNumberOfCells() > 0 &&
-          validity.find(
-            " 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
-            "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
+      AQM_CHECK(mesh->GetNumberOfCells() > 0 && aqmtest::IsValidMesh(validity),
         name << ", size " << size << ": a valid mesh, got " << validity);
     }
   }

@@ -357,14 +357,8 @@ Shape WavyAnnulus(Random& r)
   return s;
 }
 
-double JsonNumber(const std::string& json, const std::string& key)
-{
-  const size_t at = json.find("\"" + key + "\": ");
-  return at == std::string::npos ? std::nan("")
-                                 : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
-}
-
 using aqmtest::FieldString;
+using aqmtest::JsonNumber;
 
 struct Tally
 {
@@ -525,10 +519,7 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
             << ", alignment median " << median << ", metric turn " << turnReport
             << (lowered ? ", sagitta ratio " + std::to_string(sagitta) : "") << "\n";
   AQM_CHECK(allQuads, what.str() << ": every cell a quad");
-  AQM_CHECK(
-    validity.find(" 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
-                  "boundary nodes off the input boundary, 0 missing corners") != std::string::npos,
-    what.str() << ": a valid mesh, got " << validity);
+  AQM_CHECK(aqmtest::IsValidMesh(validity), what.str() << ": a valid mesh, got " << validity);
   CheckBoundaryLoops(mesh, what.str());
   if (turn < 0.2 && longest <= 0.5)
   {

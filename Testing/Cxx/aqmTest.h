@@ -16,8 +16,10 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
@@ -116,6 +118,22 @@ inline std::string FieldString(vtkDataObject* o, const char* name)
 {
   auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
   return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+/// True when a mesher output's "MeshValidity" text reports no invalid element, edge or node.
+inline bool IsValidMesh(const std::string& validity)
+{
+  return validity.find(
+           "0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
+           "boundary nodes off the input boundary, 0 missing corners") != std::string::npos;
+}
+
+/// The number after "key": in a JSON summary (NaN when the key is absent).
+inline double JsonNumber(const std::string& json, const std::string& key)
+{
+  const size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? std::nan("")
+                                 : std::strtod(json.c_str() + at + key.size() + 4, nullptr);
 }
 
 /// Uniform numbers from the generator's raw output (std's distributions differ between standard

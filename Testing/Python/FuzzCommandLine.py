@@ -17,13 +17,14 @@ OPTIONS = ["--size-scale", "--feature-angle", "--max-boundary-turn", "--sagitta-
            "--max-iterations", "--max-nodes", "--threads", "--size", "--aspect", "--angle",
            "--augment", "--valence-cost", "--alignment", "--smoothing",
            "--global-alignment-max-nodes", "--mode", "--score", "--initial", "--tensors",
-           "--direction"]
+           "--direction", "--hessian", "--elements", "--error-norm", "--min-size", "--max-size",
+           "--max-aspect", "--gradation"]
 VALUES = ["-1", "0", "1", "2.5", "7", "1e308", "-1e308", "nan", "inf", "-inf", "abc", "", "3x",
           "0x10", "100000000000000000000", "quad-dominant", "triangles", "all-quad", "paper",
-          "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch"]
+          "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u"]
 FLAGS = ["--stats", "--no-cross-field", "--no-slide", "--no-length-repair",
          "--no-global-alignment", "--interpolate-scattered"]
-CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp"]
+CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp", "front_solution.vtp"]
 
 
 def main():

@@ -370,6 +370,27 @@ def main(argv):
               "quality filter: per-cell scaled Jacobian")
         check_gmsh_writer(mesher, mesh)
 
+    # 5. Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.
+    if check("MetricFromHessian" in globals(), "the plugin defines MetricFromHessian"):
+        front = XMLPolyDataReader(
+            FileName=[os.path.join(os.path.dirname(data_path), "front_solution.vtp")])
+        hessian = globals()["MetricFromHessian"](Input=front)
+        hessian.SolutionArray = "u"
+        hessian.TargetElements = 600
+        adapted = globals()["AnisotropicQuadMesher"](Input=hessian)
+        adapted.MetricMode = "Tensor"
+        adapted.TensorArray = "Metric"
+        adapted.UpdatePipeline()
+        mesh = servermanager.Fetch(adapted)
+        validity = mesh.GetFieldData().GetAbstractArray("MeshValidity")
+        check(480 <= mesh.GetNumberOfCells() <= 750,
+              "adapted mesh: %d quads for 600 asked" % mesh.GetNumberOfCells())
+        check(validity is not None and " 0 not strictly convex" in validity.GetValue(0),
+              "adapted mesh: valid")
+        summary = servermanager.Fetch(hessian).GetFieldData().GetAbstractArray("HessianMetric")
+        check(summary is not None and '"TargetReached": true' in summary.GetValue(0),
+              "metric from Hessian: summary %s" % (summary.GetValue(0)[:80] if summary else None))
+
     print()
     if FAILURES:
         print("TestPlugin: %d check(s) FAILED:" % len(FAILURES))

@@ -1,6 +1,7 @@
 """The module from Python (Debian's /usr/bin/python3 with the vtkmodules of the VTK it was built
 against: ParaView's, or the standalone VTK's python3-vtk9): mesh the Figure 10 case and check the mesh: every cell a quad, the validity check clean, the quality summary within
-the bounds the C++ tests use; write it with vtkGmshMeshWriter.
+the bounds the C++ tests use; write it with vtkGmshMeshWriter; mesh the bundled front from its
+solution's Hessian (vtkHessianMetric).
 
 Usage: python3 TestPython.py DATA_DIR   (with <build>/lib/python3/dist-packages on PYTHONPATH)
 """
@@ -101,6 +102,25 @@ def main(data_dir):
     bad.GlobalWarningDisplayOff()
     bad.Update()
     check(bad.GetOutput().GetNumberOfCells() == 0, "a missing array gives an empty mesh")
+    # Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.
+    front = vtkXMLPolyDataReader()
+    front.SetFileName(data_dir + "/front_solution.vtp")
+    hessian = aqm.vtkHessianMetric()
+    hessian.SetInputConnection(front.GetOutputPort())
+    hessian.SetSolutionArray("u")
+    hessian.SetTargetElements(600)
+    adapted = aqm.vtkAnisotropicQuadMesher()
+    adapted.SetInputConnection(hessian.GetOutputPort())
+    adapted.SetMetricMode(adapted.TENSOR)
+    adapted.SetTensorArray("Metric")
+    adapted.Update()
+    report = json.loads(hessian.GetOutput().GetFieldData().GetAbstractArray("HessianMetric").GetValue(0))
+    m = adapted.GetOutput().GetNumberOfCells()
+    validity = adapted.GetOutput().GetFieldData().GetAbstractArray("MeshValidity").GetValue(0)
+    check(abs(report["Complexity"] - 600) < 0.1 and report["TargetReached"],
+          "vtkHessianMetric: complexity %.2f for 600 asked" % report["Complexity"])
+    check(480 <= m <= 750 and " 0 not strictly convex, 0 non-manifold edges" in validity,
+          "the adapted mesh: %d quads for 600 asked, %s" % (m, validity[:60]))
     return summary("TestPython")
 
 

@@ -1,0 +1,548 @@
+#include "aqmHessianMetric.h"
+
+#include "aqmError.h"
+
+#include <Eigen/Dense>
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+
+namespace aqm
+{
+namespace
+{
+/// Rings of neighbours a fit may take at most.
+constexpr int MaxRings = 6;
+
+/// Eigen-decomposition of a symmetric 2x2 matrix, closed form: eigenvalues l[0] <= l[1] with unit
+/// eigenvectors e[0] and e[1] = e[0] turned by +90 degrees.
+struct SymmetricEigen
+{
+  double l[2];
+  Vec2 e[2];
+};
+
+SymmetricEigen Eigen2(const Metric& a)
+{
+  const double mean = 0.5 * (a.xx + a.yy), half = 0.5 * (a.xx - a.yy);
+  const double r = std::hypot(half, a.xy);
+  // The larger eigenvalue's direction at angle theta, 2 theta = atan2(2 xy, xx - yy).
+  const double theta = 0.5 * std::atan2(a.xy, half);
+  SymmetricEigen s;
+  s.l[0] = mean - r;
+  s.l[1] = mean + r;
+  s.e[1] = { std::cos(theta), std::sin(theta) };
+  s.e[0] = { s.e[1].y, -s.e[1].x };
+  return s;
+}
+
+Metric FromEigen(const Vec2 e[2], const double l[2])
+{
+  Metric m;
+  m.xx = l[0] * e[0].x * e[0].x + l[1] * e[1].x * e[1].x;
+  m.xy = l[0] * e[0].x * e[0].y + l[1] * e[1].x * e[1].y;
+  m.yy = l[0] * e[0].y * e[0].y + l[1] * e[1].y * e[1].y;
+  return m;
+}
+
+/// Each point's neighbours: the other points of the cells it is in, sorted.
+std::vector<std::vector<int>> Neighbours(const SampledField& f)
+{
+  std::vector<std::vector<int>> out(f.X.size());
+  for (const auto& cell : f.Cells)
+  {
+    for (const int a : cell)
+    {
+      for (const int b : cell)
+      {
+        if (a != b)
+        {
+          out[a].push_back(b);
+        }
+      }
+    }
+  }
+  for (auto& v : out)
+  {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  return out;
+}
+
+/// Fits u_j - u_i = g.d + d^T H d / 2 over the points `fit` (d = x_j - x_i); false when they do
+/// not determine the five unknowns.
+bool FitQuadratic(const SampledField& f, int i, const std::vector<int>& fit, Metric& h)
+{
+  const Vec2 xi = f.X[i];
+  double scale = 0.0;
+  for (const int j : fit)
+  {
+    scale = std::max(scale, Norm(f.X[j] - xi));
+  }
+  if (!(scale > 0.0))
+  {
+    return false;
+  }
+  // Columns in units of the stencil's radius, so that the rank test compares like with like.
+  Eigen::MatrixXd a(fit.size(), 5);
+  Eigen::VectorXd b(fit.size());
+  for (size_t k = 0; k < fit.size(); ++k)
+  {
+    const Vec2 d = (1.0 / scale) * (f.X[fit[k]] - xi);
+    a.row(static_cast<Eigen::Index>(k)) << d.x, d.y, 0.5 * d.x * d.x, d.x * d.y, 0.5 * d.y * d.y;
+    b[static_cast<Eigen::Index>(k)] = f.U[fit[k]] - f.U[i];
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+  qr.setThreshold(1e-8);
+  if (qr.rank() < 5)
+  {
+    return false;
+  }
+  const Eigen::VectorXd c = qr.solve(b);
+  const double s2 = 1.0 / (scale * scale);
+  h = { c[2] * s2, c[3] * s2, c[4] * s2 };
+  return std::isfinite(h.xx) && std::isfinite(h.xy) && std::isfinite(h.yy);
+}
+
+/// Calls triangle(a, b, c, area) for every triangle of the cells, each cell fanned from its first
+/// point, the area signed by the cell's own orientation (relative to its first point: no
+/// cancellation far from the origin).
+template <class Triangle>
+void ForEachTriangle(const SampledField& f, Triangle triangle)
+{
+  for (const auto& cell : f.Cells)
+  {
+    const int n = static_cast<int>(cell.size());
+    const Vec2 x0 = f.X[cell[0]];
+    double signedArea = 0.0;
+    for (int k = 1; k + 1 < n; ++k)
+    {
+      signedArea += Cross(f.X[cell[k]] - x0, f.X[cell[k + 1]] - x0);
+    }
+    const double orientation = signedArea >= 0.0 ? 1.0 : -1.0;
+    for (int k = 1; k + 1 < n; ++k)
+    {
+      triangle(cell[0], cell[k], cell[k + 1],
+        0.5 * orientation * Cross(f.X[cell[k]] - x0, f.X[cell[k + 1]] - x0));
+    }
+  }
+}
+
+/// The integral of a point value interpolated linearly over the cells' triangles.
+template <class Value>
+double Integrate(const SampledField& f, Value value)
+{
+  double sum = 0.0;
+  ForEachTriangle(f,
+    [&](int a, int b, int c, double area)
+    { sum += area * (value(a) + value(b) + value(c)) / 3.0; });
+  return sum;
+}
+
+/// The integral over a triangle of area `area` of exp(l), l linear with corner values a[0..2]:
+/// Dunavant's 7-point rule (degree 5), on quarters while l spans more than 1.
+double IntegrateExp(const double a[3], double area, int depth = 0)
+{
+  const double lo = std::min({ a[0], a[1], a[2] }), hi = std::max({ a[0], a[1], a[2] });
+  if (!(hi > -std::numeric_limits<double>::infinity()))
+  {
+    return 0.0;
+  }
+  if (hi - lo > 1.0 && depth < 8)
+  {
+    const double m01 = 0.5 * (a[0] + a[1]), m12 = 0.5 * (a[1] + a[2]), m20 = 0.5 * (a[2] + a[0]);
+    const double t[4][3] = { { a[0], m01, m20 }, { m01, a[1], m12 }, { m20, m12, a[2] },
+      { m12, m20, m01 } };
+    double sum = 0.0;
+    for (const auto& q : t)
+    {
+      sum += IntegrateExp(q, 0.25 * area, depth + 1);
+    }
+    return sum;
+  }
+  struct Point
+  {
+    double W, L[3];
+  };
+  static const Point rule[7] = { { 0.225, { 1.0 / 3, 1.0 / 3, 1.0 / 3 } },
+    { 0.132394152788506, { 0.059715871789770, 0.470142064105115, 0.470142064105115 } },
+    { 0.132394152788506, { 0.470142064105115, 0.059715871789770, 0.470142064105115 } },
+    { 0.132394152788506, { 0.470142064105115, 0.470142064105115, 0.059715871789770 } },
+    { 0.125939180544827, { 0.797426985353087, 0.101286507323456, 0.101286507323456 } },
+    { 0.125939180544827, { 0.101286507323456, 0.797426985353087, 0.101286507323456 } },
+    { 0.125939180544827, { 0.101286507323456, 0.101286507323456, 0.797426985353087 } } };
+  double sum = 0.0;
+  for (const Point& q : rule)
+  {
+    sum += q.W * std::exp(q.L[0] * a[0] + q.L[1] * a[1] + q.L[2] * a[2]);
+  }
+  return area * sum;
+}
+
+void CheckField(const SampledField& f)
+{
+  if (f.X.size() != f.U.size())
+  {
+    throw InputError("the field has " + std::to_string(f.U.size()) + " values for " +
+      std::to_string(f.X.size()) + " points");
+  }
+  for (size_t i = 0; i < f.X.size(); ++i)
+  {
+    if (!std::isfinite(f.X[i].x) || !std::isfinite(f.X[i].y))
+    {
+      throw InputError("point " + std::to_string(i) + " has a coordinate that is not finite");
+    }
+    if (!std::isfinite(f.U[i]))
+    {
+      throw InputError("the field's value at point " + std::to_string(i) + " is not finite");
+    }
+  }
+  if (f.Cells.empty())
+  {
+    throw InputError("no 2D cells: the Hessian needs the mesh the field is sampled on");
+  }
+  for (size_t c = 0; c < f.Cells.size(); ++c)
+  {
+    if (f.Cells[c].size() < 3)
+    {
+      throw InputError("cell " + std::to_string(c) + " has fewer than three points");
+    }
+    for (const int p : f.Cells[c])
+    {
+      if (p < 0 || p >= static_cast<int>(f.X.size()))
+      {
+        throw InputError("cell " + std::to_string(c) + " names a point that does not exist");
+      }
+    }
+  }
+}
+}
+
+std::vector<Metric> RecoverHessian(
+  const SampledField& f, const HessianMetricOptions& options, HessianMetricReport* report)
+{
+  CheckField(f);
+  const int n = static_cast<int>(f.X.size());
+  const size_t minPoints = static_cast<size_t>(std::max(5, options.MinFitPoints));
+  const std::vector<std::vector<int>> neighbours = Neighbours(f);
+  std::vector<Metric> h(n, Metric{ 0.0, 0.0, 0.0 });
+  std::vector<int> rings(n, 0);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      std::vector<int> fit, front, next;
+      std::vector<int> seen;
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        const int i = static_cast<int>(id);
+        fit.clear();
+        seen.assign(1, i);
+        front.assign(1, i);
+        int ring = 0;
+        bool done = false;
+        while (!done && ring < MaxRings && !front.empty())
+        {
+          // The next ring: the neighbours of the last one not taken yet.
+          next.clear();
+          for (const int p : front)
+          {
+            for (const int q : neighbours[p])
+            {
+              if (std::find(seen.begin(), seen.end(), q) == seen.end())
+              {
+                seen.push_back(q);
+                next.push_back(q);
+              }
+            }
+          }
+          ++ring;
+          fit.insert(fit.end(), next.begin(), next.end());
+          front.swap(next);
+          done = fit.size() >= minPoints && FitQuadratic(f, i, fit, h[i]);
+        }
+        rings[i] = done ? ring : -1;
+      }
+    });
+  int wide = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    if (rings[i] < 0)
+    {
+      throw InputError("the neighbours of point " + std::to_string(i) +
+        " do not determine a quadratic (too few, or all on a line)");
+    }
+    wide += rings[i] > 2 ? 1 : 0;
+  }
+  if (report)
+  {
+    report->WideFits = wide;
+  }
+  return h;
+}
+
+Metric Intersect(const Metric& a, const Metric& b)
+{
+  // In the frame where a is the identity (a^(1/2) c a^(1/2) = b), the larger of 1 and c's
+  // eigenvalues along c's eigenvectors.
+  const SymmetricEigen ea = Eigen2(a);
+  const double root[2] = { std::sqrt(ea.l[0]), std::sqrt(ea.l[1]) };
+  const double inverse[2] = { 1.0 / root[0], 1.0 / root[1] };
+  const Metric half = FromEigen(ea.e, root), halfInverse = FromEigen(ea.e, inverse);
+  auto product = [](const Metric& p, const Metric& q, const Metric& r)
+  {
+    const Eigen::Matrix2d mp{ { p.xx, p.xy }, { p.xy, p.yy } };
+    const Eigen::Matrix2d mq{ { q.xx, q.xy }, { q.xy, q.yy } };
+    const Eigen::Matrix2d mr{ { r.xx, r.xy }, { r.xy, r.yy } };
+    const Eigen::Matrix2d t = mp * mq * mr;
+    return Metric{ t(0, 0), 0.5 * (t(0, 1) + t(1, 0)), t(1, 1) };
+  };
+  const SymmetricEigen ec = Eigen2(product(halfInverse, b, halfInverse));
+  const double l[2] = { std::max(1.0, ec.l[0]), std::max(1.0, ec.l[1]) };
+  return product(half, FromEigen(ec.e, l), half);
+}
+
+int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
+{
+  std::vector<std::pair<int, int>> edges;
+  for (const auto& cell : f.Cells)
+  {
+    for (size_t k = 0; k < cell.size(); ++k)
+    {
+      const int a = cell[k], b = cell[(k + 1) % cell.size()];
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const double logBeta = std::log(beta);
+  std::vector<char> refined(m.size(), 0);
+  // From i to j: M_j intersected with M_i grown along the edge; true when M_j changed.
+  auto relax = [&](int i, int j)
+  {
+    const double l = m[i].Length(f.X[j] - f.X[i]);
+    const double eta = 1.0 / ((1.0 + l * logBeta) * (1.0 + l * logBeta));
+    const Metric g = Intersect(m[j], m[i] * eta);
+    const double scale = std::fabs(m[j].xx) + std::fabs(m[j].yy);
+    if (std::fabs(g.xx - m[j].xx) + std::fabs(g.xy - m[j].xy) + std::fabs(g.yy - m[j].yy) <=
+      1e-6 * scale)
+    {
+      return false;
+    }
+    m[j] = g;
+    refined[j] = 1;
+    return true;
+  };
+  // Forward and backward sweeps (symmetric Gauss-Seidel) until nothing changes.
+  for (int sweep = 0; sweep < 100; ++sweep)
+  {
+    bool changed = false;
+    for (const auto& [a, b] : edges)
+    {
+      changed = relax(a, b) | changed;
+      changed = relax(b, a) | changed;
+    }
+    for (auto e = edges.rbegin(); e != edges.rend(); ++e)
+    {
+      changed = relax(e->first, e->second) | changed;
+      changed = relax(e->second, e->first) | changed;
+    }
+    if (!changed)
+    {
+      break;
+    }
+  }
+  return static_cast<int>(std::count(refined.begin(), refined.end(), 1));
+}
+
+double MetricComplexity(const SampledField& f, const std::vector<Metric>& m)
+{
+  // log sqrt(det M) is linear where log M is: the meshers interpolate log-Euclidean.
+  double sum = 0.0;
+  ForEachTriangle(f,
+    [&](int a, int b, int c, double area)
+    {
+      double l[3];
+      const int corner[3] = { a, b, c };
+      for (int k = 0; k < 3; ++k)
+      {
+        const double det = m[corner[k]].Det();
+        l[k] = det > 0.0 ? 0.5 * std::log(det) : -std::numeric_limits<double>::infinity();
+      }
+      sum += IntegrateExp(l, area);
+    });
+  return sum;
+}
+
+std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOptions& options,
+  HessianMetricReport& report, std::vector<Metric>* hessian)
+{
+  report = HessianMetricReport();
+  CheckField(f);
+  if (!(options.TargetElements >= 1.0) || !std::isfinite(options.TargetElements))
+  {
+    throw InputError("the number of elements asked must be at least 1");
+  }
+  if (!(options.Norm == 0.0 || options.Norm >= 1.0) || !std::isfinite(options.Norm))
+  {
+    throw InputError("the error norm p must be at least 1 (or 0 for infinity)");
+  }
+  if (!(options.MaxAspectRatio >= 1.0))
+  {
+    throw InputError("the largest aspect ratio must be at least 1");
+  }
+  report.Area = Integrate(f, [](int) { return 1.0; });
+  if (!(report.Area > 0.0))
+  {
+    throw InputError("the cells have no area");
+  }
+  Vec2 lo = f.X[0], hi = f.X[0];
+  double umin = f.U[0], umax = f.U[0];
+  for (size_t i = 0; i < f.X.size(); ++i)
+  {
+    lo = { std::min(lo.x, f.X[i].x), std::min(lo.y, f.X[i].y) };
+    hi = { std::max(hi.x, f.X[i].x), std::max(hi.y, f.X[i].y) };
+    umin = std::min(umin, f.U[i]);
+    umax = std::max(umax, f.U[i]);
+  }
+  const double diagonal = Norm(hi - lo);
+  report.MinSize = options.MinSize > 0.0 ? options.MinSize : 1e-5 * diagonal;
+  report.MaxSize = options.MaxSize > 0.0 ? options.MaxSize : 0.25 * diagonal;
+  if (!(report.MinSize <= report.MaxSize) || !std::isfinite(report.MaxSize))
+  {
+    throw InputError("the smallest size (" + std::to_string(report.MinSize) +
+      ") exceeds the largest (" + std::to_string(report.MaxSize) + ")");
+  }
+
+  const std::vector<Metric> h = RecoverHessian(f, options, &report);
+  if (hessian)
+  {
+    *hessian = h;
+  }
+  const int n = static_cast<int>(f.X.size());
+  std::vector<SymmetricEigen> s(n);
+  double largest = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    s[i] = Eigen2(h[i]);
+    for (double& l : s[i].l)
+    {
+      l = std::fabs(l);
+    }
+    if (s[i].l[0] > s[i].l[1])
+    {
+      // Keep l[0] <= l[1] with e[1] = e[0] turned by +90 degrees.
+      std::swap(s[i].l[0], s[i].l[1]);
+      const Vec2 e0 = s[i].e[0];
+      s[i].e[0] = s[i].e[1];
+      s[i].e[1] = { -e0.x, -e0.y };
+    }
+    largest = std::max(largest, s[i].l[1]);
+  }
+  // The quadratic part's variation over the domain against the field's own: below 1e-9 it is
+  // rounding (a linear field), and the metric is uniform.
+  report.ZeroHessian = !(largest * diagonal * diagonal > 1e-9 * (umax - umin));
+  const double tiny = 1e-12 * largest;
+  const double a2 = options.MaxAspectRatio * options.MaxAspectRatio;
+  int aspect = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    double* l = s[i].l;
+    if (report.ZeroHessian)
+    {
+      l[0] = l[1] = 1.0;
+      continue;
+    }
+    l[1] = std::max(l[1], tiny);
+    if (l[0] < l[1] / a2)
+    {
+      l[0] = l[1] / a2;
+      ++aspect;
+    }
+    // The L^p scaling; p = infinity leaves |H| as it is.
+    if (options.Norm > 0.0)
+    {
+      const double factor = std::pow(l[0] * l[1], -1.0 / (2.0 * options.Norm + 2.0));
+      l[0] *= factor;
+      l[1] *= factor;
+    }
+  }
+  report.ClampedAspect = aspect;
+
+  // The metric D s_i bounded by the sizes, then graded and bounded again (an intersection may
+  // shorten a size below the smallest, by up to 1 / sqrt(2), or stretch the aspect ratio); its
+  // complexity grows with D.
+  const double lmin = 1.0 / (report.MaxSize * report.MaxSize);
+  const double lmax = 1.0 / (report.MinSize * report.MinSize);
+  const bool grade = options.Gradation > 1.0;
+  std::vector<Metric> m(n);
+  auto build = [&](double d)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double l[2] = { std::min(lmax, std::max(lmin, d * s[i].l[0])),
+        std::min(lmax, std::max(lmin, d * s[i].l[1])) };
+      m[i] = FromEigen(s[i].e, l);
+    }
+    if (grade)
+    {
+      report.GradedPoints = GradeMetric(f, options.Gradation, m);
+      for (int i = 0; i < n; ++i)
+      {
+        const SymmetricEigen e = Eigen2(m[i]);
+        const double l1 = std::min(lmax, std::max(lmin, e.l[1]));
+        const double l[2] = { std::min(lmax, std::max({ lmin, e.l[0], l1 / a2 })), l1 };
+        m[i] = FromEigen(e.e, l);
+      }
+    }
+    return MetricComplexity(f, m);
+  };
+  const double target = options.TargetElements;
+  const double fewest = report.Area * lmin, most = report.Area * lmax;
+  double complexity = 0.0;
+  if (target <= fewest || target >= most)
+  {
+    complexity = build(target <= fewest ? 0.0 : std::numeric_limits<double>::max());
+    report.TargetReached = false;
+  }
+  else
+  {
+    // The unbounded metric's D, then a bracket around it, then bisection in log D (to 1e-4 where
+    // the gradation refines, sweeps of the edges per step).
+    double d = target / Integrate(f, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
+    double dlo = d, dhi = d;
+    while (build(dlo) > target)
+    {
+      dlo *= 0.25;
+    }
+    while (build(dhi) < target)
+    {
+      dhi *= 4.0;
+    }
+    for (int it = 0; it < 200; ++it)
+    {
+      d = std::sqrt(dlo * dhi);
+      complexity = build(d);
+      const double tolerance = report.GradedPoints > 0 ? 1e-4 : 1e-9;
+      if (std::fabs(complexity - target) <= tolerance * target || dhi <= dlo * (1.0 + 1e-15))
+      {
+        break;
+      }
+      (complexity < target ? dlo : dhi) = d;
+    }
+  }
+  report.Complexity = complexity;
+  for (int i = 0; i < n; ++i)
+  {
+    const SymmetricEigen e = Eigen2(m[i]);
+    report.ClampedMaxSize += e.l[0] <= lmin * (1.0 + 1e-9) ? 1 : 0;
+    report.ClampedMinSize += e.l[1] >= lmax * (1.0 - 1e-9) ? 1 : 0;
+  }
+  return m;
+}
+}

@@ -1,0 +1,98 @@
+// The metric from a solution's Hessian: the step before meshing in an adaptation loop (solve on a
+// coarse mesh, build the metric from the solution, mesh again).
+//
+// 1. Recovery. At every point, the gradient and the Hessian of the sampled field u are the least-
+//    squares fit of the quadratic u_i + g.d + d^T H d / 2 to the values at its neighbours (the
+//    points sharing a cell with it, extended ring by ring until at least MinFitPoints take part
+//    and they determine the fit: boundary points too). Exact for quadratic fields.
+// 2. The metric, optimal for the linear interpolation error of u in the L^p norm (Loseille and
+//    Alauzet, "Continuous mesh framework", 2011, in 2D):
+//        M = D (det |H|)^(-1 / (2p + 2)) |H|,
+//    |H| the Hessian with its eigenvalues made absolute; p = infinity gives M = D |H|. The constant
+//    D makes the complexity, the integral of sqrt(det M) over the domain, the number of elements
+//    asked: in this project's convention (the mesher's ElementsOverMetricArea), about that many
+//    quads. The sizes are then bounded by MinSize and MaxSize and the aspect ratio by
+//    MaxAspectRatio, and D found again (by bisection: the complexity grows with D) so that the
+//    bounded metric still has the complexity asked, where the bounds allow it.
+// A field whose Hessian vanishes everywhere (a linear field) gets the uniform isotropic metric of
+// that complexity.
+#ifndef aqmHessianMetric_h
+#define aqmHessianMetric_h
+
+#include "aqmMetric.h"
+
+#include <vector>
+
+namespace aqm
+{
+/// A scalar field sampled at the points of a planar mesh: the cells as loops of point indices
+/// (triangles, quads, polygons; counter-clockwise or not).
+struct SampledField
+{
+  std::vector<Vec2> X;
+  std::vector<double> U;
+  std::vector<std::vector<int>> Cells;
+};
+
+struct HessianMetricOptions
+{
+  /// The complexity asked: about the number of final quads.
+  double TargetElements = 2000.0;
+  /// The L^p norm of the interpolation error the metric is optimal for; 0 means infinity. p = 1
+  /// refines weak features more, infinity the strongest ones only.
+  double Norm = 2.0;
+  /// Bounds of the final sizes h_i (0: automatic, 1e-5 and 1/4 of the bounding-box diagonal).
+  double MinSize = 0.0;
+  double MaxSize = 0.0;
+  /// Largest aspect ratio h1 / h2.
+  double MaxAspectRatio = 100.0;
+  /// Size gradation (Alauzet, "Size gradation control of anisotropic meshes", 2010): along a cell
+  /// edge e from point i to j, M_j is intersected with M_i / (1 + l ln(beta))^2, l the metric
+  /// length of e in M_i, so that sizes grow by at most about beta per element, in every direction
+  /// (0 or 1: none). The complexity is met after it.
+  double Gradation = 1.5;
+  /// Fewest neighbours in a point's fit (at least 5, the unknowns).
+  int MinFitPoints = 9;
+};
+
+struct HessianMetricReport
+{
+  double Complexity = 0.0; ///< the integral of sqrt(det M) reached
+  double Area = 0.0;       ///< the cells' area
+  double MinSize = 0.0;    ///< the bounds used
+  double MaxSize = 0.0;
+  int ClampedMinSize = 0; ///< points where a bound holds a size
+  int ClampedMaxSize = 0;
+  int ClampedAspect = 0;
+  int WideFits = 0;          ///< points whose fit needed more than two rings of neighbours
+  int GradedPoints = 0;      ///< points whose metric the gradation refined
+  bool ZeroHessian = false;  ///< the field's Hessian vanishes: a uniform metric
+  bool TargetReached = true; ///< false when the bounds keep the complexity from the target
+};
+
+/// Per point, the recovered Hessian [[xx, xy], [xy, yy]] (not necessarily definite). Throws
+/// InputError when a point's neighbours cannot determine a quadratic (all on a line), naming it.
+std::vector<Metric> RecoverHessian(const SampledField& field, const HessianMetricOptions& options,
+  HessianMetricReport* report = nullptr);
+
+/// Per point, the metric (final sizes), and the recovered Hessian if `hessian` is given. Throws
+/// InputError on bad input (sizes and counts that do not match, values that are not finite, cells
+/// of no area, bounds that exclude each other).
+std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetricOptions& options,
+  HessianMetricReport& report, std::vector<Metric>* hessian = nullptr);
+
+/// The intersection of two metrics by simultaneous reduction: the larger of the two in each
+/// direction of the basis that diagonalises both.
+Metric Intersect(const Metric& a, const Metric& b);
+
+/// Alauzet's gradation with growth beta > 1 over the cells' edges (see Gradation), in sweeps until
+/// no metric changes by more than 1e-6; returns the points refined.
+int GradeMetric(const SampledField& field, double beta, std::vector<Metric>& m);
+
+/// The integral over the cells of sqrt(det M), M given at the points and interpolated
+/// log-Euclidean as the meshers do (each cell fanned into triangles; log sqrt(det M) is then
+/// linear over each).
+double MetricComplexity(const SampledField& field, const std::vector<Metric>& m);
+}
+
+#endif

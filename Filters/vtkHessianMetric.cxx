@@ -1,0 +1,126 @@
+#include "vtkHessianMetric.h"
+
+#include "Core/aqmError.h"
+#include "Core/aqmHessianMetric.h"
+#include "aqmVTKInput.h"
+
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <sstream>
+#include <string>
+
+vtkStandardNewMacro(vtkHessianMetric);
+
+vtkHessianMetric::vtkHessianMetric()
+{
+  this->SetOutputArrayName("Metric");
+  this->SetEllipseArrayName("MetricEllipse");
+  this->SetHessianArrayName("Hessian");
+}
+
+vtkHessianMetric::~vtkHessianMetric()
+{
+  for (char** s : { &this->SolutionArray, &this->OutputArrayName, &this->EllipseArrayName,
+         &this->HessianArrayName })
+  {
+    delete[] * s;
+    *s = nullptr;
+  }
+}
+
+int vtkHessianMetric::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  try
+  {
+    const std::string name = aqm::FromProperty(this->OutputArrayName);
+    if (name.empty())
+    {
+      throw aqm::InputError("the output array needs a name");
+    }
+    const aqm::SampledField field =
+      aqm::ToSampledField(input, aqm::FromProperty(this->SolutionArray));
+    aqm::HessianMetricOptions options;
+    options.TargetElements = this->TargetElements;
+    options.Norm = this->ErrorNorm;
+    options.MinSize = this->MinimumSize;
+    options.MaxSize = this->MaximumSize;
+    options.MaxAspectRatio = this->MaximumAspectRatio;
+    options.Gradation = this->Gradation;
+    aqm::HessianMetricReport report;
+    std::vector<aqm::Metric> hessian;
+    const std::vector<aqm::Metric> metrics = aqm::HessianMetric(field, options, report, &hessian);
+
+    output->ShallowCopy(input);
+    aqm::AddMetricArrays(output, metrics, name, aqm::FromProperty(this->EllipseArrayName));
+    const std::string hessianName = aqm::FromProperty(this->HessianArrayName);
+    if (!hessianName.empty())
+    {
+      vtkNew<vtkDoubleArray> h;
+      h->SetName(hessianName.c_str());
+      h->SetNumberOfComponents(9);
+      h->SetNumberOfTuples(static_cast<vtkIdType>(hessian.size()));
+      for (size_t i = 0; i < hessian.size(); ++i)
+      {
+        const aqm::Metric& m = hessian[i];
+        const double t[9] = { m.xx, m.xy, 0.0, m.xy, m.yy, 0.0, 0.0, 0.0, 0.0 };
+        h->SetTypedTuple(static_cast<vtkIdType>(i), t);
+      }
+      output->GetPointData()->AddArray(h);
+    }
+    std::ostringstream json;
+    json << "{\"TargetElements\": " << this->TargetElements
+         << ", \"Complexity\": " << report.Complexity << ", \"ErrorNorm\": " << this->ErrorNorm
+         << ", \"MinimumSize\": " << report.MinSize << ", \"MaximumSize\": " << report.MaxSize
+         << ", \"MaximumAspectRatio\": " << this->MaximumAspectRatio
+         << ", \"Gradation\": " << this->Gradation
+         << ", \"ClampedMinimumSize\": " << report.ClampedMinSize
+         << ", \"ClampedMaximumSize\": " << report.ClampedMaxSize
+         << ", \"ClampedAspectRatio\": " << report.ClampedAspect
+         << ", \"GradedPoints\": " << report.GradedPoints << ", \"WideFits\": " << report.WideFits
+         << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
+         << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false") << "}";
+    aqm::AddFieldString(output, "HessianMetric", json.str());
+    if (report.ZeroHessian)
+    {
+      vtkWarningMacro(<< "the Hessian of '" << this->SolutionArray
+                      << "' vanishes (a linear field): the metric is uniform");
+    }
+    if (!report.TargetReached)
+    {
+      vtkWarningMacro(<< "the size bounds [" << report.MinSize << ", " << report.MaxSize
+                      << "] allow " << report.Complexity << " elements, not the "
+                      << this->TargetElements << " asked");
+    }
+  }
+  catch (const std::exception& e)
+  {
+    output->Initialize();
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  return 1;
+}
+
+void vtkHessianMetric::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SolutionArray: " << aqm::FromProperty(this->SolutionArray) << "\n";
+  os << indent << "TargetElements: " << this->TargetElements << "\n";
+  os << indent << "ErrorNorm: " << this->ErrorNorm << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << "\n";
+  os << indent << "MaximumSize: " << this->MaximumSize << "\n";
+  os << indent << "MaximumAspectRatio: " << this->MaximumAspectRatio << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "OutputArrayName: " << aqm::FromProperty(this->OutputArrayName) << "\n";
+  os << indent << "EllipseArrayName: " << aqm::FromProperty(this->EllipseArrayName) << "\n";
+  os << indent << "HessianArrayName: " << aqm::FromProperty(this->HessianArrayName) << "\n";
+}

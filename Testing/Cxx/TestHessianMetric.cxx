@@ -1,0 +1,553 @@
+// The metric from a solution's Hessian (aqmHessianMetric.h, vtkHessianMetric):
+//  - the recovery is exact for quadratic fields at every point, boundary and corners included, on
+//    jittered triangles and on quads, and converges on a smooth field as the mesh is refined;
+//  - the metric has the shape the L^p formula gives (aspect ratio sqrt of the eigenvalues' ratio,
+//    long side where the second derivative is smallest), the complexity asked, and holds its
+//    bounds (aspect ratio, sizes; the target not reached is said);
+//  - a linear field gives the uniform metric, with a warning;
+//  - the intersection of metrics holds both, and the gradation grades every edge, refining only;
+//  - bad input gives an error naming it and an empty output;
+//  - the bundled front (a coarse triangle mesh), through vtkHessianMetric and
+//    vtkAnisotropicQuadMesher: a valid mesh of about the elements asked, long and thin along the
+//    front, the mesher's metric area the complexity asked; offset by 1e9, the same metric.
+#include "aqmTest.h"
+
+#include "aqmError.h"
+#include "aqmHessianMetric.h"
+#include "vtkAnisotropicQuadMesher.h"
+#include "vtkHessianMetric.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPointData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <functional>
+
+namespace
+{
+using aqm::Vec2;
+
+/// An n x n grid of [x0, x1]^2, interior points jittered by up to `jitter` of a step, as
+/// triangles (diagonals alternating) or quads.
+aqm::SampledField Grid(int n, double x0, double x1, double jitter, bool quads,
+  const std::function<double(Vec2)>& u, uint64_t seed = 1)
+{
+  aqmtest::Random random(seed);
+  aqm::SampledField f;
+  const double step = (x1 - x0) / (n - 1);
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      Vec2 x{ x0 + i * step, x0 + j * step };
+      if (i > 0 && j > 0 && i + 1 < n && j + 1 < n)
+      {
+        x = x +
+          Vec2{ random.Uniform(-jitter, jitter) * step, random.Uniform(-jitter, jitter) * step };
+      }
+      f.X.push_back(x);
+      f.U.push_back(u(x));
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const int a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+      if (quads)
+      {
+        f.Cells.push_back({ a, b, c, d });
+      }
+      else if ((i + j) % 2 == 0)
+      {
+        f.Cells.push_back({ a, b, c });
+        f.Cells.push_back({ a, c, d });
+      }
+      else
+      {
+        f.Cells.push_back({ a, b, d });
+        f.Cells.push_back({ b, c, d });
+      }
+    }
+  }
+  return f;
+}
+
+double Difference(const aqm::Metric& a, const aqm::Metric& b)
+{
+  return std::max({ std::fabs(a.xx - b.xx), std::fabs(a.xy - b.xy), std::fabs(a.yy - b.yy) });
+}
+
+template <class F>
+std::string ErrorOf(F f)
+{
+  try
+  {
+    f();
+  }
+  catch (const aqm::InputError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+void Exactness()
+{
+  // u = 2 x^2 - 3 x y + y^2 / 2 + x - y + 4: H = [[4, -3], [-3, 1]].
+  auto u = [](Vec2 x) { return 2 * x.x * x.x - 3 * x.x * x.y + 0.5 * x.y * x.y + x.x - x.y + 4; };
+  const aqm::Metric exact{ 4.0, -3.0, 1.0 };
+  for (const bool quads : { false, true })
+  {
+    const aqm::SampledField f = Grid(12, -1.0, 2.0, 0.3, quads, u);
+    const std::vector<aqm::Metric> h = aqm::RecoverHessian(f, {});
+    double worst = 0.0;
+    for (const aqm::Metric& m : h)
+    {
+      worst = std::max(worst, Difference(m, exact));
+    }
+    std::cout << (quads ? "quads" : "triangles") << ": quadratic field, largest error " << worst
+              << "\n";
+    AQM_CHECK(worst < 1e-8,
+      "a quadratic's Hessian is recovered exactly at every point ("
+        << (quads ? "quads" : "triangles") << "), error " << worst);
+  }
+}
+
+void Convergence()
+{
+  auto u = [](Vec2 x) { return std::sin(2 * x.x) * std::cos(3 * x.y); };
+  auto exact = [](Vec2 x)
+  {
+    const double s = std::sin(2 * x.x), c = std::cos(3 * x.y);
+    return aqm::Metric{ -4 * s * c, -6 * std::cos(2 * x.x) * std::sin(3 * x.y), -9 * s * c };
+  };
+  double error[2][2] = {}; // [mesh][all, interior]
+  for (int k = 0; k < 2; ++k)
+  {
+    const int n = k == 0 ? 17 : 33;
+    const aqm::SampledField f = Grid(n, 0.0, 1.0, 0.2, false, u, 7);
+    const std::vector<aqm::Metric> h = aqm::RecoverHessian(f, {});
+    for (size_t i = 0; i < h.size(); ++i)
+    {
+      const Vec2 x = f.X[i];
+      const double e = Difference(h[i], exact(x));
+      const bool interior = std::min({ x.x, x.y, 1 - x.x, 1 - x.y }) > 0.15;
+      error[k][0] = std::max(error[k][0], e);
+      if (interior)
+      {
+        error[k][1] = std::max(error[k][1], e);
+      }
+    }
+  }
+  std::cout << "sin(2x)cos(3y), largest error (|H| up to 9) at h = 1/16 and 1/32: everywhere "
+            << error[0][0] << " and " << error[1][0] << ", inside " << error[0][1] << " and "
+            << error[1][1] << "\n";
+  AQM_CHECK(error[1][0] < 0.6 * error[0][0], "the recovery converges, boundary included");
+  AQM_CHECK(error[1][1] < 0.6 * error[0][1], "the recovery converges inside");
+  AQM_CHECK(error[1][1] < 0.3, "inside, within 0.3 of |H| up to 9 at h = 1/32");
+}
+
+void Shape()
+{
+  // u = x^2 + 100 y^2: |H| = diag(2, 200), the same at every point: aspect ratio 10, long along x.
+  auto u = [](Vec2 x) { return x.x * x.x + 100 * x.y * x.y; };
+  const aqm::SampledField f = Grid(15, -1.0, 1.0, 0.25, false, u);
+  for (const double p : { 0.0, 1.0, 2.0 })
+  {
+    aqm::HessianMetricOptions o;
+    o.TargetElements = 500;
+    o.Norm = p;
+    aqm::HessianMetricReport r;
+    const std::vector<aqm::Metric> m = aqm::HessianMetric(f, o, r);
+    double aspect = 0.0, across = 0.0;
+    for (const aqm::Metric& mi : m)
+    {
+      const aqm::Frame fr = aqm::Decompose(mi);
+      aspect = std::max(aspect, std::fabs(fr.Aspect() - 10.0));
+      across = std::max(across, std::fabs(fr.e1.y));
+    }
+    std::cout << "x^2 + 100 y^2, p = " << p << ": complexity " << r.Complexity
+              << ", aspect ratio off 10 by " << aspect << ", long side off x by " << across << "\n";
+    AQM_CHECK(std::fabs(r.Complexity - 500) < 1e-6 * 500, "p " << p << ": the complexity asked");
+    AQM_CHECK(aspect < 1e-6, "p " << p << ": aspect ratio sqrt(200 / 2)");
+    AQM_CHECK(across < 1e-6, "p " << p << ": the long side along x");
+    AQM_CHECK(r.TargetReached && r.ClampedAspect == 0 && r.ClampedMinSize == 0 &&
+        r.ClampedMaxSize == 0 && !r.ZeroHessian,
+      "p " << p << ": no bound holds");
+    // Complexity and the mesher's units: sizes sqrt(area / N) on average.
+    const double h2 = aqm::Decompose(m[0]).h2;
+    AQM_CHECK(std::fabs(h2 * h2 * 10 * 500 - 4.0) < 1e-6, "p " << p << ": the sizes fill the area");
+  }
+  // A Hessian varying in size: p = 1 refines the large curvature less than p = infinity.
+  auto bump = [](Vec2 x) { return std::exp(3 * x.x) + x.y * x.y; };
+  const aqm::SampledField g = Grid(21, 0.0, 1.0, 0.0, false, bump);
+  double ratio[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    aqm::HessianMetricOptions o;
+    o.Norm = k == 0 ? 1.0 : 0.0;
+    aqm::HessianMetricReport r;
+    const std::vector<aqm::Metric> m = aqm::HessianMetric(g, o, r);
+    // The short size at x = 1 against x = 0 (points 20 and 0 of the first row).
+    ratio[k] = aqm::Decompose(m[20]).h2 / aqm::Decompose(m[0]).h2;
+  }
+  std::cout << "exp(3x) + y^2: short size at x = 1 over x = 0, p = 1 " << ratio[0]
+            << ", p = infinity " << ratio[1] << "\n";
+  AQM_CHECK(ratio[1] < ratio[0] && ratio[0] < 1.0, "larger p grades more");
+}
+
+void Bounds()
+{
+  auto u = [](Vec2 x) { return x.x * x.x + 1e6 * x.y * x.y; };
+  const aqm::SampledField f = Grid(15, -1.0, 1.0, 0.25, false, u);
+  aqm::HessianMetricOptions o;
+  o.MaxAspectRatio = 50;
+  aqm::HessianMetricReport r;
+  std::vector<aqm::Metric> m = aqm::HessianMetric(f, o, r);
+  double aspect = 0.0;
+  for (const aqm::Metric& mi : m)
+  {
+    aspect = std::max(aspect, aqm::Decompose(mi).Aspect());
+  }
+  AQM_CHECK(aspect <= 50 * (1 + 1e-9) && aspect > 50 * (1 - 1e-9),
+    "the aspect ratio held at 50, got " << aspect);
+  AQM_CHECK(r.ClampedAspect == static_cast<int>(f.X.size()), "every point's aspect is bounded");
+  AQM_CHECK(std::fabs(r.Complexity - o.TargetElements) < 1e-6 * o.TargetElements,
+    "the bounded metric still has the complexity asked");
+
+  // Sizes: at least 0.05 on an area of 4 allows 1600 elements, fewer than the 1e5 asked.
+  o.TargetElements = 1e5;
+  o.MinSize = 0.05;
+  m = aqm::HessianMetric(f, o, r);
+  double smallest = 1e300;
+  for (const aqm::Metric& mi : m)
+  {
+    smallest = std::min(smallest, aqm::Decompose(mi).h2);
+  }
+  std::cout << "sizes at least 0.05: smallest " << smallest << ", complexity " << r.Complexity
+            << " of 1e5 asked\n";
+  AQM_CHECK(smallest >= 0.05 * (1 - 1e-9), "the smallest size held");
+  AQM_CHECK(!r.TargetReached && std::fabs(r.Complexity - 1600) < 1e-6 * 1600,
+    "the target not reached is said, the complexity the bound's");
+  AQM_CHECK(r.ClampedMinSize == static_cast<int>(f.X.size()), "the bound holds everywhere");
+
+  // A largest size on a field that asks for few elements.
+  o = {};
+  o.TargetElements = 10;
+  o.MaxSize = 0.2;
+  m = aqm::HessianMetric(f, o, r);
+  double largest = 0.0;
+  for (const aqm::Metric& mi : m)
+  {
+    largest = std::max(largest, aqm::Decompose(mi).h1);
+  }
+  AQM_CHECK(largest <= 0.2 * (1 + 1e-9), "the largest size held, got " << largest);
+  AQM_CHECK(!r.TargetReached && r.Complexity > 10, "10 elements are too few for sizes <= 0.2");
+}
+
+void Linear()
+{
+  auto u = [](Vec2 x) { return 3 * x.x - 2 * x.y + 1; };
+  const aqm::SampledField f = Grid(10, 0.0, 2.0, 0.3, false, u);
+  aqm::HessianMetricOptions o;
+  o.TargetElements = 400;
+  aqm::HessianMetricReport r;
+  const std::vector<aqm::Metric> m = aqm::HessianMetric(f, o, r);
+  AQM_CHECK(r.ZeroHessian, "a linear field is recognised");
+  double worst = 0.0;
+  for (const aqm::Metric& mi : m)
+  {
+    // Isotropic, size sqrt(4 / 400) = 0.1: M = 100 I.
+    worst = std::max(worst, Difference(mi, aqm::Metric{ 100.0, 0.0, 100.0 }));
+  }
+  AQM_CHECK(worst < 1e-9 * 100, "a linear field: the uniform metric of the complexity asked");
+}
+
+/// The smallest eigenvalue of a - b, relative to a's size.
+double SmallestExcess(const aqm::Metric& a, const aqm::Metric& b)
+{
+  const aqm::Metric d{ a.xx - b.xx, a.xy - b.xy, a.yy - b.yy };
+  const double mean = 0.5 * (d.xx + d.yy), r = std::hypot(0.5 * (d.xx - d.yy), d.xy);
+  return (mean - r) / (std::fabs(a.xx) + std::fabs(a.yy));
+}
+
+void Gradation()
+{
+  // The intersection holds both metrics (as quadratic forms), and is each where it holds the
+  // other.
+  aqmtest::Random random(3);
+  double worst = 0.0, same = 0.0;
+  for (int k = 0; k < 200; ++k)
+  {
+    auto draw = [&]
+    {
+      aqm::Frame fr;
+      const double t = random.Uniform(0, M_PI);
+      fr.e1 = { std::cos(t), std::sin(t) };
+      fr.e2 = { -fr.e1.y, fr.e1.x };
+      fr.h1 = std::exp(random.Uniform(-3, 3));
+      fr.h2 = fr.h1 / std::exp(random.Uniform(0, 4));
+      return aqm::Compose(fr);
+    };
+    const aqm::Metric a = draw(), b = draw();
+    const aqm::Metric c = aqm::Intersect(a, b);
+    worst = std::min({ worst, SmallestExcess(c, a), SmallestExcess(c, b) });
+    same = std::max({ same, Difference(aqm::Intersect(a, a * 4.0), a * 4.0) / (a.xx + a.yy),
+      Difference(aqm::Intersect(a * 4.0, a), a * 4.0) / (a.xx + a.yy) });
+  }
+  AQM_CHECK(worst > -1e-12, "the intersection holds both metrics: " << worst);
+  AQM_CHECK(same < 1e-12, "the intersection of nested metrics is the larger: " << same);
+
+  // A size jump, 0.01 in one corner cell and 0.5 elsewhere: after the gradation every edge's end
+  // holds its start grown along it, and no metric shrank.
+  aqm::SampledField f = Grid(21, 0.0, 1.0, 0.2, false, [](Vec2) { return 0.0; });
+  std::vector<aqm::Metric> m(f.X.size());
+  for (size_t i = 0; i < f.X.size(); ++i)
+  {
+    const double h = f.X[i].x < 0.06 && f.X[i].y < 0.06 ? 0.01 : 0.5;
+    m[i] = aqm::Metric{ 1 / (h * h), 0.0, 1 / (h * h) };
+  }
+  const std::vector<aqm::Metric> before = m;
+  const int refined = aqm::GradeMetric(f, 1.5, m);
+  double violation = 0.0, shrank = 0.0;
+  for (const auto& cell : f.Cells)
+  {
+    for (size_t k = 0; k < cell.size(); ++k)
+    {
+      for (const auto [i, j] : { std::pair<int, int>{ cell[k], cell[(k + 1) % cell.size()] },
+             std::pair<int, int>{ cell[(k + 1) % cell.size()], cell[k] } })
+      {
+        const double l = m[i].Length(f.X[j] - f.X[i]);
+        const double eta = 1 / ((1 + l * std::log(1.5)) * (1 + l * std::log(1.5)));
+        violation = std::min(violation, SmallestExcess(m[j], m[i] * eta));
+      }
+    }
+  }
+  for (size_t i = 0; i < m.size(); ++i)
+  {
+    shrank = std::min(shrank, SmallestExcess(m[i], before[i]));
+  }
+  std::cout << "gradation of a jump 0.01 to 0.5: " << refined << " points refined, worst "
+            << "violation " << violation << "\n";
+  AQM_CHECK(refined > 20, "the jump is graded: " << refined << " points refined");
+  AQM_CHECK(violation > -1e-5, "every edge graded: " << violation);
+  AQM_CHECK(shrank > -1e-12, "the gradation only refines: " << shrank);
+}
+
+void BadCore()
+{
+  auto u = [](Vec2 x) { return x.x * x.y; };
+  aqm::HessianMetricReport r;
+  aqm::SampledField f = Grid(6, 0.0, 1.0, 0.0, false, u);
+  f.U[7] = std::nan("");
+  AQM_CHECK(ErrorOf([&] { aqm::HessianMetric(f, {}, r); }).find("point 7") != std::string::npos,
+    "a NaN value names its point");
+  f = Grid(6, 0.0, 1.0, 0.0, false, u);
+  f.U.pop_back();
+  AQM_CHECK(!ErrorOf([&] { aqm::HessianMetric(f, {}, r); }).empty(), "sizes that do not match");
+  f = Grid(6, 0.0, 1.0, 0.0, false, u);
+  aqm::HessianMetricOptions o;
+  o.MinSize = 1;
+  o.MaxSize = 0.5;
+  AQM_CHECK(ErrorOf([&] { aqm::HessianMetric(f, o, r); }).find("exceeds") != std::string::npos,
+    "bounds that exclude each other");
+  o = {};
+  o.Norm = 0.5;
+  AQM_CHECK(!ErrorOf([&] { aqm::HessianMetric(f, o, r); }).empty(), "p below 1");
+  // Points on a line: no area, and no quadratic.
+  aqm::SampledField line;
+  for (int i = 0; i < 8; ++i)
+  {
+    line.X.push_back({ 1.0 * i, 2.0 * i });
+    line.U.push_back(i * i);
+  }
+  for (int i = 0; i + 2 < 8; ++i)
+  {
+    line.Cells.push_back({ i, i + 1, i + 2 });
+  }
+  AQM_CHECK(!ErrorOf([&] { aqm::HessianMetric(line, {}, r); }).empty(), "collinear points");
+  AQM_CHECK(!ErrorOf([&] { aqm::RecoverHessian(line, {}); }).empty(),
+    "collinear points determine no quadratic");
+}
+
+/// A coarse triangle mesh of [0, 1]^2 (n x n points) carrying `u` as the point array "u", offset
+/// by `offset`.
+vtkSmartPointer<vtkPolyData> CoarseSolution(
+  int n, const std::function<double(Vec2)>& u, double offset = 0.0)
+{
+  const aqm::SampledField f = Grid(n, 0.0, 1.0, 0.0, false, u);
+  std::vector<std::array<double, 3>> pts;
+  for (const Vec2& x : f.X)
+  {
+    pts.push_back({ x.x + offset, x.y + offset, 0.0 });
+  }
+  std::vector<std::vector<vtkIdType>> polys;
+  for (const auto& c : f.Cells)
+  {
+    polys.push_back({ c[0], c[1], c[2] });
+  }
+  vtkSmartPointer<vtkPolyData> pd = aqmtest::MakePolyData(pts, polys, {});
+  vtkNew<vtkDoubleArray> a;
+  a->SetName("u");
+  for (const double v : f.U)
+  {
+    a->InsertNextValue(v);
+  }
+  pd->GetPointData()->AddArray(a);
+  return pd;
+}
+
+void BadFilter()
+{
+  auto u = [](Vec2 x) { return x.x * x.y; };
+  struct Case
+  {
+    const char* What;
+    std::function<void(vtkPolyData*, vtkHessianMetric*)> Spoil;
+    const char* Expect;
+  };
+  const Case cases[] = {
+    { "no array chosen", [](vtkPolyData*, vtkHessianMetric* h) { h->SetSolutionArray(nullptr); },
+      "no solution array" },
+    { "a missing array", [](vtkPolyData*, vtkHessianMetric* h) { h->SetSolutionArray("v"); },
+      "no point array named 'v'" },
+    { "a vector array",
+      [](vtkPolyData* pd, vtkHessianMetric* h)
+      {
+        vtkNew<vtkDoubleArray> v;
+        v->SetName("v");
+        v->SetNumberOfComponents(3);
+        v->SetNumberOfTuples(pd->GetNumberOfPoints());
+        v->Fill(1.0);
+        pd->GetPointData()->AddArray(v);
+        h->SetSolutionArray("v");
+      },
+      "3 components" },
+    { "a NaN value",
+      [](vtkPolyData* pd, vtkHessianMetric*)
+      { pd->GetPointData()->GetArray("u")->SetComponent(5, 0, std::nan("")); },
+      "point 5" },
+    { "no 2D cells", [](vtkPolyData* pd, vtkHessianMetric*) { pd->SetPolys(nullptr); },
+      "no 2D cells" },
+    { "points off the plane",
+      [](vtkPolyData* pd, vtkHessianMetric*)
+      {
+        double x[3];
+        pd->GetPoint(3, x);
+        x[2] = 0.5;
+        pd->GetPoints()->SetPoint(3, x);
+      },
+      "not planar" },
+  };
+  for (const Case& c : cases)
+  {
+    vtkSmartPointer<vtkPolyData> pd = CoarseSolution(8, u);
+    vtkNew<vtkHessianMetric> h;
+    h->SetSolutionArray("u");
+    c.Spoil(pd, h);
+    h->SetInputData(pd);
+    aqmtest::ErrorCapture capture(h);
+    h->Update();
+    AQM_CHECK(capture.Text.find(c.Expect) != std::string::npos,
+      c.What << ": the error names it (got '" << capture.Text << "')");
+    AQM_CHECK(h->GetOutput()->GetNumberOfPoints() == 0, c.What << ": empty output");
+  }
+  // A linear field: a warning, and a metric.
+  vtkNew<vtkHessianMetric> h;
+  h->SetInputData(CoarseSolution(8, [](Vec2 x) { return x.x - x.y; }));
+  h->SetSolutionArray("u");
+  aqmtest::ErrorCapture capture(h);
+  h->Update();
+  AQM_CHECK(capture.Warnings == 1 && capture.Text.find("linear") != std::string::npos,
+    "a linear field is warned of");
+  AQM_CHECK(h->GetOutput()->GetPointData()->GetArray("Metric"), "a linear field has a metric");
+}
+
+void Pipeline(const std::string& data)
+{
+  // The bundled front (Data/front_solution.vtp: y = 0.5 + 0.15 sin(2 pi x) on 31 x 31 points).
+  const double target = 1500;
+  vtkSmartPointer<vtkPolyData> pd = aqmtest::ReadCase(data, "front_solution.vtp");
+  vtkNew<vtkHessianMetric> h;
+  h->SetInputData(pd);
+  h->SetSolutionArray("u");
+  h->SetTargetElements(target);
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  mesher->SetInputConnection(h->GetOutputPort());
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  mesher->SetTensorArray("Metric");
+  mesher->Update();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  const std::string summary = aqmtest::FieldString(h->GetOutput(), "HessianMetric");
+  const std::string quality = aqmtest::FieldString(mesh, "MeshQuality");
+  const std::string validity = aqmtest::FieldString(mesh, "MeshValidity");
+  vtkDataArray* metric = h->GetOutput()->GetPointData()->GetArray("Metric");
+  double aspect = 0.0;
+  for (vtkIdType i = 0; metric && i < metric->GetNumberOfTuples(); ++i)
+  {
+    double t[9];
+    metric->GetTuple(i, t);
+    aspect = std::max(aspect, aqm::Decompose(aqm::Metric{ t[0], t[1], t[4] }).Aspect());
+  }
+  const double quads = static_cast<double>(mesh->GetNumberOfCells());
+  std::cout << "front: " << summary << "\n  largest aspect ratio " << aspect << ", " << quads
+            << " quads, " << validity << "\n  " << quality << "\n";
+  AQM_CHECK(aqmtest::IsValidMesh(validity), "the front's mesh is valid: " << validity);
+  AQM_CHECK(quads > 0.8 * target && quads < 1.25 * target,
+    "about the elements asked: " << quads << " for " << target);
+  AQM_CHECK(aspect > 5, "the metric is anisotropic at the front: " << aspect);
+  AQM_CHECK(std::fabs(aqmtest::JsonNumber(quality, "MetricArea") - target) < 0.01 * target,
+    "the mesher's metric area is the complexity asked");
+  AQM_CHECK(aqmtest::JsonNumber(quality, "EdgesInBand") > 0.9, "the mesh follows the metric");
+  AQM_CHECK(aqmtest::JsonNumber(quality, "MetricJacobianMin") > 0.3, "no poor quad in the metric");
+  // (2.3 degrees; 7.1 where the global alignment solve keeps no round, as on a front of width
+  // 1/8 on 21 x 21 points: the Hessian's metric grades fast, and more edges leave the band in
+  // every round than its rule allows.)
+  AQM_CHECK(aqmtest::JsonNumber(quality, "AlignmentMedian") < 5.0, "aligned with the front");
+
+  auto front = [](Vec2 x) { return std::tanh(8.0 * (x.y - 0.5 - 0.1 * std::sin(2 * M_PI * x.x))); };
+  pd = CoarseSolution(21, front);
+  h->SetInputData(pd);
+  h->Update();
+  metric = h->GetOutput()->GetPointData()->GetArray("Metric");
+  // Offset by 1e9: the same metric, to what the coordinates keep (1e9 + x holds x to 1.2e-7, a
+  // relative 2.4e-6 of the coarse mesh's step, which the second differences amplify).
+  vtkNew<vtkHessianMetric> far;
+  far->SetInputData(CoarseSolution(21, front, 1e9));
+  far->SetSolutionArray("u");
+  far->SetTargetElements(target);
+  far->Update();
+  vtkDataArray* m2 = far->GetOutput()->GetPointData()->GetArray("Metric");
+  double worst = 0.0;
+  for (vtkIdType i = 0; metric && m2 && i < metric->GetNumberOfTuples(); ++i)
+  {
+    double a[9], b[9];
+    metric->GetTuple(i, a);
+    m2->GetTuple(i, b);
+    worst = std::max(worst, std::fabs(a[0] - b[0]) / (std::fabs(a[0]) + std::fabs(a[4])));
+  }
+  AQM_CHECK(m2 && worst < 1e-3, "offset by 1e9, the same metric: difference " << worst);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestHessianMetric DATA_DIR\n";
+    return 2;
+  }
+  Exactness();
+  Convergence();
+  Shape();
+  Bounds();
+  Linear();
+  Gradation();
+  BadCore();
+  BadFilter();
+  Pipeline(argv[1]);
+  return aqmtest::Finish("TestHessianMetric");
+}

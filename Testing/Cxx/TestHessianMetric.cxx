@@ -9,7 +9,8 @@
 //  - bad input gives an error naming it and an empty output;
 //  - the bundled front (a coarse triangle mesh), through vtkHessianMetric and
 //    vtkAnisotropicQuadMesher: a valid mesh of about the elements asked, long and thin along the
-//    front, the mesher's metric area the complexity asked; offset by 1e9, the same metric.
+//    front, the mesher's metric area the complexity asked, its interpolation error of the front
+//    less than half a uniform mesh's of as many quads; offset by 1e9, the same metric.
 #include "aqmTest.h"
 
 #include "aqmError.h"
@@ -466,6 +467,55 @@ void BadFilter()
   AQM_CHECK(h->GetOutput()->GetPointData()->GetArray("Metric"), "a linear field has a metric");
 }
 
+/// The bundled front's law (Data/make_cases.py, front_law).
+double FrontLaw(Vec2 x)
+{
+  return std::tanh(10.0 * (x.y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x.x)));
+}
+
+/// The L2 norm of u minus its bilinear interpolant on the quads of `mesh` (3 x 3 Gauss points).
+double InterpolationError(vtkUnstructuredGrid* mesh, const std::function<double(Vec2)>& u)
+{
+  const double g[3] = { -std::sqrt(0.6), 0.0, std::sqrt(0.6) },
+               w[3] = { 5.0 / 9, 8.0 / 9, 5.0 / 9 };
+  double sum = 0.0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    Vec2 x[4];
+    double v[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      double p[3];
+      mesh->GetPoint(mesh->GetCell(c)->GetPointId(k), p);
+      x[k] = { p[0], p[1] };
+      v[k] = u(x[k]);
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        const double s = g[i], t = g[j];
+        const double n[4] = { (1 - s) * (1 - t) / 4, (1 + s) * (1 - t) / 4, (1 + s) * (1 + t) / 4,
+          (1 - s) * (1 + t) / 4 };
+        const double ns[4] = { -(1 - t) / 4, (1 - t) / 4, (1 + t) / 4, -(1 + t) / 4 };
+        const double nt[4] = { -(1 - s) / 4, -(1 + s) / 4, (1 + s) / 4, (1 - s) / 4 };
+        Vec2 at, ds, dt;
+        double uh = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          at = at + n[k] * x[k];
+          ds = ds + ns[k] * x[k];
+          dt = dt + nt[k] * x[k];
+          uh += n[k] * v[k];
+        }
+        const double e = u(at) - uh;
+        sum += w[i] * w[j] * e * e * aqm::Cross(ds, dt);
+      }
+    }
+  }
+  return std::sqrt(sum);
+}
+
 void Pipeline(const std::string& data)
 {
   // The bundled front (Data/front_solution.vtp: y = 0.5 + 0.15 sin(2 pi x) on 31 x 31 points).
@@ -507,6 +557,23 @@ void Pipeline(const std::string& data)
   // 1/8 on 21 x 21 points: the Hessian's metric grades fast, and more edges leave the band in
   // every round than its rule allows.)
   AQM_CHECK(aqmtest::JsonNumber(quality, "AlignmentMedian") < 5.0, "aligned with the front");
+
+  // What the adaptation is for: the front's interpolation error, against a uniform mesh of at
+  // least as many quads (1,359 against 1,600 when measured: 3.0 times smaller).
+  vtkNew<vtkAnisotropicQuadMesher> uniform;
+  uniform->SetInputData(pd);
+  uniform->SetUniformSize(0.92 / std::sqrt(quads));
+  uniform->Update();
+  const double adaptedError = InterpolationError(mesh, FrontLaw);
+  const double uniformError = InterpolationError(uniform->GetOutput(), FrontLaw);
+  std::cout << "  interpolation error (L2): " << adaptedError << " on the adapted mesh, "
+            << uniformError << " on " << uniform->GetOutput()->GetNumberOfCells()
+            << " uniform quads\n";
+  AQM_CHECK(
+    uniform->GetOutput()->GetNumberOfCells() >= quads, "the uniform mesh has no fewer quads");
+  AQM_CHECK(adaptedError < 0.5 * uniformError,
+    "the adapted mesh interpolates the front better: " << adaptedError << " against "
+                                                       << uniformError);
 
   auto front = [](Vec2 x) { return std::tanh(8.0 * (x.y - 0.5 - 0.1 * std::sin(2 * M_PI * x.x))); };
   pd = CoarseSolution(21, front);

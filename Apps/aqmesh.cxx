@@ -83,7 +83,7 @@ Metric from a solution (INPUT the mesh it was computed on: the same domain is me
   --min-size H, --max-size H  bounds of the sizes      (default 1e-5 and 1/4 of the bbox diagonal)
   --max-aspect A         largest aspect ratio                           (default 100)
   --gradation B          sizes grow by at most about B per element (1: no gradation)
-                                                                        (default 1.5)
+                                                                        (default 1.3)
 
 Options:
   --packed FILE          also write the packed cells (.vtp): one rectangle and one vertex per node
@@ -333,7 +333,7 @@ int main(int argc, char* argv[])
        crossField = true, interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
-         gradation = 1.5;
+         gradation = 1.3;
   bool hessianOption = false; // one of --elements ... --max-aspect given
   int progress = -1;          // --progress 1, --no-progress 0, else on a terminal only
   auto bad = [](const std::string& m)

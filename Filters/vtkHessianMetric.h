@@ -86,7 +86,7 @@ public:
   /**
    * Size gradation: along an edge of the input's cells, sizes grow by at most about this factor
    * per element of the metric, in every direction (Alauzet's gradation; 1 means none).
-   * Default 1.5.
+   * Default 1.3 (measured on the bundled front: see the README).
    */
   vtkSetClampMacro(Gradation, double, 1.0, 1e6);
   vtkGetMacro(Gradation, double);
@@ -116,7 +116,7 @@ protected:
   double MinimumSize = 0.0;
   double MaximumSize = 0.0;
   double MaximumAspectRatio = 100.0;
-  double Gradation = 1.5;
+  double Gradation = 1.3;
   char* OutputArrayName = nullptr;
   char* EllipseArrayName = nullptr;
   char* HessianArrayName = nullptr;

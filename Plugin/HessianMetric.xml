@@ -114,13 +114,14 @@
                             label="Gradation"
                             command="SetGradation"
                             number_of_elements="1"
-                            default_values="1.5">
+                            default_values="1.3">
         <DoubleRangeDomain name="range" min="1" max="1e6"/>
         <Documentation>
           Size gradation: along the input's cell edges, sizes grow by at most about this factor
-          per element, in every direction (1: none). On the bundled front it raised the share of
-          edges in the metric band from 0.942 to 0.945 and lowered irregular vertices from 8.7%
-          to 7.3%.
+          per element, in every direction (1: none). On the bundled front, 1.3 against none:
+          edges in the metric band 0.960 against 0.945, irregular vertices 6.9% against 8.2%, the
+          about the same interpolation error (2% higher at 1,000 elements, 11% lower at 4,000);
+          stronger gradations make better quads and a larger error.
         </Documentation>
       </DoubleVectorProperty>
 

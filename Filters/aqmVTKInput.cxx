@@ -796,11 +796,25 @@ SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
   vtkNew<vtkPoints> points;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
+    const int type = input->GetCellType(c);
+    if (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON)
+    {
+      // Loops as they are (the core fans them).
+      input->GetCellPoints(c, ids);
+      std::vector<int> loop(static_cast<size_t>(ids->GetNumberOfIds()));
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        loop[k] = static_cast<int>(ids->GetId(k));
+      }
+      f.Cells.push_back(std::move(loop));
+      continue;
+    }
     vtkCell* cell = input->GetCell(c);
     if (cell->GetCellDimension() != 2)
     {
       continue;
     }
+    // Pixels, strips, higher-order cells: their triangles.
     cell->Triangulate(0, ids, points);
     for (vtkIdType k = 0; k + 2 < ids->GetNumberOfIds(); k += 3)
     {

@@ -107,7 +107,8 @@ AQMFILTERS_EXPORT void AddFieldString(
 AQMFILTERS_EXPORT void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
   const std::string& name, const std::string& ellipseName);
 
-/// The scalar point array `arrayName` of `input` on its 2D cells (each triangulated), for
+/// The scalar point array `arrayName` of `input` on its 2D cells (triangles, quads and polygons as
+/// they are, other 2D cells triangulated), for
 /// aqm::HessianMetric; the points relative to the bounding box's centre. Throws aqm::InputError
 /// naming what is wrong (the array, a point off the XY plane, no 2D cell).
 AQMFILTERS_EXPORT SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName);

@@ -85,9 +85,13 @@ int vtkHessianMetric::RequestData(
          << ", \"ClampedMinimumSize\": " << report.ClampedMinSize
          << ", \"ClampedMaximumSize\": " << report.ClampedMaxSize
          << ", \"ClampedAspectRatio\": " << report.ClampedAspect
-         << ", \"GradedPoints\": " << report.GradedPoints << ", \"WideFits\": " << report.WideFits
+         << ", \"GradedPoints\": " << report.GradedPoints
+         << ", \"GradationSteps\": " << report.GradationSteps
+         << ", \"WideFits\": " << report.WideFits
          << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
-         << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false") << "}";
+         << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false")
+         << ", \"RecoverySeconds\": " << report.RecoverySeconds
+         << ", \"MetricSeconds\": " << report.MetricSeconds << "}";
     aqm::AddFieldString(output, "HessianMetric", json.str());
     if (report.ZeroHessian)
     {

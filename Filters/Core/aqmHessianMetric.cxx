@@ -7,6 +7,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -154,6 +155,15 @@ double IntegrateExp(const double a[3], double area, int depth = 0)
   {
     return 0.0;
   }
+  if (hi - lo <= 0.05)
+  {
+    // About the mean c, with d_i = a_i - c: the mean of exp(c + d.lambda) over the triangle is
+    // exp(c) (1 + sum d_i^2 / 24 + ...) (E[lambda_i lambda_j] = (1 + [i = j]) / 12); the next
+    // term is below 1e-5 of it here.
+    const double c = (a[0] + a[1] + a[2]) / 3.0;
+    const double d0 = a[0] - c, d1 = a[1] - c, d2 = a[2] - c;
+    return area * std::exp(c) * (1.0 + (d0 * d0 + d1 * d1 + d2 * d2) / 24.0);
+  }
   if (hi - lo > 1.0 && depth < 8)
   {
     const double m01 = 0.5 * (a[0] + a[1]), m12 = 0.5 * (a[1] + a[2]), m20 = 0.5 * (a[2] + a[0]);
@@ -183,6 +193,48 @@ double IntegrateExp(const double a[3], double area, int depth = 0)
     sum += q.W * std::exp(q.L[0] * a[0] + q.L[1] * a[1] + q.L[2] * a[2]);
   }
   return area * sum;
+}
+
+/// For an increasing f about as steep as the identity (log C - log N against log D), an x with
+/// |f(x)| <= tolerance: steps x -= f(x) from x0 until f changes sign (at most 40), then regula
+/// falsi (Illinois) on the bracket (at most 100 steps). Returns the last x evaluated, y = f(x).
+template <class F>
+double SolveIncreasing(F f, double x0, double tolerance, double& y)
+{
+  double x = x0;
+  y = f(x);
+  double xa = x, ya = y;
+  for (int it = 0; it < 40 && std::fabs(y) > tolerance && (y > 0.0) == (ya > 0.0); ++it)
+  {
+    xa = x;
+    ya = y;
+    x -= y;
+    y = f(x);
+  }
+  // The bracket: (xa, ya) and (x, y) on either side of 0, unless the steps ran out.
+  double xlo = ya < 0.0 ? xa : x, ylo = ya < 0.0 ? ya : y;
+  double xhi = ya < 0.0 ? x : xa, yhi = ya < 0.0 ? y : ya;
+  int side = 0;
+  for (int it = 0; it < 100 && std::fabs(y) > tolerance && ylo < 0.0 && yhi > 0.0; ++it)
+  {
+    x = (xlo * yhi - xhi * ylo) / (yhi - ylo);
+    y = f(x);
+    if (y > 0.0)
+    {
+      xhi = x;
+      yhi = y;
+      ylo *= side == 1 ? 0.5 : 1.0;
+      side = 1;
+    }
+    else
+    {
+      xlo = x;
+      ylo = y;
+      yhi *= side == -1 ? 0.5 : 1.0;
+      side = -1;
+    }
+  }
+  return x;
 }
 
 void CheckField(const SampledField& f)
@@ -320,6 +372,23 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const int n = static_cast<int>(m.size());
+  std::vector<int> start(n + 1, 0), next;
+  for (const auto& [a, b] : edges)
+  {
+    ++start[a + 1];
+    ++start[b + 1];
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<int> fill(start.begin(), start.end() - 1), neighbour(start[n]);
+  for (const auto& [a, b] : edges)
+  {
+    neighbour[fill[a]++] = b;
+    neighbour[fill[b]++] = a;
+  }
   const double logBeta = std::log(beta);
   std::vector<char> refined(m.size(), 0);
   // From i to j: M_j intersected with M_i grown along the edge; true when M_j changed.
@@ -327,7 +396,14 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   {
     const double l = m[i].Length(f.X[j] - f.X[i]);
     const double eta = 1.0 / ((1.0 + l * logBeta) * (1.0 + l * logBeta));
-    const Metric g = Intersect(m[j], m[i] * eta);
+    const Metric grown = m[i] * eta;
+    // Most edges: M_j already holds the grown M_i (their difference is negative semi-definite).
+    const Metric d{ grown.xx - m[j].xx, grown.xy - m[j].xy, grown.yy - m[j].yy };
+    if (d.xx <= 0.0 && d.yy <= 0.0 && d.Det() >= 0.0)
+    {
+      return false;
+    }
+    const Metric g = Intersect(m[j], grown);
     const double scale = std::fabs(m[j].xx) + std::fabs(m[j].yy);
     if (std::fabs(g.xx - m[j].xx) + std::fabs(g.xy - m[j].xy) + std::fabs(g.yy - m[j].yy) <=
       1e-6 * scale)
@@ -338,23 +414,34 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
     refined[j] = 1;
     return true;
   };
-  // Forward and backward sweeps (symmetric Gauss-Seidel) until nothing changes.
-  for (int sweep = 0; sweep < 100; ++sweep)
+  // A queue of the points whose metric changed (all at first, in order), each relaxing its
+  // neighbours, until none changes; at most 100 relaxations per edge and direction.
+  std::vector<int> queue(n);
+  std::vector<char> queued(n, 1);
+  for (int v = 0; v < n; ++v)
   {
-    bool changed = false;
-    for (const auto& [a, b] : edges)
+    queue[v] = v;
+  }
+  size_t head = 0, budget = 200 * edges.size();
+  while (head < queue.size() && budget > 0)
+  {
+    const int i = queue[head++];
+    queued[i] = 0;
+    for (int k = start[i]; k < start[i + 1]; ++k)
     {
-      changed = relax(a, b) | changed;
-      changed = relax(b, a) | changed;
+      const int j = neighbour[k];
+      --budget;
+      if (relax(i, j) && !queued[j])
+      {
+        queued[j] = 1;
+        queue.push_back(j);
+      }
     }
-    for (auto e = edges.rbegin(); e != edges.rend(); ++e)
+    if (head > 4 * static_cast<size_t>(n) && head * 2 > queue.size())
     {
-      changed = relax(e->first, e->second) | changed;
-      changed = relax(e->second, e->first) | changed;
-    }
-    if (!changed)
-    {
-      break;
+      // Compact the queue's consumed front.
+      queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
+      head = 0;
     }
   }
   return static_cast<int>(std::count(refined.begin(), refined.end(), 1));
@@ -419,7 +506,11 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
       ") exceeds the largest (" + std::to_string(report.MaxSize) + ")");
   }
 
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
   const std::vector<Metric> h = RecoverHessian(f, options, &report);
+  const auto t1 = Clock::now();
+  report.RecoverySeconds = std::chrono::duration<double>(t1 - t0).count();
   if (hessian)
   {
     *hessian = h;
@@ -481,7 +572,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   const double lmax = 1.0 / (report.MinSize * report.MinSize);
   const bool grade = options.Gradation > 1.0;
   std::vector<Metric> m(n);
-  auto build = [&](double d)
+  auto build = [&](double d, bool graded)
   {
     for (int i = 0; i < n; ++i)
     {
@@ -489,9 +580,10 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
         std::min(lmax, std::max(lmin, d * s[i].l[1])) };
       m[i] = FromEigen(s[i].e, l);
     }
-    if (grade)
+    if (graded)
     {
       report.GradedPoints = GradeMetric(f, options.Gradation, m);
+      ++report.GradationSteps;
       for (int i = 0; i < n; ++i)
       {
         const SymmetricEigen e = Eigen2(m[i]);
@@ -507,36 +599,29 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   double complexity = 0.0;
   if (target <= fewest || target >= most)
   {
-    complexity = build(target <= fewest ? 0.0 : std::numeric_limits<double>::max());
+    complexity = build(target <= fewest ? 0.0 : std::numeric_limits<double>::max(), grade);
     report.TargetReached = false;
   }
   else
   {
-    // The unbounded metric's D, then a bracket around it, then bisection in log D (to 1e-4 where
-    // the gradation refines, sweeps of the edges per step).
-    double d = target / Integrate(f, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
-    double dlo = d, dhi = d;
-    while (build(dlo) > target)
+    // D in log D, from the unbounded metric's: first without the gradation (to 1e-9), then with
+    // it (to 1e-4; it only refines, so D is then smaller), a gradation per step. `m` is always the
+    // last step's metric.
+    const double d0 =
+      target / Integrate(f, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
+    double y = 0.0;
+    double x =
+      SolveIncreasing([&](double t) { return std::log(build(std::exp(t), false) / target); },
+        std::log(d0), 1e-9, y);
+    if (grade)
     {
-      dlo *= 0.25;
+      x = SolveIncreasing(
+        [&](double t) { return std::log(build(std::exp(t), true) / target); }, x, 1e-4, y);
     }
-    while (build(dhi) < target)
-    {
-      dhi *= 4.0;
-    }
-    for (int it = 0; it < 200; ++it)
-    {
-      d = std::sqrt(dlo * dhi);
-      complexity = build(d);
-      const double tolerance = report.GradedPoints > 0 ? 1e-4 : 1e-9;
-      if (std::fabs(complexity - target) <= tolerance * target || dhi <= dlo * (1.0 + 1e-15))
-      {
-        break;
-      }
-      (complexity < target ? dlo : dhi) = d;
-    }
+    complexity = target * std::exp(y);
   }
   report.Complexity = complexity;
+  report.MetricSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
   for (int i = 0; i < n; ++i)
   {
     const SymmetricEigen e = Eigen2(m[i]);

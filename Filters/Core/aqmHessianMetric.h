@@ -71,10 +71,13 @@ struct HessianMetricReport
   int ClampedMinSize = 0; ///< points where a bound holds a size
   int ClampedMaxSize = 0;
   int ClampedAspect = 0;
-  int WideFits = 0;          ///< points whose fit needed more than two rings of neighbours
-  int GradedPoints = 0;      ///< points whose metric the gradation refined
-  bool ZeroHessian = false;  ///< the field's Hessian vanishes: a uniform metric
-  bool TargetReached = true; ///< false when the bounds keep the complexity from the target
+  int WideFits = 0;             ///< points whose fit needed more than two rings of neighbours
+  int GradedPoints = 0;         ///< points whose metric the gradation refined
+  int GradationSteps = 0;       ///< gradations run while D was sought
+  double RecoverySeconds = 0.0; ///< the fits
+  double MetricSeconds = 0.0;   ///< the metric and its normalisation, gradations included
+  bool ZeroHessian = false;     ///< the field's Hessian vanishes: a uniform metric
+  bool TargetReached = true;    ///< false when the bounds keep the complexity from the target
 };
 
 /// Per point, the recovered Hessian [[xx, xy], [xy, yy]] (not necessarily definite). Throws
@@ -92,8 +95,8 @@ std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetric
 /// direction of the basis that diagonalises both.
 Metric Intersect(const Metric& a, const Metric& b);
 
-/// Alauzet's gradation with growth beta > 1 over the cells' edges (see Gradation), in sweeps until
-/// no metric changes by more than 1e-6; returns the points refined.
+/// Alauzet's gradation with growth beta > 1 over the cells' edges (see Gradation), from point to
+/// point until no metric changes by more than 1e-6; returns the points refined.
 int GradeMetric(const SampledField& field, double beta, std::vector<Metric>& m);
 
 /// The integral over the cells of sqrt(det M), M given at the points and interpolated

@@ -157,6 +157,12 @@ int vtkAnisotropicQuadMesher::RequestData(
       }
       metricOptions.SagittaRatio *= 0.5;
     }
+    // Its areas in the input's units (the check ran in the core's, the bounding box's diagonal
+    // 1); what is valid does not change with them.
+    const double areaScale = pb.Scale * pb.Scale;
+    validity.Area *= areaScale;
+    validity.DomainArea *= areaScale;
+    validity.SliverArea *= areaScale;
     // Before a failed check's error too: a metric turning too fast is a likely cause.
     this->WarnOfMetricTurn(pb);
     if (!validity.Valid())

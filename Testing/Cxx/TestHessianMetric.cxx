@@ -546,6 +546,8 @@ void Pipeline(const std::string& data)
   std::cout << "front: " << summary << "\n  largest aspect ratio " << aspect << ", " << quads
             << " quads, " << validity << "\n  " << quality << "\n";
   AQM_CHECK(aqmtest::IsValidMesh(validity), "the front's mesh is valid: " << validity);
+  AQM_CHECK(validity.find("area 1 for a domain of 1 (") != std::string::npos,
+    "the validity check's areas in the input's units (the unit square's)");
   AQM_CHECK(quads > 0.8 * target && quads < 1.25 * target,
     "about the elements asked: " << quads << " for " << target);
   AQM_CHECK(aspect > 5, "the metric is anisotropic at the front: " << aspect);

@@ -157,6 +157,19 @@ add_test(NAME CLI.Progress COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_progress.vtu" --tensors Metric --progress)
 set_tests_properties(CLI.Progress PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: Packing rectangular cells [0-9]+%\n.*aqmesh: Smoothing the quads [0-9]+%\n.*aqmesh: Measuring the mesh and building the outputs 100%\n")
+# On a terminal (a pseudo-terminal from script(1), of bsdutils, which Debian always has): progress
+# by default, one line rewritten in place (carriage return, ESC [K), never a line per stage, and
+# cleared at the end.
+find_program(AQM_SCRIPT script)
+if (AQM_SCRIPT)
+  string(ASCII 27 _aqm_esc)
+  add_test(NAME CLI.ProgressTerminal COMMAND "${AQM_SCRIPT}" -qec
+    "$<TARGET_FILE:aqmesh> ${AQM_DATA_DIR}/rect30.vtp ${AQM_TEST_OUTPUT_DIR}/cli_progress_tty.vtu --tensors Metric"
+    /dev/null)
+  set_tests_properties(CLI.ProgressTerminal PROPERTIES
+    PASS_REGULAR_EXPRESSION "\r${_aqm_esc}\\[Kaqmesh: Packing rectangular cells [0-9]+%.*\r${_aqm_esc}\\[Kaqmesh: Measuring the mesh and building the outputs 100%\r${_aqm_esc}\\[K"
+    FAIL_REGULAR_EXPRESSION "[0-9]%\r?\n")
+endif ()
 add_test(NAME CLI.MeshLegacy COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_rect30.vtk"
   --tensors Metric --mode quad-dominant --stats)
 set_tests_properties(CLI.MeshLegacy PROPERTIES PASS_REGULAR_EXPRESSION "\"Triangles\": [0-9]+")

@@ -77,7 +77,8 @@ Metric from a solution (INPUT the mesh it was computed on: the same domain is me
   --hessian NAME         scalar point array: the metric optimal for its linear interpolation
                          error in the L^p norm, from its Hessian (least-squares quadratic fits)
                          (default: none)
-  --elements N           the number of quads asked (the metric's complexity) (default 2000)
+  --elements N           the number of quads asked (the metric's complexity; --size-scale S
+                         then divides it by S^2)                        (default 2000)
   --error-norm P|inf     the p of that norm, >= 1; smaller p refines weak features too
                                                                         (default 2)
   --min-size H, --max-size H  bounds of the sizes      (default 1e-5 and 1/4 of the bbox diagonal)
@@ -334,8 +335,9 @@ int main(int argc, char* argv[])
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
-  bool hessianOption = false; // one of --elements ... --max-aspect given
-  int progress = -1;          // --progress 1, --no-progress 0, else on a terminal only
+  bool hessianOption = false; // one of --elements ... --gradation given
+  bool angleGiven = false;
+  int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -401,7 +403,7 @@ int main(int argc, char* argv[])
     }
     else if (a == "--hessian")
     {
-      if (!value(hessian))
+      if (!value(hessian) || hessian.empty())
         return bad("--hessian needs an array name");
     }
     else if (a == "--elements")
@@ -452,6 +454,7 @@ int main(int argc, char* argv[])
     }
     else if (a == "--angle")
     {
+      angleGiven = true;
       if (!number(angle) || !(std::fabs(angle) <= 360.0))
         return bad("--angle needs a number in [-360, 360]");
     }
@@ -644,6 +647,11 @@ int main(int argc, char* argv[])
   if (!hessian.empty() && (!tensors.empty() || !direction.empty()))
   {
     return bad("--hessian excludes --tensors and --direction");
+  }
+  if (!hessian.empty() && (!size.empty() || !aspect.empty() || angleGiven))
+  {
+    return bad("--hessian excludes --size, --aspect and --angle (the sizes come from the "
+               "Hessian; --min-size, --max-size and --max-aspect bound them)");
   }
   if (hessian.empty() && hessianOption)
   {

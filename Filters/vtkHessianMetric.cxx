@@ -87,7 +87,7 @@ int vtkHessianMetric::RequestData(
          << ", \"ClampedAspectRatio\": " << report.ClampedAspect
          << ", \"GradedPoints\": " << report.GradedPoints
          << ", \"GradationSteps\": " << report.GradationSteps
-         << ", \"WideFits\": " << report.WideFits
+         << ", \"WideFits\": " << report.WideFits << ", \"UnusedPoints\": " << report.UnusedPoints
          << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
          << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false")
          << ", \"RecoverySeconds\": " << report.RecoverySeconds
@@ -100,9 +100,19 @@ int vtkHessianMetric::RequestData(
     }
     if (!report.TargetReached)
     {
-      vtkWarningMacro(<< "the size bounds [" << report.MinSize << ", " << report.MaxSize
-                      << "] allow " << report.Complexity << " elements, not the "
-                      << this->TargetElements << " asked");
+      const double asked = this->TargetElements, got = report.Complexity;
+      if (got > asked)
+      {
+        vtkWarningMacro(<< "the size bounds [" << report.MinSize << ", " << report.MaxSize
+                        << "] force at least " << got << " elements, more than the " << asked
+                        << " asked");
+      }
+      else
+      {
+        vtkWarningMacro(<< "the size bounds [" << report.MinSize << ", " << report.MaxSize
+                        << "] allow at most " << got << " elements, fewer than the " << asked
+                        << " asked");
+      }
     }
   }
   catch (const std::exception& e)

@@ -106,7 +106,7 @@ set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME CLI.Hessian COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_front.vtu" --hessian u --elements 800 --stats)
 set_tests_properties(CLI.Hessian PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\{\"HessianMetric\": \\{\"TargetElements\": 800, \"Complexity\": (799\\.9[0-9]*|800(\\.0[0-9]*)?),.*\"TargetReached\": true,.*\"Quads\": ([6-9][0-9][0-9]|1000), \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
+  "\\{\"HessianMetric\": \\{\"TargetElements\": 800, \"Complexity\": (799\\.9[0-9]*|800(\\.0[0-9]*)?),.*\"TargetReached\": true,.*\"Quads\": ([6-9][0-9][0-9]|1000), \"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 add_test(NAME CLI.HessianMissingArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian NoSuch)
@@ -119,7 +119,12 @@ set_tests_properties(CLI.HessianOptionAlone PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: --elements, --error-norm, --min-size, --max-size, --max-aspect and --gradation need --hessian")
 add_test(NAME CLI.HessianExit COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian u --tensors u)
-set_tests_properties(CLI.HessianExit PROPERTIES WILL_FAIL ON)
+set_tests_properties(CLI.HessianExit PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: --hessian excludes --tensors and --direction")
+add_test(NAME CLI.HessianExcludesSize COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian u --size 0.1)
+set_tests_properties(CLI.HessianExcludesSize PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: --hessian excludes --size, --aspect and --angle")
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
@@ -149,7 +154,7 @@ endforeach ()
 add_test(NAME CLI.Mesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/fig10_disk.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_fig10.vtu"
   --packed "${AQM_TEST_OUTPUT_DIR}/cli_fig10_packed.vtp" --direction X2 --size BaseSize --aspect AspectRatio --stats)
 set_tests_properties(CLI.Mesh PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"Mesh\": {\"Quads\": [1-9][0-9]+, \"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
+  PASS_REGULAR_EXPRESSION "\"Mesh\": {\"Quads\": [1-9][0-9]+, \"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
   FAIL_REGULAR_EXPRESSION "aqmesh: Packing")
 # Progress on stderr with --progress (a line per stage and per tenth when not on a terminal); none
 # by default off a terminal (CLI.Mesh).
@@ -180,7 +185,7 @@ add_test(NAME CLI.ConversionOptions COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.v
   "${AQM_TEST_OUTPUT_DIR}/cli_rect30_options.vtu" --tensors Metric --score paper --augment 2
   --valence-cost 1 --no-length-repair --alignment 0 --smoothing 2 --no-slide --stats)
 set_tests_properties(CLI.ConversionOptions PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.*0 not strictly convex, 0 non-manifold edges")
+  PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges")
 add_test(NAME CLI.BadAugment COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --augment 21)
 set_tests_properties(CLI.BadAugment PROPERTIES
   PASS_REGULAR_EXPRESSION "--augment needs an integer in \\[0, 20\\]")

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -51,19 +52,31 @@ Metric FromEigen(const Vec2 e[2], const double l[2])
   return m;
 }
 
-/// Each point's neighbours: the other points of the cells it is in, sorted.
-std::vector<std::vector<int>> Neighbours(const SampledField& f)
+/// The internal functions read any field with members X, U and Cells as SampledField's: the field
+/// itself, or HessianMetric's copy of its points and values brought to unit size (FieldView).
+struct FieldView
+{
+  std::vector<Vec2> X;
+  std::vector<double> U;
+  const std::vector<std::vector<int>>& Cells;
+};
+
+/// Each point's neighbours, sorted: the other points of its triangles and quads, and its two
+/// neighbours along larger polygons (all their points would make a fit of the whole polygon).
+template <class Field>
+std::vector<std::vector<int>> Neighbours(const Field& f)
 {
   std::vector<std::vector<int>> out(f.X.size());
   for (const auto& cell : f.Cells)
   {
-    for (const int a : cell)
+    const size_t n = cell.size();
+    for (size_t a = 0; a < n; ++a)
     {
-      for (const int b : cell)
+      for (size_t b = 0; b < n; ++b)
       {
-        if (a != b)
+        if (a != b && (n <= 4 || b == (a + 1) % n || a == (b + 1) % n))
         {
-          out[a].push_back(b);
+          out[cell[a]].push_back(cell[b]);
         }
       }
     }
@@ -78,7 +91,8 @@ std::vector<std::vector<int>> Neighbours(const SampledField& f)
 
 /// Fits u_j - u_i = g.d + d^T H d / 2 over the points `fit` (d = x_j - x_i); false when they do
 /// not determine the five unknowns.
-bool FitQuadratic(const SampledField& f, int i, const std::vector<int>& fit, Metric& h)
+template <class Field>
+bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h)
 {
   const Vec2 xi = f.X[i];
   double scale = 0.0;
@@ -114,8 +128,8 @@ bool FitQuadratic(const SampledField& f, int i, const std::vector<int>& fit, Met
 /// Calls triangle(a, b, c, area) for every triangle of the cells, each cell fanned from its first
 /// point, the area signed by the cell's own orientation (relative to its first point: no
 /// cancellation far from the origin).
-template <class Triangle>
-void ForEachTriangle(const SampledField& f, Triangle triangle)
+template <class Field, class Triangle>
+void ForEachTriangle(const Field& f, Triangle triangle)
 {
   for (const auto& cell : f.Cells)
   {
@@ -136,8 +150,8 @@ void ForEachTriangle(const SampledField& f, Triangle triangle)
 }
 
 /// The integral of a point value interpolated linearly over the cells' triangles.
-template <class Value>
-double Integrate(const SampledField& f, Value value)
+template <class Field, class Value>
+double Integrate(const Field& f, Value value)
 {
   double sum = 0.0;
   ForEachTriangle(f,
@@ -195,20 +209,27 @@ double IntegrateExp(const double a[3], double area, int depth = 0)
   return area * sum;
 }
 
-/// For an increasing f about as steep as the identity (log C - log N against log D), an x with
-/// |f(x)| <= tolerance: steps x -= f(x) from x0 until f changes sign (at most 40), then regula
-/// falsi (Illinois) on the bracket (at most 100 steps). Returns the last x evaluated, y = f(x).
+/// For an increasing f (log C - log N against log D), an x with |f(x)| <= tolerance: secant steps
+/// from x0 (the first with slope 1, the identity's; slopes kept within [0.05, 1], as bounds on the
+/// sizes flatten f) until f changes sign (at most 40), then regula falsi (Illinois) on the
+/// bracket (at most 100 steps). Returns the last x evaluated, y = f(x); `converged` whether
+/// |y| <= tolerance.
 template <class F>
-double SolveIncreasing(F f, double x0, double tolerance, double& y)
+double SolveIncreasing(F f, double x0, double tolerance, double& y, bool& converged)
 {
   double x = x0;
   y = f(x);
   double xa = x, ya = y;
+  double slope = 1.0;
   for (int it = 0; it < 40 && std::fabs(y) > tolerance && (y > 0.0) == (ya > 0.0); ++it)
   {
+    if (it > 0 && x != xa)
+    {
+      slope = std::clamp((y - ya) / (x - xa), 0.05, 1.0);
+    }
     xa = x;
     ya = y;
-    x -= y;
+    x -= y / slope;
     y = f(x);
   }
   // The bracket: (xa, ya) and (x, y) on either side of 0, unless the steps ran out.
@@ -234,6 +255,7 @@ double SolveIncreasing(F f, double x0, double tolerance, double& y)
       side = -1;
     }
   }
+  converged = std::fabs(y) <= tolerance;
   return x;
 }
 
@@ -263,23 +285,29 @@ void CheckField(const SampledField& f)
   {
     if (f.Cells[c].size() < 3)
     {
-      throw InputError("cell " + std::to_string(c) + " has fewer than three points");
+      throw InputError("cell " + std::to_string(c) + " of the field has fewer than three points");
     }
     for (const int p : f.Cells[c])
     {
       if (p < 0 || p >= static_cast<int>(f.X.size()))
       {
-        throw InputError("cell " + std::to_string(c) + " names a point that does not exist");
+        throw InputError(
+          "cell " + std::to_string(c) + " of the field names a point that does not exist");
       }
     }
   }
 }
 }
 
-std::vector<Metric> RecoverHessian(
-  const SampledField& f, const HessianMetricOptions& options, HessianMetricReport* report)
+namespace
 {
-  CheckField(f);
+/// Per point, the Hessian (zero at points in no cell: they carry no area); throws where the
+/// neighbours of a point in a cell do not determine a quadratic. `wide`: points whose fit took more
+/// than two rings; `unused`: points in no cell.
+template <class Field>
+std::vector<Metric> Recover(
+  const Field& f, const HessianMetricOptions& options, int& wide, int& unused)
+{
   const int n = static_cast<int>(f.X.size());
   const size_t minPoints = static_cast<size_t>(std::max(5, options.MinFitPoints));
   const std::vector<std::vector<int>> neighbours = Neighbours(f);
@@ -289,10 +317,14 @@ std::vector<Metric> RecoverHessian(
     [&](vtkIdType begin, vtkIdType end)
     {
       std::vector<int> fit, front, next;
-      std::vector<int> seen;
+      std::vector<int> seen; // sorted
       for (vtkIdType id = begin; id < end; ++id)
       {
         const int i = static_cast<int>(id);
+        if (neighbours[i].empty())
+        {
+          continue;
+        }
         fit.clear();
         seen.assign(1, i);
         front.assign(1, i);
@@ -306,9 +338,10 @@ std::vector<Metric> RecoverHessian(
           {
             for (const int q : neighbours[p])
             {
-              if (std::find(seen.begin(), seen.end(), q) == seen.end())
+              const auto at = std::lower_bound(seen.begin(), seen.end(), q);
+              if (at == seen.end() || *at != q)
               {
-                seen.push_back(q);
+                seen.insert(at, q);
                 next.push_back(q);
               }
             }
@@ -321,45 +354,24 @@ std::vector<Metric> RecoverHessian(
         rings[i] = done ? ring : -1;
       }
     });
-  int wide = 0;
+  wide = 0;
+  unused = 0;
   for (int i = 0; i < n; ++i)
   {
     if (rings[i] < 0)
     {
       throw InputError("the neighbours of point " + std::to_string(i) +
-        " do not determine a quadratic (too few, or all on a line)");
+        " do not determine a quadratic (fewer than 5 of them within " + std::to_string(MaxRings) +
+        " rings, or all on one line or conic): the solution's mesh is too coarse there");
     }
     wide += rings[i] > 2 ? 1 : 0;
-  }
-  if (report)
-  {
-    report->WideFits = wide;
+    unused += neighbours[i].empty() ? 1 : 0;
   }
   return h;
 }
 
-Metric Intersect(const Metric& a, const Metric& b)
-{
-  // In the frame where a is the identity (a^(1/2) c a^(1/2) = b), the larger of 1 and c's
-  // eigenvalues along c's eigenvectors.
-  const SymmetricEigen ea = Eigen2(a);
-  const double root[2] = { std::sqrt(ea.l[0]), std::sqrt(ea.l[1]) };
-  const double inverse[2] = { 1.0 / root[0], 1.0 / root[1] };
-  const Metric half = FromEigen(ea.e, root), halfInverse = FromEigen(ea.e, inverse);
-  auto product = [](const Metric& p, const Metric& q, const Metric& r)
-  {
-    const Eigen::Matrix2d mp{ { p.xx, p.xy }, { p.xy, p.yy } };
-    const Eigen::Matrix2d mq{ { q.xx, q.xy }, { q.xy, q.yy } };
-    const Eigen::Matrix2d mr{ { r.xx, r.xy }, { r.xy, r.yy } };
-    const Eigen::Matrix2d t = mp * mq * mr;
-    return Metric{ t(0, 0), 0.5 * (t(0, 1) + t(1, 0)), t(1, 1) };
-  };
-  const SymmetricEigen ec = Eigen2(product(halfInverse, b, halfInverse));
-  const double l[2] = { std::max(1.0, ec.l[0]), std::max(1.0, ec.l[1]) };
-  return product(half, FromEigen(ec.e, l), half);
-}
-
-int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
+template <class Field>
+int Grade(const Field& f, double beta, std::vector<Metric>& m)
 {
   std::vector<std::pair<int, int>> edges;
   for (const auto& cell : f.Cells)
@@ -373,7 +385,7 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   const int n = static_cast<int>(m.size());
-  std::vector<int> start(n + 1, 0), next;
+  std::vector<int> start(n + 1, 0);
   for (const auto& [a, b] : edges)
   {
     ++start[a + 1];
@@ -405,9 +417,11 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
     }
     const Metric g = Intersect(m[j], grown);
     const double scale = std::fabs(m[j].xx) + std::fabs(m[j].yy);
-    if (std::fabs(g.xx - m[j].xx) + std::fabs(g.xy - m[j].xy) + std::fabs(g.yy - m[j].yy) <=
-      1e-6 * scale)
+    if (!g.IsSPD() ||
+      std::fabs(g.xx - m[j].xx) + std::fabs(g.xy - m[j].xy) + std::fabs(g.yy - m[j].yy) <=
+        1e-6 * scale)
     {
+      // (Not definite: the intersection's rounding at aspect ratios near 1e6; M_j stays.)
       return false;
     }
     m[j] = g;
@@ -415,7 +429,7 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
     return true;
   };
   // A queue of the points whose metric changed (all at first, in order), each relaxing its
-  // neighbours, until none changes; at most 100 relaxations per edge and direction.
+  // neighbours, until none changes or 200 relaxations per edge have been made.
   std::vector<int> queue(n);
   std::vector<char> queued(n, 1);
   for (int v = 0; v < n; ++v)
@@ -427,10 +441,9 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   {
     const int i = queue[head++];
     queued[i] = 0;
-    for (int k = start[i]; k < start[i + 1]; ++k)
+    for (int k = start[i]; k < start[i + 1] && budget > 0; ++k, --budget)
     {
       const int j = neighbour[k];
-      --budget;
       if (relax(i, j) && !queued[j])
       {
         queued[j] = 1;
@@ -447,7 +460,8 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   return static_cast<int>(std::count(refined.begin(), refined.end(), 1));
 }
 
-double MetricComplexity(const SampledField& f, const std::vector<Metric>& m)
+template <class Field>
+double Complexity(const Field& f, const std::vector<Metric>& m)
 {
   // log sqrt(det M) is linear where log M is: the meshers interpolate log-Euclidean.
   double sum = 0.0;
@@ -464,6 +478,64 @@ double MetricComplexity(const SampledField& f, const std::vector<Metric>& m)
       sum += IntegrateExp(l, area);
     });
   return sum;
+}
+
+std::string Number(double v)
+{
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}
+
+std::vector<Metric> RecoverHessian(
+  const SampledField& f, const HessianMetricOptions& options, HessianMetricReport* report)
+{
+  CheckField(f);
+  int wide = 0, unused = 0;
+  std::vector<Metric> h = Recover(f, options, wide, unused);
+  if (report)
+  {
+    report->WideFits = wide;
+    report->UnusedPoints = unused;
+  }
+  return h;
+}
+
+Metric Intersect(const Metric& a, const Metric& b)
+{
+  // In the frame where a is the identity (a^(1/2) c a^(1/2) = b), the larger of 1 and c's
+  // eigenvalues along c's eigenvectors.
+  const SymmetricEigen ea = Eigen2(a);
+  const double root[2] = { std::sqrt(ea.l[0]), std::sqrt(ea.l[1]) };
+  const double inverse[2] = { 1.0 / root[0], 1.0 / root[1] };
+  const Metric half = FromEigen(ea.e, root), halfInverse = FromEigen(ea.e, inverse);
+  auto product = [](const Metric& p, const Metric& q, const Metric& r)
+  {
+    const Eigen::Matrix2d mp{ { p.xx, p.xy }, { p.xy, p.yy } };
+    const Eigen::Matrix2d mq{ { q.xx, q.xy }, { q.xy, q.yy } };
+    const Eigen::Matrix2d mr{ { r.xx, r.xy }, { r.xy, r.yy } };
+    const Eigen::Matrix2d t = mp * mq * mr;
+    return Metric{ t(0, 0), 0.5 * (t(0, 1) + t(1, 0)), t(1, 1) };
+  };
+  const SymmetricEigen ec = Eigen2(product(halfInverse, b, halfInverse));
+  const double l[2] = { std::max(1.0, ec.l[0]), std::max(1.0, ec.l[1]) };
+  return product(half, FromEigen(ec.e, l), half);
+}
+
+int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
+{
+  CheckField(f);
+  if (m.size() != f.X.size())
+  {
+    throw InputError("the gradation needs one metric per point");
+  }
+  return Grade(f, beta, m);
+}
+
+double MetricComplexity(const SampledField& f, const std::vector<Metric>& m)
+{
+  return Complexity(f, m);
 }
 
 std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOptions& options,
@@ -483,37 +555,58 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   {
     throw InputError("the largest aspect ratio must be at least 1");
   }
-  report.Area = Integrate(f, [](int) { return 1.0; });
-  if (!(report.Area > 0.0))
-  {
-    throw InputError("the cells have no area");
-  }
+  // Points and values brought to unit size: the bounding box's centre at the origin and its
+  // diagonal 1, the values' range 1 (metrics of sizes 1e-100 or 1e100 stay within double's range;
+  // the metric is M' / diagonal^2, the Hessian H' range / diagonal^2).
   Vec2 lo = f.X[0], hi = f.X[0];
-  double umin = f.U[0], umax = f.U[0];
+  double umin = f.U[0], umax = f.U[0], ubig = 0.0;
   for (size_t i = 0; i < f.X.size(); ++i)
   {
     lo = { std::min(lo.x, f.X[i].x), std::min(lo.y, f.X[i].y) };
     hi = { std::max(hi.x, f.X[i].x), std::max(hi.y, f.X[i].y) };
     umin = std::min(umin, f.U[i]);
     umax = std::max(umax, f.U[i]);
+    ubig = std::max(ubig, std::fabs(f.U[i]));
   }
-  const double diagonal = Norm(hi - lo);
+  const double diagonal = Norm(hi - lo), range = umax - umin;
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal) || !std::isfinite(range))
+  {
+    throw InputError("the field's points or values span no finite extent");
+  }
+  const Vec2 centre = 0.5 * (lo + hi);
+  FieldView g{ std::vector<Vec2>(f.X.size()), std::vector<double>(f.U.size()), f.Cells };
+  for (size_t i = 0; i < f.X.size(); ++i)
+  {
+    g.X[i] = (1.0 / diagonal) * (f.X[i] - centre);
+    g.U[i] = range > 0.0 ? (f.U[i] - 0.5 * (umin + umax)) / range : 0.0;
+  }
+  const double area = Integrate(g, [](int) { return 1.0; });
+  report.Area = area * diagonal * diagonal;
+  if (!(area > 0.0))
+  {
+    throw InputError("the cells have no area");
+  }
   report.MinSize = options.MinSize > 0.0 ? options.MinSize : 1e-5 * diagonal;
   report.MaxSize = options.MaxSize > 0.0 ? options.MaxSize : 0.25 * diagonal;
   if (!(report.MinSize <= report.MaxSize) || !std::isfinite(report.MaxSize))
   {
-    throw InputError("the smallest size (" + std::to_string(report.MinSize) +
-      ") exceeds the largest (" + std::to_string(report.MaxSize) + ")");
+    throw InputError("the smallest size (" + Number(report.MinSize) + ") exceeds the largest (" +
+      Number(report.MaxSize) + ")");
   }
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const std::vector<Metric> h = RecoverHessian(f, options, &report);
+  const std::vector<Metric> h = Recover(g, options, report.WideFits, report.UnusedPoints);
   const auto t1 = Clock::now();
   report.RecoverySeconds = std::chrono::duration<double>(t1 - t0).count();
   if (hessian)
   {
-    *hessian = h;
+    hessian->resize(h.size());
+    const double toWorld = range / (diagonal * diagonal);
+    for (size_t i = 0; i < h.size(); ++i)
+    {
+      (*hessian)[i] = h[i] * toWorld;
+    }
   }
   const int n = static_cast<int>(f.X.size());
   std::vector<SymmetricEigen> s(n);
@@ -535,9 +628,23 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     }
     largest = std::max(largest, s[i].l[1]);
   }
-  // The quadratic part's variation over the domain against the field's own: below 1e-9 it is
-  // rounding (a linear field), and the metric is uniform.
-  report.ZeroHessian = !(largest * diagonal * diagonal > 1e-9 * (umax - umin));
+  // In unit sizes the quadratic part's variation over the domain is about the largest eigenvalue,
+  // the field's own 1. Below 1e-9, or below what the values' rounding makes of the fits (their
+  // offset from 0 costs digits: an error of about eps max|u| / range over the shortest edge
+  // squared), it is rounding: a linear field, and the metric is uniform.
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& cell : f.Cells)
+  {
+    for (size_t k = 0; k < cell.size(); ++k)
+    {
+      const double l = Norm(g.X[cell[(k + 1) % cell.size()]] - g.X[cell[k]]);
+      shortest = l > 0.0 ? std::min(shortest, l) : shortest;
+    }
+  }
+  const double noise = range > 0.0 && std::isfinite(shortest)
+    ? 100.0 * std::numeric_limits<double>::epsilon() * (ubig / range) / (shortest * shortest)
+    : 0.0;
+  report.ZeroHessian = !(largest > std::max(1e-9, noise));
   const double tiny = 1e-12 * largest;
   const double a2 = options.MaxAspectRatio * options.MaxAspectRatio;
   int aspect = 0;
@@ -565,11 +672,11 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   }
   report.ClampedAspect = aspect;
 
-  // The metric D s_i bounded by the sizes, then graded and bounded again (an intersection may
-  // shorten a size below the smallest, by up to 1 / sqrt(2), or stretch the aspect ratio); its
-  // complexity grows with D.
-  const double lmin = 1.0 / (report.MaxSize * report.MaxSize);
-  const double lmax = 1.0 / (report.MinSize * report.MinSize);
+  // The metric D s_i bounded by the sizes (in unit sizes), then graded and bounded again (an
+  // intersection may shorten a size below the smallest, by up to 1 / sqrt(2), or stretch the
+  // aspect ratio); its complexity grows with D.
+  const double lmin = diagonal * diagonal / (report.MaxSize * report.MaxSize);
+  const double lmax = diagonal * diagonal / (report.MinSize * report.MinSize);
   const bool grade = options.Gradation > 1.0;
   std::vector<Metric> m(n);
   auto build = [&](double d, bool graded)
@@ -582,7 +689,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     }
     if (graded)
     {
-      report.GradedPoints = GradeMetric(f, options.Gradation, m);
+      report.GradedPoints = Grade(g, options.Gradation, m);
       ++report.GradationSteps;
       for (int i = 0; i < n; ++i)
       {
@@ -592,10 +699,10 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
         m[i] = FromEigen(e.e, l);
       }
     }
-    return MetricComplexity(f, m);
+    return Complexity(g, m);
   };
   const double target = options.TargetElements;
-  const double fewest = report.Area * lmin, most = report.Area * lmax;
+  const double fewest = area * lmin, most = area * lmax;
   double complexity = 0.0;
   if (target <= fewest || target >= most)
   {
@@ -604,21 +711,23 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   }
   else
   {
-    // D in log D, from the unbounded metric's: first without the gradation (to 1e-9), then with
+    // D in log D, from the unbounded metric's: first without the gradation (to 1e-6), then with
     // it (to 1e-4; it only refines, so D is then smaller), a gradation per step. `m` is always the
     // last step's metric.
     const double d0 =
-      target / Integrate(f, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
+      target / Integrate(g, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
     double y = 0.0;
+    bool converged = false;
     double x =
       SolveIncreasing([&](double t) { return std::log(build(std::exp(t), false) / target); },
-        std::log(d0), 1e-9, y);
+        std::log(d0), 1e-6, y, converged);
     if (grade)
     {
-      x = SolveIncreasing(
-        [&](double t) { return std::log(build(std::exp(t), true) / target); }, x, 1e-4, y);
+      x = SolveIncreasing([&](double t) { return std::log(build(std::exp(t), true) / target); }, x,
+        1e-4, y, converged);
     }
     complexity = target * std::exp(y);
+    report.TargetReached = converged;
   }
   report.Complexity = complexity;
   report.MetricSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
@@ -627,6 +736,20 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     const SymmetricEigen e = Eigen2(m[i]);
     report.ClampedMaxSize += e.l[0] <= lmin * (1.0 + 1e-9) ? 1 : 0;
     report.ClampedMinSize += e.l[1] >= lmax * (1.0 - 1e-9) ? 1 : 0;
+    // Back to the input's units (checked there scale-free: at sizes of 1e100 the determinant
+    // underflows where the entries do not).
+    m[i] = m[i] * (1.0 / (diagonal * diagonal));
+    const double big = std::max(m[i].xx, m[i].yy);
+    const Metric unit = m[i] * (big > 0.0 ? 1.0 / big : 1.0);
+    if (!std::isfinite(big) || !(big > 0.0) || !unit.IsSPD())
+    {
+      throw InputError("the metric at point " + std::to_string(i) +
+        " is not positive definite and finite (sizes beyond the range of doubles?)");
+    }
+  }
+  if (!std::isfinite(complexity))
+  {
+    throw InputError("the metric's complexity is not finite");
   }
   return m;
 }

@@ -11,11 +11,13 @@
 //    |H| the Hessian with its eigenvalues made absolute; p = infinity gives M = D |H|. The constant
 //    D makes the complexity, the integral of sqrt(det M) over the domain, the number of elements
 //    asked: in this project's convention (the mesher's ElementsOverMetricArea), about that many
-//    quads. The sizes are then bounded by MinSize and MaxSize and the aspect ratio by
-//    MaxAspectRatio, and D found again (by bisection: the complexity grows with D) so that the
-//    bounded metric still has the complexity asked, where the bounds allow it.
-// A field whose Hessian vanishes everywhere (a linear field) gets the uniform isotropic metric of
-// that complexity.
+//    quads. The sizes are bounded by MinSize and MaxSize and the aspect ratio by MaxAspectRatio,
+//    the gradation applied, and D sought in log D against the log of the complexity (which grows
+//    with it: secant steps to a bracket, then regula falsi) so that the bounded, graded metric
+//    has the complexity asked, where the bounds allow it.
+// A field whose Hessian vanishes everywhere (a linear field, up to its values' rounding) gets the
+// uniform isotropic metric of that complexity. The work is done in unit sizes (the bounding box's
+// diagonal 1, the values' range 1), so that sizes of 1e-100 or 1e100 stay within double's range.
 #ifndef aqmHessianMetric_h
 #define aqmHessianMetric_h
 
@@ -71,9 +73,10 @@ struct HessianMetricReport
   int ClampedMinSize = 0; ///< points where a bound holds a size
   int ClampedMaxSize = 0;
   int ClampedAspect = 0;
-  int WideFits = 0;             ///< points whose fit needed more than two rings of neighbours
-  int GradedPoints = 0;         ///< points whose metric the gradation refined
-  int GradationSteps = 0;       ///< gradations run while D was sought
+  int WideFits = 0;       ///< points whose fit needed more than two rings of neighbours
+  int UnusedPoints = 0;   ///< points in no cell (no fit; their metric the bounds' largest size)
+  int GradedPoints = 0;   ///< points whose metric the gradation refined
+  int GradationSteps = 0; ///< gradations run while D was sought
   double RecoverySeconds = 0.0; ///< the fits
   double MetricSeconds = 0.0;   ///< the metric and its normalisation, gradations included
   bool ZeroHessian = false;     ///< the field's Hessian vanishes: a uniform metric
@@ -96,7 +99,8 @@ std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetric
 Metric Intersect(const Metric& a, const Metric& b);
 
 /// Alauzet's gradation with growth beta > 1 over the cells' edges (see Gradation), from point to
-/// point until no metric changes by more than 1e-6; returns the points refined.
+/// point until no metric changes by more than 1e-6 (or after 200 relaxations per edge); returns
+/// the points refined.
 int GradeMetric(const SampledField& field, double beta, std::vector<Metric>& m);
 
 /// The integral over the cells of sqrt(det M), M given at the points and interpolated

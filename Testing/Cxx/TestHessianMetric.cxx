@@ -2,9 +2,11 @@
 //  - the recovery is exact for quadratic fields at every point, boundary and corners included, on
 //    jittered triangles and on quads, and converges on a smooth field as the mesh is refined;
 //  - the metric has the shape the L^p formula gives (aspect ratio sqrt of the eigenvalues' ratio,
-//    long side where the second derivative is smallest), the complexity asked, and holds its
-//    bounds (aspect ratio, sizes; the target not reached is said);
-//  - a linear field gives the uniform metric, with a warning;
+//    long side where the second derivative is smallest, in absolute value; its grading with p),
+//    the complexity asked, near a bound too, and holds its bounds (aspect ratio, sizes; the
+//    target not reached is said);
+//  - a linear field gives the uniform metric, with a warning, offset by 1e8 too;
+//  - scaled by 1e-100 or 1e100, the same metric in its units; a point in no cell is passed over;
 //  - the intersection of metrics holds both, and the gradation grades every edge, refining only;
 //  - bad input gives an error naming it and an empty output;
 //  - the bundled front (a coarse triangle mesh), through vtkHessianMetric and
@@ -74,6 +76,12 @@ aqm::SampledField Grid(int n, double x0, double x1, double jitter, bool quads,
     }
   }
   return f;
+}
+
+/// The bundled front's law (Data/make_cases.py, front_law).
+double FrontLaw(Vec2 x)
+{
+  return std::tanh(10.0 * (x.y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x.x)));
 }
 
 double Difference(const aqm::Metric& a, const aqm::Metric& b)
@@ -182,22 +190,26 @@ void Shape()
     const double h2 = aqm::Decompose(m[0]).h2;
     AQM_CHECK(std::fabs(h2 * h2 * 10 * 500 - 4.0) < 1e-6, "p " << p << ": the sizes fill the area");
   }
-  // A Hessian varying in size: p = 1 refines the large curvature less than p = infinity.
+  // A Hessian varying in size, H = diag(9 exp(3x), 2): the short size (along x) goes as
+  // (det H)^(1/(4p+4)) / sqrt(9 exp(3x)), exp(-3x (1 - 1/(2p+2)) / 2); from x = 0.1 to 0.9 at
+  // y = 0.5 (points 2 and 18 of row 10; no gradation) by exp(-0.9) for p = 1, exp(-1) for p = 2
+  // and exp(-1.2) for p = infinity.
   auto bump = [](Vec2 x) { return std::exp(3 * x.x) + x.y * x.y; };
   const aqm::SampledField g = Grid(21, 0.0, 1.0, 0.0, false, bump);
-  double ratio[2];
-  for (int k = 0; k < 2; ++k)
+  const double norms[3] = { 1.0, 2.0, 0.0 }, expected[3] = { -0.9, -1.0, -1.2 };
+  for (int k = 0; k < 3; ++k)
   {
     aqm::HessianMetricOptions o;
-    o.Norm = k == 0 ? 1.0 : 0.0;
+    o.Norm = norms[k];
+    o.Gradation = 1.0;
     aqm::HessianMetricReport r;
     const std::vector<aqm::Metric> m = aqm::HessianMetric(g, o, r);
-    // The short size at x = 1 against x = 0 (points 20 and 0 of the first row).
-    ratio[k] = aqm::Decompose(m[20]).h2 / aqm::Decompose(m[0]).h2;
+    const double ratio = aqm::Decompose(m[10 * 21 + 18]).h2 / aqm::Decompose(m[10 * 21 + 2]).h2;
+    std::cout << "exp(3x) + y^2, p = " << norms[k] << ": short size at x = 0.9 over x = 0.1 "
+              << ratio << " (the law's " << std::exp(expected[k]) << ")\n";
+    AQM_CHECK(std::fabs(ratio / std::exp(expected[k]) - 1.0) < 0.03,
+      "p " << norms[k] << ": the L^p metric's grading, " << ratio);
   }
-  std::cout << "exp(3x) + y^2: short size at x = 1 over x = 0, p = 1 " << ratio[0]
-            << ", p = infinity " << ratio[1] << "\n";
-  AQM_CHECK(ratio[1] < ratio[0] && ratio[0] < 1.0, "larger p grades more");
 }
 
 void Bounds()
@@ -246,7 +258,72 @@ void Bounds()
     largest = std::max(largest, aqm::Decompose(mi).h1);
   }
   AQM_CHECK(largest <= 0.2 * (1 + 1e-9), "the largest size held, got " << largest);
-  AQM_CHECK(!r.TargetReached && r.Complexity > 10, "10 elements are too few for sizes <= 0.2");
+  AQM_CHECK(!r.TargetReached && std::fabs(r.Complexity - 100) < 1e-9 * 100,
+    "10 elements are too few for sizes <= 0.2: the bound's 4 / 0.2^2, got " << r.Complexity);
+
+  // A dominant negative eigenvalue: |H| = diag(2, 2e6), the long side along x, the aspect ratio
+  // held at 50.
+  auto saddle = [](Vec2 x) { return x.x * x.x - 1e6 * x.y * x.y; };
+  const aqm::SampledField h = Grid(15, -1.0, 1.0, 0.25, false, saddle);
+  o = {};
+  o.MaxAspectRatio = 50;
+  m = aqm::HessianMetric(h, o, r);
+  double across = 0.0, off = 0.0;
+  for (const aqm::Metric& mi : m)
+  {
+    const aqm::Frame fr = aqm::Decompose(mi);
+    across = std::max(across, std::fabs(fr.e1.y));
+    off = std::max(off, std::fabs(fr.Aspect() - 50.0));
+  }
+  AQM_CHECK(across < 1e-6 && off < 1e-6,
+    "a negative dominant eigenvalue: the long side along x (" << across << "), aspect 50");
+
+  // Near a bound, where it flattens the complexity's growth: the target still met (the largest
+  // count the smallest size allows is 2,002 on the unit square).
+  const aqm::SampledField front = Grid(31, 0.0, 1.0, 0.0, false, FrontLaw);
+  o = {};
+  o.MinSize = std::sqrt(1.0 / 2002.0);
+  m = aqm::HessianMetric(front, o, r);
+  AQM_CHECK(r.TargetReached && std::fabs(r.Complexity - 2000) < 1e-4 * 2000,
+    "near the smallest size's bound: " << r.Complexity << " for 2000 in " << r.GradationSteps
+                                       << " gradations");
+}
+
+void Scales()
+{
+  // The unit square's front scaled by 1e-100 and 1e100 (and offset): the same metric in its units.
+  const aqm::SampledField f = Grid(21, 0.0, 1.0, 0.2, false, FrontLaw, 5);
+  aqm::HessianMetricReport r;
+  const std::vector<aqm::Metric> m = aqm::HessianMetric(f, {}, r);
+  for (const double scale : { 1e-100, 1e100 })
+  {
+    aqm::SampledField g = f;
+    for (Vec2& x : g.X)
+    {
+      x = scale * x + Vec2{ 3.0 * scale, -2.0 * scale };
+    }
+    aqm::HessianMetricReport rs;
+    const std::vector<aqm::Metric> ms = aqm::HessianMetric(g, {}, rs);
+    double worst = 0.0;
+    for (size_t i = 0; i < m.size(); ++i)
+    {
+      worst = std::max(worst, Difference(ms[i] * (scale * scale), m[i]) / (m[i].xx + m[i].yy));
+    }
+    std::cout << "scaled by " << scale << ": complexity " << rs.Complexity << ", metric off by "
+              << worst << "\n";
+    AQM_CHECK(rs.TargetReached && std::fabs(rs.Complexity - r.Complexity) < 1e-3 * r.Complexity,
+      "scaled by " << scale << ": the complexity asked");
+    AQM_CHECK(worst < 1e-6, "scaled by " << scale << ": the same metric, off by " << worst);
+  }
+  // A point in no cell (as in files with points used by lines only): no fit, no error.
+  aqm::SampledField g = f;
+  g.X.push_back({ 0.5, 0.5 });
+  g.U.push_back(0.0);
+  aqm::HessianMetricReport ru;
+  const std::vector<aqm::Metric> mu = aqm::HessianMetric(g, {}, ru);
+  AQM_CHECK(ru.UnusedPoints == 1 && mu.back().IsSPD() && mu.back().xx == mu.back().yy &&
+      std::fabs(ru.Complexity - r.Complexity) < 1e-3 * r.Complexity,
+    "a point in no cell is passed over");
 }
 
 void Linear()
@@ -265,6 +342,14 @@ void Linear()
     worst = std::max(worst, Difference(mi, aqm::Metric{ 100.0, 0.0, 100.0 }));
   }
   AQM_CHECK(worst < 1e-9 * 100, "a linear field: the uniform metric of the complexity asked");
+  // Far from 0, its values' rounding makes a Hessian of noise: still linear.
+  for (const double offset : { 1e3, 1e8 })
+  {
+    auto shifted = [offset](Vec2 x) { return offset + 1e-3 * x.x + 2e-3 * x.y; };
+    aqm::HessianMetricReport rs;
+    aqm::HessianMetric(Grid(10, 0.0, 2.0, 0.3, false, shifted), o, rs);
+    AQM_CHECK(rs.ZeroHessian, "a linear field offset by " << offset << " is recognised");
+  }
 }
 
 /// The smallest eigenvalue of a - b, relative to a's size.
@@ -467,12 +552,6 @@ void BadFilter()
   AQM_CHECK(h->GetOutput()->GetPointData()->GetArray("Metric"), "a linear field has a metric");
 }
 
-/// The bundled front's law (Data/make_cases.py, front_law).
-double FrontLaw(Vec2 x)
-{
-  return std::tanh(10.0 * (x.y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x.x)));
-}
-
 /// The L2 norm of u minus its bilinear interpolant on the quads of `mesh` (3 x 3 Gauss points).
 double InterpolationError(vtkUnstructuredGrid* mesh, const std::function<double(Vec2)>& u)
 {
@@ -596,9 +675,12 @@ void Pipeline(const std::string& data)
     double a[9], b[9];
     metric->GetTuple(i, a);
     m2->GetTuple(i, b);
-    worst = std::max(worst, std::fabs(a[0] - b[0]) / (std::fabs(a[0]) + std::fabs(a[4])));
+    for (const int k : { 0, 1, 4 })
+    {
+      worst = std::max(worst, std::fabs(a[k] - b[k]) / (std::fabs(a[0]) + std::fabs(a[4])));
+    }
   }
-  AQM_CHECK(m2 && worst < 1e-3, "offset by 1e9, the same metric: difference " << worst);
+  AQM_CHECK(metric && m2 && worst < 1e-3, "offset by 1e9, the same metric: difference " << worst);
 }
 }
 
@@ -614,6 +696,7 @@ int main(int argc, char* argv[])
   Shape();
   Bounds();
   Linear();
+  Scales();
   Gradation();
   BadCore();
   BadFilter();

@@ -123,9 +123,9 @@ inline std::string FieldString(vtkDataObject* o, const char* name)
 /// True when a mesher output's "MeshValidity" text reports no invalid element, edge or node.
 inline bool IsValidMesh(const std::string& validity)
 {
-  return validity.find(
-           "0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 "
-           "boundary nodes off the input boundary, 0 missing corners") != std::string::npos;
+  return validity.find(" elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented "
+                       "edges, 0 boundary nodes off the input boundary, 0 missing corners") !=
+    std::string::npos;
 }
 
 /// The number after "key": in a JSON summary (NaN when the key is absent).

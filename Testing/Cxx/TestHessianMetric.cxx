@@ -640,7 +640,7 @@ void Pipeline(const std::string& data)
   AQM_CHECK(aqmtest::JsonNumber(quality, "AlignmentMedian") < 5.0, "aligned with the front");
 
   // What the adaptation is for: the front's interpolation error, against a uniform mesh of at
-  // least as many quads (1,406 against 1,600 when measured: 3.1 times smaller).
+  // least as many quads (1,422 against 1,600 when measured: 3.2 times smaller).
   vtkNew<vtkAnisotropicQuadMesher> uniform;
   uniform->SetInputData(pd);
   uniform->SetUniformSize(0.92 / std::sqrt(quads));

@@ -717,6 +717,74 @@ void AddFieldString(vtkDataObject* output, const char* name, const std::string& 
   output->GetFieldData()->AddArray(a);
 }
 
+vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* input)
+{
+  if (auto* pd = vtkPolyData::SafeDownCast(input))
+  {
+    return pd;
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  if (!input)
+  {
+    return out;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    points->SetPoint(i, x);
+  }
+  out->SetPoints(points);
+  out->GetPointData()->ShallowCopy(input->GetPointData());
+  vtkNew<vtkCellArray> verts, lines, polys, strips;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    input->GetCellPoints(c, ids);
+    switch (type)
+    {
+      case VTK_VERTEX:
+      case VTK_POLY_VERTEX:
+        verts->InsertNextCell(ids);
+        break;
+      case VTK_LINE:
+      case VTK_POLY_LINE:
+        lines->InsertNextCell(ids);
+        break;
+      case VTK_TRIANGLE:
+      case VTK_QUAD:
+      case VTK_POLYGON:
+        polys->InsertNextCell(ids);
+        break;
+      case VTK_PIXEL:
+      {
+        // A pixel's points run in rows (0 1 / 2 3); a quad's around it.
+        const vtkIdType q[4] = { ids->GetId(0), ids->GetId(1), ids->GetId(3), ids->GetId(2) };
+        polys->InsertNextCell(4, q);
+        break;
+      }
+      case VTK_TRIANGLE_STRIP:
+        strips->InsertNextCell(ids);
+        break;
+      case VTK_EMPTY_CELL:
+        break;
+      default:
+        throw InputError("cell " + std::to_string(c) + " of the input is a " +
+          vtkCellTypes::GetClassNameFromTypeId(type) +
+          ": the domain takes vertices, lines, polygons and triangle strips");
+    }
+  }
+  out->SetVerts(verts);
+  out->SetLines(lines);
+  out->SetPolys(polys);
+  out->SetStrips(strips);
+  return out;
+}
+
 void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
   const std::string& name, const std::string& ellipseName)
 {

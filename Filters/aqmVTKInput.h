@@ -17,6 +17,7 @@
 #include "aqmFiltersModule.h"
 
 #include "vtkIndent.h"
+#include "vtkSmartPointer.h"
 
 #include <memory>
 #include <ostream>
@@ -69,6 +70,12 @@ struct Problem
 
 /// Throws aqm::InputError naming what is wrong with the input.
 AQMFILTERS_EXPORT Problem ReadProblem(vtkPolyData* input, const MetricOptions& options);
+
+/// The meshing filters' input as polygonal data: a vtkPolyData as it is; any other dataset (an
+/// unstructured grid, the mesher's own output, an image) with the same points and point data and
+/// its cells as vertices, lines, polygons and strips (pixels and voxel-free images' cells as
+/// quads). Throws aqm::InputError naming a cell of another kind (3D, higher order).
+AQMFILTERS_EXPORT vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* input);
 
 /// The metric (world units, final size, the size scale applied) at every point of any dataset, as
 /// the filters read it. Throws aqm::InputError naming what is wrong (array, point).

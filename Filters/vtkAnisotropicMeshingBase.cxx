@@ -38,7 +38,9 @@ vtkAnisotropicMeshingBase::~vtkAnisotropicMeshingBase()
 
 int vtkAnisotropicMeshingBase::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  // Any dataset: polygonal data as it is, the others' cells read as polygonal (aqm::AsPolyData),
+  // so that the mesher's own output or a solution's unstructured grid can be meshed again.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
   return 1;
 }
 

@@ -3,7 +3,9 @@
  * @brief   Properties and helpers shared by vtkRectanglePacking and vtkAnisotropicQuadMesher: the
  *          metric specification, the sizing and the packing parameters.
  *
- * Input: a vtkPolyData in a plane z = constant, either
+ * Input: a dataset in a plane z = constant (a vtkPolyData; any other dataset, such as the
+ * mesher's own output, is read as its vertices, lines, polygons and strips: aqm::AsPolyData),
+ * either
  *  - (a) polygonal cells (triangles, quads, polygons) covering the domain: the domain is their
  * union and the metric is interpolated over them (a background mesh), or
  *  - (b) closed polylines only (line/polyline cells): their even-odd nesting gives the domain with

@@ -11,6 +11,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -96,7 +97,7 @@ int vtkAnisotropicQuadMesher::FillOutputPortInformation(int port, vtkInformation
 int vtkAnisotropicQuadMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkDataSet* data = vtkDataSet::GetData(inputVector[0]);
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* packed = vtkPolyData::GetData(outputVector, 1);
   mesh->Initialize();
@@ -104,6 +105,7 @@ int vtkAnisotropicQuadMesher::RequestData(
   try
   {
     this->CheckProperties();
+    const vtkSmartPointer<vtkPolyData> input = aqm::AsPolyData(data);
     aqm::QuadMesherSettings settings;
     settings.Packing = this->GetPackerSettings();
     settings.Mode = static_cast<aqm::OutputMode>(this->OutputMode);

@@ -5,10 +5,12 @@
 #include "Core/aqmRectanglePacker.h"
 #include "aqmVTKInput.h"
 
+#include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
 vtkStandardNewMacro(vtkRectanglePacking);
 
@@ -33,12 +35,13 @@ int vtkRectanglePacking::FillOutputPortInformation(int, vtkInformation* info)
 int vtkRectanglePacking::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkDataSet* data = vtkDataSet::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   try
   {
     this->CheckProperties();
+    const vtkSmartPointer<vtkPolyData> input = aqm::AsPolyData(data);
     this->SetProgressText("Reading the domain and the metric");
     this->UpdateProgress(0.0);
     const aqm::Problem pb = aqm::ReadProblem(input, this->GetMetricOptions());

@@ -28,7 +28,7 @@
           <Group name="filters"/>
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
-          <DataType value="vtkPolyData"/>
+          <DataType value="vtkDataSet"/>
         </DataTypeDomain>
         <!-- Optional: the filter stays available without any array (Uniform mode); these only
              filter the array lists below by number of components. -->
@@ -39,8 +39,11 @@
         <InputArrayDomain name="input_scalar" attribute_type="point" number_of_components="1"
                           optional="1"/>
         <Documentation>
-          A vtkPolyData in a plane z = constant: polygonal cells covering the domain, or closed
-          polylines bounding it (with optional vertex cells carrying metric samples inside).
+          A dataset in a plane z = constant: polygonal cells covering the domain, or closed
+          polylines bounding it (with optional vertex cells carrying metric samples inside). An
+          unstructured grid (the mesher's own output, a solution's mesh) or an image is read as
+          its vertices, lines, polygons (pixels as quads) and triangle strips; 3D and
+          higher-order cells are an error.
         </Documentation>
       </InputProperty>
 

@@ -12,7 +12,8 @@
 //  - the bundled front (a coarse triangle mesh), through vtkHessianMetric and
 //    vtkAnisotropicQuadMesher: a valid mesh of about the elements asked, long and thin along the
 //    front, the mesher's metric area the complexity asked, its interpolation error of the front
-//    less than half a uniform mesh's of as many quads; offset by 1e9, the same metric.
+//    less than half a uniform mesh's of as many quads; the mesher's output (an unstructured
+//    grid) meshed again from its Hessian; a 3D cell refused; offset by 1e9, the same metric.
 #include "aqmTest.h"
 
 #include "aqmError.h"
@@ -20,6 +21,7 @@
 #include "vtkAnisotropicQuadMesher.h"
 #include "vtkHessianMetric.h"
 
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPointData.h"
@@ -655,6 +657,48 @@ void Pipeline(const std::string& data)
   AQM_CHECK(adaptedError < 0.5 * uniformError,
     "the adapted mesh interpolates the front better: " << adaptedError << " against "
                                                        << uniformError);
+
+  // The loop's next turn straight from the mesher's output (an unstructured grid of quads): the
+  // front sampled at its points, its Hessian, meshed again.
+  vtkNew<vtkUnstructuredGrid> turn;
+  turn->ShallowCopy(mesh);
+  vtkNew<vtkDoubleArray> sampled;
+  sampled->SetName("u");
+  for (vtkIdType i = 0; i < turn->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    turn->GetPoint(i, p);
+    sampled->InsertNextValue(FrontLaw({ p[0], p[1] }));
+  }
+  turn->GetPointData()->AddArray(sampled);
+  vtkNew<vtkHessianMetric> h2;
+  h2->SetInputData(turn);
+  h2->SetSolutionArray("u");
+  h2->SetTargetElements(target);
+  vtkNew<vtkAnisotropicQuadMesher> again;
+  again->SetInputConnection(h2->GetOutputPort());
+  again->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  again->SetTensorArray("Metric");
+  again->Update();
+  const double quads2 = static_cast<double>(again->GetOutput()->GetNumberOfCells());
+  const double error2 = InterpolationError(again->GetOutput(), FrontLaw);
+  std::cout << "  the next turn, from the mesher's output: " << quads2 << " quads, L2 error "
+            << error2 << "\n";
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(again->GetOutput(), "MeshValidity")) &&
+      quads2 > 0.8 * target && quads2 < 1.25 * target && error2 < 0.5 * uniformError,
+    "the mesher's output meshed again from its Hessian");
+  // A 3D cell in the domain: an error naming it, an empty mesh.
+  vtkNew<vtkUnstructuredGrid> solid;
+  solid->DeepCopy(turn);
+  const vtkIdType tet[4] = { 0, 1, 2, 3 };
+  solid->InsertNextCell(VTK_TETRA, 4, tet);
+  vtkNew<vtkAnisotropicQuadMesher> refuse;
+  refuse->SetInputData(solid);
+  aqmtest::ErrorCapture capture(refuse);
+  refuse->Update();
+  AQM_CHECK(capture.Text.find("is a vtkTetra: the domain takes") != std::string::npos &&
+      refuse->GetOutput()->GetNumberOfCells() == 0,
+    "a tetrahedron in the domain: '" << capture.Text << "'");
 
   auto front = [](Vec2 x) { return std::tanh(8.0 * (x.y - 0.5 - 0.1 * std::sin(2 * M_PI * x.x))); };
   pd = CoarseSolution(21, front);

@@ -4,6 +4,7 @@
 //
 // Exit codes: 0 success, 1 bad input or failed meshing (message on stderr), 2 bad command line.
 #include "aqmRender.h"
+#include "aqmVTKInput.h"
 #include "vtkAnisotropicQuadMesher.h"
 #include "vtkGmshMeshWriter.h"
 #include "vtkHessianMetric.h"
@@ -14,7 +15,6 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetReader.h"
 #include "vtkFieldData.h"
-#include "vtkGeometryFilter.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -260,7 +260,7 @@ std::string Message(std::string msg)
   return msg;
 }
 
-vtkSmartPointer<vtkPolyData> Read(const std::string& path, std::string& error)
+vtkSmartPointer<vtkDataSet> Read(const std::string& path, std::string& error)
 {
   vtkSmartPointer<vtkDataSet> data;
   if (EndsWith(path, ".vtp"))
@@ -304,14 +304,8 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path, std::string& error)
     error = "cannot read '" + path + "'";
     return nullptr;
   }
-  if (auto* pd = vtkPolyData::SafeDownCast(data))
-  {
-    return pd;
-  }
-  vtkNew<vtkGeometryFilter> geometry;
-  geometry->SetInputData(data);
-  geometry->Update();
-  return geometry->GetOutput();
+  // Any dataset: the filters read other datasets' cells as polygonal data (aqm::AsPolyData).
+  return data;
 }
 }
 
@@ -336,7 +330,8 @@ int main(int argc, char* argv[])
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
   bool hessianOption = false; // one of --elements ... --gradation given
-  bool angleGiven = false;
+  bool angleGiven = false, sizeGiven = false, aspectGiven = false, tensorsGiven = false,
+       directionGiven = false;
   int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
   auto bad = [](const std::string& m)
   {
@@ -393,11 +388,13 @@ int main(int argc, char* argv[])
     }
     else if (a == "--tensors")
     {
+      tensorsGiven = true;
       if (!value(tensors))
         return bad("--tensors needs an array name");
     }
     else if (a == "--direction")
     {
+      directionGiven = true;
       if (!value(direction))
         return bad("--direction needs an array name");
     }
@@ -444,11 +441,13 @@ int main(int argc, char* argv[])
     }
     else if (a == "--size")
     {
+      sizeGiven = true;
       if (!value(size))
         return bad("--size needs an array name or a number");
     }
     else if (a == "--aspect")
     {
+      aspectGiven = true;
       if (!value(aspect))
         return bad("--aspect needs an array name or a number");
     }
@@ -644,11 +643,11 @@ int main(int argc, char* argv[])
   {
     return bad("--tensors and --direction exclude each other");
   }
-  if (!hessian.empty() && (!tensors.empty() || !direction.empty()))
+  if (!hessian.empty() && (tensorsGiven || directionGiven))
   {
     return bad("--hessian excludes --tensors and --direction");
   }
-  if (!hessian.empty() && (!size.empty() || !aspect.empty() || angleGiven))
+  if (!hessian.empty() && (sizeGiven || aspectGiven || angleGiven))
   {
     return bad("--hessian excludes --size, --aspect and --angle (the sizes come from the "
                "Hessian; --min-size, --max-size and --max-aspect bound them)");
@@ -664,7 +663,7 @@ int main(int argc, char* argv[])
 
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
-  vtkSmartPointer<vtkPolyData> data = Read(input, error);
+  vtkSmartPointer<vtkDataSet> data = Read(input, error);
   if (!data || !errors->Text.empty())
   {
     std::cerr << "aqmesh: " << (error.empty() ? Message(errors->Text) : error) << "\n";
@@ -689,7 +688,7 @@ int main(int argc, char* argv[])
       std::cerr << "aqmesh: " << Message(errors->Text) << "\n";
       return 1;
     }
-    data = vtkPolyData::SafeDownCast(hessianMetric->GetOutput());
+    data = hessianMetric->GetOutput();
     tensors = "Metric";
   }
 
@@ -870,8 +869,9 @@ int main(int argc, char* argv[])
   }
   if (!png.empty())
   {
-    auto window = mode >= 0 ? aqm::MakeMeshView(data, mesher->GetOutput(), 800, 800)
-                            : aqm::MakePackingView(data, packedCells, 800, 800);
+    const vtkSmartPointer<vtkPolyData> domain = aqm::AsPolyData(data); // read fine by the filter
+    auto window = mode >= 0 ? aqm::MakeMeshView(domain, mesher->GetOutput(), 800, 800)
+                            : aqm::MakePackingView(domain, packedCells, 800, 800);
     if (!aqm::WritePNG(window, png))
     {
       return fail(png);
@@ -879,7 +879,7 @@ int main(int argc, char* argv[])
   }
   if (!pngMetric.empty())
   {
-    auto window = aqm::MakeMetricView(data, mesher->GetOutput(), 800, 800);
+    auto window = aqm::MakeMetricView(aqm::AsPolyData(data), mesher->GetOutput(), 800, 800);
     if (!aqm::WritePNG(window, pngMetric))
     {
       return fail(pngMetric);

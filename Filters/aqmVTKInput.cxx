@@ -285,7 +285,7 @@ std::vector<Metric> ReadPointMetrics(vtkDataSet* input, const MetricOptions& opt
 void MetricToTensor9(const Metric& m, double t[9])
 {
   const double mean = 0.5 * (m.xx + m.yy);
-  const double zz = mean + std::sqrt(0.25 * (m.xx - m.yy) * (m.xx - m.yy) + m.xy * m.xy);
+  const double zz = mean + std::hypot(0.5 * (m.xx - m.yy), m.xy); // no overflow at sizes 1e-100
   const double tuple[9] = { m.xx, m.xy, 0.0, m.xy, m.yy, 0.0, 0.0, 0.0, zz };
   std::copy(tuple, tuple + 9, t);
 }
@@ -740,6 +740,9 @@ vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* input)
   out->SetPoints(points);
   out->GetPointData()->ShallowCopy(input->GetPointData());
   vtkNew<vtkCellArray> verts, lines, polys, strips;
+  // The input cells of each kind, in the order vtkPolyData numbers its cells (vertices, lines,
+  // polygons, strips), for the cell data.
+  std::vector<vtkIdType> from[4];
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
@@ -750,25 +753,30 @@ vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* input)
       case VTK_VERTEX:
       case VTK_POLY_VERTEX:
         verts->InsertNextCell(ids);
+        from[0].push_back(c);
         break;
       case VTK_LINE:
       case VTK_POLY_LINE:
         lines->InsertNextCell(ids);
+        from[1].push_back(c);
         break;
       case VTK_TRIANGLE:
       case VTK_QUAD:
       case VTK_POLYGON:
         polys->InsertNextCell(ids);
+        from[2].push_back(c);
         break;
       case VTK_PIXEL:
       {
         // A pixel's points run in rows (0 1 / 2 3); a quad's around it.
         const vtkIdType q[4] = { ids->GetId(0), ids->GetId(1), ids->GetId(3), ids->GetId(2) };
         polys->InsertNextCell(4, q);
+        from[2].push_back(c);
         break;
       }
       case VTK_TRIANGLE_STRIP:
         strips->InsertNextCell(ids);
+        from[3].push_back(c);
         break;
       case VTK_EMPTY_CELL:
         break;
@@ -782,6 +790,17 @@ vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* input)
   out->SetLines(lines);
   out->SetPolys(polys);
   out->SetStrips(strips);
+  vtkCellData* in = input->GetCellData();
+  vtkCellData* cd = out->GetCellData();
+  cd->CopyAllocate(in, out->GetNumberOfCells());
+  vtkIdType next = 0;
+  for (const auto& kind : from)
+  {
+    for (const vtkIdType c : kind)
+    {
+      cd->CopyData(in, c, next++);
+    }
+  }
   return out;
 }
 

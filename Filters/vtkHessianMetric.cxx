@@ -90,6 +90,7 @@ int vtkHessianMetric::RequestData(
          << ", \"WideFits\": " << report.WideFits << ", \"UnusedPoints\": " << report.UnusedPoints
          << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
          << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false")
+         << ", \"SearchConverged\": " << (report.SearchConverged ? "true" : "false")
          << ", \"RecoverySeconds\": " << report.RecoverySeconds
          << ", \"MetricSeconds\": " << report.MetricSeconds << "}";
     aqm::AddFieldString(output, "HessianMetric", json.str());
@@ -98,7 +99,12 @@ int vtkHessianMetric::RequestData(
       vtkWarningMacro(<< "the Hessian of '" << this->SolutionArray
                       << "' vanishes (a linear field): the metric is uniform");
     }
-    if (!report.TargetReached)
+    if (!report.SearchConverged)
+    {
+      vtkWarningMacro(<< "the search for the metric's scale stopped at " << report.Complexity
+                      << " elements for the " << this->TargetElements << " asked");
+    }
+    else if (!report.TargetReached)
     {
       const double asked = this->TargetElements, got = report.Complexity;
       if (got > asked)

@@ -9,7 +9,8 @@
         short_help="Close packing of anisotropic rectangular cells over a planar domain."
         long_help="Packs anisotropic rectangular cells over a planar domain (steps 1 to 4 of Shimada, Yamada and Itoh's anisotropic quad meshing method) and outputs one rectangle and one node per packed cell.">
         Packs rectangular cells, sized and oriented by a metric, as closely as possible over a
-        planar domain (a vtkPolyData in a plane z = constant). The input is either polygonal cells
+        planar domain (a dataset in a plane z = constant; other datasets than polygonal data are
+        read as their vertices, lines, polygons and strips). The input is either polygonal cells
         covering the domain (a background mesh over which the metric is interpolated) or closed
         polylines only (their even-odd nesting gives the domain with its holes; a metric given at
         their points, and at optional vertex cells inside, is spread over the domain by Laplacian

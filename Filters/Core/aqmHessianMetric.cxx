@@ -92,7 +92,7 @@ std::vector<std::vector<int>> Neighbours(const Field& f)
 /// Fits u_j - u_i = g.d + d^T H d / 2 over the points `fit` (d = x_j - x_i); false when they do
 /// not determine the five unknowns.
 template <class Field>
-bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h)
+bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h, double& radius)
 {
   const Vec2 xi = f.X[i];
   double scale = 0.0;
@@ -122,6 +122,7 @@ bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h)
   const Eigen::VectorXd c = qr.solve(b);
   const double s2 = 1.0 / (scale * scale);
   h = { c[2] * s2, c[3] * s2, c[4] * s2 };
+  radius = scale;
   return std::isfinite(h.xx) && std::isfinite(h.xy) && std::isfinite(h.yy);
 }
 
@@ -212,10 +213,12 @@ double IntegrateExp(const double a[3], double area, int depth = 0)
 /// For an increasing f (log C - log N against log D), an x with |f(x)| <= tolerance: secant steps
 /// from x0 (the first with slope 1, the identity's; slopes kept within [0.05, 1], as bounds on the
 /// sizes flatten f) until f changes sign (at most 40), then regula falsi (Illinois) on the
-/// bracket (at most 100 steps). Returns the last x evaluated, y = f(x); `converged` whether
-/// |y| <= tolerance.
+/// bracket (at most 100 steps); where the steps find no sign change (f flattened further), on the
+/// bracket of [xmin, xmax] (f(xmin) = ymin < 0 < ymax = f(xmax), known beforehand) and the last
+/// step. Returns the last x evaluated, y = f(x); `converged` whether |y| <= tolerance.
 template <class F>
-double SolveIncreasing(F f, double x0, double tolerance, double& y, bool& converged)
+double SolveIncreasing(F f, double x0, double tolerance, double xmin, double ymin, double xmax,
+  double ymax, double& y, bool& converged)
 {
   double x = x0;
   y = f(x);
@@ -232,9 +235,27 @@ double SolveIncreasing(F f, double x0, double tolerance, double& y, bool& conver
     x -= y / slope;
     y = f(x);
   }
-  // The bracket: (xa, ya) and (x, y) on either side of 0, unless the steps ran out.
+  // The bracket: (xa, ya) and (x, y) on either side of 0, or, if the steps ran out, the last
+  // step and the known end on the other side.
   double xlo = ya < 0.0 ? xa : x, ylo = ya < 0.0 ? ya : y;
   double xhi = ya < 0.0 ? x : xa, yhi = ya < 0.0 ? y : ya;
+  if ((y > 0.0) == (ya > 0.0))
+  {
+    if (y > 0.0)
+    {
+      xhi = x;
+      yhi = y;
+      xlo = xmin;
+      ylo = ymin;
+    }
+    else
+    {
+      xlo = x;
+      ylo = y;
+      xhi = xmax;
+      yhi = ymax;
+    }
+  }
   int side = 0;
   for (int it = 0; it < 100 && std::fabs(y) > tolerance && ylo < 0.0 && yhi > 0.0; ++it)
   {
@@ -305,14 +326,15 @@ namespace
 /// neighbours of a point in a cell do not determine a quadratic. `wide`: points whose fit took more
 /// than two rings; `unused`: points in no cell.
 template <class Field>
-std::vector<Metric> Recover(
-  const Field& f, const HessianMetricOptions& options, int& wide, int& unused)
+std::vector<Metric> Recover(const Field& f, const HessianMetricOptions& options, int& wide,
+  int& unused, std::vector<double>* radii = nullptr)
 {
   const int n = static_cast<int>(f.X.size());
   const size_t minPoints = static_cast<size_t>(std::max(5, options.MinFitPoints));
   const std::vector<std::vector<int>> neighbours = Neighbours(f);
   std::vector<Metric> h(n, Metric{ 0.0, 0.0, 0.0 });
   std::vector<int> rings(n, 0);
+  std::vector<double> radius(n, 0.0);
   vtkSMPTools::For(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -349,7 +371,7 @@ std::vector<Metric> Recover(
           ++ring;
           fit.insert(fit.end(), next.begin(), next.end());
           front.swap(next);
-          done = fit.size() >= minPoints && FitQuadratic(f, i, fit, h[i]);
+          done = fit.size() >= minPoints && FitQuadratic(f, i, fit, h[i], radius[i]);
         }
         rings[i] = done ? ring : -1;
       }
@@ -366,6 +388,10 @@ std::vector<Metric> Recover(
     }
     wide += rings[i] > 2 ? 1 : 0;
     unused += neighbours[i].empty() ? 1 : 0;
+  }
+  if (radii)
+  {
+    radii->swap(radius);
   }
   return h;
 }
@@ -551,9 +577,9 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   {
     throw InputError("the error norm p must be at least 1 (or 0 for infinity)");
   }
-  if (!(options.MaxAspectRatio >= 1.0))
+  if (!(options.MaxAspectRatio >= 1.0 && options.MaxAspectRatio <= 1e6))
   {
-    throw InputError("the largest aspect ratio must be at least 1");
+    throw InputError("the largest aspect ratio must be in [1, 1e6]");
   }
   // Points and values brought to unit size: the bounding box's centre at the origin and its
   // diagonal 1, the values' range 1 (metrics of sizes 1e-100 or 1e100 stay within double's range;
@@ -596,7 +622,8 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const std::vector<Metric> h = Recover(g, options, report.WideFits, report.UnusedPoints);
+  std::vector<double> radius;
+  const std::vector<Metric> h = Recover(g, options, report.WideFits, report.UnusedPoints, &radius);
   const auto t1 = Clock::now();
   report.RecoverySeconds = std::chrono::duration<double>(t1 - t0).count();
   if (hessian)
@@ -629,22 +656,18 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     largest = std::max(largest, s[i].l[1]);
   }
   // In unit sizes the quadratic part's variation over the domain is about the largest eigenvalue,
-  // the field's own 1. Below 1e-9, or below what the values' rounding makes of the fits (their
-  // offset from 0 costs digits: an error of about eps max|u| / range over the shortest edge
-  // squared), it is rounding: a linear field, and the metric is uniform.
-  double shortest = std::numeric_limits<double>::infinity();
-  for (const auto& cell : f.Cells)
+  // the field's own 1. Where it is below 1e-9 at every point, or below what the values' rounding
+  // makes of each point's fit (their offset from 0 costs digits: an error of about
+  // eps max|u| / range over the fit's radius squared), it is rounding: a linear field, and the
+  // metric is uniform.
+  const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
+  bool curved = false;
+  for (int i = 0; i < n && !curved; ++i)
   {
-    for (size_t k = 0; k < cell.size(); ++k)
-    {
-      const double l = Norm(g.X[cell[(k + 1) % cell.size()]] - g.X[cell[k]]);
-      shortest = l > 0.0 ? std::min(shortest, l) : shortest;
-    }
+    const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
+    curved = s[i].l[1] > std::max(1e-9, noise);
   }
-  const double noise = range > 0.0 && std::isfinite(shortest)
-    ? 100.0 * std::numeric_limits<double>::epsilon() * (ubig / range) / (shortest * shortest)
-    : 0.0;
-  report.ZeroHessian = !(largest > std::max(1e-9, noise));
+  report.ZeroHessian = !curved;
   const double tiny = 1e-12 * largest;
   const double a2 = options.MaxAspectRatio * options.MaxAspectRatio;
   int aspect = 0;
@@ -660,7 +683,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     if (l[0] < l[1] / a2)
     {
       l[0] = l[1] / a2;
-      ++aspect;
+      aspect += radius[i] > 0.0 ? 1 : 0;
     }
     // The L^p scaling; p = infinity leaves |H| as it is.
     if (options.Norm > 0.0)
@@ -716,32 +739,41 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // last step's metric.
     const double d0 =
       target / Integrate(g, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
+    // Every size at the largest below xmin, at the smallest above xmax (graded or not).
+    double smallest = std::numeric_limits<double>::infinity(), biggest = 0.0;
+    for (int i = 0; i < n; ++i)
+    {
+      smallest = std::min(smallest, s[i].l[0]);
+      biggest = std::max(biggest, s[i].l[1]);
+    }
+    const double xmin = std::log(lmin / biggest) - 1.0, ymin = std::log(fewest / target);
+    const double xmax = std::log(lmax / smallest) + 1.0, ymax = std::log(most / target);
     double y = 0.0;
     bool converged = false;
     double x =
       SolveIncreasing([&](double t) { return std::log(build(std::exp(t), false) / target); },
-        std::log(d0), 1e-6, y, converged);
+        std::log(d0), 1e-6, xmin, ymin, xmax, ymax, y, converged);
     if (grade)
     {
       x = SolveIncreasing([&](double t) { return std::log(build(std::exp(t), true) / target); }, x,
-        1e-4, y, converged);
+        1e-4, xmin, ymin, xmax, ymax, y, converged);
     }
     complexity = target * std::exp(y);
     report.TargetReached = converged;
+    report.SearchConverged = converged;
   }
   report.Complexity = complexity;
   report.MetricSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
   for (int i = 0; i < n; ++i)
   {
     const SymmetricEigen e = Eigen2(m[i]);
-    report.ClampedMaxSize += e.l[0] <= lmin * (1.0 + 1e-9) ? 1 : 0;
-    report.ClampedMinSize += e.l[1] >= lmax * (1.0 - 1e-9) ? 1 : 0;
-    // Back to the input's units (checked there scale-free: at sizes of 1e100 the determinant
+    const bool used = radius[i] > 0.0;
+    report.ClampedMaxSize += used && e.l[0] <= lmin * (1.0 + 1e-9) ? 1 : 0;
+    report.ClampedMinSize += used && e.l[1] >= lmax * (1.0 - 1e-9) ? 1 : 0;
+    // Back to the input's units (IsSPD is scale-free: at sizes of 1e100 the determinant
     // underflows where the entries do not).
     m[i] = m[i] * (1.0 / (diagonal * diagonal));
-    const double big = std::max(m[i].xx, m[i].yy);
-    const Metric unit = m[i] * (big > 0.0 ? 1.0 / big : 1.0);
-    if (!std::isfinite(big) || !(big > 0.0) || !unit.IsSPD())
+    if (!m[i].IsSPD())
     {
       throw InputError("the metric at point " + std::to_string(i) +
         " is not positive definite and finite (sizes beyond the range of doubles?)");

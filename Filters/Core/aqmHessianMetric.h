@@ -3,8 +3,9 @@
 //
 // 1. Recovery. At every point, the gradient and the Hessian of the sampled field u are the least-
 //    squares fit of the quadratic u_i + g.d + d^T H d / 2 to the values at its neighbours (the
-//    points sharing a cell with it, extended ring by ring until at least MinFitPoints take part
-//    and they determine the fit: boundary points too). Exact for quadratic fields.
+//    points sharing a triangle or a quad with it, its loop neighbours in larger polygons, extended
+//    ring by ring until at least MinFitPoints take part and they determine the fit: boundary
+//    points too). Exact for quadratic fields. Points in no cell have no fit.
 // 2. The metric, optimal for the linear interpolation error of u in the L^p norm (Loseille and
 //    Alauzet, "Continuous mesh framework", 2011, in 2D):
 //        M = D (det |H|)^(-1 / (2p + 2)) |H|,
@@ -81,6 +82,8 @@ struct HessianMetricReport
   double MetricSeconds = 0.0;   ///< the metric and its normalisation, gradations included
   bool ZeroHessian = false;     ///< the field's Hessian vanishes: a uniform metric
   bool TargetReached = true;    ///< false when the bounds keep the complexity from the target
+  /// false when the search for D stopped short of the target though the bounds allow it
+  bool SearchConverged = true;
 };
 
 /// Per point, the recovered Hessian [[xx, xy], [xy, yy]] (not necessarily definite). Throws

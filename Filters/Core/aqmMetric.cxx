@@ -72,8 +72,13 @@ Metric FromEigen(double l1, Vec2 v1, double l2, Vec2 v2)
 
 bool Metric::IsSPD() const
 {
-  return std::isfinite(xx) && std::isfinite(xy) && std::isfinite(yy) && xx > 0.0 && yy > 0.0 &&
-    Det() > 0.0;
+  if (!(std::isfinite(xx) && std::isfinite(xy) && std::isfinite(yy) && xx > 0.0 && yy > 0.0))
+  {
+    return false;
+  }
+  // The determinant of M / max(xx, yy): the same sign, without its underflow at sizes of 1e100.
+  const double s = 1.0 / std::max(xx, yy);
+  return (xx * s) * (yy * s) - (xy * s) * (xy * s) > 0.0;
 }
 
 Frame Decompose(const Metric& m)

@@ -289,6 +289,23 @@ void Bounds()
   AQM_CHECK(r.TargetReached && std::fabs(r.Complexity - 2000) < 1e-4 * 2000,
     "near the smallest size's bound: " << r.Complexity << " for 2000 in " << r.GradationSteps
                                        << " gradations");
+  // Nearer still, where the secant steps alone do not bracket the target: 98% and 99% of the
+  // 10,000 elements that sizes of at least 0.01 allow, with and without the gradation.
+  for (const double share : { 0.98, 0.99 })
+  {
+    for (const double gradation : { 1.0, 1.3 })
+    {
+      o = {};
+      o.MinSize = 0.01;
+      o.TargetElements = share * 10000;
+      o.Gradation = gradation;
+      m = aqm::HessianMetric(front, o, r);
+      AQM_CHECK(r.TargetReached && r.SearchConverged &&
+          std::fabs(r.Complexity - o.TargetElements) < 1e-4 * o.TargetElements,
+        share << " of the bound's elements, gradation " << gradation << ": " << r.Complexity
+              << " for " << o.TargetElements << " in " << r.GradationSteps << " gradations");
+    }
+  }
 }
 
 void Scales()
@@ -316,6 +333,21 @@ void Scales()
     AQM_CHECK(rs.TargetReached && std::fabs(rs.Complexity - r.Complexity) < 1e-3 * r.Complexity,
       "scaled by " << scale << ": the complexity asked");
     AQM_CHECK(worst < 1e-6, "scaled by " << scale << ": the same metric, off by " << worst);
+  }
+  // One sliver edge (1e-7 of the diagonal) in a curved field: still curved (the rounding's
+  // threshold is each fit's own).
+  {
+    aqm::SampledField q =
+      Grid(15, 0.0, 1.0, 0.0, false, [](Vec2 x) { return x.x * x.x + 3 * x.y * x.y; });
+    const int a = static_cast<int>(q.X.size());
+    q.X.push_back({ 1.0, 1.0 + 1e-7 });
+    q.U.push_back(1.0 + 3 * (1.0 + 1e-7) * (1.0 + 1e-7));
+    q.X.push_back({ 0.98, 1.0 + 1e-7 });
+    q.U.push_back(0.98 * 0.98 + 3 * (1.0 + 1e-7) * (1.0 + 1e-7));
+    q.Cells.push_back({ 15 * 15 - 1, a, a + 1 });
+    aqm::HessianMetricReport rq;
+    aqm::HessianMetric(q, {}, rq);
+    AQM_CHECK(!rq.ZeroHessian, "one sliver edge does not make a curved field linear");
   }
   // A point in no cell (as in files with points used by lines only): no fit, no error.
   aqm::SampledField g = f;

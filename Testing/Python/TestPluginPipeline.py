@@ -37,7 +37,7 @@ IMAGE_THRESHOLD = 15.0
 
 
 def valid(validity):
-    return all(("0 " + what) in validity for what in (
+    return all((", 0 " + what) in validity for what in (
         "not strictly convex", "non-manifold edges", "misoriented edges",
         "boundary nodes off the input boundary", "missing corners"))
 

@@ -81,7 +81,7 @@ Metric from a solution (INPUT the mesh it was computed on: the same domain is me
                          then divides it by S^2)                        (default 2000)
   --error-norm P|inf     the p of that norm, >= 1; smaller p refines weak features too
                                                                         (default 2)
-  --min-size H, --max-size H  bounds of the sizes      (default 1e-5 and 1/4 of the bbox diagonal)
+  --min-size H, --max-size H  bounds of the sizes (default 1e-5 and 0.25 times the bbox diagonal)
   --max-aspect A         largest aspect ratio                           (default 100)
   --gradation B          sizes grow by at most about B per element (1: no gradation)
                                                                         (default 1.3)

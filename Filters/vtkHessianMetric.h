@@ -65,7 +65,7 @@ public:
 
   ///@{
   /**
-   * Bounds of the final sizes; 0 means automatic: 1e-5 and 1/4 of the bounding-box diagonal.
+   * Bounds of the final sizes; 0 means automatic: 1e-5 and 0.25 times the bounding-box diagonal.
    * Defaults 0.
    */
   vtkSetClampMacro(MinimumSize, double, 0.0, 1e300);

@@ -44,7 +44,7 @@ struct HessianMetricOptions
   /// The L^p norm of the interpolation error the metric is optimal for; 0 means infinity. p = 1
   /// refines weak features more, infinity the strongest ones only.
   double Norm = 2.0;
-  /// Bounds of the final sizes h_i (0: automatic, 1e-5 and 1/4 of the bounding-box diagonal).
+  /// Bounds of the final sizes h_i (0: automatic, 1e-5 and 0.25 times the bounding-box diagonal).
   double MinSize = 0.0;
   double MaxSize = 0.0;
   /// Largest aspect ratio h1 / h2.

@@ -867,9 +867,11 @@ int main(int argc, char* argv[])
     }
     written.push_back(packed);
   }
+  // The domain as the filter read it (it was read without error there), for the pictures.
+  const vtkSmartPointer<vtkPolyData> domain =
+    png.empty() && pngMetric.empty() ? nullptr : aqm::AsPolyData(data);
   if (!png.empty())
   {
-    const vtkSmartPointer<vtkPolyData> domain = aqm::AsPolyData(data); // read fine by the filter
     auto window = mode >= 0 ? aqm::MakeMeshView(domain, mesher->GetOutput(), 800, 800)
                             : aqm::MakePackingView(domain, packedCells, 800, 800);
     if (!aqm::WritePNG(window, png))
@@ -879,7 +881,7 @@ int main(int argc, char* argv[])
   }
   if (!pngMetric.empty())
   {
-    auto window = aqm::MakeMetricView(aqm::AsPolyData(data), mesher->GetOutput(), 800, 800);
+    auto window = aqm::MakeMetricView(domain, mesher->GetOutput(), 800, 800);
     if (!aqm::WritePNG(window, pngMetric))
     {
       return fail(pngMetric);

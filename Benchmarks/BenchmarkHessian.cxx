@@ -9,6 +9,7 @@
 //   BenchmarkHessian [--sizes 100,316,1000] [--elements N]   (N: 100000 by default)
 #include "Core/aqmHessianMetric.h"
 #include "aqmBenchmark.h"
+#include "aqmBundledCases.h"
 #include "aqmVTKInput.h"
 
 #include "vtkCellArray.h"
@@ -30,11 +31,6 @@
 
 namespace
 {
-double Field(double x, double y)
-{
-  return std::tanh(10.0 * (y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x)));
-}
-
 std::string Run(int n, double elements, double gradation)
 {
   vtkNew<vtkPoints> points;
@@ -47,7 +43,7 @@ std::string Run(int n, double elements, double gradation)
     {
       const double x = i / (n - 1.0), y = j / (n - 1.0);
       points->InsertNextPoint(x, y, 0.0);
-      u->InsertNextValue(Field(x, y));
+      u->InsertNextValue(aqmcases::FrontLaw(x, y));
     }
   }
   vtkNew<vtkCellArray> cells;

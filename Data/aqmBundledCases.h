@@ -9,6 +9,7 @@
 #include "vtkPolyData.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +32,13 @@ constexpr BundledCase Cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp",
 constexpr BundledCase MesherCases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 },
   { "shock_band.vtp", 2 }, { "cylinder_layer.vtp", 2 }, { "airfoil_layer.vtp", 2 } };
+
+/// The law of front_solution.vtp's point array "u" (make_cases.py's front_law): a front along
+/// y = 0.5 + 0.15 sin(2 pi x), of width about 0.1.
+inline double FrontLaw(double x, double y)
+{
+  return std::tanh(10.0 * (y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x)));
+}
 
 /// The metric options that read a bundled case's arrays in `mode`.
 inline aqm::MetricOptions Options(int mode)

@@ -43,6 +43,16 @@ std::string PointName(vtkIdType id, const double x[3])
   return o.str();
 }
 
+/// Throws unless z, from zlo to zhi, is constant to 1e-9 of the extent (`diag`) or of |z|.
+void CheckPlanar(double zlo, double zhi, double diag)
+{
+  if (zhi - zlo > 1e-9 * std::max({ diag, std::fabs(zlo), std::fabs(zhi) }))
+  {
+    throw InputError("the input is not planar in the XY plane: z varies from " +
+      std::to_string(zlo) + " to " + std::to_string(zhi));
+  }
+}
+
 vtkDataArray* FindPointArray(vtkDataSet* pd, const std::string& name, const char* role)
 {
   if (IsNoArray(name))
@@ -357,12 +367,7 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   {
     throw InputError("the domain has zero area (all points coincide in the XY plane)");
   }
-  const double zTol = 1e-9 * std::max({ diag, std::fabs(lo[2]), std::fabs(hi[2]) });
-  if (hi[2] - lo[2] > zTol)
-  {
-    throw InputError("the input is not planar in the XY plane: z varies from " +
-      std::to_string(lo[2]) + " to " + std::to_string(hi[2]));
-  }
+  CheckPlanar(lo[2], hi[2], diag);
   pb.Origin = { 0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]) };
   pb.Scale = diag;
   pb.Z = 0.5 * (lo[2] + hi[2]);
@@ -863,11 +868,7 @@ SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
     }
   }
   const double diag = std::hypot(b[1] - b[0], b[3] - b[2]);
-  if (b[5] - b[4] > 1e-9 * std::max({ diag, std::fabs(b[4]), std::fabs(b[5]) }))
-  {
-    throw InputError("the input is not planar in the XY plane: z varies from " +
-      std::to_string(b[4]) + " to " + std::to_string(b[5]));
-  }
+  CheckPlanar(b[4], b[5], diag);
   const Vec2 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) };
   SampledField f;
   f.X.resize(numPoints);

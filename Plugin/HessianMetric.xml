@@ -119,8 +119,8 @@
         <Documentation>
           Size gradation: along the input's cell edges, sizes grow by at most about this factor
           per element, in every direction (1: none). On the bundled front, 1.3 against none:
-          edges in the metric band 0.965 against 0.944, irregular vertices 7.1% against 8.2%,
-          about the same interpolation error (1% higher at 1,000 elements, 11% lower at 4,000);
+          edges in the metric band 0.965 against 0.943, irregular vertices 7.1% against 8.2%,
+          the same or a lower interpolation error (1% lower at 1,000 elements, 11% at 4,000);
           stronger gradations make better quads and a larger error.
         </Documentation>
       </DoubleVectorProperty>

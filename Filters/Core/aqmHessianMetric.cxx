@@ -21,37 +21,6 @@ namespace
 /// Rings of neighbours a fit may take at most.
 constexpr int MaxRings = 6;
 
-/// Eigen-decomposition of a symmetric 2x2 matrix, closed form: eigenvalues l[0] <= l[1] with unit
-/// eigenvectors e[0] and e[1] = e[0] turned by +90 degrees.
-struct SymmetricEigen
-{
-  double l[2];
-  Vec2 e[2];
-};
-
-SymmetricEigen Eigen2(const Metric& a)
-{
-  const double mean = 0.5 * (a.xx + a.yy), half = 0.5 * (a.xx - a.yy);
-  const double r = std::hypot(half, a.xy);
-  // The larger eigenvalue's direction at angle theta, 2 theta = atan2(2 xy, xx - yy).
-  const double theta = 0.5 * std::atan2(a.xy, half);
-  SymmetricEigen s;
-  s.l[0] = mean - r;
-  s.l[1] = mean + r;
-  s.e[1] = { std::cos(theta), std::sin(theta) };
-  s.e[0] = { s.e[1].y, -s.e[1].x };
-  return s;
-}
-
-Metric FromEigen(const Vec2 e[2], const double l[2])
-{
-  Metric m;
-  m.xx = l[0] * e[0].x * e[0].x + l[1] * e[1].x * e[1].x;
-  m.xy = l[0] * e[0].x * e[0].y + l[1] * e[1].x * e[1].y;
-  m.yy = l[0] * e[0].y * e[0].y + l[1] * e[1].y * e[1].y;
-  return m;
-}
-
 /// The internal functions read any field with members X, U and Cells as SampledField's: the field
 /// itself, or HessianMetric's copy of its points and values brought to unit size (FieldView).
 struct FieldView
@@ -396,8 +365,16 @@ std::vector<Metric> Recover(const Field& f, const HessianMetricOptions& options,
   return h;
 }
 
+/// The cells' edges as adjacency lists (each edge once in each end's list).
+struct EdgeGraph
+{
+  std::vector<int> Start; ///< point i's neighbours: Neighbour[Start[i] .. Start[i + 1])
+  std::vector<int> Neighbour;
+  size_t Edges = 0;
+};
+
 template <class Field>
-int Grade(const Field& f, double beta, std::vector<Metric>& m)
+EdgeGraph CellEdges(const Field& f)
 {
   std::vector<std::pair<int, int>> edges;
   for (const auto& cell : f.Cells)
@@ -410,23 +387,36 @@ int Grade(const Field& f, double beta, std::vector<Metric>& m)
   }
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  const int n = static_cast<int>(m.size());
-  std::vector<int> start(n + 1, 0);
+  const int n = static_cast<int>(f.X.size());
+  EdgeGraph g;
+  g.Edges = edges.size();
+  g.Start.assign(n + 1, 0);
   for (const auto& [a, b] : edges)
   {
-    ++start[a + 1];
-    ++start[b + 1];
+    ++g.Start[a + 1];
+    ++g.Start[b + 1];
   }
   for (int v = 0; v < n; ++v)
   {
-    start[v + 1] += start[v];
+    g.Start[v + 1] += g.Start[v];
   }
-  std::vector<int> fill(start.begin(), start.end() - 1), neighbour(start[n]);
+  std::vector<int> fill(g.Start.begin(), g.Start.end() - 1);
+  g.Neighbour.resize(g.Start[n]);
   for (const auto& [a, b] : edges)
   {
-    neighbour[fill[a]++] = b;
-    neighbour[fill[b]++] = a;
+    g.Neighbour[fill[a]++] = b;
+    g.Neighbour[fill[b]++] = a;
   }
+  return g;
+}
+
+/// The gradation over the edges of `graph` (CellEdges of f).
+template <class Field>
+int Grade(const Field& f, const EdgeGraph& graph, double beta, std::vector<Metric>& m)
+{
+  const int n = static_cast<int>(m.size());
+  const std::vector<int>& start = graph.Start;
+  const std::vector<int>& neighbour = graph.Neighbour;
   const double logBeta = std::log(beta);
   std::vector<char> refined(m.size(), 0);
   // From i to j: M_j intersected with M_i grown along the edge; true when M_j changed.
@@ -462,7 +452,7 @@ int Grade(const Field& f, double beta, std::vector<Metric>& m)
   {
     queue[v] = v;
   }
-  size_t head = 0, budget = 200 * edges.size();
+  size_t head = 0, budget = 200 * graph.Edges;
   while (head < queue.size() && budget > 0)
   {
     const int i = queue[head++];
@@ -532,10 +522,10 @@ Metric Intersect(const Metric& a, const Metric& b)
 {
   // In the frame where a is the identity (a^(1/2) c a^(1/2) = b), the larger of 1 and c's
   // eigenvalues along c's eigenvectors.
-  const SymmetricEigen ea = Eigen2(a);
-  const double root[2] = { std::sqrt(ea.l[0]), std::sqrt(ea.l[1]) };
-  const double inverse[2] = { 1.0 / root[0], 1.0 / root[1] };
-  const Metric half = FromEigen(ea.e, root), halfInverse = FromEigen(ea.e, inverse);
+  const Eigensystem ea = SymmetricEigen(a);
+  const double r1 = std::sqrt(ea.l1), r2 = std::sqrt(ea.l2);
+  const Metric half = FromEigen(r1, ea.v1, r2, ea.v2);
+  const Metric halfInverse = FromEigen(1.0 / r1, ea.v1, 1.0 / r2, ea.v2);
   auto product = [](const Metric& p, const Metric& q, const Metric& r)
   {
     const Eigen::Matrix2d mp{ { p.xx, p.xy }, { p.xy, p.yy } };
@@ -544,9 +534,8 @@ Metric Intersect(const Metric& a, const Metric& b)
     const Eigen::Matrix2d t = mp * mq * mr;
     return Metric{ t(0, 0), 0.5 * (t(0, 1) + t(1, 0)), t(1, 1) };
   };
-  const SymmetricEigen ec = Eigen2(product(halfInverse, b, halfInverse));
-  const double l[2] = { std::max(1.0, ec.l[0]), std::max(1.0, ec.l[1]) };
-  return product(half, FromEigen(ec.e, l), half);
+  const Eigensystem ec = SymmetricEigen(product(halfInverse, b, halfInverse));
+  return product(half, FromEigen(std::max(1.0, ec.l1), ec.v1, std::max(1.0, ec.l2), ec.v2), half);
 }
 
 int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
@@ -556,7 +545,7 @@ int GradeMetric(const SampledField& f, double beta, std::vector<Metric>& m)
   {
     throw InputError("the gradation needs one metric per point");
   }
-  return Grade(f, beta, m);
+  return Grade(f, CellEdges(f), beta, m);
 }
 
 double MetricComplexity(const SampledField& f, const std::vector<Metric>& m)
@@ -636,24 +625,23 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     }
   }
   const int n = static_cast<int>(f.X.size());
-  std::vector<SymmetricEigen> s(n);
+  std::vector<Eigensystem> s(n);
   double largest = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    s[i] = Eigen2(h[i]);
-    for (double& l : s[i].l)
+    Eigensystem& e = s[i];
+    e = SymmetricEigen(h[i]);
+    e.l1 = std::fabs(e.l1);
+    e.l2 = std::fabs(e.l2);
+    if (e.l1 > e.l2)
     {
-      l = std::fabs(l);
+      // Keep l1 <= l2 with v2 = v1 turned by +90 degrees.
+      std::swap(e.l1, e.l2);
+      const Vec2 v1 = e.v1;
+      e.v1 = e.v2;
+      e.v2 = { -v1.x, -v1.y };
     }
-    if (s[i].l[0] > s[i].l[1])
-    {
-      // Keep l[0] <= l[1] with e[1] = e[0] turned by +90 degrees.
-      std::swap(s[i].l[0], s[i].l[1]);
-      const Vec2 e0 = s[i].e[0];
-      s[i].e[0] = s[i].e[1];
-      s[i].e[1] = { -e0.x, -e0.y };
-    }
-    largest = std::max(largest, s[i].l[1]);
+    largest = std::max(largest, e.l2);
   }
   // In unit sizes the quadratic part's variation over the domain is about the largest eigenvalue,
   // the field's own 1. Where it is below 1e-9 at every point, or below what the values' rounding
@@ -665,7 +653,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   for (int i = 0; i < n && !curved; ++i)
   {
     const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
-    curved = s[i].l[1] > std::max(1e-9, noise);
+    curved = s[i].l2 > std::max(1e-9, noise);
   }
   report.ZeroHessian = !curved;
   const double tiny = 1e-12 * largest;
@@ -673,24 +661,24 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   int aspect = 0;
   for (int i = 0; i < n; ++i)
   {
-    double* l = s[i].l;
+    double &l1 = s[i].l1, &l2 = s[i].l2;
     if (report.ZeroHessian)
     {
-      l[0] = l[1] = 1.0;
+      l1 = l2 = 1.0;
       continue;
     }
-    l[1] = std::max(l[1], tiny);
-    if (l[0] < l[1] / a2)
+    l2 = std::max(l2, tiny);
+    if (l1 < l2 / a2)
     {
-      l[0] = l[1] / a2;
+      l1 = l2 / a2;
       aspect += radius[i] > 0.0 ? 1 : 0;
     }
     // The L^p scaling; p = infinity leaves |H| as it is.
     if (options.Norm > 0.0)
     {
-      const double factor = std::pow(l[0] * l[1], -1.0 / (2.0 * options.Norm + 2.0));
-      l[0] *= factor;
-      l[1] *= factor;
+      const double factor = std::pow(l1 * l2, -1.0 / (2.0 * options.Norm + 2.0));
+      l1 *= factor;
+      l2 *= factor;
     }
   }
   report.ClampedAspect = aspect;
@@ -701,25 +689,24 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   const double lmin = diagonal * diagonal / (report.MaxSize * report.MaxSize);
   const double lmax = diagonal * diagonal / (report.MinSize * report.MinSize);
   const bool grade = options.Gradation > 1.0;
+  const EdgeGraph graph = grade ? CellEdges(g) : EdgeGraph();
   std::vector<Metric> m(n);
   auto build = [&](double d, bool graded)
   {
     for (int i = 0; i < n; ++i)
     {
-      const double l[2] = { std::min(lmax, std::max(lmin, d * s[i].l[0])),
-        std::min(lmax, std::max(lmin, d * s[i].l[1])) };
-      m[i] = FromEigen(s[i].e, l);
+      m[i] = FromEigen(std::min(lmax, std::max(lmin, d * s[i].l1)), s[i].v1,
+        std::min(lmax, std::max(lmin, d * s[i].l2)), s[i].v2);
     }
     if (graded)
     {
-      report.GradedPoints = Grade(g, options.Gradation, m);
+      report.GradedPoints = Grade(g, graph, options.Gradation, m);
       ++report.GradationSteps;
       for (int i = 0; i < n; ++i)
       {
-        const SymmetricEigen e = Eigen2(m[i]);
-        const double l1 = std::min(lmax, std::max(lmin, e.l[1]));
-        const double l[2] = { std::min(lmax, std::max({ lmin, e.l[0], l1 / a2 })), l1 };
-        m[i] = FromEigen(e.e, l);
+        const Eigensystem e = SymmetricEigen(m[i]);
+        const double l2 = std::min(lmax, std::max(lmin, e.l2));
+        m[i] = FromEigen(std::min(lmax, std::max({ lmin, e.l1, l2 / a2 })), e.v1, l2, e.v2);
       }
     }
     return Complexity(g, m);
@@ -737,14 +724,13 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // D in log D, from the unbounded metric's: first without the gradation (to 1e-6), then with
     // it (to 1e-4; it only refines, so D is then smaller), a gradation per step. `m` is always the
     // last step's metric.
-    const double d0 =
-      target / Integrate(g, [&](int i) { return std::sqrt(s[i].l[0] * s[i].l[1]); });
+    const double d0 = target / Integrate(g, [&](int i) { return std::sqrt(s[i].l1 * s[i].l2); });
     // Every size at the largest below xmin, at the smallest above xmax (graded or not).
     double smallest = std::numeric_limits<double>::infinity(), biggest = 0.0;
     for (int i = 0; i < n; ++i)
     {
-      smallest = std::min(smallest, s[i].l[0]);
-      biggest = std::max(biggest, s[i].l[1]);
+      smallest = std::min(smallest, s[i].l1);
+      biggest = std::max(biggest, s[i].l2);
     }
     const double xmin = std::log(lmin / biggest) - 1.0, ymin = std::log(fewest / target);
     const double xmax = std::log(lmax / smallest) + 1.0, ymax = std::log(most / target);
@@ -766,10 +752,10 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   report.MetricSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
   for (int i = 0; i < n; ++i)
   {
-    const SymmetricEigen e = Eigen2(m[i]);
+    const Eigensystem e = SymmetricEigen(m[i]);
     const bool used = radius[i] > 0.0;
-    report.ClampedMaxSize += used && e.l[0] <= lmin * (1.0 + 1e-9) ? 1 : 0;
-    report.ClampedMinSize += used && e.l[1] >= lmax * (1.0 - 1e-9) ? 1 : 0;
+    report.ClampedMaxSize += used && e.l1 <= lmin * (1.0 + 1e-9) ? 1 : 0;
+    report.ClampedMinSize += used && e.l2 >= lmax * (1.0 - 1e-9) ? 1 : 0;
     // Back to the input's units (IsSPD is scale-free: at sizes of 1e100 the determinant
     // underflows where the entries do not).
     m[i] = m[i] * (1.0 / (diagonal * diagonal));

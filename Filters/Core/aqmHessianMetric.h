@@ -54,11 +54,11 @@ struct HessianMetricOptions
   /// length of e in M_i, so that sizes grow by at most about beta per element, in every direction
   /// (0 or 1: none). The complexity is met after it. Measured on the bundled front (1,000, 2,000
   /// and 4,000 elements asked, seeds 1 and 2, means; none / 1.1 / 1.2 / 1.3 / 1.5 / 2): edges in
-  /// the band 0.944 / 0.977 / 0.969 / 0.965 / 0.949 / 0.936, irregular vertices 8.2 / 6.0 / 6.7 /
-  /// 7.1 / 7.4 / 8.3%, alignment median 2.31 / 1.67 / 1.95 / 2.14 / 2.29 / 2.45 degrees; but the
-  /// front's interpolation error (L2, 1,000 and 4,000 asked, seed 1) 1.41e-3 and 3.51e-4 with
-  /// none, 2.33e-3 and 3.60e-4 at 1.1, 1.66e-3 and 3.18e-4 at 1.2, 1.42e-3 and 3.14e-4 at 1.3,
-  /// 1.40e-3 and 3.31e-4 at 1.5: a stronger gradation makes better quads and keeps fewer where
+  /// the band 0.943 / 0.977 / 0.969 / 0.965 / 0.949 / 0.938, irregular vertices 8.2 / 6.0 / 6.7 /
+  /// 7.1 / 7.4 / 8.3%, alignment median 2.36 / 1.67 / 1.95 / 2.16 / 2.31 / 2.40 degrees; but the
+  /// front's interpolation error (L2, 1,000 and 4,000 asked, seed 1) 1.43e-3 and 3.52e-4 with
+  /// none, 2.33e-3 and 3.60e-4 at 1.1, 1.66e-3 and 3.18e-4 at 1.2, 1.42e-3 and 3.13e-4 at 1.3,
+  /// 1.40e-3 and 3.28e-4 at 1.5: a stronger gradation makes better quads and keeps fewer where
   /// the error asks for them. 1.3 (MMG's default too) keeps the error and most of the gain.
   double Gradation = 1.3;
   /// Fewest neighbours in a point's fit (at least 5, the unknowns).

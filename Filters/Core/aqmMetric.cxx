@@ -4,25 +4,17 @@
 
 namespace aqm
 {
-namespace
-{
-struct Eig
-{
-  double l1, l2; // l1 <= l2
-  Vec2 v1, v2;   // unit eigenvectors, v2 = v1 rotated by +90 degrees
-};
-
 /// Closed form for the symmetric 2x2 matrix [[a, b], [b, c]]: the eigenvalue of the larger
 /// magnitude without cancellation, the other as det / it, the eigenvectors by the half-angle
 /// formulas from cos 2t = (a - c) / r, sin 2t = 2b / r (the branch that never divides by a small
 /// number). Five times faster than Eigen's computeDirect here, and as accurate (relative eigenvalue
 /// differences 1e-14, residuals 6e-16 of the larger eigenvalue on 2e6 random SPD tensors of
 /// anisotropy up to e^4).
-Eig SymmetricEigen(const Metric& m)
+Eigensystem SymmetricEigen(const Metric& m)
 {
   const double d = m.xx - m.yy, r = std::sqrt(d * d + 4.0 * m.xy * m.xy);
   const double mean = 0.5 * (m.xx + m.yy);
-  Eig e;
+  Eigensystem e;
   // The eigenvalue of the larger magnitude first (no cancellation), the other from the determinant
   // (logarithms of tensors are symmetric but not definite).
   if (mean >= 0.0)
@@ -68,7 +60,6 @@ Metric FromEigen(double l1, Vec2 v1, double l2, Vec2 v2)
   return { l1 * v1.x * v1.x + l2 * v2.x * v2.x, l1 * v1.x * v1.y + l2 * v2.x * v2.y,
     l1 * v1.y * v1.y + l2 * v2.y * v2.y };
 }
-}
 
 bool Metric::IsSPD() const
 {
@@ -83,7 +74,7 @@ bool Metric::IsSPD() const
 
 Frame Decompose(const Metric& m)
 {
-  const Eig e = SymmetricEigen(m);
+  const Eigensystem e = SymmetricEigen(m);
   Frame f;
   // The smallest eigenvalue belongs to the largest size: the long side e1.
   f.e1 = e.v1;
@@ -119,13 +110,13 @@ Metric FromDirectionSizeAspect(Vec2 x2, double h, double a)
 
 Metric Log(const Metric& m)
 {
-  const Eig e = SymmetricEigen(m);
+  const Eigensystem e = SymmetricEigen(m);
   return FromEigen(std::log(e.l1), e.v1, std::log(e.l2), e.v2);
 }
 
 Metric Exp(const Metric& m)
 {
-  const Eig e = SymmetricEigen(m);
+  const Eigensystem e = SymmetricEigen(m);
   return FromEigen(std::exp(e.l1), e.v1, std::exp(e.l2), e.v2);
 }
 }

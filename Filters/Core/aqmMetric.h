@@ -145,7 +145,19 @@ inline double SpacingLength(const Metric& m, const Frame& f, Vec2 v)
   return f.Isotropic() ? m.Length(v) : SquareDistance(f.ToUnit(v));
 }
 
-/// Eigen-decomposition of an SPD metric (closed form, via Eigen's direct 2x2 solver).
+/// The eigensystem of a symmetric 2x2 matrix, definite or not: eigenvalues l1 <= l2, unit
+/// eigenvectors v1 and v2 = v1 rotated by +90 degrees.
+struct Eigensystem
+{
+  double l1, l2;
+  Vec2 v1, v2;
+};
+/// Closed form (see aqmMetric.cxx), v1 at an angle in (-45, 135] degrees.
+Eigensystem SymmetricEigen(const Metric& m);
+/// l1 v1 v1^T + l2 v2 v2^T.
+Metric FromEigen(double l1, Vec2 v1, double l2, Vec2 v2);
+
+/// Eigen-decomposition of an SPD metric (SymmetricEigen).
 Frame Decompose(const Metric& m);
 /// M from a frame: e1 e1^T / h1^2 + e2 e2^T / h2^2.
 Metric Compose(const Frame& f);

@@ -14,6 +14,7 @@
 //    front, the mesher's metric area the complexity asked, its interpolation error of the front
 //    less than half a uniform mesh's of as many quads; the mesher's output (an unstructured
 //    grid) meshed again from its Hessian; a 3D cell refused; offset by 1e9, the same metric.
+#include "aqmBundledCases.h"
 #include "aqmTest.h"
 
 #include "aqmError.h"
@@ -80,10 +81,10 @@ aqm::SampledField Grid(int n, double x0, double x1, double jitter, bool quads,
   return f;
 }
 
-/// The bundled front's law (Data/make_cases.py, front_law).
+/// The bundled front's law.
 double FrontLaw(Vec2 x)
 {
-  return std::tanh(10.0 * (x.y - 0.5 - 0.15 * std::sin(2.0 * M_PI * x.x)));
+  return aqmcases::FrontLaw(x.x, x.y);
 }
 
 double Difference(const aqm::Metric& a, const aqm::Metric& b)

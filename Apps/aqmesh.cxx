@@ -74,9 +74,10 @@ Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^
   (no --tensors/--direction/--hessian: a uniform metric from --size, --aspect, --angle)
 
 Metric from a solution (INPUT the mesh it was computed on: the same domain is meshed again):
-  --hessian NAME         scalar point array: the metric optimal for its linear interpolation
-                         error in the L^p norm, from its Hessian (least-squares quadratic fits)
-                         (default: none)
+  --hessian NAME[,NAME...]  point arrays of the solution, each component a field: the metric
+                         optimal for their linear interpolation error in the L^p norm, from
+                         their Hessians (least-squares quadratic fits; several fields: each
+                         relative to its range, intersected)            (default: none)
   --elements N           the number of quads asked (the metric's complexity; --size-scale S
                          then divides it by S^2)                        (default 2000)
   --error-norm P|inf     the p of that norm, >= 1; smaller p refines weak features too
@@ -402,6 +403,9 @@ int main(int argc, char* argv[])
     {
       if (!value(hessian) || hessian.empty())
         return bad("--hessian needs an array name");
+      if (hessian.front() == ',' || hessian.back() == ',' ||
+        hessian.find(",,") != std::string::npos)
+        return bad("--hessian needs array names separated by single commas");
     }
     else if (a == "--elements")
     {
@@ -675,7 +679,12 @@ int main(int argc, char* argv[])
   if (!hessian.empty())
   {
     hessianMetric->SetInputData(data);
-    hessianMetric->SetSolutionArray(hessian.c_str());
+    for (size_t at = 0; at <= hessian.size();)
+    {
+      const size_t comma = std::min(hessian.find(',', at), hessian.size());
+      hessianMetric->AddSolutionArray(hessian.substr(at, comma - at).c_str());
+      at = comma + 1;
+    }
     hessianMetric->SetTargetElements(elements);
     hessianMetric->SetErrorNorm(errorNorm);
     hessianMetric->SetMinimumSize(minSize);

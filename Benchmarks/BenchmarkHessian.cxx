@@ -63,7 +63,7 @@ std::string Run(int n, double elements, double gradation)
   pd->GetPointData()->AddArray(u);
   // The filter's own path: the adapter, then the core (whose report has the stages' times).
   const auto t0 = std::chrono::steady_clock::now();
-  const aqm::SampledField field = aqm::ToSampledField(pd, "u");
+  const aqm::SampledField field = aqm::ToSampledField(pd, { "u" });
   const double adapter =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   aqm::HessianMetricOptions options;

@@ -705,10 +705,16 @@ def front_law(x, y):
     return math.tanh(10.0 * (y - 0.5 - 0.15 * math.sin(2.0 * math.pi * x)))
 
 
+def crossing_law(x, y):
+    """The front turned by 90 degrees: along x = 0.5 + 0.15 sin(2 pi y)."""
+    return front_law(y, x)
+
+
 def case_front_solution():
     """The unit square as FRONT_N x FRONT_N points, each square split into two triangles (the
-    diagonals alternating), carrying the point array u = front_law and no metric: an analytic
-    stand-in for a coarse first solve."""
+    diagonals alternating), carrying the point arrays u = front_law and v = crossing_law (a second
+    field, for the metric of several) and no metric: an analytic stand-in for a coarse first
+    solve."""
     pts = [(i / (FRONT_N - 1.0), j / (FRONT_N - 1.0)) for j in range(FRONT_N) for i in range(FRONT_N)]
     tris = []
     for j in range(FRONT_N - 1):
@@ -721,9 +727,12 @@ def case_front_solution():
     vp.SetDataTypeToDouble()
     u = vtkDoubleArray()
     u.SetName("u")
+    v = vtkDoubleArray()
+    v.SetName("v")
     for x, y in pts:
         vp.InsertNextPoint(x, y, 0.0)
         u.InsertNextValue(front_law(x, y))
+        v.InsertNextValue(crossing_law(x, y))
     pd.SetPoints(vp)
     ca = vtkCellArray()
     for t in tris:
@@ -732,28 +741,32 @@ def case_front_solution():
             ca.InsertCellPoint(pid)
     pd.SetPolys(ca)
     pd.GetPointData().AddArray(u)
+    pd.GetPointData().AddArray(v)
     pd.GetPointData().SetActiveScalars("u")
     return pd
 
 
 def check_solution(path):
-    """The front's file: its u against the law, its triangles' area."""
+    """The front's file: its u and v against their laws, its triangles' area."""
     r = vtkXMLPolyDataReader()
     r.SetFileName(path)
     r.Update()
     pd = r.GetOutput()
     u = pd.GetPointData().GetArray("u")
+    v = pd.GetPointData().GetArray("v")
     problems = []
-    if u is None:
-        return ["no array u"]
-    worst = max(abs(u.GetValue(i) - front_law(*pd.GetPoint(i)[:2])) for i in range(pd.GetNumberOfPoints()))
+    if u is None or v is None:
+        return ["no array u or v"]
+    worst = max(max(abs(u.GetValue(i) - front_law(*pd.GetPoint(i)[:2])),
+                    abs(v.GetValue(i) - crossing_law(*pd.GetPoint(i)[:2])))
+                for i in range(pd.GetNumberOfPoints()))
     area = 0.0
     for ids in cell_lists(pd.GetPolys()):
         area += polygon_area([pd.GetPoint(k)[:2] for k in ids])
-    print("%s: %d points, %d triangles, area %.12g, u off its law by %.3g"
+    print("%s: %d points, %d triangles, area %.12g, u and v off their laws by %.3g"
           % (os.path.basename(path), pd.GetNumberOfPoints(), pd.GetNumberOfPolys(), area, worst))
     if worst > 1e-12:
-        problems.append("u off its law")
+        problems.append("u or v off its law")
     if abs(area - 1.0) > 1e-12:
         problems.append("area %g, not 1" % area)
     return problems

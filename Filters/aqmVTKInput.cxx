@@ -841,7 +841,7 @@ void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
   output->GetPointData()->SetActiveTensors(name.c_str());
 }
 
-SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
+SampledField ToSampledField(vtkDataSet* input, const std::vector<std::string>& arrayNames)
 {
   if (!input || input->GetNumberOfPoints() == 0)
   {
@@ -852,11 +852,20 @@ SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
   {
     throw InputError("too many points (" + std::to_string(numPoints) + ")");
   }
-  vtkDataArray* u = FindPointArray(input, arrayName, "solution");
-  if (u->GetNumberOfComponents() != 1)
+  if (arrayNames.empty())
   {
-    throw InputError("the solution array '" + arrayName + "' has " +
-      std::to_string(u->GetNumberOfComponents()) + " components; a scalar is needed");
+    throw InputError("no solution array named");
+  }
+  // Each component of each array is a field.
+  std::vector<vtkDataArray*> arrays;
+  for (const std::string& name : arrayNames)
+  {
+    vtkDataArray* u = FindPointArray(input, name, "solution");
+    if (std::find(arrays.begin(), arrays.end(), u) != arrays.end())
+    {
+      throw InputError("the solution array '" + name + "' is named twice");
+    }
+    arrays.push_back(u);
   }
   double b[6];
   input->GetBounds(b);
@@ -872,13 +881,23 @@ SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName)
   const Vec2 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) };
   SampledField f;
   f.X.resize(numPoints);
-  f.U.resize(numPoints);
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     double x[3];
     input->GetPoint(i, x);
     f.X[i] = Vec2{ x[0], x[1] } - centre;
-    f.U[i] = u->GetComponent(i, 0);
+  }
+  for (vtkDataArray* u : arrays)
+  {
+    for (int c = 0; c < u->GetNumberOfComponents(); ++c)
+    {
+      std::vector<double>& values = f.U.empty() ? f.U : f.Others.emplace_back();
+      values.resize(numPoints);
+      for (vtkIdType i = 0; i < numPoints; ++i)
+      {
+        values[i] = u->GetComponent(i, c);
+      }
+    }
   }
   vtkNew<vtkIdList> ids;
   vtkNew<vtkPoints> points;

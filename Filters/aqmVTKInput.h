@@ -114,11 +114,13 @@ AQMFILTERS_EXPORT void AddFieldString(
 AQMFILTERS_EXPORT void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
   const std::string& name, const std::string& ellipseName);
 
-/// The scalar point array `arrayName` of `input` on its 2D cells (triangles, quads and polygons as
-/// they are, other 2D cells triangulated), for
-/// aqm::HessianMetric; the points relative to the bounding box's centre. Throws aqm::InputError
-/// naming what is wrong (the array, a point off the XY plane, no 2D cell).
-AQMFILTERS_EXPORT SampledField ToSampledField(vtkDataSet* input, const std::string& arrayName);
+/// The point arrays `arrayNames` of `input` on its 2D cells (triangles, quads and polygons as they
+/// are, other 2D cells triangulated), for aqm::HessianMetric: each component of each array a
+/// field, in order (U the first, Others the rest); the points relative to the bounding box's
+/// centre. Throws aqm::InputError naming what is wrong (no name, a missing array or one named
+/// twice, a point off the XY plane, no 2D cell).
+AQMFILTERS_EXPORT SampledField ToSampledField(
+  vtkDataSet* input, const std::vector<std::string>& arrayNames);
 
 /// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
 /// of `input`, as vtkGmshMeshWriter hands them to the core; throws aqm::InputError on other cells.

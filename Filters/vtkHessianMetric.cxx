@@ -4,6 +4,7 @@
 #include "Core/aqmHessianMetric.h"
 #include "aqmVTKInput.h"
 
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
@@ -12,8 +13,24 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <sstream>
 #include <string>
+#include <vector>
+
+namespace
+{
+/// The names, comma-separated.
+std::string Joined(const std::vector<std::string>& names)
+{
+  std::string all;
+  for (const std::string& n : names)
+  {
+    all += (all.empty() ? "" : ",") + n;
+  }
+  return all;
+}
+}
 
 vtkStandardNewMacro(vtkHessianMetric);
 
@@ -46,8 +63,29 @@ int vtkHessianMetric::RequestData(
     {
       throw aqm::InputError("the output array needs a name");
     }
-    const aqm::SampledField field =
-      aqm::ToSampledField(input, aqm::FromProperty(this->SolutionArray));
+    std::vector<std::string> names;
+    for (const std::string& a : this->SolutionArrays)
+    {
+      if (std::find(names.begin(), names.end(), a) == names.end())
+      {
+        names.push_back(a);
+      }
+    }
+    const std::string first = aqm::FromProperty(this->SolutionArray);
+    if (!first.empty() && std::find(names.begin(), names.end(), first) == names.end())
+    {
+      names.insert(names.begin(), first);
+    }
+    vtkDataArray* active = input ? input->GetPointData()->GetScalars() : nullptr;
+    if (names.empty() && active && active->GetName() && *active->GetName())
+    {
+      names.emplace_back(active->GetName()); // none named: the active point scalars
+    }
+    if (names.empty())
+    {
+      throw aqm::InputError("no solution array named, and the input has no active point scalars");
+    }
+    const aqm::SampledField field = aqm::ToSampledField(input, names);
     aqm::HessianMetricOptions options;
     options.TargetElements = this->TargetElements;
     options.Norm = this->ErrorNorm;
@@ -88,6 +126,7 @@ int vtkHessianMetric::RequestData(
          << ", \"GradedPoints\": " << report.GradedPoints
          << ", \"GradationSteps\": " << report.GradationSteps
          << ", \"WideFits\": " << report.WideFits << ", \"UnusedPoints\": " << report.UnusedPoints
+         << ", \"Fields\": " << report.Fields << ", \"LinearFields\": " << report.LinearFields
          << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
          << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false")
          << ", \"SearchConverged\": " << (report.SearchConverged ? "true" : "false")
@@ -96,8 +135,13 @@ int vtkHessianMetric::RequestData(
     aqm::AddFieldString(output, "HessianMetric", json.str());
     if (report.ZeroHessian)
     {
-      vtkWarningMacro(<< "the Hessian of '" << this->SolutionArray
-                      << "' vanishes (a linear field): the metric is uniform");
+      vtkWarningMacro(<< "the Hessian of " << (report.Fields > 1 ? "every field of '" : "'")
+                      << Joined(names) << "' vanishes (a linear field): the metric is uniform");
+    }
+    else if (report.LinearFields > 0)
+    {
+      vtkWarningMacro(<< report.LinearFields << " of the " << report.Fields << " fields of '"
+                      << Joined(names) << "' are linear (their Hessians vanish) and left out");
     }
     if (!report.SearchConverged)
     {
@@ -130,10 +174,40 @@ int vtkHessianMetric::RequestData(
   return 1;
 }
 
+void vtkHessianMetric::AddSolutionArray(const char* name)
+{
+  if (name && *name)
+  {
+    this->SolutionArrays.emplace_back(name);
+    this->Modified();
+  }
+}
+
+void vtkHessianMetric::ClearSolutionArrays()
+{
+  if (!this->SolutionArrays.empty())
+  {
+    this->SolutionArrays.clear();
+    this->Modified();
+  }
+}
+
+int vtkHessianMetric::GetNumberOfSolutionArrays() const
+{
+  return static_cast<int>(this->SolutionArrays.size());
+}
+
+const char* vtkHessianMetric::GetSolutionArrayName(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfSolutionArrays() ? this->SolutionArrays[i].c_str()
+                                                         : nullptr;
+}
+
 void vtkHessianMetric::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SolutionArray: " << aqm::FromProperty(this->SolutionArray) << "\n";
+  os << indent << "SolutionArrays: " << Joined(this->SolutionArrays) << "\n";
   os << indent << "TargetElements: " << this->TargetElements << "\n";
   os << indent << "ErrorNorm: " << this->ErrorNorm << "\n";
   os << indent << "MinimumSize: " << this->MinimumSize << "\n";

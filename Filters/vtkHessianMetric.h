@@ -3,11 +3,14 @@
  * @brief   The metric from a solution's Hessian, for the mesh of an adaptation loop: solve on a
  *          coarse mesh, build the metric here, mesh the domain again with vtkAnisotropicQuadMesher.
  *
- * Input: any vtkDataSet with 2D cells in the XY plane (the mesh the solution is on) and a scalar
- * point array (SolutionArray). Output: the input with the 9-component point arrays "Metric"
- * (OutputArrayName, the project's convention, the active tensors: ready for the meshers in TENSOR
- * mode), "MetricEllipse" (EllipseArrayName, for Tensor Glyph, as vtkAnisotropicMetricTensor) and
- * "Hessian" (HessianArrayName: the recovered Hessian in the XY block), and a JSON summary
+ * Input: any vtkDataSet with 2D cells in the XY plane (the mesh the solution is on) and one or more
+ * point arrays of the solution (SolutionArray, and AddSolutionArray for more): each component of
+ * each array is a field (a velocity's components, a pressure), and the metric refines for all of
+ * them (their Hessians, each relative to its field's range, intersected). Output: the input with
+ * the 9-component point arrays "Metric" (OutputArrayName, the project's convention, the active
+ * tensors: ready for the meshers in TENSOR mode), "MetricEllipse" (EllipseArrayName, for Tensor
+ * Glyph, as vtkAnisotropicMetricTensor) and "Hessian" (HessianArrayName: the first field's
+ * recovered Hessian in the XY block), and a JSON summary
  * ("HessianMetric") in field data.
  *
  * The Hessian at each point is the least-squares quadratic fit to its neighbours' values (exact
@@ -19,9 +22,10 @@
  * gradation (Gradation). See
  * Core/aqmHessianMetric.h.
  *
- * Errors (a missing or non-scalar array, a value that is not finite, no 2D cell, points off the
- * XY plane, bounds that exclude each other) are reported with vtkErrorMacro and give an empty
- * output. Warnings: a linear field (its Hessian vanishes; the metric is uniform), and bounds that
+ * Errors (a missing array or one named twice, a value that is not finite, no 2D cell, points off
+ * the XY plane, bounds that exclude each other) are reported with vtkErrorMacro and give an empty
+ * output. Warnings: linear fields (their Hessians vanish; all linear: the metric is uniform), and
+ * bounds that
  * keep the element count from the target.
  */
 #ifndef vtkHessianMetric_h
@@ -29,6 +33,9 @@
 
 #include "aqmFiltersModule.h" // for export macro
 #include "vtkDataSetAlgorithm.h"
+
+#include <string> // for SolutionArrays
+#include <vector> // for SolutionArrays
 
 class AQMFILTERS_EXPORT vtkHessianMetric : public vtkDataSetAlgorithm
 {
@@ -39,10 +46,23 @@ public:
 
   ///@{
   /**
-   * The scalar point array of the solution (required).
+   * The point array of the solution; with AddSolutionArray, one of several (none named: the
+   * input's active point scalars). Every component of an array is a field.
    */
   vtkSetStringMacro(SolutionArray);
   vtkGetStringMacro(SolutionArray);
+  ///@}
+
+  ///@{
+  /**
+   * More point arrays of the solution, after SolutionArray (if set): the metric refines for
+   * every component of every array (ParaView's *Solution Arrays* list). A name given twice is
+   * taken once.
+   */
+  void AddSolutionArray(const char* name);
+  void ClearSolutionArrays();
+  int GetNumberOfSolutionArrays() const;
+  const char* GetSolutionArrayName(int i) const;
   ///@}
 
   ///@{
@@ -111,6 +131,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* SolutionArray = nullptr;
+  std::vector<std::string> SolutionArrays;
   double TargetElements = 2000.0;
   double ErrorNorm = 2.0;
   double MinimumSize = 0.0;

@@ -6,21 +6,23 @@
                  label="Metric From Hessian">
       <Documentation
         short_help="Builds the metric tensor array from a solution's Hessian, for mesh adaptation."
-        long_help="Builds the 9-component metric tensor point array the meshers read from the Hessian of a scalar solution on the mesh it was computed on: the metric optimal for its linear interpolation error in the L^p norm, with about the number of elements asked.">
+        long_help="Builds the 9-component metric tensor point array the meshers read from the Hessian of a solution (one or more fields) on the mesh it was computed on: the metric optimal for its linear interpolation error in the L^p norm, with about the number of elements asked.">
         The step between a coarse solve and the mesh of the next: the input is the mesh a solution
-        was computed on (2D cells in the XY plane) with the solution as a scalar point array. At
-        each point the Hessian H of the solution is the least-squares fit of a quadratic to the
+        was computed on (2D cells in the XY plane) with the solution as point arrays, each
+        component of each array checked a field. At each point the Hessian H of a field is the least-squares fit of a quadratic to the
         values at its neighbours (exact for quadratic fields, boundary points included). The
         metric is the one optimal for the linear interpolation error in the L^p norm (Loseille
         and Alauzet): M = D (det |H|)^(-1/(2p+2)) |H|, with the aspect ratio bounded, the sizes
         bounded, a size gradation, and D such that the integral of sqrt(det M), about the number
-        of quads the Anisotropic Quad Mesher makes, is the number of elements asked. Adds the
+        of quads the Anisotropic Quad Mesher makes, is the number of elements asked. With several
+        fields, their |H|, each relative to its field's range, are intersected first. Adds the
         point arrays "Metric" (the active tensors: the Anisotropic Quad Mesher in Tensor mode on
         this output meshes the same domain again), "MetricEllipse" (for Tensor Glyph, as Metric
-        Tensor) and "Hessian", and a JSON summary "HessianMetric" in field data. Errors (a missing
-        or non-scalar array, a value that is not finite, no 2D cell, points off the XY plane)
-        give an empty output; a linear field (its Hessian vanishes) gives a uniform metric and a
-        warning, and so do bounds that keep the element count from the number asked.
+        Tensor) and "Hessian" (the first field's), and a JSON summary "HessianMetric" in field
+        data. Errors (no array checked and no active scalars, a value that is not finite, no 2D
+        cell, points off the XY plane) give an empty output; linear fields (their Hessians
+        vanish) are left out with a warning (all linear: a uniform metric), and bounds that keep
+        the element count from the number asked give a warning.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -31,25 +33,31 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkDataSet"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_scalar" attribute_type="point" number_of_components="1"/>
+        <InputArrayDomain name="input_point" attribute_type="point"/>
         <Documentation>
-          The mesh the solution was computed on (2D cells in the XY plane), with the solution as a
-          scalar point array.
+          The mesh the solution was computed on (2D cells in the XY plane), with the solution as
+          point arrays.
         </Documentation>
       </InputProperty>
 
-      <StringVectorProperty name="SolutionArray"
-                            label="Solution Array"
-                            command="SetSolutionArray"
-                            number_of_elements="1">
+      <StringVectorProperty name="SolutionArrays"
+                            label="Solution Arrays"
+                            command="AddSolutionArray"
+                            clean_command="ClearSolutionArrays"
+                            repeat_command="1"
+                            number_of_elements_per_command="1">
         <ArrayListDomain name="array_list" attribute_type="Scalars"
-                         input_domain_name="input_scalar">
+                         input_domain_name="input_point">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The scalar point array of the solution whose interpolation error the metric bounds.
+          The point arrays of the solution whose interpolation error the metric bounds. Each
+          component of each array checked is a field (a velocity's components, a pressure); with
+          several, each field's Hessian is taken relative to its range and the metric refines for
+          all of them (their intersection), still with Target Elements in all. None checked:
+          the input's active point scalars.
         </Documentation>
       </StringVectorProperty>
 
@@ -154,7 +162,7 @@
       </StringVectorProperty>
 
       <PropertyGroup label="Solution">
-        <Property name="SolutionArray"/>
+        <Property name="SolutionArrays"/>
         <Property name="TargetElements"/>
         <Property name="ErrorNorm"/>
       </PropertyGroup>

@@ -21,6 +21,22 @@ namespace
 /// Rings of neighbours a fit may take at most.
 constexpr int MaxRings = 6;
 
+/// The eigensystem of |h| (h's eigenvalues made absolute), l1 <= l2, v2 = v1 turned by +90 degrees.
+Eigensystem AbsoluteEigen(const Metric& h)
+{
+  Eigensystem e = SymmetricEigen(h);
+  e.l1 = std::fabs(e.l1);
+  e.l2 = std::fabs(e.l2);
+  if (e.l1 > e.l2)
+  {
+    std::swap(e.l1, e.l2);
+    const Vec2 v1 = e.v1;
+    e.v1 = e.v2;
+    e.v2 = { -v1.x, -v1.y };
+  }
+  return e;
+}
+
 /// The internal functions read any field with members X, U and Cells as SampledField's: the field
 /// itself, or HessianMetric's copy of its points and values brought to unit size (FieldView).
 struct FieldView
@@ -256,6 +272,15 @@ void CheckField(const SampledField& f)
     throw InputError("the field has " + std::to_string(f.U.size()) + " values for " +
       std::to_string(f.X.size()) + " points");
   }
+  for (size_t k = 0; k < f.Others.size(); ++k)
+  {
+    if (f.Others[k].size() != f.X.size())
+    {
+      throw InputError("field " + std::to_string(k + 2) + " has " +
+        std::to_string(f.Others[k].size()) + " values for " + std::to_string(f.X.size()) +
+        " points");
+    }
+  }
   for (size_t i = 0; i < f.X.size(); ++i)
   {
     if (!std::isfinite(f.X[i].x) || !std::isfinite(f.X[i].y))
@@ -265,6 +290,14 @@ void CheckField(const SampledField& f)
     if (!std::isfinite(f.U[i]))
     {
       throw InputError("the field's value at point " + std::to_string(i) + " is not finite");
+    }
+    for (size_t k = 0; k < f.Others.size(); ++k)
+    {
+      if (!std::isfinite(f.Others[k][i]))
+      {
+        throw InputError("the value of field " + std::to_string(k + 2) + " at point " +
+          std::to_string(i) + " is not finite");
+      }
     }
   }
   if (f.Cells.empty())
@@ -571,29 +604,30 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     throw InputError("the largest aspect ratio must be in [1, 1e6]");
   }
   // Points and values brought to unit size: the bounding box's centre at the origin and its
-  // diagonal 1, the values' range 1 (metrics of sizes 1e-100 or 1e100 stay within double's range;
+  // diagonal 1, each field's range 1 (metrics of sizes 1e-100 or 1e100 stay within double's range;
   // the metric is M' / diagonal^2, the Hessian H' range / diagonal^2).
-  Vec2 lo = f.X[0], hi = f.X[0];
-  double umin = f.U[0], umax = f.U[0], ubig = 0.0;
-  for (size_t i = 0; i < f.X.size(); ++i)
+  std::vector<const std::vector<double>*> fields{ &f.U };
+  for (const std::vector<double>& other : f.Others)
   {
-    lo = { std::min(lo.x, f.X[i].x), std::min(lo.y, f.X[i].y) };
-    hi = { std::max(hi.x, f.X[i].x), std::max(hi.y, f.X[i].y) };
-    umin = std::min(umin, f.U[i]);
-    umax = std::max(umax, f.U[i]);
-    ubig = std::max(ubig, std::fabs(f.U[i]));
+    fields.push_back(&other);
   }
-  const double diagonal = Norm(hi - lo), range = umax - umin;
-  if (!(diagonal > 0.0) || !std::isfinite(diagonal) || !std::isfinite(range))
+  report.Fields = static_cast<int>(fields.size());
+  Vec2 lo = f.X[0], hi = f.X[0];
+  for (const Vec2& x : f.X)
   {
-    throw InputError("the field's points or values span no finite extent");
+    lo = { std::min(lo.x, x.x), std::min(lo.y, x.y) };
+    hi = { std::max(hi.x, x.x), std::max(hi.y, x.y) };
+  }
+  const double diagonal = Norm(hi - lo);
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal))
+  {
+    throw InputError("the field's points span no finite extent");
   }
   const Vec2 centre = 0.5 * (lo + hi);
   FieldView g{ std::vector<Vec2>(f.X.size()), std::vector<double>(f.U.size()), f.Cells };
   for (size_t i = 0; i < f.X.size(); ++i)
   {
     g.X[i] = (1.0 / diagonal) * (f.X[i] - centre);
-    g.U[i] = range > 0.0 ? (f.U[i] - 0.5 * (umin + umax)) / range : 0.0;
   }
   const double area = Integrate(g, [](int) { return 1.0; });
   report.Area = area * diagonal * diagonal;
@@ -609,53 +643,117 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
       Number(report.MaxSize) + ")");
   }
 
+  // Each field's Hessian, as |H| (eigenvalues made absolute, l1 <= l2 with v2 = v1 turned by +90
+  // degrees) in its unit range, and whether it is curved.
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  const int n = static_cast<int>(f.X.size());
   std::vector<double> radius;
-  const std::vector<Metric> h = Recover(g, options, report.WideFits, report.UnusedPoints, &radius);
-  const auto t1 = Clock::now();
-  report.RecoverySeconds = std::chrono::duration<double>(t1 - t0).count();
-  if (hessian)
+  std::vector<std::vector<Eigensystem>> curvedFields;
+  std::vector<Eigensystem> s(n);
+  for (size_t k = 0; k < fields.size(); ++k)
   {
-    hessian->resize(h.size());
-    const double toWorld = range / (diagonal * diagonal);
-    for (size_t i = 0; i < h.size(); ++i)
+    const std::vector<double>& u = *fields[k];
+    double umin = u[0], umax = u[0], ubig = 0.0;
+    for (const double v : u)
     {
-      (*hessian)[i] = h[i] * toWorld;
+      umin = std::min(umin, v);
+      umax = std::max(umax, v);
+      ubig = std::max(ubig, std::fabs(v));
+    }
+    const double range = umax - umin;
+    if (!std::isfinite(range))
+    {
+      throw InputError("the values of field " + std::to_string(k + 1) + " span no finite range");
+    }
+    for (size_t i = 0; i < u.size(); ++i)
+    {
+      g.U[i] = range > 0.0 ? (u[i] - 0.5 * (umin + umax)) / range : 0.0;
+    }
+    const std::vector<Metric> h =
+      Recover(g, options, report.WideFits, report.UnusedPoints, k == 0 ? &radius : nullptr);
+    if (hessian && k == 0)
+    {
+      hessian->resize(h.size());
+      const double toWorld = range / (diagonal * diagonal);
+      for (size_t i = 0; i < h.size(); ++i)
+      {
+        (*hessian)[i] = h[i] * toWorld;
+      }
+    }
+    std::vector<Eigensystem> e(n);
+    for (int i = 0; i < n; ++i)
+    {
+      e[i] = AbsoluteEigen(h[i]);
+    }
+    // In unit sizes the quadratic part's variation over the domain is about the largest
+    // eigenvalue, the field's own 1. Where it is below 1e-9 at every point, or below what the
+    // values' rounding makes of each point's fit (their offset from 0 costs digits: an error of
+    // about eps max|u| / range over the fit's radius squared), it is rounding: a linear field.
+    const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
+    bool curved = false;
+    for (int i = 0; i < n && !curved; ++i)
+    {
+      const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
+      curved = e[i].l2 > std::max(1e-9, noise);
+    }
+    if (k == 0)
+    {
+      s = e; // kept if no field is curved (the metric is then uniform)
+    }
+    if (curved)
+    {
+      curvedFields.push_back(std::move(e));
     }
   }
-  const int n = static_cast<int>(f.X.size());
-  std::vector<Eigensystem> s(n);
+  report.LinearFields = report.Fields - static_cast<int>(curvedFields.size());
+  report.ZeroHessian = curvedFields.empty();
+  if (curvedFields.size() == 1)
+  {
+    s = std::move(curvedFields[0]);
+  }
+  else if (curvedFields.size() > 1)
+  {
+    // The curved fields' |H| intersected (the smallest ellipse holding theirs), each floored at
+    // 1e-12 of the largest eigenvalue there and of 1e-12 of the largest anywhere so that the
+    // intersection has an inverse; the aspect ratio's bound below (1e6 at most) lifts the floors.
+    double top = 0.0;
+    for (const auto& e : curvedFields)
+    {
+      for (const Eigensystem& x : e)
+      {
+        top = std::max(top, x.l2);
+      }
+    }
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          double here = 0.0;
+          for (const auto& e : curvedFields)
+          {
+            here = std::max(here, e[i].l2);
+          }
+          const double floor = 1e-12 * std::max(here, top);
+          Metric m{ 0.0, 0.0, 0.0 };
+          for (size_t k = 0; k < curvedFields.size(); ++k)
+          {
+            const Eigensystem& e = curvedFields[k][i];
+            const Metric mk = FromEigen(std::max(floor, e.l1), e.v1, std::max(floor, e.l2), e.v2);
+            m = k == 0 ? mk : Intersect(m, mk);
+          }
+          s[i] = AbsoluteEigen(m);
+        }
+      });
+  }
+  const auto t1 = Clock::now();
+  report.RecoverySeconds = std::chrono::duration<double>(t1 - t0).count();
   double largest = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    Eigensystem& e = s[i];
-    e = SymmetricEigen(h[i]);
-    e.l1 = std::fabs(e.l1);
-    e.l2 = std::fabs(e.l2);
-    if (e.l1 > e.l2)
-    {
-      // Keep l1 <= l2 with v2 = v1 turned by +90 degrees.
-      std::swap(e.l1, e.l2);
-      const Vec2 v1 = e.v1;
-      e.v1 = e.v2;
-      e.v2 = { -v1.x, -v1.y };
-    }
-    largest = std::max(largest, e.l2);
+    largest = std::max(largest, s[i].l2);
   }
-  // In unit sizes the quadratic part's variation over the domain is about the largest eigenvalue,
-  // the field's own 1. Where it is below 1e-9 at every point, or below what the values' rounding
-  // makes of each point's fit (their offset from 0 costs digits: an error of about
-  // eps max|u| / range over the fit's radius squared), it is rounding: a linear field, and the
-  // metric is uniform.
-  const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
-  bool curved = false;
-  for (int i = 0; i < n && !curved; ++i)
-  {
-    const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
-    curved = s[i].l2 > std::max(1e-9, noise);
-  }
-  report.ZeroHessian = !curved;
   const double tiny = 1e-12 * largest;
   const double a2 = options.MaxAspectRatio * options.MaxAspectRatio;
   int aspect = 0;

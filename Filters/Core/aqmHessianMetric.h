@@ -35,6 +35,9 @@ struct SampledField
   std::vector<Vec2> X;
   std::vector<double> U;
   std::vector<std::vector<int>> Cells;
+  /// Further fields sampled at the same points (the components of a velocity, a pressure): the
+  /// metric then refines for every field (see HessianMetric).
+  std::vector<std::vector<double>> Others;
 };
 
 struct HessianMetricOptions
@@ -78,9 +81,11 @@ struct HessianMetricReport
   int UnusedPoints = 0;   ///< points in no cell (no fit; their metric the bounds' largest size)
   int GradedPoints = 0;   ///< points whose metric the gradation refined
   int GradationSteps = 0; ///< gradations run while D was sought
-  double RecoverySeconds = 0.0; ///< the fits
+  double RecoverySeconds = 0.0; ///< the fits (and the fields' intersection)
   double MetricSeconds = 0.0;   ///< the metric and its normalisation, gradations included
-  bool ZeroHessian = false;     ///< the field's Hessian vanishes: a uniform metric
+  int Fields = 1;               ///< fields taken (U and Others)
+  int LinearFields = 0;         ///< fields whose Hessian vanishes (left out of the intersection)
+  bool ZeroHessian = false;     ///< every field's Hessian vanishes: a uniform metric
   bool TargetReached = true;    ///< false when the bounds keep the complexity from the target
   /// false when the search for D stopped short of the target though the bounds allow it
   bool SearchConverged = true;
@@ -91,7 +96,12 @@ struct HessianMetricReport
 std::vector<Metric> RecoverHessian(const SampledField& field, const HessianMetricOptions& options,
   HessianMetricReport* report = nullptr);
 
-/// Per point, the metric (final sizes), and the recovered Hessian if `hessian` is given. Throws
+/// Per point, the metric (final sizes), and the recovered Hessian of U if `hessian` is given.
+/// Several fields (Others): each field's |H| is taken in units of its own range (a field and the
+/// same field times 1000 refine alike), the |H| of the curved ones are intersected at each point
+/// (the smallest ellipse holding all of them: in every direction the largest), and the L^p scaling,
+/// the bounds, the gradation and D act on the intersection, so that the complexity is still the
+/// number asked. Fields whose Hessian vanishes are left out. Throws
 /// InputError on bad input (sizes and counts that do not match, values that are not finite, cells
 /// of no area, bounds that exclude each other).
 std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetricOptions& options,

@@ -9,6 +9,10 @@
 //  - scaled by 1e-100 or 1e100, the same metric in its units; a point in no cell is passed over;
 //  - the intersection of metrics holds both, and the gradation grades every edge, refining only;
 //  - bad input gives an error naming it and an empty output;
+//  - several fields: a field given twice (scaled) or a linear one changes nothing, two crossing
+//    fronts get the complexity asked and each front's own shape away from the crossing, two
+//    arrays or one of two components the same metric, none named the active scalars', and the
+//    mesh of both interpolates each front better than the mesh adapted to the other;
 //  - the bundled front (a coarse triangle mesh), through vtkHessianMetric and
 //    vtkAnisotropicQuadMesher: a valid mesh of about the elements asked, long and thin along the
 //    front, the mesher's metric area the complexity asked, its interpolation error of the front
@@ -535,18 +539,20 @@ void BadFilter()
       "no solution array" },
     { "a missing array", [](vtkPolyData*, vtkHessianMetric* h) { h->SetSolutionArray("v"); },
       "no point array named 'v'" },
-    { "a vector array",
+    { "a missing second array", [](vtkPolyData*, vtkHessianMetric* h) { h->AddSolutionArray("w"); },
+      "no point array named 'w'" },
+    { "a NaN in the second field",
       [](vtkPolyData* pd, vtkHessianMetric* h)
       {
         vtkNew<vtkDoubleArray> v;
         v->SetName("v");
-        v->SetNumberOfComponents(3);
         v->SetNumberOfTuples(pd->GetNumberOfPoints());
         v->Fill(1.0);
+        v->SetValue(5, std::nan(""));
         pd->GetPointData()->AddArray(v);
-        h->SetSolutionArray("v");
+        h->AddSolutionArray("v");
       },
-      "3 components" },
+      "field 2 at point 5 is not finite" },
     { "a NaN value",
       [](vtkPolyData* pd, vtkHessianMetric*)
       { pd->GetPointData()->GetArray("u")->SetComponent(5, 0, std::nan("")); },
@@ -759,6 +765,191 @@ void Pipeline(const std::string& data)
   }
   AQM_CHECK(metric && m2 && worst < 1e-3, "offset by 1e9, the same metric: difference " << worst);
 }
+/// The bundled front's law turned by 90 degrees: a front along x = 0.5 + 0.15 sin(2 pi y).
+double CrossingLaw(Vec2 x)
+{
+  return aqmcases::FrontLaw(x.y, x.x);
+}
+
+/// The angle in degrees between the long sides of two metrics.
+double LongSideAngle(const aqm::Metric& a, const aqm::Metric& b)
+{
+  const aqm::Frame fa = aqm::Decompose(a), fb = aqm::Decompose(b);
+  return std::acos(std::min(1.0, std::fabs(aqm::Dot(fa.e1, fb.e1)))) * 180.0 / M_PI;
+}
+
+void SeveralFields(const std::string& data)
+{
+  // The core: the same field again, scaled and offset, changes nothing (each field in units of
+  // its range; the intersection of a metric with itself is itself), a linear one neither.
+  aqm::SampledField f = Grid(31, 0.0, 1.0, 0.0, false, FrontLaw);
+  aqm::HessianMetricOptions o;
+  o.TargetElements = 1500;
+  aqm::HessianMetricReport r1, r2, r3;
+  const std::vector<aqm::Metric> one = aqm::HessianMetric(f, o, r1);
+  aqm::SampledField twice = f;
+  twice.Others.emplace_back();
+  for (const double u : f.U)
+  {
+    twice.Others.back().push_back(1000.0 * u + 5.0);
+  }
+  const std::vector<aqm::Metric> same = aqm::HessianMetric(twice, o, r2);
+  double worst = 0.0;
+  for (size_t i = 0; i < one.size(); ++i)
+  {
+    worst = std::max(worst, Difference(one[i], same[i]) / (one[i].xx + one[i].yy));
+  }
+  AQM_CHECK(r2.Fields == 2 && r2.LinearFields == 0 && worst < 1e-9,
+    "a field given twice, times 1000 plus 5: the same metric (difference " << worst << ")");
+  aqm::SampledField linear = f;
+  linear.Others.emplace_back();
+  for (const Vec2& x : f.X)
+  {
+    linear.Others.back().push_back(x.x - 2.0 * x.y);
+  }
+  const std::vector<aqm::Metric> withLinear = aqm::HessianMetric(linear, o, r3);
+  bool identical = true;
+  for (size_t i = 0; i < one.size(); ++i)
+  {
+    identical = identical && Difference(one[i], withLinear[i]) == 0.0;
+  }
+  AQM_CHECK(r3.LinearFields == 1 && !r3.ZeroHessian && identical,
+    "a linear second field is left out: the first field's metric");
+
+  // Two crossing fronts: the complexity asked in all, and away from the crossing each front's
+  // own metric's shape (its long side and aspect ratio: the other field's Hessian is small
+  // there), before the gradation (which spreads the other front's small sizes: with it, the
+  // long sides turn by up to 8.9 degrees, the aspect ratio by a factor 1.11).
+  aqm::SampledField cross = f;
+  cross.Others.emplace_back();
+  for (const Vec2& x : f.X)
+  {
+    cross.Others.back().push_back(CrossingLaw(x));
+  }
+  aqm::SampledField turned = f;
+  turned.U = cross.Others.back();
+  aqm::HessianMetricReport rc, rt, rf;
+  o.Gradation = 1.0;
+  const std::vector<aqm::Metric> both = aqm::HessianMetric(cross, o, rc);
+  const std::vector<aqm::Metric> first = aqm::HessianMetric(f, o, rf);
+  const std::vector<aqm::Metric> second = aqm::HessianMetric(turned, o, rt);
+  AQM_CHECK(
+    rc.TargetReached && std::fabs(rc.Complexity - o.TargetElements) < 1e-3 * o.TargetElements,
+    "two fields: the complexity asked (" << rc.Complexity << ")");
+  double angleFirst = 0.0, angleSecond = 0.0, ratioFirst = 1.0, ratioSecond = 1.0;
+  int onFirst = 0, onSecond = 0;
+  for (size_t i = 0; i < f.X.size(); ++i)
+  {
+    const Vec2 x = f.X[i];
+    const double toFirst = std::fabs(x.y - 0.5 - 0.15 * std::sin(2 * M_PI * x.x));
+    const double toSecond = std::fabs(x.x - 0.5 - 0.15 * std::sin(2 * M_PI * x.y));
+    const double a = aqm::Decompose(both[i]).Aspect();
+    if (toFirst < 0.04 && toSecond > 0.3)
+    {
+      ++onFirst;
+      angleFirst = std::max(angleFirst, LongSideAngle(both[i], first[i]));
+      ratioFirst = std::max({ ratioFirst, a / aqm::Decompose(first[i]).Aspect(),
+        aqm::Decompose(first[i]).Aspect() / a });
+    }
+    if (toSecond < 0.04 && toFirst > 0.3)
+    {
+      ++onSecond;
+      angleSecond = std::max(angleSecond, LongSideAngle(both[i], second[i]));
+      ratioSecond = std::max({ ratioSecond, a / aqm::Decompose(second[i]).Aspect(),
+        aqm::Decompose(second[i]).Aspect() / a });
+    }
+  }
+  std::cout << "two fronts: on the first alone (" << onFirst << " points) the long side within "
+            << angleFirst << " degrees of its own metric's, the aspect ratio within a factor "
+            << ratioFirst << "; on the second (" << onSecond << ") " << angleSecond << " and "
+            << ratioSecond << "\n";
+  AQM_CHECK(onFirst > 10 && onSecond > 10 && angleFirst < 0.5 && angleSecond < 0.5 &&
+      ratioFirst < 1.01 && ratioSecond < 1.01,
+    "away from the crossing, each front's own shape");
+
+  // The filter: two arrays, or one array of two components, the same metric; meshed, both
+  // fronts interpolated better than on a mesh adapted to one of them only.
+  vtkSmartPointer<vtkPolyData> pd = aqmtest::ReadCase(data, "front_solution.vtp");
+  vtkNew<vtkDoubleArray> v, uv;
+  v->SetName("v");
+  uv->SetName("uv");
+  uv->SetNumberOfComponents(2);
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pd->GetPoint(i, p);
+    v->InsertNextValue(CrossingLaw({ p[0], p[1] }));
+    uv->InsertNextTuple2(pd->GetPointData()->GetArray("u")->GetComponent(i, 0), v->GetValue(i));
+  }
+  pd->GetPointData()->AddArray(v);
+  pd->GetPointData()->AddArray(uv);
+  auto adapt = [&](const std::vector<const char*>& names)
+  {
+    vtkNew<vtkHessianMetric> h;
+    h->SetInputData(pd);
+    for (const char* name : names)
+    {
+      h->AddSolutionArray(name);
+    }
+    h->SetTargetElements(1500);
+    h->Update();
+    vtkSmartPointer<vtkDataSet> out = h->GetOutput();
+    return out;
+  };
+  vtkSmartPointer<vtkDataSet> twoArrays = adapt({ "u", "v" }), vector = adapt({ "uv" });
+  vtkDataArray* ma = twoArrays->GetPointData()->GetArray("Metric");
+  vtkDataArray* mb = vector->GetPointData()->GetArray("Metric");
+  bool equal = ma && mb && ma->GetNumberOfTuples() == mb->GetNumberOfTuples();
+  for (vtkIdType i = 0; equal && i < ma->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < 9; ++k)
+    {
+      equal = equal && ma->GetComponent(i, k) == mb->GetComponent(i, k);
+    }
+  }
+  AQM_CHECK(equal, "arrays u and v, or the array (u, v): the same metric");
+  // None named: the active point scalars (the file's u).
+  vtkSmartPointer<vtkDataSet> byDefault = adapt({}), byName = adapt({ "u" });
+  ma = byDefault->GetPointData()->GetArray("Metric");
+  mb = byName->GetPointData()->GetArray("Metric");
+  equal = ma && mb && ma->GetNumberOfTuples() == mb->GetNumberOfTuples();
+  for (vtkIdType i = 0; equal && i < ma->GetNumberOfTuples(); ++i)
+  {
+    equal = ma->GetComponent(i, 0) == mb->GetComponent(i, 0) &&
+      ma->GetComponent(i, 1) == mb->GetComponent(i, 1) &&
+      ma->GetComponent(i, 4) == mb->GetComponent(i, 4);
+  }
+  AQM_CHECK(equal, "no array named: the active scalars' metric");
+  AQM_CHECK(
+    aqmtest::FieldString(twoArrays, "HessianMetric").find("\"Fields\": 2") != std::string::npos,
+    "the summary counts two fields");
+  auto mesh = [](vtkDataSet* adapted)
+  {
+    vtkNew<vtkAnisotropicQuadMesher> mesher;
+    mesher->SetInputData(adapted);
+    mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+    mesher->SetTensorArray("Metric");
+    mesher->Update();
+    vtkSmartPointer<vtkUnstructuredGrid> out = mesher->GetOutput();
+    return out;
+  };
+  vtkSmartPointer<vtkUnstructuredGrid> meshBoth = mesh(twoArrays), meshU = mesh(adapt({ "u" })),
+                                       meshV = mesh(adapt({ "v" }));
+  const double eu[3] = { InterpolationError(meshBoth, FrontLaw),
+    InterpolationError(meshU, FrontLaw), InterpolationError(meshV, FrontLaw) };
+  const double ev[3] = { InterpolationError(meshBoth, CrossingLaw),
+    InterpolationError(meshU, CrossingLaw), InterpolationError(meshV, CrossingLaw) };
+  std::cout << "two fronts meshed (" << meshBoth->GetNumberOfCells() << " quads; "
+            << meshU->GetNumberOfCells() << " and " << meshV->GetNumberOfCells()
+            << " for one front): L2 error of u " << eu[0] << " (" << eu[1] << " adapted to u, "
+            << eu[2] << " to v), of v " << ev[0] << " (" << ev[1] << ", " << ev[2] << ")\n";
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(meshBoth, "MeshValidity")),
+    "the mesh of two fronts is valid");
+  AQM_CHECK(meshBoth->GetNumberOfCells() > 0.8 * 1500 && meshBoth->GetNumberOfCells() < 1.25 * 1500,
+    "two fronts: about the elements asked");
+  AQM_CHECK(eu[0] < 0.5 * eu[2] && ev[0] < 0.5 * ev[1],
+    "both fronts interpolated better than on the mesh adapted to the other");
+}
 }
 
 int main(int argc, char* argv[])
@@ -778,5 +969,6 @@ int main(int argc, char* argv[])
   BadCore();
   BadFilter();
   Pipeline(argv[1]);
+  SeveralFields(argv[1]);
   return aqmtest::Finish("TestHessianMetric");
 }

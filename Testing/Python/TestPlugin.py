@@ -375,7 +375,7 @@ def main(argv):
         front = XMLPolyDataReader(
             FileName=[os.path.join(os.path.dirname(data_path), "front_solution.vtp")])
         hessian = globals()["MetricFromHessian"](Input=front)
-        hessian.SolutionArray = "u"
+        hessian.SolutionArrays = ["u"]
         hessian.TargetElements = 600
         adapted = globals()["AnisotropicQuadMesher"](Input=hessian)
         adapted.MetricMode = "Tensor"
@@ -390,6 +390,18 @@ def main(argv):
         summary = servermanager.Fetch(hessian).GetFieldData().GetAbstractArray("HessianMetric")
         check(summary is not None and '"TargetReached": true' in summary.GetValue(0),
               "metric from Hessian: summary %s" % (summary.GetValue(0)[:80] if summary else None))
+        # Two fields, the crossing fronts u and v checked in the list.
+        hessian.SolutionArrays = ["u", "v"]
+        adapted.UpdatePipeline()
+        summary = servermanager.Fetch(hessian).GetFieldData().GetAbstractArray("HessianMetric")
+        check(summary is not None and '"Fields": 2' in summary.GetValue(0)
+              and '"TargetReached": true' in summary.GetValue(0),
+              "metric from two fields: summary %s" % (summary.GetValue(0)[:120] if summary else None))
+        mesh = servermanager.Fetch(adapted)
+        validity = mesh.GetFieldData().GetAbstractArray("MeshValidity")
+        check(480 <= mesh.GetNumberOfCells() <= 750 and validity is not None
+              and " 0 not strictly convex" in validity.GetValue(0),
+              "adapted mesh of two fields: %d quads for 600 asked, valid" % mesh.GetNumberOfCells())
 
     print()
     if FAILURES:

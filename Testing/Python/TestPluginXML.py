@@ -3,7 +3,8 @@
   - every property (except the input) has a non-empty <Documentation> (the panel's help);
   - every property of a filter appears in exactly one <PropertyGroup>;
   - every array property has an ArrayListDomain tied to an InputArrayDomain that filters by the
-    number of components (tensors 6 or 9, vectors 3, scalars 1);
+    number of components (tensors 6 or 9, vectors 3, scalars 1), but for lists of arrays
+    (repeat_command, such as the Hessian's solution arrays, whose every component is a field);
   - every proxy has a short and a long help.
 Usage: python3 TestPluginXML.py PLUGIN_DIR. Exit 1 with one FAIL line per problem.
 """
@@ -57,7 +58,7 @@ def check_proxy(path, group, proxy):
             linked = inputs.get(domain.get("input_domain_name"))
             if linked is None:
                 fail("%s.%s: array list not filtered by an InputArrayDomain" % (where, pname))
-            elif kind in EXPECTED_COMPONENTS and \
+            elif kind in EXPECTED_COMPONENTS and prop.get("repeat_command") != "1" and \
                     linked.get("number_of_components") not in EXPECTED_COMPONENTS[kind]:
                 fail("%s.%s: %s listed with %s components" % (
                     where, pname, kind, linked.get("number_of_components")))

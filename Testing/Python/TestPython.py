@@ -121,6 +121,14 @@ def main(data_dir):
           "vtkHessianMetric: complexity %.2f for 600 asked" % report["Complexity"])
     check(480 <= m <= 750 and " 0 not strictly convex, 0 non-manifold edges" in validity,
           "the adapted mesh: %d quads for 600 asked, %s" % (m, validity[:60]))
+    # Two fields: the crossing front v added to the list.
+    hessian.AddSolutionArray("v")
+    adapted.Update()
+    report = json.loads(hessian.GetOutput().GetFieldData().GetAbstractArray("HessianMetric").GetValue(0))
+    m = adapted.GetOutput().GetNumberOfCells()
+    check(report["Fields"] == 2 and hessian.GetNumberOfSolutionArrays() == 1
+          and hessian.GetSolutionArrayName(0) == "v" and 480 <= m <= 750,
+          "vtkHessianMetric of u and v: %d fields, %d quads" % (report["Fields"], m))
     return summary("TestPython")
 
 

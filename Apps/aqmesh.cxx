@@ -319,6 +319,7 @@ int main(int argc, char* argv[])
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
   std::string input, packed, png, pngMetric, tensors, direction, size, aspect, hessian;
+  std::vector<std::string> hessianArrays; // --hessian's names
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
@@ -403,9 +404,18 @@ int main(int argc, char* argv[])
     {
       if (!value(hessian) || hessian.empty())
         return bad("--hessian needs an array name");
-      if (hessian.front() == ',' || hessian.back() == ',' ||
-        hessian.find(",,") != std::string::npos)
-        return bad("--hessian needs array names separated by single commas");
+      // The names, comma-separated, each trimmed of spaces.
+      hessianArrays.clear();
+      for (size_t at = 0; at <= hessian.size();)
+      {
+        const size_t comma = std::min(hessian.find(',', at), hessian.size());
+        const std::string name = hessian.substr(at, comma - at);
+        const size_t b = name.find_first_not_of(" \t"), e = name.find_last_not_of(" \t");
+        if (b == std::string::npos)
+          return bad("--hessian needs array names separated by single commas");
+        hessianArrays.push_back(name.substr(b, e - b + 1));
+        at = comma + 1;
+      }
     }
     else if (a == "--elements")
     {
@@ -679,11 +689,9 @@ int main(int argc, char* argv[])
   if (!hessian.empty())
   {
     hessianMetric->SetInputData(data);
-    for (size_t at = 0; at <= hessian.size();)
+    for (const std::string& name : hessianArrays)
     {
-      const size_t comma = std::min(hessian.find(',', at), hessian.size());
-      hessianMetric->AddSolutionArray(hessian.substr(at, comma - at).c_str());
-      at = comma + 1;
+      hessianMetric->AddSolutionArray(name.c_str());
     }
     hessianMetric->SetTargetElements(elements);
     hessianMetric->SetErrorNorm(errorNorm);

@@ -860,6 +860,11 @@ SampledField ToSampledField(vtkDataSet* input, const std::vector<std::string>& a
   std::vector<vtkDataArray*> arrays;
   for (const std::string& name : arrayNames)
   {
+    if (!input->GetPointData()->GetArray(name.c_str()) &&
+      input->GetPointData()->GetAbstractArray(name.c_str()))
+    {
+      throw InputError("the solution array '" + name + "' is not numeric");
+    }
     vtkDataArray* u = FindPointArray(input, name, "solution");
     if (std::find(arrays.begin(), arrays.end(), u) != arrays.end())
     {
@@ -887,10 +892,15 @@ SampledField ToSampledField(vtkDataSet* input, const std::vector<std::string>& a
     input->GetPoint(i, x);
     f.X[i] = Vec2{ x[0], x[1] } - centre;
   }
-  for (vtkDataArray* u : arrays)
+  for (size_t a = 0; a < arrays.size(); ++a)
   {
+    vtkDataArray* u = arrays[a];
     for (int c = 0; c < u->GetNumberOfComponents(); ++c)
     {
+      f.Labels.push_back(u->GetNumberOfComponents() == 1
+          ? arrayNames[a]
+          : arrayNames[a] + "[" + std::to_string(c) + "]");
+      f.Array.push_back(static_cast<int>(a));
       std::vector<double>& values = f.U.empty() ? f.U : f.Others.emplace_back();
       values.resize(numPoints);
       for (vtkIdType i = 0; i < numPoints; ++i)

@@ -72,9 +72,10 @@ int vtkHessianMetric::RequestData(
       }
     }
     const std::string first = aqm::FromProperty(this->SolutionArray);
-    if (!first.empty() && std::find(names.begin(), names.end(), first) == names.end())
+    if (!first.empty())
     {
-      names.insert(names.begin(), first);
+      names.erase(std::remove(names.begin(), names.end(), first), names.end());
+      names.insert(names.begin(), first); // SolutionArray first, as documented
     }
     vtkDataArray* active = input ? input->GetPointData()->GetScalars() : nullptr;
     if (names.empty() && active && active->GetName() && *active->GetName())
@@ -126,7 +127,8 @@ int vtkHessianMetric::RequestData(
          << ", \"GradedPoints\": " << report.GradedPoints
          << ", \"GradationSteps\": " << report.GradationSteps
          << ", \"WideFits\": " << report.WideFits << ", \"UnusedPoints\": " << report.UnusedPoints
-         << ", \"Fields\": " << report.Fields << ", \"LinearFields\": " << report.LinearFields
+         << ", \"Fields\": " << report.Fields << ", \"ConstantFields\": " << report.ConstantFields
+         << ", \"LinearFields\": " << report.LinearFields
          << ", \"ZeroHessian\": " << (report.ZeroHessian ? "true" : "false")
          << ", \"TargetReached\": " << (report.TargetReached ? "true" : "false")
          << ", \"SearchConverged\": " << (report.SearchConverged ? "true" : "false")
@@ -136,12 +138,14 @@ int vtkHessianMetric::RequestData(
     if (report.ZeroHessian)
     {
       vtkWarningMacro(<< "the Hessian of " << (report.Fields > 1 ? "every field of '" : "'")
-                      << Joined(names) << "' vanishes (a linear field): the metric is uniform");
+                      << Joined(names)
+                      << "' vanishes (linear or constant fields): the metric is uniform");
     }
     else if (report.LinearFields > 0)
     {
       vtkWarningMacro(<< report.LinearFields << " of the " << report.Fields << " fields of '"
-                      << Joined(names) << "' are linear (their Hessians vanish) and left out");
+                      << Joined(names) << "' " << (report.LinearFields == 1 ? "is" : "are")
+                      << " linear (the Hessian vanishes) and left out");
     }
     if (!report.SearchConverged)
     {

@@ -22,10 +22,10 @@
  * gradation (Gradation). See
  * Core/aqmHessianMetric.h.
  *
- * Errors (a missing array or one named twice, a value that is not finite, no 2D cell, points off
+ * Errors (a missing or non-numeric array, a value that is not finite, no 2D cell, points off
  * the XY plane, bounds that exclude each other) are reported with vtkErrorMacro and give an empty
- * output. Warnings: linear fields (their Hessians vanish; all linear: the metric is uniform), and
- * bounds that
+ * output. Warnings: linear fields (their Hessians vanish; all linear or constant: the metric is
+ * uniform), and bounds that
  * keep the element count from the target.
  */
 #ifndef vtkHessianMetric_h
@@ -57,7 +57,7 @@ public:
   /**
    * More point arrays of the solution, after SolutionArray (if set): the metric refines for
    * every component of every array (ParaView's *Solution Arrays* list). A name given twice is
-   * taken once.
+   * taken once. Components constant to rounding (a 2D velocity's z) are left out silently.
    */
   void AddSolutionArray(const char* name);
   void ClearSolutionArrays();

@@ -52,12 +52,29 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
+        <Hints>
+          <!-- No run-time default (it would check every array, a metric tensor too): none
+               checked means the active point scalars. -->
+          <NoDefault/>
+        </Hints>
         <Documentation>
           The point arrays of the solution whose interpolation error the metric bounds. Each
           component of each array checked is a field (a velocity's components, a pressure); with
           several, each field's Hessian is taken relative to its range and the metric refines for
           all of them (their intersection), still with Target Elements in all. None checked:
           the input's active point scalars.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="SolutionArray"
+                            label="Solution Array"
+                            command="SetSolutionArray"
+                            number_of_elements="1"
+                            default_values=""
+                            panel_visibility="never">
+        <Documentation>
+          One solution array, taken before those of Solution Arrays: the single-array property of
+          earlier versions, kept for their scripts (SolutionArray="u"); hidden in the panel.
         </Documentation>
       </StringVectorProperty>
 
@@ -163,6 +180,7 @@
 
       <PropertyGroup label="Solution">
         <Property name="SolutionArrays"/>
+        <Property name="SolutionArray"/>
         <Property name="TargetElements"/>
         <Property name="ErrorNorm"/>
       </PropertyGroup>

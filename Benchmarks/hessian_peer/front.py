@@ -3,6 +3,8 @@ and what an adapted mesh of it is worth: the error of u's interpolant on the mes
 
     python3 front.py measure MESH          one line of JSON: vertices, elements, L2 and largest error
     python3 front.py sample IN.vtu OUT.vtu  IN's mesh with u (exact) as point data, for a next turn
+    python3 front.py tomsh IN.vtp OUT.msh   IN's triangles in FreeFem++'s mesh format (so that
+                                            both meshers start from the same triangulation)
 
 MESH is aqmesh's .vtu (quads: Q1, the bilinear interpolant of u's values at the corners) or FreeFem++'s
 .msh (triangles: P1).  The error u - I u is integrated with the same kind of rule on both: a 3 x 3
@@ -128,6 +130,41 @@ def main(argv):
         w.SetInputData(g)
         if not w.Write():
             raise SystemExit("cannot write " + argv[3])
+    elif len(argv) == 4 and argv[1] == "tomsh":
+        import vtk
+
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(argv[2])
+        r.Update()
+        pd = r.GetOutput()
+        points = [pd.GetPoint(i)[:2] for i in range(pd.GetNumberOfPoints())]
+        triangles = []
+        for c in range(pd.GetNumberOfCells()):
+            ids = pd.GetCell(c).GetPointIds()
+            if ids.GetNumberOfIds() != 3:
+                raise SystemExit("not a triangle: cell %d" % c)
+            a, b, d = (ids.GetId(k) for k in range(3))
+            (xa, ya), (xb, yb), (xd, yd) = points[a], points[b], points[d]
+            if (xb - xa) * (yd - ya) - (xd - xa) * (yb - ya) < 0:
+                b, d = d, b  # counter-clockwise
+            triangles.append((a, b, d))
+        count = {}
+        for t in triangles:
+            for k in range(3):
+                e = (t[k], t[(k + 1) % 3])
+                key = (min(e), max(e))
+                count[key] = count.get(key, 0) + 1
+        boundary = [(t[k], t[(k + 1) % 3]) for t in triangles for k in range(3)
+                    if count[(min(t[k], t[(k + 1) % 3]), max(t[k], t[(k + 1) % 3]))] == 1]
+        on = {v for e in boundary for v in e}
+        with open(argv[3], "w") as f:
+            f.write("%d %d %d\n" % (len(points), len(triangles), len(boundary)))
+            for i, (x, y) in enumerate(points):
+                f.write("%.17g %.17g %d\n" % (x, y, 1 if i in on else 0))
+            for t in triangles:
+                f.write("%d %d %d 0\n" % (t[0] + 1, t[1] + 1, t[2] + 1))
+            for a, b in boundary:
+                f.write("%d %d 1\n" % (a + 1, b + 1))
     else:
         raise SystemExit(__doc__)
 

@@ -6,8 +6,9 @@
 For each N and for 1 and 3 turns of adaptation: aqmesh meshes Data/front_solution.vtp with
 --hessian u --elements N, once with the L2-optimal metric (the default) and once with the
 L-infinity one (--error-norm inf; a next turn samples u at its output and meshes that); FreeFem++ runs
-front.edp with the tolerance that gives as many vertices as the first (within 2%, found by a
-secant search on log err against log vertices). The meshes are measured by front.py. Each
+front.edp, from front_solution.vtp's own triangles, with the tolerance that gives as many
+vertices as each of the two (within 2%, found by a secant search on log err against log
+vertices): L2 errors are compared with the first, largest errors with the second. The meshes are measured by front.py. Each
 command is timed with /usr/bin/time: wall seconds summed over the turns (for FreeFem++, the run
 that matched), peak resident memory the largest of them. Prints one Markdown table; every mesh
 and log stays in OUTDIR (rows.json: all figures).
@@ -60,13 +61,18 @@ def aqmesh(exe, outdir, n, turns, norm):
 
 
 def freefem(outdir, vertices, turns):
-    """The tolerance whose mesh has `vertices` within 2%, by a secant search in log-log."""
+    """The tolerance whose mesh has `vertices` within 2%, by a secant search in log-log, from
+    front_solution.vtp's own triangles."""
+    start = os.path.join(outdir, "start.msh")
+    if not os.path.exists(start):
+        subprocess.run([PY, os.path.join(HERE, "front.py"), "tomsh",
+                        os.path.join(TOP, "Data", "front_solution.vtp"), start], check=True)
     mesh = os.path.join(outdir, "ff_%d_%d.msh" % (vertices, turns))
     tried = []
     err = 0.005 * 1500.0 / vertices
     for attempt in range(14):
         s, mb = timed(["FreeFem++", "-nw", "-v", "0", os.path.join(HERE, "front.edp"), "-err", repr(err),
-                       "-turns", str(turns), "-out", mesh], mesh + ".log")
+                       "-turns", str(turns), "-out", mesh, "-mesh", start], mesh + ".log")
         m = measure(mesh)
         m.update(Seconds=s, PeakMB=mb, Err=err)
         tried.append((math.log(err), math.log(m["Vertices"]), m))
@@ -96,24 +102,26 @@ def main(argv):
             a = aqmesh(exe, outdir, n, turns, "2")
             i = aqmesh(exe, outdir, n, turns, "inf")
             f = freefem(outdir, a["Vertices"], turns)
-            rows.append((n, turns, a, i, f))
+            fi = freefem(outdir, i["Vertices"], turns)
+            rows.append((n, turns, a, i, f, fi))
             print("N %d turns %d: aqmesh %d vertices L2 %.3g, FreeFem++ %d vertices L2 %.3g" % (
                 n, turns, a["Vertices"], a["L2"], f["Vertices"], f["L2"]), file=sys.stderr)
     with open(os.path.join(outdir, "rows.json"), "w") as f:
-        json.dump([{"N": n, "Turns": t, "aqmesh": a, "aqmeshInf": i, "FreeFem": ff} for n, t, a, i, ff in rows],
-                  f, indent=1)
+        json.dump([{"N": n, "Turns": t, "aqmesh": a, "aqmeshInf": i, "FreeFem": ff, "FreeFemInf": fi}
+                   for n, t, a, i, ff, fi in rows], f, indent=1)
     print("| asked | turns | aqmesh L2 metric: vertices / quads | L2 | max | s | MB "
-          "| aqmesh L-inf metric: vertices | L2 | max "
-          "| FreeFem++: vertices / triangles | L2 | max | s | MB "
+          "| FreeFem++ as many vertices: vertices / triangles | L2 | max | s | MB "
+          "| aqmesh L-inf metric: vertices | L2 | max | FreeFem++ as many: vertices | max "
           "| FreeFem++ / aqmesh: L2 (L2 metric) | max (L-inf metric) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for n, t, a, i, f in rows:
-        print(("| %d | %d | %d / %d | %.3g | %.3g | %.2f | %.0f | %d | %.3g | %.3g "
-               "| %d / %d%s | %.3g | %.3g | %.2f | %.0f | %.2f | %.2f |") % (
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    unmatched = lambda m: " (unmatched)" if m.get("Unmatched") else ""
+    for n, t, a, i, f, fi in rows:
+        print(("| %d | %d | %d / %d | %.3g | %.3g | %.2f | %.0f | %d / %d%s | %.3g | %.3g | %.2f | %.0f "
+               "| %d | %.3g | %.3g | %d%s | %.3g | %.2f | %.2f |") % (
             n, t, a["Vertices"], a["Elements"], a["L2"], a["Max"], a["Seconds"], a["PeakMB"],
-            i["Vertices"], i["L2"], i["Max"],
-            f["Vertices"], f["Elements"], " (unmatched)" if f.get("Unmatched") else "", f["L2"], f["Max"],
-            f["Seconds"], f["PeakMB"], f["L2"] / a["L2"], f["Max"] / i["Max"]))
+            f["Vertices"], f["Elements"], unmatched(f), f["L2"], f["Max"], f["Seconds"], f["PeakMB"],
+            i["Vertices"], i["L2"], i["Max"], fi["Vertices"], unmatched(fi), fi["Max"],
+            f["L2"] / a["L2"], fi["Max"] / i["Max"]))
 
 
 if __name__ == "__main__":

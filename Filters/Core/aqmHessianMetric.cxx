@@ -265,6 +265,13 @@ double SolveIncreasing(F f, double x0, double tolerance, double xmin, double ymi
   return x;
 }
 
+/// How messages name field k (0: U, then Others): its label, or its place.
+std::string FieldName(const SampledField& f, size_t k)
+{
+  return k < f.Labels.size() && !f.Labels[k].empty() ? "the field '" + f.Labels[k] + "'"
+                                                     : "field " + std::to_string(k + 1);
+}
+
 void CheckField(const SampledField& f)
 {
   if (f.X.size() != f.U.size())
@@ -276,9 +283,8 @@ void CheckField(const SampledField& f)
   {
     if (f.Others[k].size() != f.X.size())
     {
-      throw InputError("field " + std::to_string(k + 2) + " has " +
-        std::to_string(f.Others[k].size()) + " values for " + std::to_string(f.X.size()) +
-        " points");
+      throw InputError(FieldName(f, k + 1) + " has " + std::to_string(f.Others[k].size()) +
+        " values for " + std::to_string(f.X.size()) + " points");
     }
   }
   for (size_t i = 0; i < f.X.size(); ++i)
@@ -289,14 +295,17 @@ void CheckField(const SampledField& f)
     }
     if (!std::isfinite(f.U[i]))
     {
-      throw InputError("the field's value at point " + std::to_string(i) + " is not finite");
+      throw InputError(f.Others.empty() && f.Labels.empty()
+          ? "the field's value at point " + std::to_string(i) + " is not finite"
+          : "the value of " + FieldName(f, 0) + " at point " + std::to_string(i) +
+            " is not finite");
     }
     for (size_t k = 0; k < f.Others.size(); ++k)
     {
       if (!std::isfinite(f.Others[k][i]))
       {
-        throw InputError("the value of field " + std::to_string(k + 2) + " at point " +
-          std::to_string(i) + " is not finite");
+        throw InputError("the value of " + FieldName(f, k + 1) + " at point " + std::to_string(i) +
+          " is not finite");
       }
     }
   }
@@ -651,25 +660,54 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   std::vector<double> radius;
   std::vector<std::vector<Eigensystem>> curvedFields;
   std::vector<Eigensystem> s(n);
+  // Each field's range and largest magnitude, and the largest magnitude of each array's fields.
+  std::vector<double> umins(fields.size()), umaxs(fields.size()), ubigs(fields.size());
+  std::vector<double> arrayBig(fields.size(), 0.0);
+  auto arrayOf = [&](size_t k)
+  { return k < f.Array.size() ? f.Array[k] : -1 - static_cast<int>(k); };
   for (size_t k = 0; k < fields.size(); ++k)
   {
     const std::vector<double>& u = *fields[k];
-    double umin = u[0], umax = u[0], ubig = 0.0;
+    umins[k] = umaxs[k] = u[0];
+    ubigs[k] = 0.0;
     for (const double v : u)
     {
-      umin = std::min(umin, v);
-      umax = std::max(umax, v);
-      ubig = std::max(ubig, std::fabs(v));
+      umins[k] = std::min(umins[k], v);
+      umaxs[k] = std::max(umaxs[k], v);
+      ubigs[k] = std::max(ubigs[k], std::fabs(v));
     }
-    const double range = umax - umin;
-    if (!std::isfinite(range))
+    if (!std::isfinite(umaxs[k] - umins[k]))
     {
-      throw InputError("the values of field " + std::to_string(k + 1) + " span no finite range");
+      throw InputError("the values of " + FieldName(f, k) + " span no finite range");
+    }
+  }
+  for (size_t k = 0; k < fields.size(); ++k)
+  {
+    for (size_t j = 0; j < fields.size(); ++j)
+    {
+      arrayBig[k] = std::max(arrayBig[k], arrayOf(j) == arrayOf(k) ? ubigs[j] : 0.0);
+    }
+  }
+  for (size_t k = 0; k < fields.size(); ++k)
+  {
+    const std::vector<double>& u = *fields[k];
+    const double umin = umins[k], umax = umaxs[k], ubig = ubigs[k];
+    const double range = umax - umin;
+    // Constant: values that vary by at most 1e-8 of their magnitude (noise about a constant, such
+    // as a pressure's 1 + 1e-13 rand), or by at most 1e-10 of the largest magnitude of their
+    // array's fields (rounding about 0, such as a 2D velocity's z component): left out, with
+    // no warning. (Ranged to 1, such noise has a Hessian as large as any field's.)
+    const bool constant = !(range > 1e-8 * ubig) || !(range > 1e-10 * arrayBig[k]);
+    report.ConstantFields += constant ? 1 : 0;
+    if (constant && k > 0)
+    {
+      continue;
     }
     for (size_t i = 0; i < u.size(); ++i)
     {
       g.U[i] = range > 0.0 ? (u[i] - 0.5 * (umin + umax)) / range : 0.0;
     }
+    // (The first field's fits also give each point's fit radius, and the Hessian asked for.)
     const std::vector<Metric> h =
       Recover(g, options, report.WideFits, report.UnusedPoints, k == 0 ? &radius : nullptr);
     if (hessian && k == 0)
@@ -692,11 +730,12 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // about eps max|u| / range over the fit's radius squared), it is rounding: a linear field.
     const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
     bool curved = false;
-    for (int i = 0; i < n && !curved; ++i)
+    for (int i = 0; i < n && !curved && !constant; ++i)
     {
       const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
       curved = e[i].l2 > std::max(1e-9, noise);
     }
+    report.LinearFields += !curved && !constant ? 1 : 0;
     if (k == 0)
     {
       s = e; // kept if no field is curved (the metric is then uniform)
@@ -706,7 +745,6 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
       curvedFields.push_back(std::move(e));
     }
   }
-  report.LinearFields = report.Fields - static_cast<int>(curvedFields.size());
   report.ZeroHessian = curvedFields.empty();
   if (curvedFields.size() == 1)
   {
@@ -714,9 +752,15 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   }
   else if (curvedFields.size() > 1)
   {
-    // The curved fields' |H| intersected (the smallest ellipse holding theirs), each floored at
-    // 1e-12 of the largest eigenvalue there and of 1e-12 of the largest anywhere so that the
-    // intersection has an inverse; the aspect ratio's bound below (1e6 at most) lifts the floors.
+    // The curved fields' |H| intersected pairwise (Intersect). With three or more, pairwise
+    // intersection is not associative (two orders of three fields were 39% apart, and 2% where
+    // two fields' determinants tie, so that no order by them serves), so that up to four
+    // curved fields are intersected in every order and the results averaged, which no order of
+    // the fields changes; more, at each point in the order of their determinants, largest first.
+    // Every result, and so their mean, is at least each field's |H| in every direction. Each
+    // eigenvalue is floored at the largest there over the aspect ratio's bound to the fourth (but
+    // at least 1e-12 of it, and 1e-12 of the largest anywhere) so that each |H| has an inverse:
+    // below the bound's floor (the largest over its square), which lifts it.
     double top = 0.0;
     for (const auto& e : curvedFields)
     {
@@ -725,9 +769,13 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
         top = std::max(top, x.l2);
       }
     }
+    const double a4 = std::pow(options.MaxAspectRatio, 4.0);
+    const size_t count = curvedFields.size();
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
+        std::vector<Metric> mk(count);
+        std::vector<std::pair<double, size_t>> order(count);
         for (vtkIdType i = begin; i < end; ++i)
         {
           double here = 0.0;
@@ -735,13 +783,43 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
           {
             here = std::max(here, e[i].l2);
           }
-          const double floor = 1e-12 * std::max(here, top);
-          Metric m{ 0.0, 0.0, 0.0 };
-          for (size_t k = 0; k < curvedFields.size(); ++k)
+          const double floor = std::max(here * std::max(1.0 / a4, 1e-12), 1e-12 * top);
+          for (size_t k = 0; k < count; ++k)
           {
             const Eigensystem& e = curvedFields[k][i];
-            const Metric mk = FromEigen(std::max(floor, e.l1), e.v1, std::max(floor, e.l2), e.v2);
-            m = k == 0 ? mk : Intersect(m, mk);
+            const double l1 = std::max(floor, e.l1), l2 = std::max(floor, e.l2);
+            mk[k] = FromEigen(l1, e.v1, l2, e.v2);
+            order[k] = { -l1 * l2, k };
+          }
+          auto chain = [&]()
+          {
+            Metric m = mk[order[0].second];
+            for (size_t j = 1; j < count; ++j)
+            {
+              m = Intersect(m, mk[order[j].second]);
+            }
+            return m;
+          };
+          Metric m{ 0.0, 0.0, 0.0 };
+          if (count <= 4)
+          {
+            // Every order (the permutations of the indices, from sorted).
+            for (size_t k = 0; k < count; ++k)
+            {
+              order[k].first = static_cast<double>(k);
+            }
+            int orders = 0;
+            do
+            {
+              m = m + chain();
+              ++orders;
+            } while (std::next_permutation(order.begin(), order.end()));
+            m = m * (1.0 / orders);
+          }
+          else
+          {
+            std::sort(order.begin(), order.end());
+            m = chain();
           }
           s[i] = AbsoluteEigen(m);
         }

@@ -16,6 +16,8 @@
 //    the gradation applied, and D sought in log D against the log of the complexity (which grows
 //    with it: secant steps to a bracket, then regula falsi) so that the bounded, graded metric
 //    has the complexity asked, where the bounds allow it.
+// Several fields (a velocity's components, a pressure): each field's |H| relative to its own
+// range, and their intersection at each point in place of |H| in step 2 (see HessianMetric).
 // A field whose Hessian vanishes everywhere (a linear field, up to its values' rounding) gets the
 // uniform isotropic metric of that complexity. The work is done in unit sizes (the bounding box's
 // diagonal 1, the values' range 1), so that sizes of 1e-100 or 1e100 stay within double's range.
@@ -24,6 +26,7 @@
 
 #include "aqmMetric.h"
 
+#include <string>
 #include <vector>
 
 namespace aqm
@@ -38,6 +41,10 @@ struct SampledField
   /// Further fields sampled at the same points (the components of a velocity, a pressure): the
   /// metric then refines for every field (see HessianMetric).
   std::vector<std::vector<double>> Others;
+  /// Optional, per field (U, then Others): its name in messages ("vel[1]"), and the array it
+  /// comes from (fields of one array share their units; see HessianMetric).
+  std::vector<std::string> Labels;
+  std::vector<int> Array;
 };
 
 struct HessianMetricOptions
@@ -84,7 +91,8 @@ struct HessianMetricReport
   double RecoverySeconds = 0.0; ///< the fits (and the fields' intersection)
   double MetricSeconds = 0.0;   ///< the metric and its normalisation, gradations included
   int Fields = 1;               ///< fields taken (U and Others)
-  int LinearFields = 0;         ///< fields whose Hessian vanishes (left out of the intersection)
+  int ConstantFields = 0;       ///< fields constant to rounding (left out, see HessianMetric)
+  int LinearFields = 0;         ///< other fields whose Hessian vanishes (left out)
   bool ZeroHessian = false;     ///< every field's Hessian vanishes: a uniform metric
   bool TargetReached = true;    ///< false when the bounds keep the complexity from the target
   /// false when the search for D stopped short of the target though the bounds allow it
@@ -99,9 +107,16 @@ std::vector<Metric> RecoverHessian(const SampledField& field, const HessianMetri
 /// Per point, the metric (final sizes), and the recovered Hessian of U if `hessian` is given.
 /// Several fields (Others): each field's |H| is taken in units of its own range (a field and the
 /// same field times 1000 refine alike), the |H| of the curved ones are intersected at each point
-/// (the smallest ellipse holding all of them: in every direction the largest), and the L^p scaling,
-/// the bounds, the gradation and D act on the intersection, so that the complexity is still the
-/// number asked. Fields whose Hessian vanishes are left out. Throws
+/// (pairwise by simultaneous reduction: for two, in their common eigenbasis, the larger of the two
+/// in each direction; up to four, the mean over every order of intersection, as pairwise
+/// intersection is not associative; more, in the order of their determinants at each point: a
+/// metric at least each field's in every direction, which the fields' order does not change but
+/// for five or more where determinants tie), and the L^p scaling, the bounds, the
+/// gradation and D act on the intersection, so that the complexity is still the number asked.
+/// Left out: linear fields (their Hessian vanishes), and constant ones, whose values vary by at
+/// most 1e-8 of their magnitude or by at most 1e-10 of the largest magnitude among the fields of
+/// their Array (noise about a constant, or about 0 in a velocity's z component: ranged to 1,
+/// noise has a Hessian as large as any field's). Throws
 /// InputError on bad input (sizes and counts that do not match, values that are not finite, cells
 /// of no area, bounds that exclude each other).
 std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetricOptions& options,

@@ -30,6 +30,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPointData.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
@@ -541,18 +542,29 @@ void BadFilter()
       "no point array named 'v'" },
     { "a missing second array", [](vtkPolyData*, vtkHessianMetric* h) { h->AddSolutionArray("w"); },
       "no point array named 'w'" },
-    { "a NaN in the second field",
+    { "a NaN in a component of a second array",
       [](vtkPolyData* pd, vtkHessianMetric* h)
       {
         vtkNew<vtkDoubleArray> v;
-        v->SetName("v");
+        v->SetName("vel");
+        v->SetNumberOfComponents(2);
         v->SetNumberOfTuples(pd->GetNumberOfPoints());
         v->Fill(1.0);
-        v->SetValue(5, std::nan(""));
+        v->SetComponent(5, 1, std::nan(""));
         pd->GetPointData()->AddArray(v);
-        h->AddSolutionArray("v");
+        h->AddSolutionArray("vel");
       },
-      "field 2 at point 5 is not finite" },
+      "the value of the field 'vel[1]' at point 5 is not finite" },
+    { "a string array",
+      [](vtkPolyData* pd, vtkHessianMetric* h)
+      {
+        vtkNew<vtkStringArray> names;
+        names->SetName("names");
+        names->SetNumberOfValues(pd->GetNumberOfPoints());
+        pd->GetPointData()->AddArray(names);
+        h->SetSolutionArray("names");
+      },
+      "the solution array 'names' is not numeric" },
     { "a NaN value",
       [](vtkPolyData* pd, vtkHessianMetric*)
       { pd->GetPointData()->GetArray("u")->SetComponent(5, 0, std::nan("")); },
@@ -815,6 +827,29 @@ void SeveralFields(const std::string& data)
   }
   AQM_CHECK(r3.LinearFields == 1 && !r3.ZeroHessian && identical,
     "a linear second field is left out: the first field's metric");
+  // Noise about a constant (1 + 1e-13 rand) and about 0 in an array whose other field is of
+  // size 1 (1e-17 rand): constant, left out (ranged to 1, noise would have a Hessian as large as
+  // any field's).
+  aqmtest::Random random(3);
+  for (const double level : { 1e-13, 1e-17 })
+  {
+    aqm::SampledField noisy = f;
+    noisy.Others.emplace_back();
+    for (size_t i = 0; i < f.X.size(); ++i)
+    {
+      noisy.Others.back().push_back((level > 1e-15 ? 1.0 : 0.0) + level * random.Uniform(0, 1));
+    }
+    noisy.Array = { 0, 0 }; // one array: the noise is its second component
+    aqm::HessianMetricReport rn;
+    const std::vector<aqm::Metric> withNoise = aqm::HessianMetric(noisy, o, rn);
+    bool same = true;
+    for (size_t i = 0; i < one.size(); ++i)
+    {
+      same = same && Difference(one[i], withNoise[i]) == 0.0;
+    }
+    AQM_CHECK(rn.ConstantFields == 1 && rn.LinearFields == 0 && same,
+      "noise of " << level << " as a second field: constant, left out");
+  }
 
   // Two crossing fronts: the complexity asked in all, and away from the crossing each front's
   // own metric's shape (its long side and aspect ratio: the other field's Hessian is small
@@ -866,6 +901,28 @@ void SeveralFields(const std::string& data)
   AQM_CHECK(onFirst > 10 && onSecond > 10 && angleFirst < 0.5 && angleSecond < 0.5 &&
       ratioFirst < 1.01 && ratioSecond < 1.01,
     "away from the crossing, each front's own shape");
+  // Three fields: the same metric in any order (pairwise intersection is not associative: the
+  // mean over every order; u and v are mirror images, so their determinants tie on the diagonal,
+  // where an order by determinant left 2% between the two orders). With the gradation.
+  o.Gradation = 1.3;
+  aqm::SampledField three = cross, reversed = f;
+  three.Others.emplace_back();
+  for (const Vec2& x : f.X)
+  {
+    three.Others.back().push_back(std::tanh(6.0 * (x.x + x.y - 1.0)) + 0.3 * x.x * x.x);
+  }
+  reversed.U = three.Others[1];
+  reversed.Others = { three.Others[0], three.U };
+  aqm::HessianMetricReport r3a, r3b;
+  const std::vector<aqm::Metric> m3a = aqm::HessianMetric(three, o, r3a);
+  const std::vector<aqm::Metric> m3b = aqm::HessianMetric(reversed, o, r3b);
+  double apart = 0.0;
+  for (size_t i = 0; i < m3a.size(); ++i)
+  {
+    apart = std::max(apart, Difference(m3a[i], m3b[i]) / (m3a[i].xx + m3a[i].yy));
+  }
+  AQM_CHECK(r3a.Fields == 3 && apart < 1e-9,
+    "three fields in two orders: the same metric (apart by " << apart << ")");
 
   // The filter: two arrays, or one array of two components, the same metric; meshed, both
   // fronts interpolated better than on a mesh adapted to one of them only.
@@ -908,6 +965,69 @@ void SeveralFields(const std::string& data)
     }
   }
   AQM_CHECK(equal, "arrays u and v, or the array (u, v): the same metric");
+  // A z component of 0, and 1e-17 noise in it: left out silently, the same metric as (u, v).
+  for (const double level : { 0.0, 1e-17 })
+  {
+    vtkNew<vtkDoubleArray> vel;
+    vel->SetName("vel");
+    vel->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+      vel->InsertNextTuple3(
+        uv->GetComponent(i, 0), uv->GetComponent(i, 1), level * random.Uniform(-1.0, 1.0));
+    }
+    pd->GetPointData()->AddArray(vel);
+    vtkNew<vtkHessianMetric> h;
+    h->SetInputData(pd);
+    h->AddSolutionArray("vel");
+    h->SetTargetElements(1500);
+    aqmtest::ErrorCapture capture(h);
+    h->Update();
+    vtkDataArray* mv = h->GetOutput()->GetPointData()->GetArray("Metric");
+    bool same = mv && mv->GetNumberOfTuples() == ma->GetNumberOfTuples();
+    for (vtkIdType i = 0; same && i < mv->GetNumberOfTuples(); ++i)
+    {
+      for (int k = 0; k < 9; ++k)
+      {
+        same = same && mv->GetComponent(i, k) == ma->GetComponent(i, k);
+      }
+    }
+    AQM_CHECK(same && capture.Count == 0 &&
+        aqmtest::FieldString(h->GetOutput(), "HessianMetric").find("\"ConstantFields\": 1") !=
+          std::string::npos,
+      "a velocity's z component of " << level << ": left out silently ('" << capture.Text << "')");
+  }
+  // SolutionArray comes first (its Hessian is the one written), names given twice count once,
+  // and ClearSolutionArrays empties the list.
+  {
+    vtkNew<vtkHessianMetric> h;
+    h->SetInputData(pd);
+    h->AddSolutionArray("v");
+    h->AddSolutionArray("u");
+    h->AddSolutionArray("v");
+    h->SetSolutionArray("u");
+    h->SetTargetElements(1500);
+    h->Update();
+    vtkNew<vtkHessianMetric> hu;
+    hu->SetInputData(pd);
+    hu->SetSolutionArray("u");
+    hu->Update();
+    vtkDataArray* ha = h->GetOutput()->GetPointData()->GetArray("Hessian");
+    vtkDataArray* hb = hu->GetOutput()->GetPointData()->GetArray("Hessian");
+    bool first = ha && hb;
+    for (vtkIdType i = 0; first && i < ha->GetNumberOfTuples(); ++i)
+    {
+      first = ha->GetComponent(i, 0) == hb->GetComponent(i, 0) &&
+        ha->GetComponent(i, 1) == hb->GetComponent(i, 1);
+    }
+    AQM_CHECK(first &&
+        aqmtest::FieldString(h->GetOutput(), "HessianMetric").find("\"Fields\": 2") !=
+          std::string::npos,
+      "SolutionArray first, names given twice once: two fields, u's Hessian written");
+    h->ClearSolutionArrays();
+    AQM_CHECK(h->GetNumberOfSolutionArrays() == 0 && h->GetSolutionArrayName(0) == nullptr,
+      "ClearSolutionArrays empties the list");
+  }
   // None named: the active point scalars (the file's u).
   vtkSmartPointer<vtkDataSet> byDefault = adapt({}), byName = adapt({ "u" });
   ma = byDefault->GetPointData()->GetArray("Metric");

@@ -390,6 +390,28 @@ def main(argv):
         summary = servermanager.Fetch(hessian).GetFieldData().GetAbstractArray("HessianMetric")
         check(summary is not None and '"TargetReached": true' in summary.GetValue(0),
               "metric from Hessian: summary %s" % (summary.GetValue(0)[:80] if summary else None))
+        # None checked (the panel's default): the active scalars, u, alone; the hidden
+        # single-array property of earlier versions still works.
+        byDefault = globals()["MetricFromHessian"](Input=front, TargetElements=600)
+        byDefault.UpdatePipeline()
+        summary = servermanager.Fetch(byDefault).GetFieldData().GetAbstractArray("HessianMetric")
+        check(len(byDefault.SolutionArrays) == 0 and summary is not None
+              and '"Fields": 1' in summary.GetValue(0),
+              "metric from Hessian: no array checked by default, the active scalars taken")
+        single = globals()["MetricFromHessian"](Input=front, SolutionArray="v", TargetElements=600)
+        single.UpdatePipeline()
+
+        def hessian_xx(proxy, x, y):
+            data = servermanager.Fetch(proxy)
+            pts = data.GetPoints()
+            best = min(range(data.GetNumberOfPoints()),
+                       key=lambda i: (pts.GetPoint(i)[0] - x) ** 2 + (pts.GetPoint(i)[1] - y) ** 2)
+            return abs(data.GetPointData().GetArray("Hessian").GetTuple(best)[0])
+        # On v's front (x = 0.5 + 0.15 sin 2 pi y), far from u's: v's Hessian, not u's.
+        on_v = (0.5 + 0.15 * math.sin(2 * math.pi * 0.1), 0.1)
+        check(hessian_xx(single, *on_v) > 5 * hessian_xx(byDefault, *on_v),
+              "metric from Hessian: SolutionArray='v' as before (|H_xx| %.3g there, u's %.3g)"
+              % (hessian_xx(single, *on_v), hessian_xx(byDefault, *on_v)))
         # Two fields, the crossing fronts u and v checked in the list.
         hessian.SolutionArrays = ["u", "v"]
         adapted.UpdatePipeline()

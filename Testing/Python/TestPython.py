@@ -121,14 +121,26 @@ def main(data_dir):
           "vtkHessianMetric: complexity %.2f for 600 asked" % report["Complexity"])
     check(480 <= m <= 750 and " 0 not strictly convex, 0 non-manifold edges" in validity,
           "the adapted mesh: %d quads for 600 asked, %s" % (m, validity[:60]))
-    # Two fields: the crossing front v added to the list.
+    # Two fields: the crossing front v (along x = 0.5 + 0.15 sin 2 pi y) added to the list. On v's
+    # front far from u's, the metric refines for v: its determinant there grows (13 times when
+    # measured).
+    def det_near(data, x, y):
+        pts = data.GetPoints()
+        best = min(range(data.GetNumberOfPoints()),
+                   key=lambda i: (pts.GetPoint(i)[0] - x) ** 2 + (pts.GetPoint(i)[1] - y) ** 2)
+        t = data.GetPointData().GetArray("Metric").GetTuple(best)
+        return t[0] * t[4] - t[1] * t[3]
+    x_on_v = 0.5 + 0.15 * math.sin(2 * math.pi * 0.1)
+    alone = det_near(hessian.GetOutput(), x_on_v, 0.1)
     hessian.AddSolutionArray("v")
     adapted.Update()
     report = json.loads(hessian.GetOutput().GetFieldData().GetAbstractArray("HessianMetric").GetValue(0))
     m = adapted.GetOutput().GetNumberOfCells()
+    both = det_near(hessian.GetOutput(), x_on_v, 0.1)
     check(report["Fields"] == 2 and hessian.GetNumberOfSolutionArrays() == 1
-          and hessian.GetSolutionArrayName(0) == "v" and 480 <= m <= 750,
-          "vtkHessianMetric of u and v: %d fields, %d quads" % (report["Fields"], m))
+          and hessian.GetSolutionArrayName(0) == "v" and 480 <= m <= 750 and both > 5 * alone,
+          "vtkHessianMetric of u and v: %d fields, %d quads, det M on v's front %.3g (u alone %.3g)"
+          % (report["Fields"], m, both, alone))
     return summary("TestPython")
 
 

@@ -6,7 +6,11 @@
 // normalisation, the gradations included), points per second, the gradations run, the
 // complexity reached and the peak resident memory (the input's polydata included).
 //
-//   BenchmarkHessian [--sizes 100,316,1000] [--elements N]   (N: 100000 by default)
+// With --fields K (1 to 3), the fields u, then the front turned by 90 degrees, then a third
+// (tanh(6 (x + y - 1)) + 0.3 x^2), each a point array: the metric of several fields.
+//
+//   BenchmarkHessian [--sizes 100,316,1000] [--elements N] [--fields K]
+//                                                   (N: 100000 and K: 1 by default)
 #include "Core/aqmHessianMetric.h"
 #include "aqmBenchmark.h"
 #include "aqmBundledCases.h"
@@ -22,6 +26,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -31,19 +36,31 @@
 
 namespace
 {
-std::string Run(int n, double elements, double gradation)
+std::string Run(int n, double elements, double gradation, int fields)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> u;
-  u->SetName("u");
+  vtkNew<vtkDoubleArray> u[3];
+  const char* names[3] = { "u", "v", "w" };
+  for (int k = 0; k < 3; ++k)
+  {
+    u[k]->SetName(names[k]);
+  }
   for (int j = 0; j < n; ++j)
   {
     for (int i = 0; i < n; ++i)
     {
       const double x = i / (n - 1.0), y = j / (n - 1.0);
       points->InsertNextPoint(x, y, 0.0);
-      u->InsertNextValue(aqmcases::FrontLaw(x, y));
+      u[0]->InsertNextValue(aqmcases::FrontLaw(x, y));
+      if (fields > 1)
+      {
+        u[1]->InsertNextValue(aqmcases::FrontLaw(y, x));
+      }
+      if (fields > 2)
+      {
+        u[2]->InsertNextValue(std::tanh(6.0 * (x + y - 1.0)) + 0.3 * x * x);
+      }
     }
   }
   vtkNew<vtkCellArray> cells;
@@ -60,10 +77,15 @@ std::string Run(int n, double elements, double gradation)
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(points);
   pd->SetPolys(cells);
-  pd->GetPointData()->AddArray(u);
+  std::vector<std::string> chosen;
+  for (int k = 0; k < fields; ++k)
+  {
+    pd->GetPointData()->AddArray(u[k]);
+    chosen.emplace_back(names[k]);
+  }
   // The filter's own path: the adapter, then the core (whose report has the stages' times).
   const auto t0 = std::chrono::steady_clock::now();
-  const aqm::SampledField field = aqm::ToSampledField(pd, { "u" });
+  const aqm::SampledField field = aqm::ToSampledField(pd, chosen);
   const double adapter =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   aqm::HessianMetricOptions options;
@@ -89,6 +111,7 @@ int main(int argc, char* argv[])
   vtkSMPTools::SetBackend("STDThread");
   std::vector<int> sizes = { 100, 316, 1000 };
   double elements = 1e5;
+  int fields = 1;
   for (int k = 1; k + 1 < argc; k += 2)
   {
     const std::string option = argv[k];
@@ -106,9 +129,14 @@ int main(int argc, char* argv[])
     {
       elements = std::atof(argv[k + 1]);
     }
+    else if (option == "--fields")
+    {
+      fields = std::max(1, std::min(3, std::atoi(argv[k + 1])));
+    }
   }
-  std::cout << "vtkHessianMetric on the front's law, n x n points in triangles, " << elements
-            << " elements asked, " << vtkSMPTools::GetEstimatedNumberOfThreads()
+  std::cout << "vtkHessianMetric on the front's law, n x n points in triangles, " << fields
+            << " field(s), " << elements << " elements asked, "
+            << vtkSMPTools::GetEstimatedNumberOfThreads()
             << " threads (the fits in parallel, the gradation sequential)\n"
             << "   points gradation input(s)  fits(s) metric(s) total(s)   points/s  grads   "
                "complexity peak(MB)\n";
@@ -116,7 +144,8 @@ int main(int argc, char* argv[])
   {
     for (const double gradation : { 1.0, 1.3 })
     {
-      std::cout << aqmbench::InChild([&] { return Run(n, elements, gradation); }) << std::flush;
+      std::cout << aqmbench::InChild([&] { return Run(n, elements, gradation, fields); })
+                << std::flush;
     }
   }
   return 0;

@@ -37,12 +37,12 @@ Eigensystem AbsoluteEigen(const Metric& h)
   return e;
 }
 
-/// The internal functions read any field with members X, U and Cells as SampledField's: the field
-/// itself, or HessianMetric's copy of its points and values brought to unit size (FieldView).
+/// The internal functions read any mesh with members X and Cells as SampledField's: the field
+/// itself, or HessianMetric's copy of its points brought to unit size (FieldView); the values
+/// come apart (FieldValues).
 struct FieldView
 {
   std::vector<Vec2> X;
-  std::vector<double> U;
   const std::vector<std::vector<int>>& Cells;
 };
 
@@ -74,10 +74,15 @@ std::vector<std::vector<int>> Neighbours(const Field& f)
   return out;
 }
 
-/// Fits u_j - u_i = g.d + d^T H d / 2 over the points `fit` (d = x_j - x_i); false when they do
-/// not determine the five unknowns.
+/// Values of several fields at the same points (each a vector over the points).
+using FieldValues = std::vector<const std::vector<double>*>;
+
+/// Fits u_j - u_i = g.d + d^T H d / 2 over the points `fit` (d = x_j - x_i) for each field of `u`
+/// (one least-squares problem: the same points, a right-hand side per field), writing each
+/// field's H to h[k]; false when the points do not determine the five unknowns.
 template <class Field>
-bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h, double& radius)
+bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, const FieldValues& u,
+  Metric* h, double& radius)
 {
   const Vec2 xi = f.X[i];
   double scale = 0.0;
@@ -91,12 +96,15 @@ bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h,
   }
   // Columns in units of the stencil's radius, so that the rank test compares like with like.
   Eigen::MatrixXd a(fit.size(), 5);
-  Eigen::VectorXd b(fit.size());
+  Eigen::MatrixXd b(fit.size(), u.size());
   for (size_t k = 0; k < fit.size(); ++k)
   {
     const Vec2 d = (1.0 / scale) * (f.X[fit[k]] - xi);
     a.row(static_cast<Eigen::Index>(k)) << d.x, d.y, 0.5 * d.x * d.x, d.x * d.y, 0.5 * d.y * d.y;
-    b[static_cast<Eigen::Index>(k)] = f.U[fit[k]] - f.U[i];
+    for (size_t c = 0; c < u.size(); ++c)
+    {
+      b(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) = (*u[c])[fit[k]] - (*u[c])[i];
+    }
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   qr.setThreshold(1e-8);
@@ -104,11 +112,18 @@ bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, Metric& h,
   {
     return false;
   }
-  const Eigen::VectorXd c = qr.solve(b);
   const double s2 = 1.0 / (scale * scale);
-  h = { c[2] * s2, c[3] * s2, c[4] * s2 };
   radius = scale;
-  return std::isfinite(h.xx) && std::isfinite(h.xy) && std::isfinite(h.yy);
+  bool finite = true;
+  for (size_t k = 0; k < u.size(); ++k)
+  {
+    // Column by column, as vectors: a matrix right-hand side takes Eigen's blocked triangular
+    // solve, whose rounding differs (single-field metrics stay as they were, bit for bit).
+    const Eigen::VectorXd c = qr.solve(Eigen::VectorXd(b.col(static_cast<Eigen::Index>(k))));
+    h[k] = { c[2] * s2, c[3] * s2, c[4] * s2 };
+    finite = finite && std::isfinite(h[k].xx) && std::isfinite(h[k].xy) && std::isfinite(h[k].yy);
+  }
+  return finite;
 }
 
 /// Calls triangle(a, b, c, area) for every triangle of the cells, each cell fanned from its first
@@ -333,17 +348,17 @@ void CheckField(const SampledField& f)
 
 namespace
 {
-/// Per point, the Hessian (zero at points in no cell: they carry no area); throws where the
-/// neighbours of a point in a cell do not determine a quadratic. `wide`: points whose fit took more
-/// than two rings; `unused`: points in no cell.
+/// Per field of `u` and per point, the Hessian (zero at points in no cell: they carry no area);
+/// throws where the neighbours of a point in a cell do not determine a quadratic. `wide`: points
+/// whose fit took more than two rings; `unused`: points in no cell.
 template <class Field>
-std::vector<Metric> Recover(const Field& f, const HessianMetricOptions& options, int& wide,
-  int& unused, std::vector<double>* radii = nullptr)
+std::vector<std::vector<Metric>> Recover(const Field& f, const FieldValues& u,
+  const HessianMetricOptions& options, int& wide, int& unused, std::vector<double>* radii = nullptr)
 {
   const int n = static_cast<int>(f.X.size());
   const size_t minPoints = static_cast<size_t>(std::max(5, options.MinFitPoints));
   const std::vector<std::vector<int>> neighbours = Neighbours(f);
-  std::vector<Metric> h(n, Metric{ 0.0, 0.0, 0.0 });
+  std::vector<std::vector<Metric>> h(u.size(), std::vector<Metric>(n, Metric{ 0.0, 0.0, 0.0 }));
   std::vector<int> rings(n, 0);
   std::vector<double> radius(n, 0.0);
   vtkSMPTools::For(0, n,
@@ -351,6 +366,7 @@ std::vector<Metric> Recover(const Field& f, const HessianMetricOptions& options,
     {
       std::vector<int> fit, front, next;
       std::vector<int> seen; // sorted
+      std::vector<Metric> hi(u.size());
       for (vtkIdType id = begin; id < end; ++id)
       {
         const int i = static_cast<int>(id);
@@ -382,9 +398,13 @@ std::vector<Metric> Recover(const Field& f, const HessianMetricOptions& options,
           ++ring;
           fit.insert(fit.end(), next.begin(), next.end());
           front.swap(next);
-          done = fit.size() >= minPoints && FitQuadratic(f, i, fit, h[i], radius[i]);
+          done = fit.size() >= minPoints && FitQuadratic(f, i, fit, u, hi.data(), radius[i]);
         }
         rings[i] = done ? ring : -1;
+        for (size_t k = 0; done && k < u.size(); ++k)
+        {
+          h[k][i] = hi[k];
+        }
       }
     });
   wide = 0;
@@ -551,7 +571,7 @@ std::vector<Metric> RecoverHessian(
 {
   CheckField(f);
   int wide = 0, unused = 0;
-  std::vector<Metric> h = Recover(f, options, wide, unused);
+  std::vector<Metric> h = std::move(Recover(f, { &f.U }, options, wide, unused)[0]);
   if (report)
   {
     report->WideFits = wide;
@@ -615,7 +635,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   // Points and values brought to unit size: the bounding box's centre at the origin and its
   // diagonal 1, each field's range 1 (metrics of sizes 1e-100 or 1e100 stay within double's range;
   // the metric is M' / diagonal^2, the Hessian H' range / diagonal^2).
-  std::vector<const std::vector<double>*> fields{ &f.U };
+  FieldValues fields{ &f.U };
   for (const std::vector<double>& other : f.Others)
   {
     fields.push_back(&other);
@@ -633,7 +653,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     throw InputError("the field's points span no finite extent");
   }
   const Vec2 centre = 0.5 * (lo + hi);
-  FieldView g{ std::vector<Vec2>(f.X.size()), std::vector<double>(f.U.size()), f.Cells };
+  FieldView g{ std::vector<Vec2>(f.X.size()), f.Cells };
   for (size_t i = 0; i < f.X.size(); ++i)
   {
     g.X[i] = (1.0 / diagonal) * (f.X[i] - centre);
@@ -688,6 +708,12 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
       arrayBig[k] = std::max(arrayBig[k], arrayOf(j) == arrayOf(k) ? ubigs[j] : 0.0);
     }
   }
+  // The fields ranged to 1, all fitted at once (the same least-squares problem at each point, a
+  // right-hand side per field): the first always (its fits also give each point's fit radius,
+  // and the Hessian asked for), the others unless constant.
+  std::vector<char> constant(fields.size());
+  std::vector<std::vector<double>> ranged;
+  std::vector<size_t> fitted; // the fields fitted, in order
   for (size_t k = 0; k < fields.size(); ++k)
   {
     const std::vector<double>& u = *fields[k];
@@ -697,19 +723,31 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // as a pressure's 1 + 1e-13 rand), or by at most 1e-10 of the largest magnitude of their
     // array's fields (rounding about 0, such as a 2D velocity's z component): left out, with
     // no warning. (Ranged to 1, such noise has a Hessian as large as any field's.)
-    const bool constant = !(range > 1e-8 * ubig) || !(range > 1e-10 * arrayBig[k]);
-    report.ConstantFields += constant ? 1 : 0;
-    if (constant && k > 0)
+    constant[k] = !(range > 1e-8 * ubig) || !(range > 1e-10 * arrayBig[k]);
+    report.ConstantFields += constant[k] ? 1 : 0;
+    if (constant[k] && k > 0)
     {
       continue;
     }
+    std::vector<double>& r = ranged.emplace_back(u.size());
     for (size_t i = 0; i < u.size(); ++i)
     {
-      g.U[i] = range > 0.0 ? (u[i] - 0.5 * (umin + umax)) / range : 0.0;
+      r[i] = range > 0.0 ? (u[i] - 0.5 * (umin + umax)) / range : 0.0;
     }
-    // (The first field's fits also give each point's fit radius, and the Hessian asked for.)
-    const std::vector<Metric> h =
-      Recover(g, options, report.WideFits, report.UnusedPoints, k == 0 ? &radius : nullptr);
+    fitted.push_back(k);
+  }
+  FieldValues values;
+  for (const std::vector<double>& r : ranged)
+  {
+    values.push_back(&r);
+  }
+  const std::vector<std::vector<Metric>> hessians =
+    Recover(g, values, options, report.WideFits, report.UnusedPoints, &radius);
+  for (size_t j = 0; j < fitted.size(); ++j)
+  {
+    const size_t k = fitted[j];
+    const std::vector<Metric>& h = hessians[j];
+    const double range = umaxs[k] - umins[k], ubig = ubigs[k];
     if (hessian && k == 0)
     {
       hessian->resize(h.size());
@@ -730,12 +768,12 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // about eps max|u| / range over the fit's radius squared), it is rounding: a linear field.
     const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
     bool curved = false;
-    for (int i = 0; i < n && !curved && !constant; ++i)
+    for (int i = 0; i < n && !curved && !constant[k]; ++i)
     {
       const double noise = radius[i] > 0.0 ? 100.0 * digits / (radius[i] * radius[i]) : 0.0;
       curved = e[i].l2 > std::max(1e-9, noise);
     }
-    report.LinearFields += !curved && !constant ? 1 : 0;
+    report.LinearFields += !curved && !constant[k] ? 1 : 0;
     if (k == 0)
     {
       s = e; // kept if no field is curved (the metric is then uniform)

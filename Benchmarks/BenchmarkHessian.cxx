@@ -6,8 +6,9 @@
 // normalisation, the gradations included), points per second, the gradations run, the
 // complexity reached and the peak resident memory (the input's polydata included).
 //
-// With --fields K (1 to 3), the fields u, then the front turned by 90 degrees, then a third
-// (tanh(6 (x + y - 1)) + 0.3 x^2), each a point array: the metric of several fields.
+// With --fields K (1 to 4), the fields u, then the front turned by 90 degrees, then a third
+// (tanh(6 (x + y - 1)) + 0.3 x^2) and a fourth (sin 3x cos 2y), each a point array: the metric of
+// several fields.
 //
 //   BenchmarkHessian [--sizes 100,316,1000] [--elements N] [--fields K]
 //                                                   (N: 100000 and K: 1 by default)
@@ -40,9 +41,9 @@ std::string Run(int n, double elements, double gradation, int fields)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> u[3];
-  const char* names[3] = { "u", "v", "w" };
-  for (int k = 0; k < 3; ++k)
+  vtkNew<vtkDoubleArray> u[4];
+  const char* names[4] = { "u", "v", "w", "q" };
+  for (int k = 0; k < 4; ++k)
   {
     u[k]->SetName(names[k]);
   }
@@ -60,6 +61,10 @@ std::string Run(int n, double elements, double gradation, int fields)
       if (fields > 2)
       {
         u[2]->InsertNextValue(std::tanh(6.0 * (x + y - 1.0)) + 0.3 * x * x);
+      }
+      if (fields > 3)
+      {
+        u[3]->InsertNextValue(std::sin(3.0 * x) * std::cos(2.0 * y));
       }
     }
   }
@@ -131,7 +136,7 @@ int main(int argc, char* argv[])
     }
     else if (option == "--fields")
     {
-      fields = std::max(1, std::min(3, std::atoi(argv[k + 1])));
+      fields = std::max(1, std::min(4, std::atoi(argv[k + 1])));
     }
   }
   std::cout << "vtkHessianMetric on the front's law, n x n points in triangles, " << fields

@@ -901,6 +901,9 @@ SampledField ToSampledField(vtkDataSet* input, const std::vector<std::string>& a
           ? arrayNames[a]
           : arrayNames[a] + "[" + std::to_string(c) + "]");
       f.Array.push_back(static_cast<int>(a));
+      f.Resolution.push_back(u->GetDataType() == VTK_FLOAT
+          ? static_cast<double>(std::numeric_limits<float>::epsilon())
+          : std::numeric_limits<double>::epsilon());
       std::vector<double>& values = f.U.empty() ? f.U : f.Others.emplace_back();
       values.resize(numPoints);
       for (vtkIdType i = 0; i < numPoints; ++i)

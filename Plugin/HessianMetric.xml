@@ -21,8 +21,10 @@
         Tensor) and "Hessian" (the first field's), and a JSON summary "HessianMetric" in field
         data. Errors (no array checked and no active scalars, a value that is not finite, no 2D
         cell, points off the XY plane) give an empty output; linear fields (their Hessians
-        vanish) are left out with a warning (all linear: a uniform metric), and bounds that keep
-        the element count from the number asked give a warning.
+        vanish) are left out with a warning, constant ones (varying by at most 1,000 units of
+        their type's rounding, such as a 2D velocity's z component) silently (all left out: a
+        uniform metric), and bounds that keep the element count from the number asked give a
+        warning.
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">

@@ -7,6 +7,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -96,15 +97,10 @@ bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, const Fiel
   }
   // Columns in units of the stencil's radius, so that the rank test compares like with like.
   Eigen::MatrixXd a(fit.size(), 5);
-  Eigen::MatrixXd b(fit.size(), u.size());
   for (size_t k = 0; k < fit.size(); ++k)
   {
     const Vec2 d = (1.0 / scale) * (f.X[fit[k]] - xi);
     a.row(static_cast<Eigen::Index>(k)) << d.x, d.y, 0.5 * d.x * d.x, d.x * d.y, 0.5 * d.y * d.y;
-    for (size_t c = 0; c < u.size(); ++c)
-    {
-      b(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) = (*u[c])[fit[k]] - (*u[c])[i];
-    }
   }
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   qr.setThreshold(1e-8);
@@ -115,13 +111,18 @@ bool FitQuadratic(const Field& f, int i, const std::vector<int>& fit, const Fiel
   const double s2 = 1.0 / (scale * scale);
   radius = scale;
   bool finite = true;
-  for (size_t k = 0; k < u.size(); ++k)
+  Eigen::VectorXd b(fit.size());
+  for (size_t c = 0; c < u.size(); ++c)
   {
-    // Column by column, as vectors: a matrix right-hand side takes Eigen's blocked triangular
-    // solve, whose rounding differs (single-field metrics stay as they were, bit for bit).
-    const Eigen::VectorXd c = qr.solve(Eigen::VectorXd(b.col(static_cast<Eigen::Index>(k))));
-    h[k] = { c[2] * s2, c[3] * s2, c[4] * s2 };
-    finite = finite && std::isfinite(h[k].xx) && std::isfinite(h[k].xy) && std::isfinite(h[k].yy);
+    // A field at a time, as vectors (a matrix right-hand side takes Eigen's blocked triangular
+    // solve, whose rounding differs: single-field metrics stay as they were, bit for bit).
+    for (size_t k = 0; k < fit.size(); ++k)
+    {
+      b[static_cast<Eigen::Index>(k)] = (*u[c])[fit[k]] - (*u[c])[i];
+    }
+    const Eigen::VectorXd x = qr.solve(b);
+    h[c] = { x[2] * s2, x[3] * s2, x[4] * s2 };
+    finite = finite && std::isfinite(h[c].xx) && std::isfinite(h[c].xy) && std::isfinite(h[c].yy);
   }
   return finite;
 }
@@ -679,10 +680,16 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   const int n = static_cast<int>(f.X.size());
   std::vector<double> radius;
   std::vector<std::vector<Eigensystem>> curvedFields;
-  std::vector<Eigensystem> s(n);
+  std::vector<Eigensystem> s; // the metric's |H| per point (the first field's if none is curved)
   // Each field's range and largest magnitude, and the largest magnitude of each array's fields.
   std::vector<double> umins(fields.size()), umaxs(fields.size()), ubigs(fields.size());
   std::vector<double> arrayBig(fields.size(), 0.0);
+  auto resolution = [&](size_t k)
+  {
+    return k < f.Resolution.size() && f.Resolution[k] > 0.0
+      ? f.Resolution[k]
+      : std::numeric_limits<double>::epsilon();
+  };
   auto arrayOf = [&](size_t k)
   { return k < f.Array.size() ? f.Array[k] : -1 - static_cast<int>(k); };
   for (size_t k = 0; k < fields.size(); ++k)
@@ -719,11 +726,14 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     const std::vector<double>& u = *fields[k];
     const double umin = umins[k], umax = umaxs[k], ubig = ubigs[k];
     const double range = umax - umin;
-    // Constant: values that vary by at most 1e-8 of their magnitude (noise about a constant, such
-    // as a pressure's 1 + 1e-13 rand), or by at most 1e-10 of the largest magnitude of their
-    // array's fields (rounding about 0, such as a 2D velocity's z component): left out, with
-    // no warning. (Ranged to 1, such noise has a Hessian as large as any field's.)
-    constant[k] = !(range > 1e-8 * ubig) || !(range > 1e-10 * arrayBig[k]);
+    // Constant: values that vary by at most 1,000 units of their rounding (Resolution: 2.2e-13
+    // of their magnitude in double precision, 1.2e-4 in single), about a constant (a pressure's
+    // 1 + 1e-13 rand) or about 0 against the largest magnitude of their array's fields (a 2D
+    // velocity's z component): left out, with no warning. (Ranged to 1, such noise has a Hessian
+    // as large as any field's. At 1e-8 of the magnitude, the first rule took the front plus 1e9,
+    // seven digits of signal, for a constant.)
+    const double unit = 1e3 * resolution(k);
+    constant[k] = !(range > unit * ubig) || !(range > unit * arrayBig[k]);
     report.ConstantFields += constant[k] ? 1 : 0;
     if (constant[k] && k > 0)
     {
@@ -766,7 +776,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     // eigenvalue, the field's own 1. Where it is below 1e-9 at every point, or below what the
     // values' rounding makes of each point's fit (their offset from 0 costs digits: an error of
     // about eps max|u| / range over the fit's radius squared), it is rounding: a linear field.
-    const double digits = range > 0.0 ? std::numeric_limits<double>::epsilon() * ubig / range : 0.0;
+    const double digits = range > 0.0 ? resolution(k) * ubig / range : 0.0;
     bool curved = false;
     for (int i = 0; i < n && !curved && !constant[k]; ++i)
     {
@@ -774,13 +784,13 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
       curved = e[i].l2 > std::max(1e-9, noise);
     }
     report.LinearFields += !curved && !constant[k] ? 1 : 0;
-    if (k == 0)
-    {
-      s = e; // kept if no field is curved (the metric is then uniform)
-    }
     if (curved)
     {
       curvedFields.push_back(std::move(e));
+    }
+    else if (k == 0)
+    {
+      s = std::move(e); // kept if no field is curved (the metric is then uniform)
     }
   }
   report.ZeroHessian = curvedFields.empty();
@@ -790,15 +800,19 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   }
   else if (curvedFields.size() > 1)
   {
-    // The curved fields' |H| intersected pairwise (Intersect). With three or more, pairwise
-    // intersection is not associative (two orders of three fields were 39% apart, and 2% where
-    // two fields' determinants tie, so that no order by them serves), so that up to four
-    // curved fields are intersected in every order and the results averaged, which no order of
-    // the fields changes; more, at each point in the order of their determinants, largest first.
-    // Every result, and so their mean, is at least each field's |H| in every direction. Each
-    // eigenvalue is floored at the largest there over the aspect ratio's bound to the fourth (but
-    // at least 1e-12 of it, and 1e-12 of the largest anywhere) so that each |H| has an inverse:
-    // below the bound's floor (the largest over its square), which lifts it.
+    s.resize(n);
+    // The curved fields' |H| intersected pairwise (Intersect), at each point in an order of their
+    // values alone (determinant, largest first, then entries), never of the fields' order, so
+    // that the fields' order changes nothing (before, two orders of three fields were 39% apart,
+    // and 2% where mirror-image fields' determinants tie and the fields' order broke the tie).
+    // Pairwise intersection is not associative, and an order by determinant jumps where two
+    // cross: up to four fields are intersected in every order (the first two taken once, as
+    // Intersect is symmetric to rounding) and the results averaged, which keeps the metric
+    // continuous; five or more in that order. Every result, and so their mean, is at least each
+    // field's |H| in every direction. Each eigenvalue is floored at the largest there over the
+    // aspect ratio's bound to the fourth (but at least 1e-12 of it, and 1e-12 of the largest
+    // anywhere) so that each |H| has an inverse: below the bound's floor (the largest over its
+    // square), which lifts it.
     double top = 0.0;
     for (const auto& e : curvedFields)
     {
@@ -812,8 +826,8 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
-        std::vector<Metric> mk(count);
-        std::vector<std::pair<double, size_t>> order(count);
+        std::vector<std::array<double, 4>> mk(count); // -det, xx, xy, yy
+        std::vector<size_t> order(count);
         for (vtkIdType i = begin; i < end; ++i)
         {
           double here = 0.0;
@@ -826,37 +840,39 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
           {
             const Eigensystem& e = curvedFields[k][i];
             const double l1 = std::max(floor, e.l1), l2 = std::max(floor, e.l2);
-            mk[k] = FromEigen(l1, e.v1, l2, e.v2);
-            order[k] = { -l1 * l2, k };
+            const Metric m = FromEigen(l1, e.v1, l2, e.v2);
+            mk[k] = { -l1 * l2, m.xx, m.xy, m.yy };
           }
+          std::sort(mk.begin(), mk.end());
           auto chain = [&]()
           {
-            Metric m = mk[order[0].second];
+            Metric m{ mk[order[0]][1], mk[order[0]][2], mk[order[0]][3] };
             for (size_t j = 1; j < count; ++j)
             {
-              m = Intersect(m, mk[order[j].second]);
+              m = Intersect(m, Metric{ mk[order[j]][1], mk[order[j]][2], mk[order[j]][3] });
             }
             return m;
           };
+          for (size_t k = 0; k < count; ++k)
+          {
+            order[k] = k;
+          }
           Metric m{ 0.0, 0.0, 0.0 };
           if (count <= 4)
           {
-            // Every order (the permutations of the indices, from sorted).
-            for (size_t k = 0; k < count; ++k)
-            {
-              order[k].first = static_cast<double>(k);
-            }
             int orders = 0;
             do
             {
-              m = m + chain();
-              ++orders;
+              if (order[0] < order[1])
+              {
+                m = m + chain();
+                ++orders;
+              }
             } while (std::next_permutation(order.begin(), order.end()));
             m = m * (1.0 / orders);
           }
           else
           {
-            std::sort(order.begin(), order.end());
             m = chain();
           }
           s[i] = AbsoluteEigen(m);

@@ -41,10 +41,13 @@ struct SampledField
   /// Further fields sampled at the same points (the components of a velocity, a pressure): the
   /// metric then refines for every field (see HessianMetric).
   std::vector<std::vector<double>> Others;
-  /// Optional, per field (U, then Others): its name in messages ("vel[1]"), and the array it
-  /// comes from (fields of one array share their units; see HessianMetric).
+  /// Optional, per field (U, then Others): its name in messages ("vel[1]"), the array it comes
+  /// from (fields of one array share their units), and its values' relative rounding (the
+  /// machine epsilon of their type: double's by default, single precision's for float arrays;
+  /// see HessianMetric).
   std::vector<std::string> Labels;
   std::vector<int> Array;
+  std::vector<double> Resolution;
 };
 
 struct HessianMetricOptions
@@ -110,13 +113,13 @@ std::vector<Metric> RecoverHessian(const SampledField& field, const HessianMetri
 /// (pairwise by simultaneous reduction: for two, in their common eigenbasis, the larger of the two
 /// in each direction; up to four, the mean over every order of intersection, as pairwise
 /// intersection is not associative; more, in the order of their determinants at each point: a
-/// metric at least each field's in every direction, which the fields' order does not change but
-/// for five or more where determinants tie), and the L^p scaling, the bounds, the
+/// metric at least each field's in every direction, which the fields' order does not change),
+/// and the L^p scaling, the bounds, the
 /// gradation and D act on the intersection, so that the complexity is still the number asked.
 /// Left out: linear fields (their Hessian vanishes), and constant ones, whose values vary by at
-/// most 1e-8 of their magnitude or by at most 1e-10 of the largest magnitude among the fields of
-/// their Array (noise about a constant, or about 0 in a velocity's z component: ranged to 1,
-/// noise has a Hessian as large as any field's). Throws
+/// most 1,000 units of their Resolution times their magnitude or the largest magnitude among the
+/// fields of their Array (noise about a constant, or about 0 in a velocity's z component: ranged
+/// to 1, noise has a Hessian as large as any field's). Throws
 /// InputError on bad input (sizes and counts that do not match, values that are not finite, cells
 /// of no area, bounds that exclude each other).
 std::vector<Metric> HessianMetric(const SampledField& field, const HessianMetricOptions& options,

@@ -29,10 +29,12 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -850,6 +852,21 @@ void SeveralFields(const std::string& data)
     AQM_CHECK(rn.ConstantFields == 1 && rn.LinearFields == 0 && same,
       "noise of " << level << " as a second field: constant, left out");
   }
+  // The front plus 1e9 (its variation 2e-9 of its magnitude, seven digits): still a field.
+  aqm::SampledField offset = f;
+  for (double& u : offset.U)
+  {
+    u += 1e9;
+  }
+  aqm::HessianMetricReport ro;
+  const std::vector<aqm::Metric> shifted = aqm::HessianMetric(offset, o, ro);
+  double drift = 0.0;
+  for (size_t i = 0; i < one.size(); ++i)
+  {
+    drift = std::max(drift, Difference(one[i], shifted[i]) / (one[i].xx + one[i].yy));
+  }
+  AQM_CHECK(ro.ConstantFields == 0 && !ro.ZeroHessian && drift < 0.02,
+    "the front plus 1e9 is a field, its metric the front's (apart by " << drift << ")");
 
   // Two crossing fronts: the complexity asked in all, and away from the crossing each front's
   // own metric's shape (its long side and aspect ratio: the other field's Hessian is small
@@ -923,6 +940,41 @@ void SeveralFields(const std::string& data)
   }
   AQM_CHECK(r3a.Fields == 3 && apart < 1e-9,
     "three fields in two orders: the same metric (apart by " << apart << ")");
+  // Four (every order averaged) and five (in the order of the determinants; u and v tie on the
+  // diagonal, where an order of the fields broke the tie) fields, in two orders each.
+  for (const int k : { 4, 5 })
+  {
+    aqm::SampledField many = three;
+    many.Others.emplace_back();
+    for (const Vec2& x : f.X)
+    {
+      many.Others.back().push_back(std::sin(3.0 * x.x) * std::cos(2.0 * x.y));
+    }
+    if (k == 5)
+    {
+      many.Others.emplace_back();
+      for (const Vec2& x : f.X)
+      {
+        many.Others.back().push_back(std::exp(-8.0 * ((x.x - 0.3) * (x.x - 0.3) + x.y * x.y)));
+      }
+    }
+    aqm::SampledField turnedAround = many;
+    std::vector<std::vector<double>> all{ many.U };
+    all.insert(all.end(), many.Others.begin(), many.Others.end());
+    std::reverse(all.begin(), all.end());
+    turnedAround.U = all[0];
+    turnedAround.Others.assign(all.begin() + 1, all.end());
+    aqm::HessianMetricReport ra, rb;
+    const std::vector<aqm::Metric> ma = aqm::HessianMetric(many, o, ra);
+    const std::vector<aqm::Metric> mb = aqm::HessianMetric(turnedAround, o, rb);
+    double off = 0.0;
+    for (size_t i = 0; i < ma.size(); ++i)
+    {
+      off = std::max(off, Difference(ma[i], mb[i]) / (ma[i].xx + ma[i].yy));
+    }
+    AQM_CHECK(ra.Fields == k && ra.LinearFields == 0 && ra.ConstantFields == 0 && off < 1e-9,
+      k << " fields in two orders: the same metric (apart by " << off << ")");
+  }
 
   // The filter: two arrays, or one array of two components, the same metric; meshed, both
   // fronts interpolated better than on a mesh adapted to one of them only.
@@ -996,6 +1048,34 @@ void SeveralFields(const std::string& data)
         aqmtest::FieldString(h->GetOutput(), "HessianMetric").find("\"ConstantFields\": 1") !=
           std::string::npos,
       "a velocity's z component of " << level << ": left out silently ('" << capture.Text << "')");
+  }
+  // In single precision the rounding is float's: a float velocity whose z is 1e-7 noise gives the
+  // float (u, v)'s metric.
+  {
+    vtkNew<vtkFloatArray> flat, vel;
+    flat->SetName("uvFloat");
+    flat->SetNumberOfComponents(2);
+    vel->SetName("velFloat");
+    vel->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+    {
+      flat->InsertNextTuple2(uv->GetComponent(i, 0), uv->GetComponent(i, 1));
+      vel->InsertNextTuple3(
+        uv->GetComponent(i, 0), uv->GetComponent(i, 1), 1e-7 * random.Uniform(-1.0, 1.0));
+    }
+    pd->GetPointData()->AddArray(flat);
+    pd->GetPointData()->AddArray(vel);
+    vtkSmartPointer<vtkDataSet> a2 = adapt({ "uvFloat" }), a3 = adapt({ "velFloat" });
+    vtkDataArray* m2 = a2->GetPointData()->GetArray("Metric");
+    vtkDataArray* m3 = a3->GetPointData()->GetArray("Metric");
+    bool same = m2 && m3 && m2->GetNumberOfTuples() == m3->GetNumberOfTuples();
+    for (vtkIdType i = 0; same && i < m2->GetNumberOfTuples(); ++i)
+    {
+      same = m2->GetComponent(i, 0) == m3->GetComponent(i, 0) &&
+        m2->GetComponent(i, 1) == m3->GetComponent(i, 1) &&
+        m2->GetComponent(i, 4) == m3->GetComponent(i, 4);
+    }
+    AQM_CHECK(same, "a float velocity's z of 1e-7 noise: left out, the float (u, v)'s metric");
   }
   // SolutionArray comes first (its Hessian is the one written), names given twice count once,
   // and ClearSolutionArrays empties the list.

@@ -699,7 +699,15 @@ int main(int argc, char* argv[])
     hessianMetric->SetMaximumSize(maxSize);
     hessianMetric->SetMaximumAspectRatio(maxAspect);
     hessianMetric->SetGradation(gradation);
+    vtkNew<ProgressPrinter> hessianPrinter;
+    const bool onTerminal = isatty(fileno(stderr)) != 0;
+    hessianPrinter->Start(onTerminal, errors);
+    if (progress == 1 || (progress < 0 && onTerminal))
+    {
+      hessianMetric->AddObserver(vtkCommand::ProgressEvent, hessianPrinter);
+    }
     hessianMetric->Update();
+    hessianPrinter->Finish();
     if (!errors->Text.empty())
     {
       std::cerr << "aqmesh: " << Message(errors->Text) << "\n";

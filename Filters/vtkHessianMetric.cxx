@@ -56,6 +56,8 @@ int vtkHessianMetric::RequestData(
 {
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  this->SetProgressText("Reading the solution");
+  this->UpdateProgress(0.0);
   try
   {
     const std::string name = aqm::FromProperty(this->OutputArrayName);
@@ -94,6 +96,13 @@ int vtkHessianMetric::RequestData(
     options.MaxSize = this->MaximumSize;
     options.MaxAspectRatio = this->MaximumAspectRatio;
     options.Gradation = this->Gradation;
+    // Progress between the stages, and abort (an empty output, no error).
+    options.Progress = [this](const char* stage, double fraction)
+    {
+      this->SetProgressText(stage);
+      this->UpdateProgress(fraction);
+      return !this->GetAbortExecute();
+    };
     aqm::HessianMetricReport report;
     std::vector<aqm::Metric> hessian;
     const std::vector<aqm::Metric> metrics = aqm::HessianMetric(field, options, report, &hessian);
@@ -169,12 +178,21 @@ int vtkHessianMetric::RequestData(
       }
     }
   }
+  catch (const aqm::Aborted&)
+  {
+    output->Initialize();
+    this->SetProgressText(nullptr);
+    return 1;
+  }
   catch (const std::exception& e)
   {
     output->Initialize();
+    this->SetProgressText(nullptr);
     vtkErrorMacro(<< e.what());
     return 0;
   }
+  // No stage's name left for the next run's first progress event.
+  this->SetProgressText(nullptr);
   return 1;
 }
 

@@ -22,6 +22,9 @@
  * gradation (Gradation). See
  * Core/aqmHessianMetric.h.
  *
+ * Progress: the stages (the fits, the fields' intersection, the scaling, each gradation) with
+ * their share of the work; AbortExecute stops between them, with an empty output and no error.
+ *
  * Errors (a missing or non-numeric array, a value that is not finite, no 2D cell, points off
  * the XY plane, bounds that exclude each other) are reported with vtkErrorMacro and give an empty
  * output. Warnings: linear fields (their Hessians vanish; all linear or constant: the metric is

@@ -114,6 +114,13 @@ add_test(NAME CLI.HessianTwoFields COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_sol
 set_tests_properties(CLI.HessianTwoFields PROPERTIES PASS_REGULAR_EXPRESSION
   "\\{\"HessianMetric\": \\{\"TargetElements\": 800, \"Complexity\": (799\\.9[0-9]*|800(\\.0[0-9]*)?),.*\"Fields\": 2, \"ConstantFields\": 0, \"LinearFields\": 0,.*\"TargetReached\": true,.*\"Quads\": ([6-9][0-9][0-9]|1000), \"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+# The metric's stages in the progress (--progress, not a terminal: a line per stage), then the
+# mesher's.
+add_test(NAME CLI.HessianProgress COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_fronts_progress.vtu" --hessian u,v --elements 300 --progress)
+set_tests_properties(CLI.HessianProgress PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: Fitting the solution's Hessians [0-9]+%\naqmesh: Intersecting the fields' Hessians [0-9]+%\n.*aqmesh: Grading the metric's sizes [0-9]+%\n.*aqmesh: Packing rectangular cells"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 add_test(NAME CLI.HessianListSyntax COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_solution.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian u,,v)
 set_tests_properties(CLI.HessianListSyntax PROPERTIES PASS_REGULAR_EXPRESSION

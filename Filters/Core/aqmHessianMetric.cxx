@@ -620,6 +620,13 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   HessianMetricReport& report, std::vector<Metric>* hessian)
 {
   report = HessianMetricReport();
+  auto progress = [&](const char* stage, double fraction)
+  {
+    if (options.Progress && !options.Progress(stage, fraction))
+    {
+      throw Aborted();
+    }
+  };
   CheckField(f);
   if (!(options.TargetElements >= 1.0) || !std::isfinite(options.TargetElements))
   {
@@ -751,6 +758,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   {
     values.push_back(&r);
   }
+  progress("Fitting the solution's Hessians", 0.05);
   const std::vector<std::vector<Metric>> hessians =
     Recover(g, values, options, report.WideFits, report.UnusedPoints, &radius);
   for (size_t j = 0; j < fitted.size(); ++j)
@@ -800,6 +808,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
   }
   else if (curvedFields.size() > 1)
   {
+    progress("Intersecting the fields' Hessians", 0.35);
     s.resize(n);
     // The curved fields' |H| intersected pairwise (Intersect), at each point in an order of their
     // values alone (determinant, largest first, then entries), never of the fields' order, so
@@ -930,6 +939,8 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     }
     if (graded)
     {
+      // Each gradation the costliest step of the search for D: half the rest each time.
+      progress("Grading the metric's sizes", 0.9 - 0.4 * std::pow(0.5, report.GradationSteps));
       report.GradedPoints = Grade(g, graph, options.Gradation, m);
       ++report.GradationSteps;
       for (int i = 0; i < n; ++i)
@@ -941,6 +952,7 @@ std::vector<Metric> HessianMetric(const SampledField& f, const HessianMetricOpti
     }
     return Complexity(g, m);
   };
+  progress("Scaling the metric to the elements asked", 0.45);
   const double target = options.TargetElements;
   const double fewest = area * lmin, most = area * lmax;
   double complexity = 0.0;

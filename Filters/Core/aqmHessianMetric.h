@@ -26,6 +26,7 @@
 
 #include "aqmMetric.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,9 @@ struct HessianMetricOptions
   double Gradation = 1.3;
   /// Fewest neighbours in a point's fit (at least 5, the unknowns).
   int MinFitPoints = 9;
+  /// Called between the stages (on the calling thread) with the stage and the fraction done;
+  /// false aborts: HessianMetric throws Aborted.
+  std::function<bool(const char* stage, double fraction)> Progress;
 };
 
 struct HessianMetricReport

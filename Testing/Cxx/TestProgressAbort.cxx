@@ -1,9 +1,11 @@
 // Progress and abort, as ParaView uses them: the mesher reports every stage by name, with progress
 // from the main thread that never goes back, within the packing and the smoothing too; an abort
 // requested from a progress observer (ParaView's Abort button does the same) stops the work and
-// leaves both outputs empty without an error; the next run, without abort, gives the mesh.
+// leaves both outputs empty without an error; the next run, without abort, gives the mesh. The
+// same for vtkRectanglePacking and vtkHessianMetric.
 #include "aqmTest.h"
 #include "vtkAnisotropicQuadMesher.h"
+#include "vtkHessianMetric.h"
 #include "vtkRectanglePacking.h"
 
 #include "vtkCallbackCommand.h"
@@ -163,5 +165,34 @@ int main(int argc, char* argv[])
   AQM_CHECK(packing->GetOutput()->GetNumberOfPoints() == 0 && errors.empty(),
     "vtkRectanglePacking: an aborted run leaves an empty output, no error: " << errors);
   AQM_CHECK(late <= 1, "vtkRectanglePacking stops at once: " << late << " events after the abort");
+
+  // The metric from a Hessian (two fields, the gradation): its stages named, monotonic, from the
+  // main thread; an abort in the fits stops before the gradation, with an empty output and no
+  // error; the next run gives the metric.
+  vtkSmartPointer<vtkPolyData> front = aqmtest::ReadCase(argv[1], "front_solution.vtp");
+  vtkNew<vtkHessianMetric> hessian;
+  hessian->SetInputData(front);
+  hessian->AddSolutionArray("u");
+  hessian->AddSolutionArray("v");
+  Record h = Run(hessian, 2.0, errors);
+  std::set<std::string> hs(h.Texts.begin(), h.Texts.end());
+  for (const char* stage : { "Reading the solution", "Fitting the solution's Hessians",
+         "Intersecting the fields' Hessians", "Scaling the metric to the elements asked",
+         "Grading the metric's sizes" })
+  {
+    AQM_CHECK(hs.count(stage) == 1, "vtkHessianMetric reports the stage '" << stage << "'");
+  }
+  AQM_CHECK(Monotonic(h.Values) && !h.Values.empty() && h.Values.back() == 1.0 &&
+      !h.OffMainThread && errors.empty(),
+    "vtkHessianMetric's progress: monotonic, to 1, from the main thread, no error: " << errors);
+  const vtkIdType metricPoints = hessian->GetOutput()->GetNumberOfPoints();
+  Record ha = Run(hessian, 0.04, errors);
+  std::set<std::string> has(ha.Texts.begin(), ha.Texts.end());
+  AQM_CHECK(hessian->GetOutput()->GetNumberOfPoints() == 0 && errors.empty() &&
+      has.count("Grading the metric's sizes") == 0,
+    "vtkHessianMetric: an abort in the fits stops there, an empty output, no error: " << errors);
+  Run(hessian, 2.0, errors);
+  AQM_CHECK(hessian->GetOutput()->GetNumberOfPoints() == metricPoints && metricPoints > 0,
+    "vtkHessianMetric: after an abort, the next run gives the metric");
   return aqmtest::Finish("TestProgressAbort");
 }

@@ -684,6 +684,20 @@ int main(int argc, char* argv[])
     return 1;
   }
 
+  // Runs a filter with its progress printed on stderr (--progress; by default on a terminal).
+  const bool terminal = isatty(fileno(stderr)) != 0;
+  auto updateWithProgress = [&](vtkAlgorithm* algorithm)
+  {
+    vtkNew<ProgressPrinter> printer;
+    printer->Start(terminal, errors);
+    if (progress == 1 || (progress < 0 && terminal))
+    {
+      algorithm->AddObserver(vtkCommand::ProgressEvent, printer);
+    }
+    algorithm->Update();
+    printer->Finish();
+  };
+
   // A metric from the solution's Hessian, on the input's points; the mesher reads it as a tensor.
   vtkNew<vtkHessianMetric> hessianMetric;
   if (!hessian.empty())
@@ -699,15 +713,7 @@ int main(int argc, char* argv[])
     hessianMetric->SetMaximumSize(maxSize);
     hessianMetric->SetMaximumAspectRatio(maxAspect);
     hessianMetric->SetGradation(gradation);
-    vtkNew<ProgressPrinter> hessianPrinter;
-    const bool onTerminal = isatty(fileno(stderr)) != 0;
-    hessianPrinter->Start(onTerminal, errors);
-    if (progress == 1 || (progress < 0 && onTerminal))
-    {
-      hessianMetric->AddObserver(vtkCommand::ProgressEvent, hessianPrinter);
-    }
-    hessianMetric->Update();
-    hessianPrinter->Finish();
+    updateWithProgress(hessianMetric);
     if (!errors->Text.empty())
     {
       std::cerr << "aqmesh: " << Message(errors->Text) << "\n";
@@ -801,15 +807,7 @@ int main(int argc, char* argv[])
   filter->SetMaximumNumberOfIterations(maxIterations);
   filter->SetMaximumNumberOfNodes(static_cast<vtkIdType>(maxNodes));
   filter->SetInitialConfiguration(initial);
-  vtkNew<ProgressPrinter> printer;
-  const bool terminal = isatty(fileno(stderr)) != 0;
-  printer->Start(terminal, errors);
-  if (progress == 1 || (progress < 0 && terminal))
-  {
-    filter->AddObserver(vtkCommand::ProgressEvent, printer);
-  }
-  filter->Update();
-  printer->Finish();
+  updateWithProgress(filter);
   vtkPolyData* packedCells = mode >= 0 ? mesher->GetPackedCells() : packingFilter->GetOutput();
   // The warnings first, on failure too (the metric's turn, said before the meshing, can tell why it
   // failed).

@@ -4,6 +4,7 @@
 #include "Core/aqmPredicates.h"
 #include "Core/aqmTriangulation.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -839,6 +840,16 @@ void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
     output->GetPointData()->AddArray(ellipse);
   }
   output->GetPointData()->SetActiveTensors(name.c_str());
+}
+
+std::function<bool(const char*, double)> StageProgress(vtkAlgorithm* algorithm)
+{
+  return [algorithm](const char* stage, double fraction)
+  {
+    algorithm->SetProgressText(stage);
+    algorithm->UpdateProgress(fraction);
+    return !algorithm->GetAbortExecute();
+  };
 }
 
 SampledField ToSampledField(vtkDataSet* input, const std::vector<std::string>& arrayNames)

@@ -19,12 +19,14 @@
 #include "vtkIndent.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <string>
 
 #include <vector>
 
+class vtkAlgorithm;
 class vtkDataObject;
 class vtkDataSet;
 class vtkPolyData;
@@ -113,6 +115,10 @@ AQMFILTERS_EXPORT void AddFieldString(
 /// thin z extent (1% of the short size), for Tensor Glyph.
 AQMFILTERS_EXPORT void AddMetricArrays(vtkDataSet* output, const std::vector<Metric>& metrics,
   const std::string& name, const std::string& ellipseName);
+
+/// A core progress callback for `algorithm` (a stage's name and the fraction done): sets its
+/// progress text and progress, on the calling thread; false once AbortExecute is set.
+AQMFILTERS_EXPORT std::function<bool(const char*, double)> StageProgress(vtkAlgorithm* algorithm);
 
 /// The point arrays `arrayNames` of `input` on its 2D cells (triangles, quads and polygons as they
 /// are, other 2D cells triangulated), for aqm::HessianMetric: each component of each array a

@@ -119,12 +119,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
-    settings.Progress = [this](const char* stage, double fraction)
-    {
-      this->SetProgressText(stage);
-      this->UpdateProgress(fraction);
-      return !this->GetAbortExecute();
-    };
+    settings.Progress = aqm::StageProgress(this);
     using Clock = std::chrono::steady_clock;
     auto since = [](Clock::time_point t)
     { return std::chrono::duration<double>(Clock::now() - t).count(); };

@@ -97,12 +97,7 @@ int vtkHessianMetric::RequestData(
     options.MaxAspectRatio = this->MaximumAspectRatio;
     options.Gradation = this->Gradation;
     // Progress between the stages, and abort (an empty output, no error).
-    options.Progress = [this](const char* stage, double fraction)
-    {
-      this->SetProgressText(stage);
-      this->UpdateProgress(fraction);
-      return !this->GetAbortExecute();
-    };
+    options.Progress = aqm::StageProgress(this);
     aqm::HessianMetricReport report;
     std::vector<aqm::Metric> hessian;
     const std::vector<aqm::Metric> metrics = aqm::HessianMetric(field, options, report, &hessian);

@@ -89,17 +89,18 @@ add_test(NAME CLI.ProgressOnError COMMAND ${_aqmesh} "${AQM_DATA_DIR}/cylinder_l
 set_tests_properties(CLI.ProgressOnError PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: Checking the mesh 90%\naqmesh: the mesh failed the validity check"
   FAIL_REGULAR_EXPRESSION "100%;${_aqm_vtk_noise}")
-# Quads folded at a curved wall at the default limit along it: meshed again, a warning, exit 0.
+# Quads folded at a curved wall with a limit along it twice as lax as the default (sagitta ratio
+# 1; at the default 0.5 this input meshes validly): meshed again at half, a warning, exit 0.
 add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
-  "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --stats)
+  "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --sagitta-ratio 1 --stats)
 set_tests_properties(CLI.CurvatureRetry PROPERTIES PASS_REGULAR_EXPRESSION
-  "aqmesh: warning: with BoundarySagittaRatio 0.5 quads folded at the boundary.*at 0.25 instead")
+  "aqmesh: warning: with BoundarySagittaRatio 1 quads folded at the boundary.*at 0.5 instead")
 # The same input's metric turns too fast for its cells (aqmMetricTurn.h): each warning on its own
 # line, prefixed.
 add_test(NAME CLI.MetricTurnWarning COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
-  "${AQM_TEST_OUTPUT_DIR}/cli_turn.vtu" --tensors Metric)
+  "${AQM_TEST_OUTPUT_DIR}/cli_turn.vtu" --tensors Metric --sagitta-ratio 1)
 set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
-  "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 0.5"
+  "aqmesh: warning: the metric's long side turns by more than 0.2 radians over one cell's length on 79% of the area[^\n]*\naqmesh: warning: with BoundarySagittaRatio 1"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 # A metric from a solution's Hessian (vtkHessianMetric), on the bundled front: the complexity asked
 # (to the gradation's 1e-4), about that many quads, a valid mesh, no VTK noise.
@@ -143,7 +144,8 @@ add_test(NAME CLI.HessianExcludesSize COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_
 set_tests_properties(CLI.HessianExcludesSize PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: --hessian excludes --size, --aspect and --angle")
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
-  "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric)
+  "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric
+  --sagitta-ratio 1)
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp")
 set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)

@@ -172,16 +172,75 @@ public:
       std::fabs(Cross(n.F.e1, this->WallTangents[b])) <= std::sin(LayerAngle * M_PI / 180.0);
   }
 
-  /// Smallest L^p distance, in frame f, from p to a node (ignoring `self`); 1e300 if none near.
-  double Clearance(Vec2 p, const Frame& f, int self = -1) const
+  /// How the population control measures the distance between two nodes: in the frame of the
+  /// one that inserts or is tested, each of its axes with the mean of both nodes' cell sizes along
+  /// it (Pair), or with its own sizes (Own, the initial configuration's frontal insertion). Where
+  /// the sizes grade and the frames agree, Pair is the forces' measure (the harmonic mean of the
+  /// L^p distances in both nodes' units).
+  ///
+  /// With Own, where the sizes grade fast a node inserted clear of its neighbours in its own units
+  /// was, once the forces had moved it, closer than RemoveDistance in its own units to a neighbour
+  /// whose cells are smaller, removed, and its gap filled again five steps later: on the thin band
+  /// 25 to 45 nodes of 230 were removed and inserted in every population control, 2 to 6 cells
+  /// from the band's core where its size grows 3.4 times over 10, and the packing never converged
+  /// (its 200-step cap on every seed). Over eight seeds, Pair against Own (BenchmarkMesher's
+  /// spread; fig10/fig11/holes_reentrant/shock_band; rect30 and the boundary layer, a uniform or
+  /// a one-dimensional metric, the same): edges in the metric band 0.970/0.969/0.932/0.948 to
+  /// 0.967/0.971/0.930/0.983, alignment median 1.13/1.03/2.21/1.77 to 1.1/1.0/2.2/0.8 degrees,
+  /// 90th percentile 25.1/19.8/27.0/30.3 to 25.1/19.8/27.3/25.7, metric scaled Jacobian min
+  /// 0.42/0.50/0.52/0.54 to 0.42/0.51/0.54/0.62, irregular vertices 4.87/6.61/6.69/5.79 to
+  /// 4.9/6.5/6.8/4.2%, the band's elements over the metric area 0.951 to 1.000 and its packing
+  /// about 72 steps instead of 198. The cylinder and the airfoil: the same within 0.4 degrees of
+  /// alignment (the airfoil's 90th percentile 5.7 to 6.1) and 0.05 of the metric scaled
+  /// Jacobian's minimum (the airfoil's 0.46 to 0.50).
+  ///
+  /// Measured and not kept: the harmonic mean of the distances in both nodes' own frames. The
+  /// same on the band, but where the frames turn it overfills: at aspect ratio 40 and a turn of
+  /// 0.2 radians per cell, a neighbour one unit along a node's long axis is 8 units away across
+  /// the other's, so the population control saw gaps there and filled them (TestRandomInputs 300
+  /// 1: elements over the metric area 1.73 instead of 1.14 on seed 209, 1.68 instead of 1.18 on
+  /// seed 160, and on seed 115 1.33 instead of 0.91 with a quad of metric scaled Jacobian 1e-14).
+  /// The smaller of the two distances lost the band's gain (irregular vertices 6.6%). The harmonic
+  /// mean in the initial lattice too gave the band 4.7% irregular vertices, the others within their
+  /// seed spread. With the harmonic mean, RemoveDistance 0.68 to 0.76 changed nothing on these
+  /// cases, and InsertClearance 0.76 packed denser (irregular vertices 4.7/6.4/6.7/4.2%, elements
+  /// over the metric area up to 1.05) but the cylinder's packing then inserted a few nodes every 5
+  /// steps up to the population control's last step (0.60 s instead of 0.26 s).
+  enum class Measure
+  {
+    Own,
+    Pair
+  };
+
+  /// The distance of node j from p with frame f, by `measure`.
+  double DistanceTo(Vec2 p, const Frame& f, int j, Measure measure) const
+  {
+    const Vec2 d = this->Nodes[j].X - p;
+    if (measure == Measure::Own)
+    {
+      return SquareDistance(f.ToUnit(d));
+    }
+    // f's axes, each with the mean of both cells' sizes along it (j's axis nearer to it).
+    const Frame& fj = this->Nodes[j].F;
+    const bool same = std::fabs(Dot(f.e1, fj.e1)) >= M_SQRT1_2;
+    Frame pair = f;
+    pair.h1 = 0.5 * (f.h1 + (same ? fj.h1 : fj.h2));
+    pair.h2 = 0.5 * (f.h2 + (same ? fj.h2 : fj.h1));
+    return SquareDistance(pair.ToUnit(d));
+  }
+
+  /// Smallest distance, by `measure`, from p with frame f to a node (ignoring `self`); 1e300 if
+  /// none near. Pair searches a box 1.5 times as wide, for neighbours with cells up to 2.8 times
+  /// larger (a pair distance below 0.8 at 1.5 in f's units).
+  double Clearance(Vec2 p, const Frame& f, int self = -1, Measure measure = Measure::Own) const
   {
     double best = 1e300;
-    this->Grid.ForEachInBox(p, Extent(f, 1.0),
+    this->Grid.ForEachInBox(p, Extent(f, measure == Measure::Own ? 1.0 : 1.5),
       [&](int j)
       {
         if (j != self && this->Alive(j))
         {
-          best = std::min(best, SquareDistance(f.ToUnit(this->Nodes[j].X - p)));
+          best = std::min(best, this->DistanceTo(p, f, j, measure));
         }
       });
     return best;
@@ -190,7 +249,7 @@ public:
   bool Alive(int j) const { return this->Removed.empty() || !this->Removed[j]; }
 
   /// Try to add a free node at unit offset `dir` from node i; returns its index or -1.
-  int TryInsert(int i, Vec2 dir, double clearance = InsertClearance)
+  int TryInsert(int i, Vec2 dir, double clearance = InsertClearance, Measure measure = Measure::Own)
   {
     const Node& n = this->Nodes[i];
     // Midpoint rule: the step uses the frame half way, which follows a graded field better.
@@ -220,7 +279,7 @@ public:
     // alignment median 3.66 -> 3.91 deg, irregular vertices 7.11 -> 7.41%; holes median 8.74 ->
     // 8.97 deg, irregular 8.63 -> 8.67%.
     const Frame fc = this->FrameAt(c);
-    if (this->Clearance(c, fc, i) < clearance || this->OnBoundary(c, fc))
+    if (this->Clearance(c, fc, i, measure) < clearance || this->OnBoundary(c, fc))
     {
       return -1;
     }
@@ -710,7 +769,6 @@ public:
     constexpr unsigned char GapBit = 16;
     std::vector<unsigned char> flags(n, 0);
     std::vector<int> partner(n, -1);
-    const double remove4 = std::pow(removeDistance, 4), gap4 = std::pow(GapDistance, 4);
     vtkSMPTools::For(0, n,
       [&](vtkIdType b, vtkIdType e)
       {
@@ -726,12 +784,12 @@ public:
           {
             const int j = nb[k];
             const Vec2 u = node.F.ToUnit(this->Nodes[j].X - node.X);
-            const double a2 = u.x * u.x, b2 = u.y * u.y, w4 = a2 * a2 + b2 * b2;
-            if (w4 < remove4 && (j < i || this->Nodes[j].Fixed) && partner[i] < 0)
+            const double w = this->DistanceTo(node.X, node.F, j, Measure::Pair);
+            if (w < removeDistance && (j < i || this->Nodes[j].Fixed) && partner[i] < 0)
             {
               partner[i] = j;
             }
-            if (w4 > gap4)
+            if (w > GapDistance)
             {
               flags[i] |= GapBit;
             }
@@ -760,7 +818,7 @@ public:
       {
         const int j = nb[k];
         overlap = !this->Removed[j] && (j < i || this->Nodes[j].Fixed) &&
-          SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X)) < removeDistance;
+          this->DistanceTo(node.X, node.F, j, Measure::Pair) < removeDistance;
       }
       if (overlap)
       {
@@ -783,7 +841,8 @@ public:
       {
         if ((fixed || !(flags[i] & (1u << d))) &&
           this->TryInsert(i, Directions[d],
-            fixed ? std::max(insertClearance, BoundaryInsertClearance) : insertClearance) >= 0)
+            fixed ? std::max(insertClearance, BoundaryInsertClearance) : insertClearance,
+            Measure::Pair) >= 0)
         {
           ++changes;
         }
@@ -802,7 +861,7 @@ public:
         {
           if (j < n && j != i && this->Alive(j))
           {
-            const double w = SquareDistance(node.F.ToUnit(this->Nodes[j].X - node.X));
+            const double w = this->DistanceTo(node.X, node.F, j, Measure::Pair);
             if (w > GapDistance && w < 2.0 * insertClearance + 0.2)
             {
               across.push_back(j);
@@ -824,7 +883,8 @@ public:
         if (this->Dom.Inside(c) && !this->Dom.Crosses(node.X, c))
         {
           const Frame fc = this->FrameAt(c);
-          if (this->Clearance(c, fc) >= insertClearance && !this->OnBoundary(c, fc))
+          if (this->Clearance(c, fc, -1, Measure::Pair) >= insertClearance &&
+            !this->OnBoundary(c, fc))
           {
             const int id = static_cast<int>(this->Nodes.size());
             this->AddInterior(c, fc);

@@ -64,8 +64,11 @@
 // Adaptive population control, every PopulationInterval steps during the first PopulationShare of
 // the iteration budget: a node closer than RemoveDistance (w) to an earlier or fixed node is
 // removed (overlap); a candidate at unit distance 1 along the axes of a node, or half way to a node
-// across a gap wider than GapDistance, is added when no node is within InsertClearance. A final
-// clean-up (FinalRemoveDistance, FinalInsertClearance) and FinalRelaxation steps end the packing.
+// across a gap wider than GapDistance, is added when no node is within InsertClearance. These
+// distances are a pair's as the forces measure it, the harmonic mean of the L^p distances in both
+// nodes' units (in one node's units, nodes inserted where the sizes grade fast were removed again
+// five steps later, over and over: Packer::Measure). A final clean-up (FinalRemoveDistance,
+// FinalInsertClearance) and FinalRelaxation steps end the packing.
 //
 // Stop when the 99th percentile of a step's moves, in unit coordinates, is below ConvergedMove and
 // the last population control changed at most QuietChanges of the nodes, or after

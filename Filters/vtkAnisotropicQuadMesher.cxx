@@ -127,9 +127,10 @@ int vtkAnisotropicQuadMesher::RequestData(
     // mostly where the metric's axes are oblique to it, which the limit's estimate from the sizes
     // along the wall and across it misses) is made again with the limit along curved walls
     // halved, up to three times (BoundarySagittaRatio 0.5 -> 0.25 -> 0.125 -> 0.0625), and a
-    // warning says so. On 300 random inputs (TestRandomInputs 300 1) 6 were folded at 0.5, all
-    // with aspect ratios of 20 or 40, and valid at 0.25 (before the smoothing of a metric given
-    // at loop points ignored isotropic points' directions, 7, of which 2 needed 0.125).
+    // warning says so. On 300 random inputs (TestRandomInputs 300 1) 9 were folded at 0.5, all
+    // with aspect ratios of 20 or 40, and valid at 0.25 (6 before the packing's population control
+    // measured pairs by both nodes' sizes; before the smoothing of a metric given at loop points
+    // ignored isotropic points' directions, 7, of which 2 needed 0.125).
     aqm::MetricOptions metricOptions = this->GetMetricOptions();
     aqm::Problem pb;
     aqm::QuadMesh result;

@@ -90,13 +90,14 @@ set_tests_properties(CLI.ProgressOnError PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: Checking the mesh 90%\naqmesh: the mesh failed the validity check"
   FAIL_REGULAR_EXPRESSION "100%;${_aqm_vtk_noise}")
 # Quads folded at a curved wall with a limit along it twice as lax as the default (sagitta ratio
-# 1; at the default 0.5 this input meshes validly): meshed again at half, a warning, exit 0.
+# 1; at the default 0.5 this input meshes validly with packing seed 1): meshed again at half, a
+# warning.
 add_test(NAME CLI.CurvatureRetry COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_retry.vtu" --tensors Metric --sagitta-ratio 1 --stats)
 set_tests_properties(CLI.CurvatureRetry PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: warning: with BoundarySagittaRatio 1 quads folded at the boundary.*at 0.5 instead")
 # The same input's metric turns too fast for its cells (aqmMetricTurn.h): each warning on its own
-# line, prefixed.
+# line, prefixed (the sagitta ratio 1 for the second line, the retry's).
 add_test(NAME CLI.MetricTurnWarning COMMAND ${_aqmesh} "${AQM_DATA_DIR}/oblique_star_aspect40.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_turn.vtu" --tensors Metric --sagitta-ratio 1)
 set_tests_properties(CLI.MetricTurnWarning PROPERTIES PASS_REGULAR_EXPRESSION
@@ -143,9 +144,17 @@ add_test(NAME CLI.HessianExcludesSize COMMAND ${_aqmesh} "${AQM_DATA_DIR}/front_
   "${AQM_TEST_OUTPUT_DIR}/cli_front_bad.vtu" --hessian u --size 0.1)
 set_tests_properties(CLI.HessianExcludesSize PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: --hessian excludes --size, --aspect and --angle")
+# The retry's exit code: 0 (a pass regular expression would replace ctest's exit-code check).
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric
   --sagitta-ratio 1)
+# The default limit's own retry: with packing seed 2 the same input folds at 0.5 and is meshed at
+# 0.25.
+add_test(NAME CLI.CurvatureRetryDefault COMMAND ${_aqmesh}
+  "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry3.vtu" --tensors Metric
+  --seed 2)
+set_tests_properties(CLI.CurvatureRetryDefault PROPERTIES PASS_REGULAR_EXPRESSION
+  "aqmesh: warning: with BoundarySagittaRatio 0.5 quads folded at the boundary.*at 0.25 instead")
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed
   "${AQM_TEST_OUTPUT_DIR}/cli_bad.vtp")
 set_tests_properties(CLI.MissingFile PROPERTIES WILL_FAIL ON)

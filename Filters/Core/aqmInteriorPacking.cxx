@@ -173,10 +173,15 @@ public:
   }
 
   /// How the population control measures the distance between two nodes: in the frame of the
-  /// one that inserts or is tested, each of its axes with the mean of both nodes' cell sizes along
-  /// it (Pair), or with its own sizes (Own, the initial configuration's frontal insertion). Where
-  /// the sizes grade and the frames agree, Pair is the forces' measure (the harmonic mean of the
-  /// L^p distances in both nodes' units).
+  /// candidate it inserts or of the node it tests for removal, each of its axes with the mean of
+  /// both nodes' cell sizes along it (Pair), or with its own sizes (Own, the initial
+  /// configuration's frontal insertion). Where the frames agree and the sizes grade in proportion
+  /// (j's k times i's along both axes), Pair is the forces' measure, the harmonic mean of the L^p
+  /// distances in both nodes' units (2 w / (1 + k) either way). j's size along an axis is the one
+  /// of its own axes nearer to it: it jumps by the aspect ratio where two frames differ by 45
+  /// degrees, which only a metric turning far faster than its cells can follow has between
+  /// neighbours. Its extent along the axis instead, 1 / sqrt(e^T M_j e), would be short along a
+  /// turning long axis and overfill as the harmonic mean below does.
   ///
   /// With Own, where the sizes grade fast a node inserted clear of its neighbours in its own units
   /// was, once the forces had moved it, closer than RemoveDistance in its own units to a neighbour
@@ -230,8 +235,13 @@ public:
   }
 
   /// Smallest distance, by `measure`, from p with frame f to a node (ignoring `self`); 1e300 if
-  /// none near. Pair searches a box 1.5 times as wide, for neighbours with cells up to 2.8 times
-  /// larger (a pair distance below 0.8 at 1.5 in f's units).
+  /// none near. Pair searches a box 1.5 times as wide, which holds every neighbour closer than a
+  /// clearance T whose cells are up to 3 / T - 1 times larger (2.75 at InsertClearance, 2.33 at
+  /// FinalInsertClearance, 2 at BoundaryInsertClearance; the bundled cases grade by at most 2
+  /// from one cell to the next). Boxes of 2 here and 3 in the gap search below (which holds pair
+  /// distances up to 1.8 for neighbours up to 1.22 times larger) changed 52 of the 300 random
+  /// inputs' meshes, as many for the better as for the worse, and on the bundled cases one of
+  /// fig11's eight seeds.
   double Clearance(Vec2 p, const Frame& f, int self = -1, Measure measure = Measure::Own) const
   {
     double best = 1e300;

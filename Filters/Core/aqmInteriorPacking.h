@@ -65,10 +65,11 @@
 // the iteration budget: a node closer than RemoveDistance (w) to an earlier or fixed node is
 // removed (overlap); a candidate at unit distance 1 along the axes of a node, or half way to a node
 // across a gap wider than GapDistance, is added when no node is within InsertClearance. These
-// distances are a pair's as the forces measure it, the harmonic mean of the L^p distances in both
-// nodes' units (in one node's units, nodes inserted where the sizes grade fast were removed again
-// five steps later, over and over: Packer::Measure). A final clean-up (FinalRemoveDistance,
-// FinalInsertClearance) and FinalRelaxation steps end the packing.
+// distances are a pair's: in the tested node's (or candidate's) axes, each with the mean of both
+// nodes' cell sizes along it, which is the forces' harmonic mean where the frames agree and the
+// sizes grade in proportion (in one node's own units, nodes inserted where the sizes grade fast
+// were removed again five steps later, over and over: Packer::Measure). A final clean-up
+// (FinalRemoveDistance, FinalInsertClearance) and FinalRelaxation steps end the packing.
 //
 // Stop when the 99th percentile of a step's moves, in unit coordinates, is below ConvergedMove and
 // the last population control changed at most QuietChanges of the nodes, or after

@@ -103,6 +103,24 @@ int main(int argc, char* argv[])
     RunCase(dir, c);
   }
 
+  // Where the sizes grade fast the population control settles. Measured in one node's own units,
+  // the thin band's nodes inserted where its size grows fastest were removed and inserted again
+  // in every control, and its packing ran to the 200-step cap (204 steps with the final ones, on
+  // every seed); measured by both nodes' sizes it stops after 61 to 78 (seeds 1 to 8).
+  for (int seed = 1; seed <= 3; ++seed)
+  {
+    const Problem pb = aqmcases::Read(dir, "shock_band.vtp", 2, 1.0, MetricOptions().SagittaRatio);
+    RectanglePackerSettings settings;
+    settings.Packing.Seed = seed;
+    const RectanglePacking packing = PackRectangles(*pb.Dom, *pb.Field, settings);
+    const PackingStatistics s =
+      ComputePackingStatistics(*pb.Dom, *pb.Field, packing, settings.FeatureAngle);
+    AQM_CHECK(s.Iterations <= 150,
+      "shock_band (seed " << seed << ") packs in " << s.Iterations << " steps, at most 150");
+    AQM_CHECK(s.CountOverPredicted >= 0.95 && s.CountOverPredicted <= 1.05,
+      "shock_band (seed " << seed << ") node count over predicted " << s.CountOverPredicted);
+  }
+
   // The filter's output: one vertex and one rectangle per node, with the documented arrays.
   vtkNew<vtkRectanglePacking> filter;
   filter->SetInputData(aqmtest::ReadCase(dir, "rect30.vtp"));

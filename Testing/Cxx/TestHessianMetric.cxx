@@ -99,6 +99,17 @@ double Difference(const aqm::Metric& a, const aqm::Metric& b)
   return std::max({ std::fabs(a.xx - b.xx), std::fabs(a.xy - b.xy), std::fabs(a.yy - b.yy) });
 }
 
+/// The largest Difference of two metrics at the same points, relative to the first one's trace.
+double RelativeDifference(const std::vector<aqm::Metric>& a, const std::vector<aqm::Metric>& b)
+{
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    worst = std::max(worst, Difference(a[i], b[i]) / (a[i].xx + a[i].yy));
+  }
+  return worst;
+}
+
 template <class F>
 std::string ErrorOf(F f)
 {
@@ -808,11 +819,7 @@ void SeveralFields(const std::string& data)
     twice.Others.back().push_back(1000.0 * u + 5.0);
   }
   const std::vector<aqm::Metric> same = aqm::HessianMetric(twice, o, r2);
-  double worst = 0.0;
-  for (size_t i = 0; i < one.size(); ++i)
-  {
-    worst = std::max(worst, Difference(one[i], same[i]) / (one[i].xx + one[i].yy));
-  }
+  const double worst = RelativeDifference(one, same);
   AQM_CHECK(r2.Fields == 2 && r2.LinearFields == 0 && worst < 1e-9,
     "a field given twice, times 1000 plus 5: the same metric (difference " << worst << ")");
   aqm::SampledField linear = f;
@@ -860,11 +867,7 @@ void SeveralFields(const std::string& data)
   }
   aqm::HessianMetricReport ro;
   const std::vector<aqm::Metric> shifted = aqm::HessianMetric(offset, o, ro);
-  double drift = 0.0;
-  for (size_t i = 0; i < one.size(); ++i)
-  {
-    drift = std::max(drift, Difference(one[i], shifted[i]) / (one[i].xx + one[i].yy));
-  }
+  const double drift = RelativeDifference(one, shifted);
   AQM_CHECK(ro.ConstantFields == 0 && !ro.ZeroHessian && drift < 0.02,
     "the front plus 1e9 is a field, its metric the front's (apart by " << drift << ")");
 
@@ -933,11 +936,7 @@ void SeveralFields(const std::string& data)
   aqm::HessianMetricReport r3a, r3b;
   const std::vector<aqm::Metric> m3a = aqm::HessianMetric(three, o, r3a);
   const std::vector<aqm::Metric> m3b = aqm::HessianMetric(reversed, o, r3b);
-  double apart = 0.0;
-  for (size_t i = 0; i < m3a.size(); ++i)
-  {
-    apart = std::max(apart, Difference(m3a[i], m3b[i]) / (m3a[i].xx + m3a[i].yy));
-  }
+  const double apart = RelativeDifference(m3a, m3b);
   AQM_CHECK(r3a.Fields == 3 && apart < 1e-9,
     "three fields in two orders: the same metric (apart by " << apart << ")");
   // Four (every order averaged) and five (in the order of the determinants; u and v tie on the
@@ -967,11 +966,7 @@ void SeveralFields(const std::string& data)
     aqm::HessianMetricReport ra, rb;
     const std::vector<aqm::Metric> ma = aqm::HessianMetric(many, o, ra);
     const std::vector<aqm::Metric> mb = aqm::HessianMetric(turnedAround, o, rb);
-    double off = 0.0;
-    for (size_t i = 0; i < ma.size(); ++i)
-    {
-      off = std::max(off, Difference(ma[i], mb[i]) / (ma[i].xx + ma[i].yy));
-    }
+    const double off = RelativeDifference(ma, mb);
     AQM_CHECK(ra.Fields == k && ra.LinearFields == 0 && ra.ConstantFields == 0 && off < 1e-9,
       k << " fields in two orders: the same metric (apart by " << off << ")");
   }

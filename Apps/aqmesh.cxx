@@ -97,6 +97,8 @@ Options:
                          gains (0: none)                                 (default 6)
   --valence-cost C       clean-up moving leftover triangles across quads: what removing one
                          irregular node is worth against the quads' scores (0: none) (default 0.3)
+  --no-recut             no recut of leftover triangles with the quads between them (default:
+                         recut where that removes at least three irregular vertices)
   --alignment N          alignment sweeps of the all-quad mesh           (default 5)
   --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
   --no-slide             keep boundary nodes in place in the alignment and the smoothing
@@ -327,7 +329,7 @@ int main(int argc, char* argv[])
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
-       crossField = true, interpolateScattered = false;
+       recut = true, crossField = true, interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
@@ -562,6 +564,11 @@ int main(int argc, char* argv[])
     {
       interpolateScattered = true;
     }
+    else if (a == "--no-recut")
+    {
+      conversionOption = true;
+      recut = false;
+    }
     else if (a == "--no-slide")
     {
       conversionOption = true;
@@ -637,9 +644,10 @@ int main(int argc, char* argv[])
   }
   if (outputs.empty() && conversionOption)
   {
-    return bad("--score, --augment, --valence-cost, --alignment, --smoothing, --no-slide, "
-               "--no-length-repair, --no-global-alignment and --global-alignment-max-nodes need "
-               "an OUTPUT mesh file");
+    return bad(
+      "--score, --augment, --valence-cost, --no-recut, --alignment, --smoothing, --no-slide, "
+      "--no-length-repair, --no-global-alignment and --global-alignment-max-nodes need "
+      "an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {
@@ -732,6 +740,7 @@ int main(int argc, char* argv[])
     mesher->SetMergeScore(score);
     mesher->SetAugmentDepth(augment);
     mesher->SetValenceCost(valenceCost);
+    mesher->SetRecutTriangles(recut);
     mesher->SetAlignmentSweeps(alignment);
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);

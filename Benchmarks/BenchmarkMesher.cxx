@@ -155,7 +155,8 @@ int main(int argc, char* argv[])
   std::printf(
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
-    " the gain test), no augmenting paths, no triangle moves (valence cost 0), no edge-length"
+    " the gain test), no augmenting paths, no triangle moves (valence cost 0), no recut of"
+    " leftover triangles, no edge-length"
     " repair, no global alignment solve, no alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
@@ -174,6 +175,7 @@ int main(int argc, char* argv[])
     double Valence;
     bool Repair = true;
     bool Global = true;
+    bool Recut = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -184,6 +186,8 @@ int main(int argc, char* argv[])
     { "every augmenting path (3)", MergeScore::Metric, sweeps, true, 3, -1.0, align, valence },
     { "no augmenting paths", MergeScore::Metric, sweeps, true, 0, cost, align, valence },
     { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
+    { "no recut", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
+      false },
     { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
     { "no global alignment", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
       false },
@@ -191,7 +195,7 @@ int main(int argc, char* argv[])
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -207,6 +211,7 @@ int main(int argc, char* argv[])
       settings.ValenceCost = variant.Valence;
       settings.RepairEdgeLengths = variant.Repair;
       settings.Alignment.Global.Enabled = variant.Global;
+      settings.RecutTriangles = variant.Recut;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -220,7 +225,8 @@ int main(int argc, char* argv[])
   // spread over seeds says which differences between variants are real.
   std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
   std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all),"
-              " without the triangle moves (valence cost 0), without the edge-length"
+              " without the triangle moves (valence cost 0), without the recut of leftover"
+              " triangles, without the edge-length"
               " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
               " figures then measured against the metric as given) and without the cross field"
               " that orients isotropic regions (each only where it changes the case), without"
@@ -237,10 +243,12 @@ int main(int argc, char* argv[])
     bool Orient;
     bool Global = true;
     InitialConfiguration Initial = InitialConfiguration::Phase;
+    bool Recut = true;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
     { "no triangle moves", 0.0, true, sagitta, true },
+    { "no recut", valence, true, sagitta, true, true, InitialConfiguration::Phase, false },
     { "no length repair", valence, false, sagitta, true },
     { "no curvature limit", valence, true, 0.0, true },
     { "no cross field", valence, true, sagitta, false },
@@ -279,6 +287,7 @@ int main(int argc, char* argv[])
         settings.RepairEdgeLengths = variant.Repair;
         settings.Alignment.Global.Enabled = variant.Global;
         settings.Packing.Packing.Initial = variant.Initial;
+        settings.RecutTriangles = variant.Recut;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

@@ -112,6 +112,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Score = static_cast<aqm::MergeScore>(this->MergeScore);
     settings.AugmentDepth = this->AugmentDepth;
     settings.ValenceCost = this->ValenceCost;
+    settings.RecutTriangles = this->RecutTriangles;
     settings.Alignment.Sweeps = this->AlignmentSweeps;
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
@@ -308,6 +309,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MergeScore: " << this->MergeScore << "\n";
   os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
   os << indent << "ValenceCost: " << this->ValenceCost << "\n";
+  os << indent << "RecutTriangles: " << this->RecutTriangles << "\n";
   os << indent << "AlignmentSweeps: " << this->AlignmentSweeps << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";

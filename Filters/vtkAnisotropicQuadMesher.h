@@ -102,6 +102,18 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, step 6, last: two leftover triangles and up to three quads between them
+   * are cut again into quads (strictly convex, metric corner sines of at least 0.3) when that
+   * removes at least three irregular vertices of the final mesh: the triangles' centres and at
+   * least one irregular node (README). Default on.
+   */
+  vtkSetMacro(RecutTriangles, bool);
+  vtkGetMacro(RecutTriangles, bool);
+  vtkBooleanMacro(RecutTriangles, bool);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper, all-quad mode: sweeps that move nodes (boundary nodes along the boundary) to
    * align the edges with the metric's axes, never below a metric scaled Jacobian of 0.6 unless it
    * was lower before. Default 5; 0 turns them off.
@@ -187,6 +199,7 @@ protected:
   int MergeScore = METRIC_SCORE;
   int AugmentDepth = 6;
   double ValenceCost = 0.3;
+  bool RecutTriangles = true;
   int AlignmentSweeps = 5;
   int SmoothingIterations = 4;
   bool SlideBoundary = true;

@@ -85,6 +85,18 @@
           vertices. Default 0.3, meant for the metric merge score; 0 turns it off.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RecutTriangles"
+                         label="Recut Triangles"
+                         command="SetRecutTriangles"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Last clean-up of the merging: two leftover triangles and up to three quads between them
+          are cut again into quads when that removes at least three irregular vertices of the
+          final mesh (the triangles' centres and at least one irregular node). Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AlignmentSweeps"
                          label="Alignment Sweeps"
                          command="SetAlignmentSweeps"
@@ -161,6 +173,7 @@
         <Property name="MergeScore"/>
         <Property name="AugmentDepth"/>
         <Property name="ValenceCost"/>
+        <Property name="RecutTriangles"/>
         <Property name="AlignmentSweeps"/>
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>

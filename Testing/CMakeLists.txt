@@ -38,6 +38,7 @@ set_tests_properties(TestQuadMesherSettings PROPERTIES TIMEOUT 300 LABELS "cxx")
 aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
+aqm_add_cxx_test(TestLeftoverRecut)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
@@ -211,7 +212,7 @@ set_tests_properties(CLI.BadMode PROPERTIES WILL_FAIL ON)
 # The conversion options: all of them in one valid run, and rejected values and uses.
 add_test(NAME CLI.ConversionOptions COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_rect30_options.vtu" --tensors Metric --score paper --augment 2
-  --valence-cost 1 --no-length-repair --alignment 0 --smoothing 2 --no-slide --stats)
+  --valence-cost 1 --no-recut --no-length-repair --alignment 0 --smoothing 2 --no-slide --stats)
 set_tests_properties(CLI.ConversionOptions PROPERTIES
   PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges")
 add_test(NAME CLI.BadAugment COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --augment 21)
@@ -227,6 +228,10 @@ add_test(NAME CLI.AlignmentNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.
   out.vtp --alignment 3)
 set_tests_properties(CLI.AlignmentNeedsMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "need an OUTPUT mesh file")
+add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  out.vtp --no-recut)
+set_tests_properties(CLI.RecutNeedsMesh PROPERTIES
+  PASS_REGULAR_EXPRESSION "--no-recut, .*need an OUTPUT mesh file")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge

@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <queue>
+#include <set>
 #include <tuple>
+#include <unordered_map>
 
 namespace aqm
 {
@@ -349,9 +353,20 @@ bool BoundaryCornersFit(const Triangulation::Triangle& t, int k, const Triangula
 /// Smallest sine of a corner, in metric space, of a quad worth merging (corners of 17 to 163
 /// degrees).
 constexpr double MinimumMergeSine = 0.3;
+/// Irregular vertices of the final mesh a recut of leftover triangles must remove: the two
+/// triangles' centres and at least one irregular node. A recut that removes the two centres
+/// alone leaves the misfit they marked in its quads, whose sides then leave the metric's axes
+/// (measured by BenchmarkMesher over eight seeds, up to 3 quads between the triangles, against
+/// no recut, with 2: the alignment's 90th percentile +1.0 to +5.0 degrees on fig10, fig11, holes
+/// and the thin band; with 3: -0.7 to +0.9).
+constexpr int MinimumRecutGain = 3;
 }
 
-double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric)
+namespace
+{
+/// MetricScore without its limit on the corners; `sine` receives the smallest corner sine.
+double MetricShape(
+  const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric, double& sine)
 {
   const Vec2 c = 0.25 * (quad[0] + quad[1] + quad[2] + quad[3]);
   const Frame f = Decompose(metric(c));
@@ -360,7 +375,7 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
   {
     u[j] = f.ToUnit(quad[j] - c);
   }
-  const double sine = MinCornerSine(u, 4);
+  sine = MinCornerSine(u, 4);
   double deviation = 0.0;
   for (int j = 0; j < 4; ++j)
   {
@@ -368,13 +383,17 @@ double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(V
     const double angle = std::atan2(std::fabs(b.y), std::fabs(b.x)) * 180.0 / M_PI;
     deviation += 0.25 * std::min(angle, 90.0 - angle);
   }
+  return sine * (1.0 - deviation / 45.0);
+}
+}
+
+double MetricScore(const std::array<Vec2, 4>& quad, const std::function<Metric(Vec2)>& metric)
+{
+  double sine;
+  const double score = MetricShape(quad, metric, sine);
   // A quad with a nearly flat (or nearly closed) corner is worse than its two triangles, which the
   // split turns into six quads with the angle shared: not a candidate.
-  if (sine < MinimumMergeSine)
-  {
-    return -1.0;
-  }
-  return sine * (1.0 - deviation / 45.0);
+  return sine < MinimumMergeSine ? -1.0 : score;
 }
 
 MixedMesh MergeTriangles(const std::vector<Vec2>& points,
@@ -499,6 +518,428 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
     }
   }
   return out;
+}
+
+namespace
+{
+uint64_t EdgeKey(int a, int b)
+{
+  return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
+}
+
+/// The quad-dominant mesh with its edges and node degrees, for local recuts.
+class ElementMesh
+{
+public:
+  explicit ElementMesh(const MixedMesh& mesh)
+    : Degree(mesh.Points.size(), 0)
+  {
+    for (const auto& q : mesh.Quads)
+    {
+      this->Add({ q[0], q[1], q[2], q[3] });
+    }
+    for (const auto& t : mesh.Triangles)
+    {
+      this->Add({ t[0], t[1], t[2] });
+    }
+    // The boundary of the quad-dominant mesh, which recuts keep.
+    this->BoundaryNode.assign(mesh.Points.size(), 0);
+    for (const auto& [key, pair] : this->Edges)
+    {
+      if (pair[1] < 0)
+      {
+        this->BoundaryNode[key >> 32] = this->BoundaryNode[key & 0xffffffffu] = 1;
+      }
+    }
+  }
+
+  /// The element across side a-b from e, -1 on the boundary (or where there is no such side).
+  int Neighbour(int e, int a, int b) const
+  {
+    const auto it = this->Edges.find(EdgeKey(a, b));
+    if (it == this->Edges.end())
+    {
+      return -1;
+    }
+    return it->second[0] == e ? it->second[1] : it->second[0];
+  }
+  bool HasEdge(int a, int b) const { return this->Edges.count(EdgeKey(a, b)) > 0; }
+  bool OnBoundary(int a, int b) const
+  {
+    const auto it = this->Edges.find(EdgeKey(a, b));
+    return it != this->Edges.end() && it->second[1] < 0;
+  }
+  bool Irregular(int v, int degree) const { return !this->BoundaryNode[v] && degree != 4; }
+
+  /// Irregular interior vertices of the final mesh removed by replacing the elements `region`
+  /// (each leftover triangle a valence-3 centre) by quads whose sides inside the region are
+  /// `added`; the sides inside the region now go.
+  int Gain(const std::vector<int>& region, const std::vector<std::pair<int, int>>& added) const
+  {
+    std::map<int, int> change;
+    int gain = 0;
+    for (int e : region)
+    {
+      const auto& v = this->Nodes[e];
+      gain += v.size() == 3;
+      for (size_t k = 0; k < v.size(); ++k)
+      {
+        const int a = v[k], b = v[(k + 1) % v.size()];
+        const int other = this->Neighbour(e, a, b);
+        if (a < b && std::find(region.begin(), region.end(), other) != region.end())
+        {
+          --change[a];
+          --change[b];
+        }
+      }
+    }
+    for (const auto& [a, b] : added)
+    {
+      ++change[a];
+      ++change[b];
+    }
+    for (const auto& [v, d] : change)
+    {
+      gain += this->Irregular(v, this->Degree[v]) - this->Irregular(v, this->Degree[v] + d);
+    }
+    return gain;
+  }
+
+  void Replace(const std::vector<int>& region, const std::vector<std::array<int, 4>>& quads)
+  {
+    for (int e : region)
+    {
+      const auto& v = this->Nodes[e];
+      for (size_t k = 0; k < v.size(); ++k)
+      {
+        const int a = v[k], b = v[(k + 1) % v.size()];
+        auto it = this->Edges.find(EdgeKey(a, b));
+        auto& pair = it->second;
+        if (pair[0] == e)
+        {
+          pair[0] = pair[1];
+        }
+        pair[1] = -1;
+        if (pair[0] < 0)
+        {
+          this->Edges.erase(it);
+          --this->Degree[a];
+          --this->Degree[b];
+        }
+      }
+      this->Alive[e] = 0;
+    }
+    for (const auto& q : quads)
+    {
+      this->Add({ q[0], q[1], q[2], q[3] });
+    }
+  }
+
+  MixedMesh ToMixed(const std::vector<Vec2>& points) const
+  {
+    MixedMesh out;
+    out.Points = points;
+    for (size_t e = 0; e < this->Nodes.size(); ++e)
+    {
+      const auto& v = this->Nodes[e];
+      if (this->Alive[e] && v.size() == 4)
+      {
+        out.Quads.push_back({ { v[0], v[1], v[2], v[3] } });
+      }
+      else if (this->Alive[e])
+      {
+        out.Triangles.push_back({ { v[0], v[1], v[2] } });
+      }
+    }
+    return out;
+  }
+
+  std::vector<std::vector<int>> Nodes; ///< counter-clockwise, of every element ever made
+  std::vector<char> Alive;
+  std::vector<int> Degree;
+
+private:
+  void Add(std::vector<int> v)
+  {
+    const int e = static_cast<int>(this->Nodes.size());
+    for (size_t k = 0; k < v.size(); ++k)
+    {
+      const int a = v[k], b = v[(k + 1) % v.size()];
+      auto [it, added] = this->Edges.try_emplace(EdgeKey(a, b), std::array<int, 2>{ { e, -1 } });
+      if (added)
+      {
+        ++this->Degree[a];
+        ++this->Degree[b];
+      }
+      else
+      {
+        (it->second[0] < 0 ? it->second[0] : it->second[1]) = e;
+      }
+    }
+    this->Nodes.push_back(std::move(v));
+    this->Alive.push_back(1);
+  }
+
+  std::unordered_map<uint64_t, std::array<int, 2>> Edges; ///< the one or two elements at an edge
+  std::vector<char> BoundaryNode;
+};
+
+/// The counter-clockwise boundary of a region of elements, or an empty list where it is not one
+/// loop of distinct nodes through all of the region's nodes.
+std::vector<int> RegionBoundary(const ElementMesh& m, const std::vector<int>& region)
+{
+  std::map<int, int> next;
+  for (int e : region)
+  {
+    const auto& v = m.Nodes[e];
+    for (size_t k = 0; k < v.size(); ++k)
+    {
+      const int a = v[k], b = v[(k + 1) % v.size()];
+      if (std::find(region.begin(), region.end(), m.Neighbour(e, a, b)) == region.end() &&
+        !next.emplace(a, b).second)
+      {
+        return {};
+      }
+    }
+  }
+  std::vector<int> loop{ next.begin()->first };
+  while (loop.size() <= next.size())
+  {
+    const auto it = next.find(loop.back());
+    if (it == next.end())
+    {
+      return {};
+    }
+    if (it->second == loop.front())
+    {
+      break;
+    }
+    loop.push_back(it->second);
+  }
+  // Every node of the region on its boundary (none would be left out of the mesh).
+  std::set<int> nodes;
+  for (int e : region)
+  {
+    nodes.insert(m.Nodes[e].begin(), m.Nodes[e].end());
+  }
+  return loop.size() == next.size() && nodes.size() == loop.size() ? loop : std::vector<int>{};
+}
+
+/// Every way to cut the polygon `loop` (counter-clockwise, an even number of nodes) into quads
+/// whose corners are its nodes: the quad on the side loop[0]-loop[1], then the polygons it leaves.
+std::vector<std::vector<std::array<int, 4>>> Quadrangulations(const std::vector<int>& loop)
+{
+  const int n = static_cast<int>(loop.size());
+  if (n < 4 || n % 2)
+  {
+    return n == 2 ? std::vector<std::vector<std::array<int, 4>>>{ {} }
+                  : std::vector<std::vector<std::array<int, 4>>>{};
+  }
+  auto part = [&](int from, int to) // loop[from..to], and loop[0] when to == n
+  {
+    std::vector<int> v;
+    for (int k = from; k <= to; ++k)
+    {
+      v.push_back(loop[k % n]);
+    }
+    return v;
+  };
+  std::vector<std::vector<std::array<int, 4>>> all;
+  for (int a = 2; a < n; a += 2)
+  {
+    for (int b = a + 1; b < n; b += 2)
+    {
+      const auto left = Quadrangulations(part(1, a)), middle = Quadrangulations(part(a, b)),
+                 right = Quadrangulations(part(b, n));
+      for (const auto& l : left)
+      {
+        for (const auto& c : middle)
+        {
+          for (const auto& r : right)
+          {
+            std::vector<std::array<int, 4>> quads{ { { loop[0], loop[1], loop[a], loop[b] } } };
+            quads.insert(quads.end(), l.begin(), l.end());
+            quads.insert(quads.end(), c.begin(), c.end());
+            quads.insert(quads.end(), r.begin(), r.end());
+            all.push_back(quads);
+          }
+        }
+      }
+    }
+  }
+  return all;
+}
+
+struct Recut
+{
+  int Gain;
+  double Score; ///< the lowest MetricShape of its quads
+  std::vector<int> Region;
+  std::vector<std::array<int, 4>> Quads;
+  std::vector<std::pair<int, int>> Added; ///< the quads' sides inside the region
+};
+}
+
+int RecutLeftoverTriangles(
+  MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int maxQuads, int passes)
+{
+  ElementMesh m(mesh);
+  auto evaluate = [&](const std::vector<int>& region, Recut& best)
+  {
+    const std::vector<int> loop = RegionBoundary(m, region);
+    bool any = false;
+    for (const auto& quads : Quadrangulations(loop))
+    {
+      std::vector<std::pair<int, int>> added;
+      double sine = 1.0, score = 1.0;
+      bool fits = true;
+      for (const auto& q : quads)
+      {
+        std::array<Vec2, 4> x;
+        for (int k = 0; k < 4; ++k)
+        {
+          x[k] = mesh.Points[q[k]];
+        }
+        for (int k = 0; k < 4 && fits; ++k)
+        {
+          fits = Orient2D(x[(k + 3) % 4], x[k], x[(k + 1) % 4]) > 0;
+        }
+        if (!fits)
+        {
+          break;
+        }
+        double corner;
+        score = std::min(score, MetricShape(x, metric, corner));
+        sine = std::min(sine, corner);
+        const Frame f = Decompose(metric(0.25 * (x[0] + x[1] + x[2] + x[3])));
+        for (int k = 0; k < 4 && fits; ++k)
+        {
+          const int p = q[(k + 3) % 4], v = q[k], n = q[(k + 1) % 4];
+          // A corner between two boundary edges keeps this one element: as in the merge, it
+          // must be far from flat.
+          if (m.OnBoundary(p, v) && m.OnBoundary(v, n))
+          {
+            const Vec2 a = f.ToUnit(x[(k + 3) % 4] - x[k]), b = f.ToUnit(x[(k + 1) % 4] - x[k]);
+            fits = Cross(b, a) >= MinimumBoundaryCornerSine * Norm(a) * Norm(b);
+          }
+          // A side inside the region is new: not an edge of the mesh yet.
+          const auto along = std::find(loop.begin(), loop.end(), v);
+          if (loop[(along - loop.begin() + 1) % loop.size()] != n)
+          {
+            fits = fits && !m.HasEdge(v, n);
+            if (v < n)
+            {
+              added.emplace_back(v, n);
+            }
+          }
+        }
+      }
+      if (!fits || sine < MinimumMergeSine)
+      {
+        continue;
+      }
+      const int gain = m.Gain(region, added);
+      if (gain >= MinimumRecutGain &&
+        (!any || gain > best.Gain || (gain == best.Gain && score > best.Score)))
+      {
+        best = { gain, score, region, quads, added };
+        any = true;
+      }
+    }
+    return any;
+  };
+
+  int recuts = 0;
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    std::vector<Recut> found;
+    const int ne = static_cast<int>(m.Nodes.size());
+    for (int t1 = 0; t1 < ne; ++t1)
+    {
+      if (!m.Alive[t1] || m.Nodes[t1].size() != 3)
+      {
+        continue;
+      }
+      const auto tv = m.Nodes[t1];
+      for (int j = 0; j < 3; ++j)
+      {
+        const int u = m.Neighbour(t1, tv[j], tv[(j + 1) % 3]);
+        if (u < 0)
+        {
+          continue;
+        }
+        // Paths from t1 through up to maxQuads quads to another leftover triangle.
+        std::vector<int> path{ t1, u };
+        std::function<void()> grow = [&]()
+        {
+          const int e = path.back();
+          Recut best;
+          if (m.Nodes[e].size() == 3)
+          {
+            if (e > t1 && evaluate(path, best))
+            {
+              found.push_back(best);
+            }
+            return;
+          }
+          if (static_cast<int>(path.size()) - 1 > maxQuads)
+          {
+            return;
+          }
+          const auto v = m.Nodes[e];
+          for (int i = 0; i < 4; ++i)
+          {
+            const int next = m.Neighbour(e, v[i], v[(i + 1) % 4]);
+            if (next >= 0 && std::find(path.begin(), path.end(), next) == path.end())
+            {
+              path.push_back(next);
+              grow();
+              path.pop_back();
+            }
+          }
+        };
+        grow();
+      }
+    }
+    std::sort(found.begin(), found.end(),
+      [](const Recut& x, const Recut& y)
+      {
+        if (x.Gain != y.Gain)
+        {
+          return x.Gain > y.Gain;
+        }
+        if (x.Score != y.Score)
+        {
+          return x.Score > y.Score;
+        }
+        return x.Region < y.Region;
+      });
+    int made = 0;
+    for (const Recut& r : found)
+    {
+      // Earlier recuts of this pass may have taken an element or an edge, or changed degrees.
+      bool free = std::all_of(r.Region.begin(), r.Region.end(), [&](int e) { return m.Alive[e]; });
+      for (const auto& [a, b] : r.Added)
+      {
+        free = free && !m.HasEdge(a, b);
+      }
+      if (free && m.Gain(r.Region, r.Added) >= MinimumRecutGain)
+      {
+        m.Replace(r.Region, r.Quads);
+        ++made;
+      }
+    }
+    recuts += made;
+    if (made == 0)
+    {
+      break;
+    }
+  }
+  if (recuts > 0)
+  {
+    mesh = m.ToMixed(mesh.Points);
+  }
+  return recuts;
 }
 
 namespace

@@ -66,6 +66,21 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   MergeScore score = MergeScore::Metric, int augmentDepth = 0, double triangleCost = -1.0,
   double valenceCost = 0.0);
 
+/// Beyond the paper: leftover triangles recut with the quads between them. Two leftover
+/// triangles and the chain of up to maxQuads quads that joins them (through the quads' sides) make
+/// a polygon with an even number of nodes, all on its boundary; it is cut again into quads whose
+/// corners are its nodes (every such cut tried: 1, 3, 12 and 55 of them for 0 to 3 quads between).
+/// A cut is a candidate when its quads are strictly convex, their corners' sines in metric space
+/// (each quad mapped by the metric at its centroid) at least the merge's 0.3, a corner between
+/// two boundary edges at least its 0.7, and its new sides not edges of the mesh already. It is
+/// taken when it removes at least three irregular interior vertices from the final mesh: the two
+/// triangles' centres, plus the nodes it brings to degree 4, less those it takes from 4 (the split
+/// keeps the degrees). Per region the cut that removes most, then the best of its quads' lowest
+/// metric score (MetricScore without its limit); regions the most removed first, in up to
+/// `passes` passes. Returns the recuts made.
+int RecutLeftoverTriangles(
+  MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int maxQuads = 3, int passes = 5);
+
 /// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
 /// every element's centre (the mean of its edge midpoints; where a boundary midpoint moved onto the
 /// input boundary leaves a sub-quad non-convex, the centroid of the region of centres that make

@@ -108,6 +108,10 @@ QuadMesh MeshQuads(
   t0 = Clock::now();
   out.Mesh = MergeTriangles(out.Packing.Nodes.X, triangles, metric, settings.Score,
     settings.AugmentDepth, settings.AugmentTriangleCost, settings.ValenceCost);
+  if (settings.RecutTriangles)
+  {
+    out.Recuts = RecutLeftoverTriangles(out.Mesh, metric);
+  }
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

@@ -54,6 +54,11 @@ struct QuadMesherSettings
   /// (a midpoint of valence 4 between any two), so the usual clean-up there (edge rotations,
   /// diagonal collapses) finds nothing that gains: this one works before the split.
   double ValenceCost = 0.3;
+  /// Step 6, beyond the paper, last: leftover triangles recut with up to three quads between
+  /// them into quads when that removes at least three irregular vertices of the final mesh (see
+  /// RecutLeftoverTriangles). Measured by BenchmarkMesher over eight seeds, on against off:
+  /// RECUT_MEASUREMENT.
+  bool RecutTriangles = true;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;
   /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h; 5 by default).
@@ -75,6 +80,7 @@ struct QuadMesh
   MixedMesh Mesh;
   int MetricFlips = 0;
   int SmoothingMoves = 0;
+  int Recuts = 0;                        ///< leftover triangles' regions recut (RecutTriangles)
   GlobalAlignmentReport GlobalAlignment; ///< all-quad mode: what the global solve did
   double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
          SmoothSeconds = 0.0;

@@ -344,7 +344,8 @@ std::string SetOption(vtkAnisotropicQuadMesher* m, Random& r)
       break;
     case 2:
       m->SetValenceCost(r.Uniform(0.0, 10.0));
-      what << "valence cost " << m->GetValenceCost();
+      m->SetRecutTriangles(r.Integer(0, 1));
+      what << "valence cost " << m->GetValenceCost() << ", recut " << m->GetRecutTriangles();
       break;
     case 3:
       m->SetAlignmentSweeps(r.Integer(0, 40));

@@ -74,6 +74,7 @@ void ConversionProperties(const std::string& dir)
   AQM_CHECK(mesher->GetMergeScore() == static_cast<int>(core.Score) &&
       mesher->GetAugmentDepth() == core.AugmentDepth &&
       mesher->GetValenceCost() == core.ValenceCost &&
+      mesher->GetRecutTriangles() == core.RecutTriangles &&
       mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary &&
@@ -262,6 +263,49 @@ void GlobalSliding(const std::string& dir)
     k.File << ": alignment median " << q.AlignmentMedian << ", metric SJ min "
            << q.MetricJacobianMin << " with the boundary sliding in the solve, "
            << lq.AlignmentMedian << " and " << lq.MetricJacobianMin << " without");
+}
+
+/// The recut of leftover triangles (RecutTriangles) where it applies with seed 1: holes_reentrant
+/// (irregular vertices 7.1% without, 6.2% with) and the thin band (3.9% and 3.1%). Each mesh is
+/// valid, the recut removes at least half a point of irregular vertices, keeps the alignment
+/// median within half a degree and the worst metric scaled Jacobian at 0.5 or above; the
+/// filter's property reaches the core (its mesh without the recut is the core's).
+void LeftoverRecut(const std::string& dir)
+{
+  for (const int c : { 4, 5 })
+  {
+    const auto& k = aqmcases::MesherCases[c];
+    const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
+    aqm::QuadMesherSettings off;
+    off.RecutTriangles = false;
+    const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+    const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, off);
+    const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+    const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+    const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+    const aqm::MeshValidity lv = aqm::CheckMesh(without.Mesh, pb.Dom.get(), 30.0);
+    AQM_CHECK(v.Valid() && lv.Valid(),
+      k.File << " with and without the recut: " << v.Describe() << "; " << lv.Describe());
+    AQM_CHECK(with.Recuts > 0 && without.Recuts == 0 &&
+        q.IrregularVertices <= lq.IrregularVertices - 0.005 &&
+        q.AlignmentMedian <= lq.AlignmentMedian + 0.5 && q.MetricJacobianMin >= 0.5,
+      k.File << ": " << with.Recuts << " recuts; irregular vertices " << q.IrregularVertices
+             << " against " << lq.IrregularVertices << ", alignment median " << q.AlignmentMedian
+             << " against " << lq.AlignmentMedian << ", metric SJ min " << q.MetricJacobianMin);
+    vtkNew<vtkAnisotropicQuadMesher> mesher;
+    mesher->SetInputData(aqmtest::ReadCase(dir, k.File));
+    mesher->SetMetricMode(k.Mode);
+    mesher->SetDirectionArray("X2");
+    mesher->SetSizeArray("BaseSize");
+    mesher->SetAspectRatioArray("AspectRatio");
+    mesher->RecutTrianglesOff();
+    mesher->Update();
+    AQM_CHECK(mesher->GetOutput()->GetNumberOfPoints() ==
+          static_cast<vtkIdType>(without.Mesh.Points.size()) &&
+        mesher->GetOutput()->GetNumberOfCells() ==
+          static_cast<vtkIdType>(without.Mesh.Quads.size()),
+      k.File << ": the filter without the recut gives the core's mesh without it");
+  }
 }
 
 /// The initial configuration's phase lattice (aqmInteriorPacking.h) against the frontal one, where
@@ -597,6 +641,7 @@ int main(int argc, char* argv[])
   OtherSeedsAndSizes(argv[1]);
   GlobalAlignmentRepair(argv[1]);
   GlobalSliding(argv[1]);
+  LeftoverRecut(argv[1]);
   PhaseInitial(argv[1]);
   // A sweep of sizes on the unit square (a population control right before the last step once read
   // stale neighbour lists and crashed at one of these sizes): every mesh valid, the count as asked.

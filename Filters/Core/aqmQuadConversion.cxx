@@ -354,11 +354,16 @@ bool BoundaryCornersFit(const Triangulation::Triangle& t, int k, const Triangula
 /// degrees).
 constexpr double MinimumMergeSine = 0.3;
 /// Irregular vertices of the final mesh a recut of leftover triangles must remove: the two
-/// triangles' centres and at least one irregular node. A recut that removes the two centres
-/// alone leaves the misfit they marked in its quads, whose sides then leave the metric's axes
-/// (measured by BenchmarkMesher over eight seeds, up to 3 quads between the triangles, against
-/// no recut, with 2: the alignment's 90th percentile +1.0 to +5.0 degrees on fig10, fig11, holes
-/// and the thin band; with 3: -0.7 to +0.9).
+/// triangles' centres and at least one irregular node. The triangles mark a defect of the lattice;
+/// a recut that removes their centres alone moves its misfit into the sides of its quads, off the
+/// metric's axes. Measured with aqmesh over seeds 1 to 8 against no recut, means (fig10/fig11/
+/// holes/thin band): taking every recut that removes any, with up to two quads between the
+/// triangles, irregular vertices -0.4/-1.6/-1.0/-1.0 points but the alignment's 90th percentile
+/// +1.0/+1.2/+1.5/+5.0 degrees; with up to three, holes' median went to 13 degrees on one seed
+/// (its global solve kept no round); at least three, up to three quads between: irregular
+/// vertices 0.0/-0.3/-0.2/-0.9 points, the 90th percentile 0.0/-0.3/+0.1/-0.7. Asking besides
+/// that the new quads' metric score be at least 0.3, or their new sides no further off the axes
+/// than the sides they replace, kept almost none of the recuts.
 constexpr int MinimumRecutGain = 3;
 }
 

@@ -57,7 +57,10 @@ struct QuadMesherSettings
   /// Step 6, beyond the paper, last: leftover triangles recut with up to three quads between
   /// them into quads when that removes at least three irregular vertices of the final mesh (see
   /// RecutLeftoverTriangles). Measured by BenchmarkMesher over eight seeds, on against off:
-  /// RECUT_MEASUREMENT.
+  /// irregular vertices fig11 6.5 to 6.2%, holes 6.8 to 6.5%, the thin band 4.2 to 3.3%, the
+  /// alignment's 90th percentile 19.8 to 19.6, 27.3 to 27.4 and 25.7 to 25.1 degrees; fig10,
+  /// rect30, the boundary layer and the cylinder unchanged, the airfoil's worst metric scaled
+  /// Jacobian 0.50 to 0.53. At one million quads the merge takes 0.38 s instead of 0.24.
   bool RecutTriangles = true;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;

@@ -353,18 +353,6 @@ bool BoundaryCornersFit(const Triangulation::Triangle& t, int k, const Triangula
 /// Smallest sine of a corner, in metric space, of a quad worth merging (corners of 17 to 163
 /// degrees).
 constexpr double MinimumMergeSine = 0.3;
-/// Irregular vertices of the final mesh a recut of leftover triangles must remove: the two
-/// triangles' centres and at least one irregular node. The triangles mark a defect of the lattice;
-/// a recut that removes their centres alone moves its misfit into the sides of its quads, off the
-/// metric's axes. Measured with aqmesh over seeds 1 to 8 against no recut, means (fig10/fig11/
-/// holes/thin band): taking every recut that removes any, with up to two quads between the
-/// triangles, irregular vertices -0.4/-1.6/-1.0/-1.0 points but the alignment's 90th percentile
-/// +1.0/+1.2/+1.5/+5.0 degrees; with up to three, holes' median went to 13 degrees on one seed
-/// (its global solve kept no round); at least three, up to three quads between: irregular
-/// vertices 0.0/-0.3/-0.2/-0.9 points, the 90th percentile 0.0/-0.3/+0.1/-0.7. Asking besides
-/// that the new quads' metric score be at least 0.3, or their new sides no further off the axes
-/// than the sides they replace, kept almost none of the recuts.
-constexpr int MinimumRecutGain = 3;
 }
 
 namespace
@@ -785,9 +773,13 @@ struct Recut
 };
 }
 
-int RecutLeftoverTriangles(
-  MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int maxQuads, int passes)
+int RecutLeftoverTriangles(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int maxQuads,
+  int passes, int minimumGain)
 {
+  if (mesh.Triangles.size() < 2)
+  {
+    return 0;
+  }
   ElementMesh m(mesh);
   auto evaluate = [&](const std::vector<int>& region, Recut& best)
   {
@@ -844,7 +836,7 @@ int RecutLeftoverTriangles(
         continue;
       }
       const int gain = m.Gain(region, added);
-      if (gain >= MinimumRecutGain &&
+      if (gain >= minimumGain &&
         (!any || gain > best.Gain || (gain == best.Gain && score > best.Score)))
       {
         best = { gain, score, region, quads, added };
@@ -891,7 +883,7 @@ int RecutLeftoverTriangles(
           {
             return;
           }
-          const auto v = m.Nodes[e];
+          const auto& v = m.Nodes[e]; // no element is added while searching
           for (int i = 0; i < 4; ++i)
           {
             const int next = m.Neighbour(e, v[i], v[(i + 1) % 4]);
@@ -928,7 +920,7 @@ int RecutLeftoverTriangles(
       {
         free = free && !m.HasEdge(a, b);
       }
-      if (free && m.Gain(r.Region, r.Added) >= MinimumRecutGain)
+      if (free && m.Gain(r.Region, r.Added) >= minimumGain)
       {
         m.Replace(r.Region, r.Quads);
         ++made;

@@ -66,6 +66,20 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
   MergeScore score = MergeScore::Metric, int augmentDepth = 0, double triangleCost = -1.0,
   double valenceCost = 0.0);
 
+/// Irregular vertices of the all-quad mesh a recut of leftover triangles must remove: the two
+/// triangles' centres and at least one irregular node. The triangles mark a defect of the lattice;
+/// a recut that removes their centres alone moves its misfit into the sides of its quads, off the
+/// metric's axes. Measured with aqmesh over seeds 1 to 8 against no recut (the runs of
+/// BenchmarkMesher's spread), changes of the means before rounding (fig10/fig11/holes/thin band):
+/// taking every recut that removes any, with up to two quads between the
+/// triangles, irregular vertices -0.4/-1.6/-1.0/-1.0 points but the alignment's 90th percentile
+/// +1.0/+1.2/+1.5/+5.0 degrees; with up to three, holes' median went to 13 degrees on one seed
+/// (its global solve kept no round); at least three, up to three quads between: irregular
+/// vertices 0.0/-0.3/-0.2/-0.9 points, the 90th percentile 0.0/-0.3/+0.1/-0.7. Asking besides
+/// that the new quads' metric score be at least 0.3, or their new sides no further off the axes
+/// than the sides they replace, kept almost none of the recuts.
+constexpr int MinimumRecutGain = 3;
+
 /// Beyond the paper: leftover triangles recut with the quads between them. Two leftover
 /// triangles and the chain of up to maxQuads quads that joins them (through the quads' sides) make
 /// a polygon with an even number of nodes, all on its boundary; it is cut again into quads whose
@@ -73,13 +87,14 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
 /// A cut is a candidate when its quads are strictly convex, their corners' sines in metric space
 /// (each quad mapped by the metric at its centroid) at least the merge's 0.3, a corner between
 /// two boundary edges at least its 0.7, and its new sides not edges of the mesh already. It is
-/// taken when it removes at least three irregular interior vertices from the final mesh: the two
+/// taken when it removes at least `minimumGain` (by default MinimumRecutGain) irregular
+/// interior vertices from the all-quad mesh that SplitToQuads makes of this one: the two
 /// triangles' centres, plus the nodes it brings to degree 4, less those it takes from 4 (the split
 /// keeps the degrees). Per region the cut that removes most, then the best of its quads' lowest
 /// metric score (MetricScore without its limit); regions the most removed first, in up to
 /// `passes` passes. Returns the recuts made.
-int RecutLeftoverTriangles(
-  MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int maxQuads = 3, int passes = 5);
+int RecutLeftoverTriangles(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  int maxQuads = 3, int passes = 5, int minimumGain = MinimumRecutGain);
 
 /// Step 7: one triangle to three quads, one quad to four, with a node at every edge midpoint and at
 /// every element's centre (the mean of its edge midpoints; where a boundary midpoint moved onto the

@@ -60,7 +60,8 @@ struct QuadMesherSettings
   /// irregular vertices fig11 6.5 to 6.2%, holes 6.8 to 6.5%, the thin band 4.2 to 3.3%, the
   /// alignment's 90th percentile 19.8 to 19.6, 27.3 to 27.4 and 25.7 to 25.1 degrees; fig10,
   /// rect30, the boundary layer and the cylinder unchanged, the airfoil's worst metric scaled
-  /// Jacobian 0.50 to 0.53. At one million quads the merge takes 0.38 s instead of 0.24.
+  /// Jacobian 0.50 to 0.53. At one million quads the merge takes 0.38 to 0.42 s instead of 0.24
+  /// to 0.27 s. It runs in the quad-dominant mode too (that output shows it).
   bool RecutTriangles = true;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;

@@ -269,7 +269,8 @@ void GlobalSliding(const std::string& dir)
 /// (irregular vertices 7.1% without, 6.2% with) and the thin band (3.9% and 3.1%). Each mesh is
 /// valid, the recut removes at least half a point of irregular vertices, keeps the alignment
 /// median within half a degree and the worst metric scaled Jacobian at 0.5 or above; the
-/// filter's property reaches the core (its mesh without the recut is the core's).
+/// filter's property reaches the core (its mesh without the recut is the core's, point for
+/// point).
 void LeftoverRecut(const std::string& dir)
 {
   for (const int c : { 4, 5 })
@@ -300,11 +301,20 @@ void LeftoverRecut(const std::string& dir)
     mesher->SetAspectRatioArray("AspectRatio");
     mesher->RecutTrianglesOff();
     mesher->Update();
-    AQM_CHECK(mesher->GetOutput()->GetNumberOfPoints() ==
-          static_cast<vtkIdType>(without.Mesh.Points.size()) &&
-        mesher->GetOutput()->GetNumberOfCells() ==
-          static_cast<vtkIdType>(without.Mesh.Quads.size()),
-      k.File << ": the filter without the recut gives the core's mesh without it");
+    vtkUnstructuredGrid* mesh = mesher->GetOutput();
+    double worst =
+      mesh->GetNumberOfPoints() == static_cast<vtkIdType>(without.Mesh.Points.size()) ? 0.0 : 1e300;
+    for (vtkIdType i = 0; worst < 1e300 && i < mesh->GetNumberOfPoints(); ++i)
+    {
+      const aqm::Vec2 w = pb.ToWorld(without.Mesh.Points[i]);
+      double x[3];
+      mesh->GetPoint(i, x);
+      worst = std::max(worst, std::max(std::fabs(x[0] - w.x), std::fabs(x[1] - w.y)));
+    }
+    AQM_CHECK(
+      mesh->GetNumberOfCells() == static_cast<vtkIdType>(without.Mesh.Quads.size()) && worst < 1e-9,
+      k.File << ": the filter without the recut gives the core's mesh without it (points off by "
+             << worst << ")");
   }
 }
 

@@ -228,6 +228,12 @@ add_test(NAME CLI.AlignmentNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.
   out.vtp --alignment 3)
 set_tests_properties(CLI.AlignmentNeedsMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "need an OUTPUT mesh file")
+# The global solve's band repair (GlobalAlignmentOptions::RepairBand): on this input every round
+# lets too many edges leave the band, with the boundary sliding and fixed; the repair keeps one.
+add_test(NAME CLI.GlobalBandRepair COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annulus_layer.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_wavy_annulus.vtu" --tensors Metric --stats)
+set_tests_properties(CLI.GlobalBandRepair PROPERTIES
+  PASS_REGULAR_EXPRESSION "0 not strictly convex, 0 non-manifold edges.*\"RoundKept\": [1-9]")
 add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
   out.vtp --no-recut)
 set_tests_properties(CLI.RecutNeedsMesh PROPERTIES

@@ -475,14 +475,19 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       });
     return static_cast<int>(std::count(poor.begin(), poor.end(), 1));
   };
-  // How many edges of a trial left the band (the rule's count).
+  // Whether an edge that starts in the band left it in a trial, and how many did (the rule's
+  // count).
+  auto leaves = [&](const Edge& e, const std::vector<Vec2>& trial)
+  {
+    const double ml = MetricLength(e, trial[e.B] - trial[e.A]);
+    return e.InBand && (ml < std::sqrt(0.5) || ml > std::sqrt(2.0));
+  };
   auto leftBand = [&](const std::vector<Vec2>& trial)
   {
     int left = 0;
     for (const Edge& e : edges)
     {
-      const double ml = MetricLength(e, trial[e.B] - trial[e.A]);
-      left += e.InBand && (ml < std::sqrt(0.5) || ml > std::sqrt(2.0));
+      left += leaves(e, trial);
     }
     return left;
   };
@@ -498,6 +503,11 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   std::vector<Edge> repairEdges;
   std::vector<char> repairHeld;
   int fewestPoor = nq + 1, fewestPoorRound = 0;
+  // Without either, the round without a poor quad whose edges left the band least: its weights
+  // and held nodes, for the band's repair rounds below.
+  std::vector<Edge> bandEdges;
+  std::vector<char> bandHeld;
+  int fewestLeft = static_cast<int>(edges.size()) + 1, fewestLeftRound = 0;
   for (int round = 1; round <= options.MaxRounds; ++round)
   {
     if (!solve(edges, held, trial))
@@ -580,6 +590,13 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       fewestPoor = poorCount;
       fewestPoorRound = round;
     }
+    if (poorCount == 0 && left > maxLeft && left < fewestLeft)
+    {
+      bandEdges = edges;
+      bandHeld = held;
+      fewestLeft = left;
+      fewestLeftRound = round;
+    }
     if (poorCount == 0 && leaving == 0 && round >= options.MinRounds)
     {
       break;
@@ -610,6 +627,34 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       for (int k = 0; poor[q] && k < 4; ++k)
       {
         repairHeld[mesh.Quads[q][k]] = 1;
+      }
+    }
+  }
+  // Still none, but rounds without a poor quad: from the one whose edges left the band least,
+  // rounds that hold the ends of the edges that leave it where they start, until few enough do.
+  for (int repair = 1;
+       options.RepairBand && lastGoodRound == 0 && fewestLeftRound > 0 && repair <= RepairRounds;
+       ++repair)
+  {
+    if (!solve(bandEdges, bandHeld, trial))
+    {
+      return done(0);
+    }
+    if (findPoor(trial) > 0)
+    {
+      break;
+    }
+    if (leftBand(trial) <= maxLeft)
+    {
+      lastGood = trial;
+      lastGoodRound = fewestLeftRound;
+      break;
+    }
+    for (const Edge& e : edges)
+    {
+      if (leaves(e, trial))
+      {
+        bandHeld[e.A] = bandHeld[e.B] = 1;
       }
     }
   }

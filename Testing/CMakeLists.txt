@@ -233,7 +233,7 @@ set_tests_properties(CLI.AlignmentNeedsMesh PROPERTIES
 add_test(NAME CLI.GlobalBandRepair COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annulus_layer.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_wavy_annulus.vtu" --tensors Metric --stats)
 set_tests_properties(CLI.GlobalBandRepair PROPERTIES
-  PASS_REGULAR_EXPRESSION "0 not strictly convex, 0 non-manifold edges.*\"RoundKept\": [1-9]")
+  PASS_REGULAR_EXPRESSION " elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"RoundKept\": [1-9]")
 add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
   out.vtp --no-recut)
 set_tests_properties(CLI.RecutNeedsMesh PROPERTIES

@@ -590,10 +590,19 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       fewestPoor = poorCount;
       fewestPoorRound = round;
     }
-    if (poorCount == 0 && left > maxLeft && left < fewestLeft)
+    if (options.RepairBand && poorCount == 0 && left > maxLeft && left < fewestLeft)
     {
+      // The next round's weights, with the ends of this round's edges out of the band held
+      // (the earlier round on a tie).
       bandEdges = edges;
       bandHeld = held;
+      for (const Edge& e : edges)
+      {
+        if (leaves(e, trial))
+        {
+          bandHeld[e.A] = bandHeld[e.B] = 1;
+        }
+      }
       fewestLeft = left;
       fewestLeftRound = round;
     }
@@ -631,9 +640,9 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     }
   }
   // Still none, but rounds without a poor quad: from the one whose edges left the band least,
-  // rounds that hold the ends of the edges that leave it where they start, until few enough do.
-  for (int repair = 1;
-       options.RepairBand && lastGoodRound == 0 && fewestLeftRound > 0 && repair <= RepairRounds;
+  // rounds that hold the ends of the edges that leave it where they start (those of that round
+  // first, then those of each repair round), until few enough do.
+  for (int repair = 1; lastGoodRound == 0 && fewestLeftRound > 0 && repair <= RepairRounds;
        ++repair)
   {
     if (!solve(bandEdges, bandHeld, trial))

@@ -73,13 +73,14 @@
 // tangent, at most 0.3 of the arc to its nearer boundary neighbour (so neighbours keep their
 // order). A boundary edge follows the boundary whatever the metric's axes: it keeps only a row
 // asking for unit metric length along itself. When no round is kept with the boundary sliding, the
-// solve runs again with it fixed, and then, if a round without a poor quad let too many edges
-// leave the band, with the band's repair rounds (RepairBand; README: 6 of the 300 random inputs,
-// alignment medians such as 6.3 -> 2.2 degrees, none of the bundled cases). Seeds 1 to 4, against fixed boundary nodes: alignment median
-// fig10 2.97 -> 2.77, fig11 2.00 -> 1.62, airfoil 1.4 -> 1.2 degrees (90th percentile 14.1 ->
-// 11.1), holes 5.07 -> 5.20, the others within 0.05; the band 0.001 to 0.008 lower. With length
-// rows along the metric's axes on boundary edges too, rect30 kept no round (13 of its 810 edges
-// left the band); without any row on them, fig10, fig11 and holes kept none.
+// solve runs again with it fixed; in that last attempt, if rounds without a poor quad let too many
+// edges leave the band, the band's repair rounds follow (RepairBand; README: 7 of the 300 random
+// inputs aligned, medians such as 6.3 -> 2.2 degrees; no bundled case at the default settings).
+// Seeds 1 to 4, against fixed boundary nodes: alignment median fig10 2.97 -> 2.77, fig11 2.00
+// -> 1.62, airfoil 1.4 -> 1.2 degrees (90th percentile 14.1 -> 11.1), holes 5.07 -> 5.20, the
+// others within 0.05; the band 0.001 to 0.008 lower. With length rows along the metric's axes on
+// boundary edges too, rect30 kept no round (13 of its 810 edges left the band); without any row on
+// them, fig10, fig11 and holes kept none.
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
@@ -133,11 +134,13 @@ struct GlobalAlignmentOptions
   /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the cylinder
   /// at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the solve).
   size_t MaxNodes = 30000;
-  /// When no round is kept because too many edges left the band, rounds from the one where the
-  /// fewest did that hold the ends of the edges leaving it where they start (up to 8, the first
-  /// within the limit kept). SmoothQuads asks for them in its last attempt only (with the
-  /// boundary fixed, after one with it sliding kept nothing).
-  bool RepairBand = false;
+  /// When no round is kept because more than 1% of the edges left the band (and some round had
+  /// no poor quad), rounds from the one where the fewest left, holding the ends of the edges that
+  /// leave it where they start (that round's, then each repair round's), up to 8, the first
+  /// within the limit kept. SmoothQuads turns it off in its first attempt when boundary nodes
+  /// slide (there it changed meshes that the attempt with the boundary fixed aligns, mostly for
+  /// the worse), so it runs in the last attempt only.
+  bool RepairBand = true;
 };
 
 /// What the solve did, for the user: whether it was asked for, the free nodes it saw, whether it

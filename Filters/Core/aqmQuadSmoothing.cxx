@@ -1081,12 +1081,12 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
     // Very last, the global alignment solve (it keeps every quad's quality and edge in the band
     // that the repairs gave).
-    // The last attempt may repair the band (GlobalAlignmentOptions::RepairBand).
-    GlobalAlignmentOptions last = alignment.Global;
-    last.RepairBand = true;
-    if (!slide.Place || AlignGlobally(mesh, metric, movable, alignment.Global, &slide, report) == 0)
+    // Only the last attempt may repair the band (GlobalAlignmentOptions::RepairBand).
+    GlobalAlignmentOptions sliding = alignment.Global;
+    sliding.RepairBand = false;
+    if (!slide.Place || AlignGlobally(mesh, metric, movable, sliding, &slide, report) == 0)
     {
-      AlignGlobally(mesh, metric, movable, last, nullptr, report);
+      AlignGlobally(mesh, metric, movable, alignment.Global, nullptr, report);
     }
   }
   return moves;

@@ -491,6 +491,17 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     }
     return left;
   };
+  // The band's repair: the ends of the edges that left it in a trial held where they start.
+  auto holdLeaving = [&](const std::vector<Vec2>& trial, std::vector<char>& hold)
+  {
+    for (const Edge& e : edges)
+    {
+      if (leaves(e, trial))
+      {
+        hold[e.A] = hold[e.B] = 1;
+      }
+    }
+  };
   const int maxLeft = static_cast<int>(MaxLeftShare * edges.size());
 
   std::vector<Vec2> trial = start;
@@ -596,13 +607,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       // (the earlier round on a tie).
       bandEdges = edges;
       bandHeld = held;
-      for (const Edge& e : edges)
-      {
-        if (leaves(e, trial))
-        {
-          bandHeld[e.A] = bandHeld[e.B] = 1;
-        }
-      }
+      holdLeaving(trial, bandHeld);
       fewestLeft = left;
       fewestLeftRound = round;
     }
@@ -659,13 +664,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       lastGoodRound = fewestLeftRound;
       break;
     }
-    for (const Edge& e : edges)
-    {
-      if (leaves(e, trial))
-      {
-        bandHeld[e.A] = bandHeld[e.B] = 1;
-      }
-    }
+    holdLeaving(trial, bandHeld);
   }
   if (lastGoodRound > 0)
   {

@@ -316,11 +316,37 @@ bool OnBoundary(const Triangulation::Triangle& t, int k)
   return t.N[k] < 0 || t.Constrained[k];
 }
 
-/// The quad x = (a, b, d, c) merged from t = (a, b, c) and its neighbour u across the edge
-/// opposite a: a corner between two boundary edges is where the node keeps a single element,
-/// and the split then makes its angle flatter still (its boundary midpoints move onto the input
-/// boundary). Such a corner must be far from flat: metric sine at least MinimumBoundaryCornerSine
-/// (45 to 135 degrees).
+/// A corner of the quad x between two boundary edges (side[j] true when the side from x[j] to
+/// x[j + 1] is on the boundary) is where the node keeps a single element, and the split then
+/// makes its angle flatter still (its boundary midpoints move onto the input boundary). Such a
+/// corner must be far from flat: metric sine, with the metric at the quad's centre, at least
+/// MinimumBoundaryCornerSine (45 to 135 degrees).
+bool BoundaryCornersFit(
+  const std::array<Vec2, 4>& x, const bool side[4], const std::function<Metric(Vec2)>& metric)
+{
+  Frame f;
+  bool decomposed = false;
+  for (int j = 0; j < 4; ++j)
+  {
+    if (side[(j + 3) % 4] && side[j])
+    {
+      if (!decomposed)
+      {
+        f = Decompose(metric(0.25 * (x[0] + x[1] + x[2] + x[3])));
+        decomposed = true;
+      }
+      const Vec2 p = f.ToUnit(x[(j + 3) % 4] - x[j]), q = f.ToUnit(x[(j + 1) % 4] - x[j]);
+      if (Cross(q, p) < MinimumBoundaryCornerSine * Norm(p) * Norm(q))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// The same for the quad x = (a, b, d, c) merged from t = (a, b, c) and its neighbour u across
+/// the edge opposite a.
 bool BoundaryCornersFit(const Triangulation::Triangle& t, int k, const Triangulation::Triangle& u,
   const std::array<Vec2, 4>& x, const std::function<Metric(Vec2)>& metric)
 {
@@ -334,20 +360,7 @@ bool BoundaryCornersFit(const Triangulation::Triangle& t, int k, const Triangula
   // Quad sides: a-b, b-d, d-c, c-a.
   const bool side[4] = { OnBoundary(t, (k + 2) % 3), OnBoundary(u, uc), OnBoundary(u, ub),
     OnBoundary(t, (k + 1) % 3) };
-  const Vec2 centre = 0.25 * (x[0] + x[1] + x[2] + x[3]);
-  const Frame f = Decompose(metric(centre));
-  for (int j = 0; j < 4; ++j)
-  {
-    if (side[(j + 3) % 4] && side[j])
-    {
-      const Vec2 p = f.ToUnit(x[(j + 3) % 4] - x[j]), q = f.ToUnit(x[(j + 1) % 4] - x[j]);
-      if (Cross(q, p) < MinimumBoundaryCornerSine * Norm(p) * Norm(q))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
+  return BoundaryCornersFit(x, side, metric);
 }
 
 /// Smallest sine of a corner, in metric space, of a quad worth merging (corners of 17 to 163
@@ -808,17 +821,16 @@ int RecutLeftoverTriangles(MixedMesh& mesh, const std::function<Metric(Vec2)>& m
         double corner;
         score = std::min(score, MetricShape(x, metric, corner));
         sine = std::min(sine, corner);
-        const Frame f = Decompose(metric(0.25 * (x[0] + x[1] + x[2] + x[3])));
+        // As in the merge, a corner between two boundary edges must be far from flat.
+        bool side[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          side[k] = m.OnBoundary(q[k], q[(k + 1) % 4]);
+        }
+        fits = BoundaryCornersFit(x, side, metric);
         for (int k = 0; k < 4 && fits; ++k)
         {
-          const int p = q[(k + 3) % 4], v = q[k], n = q[(k + 1) % 4];
-          // A corner between two boundary edges keeps this one element: as in the merge, it
-          // must be far from flat.
-          if (m.OnBoundary(p, v) && m.OnBoundary(v, n))
-          {
-            const Vec2 a = f.ToUnit(x[(k + 3) % 4] - x[k]), b = f.ToUnit(x[(k + 1) % 4] - x[k]);
-            fits = Cross(b, a) >= MinimumBoundaryCornerSine * Norm(a) * Norm(b);
-          }
+          const int v = q[k], n = q[(k + 1) % 4];
           // A side inside the region is new: not an edge of the mesh yet.
           const auto along = std::find(loop.begin(), loop.end(), v);
           if (loop[(along - loop.begin() + 1) % loop.size()] != n)

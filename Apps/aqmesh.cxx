@@ -107,6 +107,9 @@ Options:
                          edge outside the metric band move to bring it in)
   --no-global-alignment  no global alignment solve at the very end (default: one sparse
                          least-squares solve aligns the edges with the metric's axes)
+  --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
+                         after the smoothing (default: rotated where that raises the worse
+                         of the two quads by 0.05)
   --global-alignment-max-nodes N  meshes with more free nodes skip the global solve; its cost
                          grows faster than the node count (83k quads: 59 s with it, 7 s
                          without)                                      (default 30000)
@@ -329,7 +332,7 @@ int main(int argc, char* argv[])
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
-       recut = true, crossField = true, interpolateScattered = false;
+       recut = true, rotate = true, crossField = true, interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
@@ -574,6 +577,11 @@ int main(int argc, char* argv[])
       conversionOption = true;
       slide = false;
     }
+    else if (a == "--no-rotate")
+    {
+      conversionOption = true;
+      rotate = false;
+    }
     else if (a == "--no-length-repair")
     {
       conversionOption = true;
@@ -646,7 +654,8 @@ int main(int argc, char* argv[])
   {
     return bad(
       "--score, --augment, --valence-cost, --no-recut, --alignment, --smoothing, --no-slide, "
-      "--no-length-repair, --no-global-alignment and --global-alignment-max-nodes need "
+      "--no-length-repair, --no-global-alignment, --global-alignment-max-nodes and --no-rotate "
+      "need "
       "an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
@@ -745,6 +754,7 @@ int main(int argc, char* argv[])
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);
     mesher->SetRepairEdgeLengths(repairLengths);
+    mesher->SetRotatePoorQuads(rotate);
     mesher->SetGlobalAlignment(globalAlignment);
     mesher->SetGlobalAlignmentMaxNodes(globalMaxNodes);
     filter = mesher.GetPointer();
@@ -941,7 +951,8 @@ int main(int argc, char* argv[])
       o << ", \"Mesh\": " << field(mesher->GetOutput(), "MeshQuality") << ", \"Validity\": \""
         << field(mesher->GetOutput(), "MeshValidity")
         << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings")
-        << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment");
+        << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment")
+        << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp");
     }
     o << ", \"Seconds\": " << seconds
       << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";

@@ -117,6 +117,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
     settings.RepairEdgeLengths = this->RepairEdgeLengths;
+    settings.RotatePoorQuads = this->RotatePoorQuads;
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
@@ -275,6 +276,9 @@ int vtkAnisotropicQuadMesher::RequestData(
             << ", \"QualityAndOutputs\": " << outputSeconds << "}";
     aqm::AddFieldString(mesh, "Timings", timings.str());
     aqm::AddFieldString(mesh, "GlobalAlignment", result.GlobalAlignment.ToJson());
+    aqm::AddFieldString(mesh, "CleanUp",
+      "{\"Recuts\": " + std::to_string(result.Recuts) +
+        ", \"Rotations\": " + std::to_string(result.Rotations) + "}");
   }
   catch (const aqm::Aborted&)
   {
@@ -314,6 +318,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "RepairEdgeLengths: " << this->RepairEdgeLengths << "\n";
+  os << indent << "RotatePoorQuads: " << this->RotatePoorQuads << "\n";
   os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
   os << indent << "GlobalAlignmentMaxNodes: " << this->GlobalAlignmentMaxNodes << "\n";
 }

@@ -155,6 +155,18 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, all-quad mode: after the smoothing, each quad whose metric scaled Jacobian
+   * is below 0.3 tries the two other cuts of the hexagon it makes with a neighbour (an edge
+   * rotation), made when that raises the worse of the two by 0.05; the interior nodes around
+   * then move to raise their worst quad. Boundary nodes stay. Default on.
+   */
+  vtkSetMacro(RotatePoorQuads, bool);
+  vtkGetMacro(RotatePoorQuads, bool);
+  vtkBooleanMacro(RotatePoorQuads, bool);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
    * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
    * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
@@ -204,6 +216,7 @@ protected:
   int SmoothingIterations = 4;
   bool SlideBoundary = true;
   bool RepairEdgeLengths = true;
+  bool RotatePoorQuads = true;
   bool GlobalAlignment = true;
   int GlobalAlignmentMaxNodes = 30000;
 

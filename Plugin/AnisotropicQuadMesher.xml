@@ -142,6 +142,19 @@
           (unless it was lower) nor an aligned edge more than 3 degrees off its axis.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RotatePoorQuads"
+                         label="Rotate Poor Quads"
+                         command="SetRotatePoorQuads"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the smoothing, each quad whose metric scaled Jacobian is below 0.3 tries the two
+          other cuts of the hexagon it makes with a neighbour (an edge rotation), made when that
+          raises the worse of the two by 0.05; the interior nodes around then move to raise their
+          worst quad. Boundary nodes stay where they are.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GlobalAlignment"
                          label="Global Alignment"
                          command="SetGlobalAlignment"
@@ -178,6 +191,7 @@
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>
         <Property name="RepairEdgeLengths"/>
+        <Property name="RotatePoorQuads"/>
         <Property name="GlobalAlignment"/>
         <Property name="GlobalAlignmentMaxNodes"/>
       </PropertyGroup>

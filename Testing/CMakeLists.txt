@@ -39,6 +39,7 @@ aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestLeftoverRecut)
+aqm_add_cxx_test(TestPoorQuadRotation)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
@@ -234,6 +235,17 @@ add_test(NAME CLI.GlobalBandRepair COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annu
   "${AQM_TEST_OUTPUT_DIR}/cli_wavy_annulus.vtu" --tensors Metric --stats)
 set_tests_properties(CLI.GlobalBandRepair PROPERTIES
   PASS_REGULAR_EXPRESSION " elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"RoundKept\": [1-9]")
+# The edge rotation at poor quads (RotatePoorQuads): on this input one quad is below a metric
+# scaled Jacobian of 0.3 after the smoothing; a rotation takes it above, and --no-rotate leaves it.
+add_test(NAME CLI.PoorQuadRotation COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annulus_turning.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_wavy_turning.vtu" --tensors Metric --stats)
+set_tests_properties(CLI.PoorQuadRotation PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"MetricJacobianMin\": 0\\.[3-9].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": [1-9]")
+add_test(NAME CLI.PoorQuadRotationOff COMMAND ${_aqmesh}
+  "${AQM_DATA_DIR}/wavy_annulus_turning.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_wavy_turning_off.vtu"
+  --tensors Metric --stats --no-rotate)
+set_tests_properties(CLI.PoorQuadRotationOff PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"MetricJacobianMin\": 0\\.[0-2].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": 0}")
 add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
   out.vtp --no-recut)
 set_tests_properties(CLI.RecutNeedsMesh PROPERTIES

@@ -135,6 +135,10 @@ QuadMesh MeshQuads(
       [&report](double f) { return report("Smoothing the quads", 0.8 + 0.1 * f); },
       settings.Alignment, settings.RepairEdgeLengths, &out.GlobalAlignment);
   }
+  if (settings.RotatePoorQuads)
+  {
+    out.Rotations = RotatePoorQuadEdges(out.Mesh, metric);
+  }
   out.SmoothSeconds = since(t0);
   return out;
 }

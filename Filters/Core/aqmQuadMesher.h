@@ -72,6 +72,9 @@ struct QuadMesherSettings
   /// All-quad mode, with SmoothingIterations > 0: the edge-length repair that ends the smoothing
   /// (see aqmQuadSmoothing.h).
   bool RepairEdgeLengths = true;
+  /// All-quad mode, after the smoothing: edge rotations at quads below the quality targets'
+  /// minimum (see RotatePoorQuadEdges in aqmQuadSmoothing.h).
+  bool RotatePoorQuads = true;
   /// Called from the calling thread with the stage's name and the fraction of the whole work done
   /// (packing 0 to 0.6, then triangulation, merge, split, smoothing sweeps up to 0.9); returning
   /// false aborts (MeshQuads throws Aborted). Replaces Packing.Packing.Progress.
@@ -85,6 +88,7 @@ struct QuadMesh
   int MetricFlips = 0;
   int SmoothingMoves = 0;
   int Recuts = 0;                        ///< leftover triangles' regions recut (RecutTriangles)
+  int Rotations = 0;                     ///< edges rotated at poor quads (RotatePoorQuads)
   GlobalAlignmentReport GlobalAlignment; ///< all-quad mode: what the global solve did
   double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
          SmoothSeconds = 0.0;

@@ -191,6 +191,20 @@ public:
       });
   }
 
+  /// Every point's log-tensor, in parallel; then Quality(q, -1, ...) may run on any thread.
+  void ComputeAllLogs()
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Mesh.Points.size()),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          this->Logs[v] = Log(this->MetricAt(this->Mesh.Points[v]));
+          this->Known[v] = 1;
+        }
+      });
+  }
+
   /// After ComputeAllTensors: the metric length of the edge from v to u as it is (log-Euclidean
   /// mean of the end tensors), writing nothing.
   double CurrentLength(int v, int u) const
@@ -374,6 +388,137 @@ int RepairPoorQuads(NodeSearch& search, const MixedMesh& mesh, const Adjacency& 
     }
   }
   return moves;
+}
+
+/// Quads below this metric scaled Jacobian (the quality targets' minimum) get the edge rotations
+/// of RotatePoorQuadEdges.
+constexpr double RotationFloor = 0.3;
+/// A rotation is made only when it raises the worst of its two quads by this much.
+constexpr double RotationGain = 0.05;
+/// Passes of rotations, each followed by the pattern search.
+constexpr int RotationPasses = 3;
+
+/// One pass of edge rotations (see RotatePoorQuadEdges): the quads made, appended to `made`.
+int RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
+  const std::vector<int>& poor, std::vector<int>& made)
+{
+  // Nodes of the hexagons already cut again in this pass: their adjacency is out of date.
+  std::vector<char> locked(mesh.Points.size(), 0);
+  auto isEdge = [&](int u, int w)
+  {
+    for (int q : quadsOf[u])
+    {
+      const auto& ids = mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), u) - ids.begin());
+      if (ids[(j + 1) % 4] == w || ids[(j + 3) % 4] == w)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  int rotations = 0;
+  for (const int q : poor)
+  {
+    const double own = search.Quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{});
+    // A quad that is not strictly convex is left as it is: the mesh is then invalid, and the
+    // quad mesher makes it again with the limit along curved walls lowered (folds at the walls),
+    // which gave better meshes than rotations making it valid (random seed 184: a worst metric
+    // scaled Jacobian of 0.39 against 0.06).
+    if (own >= RotationFloor || own <= 0.0)
+    {
+      continue;
+    }
+    double best = -2.0;
+    int bestR = -1;
+    std::array<int, 4> bestA{}, bestB{};
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto& qi = mesh.Quads[q];
+      const int a = qi[k], b = qi[(k + 1) % 4];
+      // The other quad at edge (a, b), where it runs from b to a.
+      int r = -1, j = 0;
+      for (int c : quadsOf[a])
+      {
+        const auto& ids = mesh.Quads[c];
+        for (int i = 0; i < 4 && c != q; ++i)
+        {
+          if (ids[i] == b && ids[(i + 1) % 4] == a)
+          {
+            r = c;
+            j = i;
+          }
+        }
+      }
+      if (r < 0)
+      {
+        continue;
+      }
+      const auto& ri = mesh.Quads[r];
+      // The hexagon, counter-clockwise; the edge is its diagonal h[0]-h[3].
+      const int h[6] = { b, qi[(k + 2) % 4], qi[(k + 3) % 4], a, ri[(j + 2) % 4], ri[(j + 3) % 4] };
+      bool usable = true;
+      for (int i = 0; i < 6 && usable; ++i)
+      {
+        usable = !locked[h[i]];
+        for (int l = 0; l < i && usable; ++l)
+        {
+          usable = h[i] != h[l];
+        }
+      }
+      if (!usable)
+      {
+        continue;
+      }
+      const double before = std::min(own, search.Quality(r, -1, Vec2{ 0.0, 0.0 }, Metric{}));
+      if (before <= 0.0)
+      {
+        continue;
+      }
+      for (int o = 1; o <= 2; ++o)
+      {
+        if (isEdge(h[o], h[o + 3]))
+        {
+          continue;
+        }
+        const std::array<int, 4> first{ h[o], h[o + 1], h[o + 2], h[o + 3] };
+        const std::array<int, 4> second{ h[(o + 3) % 6], h[(o + 4) % 6], h[(o + 5) % 6], h[o] };
+        const std::array<int, 4> keepQ = mesh.Quads[q], keepR = mesh.Quads[r];
+        mesh.Quads[q] = first;
+        mesh.Quads[r] = second;
+        const double after = std::min(search.Quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{}),
+          search.Quality(r, -1, Vec2{ 0.0, 0.0 }, Metric{}));
+        mesh.Quads[q] = keepQ;
+        mesh.Quads[r] = keepR;
+        // Both strictly convex (in metric space, so in physical space too): an interior node at
+        // an end of the old edge keeps three quads at least, as two convex quads cannot close
+        // around a node.
+        if (after > 0.0 && after > before + RotationGain && after > best)
+        {
+          best = after;
+          bestR = r;
+          bestA = first;
+          bestB = second;
+        }
+      }
+    }
+    if (bestR >= 0)
+    {
+      for (const auto* quad : { &mesh.Quads[q], &mesh.Quads[bestR] })
+      {
+        for (int v : *quad)
+        {
+          locked[v] = 1;
+        }
+      }
+      mesh.Quads[q] = bestA;
+      mesh.Quads[bestR] = bestB;
+      made.push_back(q);
+      made.push_back(bestR);
+      ++rotations;
+    }
+  }
+  return rotations;
 }
 
 /// How far inside the metric band [1/sqrt 2, sqrt 2] a length is, in log terms (negative outside).
@@ -1090,6 +1235,71 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     }
   }
   return moves;
+}
+
+int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric)
+{
+  const size_t np = mesh.Points.size();
+  const vtkIdType nq = static_cast<vtkIdType>(mesh.Quads.size());
+  int rotations = 0;
+  for (int pass = 0; pass < RotationPasses; ++pass)
+  {
+    const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
+    NodeSearch search(mesh, metric, quadsOf);
+    search.ComputeAllLogs();
+    std::vector<char> flags(mesh.Quads.size(), 0);
+    vtkSMPTools::For(0, nq,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType q = b; q < e; ++q)
+        {
+          flags[q] =
+            search.Quality(static_cast<int>(q), -1, Vec2{ 0.0, 0.0 }, Metric{}) < RotationFloor;
+        }
+      });
+    std::vector<int> poor;
+    for (vtkIdType q = 0; q < nq; ++q)
+    {
+      if (flags[q])
+      {
+        poor.push_back(static_cast<int>(q));
+      }
+    }
+    std::vector<int> made;
+    if (poor.empty() || RotationPass(search, mesh, quadsOf, poor, made) == 0)
+    {
+      break;
+    }
+    rotations += static_cast<int>(made.size() / 2);
+    // The pattern search on the new quads' interior nodes (boundary nodes: on an edge of one
+    // quad), with the adjacency they have now.
+    const Adjacency after = QuadsOfNodes(mesh.Quads, np);
+    std::vector<char> movable(np, 1);
+    for (const auto& ids : mesh.Quads)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const int a = ids[k], b = ids[(k + 1) % 4];
+        int shared = 0;
+        for (int c : after[a])
+        {
+          const auto& other = mesh.Quads[c];
+          shared += std::count(other.begin(), other.end(), b) > 0 ? 1 : 0;
+        }
+        if (shared == 1)
+        {
+          movable[a] = movable[b] = 0;
+        }
+      }
+    }
+    for (size_t v = 0; v < np; ++v)
+    {
+      movable[v] = movable[v] && after[v].size() <= 16;
+    }
+    NodeSearch moved(mesh, metric, after);
+    RepairPoorQuads(moved, mesh, after, movable, made);
+  }
+  return rotations;
 }
 
 }

@@ -4,6 +4,7 @@
 // node out of the mesh is not made; the area covered, the boundary and the manifold stay.
 #include "Core/aqmPredicates.h"
 #include "Core/aqmQuadConversion.h"
+#include "aqmMeshTest.h"
 #include "aqmTest.h"
 
 #include <cmath>
@@ -11,47 +12,12 @@
 #include <set>
 
 using namespace aqm;
+using aqmtest::Area;
+using aqmtest::StrictlyConvex;
 
 namespace
 {
 const auto Isotropic = [](Vec2) { return Metric{ 1.0, 0.0, 1.0 }; };
-
-double Area(const MixedMesh& m)
-{
-  double a = 0.0;
-  auto add = [&](const int* v, int n)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      const Vec2 p = m.Points[v[j]], q = m.Points[v[(j + 1) % n]];
-      a += 0.5 * (p.x * q.y - p.y * q.x);
-    }
-  };
-  for (const auto& q : m.Quads)
-  {
-    add(q.data(), 4);
-  }
-  for (const auto& t : m.Triangles)
-  {
-    add(t.data(), 3);
-  }
-  return a;
-}
-
-bool StrictlyConvex(const MixedMesh& m)
-{
-  for (const auto& q : m.Quads)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      if (Orient2D(m.Points[q[(j + 3) % 4]], m.Points[q[j]], m.Points[q[(j + 1) % 4]]) <= 0)
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
 
 size_t NodesUsed(const MixedMesh& m)
 {

@@ -79,6 +79,7 @@ void ConversionProperties(const std::string& dir)
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary &&
       mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths &&
+      mesher->GetRotatePoorQuads() == core.RotatePoorQuads &&
       mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled &&
       static_cast<size_t>(mesher->GetGlobalAlignmentMaxNodes()) == core.Alignment.Global.MaxNodes,
     "the filter's conversion defaults are the core's");

@@ -156,7 +156,8 @@ int main(int argc, char* argv[])
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
     " the gain test), no augmenting paths, no triangle moves (valence cost 0), no recut of"
-    " leftover triangles, no edge-length"
+    " leftover triangles, no edge rotations at quads below a metric scaled Jacobian of 0.3, no"
+    " edge-length"
     " repair, no global alignment solve, no alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
@@ -176,6 +177,7 @@ int main(int argc, char* argv[])
     bool Repair = true;
     bool Global = true;
     bool Recut = true;
+    bool Rotate = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -188,6 +190,8 @@ int main(int argc, char* argv[])
     { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
     { "no recut", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
       false },
+    { "no rotation", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
+      true, false },
     { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
     { "no global alignment", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
       false },
@@ -195,7 +199,7 @@ int main(int argc, char* argv[])
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -212,6 +216,7 @@ int main(int argc, char* argv[])
       settings.RepairEdgeLengths = variant.Repair;
       settings.Alignment.Global.Enabled = variant.Global;
       settings.RecutTriangles = variant.Recut;
+      settings.RotatePoorQuads = variant.Rotate;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);

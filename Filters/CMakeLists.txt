@@ -56,6 +56,7 @@ set(headers
   Core/aqmGmshWriter.h
   Core/aqmHessianMetric.h
   Core/aqmError.h
+  Core/aqmEdgeKey.h
   aqmVTKInput.h)
 vtk_module_add_module(AQM::Filters
   CLASSES ${classes}

@@ -1,5 +1,6 @@
 #include "aqmGmshWriter.h"
 
+#include "aqmEdgeKey.h"
 #include "aqmError.h"
 
 #include <algorithm>
@@ -107,10 +108,8 @@ std::vector<int> BoundaryNext(const PlanarCellMesh& mesh)
     const int n = CellSize(cell);
     for (int i = 0; i < n; ++i)
     {
-      const auto a = static_cast<std::uint32_t>(cell[i]);
-      const auto b = static_cast<std::uint32_t>(cell[(i + 1) % n]);
-      const std::uint64_t key = (std::uint64_t{ std::min(a, b) } << 32) | std::max(a, b);
-      uses.push_back({ key, static_cast<int>(c), a < b });
+      const int a = cell[i], b = cell[(i + 1) % n];
+      uses.push_back({ EdgeKey(a, b), static_cast<int>(c), a < b });
     }
   }
   std::sort(uses.begin(), uses.end(),

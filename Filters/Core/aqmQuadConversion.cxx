@@ -1,5 +1,6 @@
 #include "aqmQuadConversion.h"
 
+#include "aqmEdgeKey.h"
 #include "aqmPredicates.h"
 
 #include <algorithm>
@@ -528,11 +529,6 @@ MixedMesh MergeTriangles(const std::vector<Vec2>& points,
 
 namespace
 {
-uint64_t EdgeKey(int a, int b)
-{
-  return (static_cast<uint64_t>(std::min(a, b)) << 32) | static_cast<uint32_t>(std::max(a, b));
-}
-
 /// The quad-dominant mesh with its edges and node degrees, for local recuts.
 class ElementMesh
 {

@@ -109,7 +109,7 @@ Options:
                          least-squares solve aligns the edges with the metric's axes)
   --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
                          after the smoothing (default: rotated where that raises the worse
-                         of the two quads by 0.05)
+                         of the two quads by more than 0.05; none with --smoothing 0)
   --global-alignment-max-nodes N  meshes with more free nodes skip the global solve; its cost
                          grows faster than the node count (83k quads: 59 s with it, 7 s
                          without)                                      (default 30000)

@@ -155,10 +155,11 @@ public:
 
   ///@{
   /**
-   * Beyond the paper, all-quad mode: after the smoothing, each quad whose metric scaled Jacobian
-   * is below 0.3 tries the two other cuts of the hexagon it makes with a neighbour (an edge
-   * rotation), made when that raises the worse of the two by 0.05; the interior nodes around
-   * then move to raise their worst quad. Boundary nodes stay. Default on.
+   * Beyond the paper, all-quad mode with smoothing: after it, each strictly convex quad whose
+   * metric scaled Jacobian is below 0.3 tries the two other cuts of the hexagon it makes with a
+   * neighbour (an edge rotation), made when both new quads are strictly convex and the worse of
+   * the two rises by more than 0.05; the interior nodes around then move to raise their worst
+   * quad. Boundary nodes stay. Default on.
    */
   vtkSetMacro(RotatePoorQuads, bool);
   vtkGetMacro(RotatePoorQuads, bool);

@@ -149,10 +149,11 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          After the smoothing, each quad whose metric scaled Jacobian is below 0.3 tries the two
-          other cuts of the hexagon it makes with a neighbour (an edge rotation), made when that
-          raises the worse of the two by 0.05; the interior nodes around then move to raise their
-          worst quad. Boundary nodes stay where they are.
+          After the smoothing (none without it), each strictly convex quad whose metric scaled
+          Jacobian is below 0.3 tries the two other cuts of the hexagon it makes with a neighbour
+          (an edge rotation), made when both new quads are strictly convex and the worse of the
+          two rises by more than 0.05; the interior nodes around then move to raise their worst
+          quad. Boundary nodes stay where they are.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GlobalAlignment"

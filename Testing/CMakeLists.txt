@@ -236,11 +236,12 @@ add_test(NAME CLI.GlobalBandRepair COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annu
 set_tests_properties(CLI.GlobalBandRepair PROPERTIES
   PASS_REGULAR_EXPRESSION " elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"RoundKept\": [1-9]")
 # The edge rotation at poor quads (RotatePoorQuads): on this input one quad is below a metric
-# scaled Jacobian of 0.3 after the smoothing; a rotation takes it above, and --no-rotate leaves it.
+# scaled Jacobian of 0.3 after the smoothing; a rotation takes it above (in the first attempt, at
+# the default limit along curved walls), and --no-rotate leaves it.
 add_test(NAME CLI.PoorQuadRotation COMMAND ${_aqmesh} "${AQM_DATA_DIR}/wavy_annulus_turning.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_wavy_turning.vtu" --tensors Metric --stats)
 set_tests_properties(CLI.PoorQuadRotation PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"MetricJacobianMin\": 0\\.[3-9].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": [1-9]")
+  PASS_REGULAR_EXPRESSION "\"SagittaRatio\": 0\\.5}.*\"MetricJacobianMin\": 0\\.[3-9].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": [1-9]")
 add_test(NAME CLI.PoorQuadRotationOff COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/wavy_annulus_turning.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_wavy_turning_off.vtu"
   --tensors Metric --stats --no-rotate)

@@ -72,8 +72,9 @@ struct QuadMesherSettings
   /// All-quad mode, with SmoothingIterations > 0: the edge-length repair that ends the smoothing
   /// (see aqmQuadSmoothing.h).
   bool RepairEdgeLengths = true;
-  /// All-quad mode, after the smoothing: edge rotations at quads below the quality targets'
-  /// minimum (see RotatePoorQuadEdges in aqmQuadSmoothing.h).
+  /// All-quad mode with SmoothingIterations > 0, after the smoothing: edge rotations at quads
+  /// below the quality targets' minimum (see RotatePoorQuadEdges in aqmQuadSmoothing.h); like the
+  /// smoothing's pattern search, they move nodes, so no smoothing means none.
   bool RotatePoorQuads = true;
   /// Called from the calling thread with the stage's name and the fraction of the whole work done
   /// (packing 0 to 0.6, then triangulation, merge, split, smoothing sweeps up to 0.9); returning

@@ -1239,6 +1239,10 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
 
 int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric)
 {
+  if (!mesh.Triangles.empty())
+  {
+    return 0; // an all-quad mesh only
+  }
   const size_t np = mesh.Points.size();
   const vtkIdType nq = static_cast<vtkIdType>(mesh.Quads.size());
   int rotations = 0;
@@ -1284,7 +1288,8 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
         for (int c : after[a])
         {
           const auto& other = mesh.Quads[c];
-          shared += std::count(other.begin(), other.end(), b) > 0 ? 1 : 0;
+          const int j = static_cast<int>(std::find(other.begin(), other.end(), a) - other.begin());
+          shared += other[(j + 1) % 4] == b || other[(j + 3) % 4] == b ? 1 : 0;
         }
         if (shared == 1)
         {
@@ -1294,7 +1299,7 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
     }
     for (size_t v = 0; v < np; ++v)
     {
-      movable[v] = movable[v] && after[v].size() <= 16;
+      movable[v] = movable[v] && after[v].size() <= static_cast<size_t>(MaxQuadsPerNode);
     }
     NodeSearch moved(mesh, metric, after);
     RepairPoorQuads(moved, mesh, after, movable, made);

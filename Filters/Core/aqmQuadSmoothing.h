@@ -83,11 +83,12 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
 /// metric scaled Jacobian (measured as aqmMeshQuality measures it) is below 0.3, the quality
 /// targets' minimum, tries the two other cuts of the hexagon it makes with each neighbour across an
 /// edge (an edge rotation); the best is made when both its quads are strictly convex (so every
-/// interior node stays in three quads or more), it raises the worse of the two by 0.05 at least
-/// and makes no edge twice. The pattern
-/// search of SmoothQuads then moves the interior nodes around the new quads; up to three passes.
-/// Boundary nodes stay where they are, so the boundary and its corners do not change. A rotation
-/// can make irregular vertices: it is made only for quads this poor. Returns the rotations made.
+/// interior node stays in three quads or more), it raises the worse of the two by more than 0.05
+/// and makes no edge twice. A pair with a quad that is not strictly convex is left alone. The
+/// pattern search of SmoothQuads then moves the interior nodes around the new quads; up to three
+/// passes. Boundary nodes stay where they are, so the boundary and its corners do not change. A
+/// rotation can make irregular vertices: it is made only for quads this poor. Returns the rotations
+/// made. An all-quad mesh only: with triangles it does nothing.
 int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric);
 }
 

@@ -41,7 +41,8 @@ std::vector<double> Pack(vtkPolyData* pd, int threads, int seed)
 }
 
 /// The mesh of a case as flat lists: points, then quad corner ids (as doubles).
-std::vector<double> Mesh(const aqm::Problem& pb, int threads, int augment, int align, bool& valid)
+std::vector<double> Mesh(const aqm::Problem& pb, int threads, int augment, int align, bool& valid,
+  int* rotations = nullptr)
 {
   vtkSMPTools::Initialize(threads);
   aqm::QuadMesherSettings settings;
@@ -49,6 +50,10 @@ std::vector<double> Mesh(const aqm::Problem& pb, int threads, int augment, int a
   settings.Alignment.Sweeps = align;
   const aqm::QuadMesh r = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
   valid = aqm::CheckMesh(r.Mesh, pb.Dom.get(), 30.0).Valid();
+  if (rotations)
+  {
+    *rotations = r.Rotations;
+  }
   std::vector<double> out;
   for (const aqm::Vec2& p : r.Mesh.Points)
   {
@@ -99,6 +104,21 @@ int main(int argc, char* argv[])
         name << " (augment " << augment << ", align " << align
              << "): the same mesh for 1, 2 and 4 threads");
     }
+  }
+  // The edge rotations at poor quads (RotatePoorQuads) where they apply: a random input of
+  // TestRandomInputs (seed 190) with one.
+  {
+    const aqm::Problem pb = aqmcases::Read(argv[1], "wavy_annulus_turning.vtp", 1);
+    bool v1 = false, v2 = false, v4 = false;
+    int r1 = 0, r2 = 0, r4 = 0;
+    const std::vector<double> one = Mesh(pb, 1, 6, 5, v1, &r1);
+    const std::vector<double> two = Mesh(pb, 2, 6, 5, v2, &r2);
+    const std::vector<double> four = Mesh(pb, 4, 6, 5, v4, &r4);
+    AQM_CHECK(v1 && v2 && v4 && r1 > 0 && r1 == r2 && r1 == r4,
+      "wavy_annulus_turning: valid meshes with rotations (" << r1 << ", " << r2 << ", " << r4
+                                                            << ")");
+    AQM_CHECK(
+      one == two && one == four, "wavy_annulus_turning: the same mesh for 1, 2 and 4 threads");
   }
   return aqmtest::Finish("TestPackingDeterminism");
 }

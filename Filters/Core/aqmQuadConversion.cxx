@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <numeric>
 #include <queue>
 #include <set>
 #include <tuple>
@@ -790,12 +791,33 @@ int RecutLeftoverTriangles(MixedMesh& mesh, const std::function<Metric(Vec2)>& m
     return 0;
   }
   ElementMesh m(mesh);
+  // The cuts of a polygon of n nodes, as indices along it, built once for each n met.
+  std::vector<std::vector<std::vector<std::array<int, 4>>>> cuts;
   auto evaluate = [&](const std::vector<int>& region, Recut& best)
   {
     const std::vector<int> loop = RegionBoundary(m, region);
-    bool any = false;
-    for (const auto& quads : Quadrangulations(loop))
+    const size_t size = loop.size();
+    if (cuts.size() <= size)
     {
+      cuts.resize(size + 1);
+    }
+    if (cuts[size].empty())
+    {
+      std::vector<int> along(size);
+      std::iota(along.begin(), along.end(), 0);
+      cuts[size] = Quadrangulations(along);
+    }
+    bool any = false;
+    for (const auto& cut : cuts[size])
+    {
+      std::vector<std::array<int, 4>> quads(cut.size());
+      for (size_t i = 0; i < cut.size(); ++i)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          quads[i][k] = loop[cut[i][k]];
+        }
+      }
       std::vector<std::pair<int, int>> added;
       double sine = 1.0, score = 1.0;
       bool fits = true;

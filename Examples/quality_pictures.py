@@ -4,7 +4,8 @@ docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and
 (docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), the airfoil's, whole and at its
 trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the cylinder's isotropic far field with
 and without the cross field that orients it (docs/images/cylinder_far_field.png,
-docs/images/cylinder_far_field_off.png: the mesh's edges only).
+docs/images/cylinder_far_field_off.png: the mesh's edges only), and a quad mended by the edge
+rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -103,6 +104,16 @@ def main():
     for out, orient in (("cylinder_far_field.png", 1), ("cylinder_far_field_off.png", 0)):
         picture(mesher, args.data, "cylinder_layer.vtp", dict(mode, OrientIsotropicRegions=orient),
                 None, None, None, os.path.join(args.out, out), (0.0, 1.2, 0.8))
+    # The edge rotations at poor quads: the quad below 0.3 that one rotation mends, with and
+    # without them.
+    tensor = dict(MetricMode="Tensor", TensorArray="Metric")
+    for out, rotate in (("rotation_on.png", 1), ("rotation_off.png", 0)):
+        sj = picture(mesher, args.data, "wavy_annulus_turning.vtp",
+                     dict(tensor, RotatePoorQuads=rotate), "MetricScaledJacobian", (0.2, 1.0),
+                     "metric scaled Jacobian", os.path.join(args.out, out),
+                     (0.0034, -0.0035, 0.006))
+        print("wavy_annulus_turning, rotations %d: metric scaled Jacobian min %.3f"
+              % (rotate, float(sj.min())))
 
 
 if __name__ == "__main__":

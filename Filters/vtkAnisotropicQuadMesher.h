@@ -19,9 +19,10 @@
  * conditions). Cell data:
  * "MetricScaledJacobian", "PhysicalScaledJacobian", "EdgeLengthRatio", "Alignment". Field data
  * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
- * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage) and
+ * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage),
  * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
- * skipped them past GlobalAlignmentMaxNodes, the round it kept). Output port 1: the packed cells,
+ * skipped them past GlobalAlignmentMaxNodes, the round it kept) and "CleanUp" (JSON: the leftover
+ * triangles' regions recut, the edges rotated at poor quads). Output port 1: the packed cells,
  * as the output of vtkRectanglePacking.
  *
  * Progress: the stage's name (SetProgressText) and its fraction, from the calling thread, within

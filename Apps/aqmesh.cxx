@@ -107,6 +107,9 @@ Options:
                          edge outside the metric band move to bring it in)
   --no-global-alignment  no global alignment solve at the very end (default: one sparse
                          least-squares solve aligns the edges with the metric's axes)
+  --no-alignment-repair  no repair of the alignment's count after the global solve (default:
+                         nodes with an edge 10 to 25 degrees off move to bring edges within
+                         10 degrees, none going further off)
   --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
                          after the smoothing (default: rotated where that raises the worse
                          of the two quads by more than 0.05; none with --smoothing 0)
@@ -332,7 +335,8 @@ int main(int argc, char* argv[])
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
-       recut = true, rotate = true, crossField = true, interpolateScattered = false;
+       recut = true, rotate = true, repairAlignment = true, crossField = true,
+       interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
@@ -577,6 +581,11 @@ int main(int argc, char* argv[])
       conversionOption = true;
       slide = false;
     }
+    else if (a == "--no-alignment-repair")
+    {
+      conversionOption = true;
+      repairAlignment = false;
+    }
     else if (a == "--no-rotate")
     {
       conversionOption = true;
@@ -654,7 +663,9 @@ int main(int argc, char* argv[])
   {
     return bad(
       "--score, --augment, --valence-cost, --no-recut, --alignment, --smoothing, --no-slide, "
-      "--no-length-repair, --no-global-alignment, --global-alignment-max-nodes and --no-rotate "
+      "--no-length-repair, --no-global-alignment, --global-alignment-max-nodes, "
+      "--no-alignment-repair and "
+      "--no-rotate "
       "need "
       "an OUTPUT mesh file");
   }
@@ -755,6 +766,7 @@ int main(int argc, char* argv[])
     mesher->SetSlideBoundary(slide);
     mesher->SetRepairEdgeLengths(repairLengths);
     mesher->SetRotatePoorQuads(rotate);
+    mesher->SetRepairAlignment(repairAlignment);
     mesher->SetGlobalAlignment(globalAlignment);
     mesher->SetGlobalAlignmentMaxNodes(globalMaxNodes);
     filter = mesher.GetPointer();

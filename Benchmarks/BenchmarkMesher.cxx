@@ -157,6 +157,7 @@ int main(int argc, char* argv[])
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
     " the gain test), no augmenting paths, no triangle moves (valence cost 0), no recut of"
     " leftover triangles, no edge rotations at quads below a metric scaled Jacobian of 0.3, no"
+    " repair of the alignment's count after the global solve, no"
     " edge-length"
     " repair, no global alignment solve, no alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
@@ -178,6 +179,7 @@ int main(int argc, char* argv[])
     bool Global = true;
     bool Recut = true;
     bool Rotate = true;
+    bool AlignRepair = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -192,6 +194,8 @@ int main(int argc, char* argv[])
       false },
     { "no rotation", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
       true, false },
+    { "no alignment repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
+      true, true, true, false },
     { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
     { "no global alignment", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
       false },
@@ -199,7 +203,7 @@ int main(int argc, char* argv[])
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false, false } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false, false, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -217,6 +221,7 @@ int main(int argc, char* argv[])
       settings.Alignment.Global.Enabled = variant.Global;
       settings.RecutTriangles = variant.Recut;
       settings.RotatePoorQuads = variant.Rotate;
+      settings.RepairAlignment = variant.AlignRepair;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -231,7 +236,7 @@ int main(int argc, char* argv[])
   std::printf("\n## Spread over the packing's seed (seeds 1 to 8)\n\n");
   std::printf("Mean [minimum, maximum] over the eight runs, with the default settings (all),"
               " without the triangle moves (valence cost 0), without the recut of leftover"
-              " triangles, without the edge-length"
+              " triangles, without the repair of the alignment's count, without the edge-length"
               " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
               " figures then measured against the metric as given) and without the cross field"
               " that orients isotropic regions (each only where it changes the case), without"
@@ -249,11 +254,14 @@ int main(int argc, char* argv[])
     bool Global = true;
     InitialConfiguration Initial = InitialConfiguration::Phase;
     bool Recut = true;
+    bool AlignRepair = true;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
     { "no triangle moves", 0.0, true, sagitta, true },
     { "no recut", valence, true, sagitta, true, true, InitialConfiguration::Phase, false },
+    { "no alignment repair", valence, true, sagitta, true, true, InitialConfiguration::Phase, true,
+      false },
     { "no length repair", valence, false, sagitta, true },
     { "no curvature limit", valence, true, 0.0, true },
     { "no cross field", valence, true, sagitta, false },
@@ -293,6 +301,7 @@ int main(int argc, char* argv[])
         settings.Alignment.Global.Enabled = variant.Global;
         settings.Packing.Packing.Initial = variant.Initial;
         settings.RecutTriangles = variant.Recut;
+        settings.RepairAlignment = variant.AlignRepair;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

@@ -118,6 +118,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.SlideBoundary = this->SlideBoundary;
     settings.RepairEdgeLengths = this->RepairEdgeLengths;
     settings.RotatePoorQuads = this->RotatePoorQuads;
+    settings.RepairAlignment = this->RepairAlignment;
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
@@ -278,7 +279,8 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::AddFieldString(mesh, "GlobalAlignment", result.GlobalAlignment.ToJson());
     aqm::AddFieldString(mesh, "CleanUp",
       "{\"Recuts\": " + std::to_string(result.Recuts) +
-        ", \"Rotations\": " + std::to_string(result.Rotations) + "}");
+        ", \"Rotations\": " + std::to_string(result.Rotations) +
+        ", \"AlignmentMoves\": " + std::to_string(result.AlignmentMoves) + "}");
   }
   catch (const aqm::Aborted&)
   {
@@ -319,6 +321,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "RepairEdgeLengths: " << this->RepairEdgeLengths << "\n";
   os << indent << "RotatePoorQuads: " << this->RotatePoorQuads << "\n";
+  os << indent << "RepairAlignment: " << this->RepairAlignment << "\n";
   os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
   os << indent << "GlobalAlignmentMaxNodes: " << this->GlobalAlignmentMaxNodes << "\n";
 }

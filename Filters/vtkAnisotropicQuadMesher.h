@@ -169,6 +169,19 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, all-quad mode with smoothing: after the global alignment solve, each
+   * interior node with an edge 10 to 25 degrees off the metric's axes moves while that brings
+   * more of its edges within 10 degrees, no edge going further off than it was (or than 10
+   * degrees), leaving 3 degrees or the metric band, its quads kept at a metric scaled Jacobian of
+   * min(0.6, their worst before). Default on.
+   */
+  vtkSetMacro(RepairAlignment, bool);
+  vtkGetMacro(RepairAlignment, bool);
+  vtkBooleanMacro(RepairAlignment, bool);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
    * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
    * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
@@ -219,6 +232,7 @@ protected:
   bool SlideBoundary = true;
   bool RepairEdgeLengths = true;
   bool RotatePoorQuads = true;
+  bool RepairAlignment = true;
   bool GlobalAlignment = true;
   int GlobalAlignmentMaxNodes = 30000;
 

@@ -142,6 +142,20 @@
           (unless it was lower) nor an aligned edge more than 3 degrees off its axis.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairAlignment"
+                         label="Repair Alignment"
+                         command="SetRepairAlignment"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the global alignment solve (with smoothing), each interior node with an edge 10 to
+          25 degrees off the metric's axes moves while that brings more of its edges within 10
+          degrees, no edge going further off than it was (or than 10 degrees), leaving 3 degrees
+          or the metric band, its quads kept at a metric scaled Jacobian of min(0.6, their worst
+          before).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RotatePoorQuads"
                          label="Rotate Poor Quads"
                          command="SetRotatePoorQuads"
@@ -192,6 +206,7 @@
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>
         <Property name="RepairEdgeLengths"/>
+        <Property name="RepairAlignment"/>
         <Property name="RotatePoorQuads"/>
         <Property name="GlobalAlignment"/>
         <Property name="GlobalAlignmentMaxNodes"/>

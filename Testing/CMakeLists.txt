@@ -40,6 +40,7 @@ aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestLeftoverRecut)
 aqm_add_cxx_test(TestPoorQuadRotation)
+aqm_add_cxx_test(TestAlignmentRepair)
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
@@ -246,7 +247,7 @@ add_test(NAME CLI.PoorQuadRotationOff COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/wavy_annulus_turning.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_wavy_turning_off.vtu"
   --tensors Metric --stats --no-rotate)
 set_tests_properties(CLI.PoorQuadRotationOff PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"MetricJacobianMin\": 0\\.[0-2].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": 0}")
+  PASS_REGULAR_EXPRESSION "\"MetricJacobianMin\": 0\\.[0-2].* elements, 0 not strictly convex, 0 non-manifold edges, 0 misoriented edges, 0 boundary nodes off the input boundary, 0 missing corners.*\"Rotations\": 0,")
 add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
   out.vtp --no-recut)
 set_tests_properties(CLI.RecutNeedsMesh PROPERTIES

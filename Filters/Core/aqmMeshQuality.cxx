@@ -12,13 +12,10 @@
 
 namespace aqm
 {
-namespace
-{
 double AngleToAxes(Vec2 d, const Frame& f)
 {
   const double a = std::atan2(std::fabs(Dot(d, f.e2)), std::fabs(Dot(d, f.e1))) * 180.0 / M_PI;
   return std::min(a, 90.0 - a);
-}
 }
 
 Metric LogMean(const Metric* const* tensors, int n)

@@ -33,7 +33,7 @@ struct MeshQuality
   double PhysicalJacobianMin = 0.0, PhysicalJacobianMean = 0.0, PhysicalJacobianAbove05 = 0.0;
   double AlignmentMedian = 0.0, AlignmentP90 = 0.0; ///< degrees, over the anisotropic edges
   double IsotropicEdges = 0.0; ///< share of edges where M is isotropic (no alignment measured)
-  double MetricArea = 0.0;                          ///< integral of sqrt(det M) over the elements
+  double MetricArea = 0.0;     ///< integral of sqrt(det M) over the elements
   double ElementsOverMetricArea = 0.0;
   double IrregularVertices = 0.0; ///< share of interior vertices of valence other than 4
 
@@ -54,6 +54,8 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const MetricField& field);
 /// the corners' log-tensors), which is returned in m.
 double CellMetricSine(const Vec2* x, int n, const Metric& meanLog, Metric& m);
 
+/// The alignment's per-edge step: the angle of d to the nearer of f's axes, in degrees (0 to 45).
+double AngleToAxes(Vec2 d, const Frame& f);
 /// The log-Euclidean mean of tensors.
 Metric LogMean(const Metric* const* tensors, int n);
 }

@@ -135,6 +135,10 @@ QuadMesh MeshQuads(
       [&report](double f) { return report("Smoothing the quads", 0.8 + 0.1 * f); },
       settings.Alignment, settings.RepairEdgeLengths, &out.GlobalAlignment);
   }
+  if (settings.RepairAlignment && settings.SmoothingIterations > 0)
+  {
+    out.AlignmentMoves = RepairAlignmentCount(out.Mesh, metric);
+  }
   if (settings.RotatePoorQuads && settings.SmoothingIterations > 0)
   {
     out.Rotations = RotatePoorQuadEdges(out.Mesh, metric);

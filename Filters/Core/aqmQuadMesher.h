@@ -76,6 +76,9 @@ struct QuadMesherSettings
   /// below the quality targets' minimum (see RotatePoorQuadEdges in aqmQuadSmoothing.h); like the
   /// smoothing's pattern search, they move nodes, so no smoothing means none.
   bool RotatePoorQuads = true;
+  /// All-quad mode with SmoothingIterations > 0, after the smoothing and before the rotations:
+  /// the repair of the alignment's count (see RepairAlignmentCount in aqmQuadSmoothing.h).
+  bool RepairAlignment = true;
   /// Called from the calling thread with the stage's name and the fraction of the whole work done
   /// (packing 0 to 0.6, then triangulation, merge, split, smoothing sweeps up to 0.9); returning
   /// false aborts (MeshQuads throws Aborted). Replaces Packing.Packing.Progress.
@@ -90,6 +93,7 @@ struct QuadMesh
   int SmoothingMoves = 0;
   int Recuts = 0;                        ///< leftover triangles' regions recut (RecutTriangles)
   int Rotations = 0;                     ///< edges rotated at poor quads (RotatePoorQuads)
+  int AlignmentMoves = 0;                ///< node moves of the alignment repair (RepairAlignment)
   GlobalAlignmentReport GlobalAlignment; ///< all-quad mode: what the global solve did
   double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
          SmoothSeconds = 0.0;

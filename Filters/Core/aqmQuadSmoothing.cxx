@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "vtkSMPTools.h"
@@ -267,6 +268,19 @@ public:
     return m.Length(this->Mesh.Points[u] - x);
   }
 
+  /// The edge from v at x (log-metric lv) to u as aqmMeshQuality measures it: its angle to the
+  /// nearer axis of the tensors' log-Euclidean mean (negative where that is isotropic) and whether
+  /// its metric length is in the band [1/sqrt 2, sqrt 2].
+  std::pair<double, bool> EdgeAt(int v, Vec2 x, const Metric& lv, int u)
+  {
+    (void)v;
+    const Metric m = Exp((lv + this->LogAt(u)) * 0.5);
+    const Vec2 d = this->Mesh.Points[u] - x;
+    const double l = m.Length(d);
+    const Frame f = Decompose(m);
+    return { f.Isotropic() ? -1.0 : AngleToAxes(d, f), l >= M_SQRT1_2 && l <= M_SQRT2 };
+  }
+
   /// Moves v while objective(x, log-metric at x) rises; returns the number of steps.
   int Search(int v, const std::function<double(Vec2, const Metric&)>& objective)
   {
@@ -519,6 +533,51 @@ int RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
     }
   }
   return rotations;
+}
+
+/// The alignment repair (RepairAlignmentCount): edges within AlignedAngle degrees of an axis are
+/// aligned (the quality targets' tolerance); nodes with an edge between it and NearAngle move;
+/// edges within KeptAngle stay so; their quads keep a metric scaled Jacobian of
+/// min(AngleRepairGuard, their worst before), the alignment sweeps' guard; up to
+/// AngleRepairSweeps sweeps.
+constexpr double AlignedAngle = 10.0, NearAngle = 25.0, KeptAngle = 3.0;
+constexpr double AngleRepairGuard = 0.6;
+constexpr int AngleRepairSweeps = 8;
+
+/// The nodes around each node (its quads' corners next to it, once each) and the boundary nodes
+/// (those with a neighbour in one quad only).
+Adjacency NeighboursOf(const MixedMesh& mesh, const Adjacency& quadsOf, std::vector<char>& boundary)
+{
+  const size_t np = mesh.Points.size();
+  Adjacency out;
+  out.Start.assign(np + 1, 0);
+  boundary.assign(np, 0);
+  std::vector<int> around;
+  for (size_t v = 0; v < np; ++v)
+  {
+    around.clear();
+    for (int q : quadsOf[v])
+    {
+      const auto& ids = mesh.Quads[q];
+      const int j =
+        static_cast<int>(std::find(ids.begin(), ids.end(), static_cast<int>(v)) - ids.begin());
+      around.push_back(ids[(j + 1) % 4]);
+      around.push_back(ids[(j + 3) % 4]);
+    }
+    std::sort(around.begin(), around.end());
+    for (size_t i = 0; i < around.size(); ++i)
+    {
+      const bool first = i == 0 || around[i] != around[i - 1];
+      const bool last = i + 1 == around.size() || around[i] != around[i + 1];
+      if (first)
+      {
+        out.Items.push_back(around[i]);
+      }
+      boundary[v] = boundary[v] || (first && last);
+    }
+    out.Start[v + 1] = static_cast<int>(out.Items.size());
+  }
+  return out;
 }
 
 /// How far inside the metric band [1/sqrt 2, sqrt 2] a length is, in log terms (negative outside).
@@ -1305,6 +1364,111 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
     RepairPoorQuads(moved, mesh, after, movable, made);
   }
   return rotations;
+}
+
+int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric)
+{
+  if (!mesh.Triangles.empty() || mesh.Quads.empty())
+  {
+    return 0; // an all-quad mesh only
+  }
+  const size_t np = mesh.Points.size();
+  const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
+  std::vector<char> boundary;
+  const Adjacency neighbours = NeighboursOf(mesh, quadsOf, boundary);
+  NodeSearch search(mesh, metric, quadsOf);
+  search.ComputeAllLogs();
+  std::vector<char> movable(np, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        if (boundary[v] || quadsOf[v].size() > static_cast<size_t>(MaxQuadsPerNode))
+        {
+          continue;
+        }
+        for (int u : neighbours[v])
+        {
+          const double a =
+            search.EdgeAt(static_cast<int>(v), mesh.Points[v], search.LogAt(static_cast<int>(v)), u)
+              .first;
+          movable[v] = movable[v] || (a > AlignedAngle && a < NearAngle);
+        }
+      }
+    });
+  int moves = 0;
+  std::vector<std::pair<double, bool>> start;
+  for (int sweep = 0; sweep < AngleRepairSweeps; ++sweep)
+  {
+    int moved = 0;
+    for (size_t n = 0; n < np; ++n)
+    {
+      const int v = static_cast<int>(n);
+      if (!movable[v])
+      {
+        continue;
+      }
+      const Vec2 x0 = mesh.Points[v];
+      const Metric l0 = search.LogAt(v);
+      start.clear();
+      bool near = false;
+      for (int u : neighbours[v])
+      {
+        start.push_back(search.EdgeAt(v, x0, l0, u));
+        near = near || (start.back().first > AlignedAngle && start.back().first < NearAngle);
+      }
+      if (!near)
+      {
+        continue;
+      }
+      const double floor = std::min(AngleRepairGuard, search.WorstAt(v, x0, l0));
+      // More edges aligned first, then the others nearer; -infinity where a guard fails: a quad
+      // below the floor, an edge leaving the band, leaving KeptAngle or further off than it was
+      // (or than AlignedAngle), so that no edge's angle rises past either limit.
+      auto objective = [&](Vec2 x, const Metric& lx)
+      {
+        constexpr double Refused = -std::numeric_limits<double>::infinity();
+        if (search.WorstAt(v, x, lx) < floor)
+        {
+          return Refused;
+        }
+        int aligned = 0;
+        double excess = 0.0;
+        const Row row = neighbours[v];
+        for (size_t k = 0; k < row.size(); ++k)
+        {
+          const auto [angle, inBand] = search.EdgeAt(v, x, lx, row.begin()[k]);
+          const double was = start[k].first;
+          if ((start[k].second && !inBand) ||
+            (was >= 0.0 && was <= KeptAngle && angle > KeptAngle) ||
+            angle > std::max(was, AlignedAngle))
+          {
+            return Refused;
+          }
+          if (angle >= 0.0 && angle <= AlignedAngle)
+          {
+            ++aligned;
+          }
+          else if (angle > AlignedAngle)
+          {
+            excess += std::min(angle, NearAngle) - AlignedAngle;
+          }
+        }
+        return 1000.0 * aligned - excess;
+      };
+      if (search.Search(v, objective) > 0)
+      {
+        ++moved;
+      }
+    }
+    moves += moved;
+    if (moved == 0)
+    {
+      break;
+    }
+  }
+  return moves;
 }
 
 }

@@ -90,6 +90,16 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
 /// rotation can make irregular vertices: it is made only for quads this poor. Returns the rotations
 /// made. An all-quad mesh only: with triangles it does nothing.
 int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric);
+
+/// Beyond the paper: a repair of the alignment's count after the global alignment solve. Each
+/// interior node with an edge 10 to 25 degrees off the metric's nearer axis (measured as
+/// aqmMeshQuality measures it) moves by the pattern search of SmoothQuads while that brings more
+/// of its edges within 10 degrees, then the others nearer; no edge may go further off than it was
+/// (or than 10 degrees), leave 3 degrees or leave the metric band, and its quads keep a metric
+/// scaled Jacobian of min(0.6, their worst before). Up to 8 sweeps in node order. The global solve
+/// spreads its misfit robustly, leaving some edges just past the targets' 10 degrees; this brings
+/// them in without pushing any other edge out. Returns the moves made. All-quad meshes only.
+int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric);
 }
 
 #endif

@@ -80,6 +80,7 @@ void ConversionProperties(const std::string& dir)
       mesher->GetSlideBoundary() == core.SlideBoundary &&
       mesher->GetRepairEdgeLengths() == core.RepairEdgeLengths &&
       mesher->GetRotatePoorQuads() == core.RotatePoorQuads &&
+      mesher->GetRepairAlignment() == core.RepairAlignment &&
       mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled &&
       static_cast<size_t>(mesher->GetGlobalAlignmentMaxNodes()) == core.Alignment.Global.MaxNodes,
     "the filter's conversion defaults are the core's");
@@ -579,21 +580,34 @@ void BundledCases(const char* dir)
         name << ": valid without the triangle moves");
     }
 
-    // Without the global alignment solve (it runs after the edge-length repair): the solve takes
-    // no median more than 0.3 degrees higher nor a 90th percentile more than 2 higher (they fall
-    // by up to 4.6 and 6 degrees; the cylinder's median rises 0.2 as its 90th percentile falls
-    // 1.0), and lowers the mean of the medians.
-    aqm::QuadMesherSettings noGlobal;
+    // Without the global alignment solve (it runs after the edge-length repair), both without the
+    // repair of the alignment's count that follows it: the solve takes no median more than 0.3
+    // degrees higher nor a 90th percentile more than 2 higher (they fall by up to 4.6 and 6
+    // degrees; the cylinder's median rises 0.2 as its 90th percentile falls 1.0), and lowers the
+    // mean of the medians.
+    aqm::QuadMesherSettings solveOnly, noGlobal;
+    solveOnly.RepairAlignment = noGlobal.RepairAlignment = false;
     noGlobal.Alignment.Global.Enabled = false;
+    const aqm::QuadMesh solved = aqm::MeshQuads(*pb.Dom, *pb.Field, solveOnly);
     const aqm::QuadMesh local = aqm::MeshQuads(*pb.Dom, *pb.Field, noGlobal);
+    const aqm::MeshQuality sq = aqm::ComputeMeshQuality(solved.Mesh, *pb.Field);
     const aqm::MeshQuality lq = aqm::ComputeMeshQuality(local.Mesh, *pb.Field);
     AQM_CHECK(
-      q.AlignmentMedian <= lq.AlignmentMedian + 0.3 && q.AlignmentP90 <= lq.AlignmentP90 + 2.0,
-      name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+      sq.AlignmentMedian <= lq.AlignmentMedian + 0.3 && sq.AlignmentP90 <= lq.AlignmentP90 + 2.0,
+      name << ": alignment " << sq.AlignmentMedian << " / " << sq.AlignmentP90
            << " with the global solve, " << lq.AlignmentMedian << " / " << lq.AlignmentP90
            << " without");
-    mediansWith += q.AlignmentMedian;
+    mediansWith += sq.AlignmentMedian;
     mediansWithout += lq.AlignmentMedian;
+
+    // The repair of the alignment's count moves no edge further off than it was or than 10
+    // degrees: a 90th percentile past 10 degrees can only fall, one within stays within; no median
+    // rises by more than 0.3 degrees.
+    AQM_CHECK(q.AlignmentP90 <= std::max(sq.AlignmentP90, 10.0) + 1e-9 &&
+        q.AlignmentMedian <= sq.AlignmentMedian + 0.3,
+      name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90
+           << " with the count's repair, " << sq.AlignmentMedian << " / " << sq.AlignmentP90
+           << " without");
 
     // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.015
     // on fig10 to +0.038 on fig11), and its mesh is valid; the boundary layer, grown from its

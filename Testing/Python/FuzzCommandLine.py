@@ -23,7 +23,8 @@ VALUES = ["-1", "0", "1", "2.5", "7", "1e308", "-1e308", "nan", "inf", "-inf", "
           "0x10", "100000000000000000000", "quad-dominant", "triangles", "all-quad", "paper",
           "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u", "u,v", "v,u,v", "u,"]
 FLAGS = ["--stats", "--no-cross-field", "--no-recut", "--no-slide", "--no-length-repair",
-         "--no-global-alignment", "--interpolate-scattered", "--no-rotate"]
+         "--no-global-alignment", "--interpolate-scattered", "--no-rotate",
+         "--no-alignment-repair"]
 CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp", "front_solution.vtp"]
 
 

@@ -544,42 +544,6 @@ constexpr double AlignedAngle = 10.0, NearAngle = 25.0, KeptAngle = 3.0;
 constexpr double AngleRepairGuard = 0.6;
 constexpr int AngleRepairSweeps = 8;
 
-/// The nodes around each node (its quads' corners next to it, once each) and the boundary nodes
-/// (those with a neighbour in one quad only).
-Adjacency NeighboursOf(const MixedMesh& mesh, const Adjacency& quadsOf, std::vector<char>& boundary)
-{
-  const size_t np = mesh.Points.size();
-  Adjacency out;
-  out.Start.assign(np + 1, 0);
-  boundary.assign(np, 0);
-  std::vector<int> around;
-  for (size_t v = 0; v < np; ++v)
-  {
-    around.clear();
-    for (int q : quadsOf[v])
-    {
-      const auto& ids = mesh.Quads[q];
-      const int j =
-        static_cast<int>(std::find(ids.begin(), ids.end(), static_cast<int>(v)) - ids.begin());
-      around.push_back(ids[(j + 1) % 4]);
-      around.push_back(ids[(j + 3) % 4]);
-    }
-    std::sort(around.begin(), around.end());
-    for (size_t i = 0; i < around.size(); ++i)
-    {
-      const bool first = i == 0 || around[i] != around[i - 1];
-      const bool last = i + 1 == around.size() || around[i] != around[i + 1];
-      if (first)
-      {
-        out.Items.push_back(around[i]);
-      }
-      boundary[v] = boundary[v] || (first && last);
-    }
-    out.Start[v + 1] = static_cast<int>(out.Items.size());
-  }
-  return out;
-}
-
 /// How far inside the metric band [1/sqrt 2, sqrt 2] a length is, in log terms (negative outside).
 double BandMargin(double length)
 {
@@ -1374,46 +1338,120 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
   }
   const size_t np = mesh.Points.size();
   const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
-  std::vector<char> boundary;
-  const Adjacency neighbours = NeighboursOf(mesh, quadsOf, boundary);
-  NodeSearch search(mesh, metric, quadsOf);
-  search.ComputeAllLogs();
-  std::vector<char> movable(np, 0);
+  // A first look, in parallel, in the end nodes' own frames: a node whose edges are all within
+  // ScreenAngle of the axes of both their nodes' frames is left out (the measure's frame, the
+  // log-Euclidean mean of the two, lies between them). On a million quads of a uniform metric
+  // this look is what the repair costs.
+  constexpr double ScreenAngle = AlignedAngle / 2.0;
+  // Each node's first axis, zero where the metric is isotropic.
+  std::vector<Vec2> axis(np);
   vtkSMPTools::For(0, static_cast<vtkIdType>(np),
     [&](vtkIdType b, vtkIdType e)
     {
       for (vtkIdType v = b; v < e; ++v)
       {
-        if (boundary[v] || quadsOf[v].size() > static_cast<size_t>(MaxQuadsPerNode))
+        const Frame f = Decompose(metric(mesh.Points[v]));
+        axis[v] = f.Isotropic() ? Vec2{ 0.0, 0.0 } : f.e1;
+      }
+    });
+  std::vector<char> screened(np, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        if (quadsOf[v].empty() || quadsOf[v].size() > static_cast<size_t>(MaxQuadsPerNode))
         {
           continue;
         }
-        for (int u : neighbours[v])
+        for (int q : quadsOf[v])
         {
-          const double a =
-            search.EdgeAt(static_cast<int>(v), mesh.Points[v], search.LogAt(static_cast<int>(v)), u)
-              .first;
-          movable[v] = movable[v] || (a > AlignedAngle && a < NearAngle);
+          const auto& ids = mesh.Quads[q];
+          const int j =
+            static_cast<int>(std::find(ids.begin(), ids.end(), static_cast<int>(v)) - ids.begin());
+          for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
+          {
+            const Vec2 d = mesh.Points[u] - mesh.Points[v];
+            for (int w : { static_cast<int>(v), u })
+            {
+              Frame f;
+              f.e1 = axis[w];
+              f.e2 = { -axis[w].y, axis[w].x };
+              screened[v] = screened[v] ||
+                ((f.e1.x != 0.0 || f.e1.y != 0.0) && AngleToAxes(d, f) > ScreenAngle);
+            }
+          }
         }
       }
     });
+  // The screened nodes that are interior, with an edge between AlignedAngle and NearAngle as the
+  // measure takes it, and their neighbours.
+  NodeSearch search(mesh, metric, quadsOf);
+  std::vector<int> nodes;
+  std::vector<std::vector<int>> around;
+  for (size_t n = 0; n < np; ++n)
+  {
+    if (!screened[n])
+    {
+      continue;
+    }
+    const int v = static_cast<int>(n);
+    std::vector<int> corners;
+    for (int q : quadsOf[v])
+    {
+      const auto& ids = mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+      corners.push_back(ids[(j + 1) % 4]);
+      corners.push_back(ids[(j + 3) % 4]);
+    }
+    std::sort(corners.begin(), corners.end());
+    bool interior = corners.size() % 2 == 0, near = false;
+    for (size_t i = 0; interior && i < corners.size(); i += 2)
+    {
+      interior = corners[i] == corners[i + 1]; // each neighbour in two quads
+    }
+    if (!interior)
+    {
+      continue;
+    }
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    for (int u : corners)
+    {
+      const double a = search.EdgeAt(v, mesh.Points[v], search.LogAt(v), u).first;
+      near = near || (a > AlignedAngle && a < NearAngle);
+    }
+    if (near)
+    {
+      nodes.push_back(v);
+      around.push_back(std::move(corners));
+    }
+  }
   int moves = 0;
   std::vector<std::pair<double, bool>> start;
+  // After the first sweep, only the nodes that moved and their neighbours are looked at again.
+  std::vector<int> slot(np, -1);
+  for (size_t i = 0; i < nodes.size(); ++i)
+  {
+    slot[nodes[i]] = static_cast<int>(i);
+  }
+  std::vector<char> active(nodes.size(), 1), next(nodes.size(), 0);
   for (int sweep = 0; sweep < AngleRepairSweeps; ++sweep)
   {
     int moved = 0;
-    for (size_t n = 0; n < np; ++n)
+    std::fill(next.begin(), next.end(), 0);
+    for (size_t i = 0; i < nodes.size(); ++i)
     {
-      const int v = static_cast<int>(n);
-      if (!movable[v])
+      if (!active[i])
       {
         continue;
       }
+      const int v = nodes[i];
+      const std::vector<int>& row = around[i];
       const Vec2 x0 = mesh.Points[v];
       const Metric l0 = search.LogAt(v);
       start.clear();
       bool near = false;
-      for (int u : neighbours[v])
+      for (int u : row)
       {
         start.push_back(search.EdgeAt(v, x0, l0, u));
         near = near || (start.back().first > AlignedAngle && start.back().first < NearAngle);
@@ -1429,16 +1467,11 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       auto objective = [&](Vec2 x, const Metric& lx)
       {
         constexpr double Refused = -std::numeric_limits<double>::infinity();
-        if (search.WorstAt(v, x, lx) < floor)
-        {
-          return Refused;
-        }
         int aligned = 0;
         double excess = 0.0;
-        const Row row = neighbours[v];
         for (size_t k = 0; k < row.size(); ++k)
         {
-          const auto [angle, inBand] = search.EdgeAt(v, x, lx, row.begin()[k]);
+          const auto [angle, inBand] = search.EdgeAt(v, x, lx, row[k]);
           const double was = start[k].first;
           if ((start[k].second && !inBand) ||
             (was >= 0.0 && was <= KeptAngle && angle > KeptAngle) ||
@@ -1455,13 +1488,22 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
             excess += std::min(angle, NearAngle) - AlignedAngle;
           }
         }
-        return 1000.0 * aligned - excess;
+        return search.WorstAt(v, x, lx) < floor ? Refused : 1000.0 * aligned - excess;
       };
       if (search.Search(v, objective) > 0)
       {
         ++moved;
+        next[i] = 1;
+        for (int u : row)
+        {
+          if (slot[u] >= 0)
+          {
+            next[slot[u]] = 1;
+          }
+        }
       }
     }
+    active.swap(next);
     moves += moved;
     if (moved == 0)
     {

@@ -22,8 +22,8 @@
  * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage),
  * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
  * skipped them past GlobalAlignmentMaxNodes, the round it kept) and "CleanUp" (JSON: the leftover
- * triangles' regions recut, the edges rotated at poor quads). Output port 1: the packed cells,
- * as the output of vtkRectanglePacking.
+ * triangles' regions recut, the edges rotated at poor quads, the alignment repair's node moves).
+ * Output port 1: the packed cells, as the output of vtkRectanglePacking.
  *
  * Progress: the stage's name (SetProgressText) and its fraction, from the calling thread, within
  * the packing iterations and the smoothing sweeps too. Abort (AbortExecuteOn from a progress

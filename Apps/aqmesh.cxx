@@ -109,7 +109,8 @@ Options:
                          least-squares solve aligns the edges with the metric's axes)
   --no-alignment-repair  no repair of the alignment's count after the global solve (default:
                          nodes with an edge 10 to 25 degrees off move to bring edges within
-                         10 degrees, none going further off)
+                         10 degrees, no edge going further off than it was or than 10; none
+                         with --smoothing 0)
   --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
                          after the smoothing (default: rotated where that raises the worse
                          of the two quads by more than 0.05; none with --smoothing 0)

@@ -1339,9 +1339,10 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
   const size_t np = mesh.Points.size();
   const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
   // A first look, in parallel, in the end nodes' own frames: a node whose edges are all within
-  // ScreenAngle of the axes of both their nodes' frames is left out (the measure's frame, the
-  // log-Euclidean mean of the two, lies between them). On a million quads of a uniform metric
-  // this look is what the repair costs.
+  // ScreenAngle of the axes of both their nodes' frames, those frames' long axes within
+  // ScreenAngle of each other, is left out (the measure's frame, the log-Euclidean mean of the
+  // two, lies between them). On a million quads of a uniform metric this look is what the
+  // repair costs.
   constexpr double ScreenAngle = AlignedAngle / 2.0;
   // Each node's first axis, zero where the metric is isotropic.
   std::vector<Vec2> axis(np);
@@ -1372,6 +1373,13 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
           for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
           {
             const Vec2 d = mesh.Points[u] - mesh.Points[v];
+            // The mean's axes lie between the ends' only where their long axes are near each
+            // other (not merely their nearer axes): ends whose long axes differ by more than
+            // ScreenAngle are looked at in full.
+            const bool both =
+              (axis[v].x != 0.0 || axis[v].y != 0.0) && (axis[u].x != 0.0 || axis[u].y != 0.0);
+            screened[v] = screened[v] ||
+              (both && std::fabs(Dot(axis[v], axis[u])) < std::cos(ScreenAngle * M_PI / 180.0));
             for (int w : { static_cast<int>(v), u })
             {
               Frame f;
@@ -1428,23 +1436,24 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
   }
   int moves = 0;
   std::vector<std::pair<double, bool>> start;
-  // After the first sweep, only the nodes that moved and their neighbours are looked at again.
+  // A node is looked at again only once a node of its quads has moved since it last was (its
+  // objective reads nothing else): the same moves as sweeping every node, in the same order.
   std::vector<int> slot(np, -1);
   for (size_t i = 0; i < nodes.size(); ++i)
   {
     slot[nodes[i]] = static_cast<int>(i);
   }
-  std::vector<char> active(nodes.size(), 1), next(nodes.size(), 0);
+  std::vector<char> dirty(nodes.size(), 1);
   for (int sweep = 0; sweep < AngleRepairSweeps; ++sweep)
   {
     int moved = 0;
-    std::fill(next.begin(), next.end(), 0);
     for (size_t i = 0; i < nodes.size(); ++i)
     {
-      if (!active[i])
+      if (!dirty[i])
       {
         continue;
       }
+      dirty[i] = 0;
       const int v = nodes[i];
       const std::vector<int>& row = around[i];
       const Vec2 x0 = mesh.Points[v];
@@ -1473,9 +1482,11 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
         {
           const auto [angle, inBand] = search.EdgeAt(v, x, lx, row[k]);
           const double was = start[k].first;
-          if ((start[k].second && !inBand) ||
-            (was >= 0.0 && was <= KeptAngle && angle > KeptAngle) ||
-            angle > std::max(was, AlignedAngle))
+          // Written so that a NaN is refused; an edge measured at the start stays measured (one
+          // turned isotropic would leave the statistics).
+          if ((start[k].second && !inBand) || !(angle <= std::max(was, AlignedAngle)) ||
+            (was >= 0.0 && !(angle >= 0.0)) ||
+            (was >= 0.0 && was <= KeptAngle && !(angle <= KeptAngle)))
           {
             return Refused;
           }
@@ -1488,22 +1499,24 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
             excess += std::min(angle, NearAngle) - AlignedAngle;
           }
         }
-        return search.WorstAt(v, x, lx) < floor ? Refused : 1000.0 * aligned - excess;
+        return search.WorstAt(v, x, lx) >= floor ? 1000.0 * aligned - excess : Refused;
       };
       if (search.Search(v, objective) > 0)
       {
         ++moved;
-        next[i] = 1;
-        for (int u : row)
+        dirty[i] = 1;
+        for (int q : quadsOf[v])
         {
-          if (slot[u] >= 0)
+          for (int u : mesh.Quads[q])
           {
-            next[slot[u]] = 1;
+            if (slot[u] >= 0)
+            {
+              dirty[slot[u]] = 1;
+            }
           }
         }
       }
     }
-    active.swap(next);
     moves += moved;
     if (moved == 0)
     {

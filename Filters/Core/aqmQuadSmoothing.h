@@ -96,7 +96,8 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
 /// aqmMeshQuality measures it) moves by the pattern search of SmoothQuads while that brings more
 /// of its edges within 10 degrees, then the others nearer; no edge may go further off than it was
 /// (or than 10 degrees), leave 3 degrees or leave the metric band, and its quads keep a metric
-/// scaled Jacobian of min(0.6, their worst before). Up to 8 sweeps in node order. The global solve
+/// scaled Jacobian of min(0.6, their worst before). Up to 8 sweeps in node order. It runs whether
+/// the solve ran or not. The global solve
 /// spreads its misfit robustly, leaving some edges just past the targets' 10 degrees; this brings
 /// them in without pushing any other edge out. Returns the moves made. All-quad meshes only.
 int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric);

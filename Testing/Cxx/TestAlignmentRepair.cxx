@@ -82,6 +82,8 @@ int main()
         now[k] <= 10.0 + 1e-9, "pushed node: side " << k << " " << now[k] << " degrees off");
       AQM_CHECK(
         now[k] <= std::max(was[k], 10.0) + 1e-9, "pushed node: side " << k << " further off");
+      AQM_CHECK(
+        was[k] > 3.0 || now[k] <= 3.0 + 1e-9, "pushed node: side " << k << " left 3 degrees");
     }
     AQM_CHECK(StrictlyConvex(m), "pushed node: every quad strictly convex");
     for (int v : boundary)

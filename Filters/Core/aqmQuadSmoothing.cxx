@@ -404,6 +404,30 @@ int RepairPoorQuads(NodeSearch& search, const MixedMesh& mesh, const Adjacency& 
   return moves;
 }
 
+/// The nodes next to v in its quads (its edges' other ends), once each and in increasing order;
+/// returns whether each is in two of v's quads, as around an interior node of an all-quad mesh
+/// (a boundary node has its two boundary neighbours in one quad each).
+bool InteriorNeighbours(
+  const MixedMesh& mesh, const Adjacency& quadsOf, int v, std::vector<int>& around)
+{
+  around.clear();
+  for (int q : quadsOf[v])
+  {
+    const auto& ids = mesh.Quads[q];
+    const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+    around.push_back(ids[(j + 1) % 4]);
+    around.push_back(ids[(j + 3) % 4]);
+  }
+  std::sort(around.begin(), around.end());
+  bool interior = around.size() % 2 == 0;
+  for (size_t i = 0; interior && i < around.size(); i += 2)
+  {
+    interior = around[i] == around[i + 1];
+  }
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  return interior;
+}
+
 /// Quads below this metric scaled Jacobian (the quality targets' minimum) get the edge rotations
 /// of RotatePoorQuadEdges.
 constexpr double RotationFloor = 0.3;
@@ -1269,6 +1293,8 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
   const size_t np = mesh.Points.size();
   const vtkIdType nq = static_cast<vtkIdType>(mesh.Quads.size());
   int rotations = 0;
+  // Interior nodes, found once the first rotation is made (a rotation changes no boundary edge).
+  std::vector<char> interior;
   for (int pass = 0; pass < RotationPasses; ++pass)
   {
     const Adjacency quadsOf = QuadsOfNodes(mesh.Quads, np);
@@ -1298,31 +1324,21 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
       break;
     }
     rotations += static_cast<int>(made.size() / 2);
-    // The pattern search on the new quads' interior nodes (boundary nodes: on an edge of one
-    // quad), with the adjacency they have now.
+    // The pattern search on the new quads' interior nodes, with the adjacency they have now.
     const Adjacency after = QuadsOfNodes(mesh.Quads, np);
-    std::vector<char> movable(np, 1);
-    for (const auto& ids : mesh.Quads)
+    if (interior.empty())
     {
-      for (int k = 0; k < 4; ++k)
+      interior.resize(np);
+      std::vector<int> around;
+      for (size_t v = 0; v < np; ++v)
       {
-        const int a = ids[k], b = ids[(k + 1) % 4];
-        int shared = 0;
-        for (int c : after[a])
-        {
-          const auto& other = mesh.Quads[c];
-          const int j = static_cast<int>(std::find(other.begin(), other.end(), a) - other.begin());
-          shared += other[(j + 1) % 4] == b || other[(j + 3) % 4] == b ? 1 : 0;
-        }
-        if (shared == 1)
-        {
-          movable[a] = movable[b] = 0;
-        }
+        interior[v] = InteriorNeighbours(mesh, after, static_cast<int>(v), around);
       }
     }
+    std::vector<char> movable(np, 0);
     for (size_t v = 0; v < np; ++v)
     {
-      movable[v] = movable[v] && after[v].size() <= static_cast<size_t>(MaxQuadsPerNode);
+      movable[v] = interior[v] && after[v].size() <= static_cast<size_t>(MaxQuadsPerNode);
     }
     NodeSearch moved(mesh, metric, after);
     RepairPoorQuads(moved, mesh, after, movable, made);
@@ -1344,6 +1360,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
   // two, lies between them). On a million quads of a uniform metric this look is what the
   // repair costs.
   constexpr double ScreenAngle = AlignedAngle / 2.0;
+  const double screenCosine = std::cos(ScreenAngle * M_PI / 180.0);
   // Each node's first axis, zero where the metric is isotropic.
   std::vector<Vec2> axis(np);
   vtkSMPTools::For(0, static_cast<vtkIdType>(np),
@@ -1378,8 +1395,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
             // ScreenAngle are looked at in full.
             const bool both =
               (axis[v].x != 0.0 || axis[v].y != 0.0) && (axis[u].x != 0.0 || axis[u].y != 0.0);
-            screened[v] = screened[v] ||
-              (both && std::fabs(Dot(axis[v], axis[u])) < std::cos(ScreenAngle * M_PI / 180.0));
+            screened[v] = screened[v] || (both && std::fabs(Dot(axis[v], axis[u])) < screenCosine);
             for (int w : { static_cast<int>(v), u })
             {
               Frame f;
@@ -1405,24 +1421,11 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
     }
     const int v = static_cast<int>(n);
     std::vector<int> corners;
-    for (int q : quadsOf[v])
-    {
-      const auto& ids = mesh.Quads[q];
-      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-      corners.push_back(ids[(j + 1) % 4]);
-      corners.push_back(ids[(j + 3) % 4]);
-    }
-    std::sort(corners.begin(), corners.end());
-    bool interior = corners.size() % 2 == 0, near = false;
-    for (size_t i = 0; interior && i < corners.size(); i += 2)
-    {
-      interior = corners[i] == corners[i + 1]; // each neighbour in two quads
-    }
-    if (!interior)
+    if (!InteriorNeighbours(mesh, quadsOf, v, corners))
     {
       continue;
     }
-    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    bool near = false;
     for (int u : corners)
     {
       const double a = search.EdgeAt(v, mesh.Points[v], search.LogAt(v), u).first;

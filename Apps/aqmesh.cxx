@@ -37,8 +37,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -345,6 +347,11 @@ int main(int argc, char* argv[])
   bool angleGiven = false, sizeGiven = false, aspectGiven = false, tensorsGiven = false,
        directionGiven = false;
   int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
+  // The conversion steps a flag turns off (each on by default).
+  const std::pair<const char*, bool*> conversionSwitches[] = { { "--no-recut", &recut },
+    { "--no-slide", &slide }, { "--no-length-repair", &repairLengths },
+    { "--no-global-alignment", &globalAlignment }, { "--no-alignment-repair", &repairAlignment },
+    { "--no-rotate", &rotate } };
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -373,7 +380,14 @@ int main(int argc, char* argv[])
     auto integer = [&](double& out, double lo, double hi)
     { return number(out) && out >= lo && out <= hi && out == std::floor(out); };
     double v = 0.0;
-    if (a == "--help" || a == "-h")
+    const auto conversionSwitch = std::find_if(std::begin(conversionSwitches),
+      std::end(conversionSwitches), [&](const auto& s) { return a == s.first; });
+    if (conversionSwitch != std::end(conversionSwitches))
+    {
+      conversionOption = true;
+      *conversionSwitch->second = false;
+    }
+    else if (a == "--help" || a == "-h")
     {
       std::cout << Usage;
       return 0;
@@ -572,36 +586,6 @@ int main(int argc, char* argv[])
     {
       interpolateScattered = true;
     }
-    else if (a == "--no-recut")
-    {
-      conversionOption = true;
-      recut = false;
-    }
-    else if (a == "--no-slide")
-    {
-      conversionOption = true;
-      slide = false;
-    }
-    else if (a == "--no-alignment-repair")
-    {
-      conversionOption = true;
-      repairAlignment = false;
-    }
-    else if (a == "--no-rotate")
-    {
-      conversionOption = true;
-      rotate = false;
-    }
-    else if (a == "--no-length-repair")
-    {
-      conversionOption = true;
-      repairLengths = false;
-    }
-    else if (a == "--no-global-alignment")
-    {
-      conversionOption = true;
-      globalAlignment = false;
-    }
     else if (a == "--global-alignment-max-nodes")
     {
       conversionOption = true;
@@ -662,13 +646,13 @@ int main(int argc, char* argv[])
   }
   if (outputs.empty() && conversionOption)
   {
-    return bad(
-      "--score, --augment, --valence-cost, --no-recut, --alignment, --smoothing, --no-slide, "
-      "--no-length-repair, --no-global-alignment, --global-alignment-max-nodes, "
-      "--no-alignment-repair and "
-      "--no-rotate "
-      "need "
-      "an OUTPUT mesh file");
+    std::string names = "--score, --augment, --valence-cost, --alignment, --smoothing, "
+                        "--global-alignment-max-nodes";
+    for (const auto& s : conversionSwitches)
+    {
+      names += std::string(", ") + s.first;
+    }
+    return bad(names + " need an OUTPUT mesh file");
   }
   if (!outputs.empty() && mode < 0)
   {

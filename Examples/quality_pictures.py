@@ -1,5 +1,5 @@
 """Where a mesh misses the metric, as pictures: the mesher's own per-cell quality arrays on two
-bundled cases, for the README's known limits (docs/images/fig10_alignment.png,
+bundled cases, for docs/limits.md (and docs/mesh.md) (docs/images/fig10_alignment.png,
 docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and at its wall
 (docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), the airfoil's, whole and at its
 trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the cylinder's isotropic far field with

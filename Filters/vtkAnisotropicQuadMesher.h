@@ -83,7 +83,8 @@ public:
    * Beyond the paper, step 6: the longest augmenting path (in candidate edges) that re-pairs
    * leftover triangles, each path taken only when the pairs it makes score better than those it
    * breaks, less a bonus for the two triangles it merges: fewer triangles, so fewer irregular
-   * vertices and more edges in the metric band (README). Default 6; 0: the greedy matching alone.
+   * vertices and more edges in the metric band (docs/mesh.md). Default 6; 0: the greedy matching
+   * alone.
    */
   vtkSetClampMacro(AugmentDepth, int, 0, 20);
   vtkGetMacro(AugmentDepth, int);
@@ -95,7 +96,7 @@ public:
    * neighbouring quad (the quad re-paired, another triangle left over) when the new quad scores at
    * least 0.25 and the score it gains, plus this cost for each irregular node of the quad-dominant
    * mesh it removes (less for each it makes), is positive. Fewer irregular vertices in the final
-   * mesh (README). Default 0.3, meant for the metric merge score; 0 turns it off.
+   * mesh (docs/mesh.md). Default 0.3, meant for the metric merge score; 0 turns it off.
    */
   vtkSetClampMacro(ValenceCost, double, 0.0, 10.0);
   vtkGetMacro(ValenceCost, double);
@@ -106,7 +107,7 @@ public:
    * Beyond the paper, step 6, last: two leftover triangles and up to three quads between them
    * are cut again into quads (strictly convex, metric corner sines of at least 0.3) when that
    * removes at least three irregular vertices of the final mesh: the triangles' centres and at
-   * least one irregular node (README). Default on.
+   * least one irregular node (docs/mesh.md). Default on.
    */
   vtkSetMacro(RecutTriangles, bool);
   vtkGetMacro(RecutTriangles, bool);

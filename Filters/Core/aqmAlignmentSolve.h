@@ -74,13 +74,13 @@
 // order). A boundary edge follows the boundary whatever the metric's axes: it keeps only a row
 // asking for unit metric length along itself. When no round is kept with the boundary sliding, the
 // solve runs again with it fixed; in that last attempt, if rounds without a poor quad let too many
-// edges leave the band, the band's repair rounds follow (RepairBand; README: 7 of the 300 random
-// inputs aligned, medians such as 6.3 -> 2.2 degrees; no bundled case at the default settings).
-// Seeds 1 to 4, against fixed boundary nodes: alignment median fig10 2.97 -> 2.77, fig11 2.00
-// -> 1.62, airfoil 1.4 -> 1.2 degrees (90th percentile 14.1 -> 11.1), holes 5.07 -> 5.20, the
-// others within 0.05; the band 0.001 to 0.008 lower. With length rows along the metric's axes on
-// boundary edges too, rect30 kept no round (13 of its 810 edges left the band); without any row on
-// them, fig10, fig11 and holes kept none.
+// edges leave the band, the band's repair rounds follow (RepairBand; docs/mesh.md: 7 of the 300
+// random inputs aligned, medians such as 6.3 -> 2.2 degrees; no bundled case at the default
+// settings). Seeds 1 to 4, against fixed boundary nodes: alignment median fig10 2.97 -> 2.77,
+// fig11 2.00 -> 1.62, airfoil 1.4 -> 1.2 degrees (90th percentile 14.1 -> 11.1), holes 5.07 ->
+// 5.20, the others within 0.05; the band 0.001 to 0.008 lower. With length rows along the metric's
+// axes on boundary edges too, rect30 kept no round (13 of its 810 edges left the band); without any
+// row on them, fig10, fig11 and holes kept none.
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of

@@ -77,7 +77,7 @@ struct CurvatureLimitOptions
   /// Measured on the bundled cylinder (aspect ratio 50) and stress cases up to aspect ratio 500
   /// (at a growth of 0.25): 1 folds; 0.5 gives valid meshes with metric SJ min 0.50-0.57 (but
   /// one of 0.275); 0.35 raises the minimum a little (0.51-0.61 over ten seeds) but takes the
-  /// alignment's 90th percentile from 21 to 29 deg, for 15% more quads (README.md).
+  /// alignment's 90th percentile from 21 to 29 deg, for 15% more quads (docs/mesh.md).
   double SagittaRatio = 0.5;
   /// Growth of the limit per unit distance from the wall (the gradation; at least 1e-3). On the
   /// bundled cylinder over ten seeds at sizes x1, x0.7 and x0.5, 0.1 against 0.25: metric SJ min

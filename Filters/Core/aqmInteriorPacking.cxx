@@ -360,9 +360,9 @@ public:
     // brings from farther out (on the cylinder 122 columns 0.01 from the wall for the wall's 144:
     // 22 of them ended within 0.01 of it, in cells of aspect ratio 20). Measured: the boundary
     // layer's alignment 0.7 / 8.4 to 0.0 / 0.1 degrees, its metric scaled Jacobian min 0.75 to
-    // 1.00, no irregular vertex; the cylinder's 0.6 / 17.8 to 0.2 / 4.3 degrees (README). Growing
-    // from every wall was measured worse: lattices of the boundary's own frames that meet the
-    // seed's with seams where the metric is at an angle to the wall (holes_reentrant: metric
+    // 1.00, no irregular vertex; the cylinder's 0.6 / 17.8 to 0.2 / 4.3 degrees (docs/packing.md).
+    // Growing from every wall was measured worse: lattices of the boundary's own frames that meet
+    // the seed's with seams where the metric is at an angle to the wall (holes_reentrant: metric
     // scaled Jacobian minimum 0.63 to 0.35; fig10: irregular vertices 6.1 to 7.3%; rect30, aspect
     // 4 at 30 degrees to its sides: alignment median 2.9 to 4.9 degrees). The gaps left (along
     // the boundary, and parts the lattice cannot climb into across a steep size gradient) are
@@ -1031,7 +1031,7 @@ PackedNodes PackInterior(const Domain& domain, const std::function<Metric(Vec2)>
     const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
     p.BinSize = std::sqrt(2.0 * (hi.x - lo.x) * (hi.y - lo.y) / std::max(1.0, expected + nFixed));
   }
-  // Final packings hold 0.9 to 1.1 times the prediction (README.md, CountOverPredicted); the
+  // Final packings hold 0.9 to 1.1 times the prediction (docs/packing.md, nodes / predicted); the
   // quadtree start 0.67 to 2.67 times (its leaves end with S^2 / (h1 h2) in [0.375, 1.5]), and
   // the population control moves from there. Three times the prediction, and 1000 nodes past it,
   // during the start, then also 1.5 times the start's count, is a metric the prediction does not

@@ -50,8 +50,8 @@
 //    leave a seam (a row shifted along its neighbour) that the relaxation turns into a row of
 //    sheared cells, or defects; the phase lattice spreads that misfit over the whole domain.
 //    Measured with BenchmarkMesher's cases (seeds 1 and 2, the cases where it applies: fig10,
-//    fig11, rect30, holes_reentrant; README): alignment's 90th percentile at sizes x0.5 fig10
-//    12.7 -> 9.2, fig11 8.8 -> 5.9 degrees; at x0.25 holes 14.0 -> 7.4, fig10 4.2 -> 2.3; at
+//    fig11, rect30, holes_reentrant; docs/packing.md): alignment's 90th percentile at sizes x0.5
+//    fig10 12.7 -> 9.2, fig11 8.8 -> 5.9 degrees; at x0.25 holes 14.0 -> 7.4, fig10 4.2 -> 2.3; at
 //    the bundled sizes (seeds 1-4) medians and irregular vertices down a little (fig11 1.22 ->
 //    1.05 deg, 7.6 -> 6.5%), the 90th percentile -1 to -2 deg on fig10 and fig11. It falls back to
 //    Lattice where the metric is isotropic somewhere (the band's far field, the cylinder's, the

@@ -21,10 +21,10 @@
 // (in a hole, across a slit), where the field extends its nearest data: a turn measured there
 // is the extension's.
 //
-// What it tells, on the 300 random inputs of Testing/Cxx/TestRandomInputs.cxx (README.md, "Random
-// inputs"; a mesh counted poor with less than 0.85 of its edges in the metric band or a metric
-// scaled Jacobian below 0.15): 87 meshes were poor. The turn exceeds PoorTurn = 0.2 on at least
-// half of the sampled area (WarnShare; the median turn is above 0.2) on 82 inputs, 61 of them
+// What it tells, on the 300 random inputs of Testing/Cxx/TestRandomInputs.cxx (docs/mesh.md,
+// "Random inputs"; a mesh counted poor with less than 0.85 of its edges in the metric band or a
+// metric scaled Jacobian below 0.15): 87 meshes were poor. The turn exceeds PoorTurn = 0.2 on at
+// least half of the sampled area (WarnShare; the median turn is above 0.2) on 82 inputs, 61 of them
 // poor, against 26 poor among the other 218 (16 of them small meshes, under 400 quads, 9 others
 // at aspect ratios of 20 or 40). The filters warn then. A warning on the 90th percentile above
 // 0.3 would flag 96 (64 poor), one on the largest turn above 0.5 76 (58 poor); both would warn on
@@ -46,7 +46,7 @@ struct MetricTurnOptions
   int Resolution = 100;
   double MinAspect = 2.0;
   double EndAspect = 1.25;
-  /// The turn above which quality falls (the random inputs' table in README.md).
+  /// The turn above which quality falls (the random inputs' table in docs/mesh.md).
   double PoorTurn = 0.2;
   /// The share of the sampled area above PoorTurn from which the report's Warn is set.
   double WarnShare = 0.5;

@@ -34,7 +34,10 @@
 // 0.01: holes_reentrant's median 2.6 -> 2.7 deg over four seeds); the phases on the frontal
 // lattice's own nodes, moved to their nearest lattice point (cheap, but holes at x0.25 10.8 deg,
 // fig10 at x0.5 17.3); the long lines' phase integrated along a spanning tree (holes at x0.25
-// 12.1 deg).
+// 12.1 deg); a Healing of 0, 0.05, 1 or 4 instead of 0.25 (seeds 1 to 4: irregular vertices of
+// fig10 / fig11 / holes_reentrant 4.7 / 6.3 / 6.8% at 0.25, 5.0 / 6.1 / 7.0 at 0, 5.3 / 6.4 / 6.9
+// at 4; fig11's 90th percentile of alignment 15.8 deg at 0.25, 16.1 to 18.9 at the others): the
+// count of irregular vertices does not follow the phases' healing.
 #ifndef aqmPhaseLattice_h
 #define aqmPhaseLattice_h
 

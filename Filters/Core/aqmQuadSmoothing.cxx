@@ -268,12 +268,11 @@ public:
     return m.Length(this->Mesh.Points[u] - x);
   }
 
-  /// The edge from v at x (log-metric lv) to u as aqmMeshQuality measures it: its angle to the
+  /// The edge from a node at x (log-metric lv) to u as aqmMeshQuality measures it: its angle to the
   /// nearer axis of the tensors' log-Euclidean mean (negative where that is isotropic) and whether
   /// its metric length is in the band [1/sqrt 2, sqrt 2].
-  std::pair<double, bool> EdgeAt(int v, Vec2 x, const Metric& lv, int u)
+  std::pair<double, bool> EdgeAt(Vec2 x, const Metric& lv, int u)
   {
-    (void)v;
     const Metric m = Exp((lv + this->LogAt(u)) * 0.5);
     const Vec2 d = this->Mesh.Points[u] - x;
     const double l = m.Length(d);
@@ -436,8 +435,9 @@ constexpr double RotationGain = 0.05;
 /// Passes of rotations, each followed by the pattern search.
 constexpr int RotationPasses = 3;
 
-/// One pass of edge rotations (see RotatePoorQuadEdges): the quads made, appended to `made`.
-int RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
+/// One pass of edge rotations (see RotatePoorQuadEdges): the quads made, appended to `made` in
+/// pairs.
+void RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
   const std::vector<int>& poor, std::vector<int>& made)
 {
   // Nodes of the hexagons already cut again in this pass: their adjacency is out of date.
@@ -455,7 +455,6 @@ int RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
     }
     return false;
   };
-  int rotations = 0;
   for (const int q : poor)
   {
     const double own = search.Quality(q, -1, Vec2{ 0.0, 0.0 }, Metric{});
@@ -553,10 +552,8 @@ int RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
       mesh.Quads[bestR] = bestB;
       made.push_back(q);
       made.push_back(bestR);
-      ++rotations;
     }
   }
-  return rotations;
 }
 
 /// The alignment repair (RepairAlignmentCount): edges within AlignedAngle degrees of an axis are
@@ -1319,7 +1316,11 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
       }
     }
     std::vector<int> made;
-    if (poor.empty() || RotationPass(search, mesh, quadsOf, poor, made) == 0)
+    if (!poor.empty())
+    {
+      RotationPass(search, mesh, quadsOf, poor, made);
+    }
+    if (made.empty())
     {
       break;
     }
@@ -1428,7 +1429,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
     bool near = false;
     for (int u : corners)
     {
-      const double a = search.EdgeAt(v, mesh.Points[v], search.LogAt(v), u).first;
+      const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
       near = near || (a > AlignedAngle && a < NearAngle);
     }
     if (near)
@@ -1465,7 +1466,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       bool near = false;
       for (int u : row)
       {
-        start.push_back(search.EdgeAt(v, x0, l0, u));
+        start.push_back(search.EdgeAt(x0, l0, u));
         near = near || (start.back().first > AlignedAngle && start.back().first < NearAngle);
       }
       if (!near)
@@ -1483,7 +1484,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
         double excess = 0.0;
         for (size_t k = 0; k < row.size(); ++k)
         {
-          const auto [angle, inBand] = search.EdgeAt(v, x, lx, row[k]);
+          const auto [angle, inBand] = search.EdgeAt(x, lx, row[k]);
           const double was = start[k].first;
           // Written so that a NaN is refused; an edge measured at the start stays measured (one
           // turned isotropic would leave the statistics).

@@ -13,11 +13,11 @@
 // no quad of that shape fits in it), the quality must stay within loose bounds that only a gross
 // failure misses. The filter's own measure of the turn (the "MetricTurn" report) must warn exactly
 // when the report says so, and find no turn where the long side keeps one direction. Measured
-// over seeds 1 to 300 (README.md): every input meshed, 6 of them (all at aspect ratios 20 or 40)
-// after the quad mesher lowered its limit along curved walls; with turns below 0.2 and cells that
-// fit (155 inputs) the share of edges in the metric band was 0.64 or more, the metric scaled
-// Jacobian's minimum 0.048 or more, the elements over the metric area in [0.91, 1.26]; 82 warned
-// of the metric's turn.
+// over seeds 1 to 300 (docs/mesh.md, "Random inputs"): every input meshed, 6 of them (all at aspect
+// ratios 20 or 40) after the quad mesher lowered its limit along curved walls; with turns below 0.2
+// and cells that fit (155 inputs) the share of edges in the metric band was 0.64 or more, the
+// metric scaled Jacobian's minimum 0.048 or more, the elements over the metric area in
+// [0.91, 1.26]; 82 warned of the metric's turn.
 //
 //   TestRandomInputs [COUNT [FIRST_SEED [DIR]]]   (defaults 48 and 1; prints one line per input;
 //   with DIR, writes each input there as seed_N.vtp, its metric the point array "Metric", for
@@ -108,7 +108,7 @@ struct Field
     this->At(x, y, h, a, theta);
     // Written out rather than aqm::Compose + aqm::MetricToTensor9: those round differently in
     // the last bits, which moves the meshes of these inputs (150 of the 300 differ) and so the
-    // figures README.md gives for them.
+    // figures docs/mesh.md gives for them.
     const double c = std::cos(theta), s = std::sin(theta);
     const double l1 = 1.0 / (a * h * a * h), l2 = 1.0 / (h * h); // along e1 = (c, s), e2
     const double xx = l1 * c * c + l2 * s * s, xy = (l1 - l2) * c * s, yy = l1 * s * s + l2 * c * c;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -557,11 +558,13 @@ void RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
 }
 
 /// The alignment repair (RepairAlignmentCount): edges within AlignedAngle degrees of an axis are
-/// aligned (the quality targets' tolerance); nodes with an edge between it and NearAngle move;
-/// edges within KeptAngle stay so; their quads keep a metric scaled Jacobian of
+/// aligned (the quality targets' tolerance); nodes with an edge further off move; edges within
+/// KeptAngle stay so; edges no further off than the mesh's 90th percentile at the start go no
+/// further off than they were (or than AlignedAngle), those further off than it no further than
+/// they were or than FarAngle; their quads keep a metric scaled Jacobian of
 /// min(AngleRepairGuard, their worst before), the alignment sweeps' guard; up to
 /// AngleRepairSweeps sweeps.
-constexpr double AlignedAngle = 10.0, NearAngle = 25.0, KeptAngle = 3.0;
+constexpr double AlignedAngle = 10.0, FarAngle = 45.0, KeptAngle = 3.0;
 constexpr double AngleRepairGuard = 0.6;
 constexpr int AngleRepairSweeps = 8;
 
@@ -1347,6 +1350,71 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
   return rotations;
 }
 
+namespace
+{
+/// The 90th percentile of the edges' angles to the metric's axes, as aqmMeshQuality takes it
+/// (nearest rank over the edges whose metric has axes), but at least AlignedAngle, for the
+/// alignment repair. Only edges with a screened end are measured: the others are within
+/// AlignedAngle of the axes (the first look's bound) and are counted, where one of their ends has
+/// axes.
+double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
+  const std::vector<char>& screened, const std::vector<Vec2>& axis, NodeSearch& search)
+{
+  std::vector<double> off; // angles above AlignedAngle
+  size_t measured = 0;
+  std::vector<int> next;
+  for (size_t n = 0; n < mesh.Points.size(); ++n)
+  {
+    const int v = static_cast<int>(n);
+    next.clear();
+    for (int q : quadsOf[v])
+    {
+      const auto& ids = mesh.Quads[q];
+      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+      for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
+      {
+        if (u > v)
+        {
+          next.push_back(u);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    for (int u : next)
+    {
+      if (screened[v] || screened[u])
+      {
+        const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
+        measured += a >= 0.0;
+        if (a > AlignedAngle)
+        {
+          off.push_back(a);
+        }
+      }
+      else if (axis[v].x != 0.0 || axis[v].y != 0.0 || axis[u].x != 0.0 || axis[u].y != 0.0)
+      {
+        ++measured;
+      }
+    }
+  }
+  if (measured == 0)
+  {
+    return AlignedAngle;
+  }
+  // Percentile's rank k in ascending order: measured - 1 - k edges lie above it.
+  const size_t k = std::min(
+    measured - 1, static_cast<size_t>(std::floor(0.9 * static_cast<double>(measured - 1) + 0.5)));
+  const size_t above = measured - 1 - k;
+  if (above >= off.size())
+  {
+    return AlignedAngle;
+  }
+  std::nth_element(off.begin(), off.begin() + above, off.end(), std::greater<double>());
+  return std::max(AlignedAngle, off[above]);
+}
+}
+
 int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric)
 {
   if (!mesh.Triangles.empty() || mesh.Quads.empty())
@@ -1409,9 +1477,10 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
         }
       }
     });
-  // The screened nodes that are interior, with an edge between AlignedAngle and NearAngle as the
-  // measure takes it, and their neighbours.
   NodeSearch search(mesh, metric, quadsOf);
+  const double percentile = StartPercentile(mesh, quadsOf, screened, axis, search);
+  // The screened nodes that are interior, with an edge further off than AlignedAngle as the
+  // measure takes it, and their neighbours.
   std::vector<int> nodes;
   std::vector<std::vector<int>> around;
   for (size_t n = 0; n < np; ++n)
@@ -1430,7 +1499,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
     for (int u : corners)
     {
       const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
-      near = near || (a > AlignedAngle && a < NearAngle);
+      near = near || a > AlignedAngle;
     }
     if (near)
     {
@@ -1467,16 +1536,18 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       for (int u : row)
       {
         start.push_back(search.EdgeAt(x0, l0, u));
-        near = near || (start.back().first > AlignedAngle && start.back().first < NearAngle);
+        near = near || start.back().first > AlignedAngle;
       }
       if (!near)
       {
         continue;
       }
       const double floor = std::min(AngleRepairGuard, search.WorstAt(v, x0, l0));
-      // More edges aligned first, then the others nearer; -infinity where a guard fails: a quad
-      // below the floor, an edge leaving the band, leaving KeptAngle or further off than it was
-      // (or than AlignedAngle), so that no edge's angle rises past either limit.
+      // More edges aligned first, then the others nearer (up to the percentile: further off they
+      // do not count in it); -infinity where a guard fails: a quad below the floor, an edge
+      // leaving the band, leaving KeptAngle, or further off than it was and than AlignedAngle (an
+      // edge within the percentile) or than FarAngle (beyond it). So no edge crosses the
+      // percentile or AlignedAngle outwards, and the percentile can only fall.
       auto objective = [&](Vec2 x, const Metric& lx)
       {
         constexpr double Refused = -std::numeric_limits<double>::infinity();
@@ -1488,7 +1559,8 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
           const double was = start[k].first;
           // Written so that a NaN is refused; an edge measured at the start stays measured (one
           // turned isotropic would leave the statistics).
-          if ((start[k].second && !inBand) || !(angle <= std::max(was, AlignedAngle)) ||
+          const double limit = was > percentile ? FarAngle : AlignedAngle;
+          if ((start[k].second && !inBand) || !(angle <= std::max(was, limit)) ||
             (was >= 0.0 && !(angle >= 0.0)) ||
             (was >= 0.0 && was <= KeptAngle && !(angle <= KeptAngle)))
           {
@@ -1500,7 +1572,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
           }
           else if (angle > AlignedAngle)
           {
-            excess += std::min(angle, NearAngle) - AlignedAngle;
+            excess += std::min(angle, percentile) - AlignedAngle;
           }
         }
         return search.WorstAt(v, x, lx) >= floor ? 1000.0 * aligned - excess : Refused;

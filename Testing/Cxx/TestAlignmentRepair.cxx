@@ -1,14 +1,30 @@
-// The repair of the alignment's count (aqm::RepairAlignmentCount) on a 3 x 3 grid of cells that
-// the metric wants 1 by 0.5: an interior node pushed across brings its edges 14 or 11 degrees off;
-// the repair brings them within 10, and no edge goes further off than it was (or than 10 degrees),
-// the boundary nodes stay and every quad stays strictly convex. Pushed so far that its edges are
-// 31 degrees off, past the 25 the repair looks at, it is left alone.
+// The repair of the alignment's count (aqm::RepairAlignmentCount).
+//
+// On a 3 x 3 grid of cells that the metric wants 1 by 0.5, an interior node pushed across brings
+// its edges 14 or 11 degrees off. The repair brings them within 10, no edge goes further off than
+// it was (or than 10 degrees), the boundary nodes stay and every quad stays strictly convex.
+// Pushed so far that its edges are 31 degrees off, no step of the search brings one within 10
+// degrees, and it is left alone.
+//
+// On the thin band's mesh before the repair (the mesher with the repair and the rotations off),
+// edge by edge: an edge no further off than the 90th percentile at the start (T) goes no further
+// off than it was or than 10 degrees; one further off than T goes no further than it was or than 45
+// degrees, and some do (the edges beyond T do not count in the percentile, and letting them go
+// further off is what brings more edges within 10 degrees); edges within 3 degrees stay so, the
+// band keeps its edges, the boundary nodes stay and the mesh stays valid. The 90th percentile
+// falls (26.3 to 10.8 degrees, seed 1, when written; to 21.4 with the repair's first form, which
+// let no edge go further off).
+#include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
+#include "Core/aqmQuadMesher.h"
 #include "Core/aqmQuadSmoothing.h"
+#include "aqmBundledCases.h"
 #include "aqmMeshTest.h"
 #include "aqmTest.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 using namespace aqm;
@@ -56,9 +72,109 @@ std::vector<double> Angles(const MixedMesh& m)
   }
   return out;
 }
+
+/// Each edge of the mesh once, as (smaller, larger) node.
+std::vector<std::pair<int, int>> Edges(const MixedMesh& m)
+{
+  std::vector<std::pair<int, int>> out;
+  for (const auto& q : m.Quads)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      out.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
-int main()
+/// An edge's angle to the axes and metric length, as aqmMeshQuality takes them: with the
+/// log-Euclidean mean of its ends' tensors (angle -1 where that has no axes).
+std::pair<double, double> EdgeAt(const MixedMesh& m, const MetricField& field, int a, int b)
+{
+  const Metric mean = Exp((Log(field.At(m.Points[a])) + Log(field.At(m.Points[b]))) * 0.5);
+  const Vec2 d = m.Points[b] - m.Points[a];
+  const Frame f = Decompose(mean);
+  return { f.Isotropic() ? -1.0 : AngleToAxes(d, f), mean.Length(d) };
+}
+
+void ThinBand(const char* dir)
+{
+  const Problem pb = aqmcases::Read(dir, "shock_band.vtp", 2);
+  QuadMesherSettings settings;
+  settings.RepairAlignment = settings.RotatePoorQuads = false;
+  const MixedMesh before = MeshQuads(*pb.Dom, *pb.Field, settings).Mesh;
+  MixedMesh after = before;
+  const auto metric = [&pb](Vec2 p) { return pb.Field->At(p); };
+  AQM_CHECK(RepairAlignmentCount(after, metric) > 0, "thin band: nodes moved");
+  const MeshQuality qb = ComputeMeshQuality(before, *pb.Field);
+  const MeshQuality qa = ComputeMeshQuality(after, *pb.Field);
+  const double t = std::max(10.0, qb.AlignmentP90);
+  std::cout << "thin band: alignment " << qb.AlignmentMedian << " / " << qb.AlignmentP90
+            << " before, " << qa.AlignmentMedian << " / " << qa.AlignmentP90 << " after\n";
+  AQM_CHECK(qa.AlignmentP90 < qb.AlignmentP90 - 2.0, "thin band: the 90th percentile falls");
+  AQM_CHECK(qa.AlignmentMedian <= qb.AlignmentMedian + 0.3, "thin band: the median stays");
+  int beyond = 0, further = 0, within = 0, withinBefore = 0;
+  for (const auto& [a, b] : Edges(before))
+  {
+    const auto [was, wasLength] = EdgeAt(before, *pb.Field, a, b);
+    const auto [now, nowLength] = EdgeAt(after, *pb.Field, a, b);
+    const bool wasInBand = wasLength >= M_SQRT1_2 && wasLength <= M_SQRT2;
+    AQM_CHECK(!wasInBand || (nowLength >= M_SQRT1_2 && nowLength <= M_SQRT2),
+      "thin band: edge " << a << "-" << b << " left the band");
+    if (was < 0.0)
+    {
+      continue;
+    }
+    AQM_CHECK(now >= 0.0, "thin band: edge " << a << "-" << b << " turned isotropic");
+    AQM_CHECK(was > 3.0 || now <= 3.0 + 1e-9, "thin band: edge " << a << "-" << b << " left 3");
+    const double limit = was > t ? std::max(was, 45.0) : std::max(was, 10.0);
+    AQM_CHECK(now <= limit + 1e-9,
+      "thin band: edge " << a << "-" << b << " " << was << " -> " << now << " degrees");
+    beyond += was > t;
+    further += was > t && now > was + 1e-9;
+    withinBefore += was <= 10.0;
+    within += now <= 10.0;
+  }
+  std::cout << "thin band: " << beyond << " edges beyond " << t << " degrees, " << further
+            << " of them further off; " << withinBefore << " -> " << within
+            << " edges within 10 degrees\n";
+  AQM_CHECK(further > 0, "thin band: some edge beyond the percentile goes further off");
+  AQM_CHECK(within > withinBefore, "thin band: more edges within 10 degrees");
+  const MeshValidity v = CheckMesh(after, pb.Dom.get(), 30.0);
+  AQM_CHECK(v.Valid(), "thin band: " << v.Describe());
+  // Boundary nodes: the ends of the edges in one quad only.
+  std::vector<std::pair<int, int>> sides;
+  for (const auto& q : before.Quads)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      sides.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  int boundary = 0;
+  for (size_t i = 0; i < sides.size(); ++i)
+  {
+    const bool once =
+      (i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]);
+    if (!once)
+    {
+      continue;
+    }
+    for (int n : { sides[i].first, sides[i].second })
+    {
+      ++boundary;
+      AQM_CHECK(after.Points[n].x == before.Points[n].x && after.Points[n].y == before.Points[n].y,
+        "thin band: boundary node " << n << " stays");
+    }
+  }
+  AQM_CHECK(boundary > 0, "thin band: boundary nodes found");
+}
+}
+
+int main(int argc, char* argv[])
 {
   const auto metric = [](Vec2) { return Stretched; };
   const std::vector<int> boundary = { 0, 1, 2, 3, 4, 7, 8, 11, 12, 13, 14, 15 };
@@ -102,5 +218,11 @@ int main()
         "far node: node " << v << " stays");
     }
   }
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestAlignmentRepair DATA_DIR\n";
+    return 2;
+  }
+  ThinBand(argv[1]);
   return aqmtest::Finish("TestAlignmentRepair");
 }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 namespace aqm
@@ -158,10 +159,14 @@ constexpr int RepairPasses = 5;
 /// 0.935/0.950 (fig10/fig11/rect30/boundary_layer/holes/shock_band) but metric scaled Jacobian
 /// means down to 0.906 (holes) and rect30's alignment median 2.9 to 3.6 degrees; guard 0.75 with
 /// the 5% margin 0.968/0.983/0.966/0.999/0.926/0.945 (rect30's median 3.5); with the 3 degrees
-/// too, 0.961/0.975/0.944/0.999/0.914/0.936 and every median the same or lower.
+/// too, 0.961/0.975/0.944/0.999/0.914/0.936 and every median the same or lower. Edges within
+/// LengthRepairTolerance (the targets' 10 degrees) stay within it too: over eight seeds the 90th
+/// percentile of alignment fig10 21.4 -> 20.1, fig11 13.4 -> 12.9, holes 24.2 -> 23.4, the thin
+/// band 10.4 -> 10.8 degrees, rect30's metric scaled Jacobian mean 0.923 -> 0.936, the band 0.002
+/// to 0.007 lower (holes 0.936 -> 0.932).
 constexpr double LengthRepairGuard = 0.75;
 constexpr double LengthRepairMargin = 0.05;
-constexpr double LengthRepairAlignment = 3.0;
+constexpr double LengthRepairAlignment = 3.0, LengthRepairTolerance = 10.0;
 
 /// The node moves that end the smoothing: a pattern search on one node at a time, each step the
 /// best of 8 directions (the node's frame's axes and diagonals) at 1/4, 1/8 and 1/16 of its mean
@@ -638,7 +643,8 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
       }
       const double floor =
         std::min(search.WorstAt(n, mesh.Points[v], search.LogAt(n)), LengthRepairGuard);
-      // Edges within LengthRepairAlignment of an axis stay so.
+      // Edges within LengthRepairAlignment of an axis stay so, and those within
+      // LengthRepairTolerance within it.
       std::vector<int> aligned;
       auto angleOf = [&](Vec2 x, const Metric& lx, int u)
       {
@@ -655,11 +661,17 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
         const double c = std::max(std::fabs(Dot(d, f.e1)), std::fabs(Dot(d, f.e2))) / l;
         return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
       };
+      std::vector<int> near;
       for (int u : around)
       {
-        if (angleOf(mesh.Points[v], search.LogAt(n), u) <= LengthRepairAlignment)
+        const double a0 = angleOf(mesh.Points[v], search.LogAt(n), u);
+        if (a0 <= LengthRepairAlignment)
         {
           aligned.push_back(u);
+        }
+        else if (a0 <= LengthRepairTolerance)
+        {
+          near.push_back(u);
         }
       }
       const int steps = search.Search(n,
@@ -672,6 +684,13 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
           for (int u : aligned)
           {
             if (angleOf(x, lx, u) > LengthRepairAlignment)
+            {
+              return -1e300;
+            }
+          }
+          for (int u : near)
+          {
+            if (angleOf(x, lx, u) > LengthRepairTolerance)
             {
               return -1e300;
             }
@@ -1360,41 +1379,64 @@ namespace
 double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
   const std::vector<char>& screened, const std::vector<Vec2>& axis, NodeSearch& search)
 {
+  // In parallel, each edge once (from its smaller node): the edges to measure, and a count of
+  // the others whose metric has axes.
+  struct Found
+  {
+    std::vector<std::pair<int, int>> ToMeasure;
+    size_t Counted = 0;
+  };
+  vtkSMPThreadLocal<Found> found;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(mesh.Points.size()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      Found& mine = found.Local();
+      std::vector<int> next;
+      for (vtkIdType n = b; n < e; ++n)
+      {
+        const int v = static_cast<int>(n);
+        next.clear();
+        for (int q : quadsOf[v])
+        {
+          const auto& ids = mesh.Quads[q];
+          const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
+          for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
+          {
+            if (u > v)
+            {
+              next.push_back(u);
+            }
+          }
+        }
+        std::sort(next.begin(), next.end());
+        next.erase(std::unique(next.begin(), next.end()), next.end());
+        for (int u : next)
+        {
+          if (screened[v] || screened[u])
+          {
+            mine.ToMeasure.emplace_back(v, u);
+          }
+          else if (axis[v].x != 0.0 || axis[v].y != 0.0 || axis[u].x != 0.0 || axis[u].y != 0.0)
+          {
+            ++mine.Counted;
+          }
+        }
+      }
+    });
+  // The measures (the search's tensors are computed on first use, on this thread); the
+  // percentile does not depend on the order.
   std::vector<double> off; // angles above AlignedAngle
   size_t measured = 0;
-  std::vector<int> next;
-  for (size_t n = 0; n < mesh.Points.size(); ++n)
+  for (Found& f : found)
   {
-    const int v = static_cast<int>(n);
-    next.clear();
-    for (int q : quadsOf[v])
+    measured += f.Counted;
+    for (const auto& [v, u] : f.ToMeasure)
     {
-      const auto& ids = mesh.Quads[q];
-      const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-      for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
+      const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
+      measured += a >= 0.0;
+      if (a > AlignedAngle)
       {
-        if (u > v)
-        {
-          next.push_back(u);
-        }
-      }
-    }
-    std::sort(next.begin(), next.end());
-    next.erase(std::unique(next.begin(), next.end()), next.end());
-    for (int u : next)
-    {
-      if (screened[v] || screened[u])
-      {
-        const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
-        measured += a >= 0.0;
-        if (a > AlignedAngle)
-        {
-          off.push_back(a);
-        }
-      }
-      else if (axis[v].x != 0.0 || axis[v].y != 0.0 || axis[u].x != 0.0 || axis[u].y != 0.0)
-      {
-        ++measured;
+        off.push_back(a);
       }
     }
   }

@@ -63,7 +63,8 @@ struct AlignmentOptions
 /// an edge outside the metric band [1/sqrt 2, sqrt 2] (measured as aqmMeshQuality measures it)
 /// moves, by the same pattern search, while that raises the smallest margin of its edges inside
 /// the band (in log units, up to 5%), its worst quad keeping a metric scaled Jacobian of
-/// min(its value before, 0.75) and each of its edges within 3 degrees of an axis staying so.
+/// min(its value before, 0.75), each of its edges within 3 degrees of an axis staying so and each
+/// within 10 degrees (the targets' tolerance) staying within 10.
 /// Most edges out of the band are the leftover triangles' stars (the split joins a triangle's
 /// centre to its edge midpoints by edges 0.58 times as long as the half-edges) and edges at the
 /// boundary. Measured by BenchmarkMesher over eight seeds, on against off: the share in the band

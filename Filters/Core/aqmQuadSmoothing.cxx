@@ -565,11 +565,14 @@ void RotationPass(NodeSearch& search, MixedMesh& mesh, const Adjacency& quadsOf,
 /// The alignment repair (RepairAlignmentCount): edges within AlignedAngle degrees of an axis are
 /// aligned (the quality targets' tolerance); nodes with an edge further off move; edges within
 /// KeptAngle stay so; edges no further off than the mesh's 90th percentile at the start go no
-/// further off than they were (or than AlignedAngle), those further off than it no further than
-/// they were or than FarAngle; their quads keep a metric scaled Jacobian of
-/// min(AngleRepairGuard, their worst before), the alignment sweeps' guard; up to
-/// AngleRepairSweeps sweeps.
-constexpr double AlignedAngle = 10.0, FarAngle = 45.0, KeptAngle = 3.0;
+/// further off than they were (or than AlignedAngle), those further off than it may go anywhere
+/// (AnyAngle: an angle to the nearer axis is at most 45 degrees); their quads keep a metric
+/// scaled Jacobian of min(AngleRepairGuard, their worst before), the alignment sweeps' guard; up
+/// to AngleRepairSweeps sweeps.
+constexpr double AlignedAngle = 10.0, KeptAngle = 3.0, AnyAngle = 90.0;
+/// Anisotropy (relative difference of the sizes) from which a node's axes count as clear in
+/// StartPercentile: 1000 times the isotropy tolerance.
+constexpr double ClearAnisotropy = 1000.0 * IsotropyTolerance;
 constexpr double AngleRepairGuard = 0.6;
 constexpr int AngleRepairSweeps = 8;
 
@@ -659,7 +662,9 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
         const Vec2 d = mesh.Points[u] - x;
         const double l = Norm(d);
         const double c = std::max(std::fabs(Dot(d, f.e1)), std::fabs(Dot(d, f.e2))) / l;
-        return std::acos(std::min(1.0, c)) * 180.0 / M_PI;
+        // A NaN (a metric that is not finite at x) fails every guard.
+        return c >= 0.0 ? std::acos(std::min(1.0, c)) * 180.0 / M_PI
+                        : std::numeric_limits<double>::infinity();
       };
       std::vector<int> near;
       for (int u : around)
@@ -1373,11 +1378,16 @@ namespace
 {
 /// The 90th percentile of the edges' angles to the metric's axes, as aqmMeshQuality takes it
 /// (nearest rank over the edges whose metric has axes), but at least AlignedAngle, for the
-/// alignment repair. Only edges with a screened end are measured: the others are within
-/// AlignedAngle of the axes (the first look's bound) and are counted, where one of their ends has
-/// axes.
+/// alignment repair. `kind` per node: 0 isotropic, 1 with axes, 2 with clear axes (anisotropic
+/// well past the isotropy tolerance) in at most MaxQuadsPerNode quads. An edge between two
+/// isotropic nodes has no axes (the mean of their tensors is isotropic too) and is left out.
+/// Edges with a screened end are measured, and so are those with an end of kind 1 (the mean of
+/// the two ends' tensors need not have its axes between theirs, nor any; a node in more quads is
+/// never screened). The others are within AlignedAngle of the axes (the first look's bound) and
+/// are counted. So the value is not below the percentile aqmMeshQuality measures (up to rounding
+/// at the isotropy tolerance).
 double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
-  const std::vector<char>& screened, const std::vector<Vec2>& axis, NodeSearch& search)
+  const std::vector<char>& screened, const std::vector<char>& kind, NodeSearch& search)
 {
   // In parallel, each edge once (from its smaller node): the edges to measure, and a count of
   // the others whose metric has axes.
@@ -1412,11 +1422,15 @@ double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
         next.erase(std::unique(next.begin(), next.end()), next.end());
         for (int u : next)
         {
-          if (screened[v] || screened[u])
+          if (kind[v] == 0 && kind[u] == 0)
+          {
+            continue;
+          }
+          if (screened[v] || screened[u] || kind[v] != 2 || kind[u] != 2)
           {
             mine.ToMeasure.emplace_back(v, u);
           }
-          else if (axis[v].x != 0.0 || axis[v].y != 0.0 || axis[u].x != 0.0 || axis[u].y != 0.0)
+          else
           {
             ++mine.Counted;
           }
@@ -1472,8 +1486,9 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
   // repair costs.
   constexpr double ScreenAngle = AlignedAngle / 2.0;
   const double screenCosine = std::cos(ScreenAngle * M_PI / 180.0);
-  // Each node's first axis, zero where the metric is isotropic.
+  // Each node's first axis, zero where the metric is isotropic; and its kind for StartPercentile.
   std::vector<Vec2> axis(np);
+  std::vector<char> kind(np, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(np),
     [&](vtkIdType b, vtkIdType e)
     {
@@ -1481,6 +1496,9 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       {
         const Frame f = Decompose(metric(mesh.Points[v]));
         axis[v] = f.Isotropic() ? Vec2{ 0.0, 0.0 } : f.e1;
+        const bool clear = f.h1 > f.h2 * (1.0 + ClearAnisotropy) &&
+          quadsOf[v].size() <= static_cast<size_t>(MaxQuadsPerNode);
+        kind[v] = f.Isotropic() ? 0 : clear ? 2 : 1;
       }
     });
   std::vector<char> screened(np, 0);
@@ -1520,7 +1538,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       }
     });
   NodeSearch search(mesh, metric, quadsOf);
-  const double percentile = StartPercentile(mesh, quadsOf, screened, axis, search);
+  const double percentile = StartPercentile(mesh, quadsOf, screened, kind, search);
   // The screened nodes that are interior, with an edge further off than AlignedAngle as the
   // measure takes it, and their neighbours.
   std::vector<int> nodes;
@@ -1587,8 +1605,8 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       const double floor = std::min(AngleRepairGuard, search.WorstAt(v, x0, l0));
       // More edges aligned first, then the others nearer (up to the percentile: further off they
       // do not count in it); -infinity where a guard fails: a quad below the floor, an edge
-      // leaving the band, leaving KeptAngle, or further off than it was and than AlignedAngle (an
-      // edge within the percentile) or than FarAngle (beyond it). So no edge crosses the
+      // leaving the band, leaving KeptAngle, or, within the percentile, further off than it was
+      // and than AlignedAngle (an edge beyond it may go anywhere). So no edge crosses the
       // percentile or AlignedAngle outwards, and the percentile can only fall.
       auto objective = [&](Vec2 x, const Metric& lx)
       {
@@ -1601,7 +1619,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
           const double was = start[k].first;
           // Written so that a NaN is refused; an edge measured at the start stays measured (one
           // turned isotropic would leave the statistics).
-          const double limit = was > percentile ? FarAngle : AlignedAngle;
+          const double limit = was > percentile ? AnyAngle : AlignedAngle;
           if ((start[k].second && !inBand) || !(angle <= std::max(was, limit)) ||
             (was >= 0.0 && !(angle >= 0.0)) ||
             (was >= 0.0 && was <= KeptAngle && !(angle <= KeptAngle)))

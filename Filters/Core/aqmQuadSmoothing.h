@@ -95,11 +95,12 @@ int RotatePoorQuadEdges(MixedMesh& mesh, const std::function<Metric(Vec2)>& metr
 /// Beyond the paper: a repair of the alignment's count after the global alignment solve, aimed at
 /// the 90th percentile of the edges' angles to the metric's axes (measured as aqmMeshQuality
 /// measures it; T below is that percentile at the start, or 10 degrees if it is lower). Each
-/// interior node with an edge more than 10 degrees off moves by the pattern search of SmoothQuads
-/// while that brings more of its edges within 10 degrees, then those up to T nearer. Guards:
+/// interior node in at most 16 quads with an edge more than 10 degrees off moves by the pattern
+/// search of SmoothQuads while that brings more of its edges within 10 degrees, then those up
+/// to T nearer. Guards:
 /// - an edge no further off than T goes no further off than it was, or than 10 degrees;
-/// - an edge further off than T (the tenth beyond the percentile) goes no further off than it was,
-///   or than 45 degrees: how far off it is does not count in the percentile;
+/// - an edge further off than T (the tenth beyond the percentile) may go further off: how far off
+///   it is does not count in the percentile;
 /// - an edge within 3 degrees stays so, an edge in the metric band stays in it, and an edge whose
 ///   metric has axes keeps them;
 /// - its quads keep a metric scaled Jacobian of min(0.6, their worst before).

@@ -8,9 +8,9 @@
 //
 // On the thin band's mesh before the repair (the mesher with the repair and the rotations off),
 // edge by edge: an edge no further off than the 90th percentile at the start (T) goes no further
-// off than it was or than 10 degrees; one further off than T goes no further than it was or than 45
-// degrees, and some do (the edges beyond T do not count in the percentile, and letting them go
-// further off is what brings more edges within 10 degrees); edges within 3 degrees stay so, the
+// off than it was or than 10 degrees; one further off than T may go further off, and some do (the
+// edges beyond T do not count in the percentile, and letting them go further off is what brings
+// more edges within 10 degrees); edges within 3 degrees stay so, the
 // band keeps its edges, the boundary nodes stay and the mesh stays valid. The 90th percentile
 // falls (26.3 to 10.8 degrees, seed 1, when written; to 21.4 with the repair's first form, which
 // let no edge go further off).
@@ -129,8 +129,7 @@ void ThinBand(const char* dir)
     }
     AQM_CHECK(now >= 0.0, "thin band: edge " << a << "-" << b << " turned isotropic");
     AQM_CHECK(was > 3.0 || now <= 3.0 + 1e-9, "thin band: edge " << a << "-" << b << " left 3");
-    const double limit = was > t ? std::max(was, 45.0) : std::max(was, 10.0);
-    AQM_CHECK(now <= limit + 1e-9,
+    AQM_CHECK(was > t || now <= std::max(was, 10.0) + 1e-9,
       "thin band: edge " << a << "-" << b << " " << was << " -> " << now << " degrees");
     beyond += was > t;
     further += was > t && now > was + 1e-9;

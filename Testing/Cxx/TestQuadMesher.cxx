@@ -605,9 +605,10 @@ void BundledCases(const char* dir)
     mediansWith += sq.AlignmentMedian;
     mediansWithout += lq.AlignmentMedian;
 
-    // The repair of the alignment's count moves no edge further off than it was or than 10
-    // degrees: a 90th percentile past 10 degrees can only fall, one within stays within; no median
-    // rises by more than 0.3 degrees.
+    // The repair of the alignment's count moves no edge within the 90th percentile at its start
+    // further off than it was or than 10 degrees (those beyond it may go further off): a 90th
+    // percentile past 10 degrees can only fall, one within stays within (here with the rotations
+    // at poor quads after the repair); no median rises by more than 0.3 degrees.
     AQM_CHECK(q.AlignmentP90 <= std::max(sq.AlignmentP90, 10.0) + 1e-9 &&
         q.AlignmentMedian <= sq.AlignmentMedian + 0.3,
       name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90

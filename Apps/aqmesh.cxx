@@ -109,10 +109,10 @@ Options:
                          edge outside the metric band move to bring it in)
   --no-global-alignment  no global alignment solve at the very end (default: one sparse
                          least-squares solve aligns the edges with the metric's axes)
-  --no-alignment-repair  no repair of the alignment's count after the global solve (default:
-                         nodes with an edge 10 to 25 degrees off move to bring edges within
-                         10 degrees, no edge going further off than it was or than 10; none
-                         with --smoothing 0)
+  --no-alignment-repair  no repair of the alignment's 90th percentile after the global solve
+                         (default: nodes move to bring edges within 10 degrees, edges within
+                         the percentile going no further off than they were or than 10; none
+                         with --smoothing 0; off is better for error-driven adaptation)
   --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
                          after the smoothing (default: rotated where that raises the worse
                          of the two quads by more than 0.05; none with --smoothing 0)

@@ -170,11 +170,15 @@ public:
 
   ///@{
   /**
-   * Beyond the paper, all-quad mode with smoothing: after the global alignment solve, each
-   * interior node with an edge 10 to 25 degrees off the metric's axes moves while that brings
-   * more of its edges within 10 degrees, no edge going further off than it was (or than 10
-   * degrees), leaving 3 degrees or the metric band, its quads kept at a metric scaled Jacobian of
-   * min(0.6, their worst before). Default on.
+   * Beyond the paper, all-quad mode with smoothing: after the global alignment solve, a repair
+   * of the alignment's 90th percentile. Each interior node with an edge more than 10 degrees off
+   * the metric's axes moves while that brings more of its edges within 10 degrees. An edge within
+   * the percentile at the start goes no further off than it was (or than 10 degrees); one beyond
+   * it, which does not count in it, may. No edge leaves 3 degrees or the metric band, and the
+   * node's quads keep a metric scaled Jacobian of min(0.6, their worst before). Default on. It
+   * lengthens edges within the band, which raises the largest interpolation error on
+   * fast-grading Hessian metrics (up to 23% on the bundled front): turn it off for error-driven
+   * adaptation (README, Mesh adaptation).
    */
   vtkSetMacro(RepairAlignment, bool);
   vtkGetMacro(RepairAlignment, bool);

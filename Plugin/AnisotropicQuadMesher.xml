@@ -149,11 +149,14 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          After the global alignment solve (with smoothing), each interior node with an edge 10 to
-          25 degrees off the metric's axes moves while that brings more of its edges within 10
-          degrees, no edge going further off than it was (or than 10 degrees), leaving 3 degrees
-          or the metric band, its quads kept at a metric scaled Jacobian of min(0.6, their worst
-          before).
+          After the global alignment solve (with smoothing), a repair of the alignment's 90th
+          percentile: each interior node with an edge more than 10 degrees off the metric's axes
+          moves while that brings more of its edges within 10 degrees. An edge within the
+          percentile at the start goes no further off than it was (or than 10 degrees); one beyond
+          it may. No edge leaves 3 degrees or the metric band; quads keep a metric scaled Jacobian
+          of min(0.6, their worst before). Turn it off for error-driven adaptation from a
+          Hessian: it raises the largest interpolation error there (up to 23% on the bundled
+          front).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RotatePoorQuads"

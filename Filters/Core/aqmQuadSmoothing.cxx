@@ -2,6 +2,7 @@
 
 #include "aqmAlignmentSolve.h"
 #include "aqmMeshQuality.h"
+#include "aqmStatistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -1385,9 +1386,11 @@ namespace
 /// the two ends' tensors need not have its axes between theirs, nor any; a node in more quads is
 /// never screened). The others are within AlignedAngle of the axes (the first look's bound) and
 /// are counted. So the value is not below the percentile aqmMeshQuality measures (up to rounding
-/// at the isotropy tolerance).
+/// at the isotropy tolerance). `offNode` marks the ends of the measured edges further off than
+/// AlignedAngle: every edge of a screened node is measured.
 double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
-  const std::vector<char>& screened, const std::vector<char>& kind, NodeSearch& search)
+  const std::vector<char>& screened, const std::vector<char>& kind, NodeSearch& search,
+  std::vector<char>& offNode)
 {
   // In parallel, each edge once (from its smaller node): the edges to measure, and a count of
   // the others whose metric has axes.
@@ -1405,24 +1408,10 @@ double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
       for (vtkIdType n = b; n < e; ++n)
       {
         const int v = static_cast<int>(n);
-        next.clear();
-        for (int q : quadsOf[v])
-        {
-          const auto& ids = mesh.Quads[q];
-          const int j = static_cast<int>(std::find(ids.begin(), ids.end(), v) - ids.begin());
-          for (int u : { ids[(j + 1) % 4], ids[(j + 3) % 4] })
-          {
-            if (u > v)
-            {
-              next.push_back(u);
-            }
-          }
-        }
-        std::sort(next.begin(), next.end());
-        next.erase(std::unique(next.begin(), next.end()), next.end());
+        InteriorNeighbours(mesh, quadsOf, v, next);
         for (int u : next)
         {
-          if (kind[v] == 0 && kind[u] == 0)
+          if (u < v || (kind[v] == 0 && kind[u] == 0))
           {
             continue;
           }
@@ -1441,6 +1430,7 @@ double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
   // percentile does not depend on the order.
   std::vector<double> off; // angles above AlignedAngle
   size_t measured = 0;
+  offNode.assign(mesh.Points.size(), 0);
   for (Found& f : found)
   {
     measured += f.Counted;
@@ -1451,6 +1441,7 @@ double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
       if (a > AlignedAngle)
       {
         off.push_back(a);
+        offNode[v] = offNode[u] = 1;
       }
     }
   }
@@ -1458,10 +1449,8 @@ double StartPercentile(const MixedMesh& mesh, const Adjacency& quadsOf,
   {
     return AlignedAngle;
   }
-  // Percentile's rank k in ascending order: measured - 1 - k edges lie above it.
-  const size_t k = std::min(
-    measured - 1, static_cast<size_t>(std::floor(0.9 * static_cast<double>(measured - 1) + 0.5)));
-  const size_t above = measured - 1 - k;
+  // The percentile's rank in ascending order: `above` edges lie above it.
+  const size_t above = measured - 1 - NearestRank(measured, 0.9);
   if (above >= off.size())
   {
     return AlignedAngle;
@@ -1538,7 +1527,8 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
       }
     });
   NodeSearch search(mesh, metric, quadsOf);
-  const double percentile = StartPercentile(mesh, quadsOf, screened, kind, search);
+  std::vector<char> offNode;
+  const double percentile = StartPercentile(mesh, quadsOf, screened, kind, search, offNode);
   // The screened nodes that are interior, with an edge further off than AlignedAngle as the
   // measure takes it, and their neighbours.
   std::vector<int> nodes;
@@ -1551,17 +1541,7 @@ int RepairAlignmentCount(MixedMesh& mesh, const std::function<Metric(Vec2)>& met
     }
     const int v = static_cast<int>(n);
     std::vector<int> corners;
-    if (!InteriorNeighbours(mesh, quadsOf, v, corners))
-    {
-      continue;
-    }
-    bool near = false;
-    for (int u : corners)
-    {
-      const double a = search.EdgeAt(mesh.Points[v], search.LogAt(v), u).first;
-      near = near || a > AlignedAngle;
-    }
-    if (near)
+    if (offNode[v] && InteriorNeighbours(mesh, quadsOf, v, corners))
     {
       nodes.push_back(v);
       around.push_back(std::move(corners));

@@ -73,8 +73,8 @@ std::vector<double> Angles(const MixedMesh& m)
   return out;
 }
 
-/// Each edge of the mesh once, as (smaller, larger) node.
-std::vector<std::pair<int, int>> Edges(const MixedMesh& m)
+/// Every quad side as (smaller, larger) node, sorted: an interior edge twice, a boundary edge once.
+std::vector<std::pair<int, int>> Sides(const MixedMesh& m)
 {
   std::vector<std::pair<int, int>> out;
   for (const auto& q : m.Quads)
@@ -85,6 +85,13 @@ std::vector<std::pair<int, int>> Edges(const MixedMesh& m)
     }
   }
   std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Each edge of the mesh once.
+std::vector<std::pair<int, int>> Edges(const MixedMesh& m)
+{
+  std::vector<std::pair<int, int>> out = Sides(m);
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
@@ -144,15 +151,7 @@ void ThinBand(const char* dir)
   const MeshValidity v = CheckMesh(after, pb.Dom.get(), 30.0);
   AQM_CHECK(v.Valid(), "thin band: " << v.Describe());
   // Boundary nodes: the ends of the edges in one quad only.
-  std::vector<std::pair<int, int>> sides;
-  for (const auto& q : before.Quads)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      sides.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
-    }
-  }
-  std::sort(sides.begin(), sides.end());
+  const std::vector<std::pair<int, int>> sides = Sides(before);
   int boundary = 0;
   for (size_t i = 0; i < sides.size(); ++i)
   {

@@ -11,7 +11,9 @@
  * is isotropic have no axes and are left out, a cell with only such edges gets NaN), and field
  * data "MeshQuality" (JSON summary: share of edges in [1/sqrt(2), sqrt(2)], scaled Jacobians,
  * alignment median and 90th percentile over the edges with axes, the share of the others
- * "IsotropicEdges", elements over metric area, irregular vertices) and "MeshValidity".
+ * "IsotropicEdges", the shares of edges more than 10 degrees off, all and on the boundary
+ * ("EdgesOff10Degrees", "BoundaryEdgesOff10Degrees"), elements over metric area, irregular
+ * vertices) and "MeshValidity".
  * Definitions: Filters/Core/aqmMeshQuality.h. Cells oriented clockwise throughout are measured as
  * if counter-clockwise; mixed orientations count as invalid.
  */

@@ -232,8 +232,11 @@
         worst alignment) and a field-data summary "MeshQuality": the share of edges whose metric
         length is in [1/sqrt(2), sqrt(2)], the scaled Jacobians, the alignment median and 90th
         percentile (over the edges where the metric has axes; IsotropicEdges is the share of the
-        others, and a cell with only such edges has no alignment, NaN), the element count over the
-        metric area and the share of irregular interior vertices; and "MeshValidity".
+        others, and a cell with only such edges has no alignment, NaN), the shares of edges more
+        than 10 degrees off (EdgesOff10Degrees; the 90th percentile is within 10 degrees when it
+        is at most 0.1) and of boundary edges so (BoundaryEdgesOff10Degrees: they follow the input
+        boundary), the element count over the metric area and the share of irregular interior
+        vertices; and "MeshValidity".
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -291,6 +291,15 @@ if (Python3_Interpreter_FOUND)
   set_tests_properties(CLI.Fuzz PROPERTIES TIMEOUT 300 LABELS "cli" FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
 endif ()
 
+# Examples/alignment_breakdown.py agrees with aqmesh --stats on rect30 (Python/CheckAlignmentBreakdown.py).
+if (Python3_Interpreter_FOUND)
+  add_test(NAME CLI.AlignmentBreakdown COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckAlignmentBreakdown.py" ${_aqmesh} "${AQM_DATA_DIR}"
+    "${AQM_TEST_OUTPUT_DIR}")
+  set_tests_properties(CLI.AlignmentBreakdown PROPERTIES TIMEOUT 120 LABELS "cli"
+    FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+endif ()
+
 # No half-written output after an error: the script runs a failing command and checks no file exists.
 add_test(NAME CLI.NoPartialOutput COMMAND ${CMAKE_COMMAND}
   -DAQMESH=${_aqmesh} -DINPUT=${AQM_DATA_DIR}/rect30.vtp -DOUT=${AQM_TEST_OUTPUT_DIR}/cli_none.vtp

@@ -32,7 +32,7 @@ def row(out, case, mesher):
                 seconds = "%.2f" % float(s)
                 peak = "%.0f" % (int(kb) / 1024.0)
     if not os.path.exists(base + ".json"):
-        return "| %s | %s | failed | | | | | | | %s | %s |" % (case, label, seconds, peak), None
+        return "| %s | %s | failed | | | | | | | | %s | %s |" % (case, label, seconds, peak), None
     with open(base + ".json") as fh:
         q = json.load(fh)
     cells = [
@@ -42,6 +42,7 @@ def row(out, case, mesher):
         "%d" % q["Triangles"],
         "%.3f" % q["EdgesInBand"],
         "%.1f° / %.1f°" % (q["AlignmentMedian"], q["AlignmentP90"]),
+        "%.1f%% (%.1f%%)" % (100.0 * q["EdgesOff10Degrees"], 100.0 * q["BoundaryEdgesOff10Degrees"]),
         "%.2f / %.3f / %.3f" % (q["MetricJacobianMin"], q["MetricJacobianMean"], q["MetricJacobianAbove05"]),
         "%.3f" % q["ElementsOverMetricArea"],
         "%.1f%%" % (100.0 * q["IrregularVertices"]),
@@ -58,8 +59,9 @@ def main(argv):
     sep = argv.index("--")
     cases, meshers = argv[1:sep], argv[sep + 1:]
     print("| case | mesher | quads | triangles | in band | alignment median / p90 "
+          "| edges > 10° off (on the boundary) "
           "| metric SJ min / mean / >0.5 | elements / metric area | irregular | seconds | peak MB |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     notes = []
     for case in cases:
         for mesher in meshers:

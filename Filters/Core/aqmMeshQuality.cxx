@@ -223,6 +223,17 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
       angles.empty() ? 0.0 : static_cast<double>(angles.size() - aligned.size()) / angles.size();
     q.AlignmentMedian = Percentile(aligned, 0.5);
     q.AlignmentP90 = Percentile(aligned, 0.9);
+    int off = 0, boundaryOff = 0;
+    for (size_t k = 0; k < angles.size(); ++k)
+    {
+      off += angles[k] > 10.0;
+      boundaryOff += angles[k] > 10.0 && cellsOnEdge[k] == 1;
+    }
+    if (!aligned.empty())
+    {
+      q.EdgesOff10Degrees = static_cast<double>(off) / aligned.size();
+      q.BoundaryEdgesOff10Degrees = static_cast<double>(boundaryOff) / aligned.size();
+    }
   }
   // Over the quads (the first q.Quads cells).
   auto summarize = [&](const std::vector<double>& v, double& mn, double& mean, double& above)
@@ -290,7 +301,10 @@ std::string MeshQuality::ToJson() const
     << ", \"PhysicalJacobianMean\": " << PhysicalJacobianMean
     << ", \"PhysicalJacobianAbove05\": " << PhysicalJacobianAbove05
     << ", \"AlignmentMedian\": " << AlignmentMedian << ", \"AlignmentP90\": " << AlignmentP90
-    << ", \"IsotropicEdges\": " << IsotropicEdges << ", \"MetricArea\": " << MetricArea
+    << ", \"IsotropicEdges\": " << IsotropicEdges
+    << ", \"EdgesOff10Degrees\": " << EdgesOff10Degrees
+    << ", \"BoundaryEdgesOff10Degrees\": " << BoundaryEdgesOff10Degrees
+    << ", \"MetricArea\": " << MetricArea
     << ", \"ElementsOverMetricArea\": " << ElementsOverMetricArea
     << ", \"IrregularVertices\": " << IrregularVertices << "}";
   return o.str();

@@ -115,6 +115,11 @@ int main()
   out = Measure(rotated);
   AQM_CHECK(
     std::fabs(Field(out, "AlignmentMedian") - 30.0) < 1e-6, "rotated metric: 30 degrees off");
+  // Every edge off; of the 220 edges of the 10 x 10 grid, the 40 on its boundary.
+  AQM_CHECK(Field(out, "EdgesOff10Degrees") == 1.0 &&
+      std::fabs(Field(out, "BoundaryEdgesOff10Degrees") - 40.0 / 220.0) < 1e-5,
+    "rotated metric: every edge off, the boundary's 40 of 220, got "
+      << Field(out, "EdgesOff10Degrees") << ", " << Field(out, "BoundaryEdgesOff10Degrees"));
   AQM_CHECK(Field(out, "MetricJacobianMean") < 0.9, "rotated metric: metric shape degraded");
   AQM_CHECK(std::fabs(Field(out, "PhysicalJacobianMean") - 1.0) < 1e-9,
     "rotated metric: physical shape still perfect");

@@ -1,0 +1,48 @@
+"""Examples/alignment_breakdown.py against the mesher's own measure: one aqmesh run on rect30
+(a rectangle whose walls are all 30 degrees off the metric's constant axes) writes a mesh and its
+--stats; the script, an independent implementation in Python, must find
+  - the same share of edges more than 10 degrees off (EdgesOff10Degrees) and of boundary edges
+    so (BoundaryEdgesOff10Degrees), to the JSON's six digits;
+  - every boundary edge more than 10 degrees off (each lies on a wall, 30 degrees off);
+  - classes that add up to the off edges, none of them negative.
+Usage: python3 CheckAlignmentBreakdown.py AQMESH DATA_DIR OUT_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "Examples"))
+from alignment_breakdown import breakdown  # noqa: E402
+
+from aqmchecks import check, summary  # noqa: E402
+
+
+def main(argv):
+    if len(argv) != 3:
+        raise SystemExit(__doc__)
+    aqmesh, data, out = argv
+    os.makedirs(out, exist_ok=True)
+    mesh = os.path.join(out, "breakdown_rect30.vtu")
+    p = subprocess.run([aqmesh, os.path.join(data, "rect30.vtp"), mesh, "--tensors", "Metric", "--stats"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if not check(p.returncode == 0, "aqmesh on rect30 exits 0 (%d: %s)" % (p.returncode, p.stderr.strip())):
+        return summary("CheckAlignmentBreakdown")
+    q = json.loads(p.stdout)["Mesh"]
+    edges, boundary_edges, measured, off, off_irregular = breakdown(mesh)
+    total = sum(off.values())
+    check(edges == q["Edges"] and measured == edges, "edges %d, with axes %d (aqmesh: %d, all with axes)"
+          % (edges, measured, q["Edges"]))
+    check(abs(total / measured - q["EdgesOff10Degrees"]) < 1e-5,
+          "off share %.6f (aqmesh %.6f)" % (total / measured, q["EdgesOff10Degrees"]))
+    check(abs(off[0] / measured - q["BoundaryEdgesOff10Degrees"]) < 1e-5,
+          "boundary off share %.6f (aqmesh %.6f)" % (off[0] / measured, q["BoundaryEdgesOff10Degrees"]))
+    check(off[0] == boundary_edges > 0, "every one of the %d boundary edges off (%d)" % (boundary_edges, off[0]))
+    check(all(v >= 0 for v in off.values()) and set(off) <= set(range(5)) and
+          all(off_irregular[k] <= off[k] for k in off), "classes consistent: %s" % dict(off))
+    return summary("CheckAlignmentBreakdown")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -291,12 +291,12 @@ if (Python3_Interpreter_FOUND)
   set_tests_properties(CLI.Fuzz PROPERTIES TIMEOUT 300 LABELS "cli" FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
 endif ()
 
-# Examples/alignment_breakdown.py agrees with aqmesh --stats on rect30 (Python/CheckAlignmentBreakdown.py).
+# Examples/quality_breakdown.py agrees with aqmesh --stats on rect30 (Python/CheckQualityBreakdown.py).
 if (Python3_Interpreter_FOUND)
-  add_test(NAME CLI.AlignmentBreakdown COMMAND "${Python3_EXECUTABLE}"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckAlignmentBreakdown.py" ${_aqmesh} "${AQM_DATA_DIR}"
+  add_test(NAME CLI.QualityBreakdown COMMAND "${Python3_EXECUTABLE}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckQualityBreakdown.py" ${_aqmesh} "${AQM_DATA_DIR}"
     "${AQM_TEST_OUTPUT_DIR}")
-  set_tests_properties(CLI.AlignmentBreakdown PROPERTIES TIMEOUT 120 LABELS "cli"
+  set_tests_properties(CLI.QualityBreakdown PROPERTIES TIMEOUT 120 LABELS "cli"
     FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
 endif ()
 

@@ -1,6 +1,7 @@
-"""Where a quad mesh's edges more than 10 degrees off the metric's axes are.
+"""Where a quad mesh's edges more than 10 degrees off the metric's axes are, and how many of its
+irregular vertices its boundary forces.
 
-    python3 Examples/alignment_breakdown.py MESH.vtu [METRIC_ARRAY]      (or pvpython)
+    python3 Examples/quality_breakdown.py MESH.vtu [METRIC_ARRAY]      (or pvpython)
 
 MESH is any quad mesh with a 9-component metric tensor point array (default "Metric", the one
 aqmesh writes). The alignment is measured as vtkQuadMeshQuality measures it (the angle of each
@@ -10,6 +11,12 @@ boundary, those touching a boundary node, those one and two rings further in, an
 counted again where they touch an irregular interior vertex (valence other than 4). The 90th
 percentile is within 10 degrees when the off edges are at most 10% of the measured ones
 (docs/limits.md).
+
+Valence: in any quad mesh, the sum over the interior vertices of (4 - their edges) equals
+4 chi (chi = V - E + F, 1 minus the holes for a connected domain) plus the sum over the boundary
+vertices of (their quads - 2). An interior vertex of a strictly convex quad mesh has at least
+three edges, so when that sum is positive, at least that many interior vertices have valence 3:
+the boundary's quads alone fix a floor under the share of irregular vertices.
 """
 
 import collections
@@ -91,6 +98,35 @@ def breakdown(path, array="Metric"):
     return len(uses), boundary_edges, measured, off, off_irregular
 
 
+def valence(path):
+    """(interior vertices, irregular ones, valence-3 ones, sum over the interior of (4 - edges),
+    4 chi, sum over the boundary of (quads - 2)); None unless every cell is a quad."""
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    uses, quads = collections.Counter(), collections.Counter()
+    for c in range(mesh.GetNumberOfCells()):
+        ids = mesh.GetCell(c).GetPointIds()
+        if ids.GetNumberOfIds() != 4:
+            return None
+        for j in range(4):
+            a, b = ids.GetId(j), ids.GetId((j + 1) % 4)
+            uses[(min(a, b), max(a, b))] += 1
+            quads[a] += 1
+    edges = collections.Counter()
+    boundary = set()
+    for (a, b), k in uses.items():
+        edges[a] += 1
+        edges[b] += 1
+        if k == 1:
+            boundary.update((a, b))
+    interior = [v for v in edges if v not in boundary]
+    chi = len(edges) - len(uses) + mesh.GetNumberOfCells()
+    return (len(interior), sum(1 for v in interior if edges[v] != 4), sum(1 for v in interior if edges[v] == 3),
+            sum(4 - edges[v] for v in interior), 4 * chi, sum(quads[v] - 2 for v in boundary))
+
+
 def main(argv):
     if len(argv) not in (1, 2):
         raise SystemExit(__doc__)
@@ -101,6 +137,15 @@ def main(argv):
     for i, name in enumerate(CLASSES):
         print("  %-26s %5.1f%%  (%d; at an irregular vertex %d)"
               % (name, 100.0 * off[i] / max(measured, 1), off[i], off_irregular[i]))
+    v = valence(argv[0])
+    if v is not None:
+        interior, irregular, three, total, four_chi, excess = v
+        print("valence: %d interior vertices, %d irregular (%.2f%%), %d of valence 3; sum of (4 - edges) %d ="
+              " 4 chi %d + boundary's (quads - 2) %d" % (interior, irregular, 100.0 * irregular / max(interior, 1),
+                                                          three, total, four_chi, excess))
+        if total > 0:
+            print("  so at least %d interior vertices of valence 3 with these boundary quads: %.2f%%"
+                  % (total, 100.0 * total / max(interior, 1)))
 
 
 if __name__ == "__main__":

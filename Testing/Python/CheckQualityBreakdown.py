@@ -1,11 +1,14 @@
-"""Examples/alignment_breakdown.py against the mesher's own measure: one aqmesh run on rect30
+"""Examples/quality_breakdown.py against the mesher's own measure: one aqmesh run on rect30
 (a rectangle whose walls are all 30 degrees off the metric's constant axes) writes a mesh and its
 --stats; the script, an independent implementation in Python, must find
   - the same share of edges more than 10 degrees off (EdgesOff10Degrees) and of boundary edges
     so (BoundaryEdgesOff10Degrees), to the JSON's six digits;
   - every boundary edge more than 10 degrees off (each lies on a wall, 30 degrees off);
-  - classes that add up to the off edges, none of them negative.
-Usage: python3 CheckAlignmentBreakdown.py AQMESH DATA_DIR OUT_DIR
+  - classes that add up to the off edges, none of them negative;
+  - the valence identity (sum over the interior of (4 - edges) = 4 chi + the boundary's
+    sum of (quads - 2)), chi = 1 for the rectangle, the irregular share aqmesh gives, and at least
+    as many valence-3 vertices as the sum when it is positive.
+Usage: python3 CheckQualityBreakdown.py AQMESH DATA_DIR OUT_DIR
 """
 import json
 import os
@@ -14,7 +17,7 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "Examples"))
-from alignment_breakdown import breakdown  # noqa: E402
+from quality_breakdown import breakdown, valence  # noqa: E402
 
 from aqmchecks import check, summary  # noqa: E402
 
@@ -28,7 +31,7 @@ def main(argv):
     p = subprocess.run([aqmesh, os.path.join(data, "rect30.vtp"), mesh, "--tensors", "Metric", "--stats"],
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if not check(p.returncode == 0, "aqmesh on rect30 exits 0 (%d: %s)" % (p.returncode, p.stderr.strip())):
-        return summary("CheckAlignmentBreakdown")
+        return summary("CheckQualityBreakdown")
     q = json.loads(p.stdout)["Mesh"]
     edges, boundary_edges, measured, off, off_irregular = breakdown(mesh)
     total = sum(off.values())
@@ -41,7 +44,13 @@ def main(argv):
     check(off[0] == boundary_edges > 0, "every one of the %d boundary edges off (%d)" % (boundary_edges, off[0]))
     check(all(v >= 0 for v in off.values()) and set(off) <= set(range(5)) and
           all(off_irregular[k] <= off[k] for k in off), "classes consistent: %s" % dict(off))
-    return summary("CheckAlignmentBreakdown")
+    interior, irregular, three, total, four_chi, excess = valence(mesh)
+    check(total == four_chi + excess and four_chi == 4, "valence sum %d = 4 chi %d + boundary %d"
+          % (total, four_chi, excess))
+    check(abs(irregular / interior - q["IrregularVertices"]) < 1e-5 and three >= total,
+          "irregular %d of %d (aqmesh %.6f), valence 3: %d >= %d" % (irregular, interior, q["IrregularVertices"],
+                                                                      three, total))
+    return summary("CheckQualityBreakdown")
 
 
 if __name__ == "__main__":

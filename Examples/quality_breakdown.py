@@ -16,7 +16,9 @@ Valence: in any quad mesh, the sum over the interior vertices of (4 - their edge
 4 chi (chi = V - E + F, 1 minus the holes for a connected domain) plus the sum over the boundary
 vertices of (their quads - 2). An interior vertex of a strictly convex quad mesh has at least
 three edges, so when that sum is positive, at least that many interior vertices have valence 3:
-the boundary's quads alone fix a floor under the share of irregular vertices.
+the boundary's quads alone fix a floor under the share of irregular vertices. This holds for a
+valid mesh (every edge in one or two quads, every quad strictly convex) whose boundary loops do not
+touch: a vertex on two loops shifts the sum by 2.
 """
 
 import collections

@@ -35,9 +35,8 @@ struct MeshQuality
   double IsotropicEdges = 0.0; ///< share of edges where M is isotropic (no alignment measured)
   /// Shares of the anisotropic edges (those the percentiles are over) more than 10 degrees off the
   /// axes: all of them, and those on the boundary, which follow the input boundary wherever the
-  /// nodes are on it. The 90th percentile is within 10 degrees when the first is at most 0.1, the
-  /// second is the part of that budget the boundary's direction takes (nearest rank: within an
-  /// edge).
+  /// nodes are on it. The 90th percentile is within 10 degrees when the first is at most 0.1; the
+  /// second is the part of that budget the boundary's direction takes.
   double EdgesOff10Degrees = 0.0, BoundaryEdgesOff10Degrees = 0.0;
   double MetricArea = 0.0; ///< integral of sqrt(det M) over the elements
   double ElementsOverMetricArea = 0.0;

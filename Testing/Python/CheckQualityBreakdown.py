@@ -8,6 +8,8 @@
   - the valence identity (sum over the interior of (4 - edges) = 4 chi + the boundary's
     sum of (quads - 2)), chi = 1 for the rectangle, the irregular share aqmesh gives, and at least
     as many valence-3 vertices as the sum when it is positive.
+and on the thin band (shock_band, isotropic beyond 10 from its curve), the same edges with axes
+(1 - IsotropicEdges) and the same off shares.
 Usage: python3 CheckQualityBreakdown.py AQMESH DATA_DIR OUT_DIR
 """
 import json
@@ -50,6 +52,23 @@ def main(argv):
     check(abs(irregular / interior - q["IrregularVertices"]) < 1e-5 and three >= total,
           "irregular %d of %d (aqmesh %.6f), valence 3: %d >= %d" % (irregular, interior, q["IrregularVertices"],
                                                                       three, total))
+    # The thin band, isotropic beyond 10 from its curve: the isotropic edges left out the same way.
+    band = os.path.join(out, "breakdown_shock_band.vtu")
+    p = subprocess.run([aqmesh, os.path.join(data, "shock_band.vtp"), band, "--direction", "X2", "--size",
+                        "BaseSize", "--aspect", "AspectRatio", "--stats"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if check(p.returncode == 0, "aqmesh on shock_band exits 0 (%d: %s)" % (p.returncode, p.stderr.strip())):
+        q = json.loads(p.stdout)["Mesh"]
+        edges, boundary_edges, measured, off, off_irregular = breakdown(band)
+        check(edges == q["Edges"] and 0 < measured < edges and
+              abs(1.0 - measured / edges - q["IsotropicEdges"]) < 1e-5,
+              "shock_band: %d of %d edges with axes (aqmesh: isotropic share %.6f)"
+              % (measured, edges, q["IsotropicEdges"]))
+        check(abs(sum(off.values()) / measured - q["EdgesOff10Degrees"]) < 1e-5 and
+              abs(off[0] / measured - q["BoundaryEdgesOff10Degrees"]) < 1e-5,
+              "shock_band: off shares %.6f / %.6f (aqmesh %.6f / %.6f)"
+              % (sum(off.values()) / measured, off[0] / measured, q["EdgesOff10Degrees"],
+                 q["BoundaryEdgesOff10Degrees"]))
     return summary("CheckQualityBreakdown")
 
 

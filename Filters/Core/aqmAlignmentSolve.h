@@ -14,7 +14,7 @@
 // symmetric solve (Eigen's SimplicialLDLT; the same result for any thread count).
 //
 // The rounds: the angles are reweighted (robustly, by Cauchy's weights: an angle of slope t costs
-// log(1 + (t / 0.08)^2), so that a lattice's misfit is taken up by few edges near its defects
+// log(1 + (t / 0.1)^2), so that a lattice's misfit is taken up by few edges near its defects
 // rather than spread as a shear over all: the median is what the quality measures), the edges of
 // quads whose metric scaled Jacobian (the lower of the metric at the centroid's and of the mean of
 // the nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its
@@ -60,7 +60,17 @@
 // 24.6/20.1/30.0/25.4/30.4/1.8/8.5 -> 28.2/22.5/30.0/27.9/32.5/1.1/7.9, the band within 0.004,
 // metric scaled Jacobian mean up to 0.005 lower; at sizes x0.25 (seed 1) the 90th percentile
 // fig10 7.0 -> 4.2, fig11 3.4 -> 3.0, the band 4.2 -> 3.4, holes 12.2 -> 14.1. Scale 0.1: medians
-// 1.64/1.29/1.20/3.02/1.80/0.13/0.96.
+// 1.64/1.29/1.20/3.02/1.80/0.13/0.96 (then; the scale was 0.08).
+//
+// The scale, 0.1 since the repair of the alignment's count (aqmQuadSmoothing.h) takes the edges
+// a wider scale leaves just past 10 degrees: measured with aqmesh over seeds 1 to 8 against 0.08
+// (means; fig10/fig11/holes/shock_band/cylinder/airfoil), the 90th percentile 20.1/12.9/23.4/10.8/
+// 1.4/5.5 -> 19.4/11.9/22.8/10.2/1.7/5.6 degrees (the band within 10 on 7 seeds of 8, 4 before),
+// the median 1.16/0.99/2.16/0.85/0.13/0.75 -> 1.32/1.07/2.36/0.88/0.14/0.78 (holes at most 2.56,
+// 2.50 before); 0.12: 19.1/11.0/22.2/10.0 but holes' median up to 2.98, 0.15 and 0.2 up to 3.49 and
+// 4.17 over seeds 1 to 4, against the target's 3; 0.04: every 90th percentile higher. The share in
+// the band within 0.002, the metric scaled Jacobian's minimum within 0.03; of the 300 random
+// inputs the same 79 poor, the band lower on 147 and higher on 92 (median 0, worst -0.015).
 //
 // Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
 // factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held
@@ -126,7 +136,7 @@ struct GlobalAlignmentOptions
     Linear = 1
   };
   Robust Reweighting = Robust::Cauchy;
-  double CauchyScale = 0.08; ///< tan(4.6 deg)
+  double CauchyScale = 0.1; ///< tan(5.7 deg)
   double RobustSlope = 0.05; ///< Linear: tan(2.9 deg), above it an angle costs linearly
   int MinRounds = 5;         ///< rounds of reweighting at least
   int MaxRounds = 20;        ///< rounds at most

@@ -11,9 +11,11 @@
 // off than it was or than 10 degrees; one further off than T may go further off, and some do (the
 // edges beyond T do not count in the percentile, and letting them go further off is what brings
 // more edges within 10 degrees); edges within 3 degrees stay so, the band keeps its edges, the
-// boundary nodes stay and the mesh stays valid. The 90th percentile falls (23.4 to 9.6 degrees,
-// seed 1, when written; 26.3 to 10.8 before the edge-length repair kept edges within 10 degrees
-// so; to 21.4 with the repair's first form, which let no edge go further off).
+// boundary nodes stay and the mesh stays valid. The 90th percentile falls (23.6 to 9.9 degrees,
+// seed 1, with the global solve's Cauchy scale 0.1, 652 -> 674 edges within 10 degrees, 9 of the
+// 75 edges beyond T further off; 23.4 to 9.6 with 0.08; 26.3 to 10.8 before the edge-length repair
+// kept edges within 10 degrees so; to 21.4 with the repair's first form, which let no edge go
+// further off).
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"

@@ -136,7 +136,7 @@ struct GlobalAlignmentOptions
     Linear = 1
   };
   Robust Reweighting = Robust::Cauchy;
-  double CauchyScale = 0.1; ///< tan(5.7 deg)
+  double CauchyScale = 0.1;  ///< tan(5.7 deg)
   double RobustSlope = 0.05; ///< Linear: tan(2.9 deg), above it an angle costs linearly
   int MinRounds = 5;         ///< rounds of reweighting at least
   int MaxRounds = 20;        ///< rounds at most

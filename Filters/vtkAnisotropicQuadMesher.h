@@ -177,7 +177,7 @@ public:
    * it, which does not count in it, may. No edge leaves 3 degrees or the metric band, and the
    * node's quads keep a metric scaled Jacobian of min(0.6, their worst before). Default on. It
    * lengthens edges within the band, which raises the largest interpolation error on
-   * fast-grading Hessian metrics (up to 23% on the bundled front): turn it off for error-driven
+   * fast-grading Hessian metrics (up to 24% on the bundled front): turn it off for error-driven
    * adaptation (README, Mesh adaptation).
    */
   vtkSetMacro(RepairAlignment, bool);

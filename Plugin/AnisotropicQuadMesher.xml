@@ -155,7 +155,7 @@
           percentile at the start goes no further off than it was (or than 10 degrees); one beyond
           it may. No edge leaves 3 degrees or the metric band; quads keep a metric scaled Jacobian
           of min(0.6, their worst before). Turn it off for error-driven adaptation from a
-          Hessian: it raises the largest interpolation error there (up to 23% on the bundled
+          Hessian: it raises the largest interpolation error there (up to 24% on the bundled
           front).
         </Documentation>
       </IntVectorProperty>

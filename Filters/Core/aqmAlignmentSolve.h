@@ -70,7 +70,8 @@
 // 2.50 before); 0.12: 19.1/11.0/22.2/10.0 but holes' median up to 2.98, 0.15 and 0.2 up to 3.49 and
 // 4.17 over seeds 1 to 4, against the target's 3; 0.04: every 90th percentile higher. The share in
 // the band within 0.002, the metric scaled Jacobian's minimum within 0.03; of the 300 random
-// inputs the same 79 poor, the band lower on 147 and higher on 92 (median 0, worst -0.015).
+// inputs 79 poor either way (two in, two out), the band lower on 147 and higher on 92 (median 0,
+// worst -0.015).
 //
 // Cost: each round assembles the normal equations edge by edge (one 4 x 4 block each) and
 // factorises them (Eigen's SimplicialLDLT), its fill-reducing ordering computed only when the held

@@ -700,9 +700,9 @@ void Pipeline(const std::string& data)
     "the mesher's metric area is the complexity asked");
   AQM_CHECK(aqmtest::JsonNumber(quality, "EdgesInBand") > 0.9, "the mesh follows the metric");
   AQM_CHECK(aqmtest::JsonNumber(quality, "MetricJacobianMin") > 0.3, "no poor quad in the metric");
-  // (2.1 degrees when measured on 2026-12-24; an earlier version's global alignment solve kept
-  // no round on a front of width 1/8 on 21 x 21 points, 7.1 degrees, where it now keeps round 20,
-  // 1.7 degrees: docs/limits.md.)
+  // (2.3 degrees when measured on 2026-12-24; an earlier version's global alignment solve kept
+  // no round on a front of width 1/8 on 21 x 21 points, 7.1 degrees, where it now keeps round 19,
+  // 1.8 degrees: docs/limits.md.)
   AQM_CHECK(aqmtest::JsonNumber(quality, "AlignmentMedian") < 5.0, "aligned with the front");
 
   // What the adaptation is for: the front's interpolation error, against a uniform mesh of at

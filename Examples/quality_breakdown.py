@@ -44,8 +44,8 @@ def log_tensor(a, b, c):
 CLASSES = ["on the boundary", "touching a boundary node", "one ring in", "two rings in", "further in"]
 
 
-def breakdown(path, array="Metric"):
-    """(edges, boundary edges, edges with axes, off edges per class, of them at an irregular vertex)."""
+def read(path, array="Metric"):
+    """The mesh and its metric array; exits with a message unless it has cells and the array."""
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
@@ -53,17 +53,22 @@ def breakdown(path, array="Metric"):
     metric = mesh.GetPointData().GetArray(array)
     if mesh.GetNumberOfCells() == 0 or metric is None or metric.GetNumberOfComponents() != 9:
         raise SystemExit("%s: no cells, or no 9-component metric point array %s" % (path, array))
-    logs = []
-    for i in range(mesh.GetNumberOfPoints()):
-        t = metric.GetTuple9(i)
-        logs.append(log_tensor(t[0], t[1], t[4]))
-    uses = collections.Counter()
+    return mesh, metric
+
+
+def topology(mesh):
+    """(cells using each edge (a, b), a < b; each node's neighbours; the boundary nodes; each
+    node's cells; whether every cell is a quad)."""
+    uses, cells = collections.Counter(), collections.Counter()
+    all_quads = True
     for c in range(mesh.GetNumberOfCells()):
         ids = mesh.GetCell(c).GetPointIds()
         n = ids.GetNumberOfIds()
+        all_quads = all_quads and n == 4
         for j in range(n):
             a, b = ids.GetId(j), ids.GetId((j + 1) % n)
             uses[(min(a, b), max(a, b))] += 1
+            cells[a] += 1
     neighbours = collections.defaultdict(set)
     boundary = set()
     for (a, b), k in uses.items():
@@ -71,6 +76,16 @@ def breakdown(path, array="Metric"):
         neighbours[b].add(a)
         if k == 1:
             boundary.update((a, b))
+    return uses, neighbours, boundary, cells, all_quads
+
+
+def breakdown(mesh, metric):
+    """(edges, boundary edges, edges with axes, off edges per class, of them at an irregular vertex)."""
+    logs = []
+    for i in range(mesh.GetNumberOfPoints()):
+        t = metric.GetTuple9(i)
+        logs.append(log_tensor(t[0], t[1], t[4]))
+    uses, neighbours, boundary, _, _ = topology(mesh)
     ring = {v: 0 for v in boundary}  # graph distance to the boundary
     queue = collections.deque(boundary)
     while queue:
@@ -100,31 +115,15 @@ def breakdown(path, array="Metric"):
     return len(uses), boundary_edges, measured, off, off_irregular
 
 
-def valence(path):
+def valence(mesh):
     """(interior vertices, irregular ones, valence-3 ones, sum over the interior of (4 - edges),
     4 chi, sum over the boundary of (quads - 2)); None unless every cell is a quad."""
-    reader = vtkXMLUnstructuredGridReader()
-    reader.SetFileName(path)
-    reader.Update()
-    mesh = reader.GetOutput()
-    uses, quads = collections.Counter(), collections.Counter()
-    for c in range(mesh.GetNumberOfCells()):
-        ids = mesh.GetCell(c).GetPointIds()
-        if ids.GetNumberOfIds() != 4:
-            return None
-        for j in range(4):
-            a, b = ids.GetId(j), ids.GetId((j + 1) % 4)
-            uses[(min(a, b), max(a, b))] += 1
-            quads[a] += 1
-    edges = collections.Counter()
-    boundary = set()
-    for (a, b), k in uses.items():
-        edges[a] += 1
-        edges[b] += 1
-        if k == 1:
-            boundary.update((a, b))
-    interior = [v for v in edges if v not in boundary]
-    chi = len(edges) - len(uses) + mesh.GetNumberOfCells()
+    uses, neighbours, boundary, quads, all_quads = topology(mesh)
+    if not all_quads:
+        return None
+    interior = [v for v in neighbours if v not in boundary]
+    chi = len(neighbours) - len(uses) + mesh.GetNumberOfCells()
+    edges = {v: len(neighbours[v]) for v in neighbours}
     return (len(interior), sum(1 for v in interior if edges[v] != 4), sum(1 for v in interior if edges[v] == 3),
             sum(4 - edges[v] for v in interior), 4 * chi, sum(quads[v] - 2 for v in boundary))
 
@@ -132,14 +131,15 @@ def valence(path):
 def main(argv):
     if len(argv) not in (1, 2):
         raise SystemExit(__doc__)
-    edges, boundary_edges, measured, off, off_irregular = breakdown(*argv)
+    mesh, metric = read(*argv)
+    edges, boundary_edges, measured, off, off_irregular = breakdown(mesh, metric)
     total = sum(off.values())
     print("%s: %d edges (%d on the boundary), %d with axes; more than 10 degrees off: %.1f%% of them (%d)"
           % (argv[0], edges, boundary_edges, measured, 100.0 * total / max(measured, 1), total))
     for i, name in enumerate(CLASSES):
         print("  %-26s %5.1f%%  (%d; at an irregular vertex %d)"
               % (name, 100.0 * off[i] / max(measured, 1), off[i], off_irregular[i]))
-    v = valence(argv[0])
+    v = valence(mesh)
     if v is not None:
         interior, irregular, three, total, four_chi, excess = v
         print("valence: %d interior vertices, %d irregular (%.2f%%), %d of valence 3; sum of (4 - edges) %d ="

@@ -19,9 +19,20 @@ import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "Examples"))
-from quality_breakdown import breakdown, valence  # noqa: E402
+from quality_breakdown import breakdown, read, valence  # noqa: E402
 
 from aqmchecks import check, summary  # noqa: E402
+
+
+def mesh_case(aqmesh, data, out, case, options):
+    """aqmesh on Data/CASE.vtp with --stats: (the mesh read back, its metric, the Mesh summary),
+    or None after a failed check."""
+    path = os.path.join(out, "breakdown_%s.vtu" % case)
+    p = subprocess.run([aqmesh, os.path.join(data, case + ".vtp"), path] + options + ["--stats"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if not check(p.returncode == 0, "aqmesh on %s exits 0 (%d: %s)" % (case, p.returncode, p.stderr.strip())):
+        return None
+    return read(path) + (json.loads(p.stdout)["Mesh"],)
 
 
 def main(argv):
@@ -29,13 +40,11 @@ def main(argv):
         raise SystemExit(__doc__)
     aqmesh, data, out = argv
     os.makedirs(out, exist_ok=True)
-    mesh = os.path.join(out, "breakdown_rect30.vtu")
-    p = subprocess.run([aqmesh, os.path.join(data, "rect30.vtp"), mesh, "--tensors", "Metric", "--stats"],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if not check(p.returncode == 0, "aqmesh on rect30 exits 0 (%d: %s)" % (p.returncode, p.stderr.strip())):
+    run = mesh_case(aqmesh, data, out, "rect30", ["--tensors", "Metric"])
+    if run is None:
         return summary("CheckQualityBreakdown")
-    q = json.loads(p.stdout)["Mesh"]
-    edges, boundary_edges, measured, off, off_irregular = breakdown(mesh)
+    mesh, metric, q = run
+    edges, boundary_edges, measured, off, off_irregular = breakdown(mesh, metric)
     total = sum(off.values())
     check(edges == q["Edges"] and measured == edges, "edges %d, with axes %d (aqmesh: %d, all with axes)"
           % (edges, measured, q["Edges"]))
@@ -53,13 +62,11 @@ def main(argv):
           "irregular %d of %d (aqmesh %.6f), valence 3: %d >= %d" % (irregular, interior, q["IrregularVertices"],
                                                                       three, total))
     # The thin band, isotropic beyond 10 from its curve: the isotropic edges left out the same way.
-    band = os.path.join(out, "breakdown_shock_band.vtu")
-    p = subprocess.run([aqmesh, os.path.join(data, "shock_band.vtp"), band, "--direction", "X2", "--size",
-                        "BaseSize", "--aspect", "AspectRatio", "--stats"],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if check(p.returncode == 0, "aqmesh on shock_band exits 0 (%d: %s)" % (p.returncode, p.stderr.strip())):
-        q = json.loads(p.stdout)["Mesh"]
-        edges, boundary_edges, measured, off, off_irregular = breakdown(band)
+    run = mesh_case(aqmesh, data, out, "shock_band",
+                    ["--direction", "X2", "--size", "BaseSize", "--aspect", "AspectRatio"])
+    if run is not None:
+        mesh, metric, q = run
+        edges, boundary_edges, measured, off, off_irregular = breakdown(mesh, metric)
         check(edges == q["Edges"] and 0 < measured < edges and
               abs(1.0 - measured / edges - q["IsotropicEdges"]) < 1e-5,
               "shock_band: %d of %d edges with axes (aqmesh: isotropic share %.6f)"

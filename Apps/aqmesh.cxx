@@ -109,6 +109,10 @@ Options:
                          edge outside the metric band move to bring it in)
   --no-global-alignment  no global alignment solve at the very end (default: one sparse
                          least-squares solve aligns the edges with the metric's axes)
+  --no-alignment-polish  no plain least-squares polish after the global solve (default: run
+                         when the 90th percentile is past 10 degrees, kept only if it lowers
+                         it and the share past 10, the median within 2, the worst quad within
+                         0.01 or at least 0.5)
   --no-alignment-repair  no repair of the alignment's 90th percentile after the global solve
                          (default: nodes move to bring edges within 10 degrees, edges within
                          the percentile going no further off than they were or than 10; none
@@ -338,7 +342,7 @@ int main(int argc, char* argv[])
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
-       recut = true, rotate = true, repairAlignment = true, crossField = true,
+       recut = true, rotate = true, repairAlignment = true, crossField = true, polish = true,
        interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
@@ -350,8 +354,8 @@ int main(int argc, char* argv[])
   // The conversion steps a flag turns off (each on by default).
   const std::pair<const char*, bool*> conversionSwitches[] = { { "--no-recut", &recut },
     { "--no-slide", &slide }, { "--no-length-repair", &repairLengths },
-    { "--no-global-alignment", &globalAlignment }, { "--no-alignment-repair", &repairAlignment },
-    { "--no-rotate", &rotate } };
+    { "--no-global-alignment", &globalAlignment }, { "--no-alignment-polish", &polish },
+    { "--no-alignment-repair", &repairAlignment }, { "--no-rotate", &rotate } };
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -753,6 +757,7 @@ int main(int argc, char* argv[])
     mesher->SetRotatePoorQuads(rotate);
     mesher->SetRepairAlignment(repairAlignment);
     mesher->SetGlobalAlignment(globalAlignment);
+    mesher->SetAlignmentPolish(polish);
     mesher->SetGlobalAlignmentMaxNodes(globalMaxNodes);
     filter = mesher.GetPointer();
   }

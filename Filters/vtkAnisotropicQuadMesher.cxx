@@ -120,6 +120,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.RotatePoorQuads = this->RotatePoorQuads;
     settings.RepairAlignment = this->RepairAlignment;
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
+    settings.Alignment.Global.Polish = this->AlignmentPolish;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = aqm::StageProgress(this);
@@ -323,5 +324,6 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RotatePoorQuads: " << this->RotatePoorQuads << "\n";
   os << indent << "RepairAlignment: " << this->RepairAlignment << "\n";
   os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
+  os << indent << "AlignmentPolish: " << this->AlignmentPolish << "\n";
   os << indent << "GlobalAlignmentMaxNodes: " << this->GlobalAlignmentMaxNodes << "\n";
 }

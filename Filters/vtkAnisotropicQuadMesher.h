@@ -200,6 +200,21 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, after the global alignment solve, when the 90th percentile of the edges'
+   * angles to the metric's axes is still past 10 degrees: a plain least-squares solve from its
+   * result spreads the misfit its robust weights left on few edges (some just past 10 degrees),
+   * kept only if it lowers that percentile and the share of edges more than 10 degrees off, the
+   * median stays within 2 degrees (or its value before) and the worst metric scaled Jacobian
+   * within 0.01 of its value before (or at least 0.5). Default on; nothing without
+   * GlobalAlignment.
+   */
+  vtkSetMacro(AlignmentPolish, bool);
+  vtkGetMacro(AlignmentPolish, bool);
+  vtkBooleanMacro(AlignmentPolish, bool);
+  ///@}
+
+  ///@{
+  /**
    * Meshes with more free nodes than this skip the global alignment solve (default 30,000). Its
    * cost grows faster than the node count: the cylinder at sizes x0.25 (83,035 quads) took 59 s
    * and 403 MB with it (7 s and 87 MB without; measured before Cauchy's weights), and meets every
@@ -239,6 +254,7 @@ protected:
   bool RotatePoorQuads = true;
   bool RepairAlignment = true;
   bool GlobalAlignment = true;
+  bool AlignmentPolish = true;
   int GlobalAlignmentMaxNodes = 30000;
 
 private:

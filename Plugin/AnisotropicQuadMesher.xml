@@ -186,6 +186,21 @@
           Meshes with more free nodes than Global Alignment Max Nodes skip it.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AlignmentPolish"
+                         label="Alignment Polish"
+                         command="SetAlignmentPolish"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the global alignment solve, when the 90th percentile of the edges' angles to the
+          metric's axes is still past 10 degrees: a plain least-squares solve spreads the misfit
+          left on few edges, kept only if it lowers that percentile and the share of edges more
+          than 10 degrees off, the median staying within 2 degrees and the worst metric scaled
+          Jacobian within 0.01 of its value before (or at least 0.5).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="GlobalAlignmentMaxNodes"
                          label="Global Alignment Max Nodes"
                          command="SetGlobalAlignmentMaxNodes"
@@ -212,6 +227,7 @@
         <Property name="RepairAlignment"/>
         <Property name="RotatePoorQuads"/>
         <Property name="GlobalAlignment"/>
+        <Property name="AlignmentPolish"/>
         <Property name="GlobalAlignmentMaxNodes"/>
       </PropertyGroup>
       <PropertyGroup label="Output">

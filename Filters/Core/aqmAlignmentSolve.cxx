@@ -233,7 +233,9 @@ std::string GlobalAlignmentReport::ToJson() const
     ", \"FreeNodes\": " + std::to_string(this->FreeNodes) +
     ", \"MaxNodes\": " + std::to_string(this->MaxNodes) +
     ", \"Skipped\": " + std::string(this->Skipped ? "true" : "false") +
-    ", \"RoundKept\": " + std::to_string(this->Round) + "}";
+    ", \"RoundKept\": " + std::to_string(this->Round) +
+    ", \"PolishRound\": " + std::to_string(this->PolishRound) +
+    ", \"PolishKept\": " + std::string(this->PolishKept ? "true" : "false") + "}";
 }
 
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
@@ -671,5 +673,66 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     mesh.Points = lastGood;
   }
   return done(lastGoodRound);
+}
+
+bool PolishAlignment(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options,
+  GlobalAlignmentReport* report)
+{
+  auto done = [&](int round, bool kept)
+  {
+    if (report)
+    {
+      report->PolishRound = round;
+      report->PolishKept = kept;
+    }
+    return kept;
+  };
+  const size_t free = static_cast<size_t>(std::count(movable.begin(), movable.end(), 1));
+  if (!options.Enabled || !options.Polish || mesh.Quads.empty() || !mesh.Triangles.empty() ||
+    free == 0 || free > options.MaxNodes)
+  {
+    return done(0, false);
+  }
+  std::vector<Metric> metrics(mesh.Points.size());
+  auto measure = [&]()
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(metrics.size()),
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType v = b; v < e; ++v)
+        {
+          metrics[v] = metric(mesh.Points[v]);
+        }
+      });
+    return ComputeMeshQuality(mesh, metrics);
+  };
+  const MeshQuality before = measure();
+  if (before.AlignmentP90 <= options.PolishFrom)
+  {
+    return done(0, false);
+  }
+  GlobalAlignmentOptions square = options;
+  square.Reweighting = GlobalAlignmentOptions::Robust::Linear;
+  square.RobustSlope = 0.0;
+  square.AlignmentWeight = options.PolishWeight;
+  // The worst quad stays the worst it was (to the guard's slack), and none falls below the guard.
+  square.Guard = std::max(options.Guard, before.MetricJacobianMin);
+  const std::vector<Vec2> start = mesh.Points;
+  const int round = AlignGlobally(mesh, metric, movable, square);
+  if (round == 0)
+  {
+    return done(0, false);
+  }
+  const MeshQuality after = measure();
+  const bool kept = after.AlignmentP90 < before.AlignmentP90 &&
+    after.EdgesOff10Degrees < before.EdgesOff10Degrees &&
+    after.AlignmentMedian <= std::max(options.PolishMedian, before.AlignmentMedian) &&
+    after.MetricJacobianMin >= std::min(before.MetricJacobianMin - FloorSlack, options.Guard);
+  if (!kept)
+  {
+    mesh.Points = start;
+  }
+  return done(round, kept);
 }
 }

@@ -152,6 +152,15 @@ struct GlobalAlignmentOptions
   /// slide (there it changed meshes that the attempt with the boundary fixed aligns, mostly for
   /// the worse), so it runs in the last attempt only.
   bool RepairBand = true;
+  /// The polish (PolishAlignment), when the rounds leave the 90th percentile of the edges' angles
+  /// past PolishFrom degrees: a plain least-squares solve from their result, kept only if it
+  /// lowers that percentile and the share of edges more than 10 degrees off, the median staying
+  /// within max(PolishMedian, its value before) degrees.
+  bool Polish = true;
+  double PolishFrom = 10.0;  ///< the quality targets' 90th percentile
+  double PolishMedian = 2.0; ///< two thirds of the targets' median of 3 degrees
+  double PolishWeight =
+    10.0; ///< the angle's weight in the polish (AlignmentWeight's in the rounds)
 };
 
 /// What the solve did, for the user: whether it was asked for, the free nodes it saw, whether it
@@ -164,7 +173,12 @@ struct GlobalAlignmentReport
   size_t MaxNodes = 0;
   bool Skipped = false;
   int Round = 0;
-  /// {"Enabled": ..., "FreeNodes": ..., "MaxNodes": ..., "Skipped": ..., "RoundKept": ...}
+  /// The polish: the round its solve kept (0: it did not run or kept none) and whether the mesh
+  /// took it.
+  int PolishRound = 0;
+  bool PolishKept = false;
+  /// {"Enabled": ..., "FreeNodes": ..., "MaxNodes": ..., "Skipped": ..., "RoundKept": ...,
+  /// "PolishRound": ..., "PolishKept": ...}
   std::string ToJson() const;
 };
 
@@ -186,6 +200,17 @@ struct GlobalSliding
 int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<char>& movable, const GlobalAlignmentOptions& options = {},
   const GlobalSliding* sliding = nullptr, GlobalAlignmentReport* report = nullptr);
+
+/// The polish after AlignGlobally's rounds (the boundary fixed): their Cauchy weights leave a
+/// lattice's misfit on few edges, some of them just past the targets' 10 degrees, in rows the
+/// boundary or a defect holds; the square spreads it (AlignGlobally with no reweighting, from
+/// where the rounds left the nodes). Run when the 90th percentile (measured as aqmMeshQuality
+/// measures it, with the metric at the nodes) is past options.PolishFrom; kept under the rule of
+/// GlobalAlignmentOptions::Polish, else the nodes go back. Returns whether the mesh took it;
+/// writes PolishRound and PolishKept to `report` when given.
+bool PolishAlignment(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const std::vector<char>& movable, const GlobalAlignmentOptions& options = {},
+  GlobalAlignmentReport* report = nullptr);
 }
 
 #endif

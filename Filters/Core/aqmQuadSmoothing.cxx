@@ -1305,6 +1305,7 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     {
       AlignGlobally(mesh, metric, movable, alignment.Global, nullptr, report);
     }
+    PolishAlignment(mesh, metric, movable, alignment.Global, report);
   }
   return moves;
 }

@@ -167,7 +167,7 @@ void ConversionProperties(const std::string& dir)
     const std::string said = report && report->GetNumberOfValues() ? report->GetValue(0) : "";
     auto has = [&](const char* s) { return said.find(s) != std::string::npos; };
     const bool ran = c.Smooth > 0 && c.MaxNodes >= 1000;
-    const bool kept = !has("\"RoundKept\": 0}");
+    const bool kept = !has("\"RoundKept\": 0,");
     const bool freeNodes = has("\"FreeNodes\": ") && !has("\"FreeNodes\": 0,");
     AQM_CHECK(has("\"Enabled\": true") == (c.Smooth > 0) && freeNodes == (c.Smooth > 0) &&
         has("\"Skipped\": true") == (c.MaxNodes < 1000) && (ran || !kept) &&

@@ -159,7 +159,8 @@ int main(int argc, char* argv[])
     " leftover triangles, no edge rotations at quads below a metric scaled Jacobian of 0.3, no"
     " repair of the alignment's count after the global solve, no"
     " edge-length"
-    " repair, no global alignment solve, no alignment sweeps, no sliding (neither in the"
+    " repair, no least-squares polish after the global solve, no global alignment solve, no "
+    "alignment sweeps, no sliding (neither in the"
     " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
@@ -180,6 +181,7 @@ int main(int argc, char* argv[])
     bool Recut = true;
     bool Rotate = true;
     bool AlignRepair = true;
+    bool Polish = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -197,6 +199,8 @@ int main(int argc, char* argv[])
     { "no alignment repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
       true, true, true, false },
     { "no length repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, false },
+    { "no alignment polish", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
+      true, true, true, true, false },
     { "no global alignment", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
       false },
     { "no alignment sweeps", MergeScore::Metric, sweeps, true, depth, cost, 0, valence },
@@ -222,6 +226,7 @@ int main(int argc, char* argv[])
       settings.RecutTriangles = variant.Recut;
       settings.RotatePoorQuads = variant.Rotate;
       settings.RepairAlignment = variant.AlignRepair;
+      settings.Alignment.Global.Polish = variant.Polish;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -240,7 +245,8 @@ int main(int argc, char* argv[])
               " repair, without the metric's limit along curved walls (sagitta ratio 0; the"
               " figures then measured against the metric as given) and without the cross field"
               " that orients isotropic regions (each only where it changes the case), without"
-              " the global alignment solve, and with the frontal lattice instead of the phase"
+              " the least-squares polish after the global solve, without the global alignment"
+              " solve, and with the frontal lattice instead of the phase"
               " lattice as the initial configuration (where the phase lattice is used).\n\n");
   std::printf("| case | variant | in band | alignment median | alignment p90 | metric SJ min |"
               " irregular |\n|---|---|---|---|---|---|---|\n");
@@ -255,6 +261,7 @@ int main(int argc, char* argv[])
     InitialConfiguration Initial = InitialConfiguration::Phase;
     bool Recut = true;
     bool AlignRepair = true;
+    bool Polish = true;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
@@ -265,6 +272,8 @@ int main(int argc, char* argv[])
     { "no length repair", valence, false, sagitta, true },
     { "no curvature limit", valence, true, 0.0, true },
     { "no cross field", valence, true, sagitta, false },
+    { "no alignment polish", valence, true, sagitta, true, true, InitialConfiguration::Phase, true,
+      true, false },
     { "no global alignment", valence, true, sagitta, true, false },
     { "frontal lattice", valence, true, sagitta, true, true, InitialConfiguration::Lattice } };
   for (const auto& c : aqmcases::MesherCases)
@@ -302,6 +311,7 @@ int main(int argc, char* argv[])
         settings.Packing.Packing.Initial = variant.Initial;
         settings.RecutTriangles = variant.Recut;
         settings.RepairAlignment = variant.AlignRepair;
+        settings.Alignment.Global.Polish = variant.Polish;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

@@ -21,7 +21,8 @@
  * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
  * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage),
  * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
- * skipped them past GlobalAlignmentMaxNodes, the round it kept) and "CleanUp" (JSON: the leftover
+ * skipped them past GlobalAlignmentMaxNodes, the round it kept, the polish's round and whether
+ * it was kept) and "CleanUp" (JSON: the leftover
  * triangles' regions recut, the edges rotated at poor quads, the alignment repair's node moves).
  * Output port 1: the packed cells, as the output of vtkRectanglePacking.
  *

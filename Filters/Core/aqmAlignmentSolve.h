@@ -93,6 +93,20 @@
 // axes on boundary edges too, rect30 kept no round (13 of its 810 edges left the band); without any
 // row on them, fig10, fig11 and holes kept none.
 //
+// The polish (PolishAlignment): Cauchy's weights leave a lattice's misfit on few edges, some just
+// past the targets' 10 degrees, in rows that the boundary or a defect holds, where a robust loss
+// is flat. Where the 90th percentile is past 10 degrees after the rounds, one more solve with the
+// square (no reweighting, the angle weighted 10 instead of 5, the boundary fixed, from the
+// rounds' result, no quad's floor below the mesh's worst) spreads it over the rows beside them;
+// it is kept only if the percentile and the share of edges past 10 degrees fall, the median
+// stays within 2 degrees (or its value before) and the worst metric scaled Jacobian within 0.01
+// (or at least 0.5). Seeds 1 to 8 (aqmesh, without -> with): 90th percentile fig10 19.4 ->
+// 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 8 seeds of 8, 1 before), the thin band 10.2 ->
+// 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86; holes never takes it (its median
+// would pass 2 degrees), the layers never run it. Weight 5: fig11 within 10 on 7 seeds. A hinge
+// (an angle within tan 6 or 8 degrees costing nothing) did about as well where kept and no better
+// (docs/limits.md).
+//
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
 // radial), and a round is kept only if at most 1% of the edges left the band (with no such limit,

@@ -101,9 +101,10 @@
 // it is kept only if the percentile and the share of edges past 10 degrees fall, the median
 // stays within 2 degrees (or its value before) and the worst metric scaled Jacobian within 0.01
 // (or at least 0.5). Seeds 1 to 8 (aqmesh, without -> with): 90th percentile fig10 19.4 ->
-// 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 8 seeds of 8, 1 before), the thin band 10.2 ->
-// 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86; holes never takes it (its median
-// would pass 2 degrees), the layers never run it. Weight 5: fig11 within 10 on 7 seeds. A hinge
+// 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 7 seeds of 8, 1 before; the eighth 10.02), the
+// thin band 10.2 -> 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86; holes never
+// takes it (its median would pass 2 degrees), the layers never run it. Weight 5: the band 9.35,
+// fig10's scaled Jacobian mean 0.937 against 0.944. A hinge
 // (an angle within tan 6 or 8 degrees costing nothing) did about as well where kept and no better
 // (docs/limits.md).
 //

@@ -716,6 +716,8 @@ bool PolishAlignment(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   square.Reweighting = GlobalAlignmentOptions::Robust::Linear;
   square.RobustSlope = 0.0;
   square.AlignmentWeight = options.PolishWeight;
+  // Without reweighting, a round with no guard to tighten solves the same system again.
+  square.MinRounds = 1;
   // The worst quad stays the worst it was (to the guard's slack), and none falls below the guard.
   square.Guard = std::max(options.Guard, before.MetricJacobianMin);
   const std::vector<Vec2> start = mesh.Points;

@@ -170,7 +170,9 @@ struct GlobalAlignmentOptions
   /// The polish (PolishAlignment), when the rounds leave the 90th percentile of the edges' angles
   /// past PolishFrom degrees: a plain least-squares solve from their result, kept only if it
   /// lowers that percentile and the share of edges more than 10 degrees off, the median staying
-  /// within max(PolishMedian, its value before) degrees.
+  /// within max(PolishMedian, its value before) degrees and the worst metric scaled Jacobian
+  /// within 0.01 of its value before (or at least Guard). The band is held as in the rounds (at
+  /// most 1% of the edges may leave it).
   bool Polish = true;
   double PolishFrom = 10.0;  ///< the quality targets' 90th percentile
   double PolishMedian = 2.0; ///< two thirds of the targets' median of 3 degrees
@@ -219,10 +221,11 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
 /// The polish after AlignGlobally's rounds (the boundary fixed): their Cauchy weights leave a
 /// lattice's misfit on few edges, some of them just past the targets' 10 degrees, in rows the
 /// boundary or a defect holds; the square spreads it (AlignGlobally with no reweighting, from
-/// where the rounds left the nodes). Run when the 90th percentile (measured as aqmMeshQuality
-/// measures it, with the metric at the nodes) is past options.PolishFrom; kept under the rule of
-/// GlobalAlignmentOptions::Polish, else the nodes go back. Returns whether the mesh took it;
-/// writes PolishRound and PolishKept to `report` when given.
+/// where the rounds left the nodes, or where they were if the rounds kept none). Run when the
+/// 90th percentile (measured as aqmMeshQuality measures it, with the metric at the nodes) is past
+/// options.PolishFrom, on an all-quad mesh of at most options.MaxNodes free nodes; kept under the
+/// rule of GlobalAlignmentOptions::Polish, else the nodes go back. Returns whether the mesh took
+/// it; writes PolishRound and PolishKept to `report` when given.
 bool PolishAlignment(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const std::vector<char>& movable, const GlobalAlignmentOptions& options = {},
   GlobalAlignmentReport* report = nullptr);

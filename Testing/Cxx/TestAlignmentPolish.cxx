@@ -64,7 +64,10 @@ void Case(const char* dir, const char* file, int mode, Expect expect)
   QuadMesherSettings settings;
   settings.RepairAlignment = settings.RotatePoorQuads = false;
   settings.Alignment.Global.Polish = false;
-  const MixedMesh before = MeshQuads(*pb.Dom, *pb.Field, settings).Mesh;
+  const QuadMesh off = MeshQuads(*pb.Dom, *pb.Field, settings);
+  AQM_CHECK(off.GlobalAlignment.PolishRound == 0 && !off.GlobalAlignment.PolishKept,
+    file << ": with the polish off, the report says none ran");
+  const MixedMesh& before = off.Mesh;
   MixedMesh after = before;
   const auto metric = [&pb](Vec2 p) { return pb.Field->At(p); };
   const std::vector<char> movable = InteriorNodes(before);

@@ -159,9 +159,9 @@ int main(int argc, char* argv[])
     " leftover triangles, no edge rotations at quads below a metric scaled Jacobian of 0.3, no"
     " repair of the alignment's count after the global solve, no"
     " edge-length"
-    " repair, no least-squares polish after the global solve, no global alignment solve, no "
-    "alignment sweeps, no sliding (neither in the"
-    " alignment nor in the smoothing), no smoothing (no alignment either), paper's score (Omega)"
+    " repair, no least-squares polish after the global solve, no global alignment solve, no"
+    " alignment sweeps, no sliding (neither in the alignment nor in the smoothing), no smoothing "
+    "(no alignment either), paper's score (Omega)"
     " with the rest, paper (Omega, none of the rest).\n\n");
   std::printf(
     "| case | variant | quads | in band | alignment median/p90 | metric SJ min/mean/>0.5 |"

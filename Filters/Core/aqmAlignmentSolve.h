@@ -104,9 +104,8 @@
 // 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 7 seeds of 8, 1 before; the eighth 10.02), the
 // thin band 10.2 -> 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86; holes never
 // takes it (its median would pass 2 degrees), the layers never run it. Weight 5: the band 9.35,
-// fig10's scaled Jacobian mean 0.937 against 0.944. A hinge
-// (an angle within tan 6 or 8 degrees costing nothing) did about as well where kept and no better
-// (docs/limits.md).
+// fig10's scaled Jacobian mean 0.937 against 0.944. A hinge (an angle within tan 6 or 8 degrees
+// costing nothing) did about as well where kept and no better (docs/limits.md).
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
@@ -174,10 +173,9 @@ struct GlobalAlignmentOptions
   /// within 0.01 of its value before (or at least Guard). The band is held as in the rounds (at
   /// most 1% of the edges may leave it).
   bool Polish = true;
-  double PolishFrom = 10.0;  ///< the quality targets' 90th percentile
-  double PolishMedian = 2.0; ///< two thirds of the targets' median of 3 degrees
-  double PolishWeight =
-    10.0; ///< the angle's weight in the polish (AlignmentWeight's in the rounds)
+  double PolishFrom = 10.0;   ///< the quality targets' 90th percentile
+  double PolishMedian = 2.0;  ///< two thirds of the targets' median of 3 degrees
+  double PolishWeight = 10.0; ///< the angle's weight in the polish (the rounds': AlignmentWeight)
 };
 
 /// What the solve did, for the user: whether it was asked for, the free nodes it saw, whether it

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <map>
 
 #include "vtkSMPTools.h"
@@ -215,20 +214,25 @@ MeshQuality ComputeMeshQuality(const MixedMesh& mesh, const std::vector<Metric>&
     q.EdgesInBand = static_cast<double>(inBand) / lengths.size();
   }
   {
+    // The edges with axes (angle -1: none), and those of them more than the targets' 10 degrees
+    // off, on the boundary too.
     std::vector<double> aligned;
     aligned.reserve(angles.size());
-    std::copy_if(
-      angles.begin(), angles.end(), std::back_inserter(aligned), [](double a) { return a >= 0.0; });
+    int off = 0, boundaryOff = 0;
+    for (size_t k = 0; k < angles.size(); ++k)
+    {
+      if (angles[k] < 0.0)
+      {
+        continue;
+      }
+      aligned.push_back(angles[k]);
+      off += angles[k] > 10.0;
+      boundaryOff += angles[k] > 10.0 && cellsOnEdge[k] == 1;
+    }
     q.IsotropicEdges =
       angles.empty() ? 0.0 : static_cast<double>(angles.size() - aligned.size()) / angles.size();
     q.AlignmentMedian = Percentile(aligned, 0.5);
     q.AlignmentP90 = Percentile(aligned, 0.9);
-    int off = 0, boundaryOff = 0;
-    for (size_t k = 0; k < angles.size(); ++k)
-    {
-      off += angles[k] > 10.0;
-      boundaryOff += angles[k] > 10.0 && cellsOnEdge[k] == 1;
-    }
     if (!aligned.empty())
     {
       q.EdgesOff10Degrees = static_cast<double>(off) / aligned.size();

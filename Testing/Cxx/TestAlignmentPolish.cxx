@@ -13,6 +13,7 @@
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmQuadMesher.h"
 #include "aqmBundledCases.h"
+#include "aqmMeshTest.h"
 #include "aqmTest.h"
 
 #include <algorithm>
@@ -26,31 +27,6 @@ using namespace aqm;
 
 namespace
 {
-/// Interior nodes (not on an edge of one quad only): those the solve may move.
-std::vector<char> InteriorNodes(const MixedMesh& m)
-{
-  std::vector<std::pair<int, int>> sides;
-  for (const auto& q : m.Quads)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      sides.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
-    }
-  }
-  std::sort(sides.begin(), sides.end());
-  std::vector<char> interior(m.Points.size(), 1);
-  for (size_t i = 0; i < sides.size(); ++i)
-  {
-    const bool once =
-      (i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]);
-    if (once)
-    {
-      interior[sides[i].first] = interior[sides[i].second] = 0;
-    }
-  }
-  return interior;
-}
-
 enum class Expect
 {
   Kept,
@@ -70,7 +46,12 @@ void Case(const char* dir, const char* file, int mode, Expect expect)
   const MixedMesh& before = off.Mesh;
   MixedMesh after = before;
   const auto metric = [&pb](Vec2 p) { return pb.Field->At(p); };
-  const std::vector<char> movable = InteriorNodes(before);
+  // The nodes the solve may move: those not on the boundary.
+  std::vector<char> movable = aqmtest::BoundaryNodes(before);
+  for (char& m : movable)
+  {
+    m = !m;
+  }
   GlobalAlignmentReport report;
   const bool kept = PolishAlignment(after, metric, movable, GlobalAlignmentOptions{}, &report);
   const MeshQuality qb = ComputeMeshQuality(before, *pb.Field);

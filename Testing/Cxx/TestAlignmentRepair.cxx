@@ -153,17 +153,11 @@ void ThinBand(const char* dir)
   const MeshValidity v = CheckMesh(after, pb.Dom.get(), 30.0);
   AQM_CHECK(v.Valid(), "thin band: " << v.Describe());
   // Boundary nodes: the ends of the edges in one quad only.
-  const std::vector<std::pair<int, int>> sides = Sides(before);
+  const std::vector<char> onBoundary = aqmtest::BoundaryNodes(before);
   int boundary = 0;
-  for (size_t i = 0; i < sides.size(); ++i)
+  for (size_t n = 0; n < onBoundary.size(); ++n)
   {
-    const bool once =
-      (i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]);
-    if (!once)
-    {
-      continue;
-    }
-    for (int n : { sides[i].first, sides[i].second })
+    if (onBoundary[n])
     {
       ++boundary;
       AQM_CHECK(after.Points[n].x == before.Points[n].x && after.Points[n].y == before.Points[n].y,

@@ -1,10 +1,14 @@
 // Small checks on the core's meshes (aqm::MixedMesh) shared by the C++ tests of the conversion's
-// clean-ups: the area covered and the strict convexity of every quad.
+// clean-ups: the area covered, the strict convexity of every quad and the boundary nodes.
 #ifndef aqmMeshTest_h
 #define aqmMeshTest_h
 
 #include "Core/aqmPredicates.h"
 #include "Core/aqmQuadConversion.h"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace aqmtest
 {
@@ -45,6 +49,31 @@ inline bool StrictlyConvex(const aqm::MixedMesh& m)
     }
   }
   return true;
+}
+
+/// Per node, 1 on the boundary of the quads (an end of an edge in one quad only), else 0.
+inline std::vector<char> BoundaryNodes(const aqm::MixedMesh& m)
+{
+  std::vector<std::pair<int, int>> sides;
+  for (const auto& q : m.Quads)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      sides.emplace_back(std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4]));
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  std::vector<char> boundary(m.Points.size(), 0);
+  for (size_t i = 0; i < sides.size(); ++i)
+  {
+    const bool once =
+      (i == 0 || sides[i] != sides[i - 1]) && (i + 1 == sides.size() || sides[i] != sides[i + 1]);
+    if (once)
+    {
+      boundary[sides[i].first] = boundary[sides[i].second] = 1;
+    }
+  }
+  return boundary;
 }
 }
 

@@ -772,6 +772,157 @@ def check_solution(path):
     return problems
 
 
+# ----------------------------------------------------------------------------------------------
+# cases 11 and 12: a backward-facing step with a layer on each wall, its metric the intersection
+# of the walls' (right), or of a faulty intersection (spiky)
+# ----------------------------------------------------------------------------------------------
+
+STEP_X, STEP_Y = 1.0, 0.5  # the step's top corner; the channel is [0, L] x [0, 1]
+STEP_H0, STEP_GROWTH, STEP_HT = 0.0025, 0.15, 0.05  # normal size at a wall, its growth, far size
+
+
+def step_walls(length):
+    """The walls as segments: the inlet's floor, the step's face, the floor behind it, the top."""
+    return [((0.0, STEP_Y), (STEP_X, STEP_Y)), ((STEP_X, STEP_Y), (STEP_X, 0.0)),
+            ((STEP_X, 0.0), (length, 0.0)), ((0.0, 1.0), (length, 1.0))]
+
+
+def eig2(a, b, c):
+    """Eigenvalues l1 >= l2 of [[a, b], [b, c]] and the unit eigenvector of l1."""
+    m, d = 0.5 * (a + c), math.hypot(0.5 * (a - c), b)
+    t = 0.5 * math.atan2(2.0 * b, a - c)
+    return m + d, m - d, (math.cos(t), math.sin(t))
+
+
+def wall_tensor(p, wall):
+    """(xx, xy, yy) of one wall's layer at p: size h0 + growth d across (d the distance to the
+    segment, measured from its nearest point, so radial around its ends), the far size along."""
+    (ax, ay), (bx, by) = wall
+    dx, dy = bx - ax, by - ay
+    rx, ry = p[0] - ax, p[1] - ay
+    t = (rx * dx + ry * dy) / (dx * dx + dy * dy)
+    if 0.0 < t < 1.0:  # across the segment: its normal (exactly, not from a rounded projection)
+        nx, ny = unit(-dy, dx)
+        d = rx * nx + ry * ny
+        nx, ny, d = (nx, ny, d) if d >= 0.0 else (-nx, -ny, -d)
+    else:  # beyond an end: radial from it
+        if t >= 1.0:
+            rx, ry = p[0] - bx, p[1] - by
+        d = math.hypot(rx, ry)
+        nx, ny = unit(rx, ry) if d > 0.0 else unit(-dy, dx)
+    hn = min(STEP_H0 + STEP_GROWTH * d, STEP_HT)
+    wn, wt = 1.0 / (hn * hn), 1.0 / (STEP_HT * STEP_HT)
+    return (wn * nx * nx + wt * ny * ny, (wn - wt) * nx * ny, wn * ny * ny + wt * nx * nx)
+
+
+def intersect_metrics(m1, m2):
+    """The largest metric inside both (the smallest sizes of both in every direction), by
+    simultaneous reduction: with L the Cholesky factor of m1, S = L^-1 m2 L^-T is symmetric, and
+    the result is L Q max(Lambda, 1) Q^T L^T for S = Q Lambda Q^T."""
+    a, b, c = m1
+    l11 = math.sqrt(a)
+    l21 = b / l11
+    l22 = math.sqrt(c - l21 * l21)
+    i11, i21, i22 = 1.0 / l11, -l21 / (l11 * l22), 1.0 / l22  # L^-1 (lower triangular)
+    p, q, r = m2
+    s11 = i11 * i11 * p
+    s12 = i11 * (i21 * p + i22 * q)
+    s22 = i21 * i21 * p + 2.0 * i21 * i22 * q + i22 * i22 * r
+    e1, e2, (x, y) = eig2(s11, s12, s22)
+    e1, e2 = max(e1, 1.0), max(e2, 1.0)
+    t11, t12, t22 = e1 * x * x + e2 * y * y, (e1 - e2) * x * y, e1 * y * y + e2 * x * x
+    return (l11 * l11 * t11, l11 * (l21 * t11 + l22 * t12),
+            l21 * l21 * t11 + 2.0 * l21 * l22 * t12 + l22 * l22 * t22)
+
+
+def faulty_intersection(m1, m2):
+    """A plausible user's mistake, kept for the spiky case: the eigenvectors of m1^-1 m2 taken from
+    its first row, which roundoff decides where the two tensors are nearly proportional (around the
+    step's corner, where two walls' nearest point is the same), so that neighbouring points get
+    sizes of unrelated directions and magnitudes."""
+    a, b, c = m1
+    p, q, r = m2
+    det = a * c - b * b
+    n11, n12 = (c * p - b * q) / det, (c * q - b * r) / det
+    n21, n22 = (a * q - b * p) / det, (a * r - b * q) / det
+    tr, dt = n11 + n22, n11 * n22 - n12 * n21
+    disc = math.sqrt(max(0.0, 0.25 * tr * tr - dt))
+    vs = []
+    for lam in (0.5 * tr + disc, 0.5 * tr - disc):
+        if abs(n12) > 1e-14 * (abs(n11) + abs(n22)):
+            vs.append(unit(n12, lam - n11))
+        elif abs(n21) > 1e-14 * (abs(n11) + abs(n22)):
+            vs.append(unit(lam - n22, n21))
+        else:
+            vs.append((1.0, 0.0) if not vs else (0.0, 1.0))
+    if abs(vs[0][0] * vs[1][1] - vs[0][1] * vs[1][0]) < 1e-9:
+        vs[1] = (-vs[0][1], vs[0][0])
+
+    def form(m, v):
+        return m[0] * v[0] * v[0] + 2.0 * m[1] * v[0] * v[1] + m[2] * v[1] * v[1]
+
+    lam = [max(form(m1, v), form(m2, v)) for v in vs]
+    (p11, p21), (p12, p22) = vs
+    dp = p11 * p22 - p12 * p21
+    rows = [(p22 / dp, -p12 / dp), (-p21 / dp, p11 / dp)]  # P^-1
+    return tuple(sum(lam[k] * rows[k][u] * rows[k][w] for k in range(2))
+                 for (u, w) in ((0, 0), (0, 1), (1, 1)))
+
+
+def step_law(x, y, length=6.0, intersect=intersect_metrics):
+    """(X2, BaseSize, AspectRatio) of the far field's isotropic metric intersected with every
+    wall's layer."""
+    m = (1.0 / (STEP_HT * STEP_HT), 0.0, 1.0 / (STEP_HT * STEP_HT))
+    for wall in step_walls(length):
+        m = intersect(m, wall_tensor((x, y), wall))
+    l1, l2, x2 = eig2(*m)
+    return x2, 1.0 / math.sqrt(l1), math.sqrt(l1 / l2)
+
+
+def graded_lines(lo, hi, walls, first, ratio, far):
+    """Grid lines on [lo, hi]: from each of `walls` outwards, spacing `first` growing by `ratio`
+    up to `far`, merged with uniform lines `far` apart (none closer than first / 2)."""
+    xs = {lo, hi}
+    for w in walls:
+        for sign in (-1.0, 1.0):
+            s, h = w, first
+            while lo <= s <= hi:
+                xs.add(round(s, 12))
+                s += sign * h
+                h = min(h * ratio, far)
+    k = int(round((hi - lo) / far))
+    xs.update(round(lo + (hi - lo) * i / k, 12) for i in range(k + 1))
+    out = [lo]
+    for v in sorted(xs)[1:]:
+        if v - out[-1] > 0.5 * first:
+            out.append(v)
+    out[-1] = hi
+    return out
+
+
+def step_case(length, first, intersect):
+    """The channel [0, length] x [0, 1] less the step [0, 1] x [0, 0.5], as the quads of a grid
+    graded towards the walls (and the step's face, on both sides of it)."""
+    xs = graded_lines(0.0, length, [STEP_X], first, 1.12, STEP_HT)
+    ys = graded_lines(0.0, 1.0, [0.0, STEP_Y, 1.0], first, 1.12, STEP_HT)
+    pts, quads = structured_quads(xs, ys)
+    quads = [q for q in quads if not all(pts[i][0] <= STEP_X and pts[i][1] <= STEP_Y for i in q)]
+    used = sorted(set(i for q in quads for i in q))
+    index = {old: new for new, old in enumerate(used)}
+    pts = [pts[i] for i in used]
+    quads = [[index[i] for i in q] for q in quads]
+    return make_polydata(pts, polys=quads,
+                         metric=lambda i, x, y: step_law(x, y, length, intersect))
+
+
+def case_step_layers():
+    return step_case(6.0, 0.002, intersect_metrics)
+
+
+def case_spiky_step():
+    return step_case(2.0, 0.008, faulty_intersection)
+
+
 SOLUTIONS = [("front_solution.vtp", case_front_solution)]
 
 CASES = [
@@ -784,6 +935,8 @@ CASES = [
     ("shock_band.vtp", case_shock_band),
     ("cylinder_layer.vtp", case_cylinder_layer),
     ("airfoil_layer.vtp", case_airfoil_layer),
+    ("step_layers.vtp", case_step_layers),
+    ("spiky_step.vtp", case_spiky_step),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -816,6 +969,8 @@ EXPECTED_AREA = {
     "shock_band.vtp": SHOCK_SIZE * SHOCK_SIZE,
     "cylinder_layer.vtp": _ngon_area(CYL_OUTER, CYL_N) - _ngon_area(CYL_R, CYL_N),
     "airfoil_layer.vtp": abs(polygon_area(airfoil_rings()[-1])) - abs(polygon_area(airfoil_rings()[0])),
+    "step_layers.vtp": 6.0 - STEP_X * STEP_Y,
+    "spiky_step.vtp": 2.0 - STEP_X * STEP_Y,
 }
 
 # ----------------------------------------------------------------------------------------------
@@ -846,6 +1001,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "shock_band.vtp": shock_law,
         "cylinder_layer.vtp": cylinder_law,
         "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 150.0, 3.0 - x / 750.0),
+        "step_layers.vtp": step_law,
     }
     if name not in laws:
         return None

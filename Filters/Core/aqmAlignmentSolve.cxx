@@ -18,6 +18,15 @@ namespace
 /// A quad below the guard may lose this much: it moves with its neighbours even when held, and
 /// its metric, taken at its centroid, with it.
 constexpr double FloorSlack = 0.01;
+
+/// A quad's floor from its quality before: the guard, or that quality less the slack if lower,
+/// but never below half of it, so that a convex quad stays convex (a quad of 0.005, an absurd
+/// metric's sliver, could otherwise fold: 866 quads of a step with a spiky metric did; the
+/// smoothing's moves never take a quad below the worst before).
+double QuadFloor(double guard, double before)
+{
+  return std::min(guard, std::max(before - FloorSlack, 0.5 * before));
+}
 /// The largest weight holding an edge to its vector: a quad still poor with its edges held so hard
 /// has its nodes held where they start (beyond it the normal equations lose their digits).
 constexpr double MaxStiffness = 243.0;
@@ -373,7 +382,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     {
       for (vtkIdType q = b; q < e; ++q)
       {
-        floor[q] = std::min(options.Guard, quality(start, static_cast<int>(q)) - FloorSlack);
+        floor[q] = QuadFloor(options.Guard, quality(start, static_cast<int>(q)));
       }
     });
   // Which edge each quad side is.
@@ -730,7 +739,7 @@ bool PolishAlignment(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   const bool kept = after.AlignmentP90 < before.AlignmentP90 &&
     after.EdgesOff10Degrees < before.EdgesOff10Degrees &&
     after.AlignmentMedian <= std::max(options.PolishMedian, before.AlignmentMedian) &&
-    after.MetricJacobianMin >= std::min(before.MetricJacobianMin - FloorSlack, options.Guard);
+    after.MetricJacobianMin >= QuadFloor(options.Guard, before.MetricJacobianMin);
   if (!kept)
   {
     mesh.Points = start;

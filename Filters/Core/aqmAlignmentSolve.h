@@ -18,7 +18,8 @@
 // rather than spread as a shear over all: the median is what the quality measures), the edges of
 // quads whose metric scaled Jacobian (the lower of the metric at the centroid's and of the mean of
 // the nodes' metrics', the quality measure's; aqmMeshQuality.h) would fall below min(Guard, its
-// value before - 0.01) are held to their vectors (three times harder each round, then their nodes
+// value before - 0.01, but not below half its value before, so that no quad folds) are held to
+// their vectors (three times harder each round, then their nodes
 // fixed), and the edges that start in the metric band and would leave it get their lengths
 // weighted three times more and are asked, from then on, for the metric length they start with
 // (brought into [0.8, 1.25]) rather than 1 (see below). The last round with no such quad, after

@@ -242,6 +242,25 @@ void GlobalAlignmentRepair(const std::string& dir)
   }
 }
 
+/// A spiky metric (Data/spiky_step.vtp: a backward-facing step whose layers were intersected by a
+/// faulty formula, sizes from 2e-7 to 0.05 and aspect ratios up to 2e5 between neighbouring
+/// points). The mesh is poor, as the metric asks, but valid: the global alignment solve let a quad
+/// that was nearly flat before it lose 0.01 of its metric scaled Jacobian, past zero (129 quads
+/// folded, and the mesher failed its validity check, before every quad's floor was kept above
+/// half its quality before). The solve runs and keeps a round.
+void SpikyMetric(const std::string& dir)
+{
+  const aqm::Problem pb = aqmcases::Read(dir, "spiky_step.vtp", 1);
+  const aqm::QuadMesh result = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+  const aqm::MeshValidity v = aqm::CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
+  AQM_CHECK(v.Valid(), "spiky_step.vtp: " << v.Describe());
+  AQM_CHECK(result.GlobalAlignment.Round > 0,
+    "spiky_step.vtp: the global alignment solve kept round " << result.GlobalAlignment.Round);
+  AQM_CHECK(!result.Mesh.Quads.empty() && result.Mesh.Triangles.empty(),
+    "spiky_step.vtp: an all-quad mesh (" << result.Mesh.Quads.size() << " quads, "
+                                         << result.Mesh.Triangles.size() << " triangles)");
+}
+
 /// Boundary nodes sliding in the global alignment solve (GlobalAlignmentOptions::Slide): on fig11
 /// its alignment median falls (0.95 to 0.86 degrees for seed 1 since the boundary is spaced in L^4,
 /// 1.45 to 1.31 before, with Cauchy's reweighting; 2.1 to 1.8 with the linear one before the edges
@@ -672,6 +691,7 @@ int main(int argc, char* argv[])
   OtherSeedsAndSizes(argv[1]);
   GlobalAlignmentRepair(argv[1]);
   GlobalSliding(argv[1]);
+  SpikyMetric(argv[1]);
   LeftoverRecut(argv[1]);
   PhaseInitial(argv[1]);
   // A sweep of sizes on the unit square (a population control right before the last step once read

@@ -152,11 +152,11 @@ set_tests_properties(CLI.HessianExcludesSize PROPERTIES
 add_test(NAME CLI.CurvatureRetryExit COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry2.vtu" --tensors Metric
   --sagitta-ratio 1)
-# The default limit's own retry: with packing seed 2 the same input folds at 0.5 and is meshed at
-# 0.25.
+# The default limit's own retry: with packing seed 3 the same input folds at 0.5 and is meshed at
+# 0.25 (seed 2 did before right-angled corners were limited where a layer wraps around them).
 add_test(NAME CLI.CurvatureRetryDefault COMMAND ${_aqmesh}
   "${AQM_DATA_DIR}/oblique_star_aspect40.vtp" "${AQM_TEST_OUTPUT_DIR}/cli_retry3.vtu" --tensors Metric
-  --seed 2)
+  --seed 3)
 set_tests_properties(CLI.CurvatureRetryDefault PROPERTIES PASS_REGULAR_EXPRESSION
   "aqmesh: warning: with BoundarySagittaRatio 0.5 quads folded at the boundary.*at 0.25 instead")
 add_test(NAME CLI.MissingFile COMMAND ${_aqmesh} "${AQM_DATA_DIR}/no_such_file.vtp" --packed

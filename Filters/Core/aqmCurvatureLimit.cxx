@@ -11,6 +11,11 @@ namespace
 /// Corners whose walls turn around the domain by more than this (radians; 100 degrees) are limited
 /// like curved walls (see the header).
 constexpr double SharpCornerTurn = 100.0 * M_PI / 180.0;
+/// Right-angled corners that the domain wraps around (turning by this much up to SharpCornerTurn)
+/// are limited too where a layer's cells could not wrap around them (LayerWraps), WrapRings of the
+/// corner's cell heights out.
+constexpr double RightCornerTurn = 60.0 * M_PI / 180.0;
+constexpr double WrapRings = 4.0;
 /// 2^(1/4): the boundary's cells are at most this many times the metric's size apart
 /// (SpacingAlong).
 constexpr double FourthRootOfTwo = 1.189207115002721;
@@ -68,6 +73,21 @@ Vec2 WallDirection(Vec2 u, Vec2 v, double turn)
   }
   const Vec2 w = Unit(v) - Unit(u);
   return Unit(Vec2{ -w.y, w.x });
+}
+
+/// Whether the cells around a corner that the domain wraps around (segments u in and v out) are
+/// too long to: at distance r from it along the bisector into the domain, the metric spaces the
+/// cells across the bisector farther apart than the arc of the corner's turn there (turn * r), as
+/// a wall's layer does, whose cells along the wall are many times its height. A right-angled
+/// corner of cells about as long as high needs no limit (two walls' first cells and one quad cover
+/// it).
+bool LayerWraps(
+  const MetricField& base, Vec2 corner, Vec2 u, Vec2 v, bool domainLeft, double turn, double r)
+{
+  const Vec2 nu = Unit(Vec2{ -u.y, u.x }), nv = Unit(Vec2{ -v.y, v.x });
+  const Vec2 into = Unit(domainLeft ? nu + nv : -1.0 * (nu + nv));
+  const Vec2 across{ -into.y, into.x };
+  return SpacingAlong(base.At(corner + r * into), across) > turn * r;
 }
 
 /// A boundary vertex's limit: 1 / L_v (0: none) and the wall's direction there (the bisector of
@@ -239,15 +259,18 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
       // it (concave walls).
       const auto [u, v, turn, t] = vertex(k);
-      const bool sharp =
-        turn > SharpCornerTurn && (domainLeft ? Cross(u, v) < 0.0 : Cross(u, v) > 0.0);
+      const Vec2 normal{ -t.y, t.x };
+      const Metric m = base->At(loop[k]);
+      const double along = SpacingAlong(m, t), across = 1.0 / m.Length(normal);
+      const bool wrapped = domainLeft ? Cross(u, v) < 0.0 : Cross(u, v) > 0.0;
+      const bool sharp = wrapped &&
+        (turn > SharpCornerTurn ||
+          (turn >= RightCornerTurn && corner[k] &&
+            LayerWraps(*base, loop[k], u, v, domainLeft, turn, WrapRings * across)));
       if ((corner[k] && !sharp) || !(turn > 0.0))
       {
         continue;
       }
-      const Vec2 normal{ -t.y, t.x };
-      const Metric m = base->At(loop[k]);
-      const double along = SpacingAlong(m, t), across = 1.0 / m.Length(normal);
       const double limit =
         LengthForSagitta(options.SagittaRatio * across, turn, 0.5 * (Norm(u) + Norm(v)));
       // Only where the limit binds at the wall: a vertex whose cells are short enough does not

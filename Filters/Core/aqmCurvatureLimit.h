@@ -47,7 +47,18 @@
 // holes_reentrant's alignment median 9.3 -> 10.5 deg and irregular vertices 8.5 -> 10.1%), and
 // its kink limit applies, along the bisector of its walls. On an airfoil's layer (aspect ratio 40,
 // a trailing edge turning by 168 degrees; Data/airfoil_layer.vtp) the worst quads at the trailing
-// edge went from a metric scaled Jacobian of 0.25 to 0.42 (0.46 with the spacing in L^4). Where no
+// edge went from a metric scaled Jacobian of 0.25 to 0.42 (0.46 with the spacing in L^4). Corners
+// the domain wraps around by 60 to 100 degrees (a right angle) are limited in the same way where a
+// layer's cells could not wrap around them: four of the corner's cell heights out along the
+// bisector into the domain, the metric spaces the cells across the bisector farther apart than
+// the corner's arc there (its turn times that distance). A backward-facing step with a layer of
+// aspect ratio 20 on each wall (Data/step_layers.vtp, the layers' metrics intersected, so that
+// past the step's top corner the layer fans around it) had its worst quads at that corner, at a
+// metric scaled Jacobian of 0.096 (0.50 with the limit; in band 0.981 -> 0.977, alignment 90th
+// percentile 0.4 -> 1.0 degrees, irregular vertices 0.6 -> 0.8%). Every
+// right-angled corner without that test (2026-12-24, seeds 1 to 4): holes_reentrant's alignment
+// median 2.14-2.55 -> 2.87-3.56 degrees and its metric scaled Jacobian mean 0.911-0.929 ->
+// 0.896-0.909, where cells about as long as high turn its corners unlimited. Where no
 // vertex has L_v below the cells' spacing along the wall, nothing starts a limit and the field is
 // returned unchanged, so meshes that did not need it are the same bit for bit.
 //

@@ -332,6 +332,42 @@ int main(int argc, char* argv[])
     AQM_CHECK(Relative(far, 0.02) < 1e-9, "wedge: along its side 0.4 from the tip " << far);
   }
 
+  // A right-angled corner that the domain wraps around (an L's, at (1, 1)) is limited only where a
+  // layer's cells could not wrap around it (aqmCurvatureLimit.cxx, LayerWraps): cells about as
+  // long as high (a uniform metric, aspect ratio 2, its long side at 20 degrees) need no limit,
+  // and the field comes back unchanged; the bundled step's top corner, where every wall's layer
+  // (aspect ratio 20) fans around it, is limited with its walls (the corner's kink limit 2 c h /
+  // theta is 2 / pi of its cells' spacing h there), and its worst quad is below the targets' 0.3
+  // without the limit (0.096 by the metric scaled Jacobian; 0.50 with it).
+  {
+    const Domain l({ { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } } });
+    const double a = 20.0 * M_PI / 180.0;
+    MetricField* base =
+      new UniformMetricField(FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, 0.05, 2.0));
+    CurvatureLimitReport report;
+    auto field = LimitBoundaryCurvature(
+      l, std::unique_ptr<MetricField>(base), CurvatureLimitOptions(), &report);
+    AQM_CHECK(field.get() == base && report.LimitedVertices == 0,
+      "an L of cells about as long as high: no limit (" << report.LimitedVertices << " vertices)");
+
+    const Problem step = aqmcases::Read(argv[1], "step_layers.vtp", 1);
+    AQM_CHECK(step.CurvatureLimit.LimitedVertices > 0 &&
+        std::fabs(step.CurvatureLimit.SmallestRatio - 2.0 / M_PI) < 1e-6,
+      "the step: its top corner limited (" << step.CurvatureLimit.LimitedVertices
+                                           << " vertices, smallest ratio "
+                                           << step.CurvatureLimit.SmallestRatio << ")");
+    const QuadMesh with = MeshQuads(*step.Dom, *step.Field, QuadMesherSettings());
+    const Problem raw = aqmcases::Read(argv[1], "step_layers.vtp", 1, 1.0, 0.0);
+    const QuadMesh without = MeshQuads(*raw.Dom, *raw.Field, QuadMesherSettings());
+    const double worstWith = ComputeMeshQuality(with.Mesh, *step.Field).MetricJacobianMin;
+    const double worstWithout = ComputeMeshQuality(without.Mesh, *raw.Field).MetricJacobianMin;
+    std::cout << "the step: metric SJ min " << worstWith << " with the limit, " << worstWithout
+              << " without\n";
+    AQM_CHECK(
+      CheckMesh(with.Mesh, step.Dom.get(), 30.0).Valid() && worstWith >= 0.45 && worstWithout < 0.3,
+      "the step: metric SJ min " << worstWith << " with the limit, " << worstWithout << " without");
+  }
+
   // Where the limit does not apply, the field comes back unchanged (the same object).
   {
     auto unchanged =

@@ -53,9 +53,10 @@
 // bisector into the domain, the metric spaces the cells across the bisector farther apart than
 // the corner's arc there (its turn times that distance). A backward-facing step with a layer of
 // aspect ratio 20 on each wall (Data/step_layers.vtp, the layers' metrics intersected, so that
-// past the step's top corner the layer fans around it) had its worst quads at that corner, at a
-// metric scaled Jacobian of 0.096 (0.50 with the limit; in band 0.981 -> 0.977, alignment 90th
-// percentile 0.4 -> 1.0 degrees, irregular vertices 0.6 -> 0.8%). Every
+// past the step's top corner the layer fans around it), seed 1, without -> with the limit: at
+// sizes x0.25 the metric scaled Jacobian's minimum 0.26 -> 0.60 (at the corner) in 17.7 -> 1.8 s,
+// at x0.5 0.49 -> 0.54, at x1 0.51 -> 0.54 (its mean 0.995 -> 0.989, the alignment's 90th
+// percentile 0.4 -> 1.5 degrees, the band 0.995 either way). Every
 // right-angled corner without that test (2026-12-24, seeds 1 to 4): holes_reentrant's alignment
 // median 2.14-2.55 -> 2.87-3.56 degrees and its metric scaled Jacobian mean 0.911-0.929 ->
 // 0.896-0.909, where cells about as long as high turn its corners unlimited. Where no

@@ -1,6 +1,7 @@
 #include "aqmDomain.h"
 
 #include "aqmError.h"
+#include "aqmPredicates.h"
 
 #include <algorithm>
 #include <array>
@@ -433,6 +434,92 @@ void Domain::BuildRaster()
       this->CentreInside[this->Cell(i, j)] = static_cast<char>(k % 2);
     }
   }
+
+  // A centre on a segment (a wall through a row of centres: a channel's floor at the middle of
+  // an odd number of rows) is classified by the scanline's half-open rule as lying just below the
+  // wall, but Inside's crossing test counts it on the wall's left: the two disagree, and every
+  // point of the cell on the other side came out wrong (on the backward-facing step, a strip of
+  // the solid under its inlet's floor half a cell high was inside, and the packing put 98 nodes
+  // there). Such a cell starts from another of its points, the first of a sub-grid that lies off
+  // every segment, classified by an exact ray across its row.
+  this->OffCentre.clear();
+  const double tolerance = 1e-9 * std::min(this->Dx, this->Dy);
+  auto nearSegment = [&](size_t c, Vec2 q)
+  {
+    for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
+    {
+      const Segment& s = this->Segments[this->CellSegments[k]];
+      if (DistanceToSegment(q, this->A(s), this->B(s)) <= tolerance)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<int> row;
+  for (int j = 0; j < this->Ny; ++j)
+  {
+    for (int i = 0; i < this->Nx; ++i)
+    {
+      const size_t c = this->Cell(i, j);
+      if (!nearSegment(c, this->CellCentre(i, j)))
+      {
+        continue;
+      }
+      Vec2 r = this->CellCentre(i, j);
+      bool found = false;
+      for (int n = 7; n <= 127 && !found; n = 4 * n + 3)
+      {
+        for (int b = 0; b < n && !found; ++b)
+        {
+          for (int a = 0; a < n && !found; ++a)
+          {
+            const Vec2 q{ this->Lo.x + (i + (a + 0.5) / n) * this->Dx,
+              this->Lo.y + (j + (b + 0.5) / n) * this->Dy };
+            if (!nearSegment(c, q))
+            {
+              r = q;
+              found = true;
+            }
+          }
+        }
+      }
+      if (!found)
+      {
+        continue; // a cell covered by its segments to rounding: the centre, as before
+      }
+      // The crossing number of the ray from r towards +x, with the half-open rule at vertices and
+      // the exact orientation deciding the side: each segment of the row once.
+      row.clear();
+      for (int ii = 0; ii < this->Nx; ++ii)
+      {
+        const size_t cc = this->Cell(ii, j);
+        row.insert(row.end(), this->CellSegments.begin() + this->CellStart[cc],
+          this->CellSegments.begin() + this->CellStart[cc + 1]);
+      }
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      bool in = false;
+      for (int k : row)
+      {
+        const Vec2 a = this->A(this->Segments[k]), b = this->B(this->Segments[k]);
+        if ((a.y > r.y) != (b.y > r.y))
+        {
+          const int side = Orient2D(a, b, r);
+          in = (b.y > a.y ? side > 0 : side < 0) ? !in : in;
+        }
+      }
+      this->CentreInside[c] = static_cast<char>(in);
+      this->OffCentre.emplace_back(c, r);
+    }
+  }
+}
+
+Vec2 Domain::Reference(size_t c, int i, int j) const
+{
+  const auto it = std::lower_bound(this->OffCentre.begin(), this->OffCentre.end(), c,
+    [](const std::pair<size_t, Vec2>& e, size_t key) { return e.first < key; });
+  return it != this->OffCentre.end() && it->first == c ? it->second : this->CellCentre(i, j);
 }
 
 void Domain::BuildSegmentTrees()
@@ -498,7 +585,7 @@ bool Domain::Inside(Vec2 p) const
   {
     return false;
   }
-  const Vec2 o = this->CellCentre(i, j);
+  const Vec2 o = this->OffCentre.empty() ? this->CellCentre(i, j) : this->Reference(c, i, j);
   for (int k = this->CellStart[c]; k < this->CellStart[c + 1]; ++k)
   {
     const Segment& s = this->Segments[this->CellSegments[k]];

@@ -98,6 +98,10 @@ private:
   std::vector<int> CellStart;
   std::vector<int> CellSegments;
   std::vector<char> CentreInside;
+  // Cells whose centre lies on one of their segments (to rounding), sorted by cell: the point of
+  // the cell that Inside starts from instead, off every segment (its status in CentreInside).
+  std::vector<std::pair<size_t, Vec2>> OffCentre;
+  Vec2 Reference(size_t c, int i, int j) const;
   // For Nearest: a cell holding many segments (a finely drawn wall in a large domain: the
   // airfoil's) is split as a quadtree (aqmBoxTree.h); the search skips its nodes farther than
   // the nearest found. CellTree: per cell, its root in SegmentTree, or -1.

@@ -337,8 +337,9 @@ int main(int argc, char* argv[])
   // long as high (a uniform metric, aspect ratio 2, its long side at 20 degrees) need no limit,
   // and the field comes back unchanged; the bundled step's top corner, where every wall's layer
   // (aspect ratio 20) fans around it, is limited with its walls (the corner's kink limit 2 c h /
-  // theta is 2 / pi of its cells' spacing h there), and its worst quad is below the targets' 0.3
-  // without the limit (0.096 by the metric scaled Jacobian; 0.50 with it).
+  // theta is 2 / pi of its cells' spacing h there, and grows by 0.1 per unit of distance across
+  // the fan). Its mesh is valid and its worst quad 0.54 (at sizes x0.25, 0.60 with the limit and
+  // 0.26 without it: docs/limits.md).
   {
     const Domain l({ { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } } });
     const double a = 20.0 * M_PI / 180.0;
@@ -356,16 +357,20 @@ int main(int argc, char* argv[])
       "the step: its top corner limited (" << step.CurvatureLimit.LimitedVertices
                                            << " vertices, smallest ratio "
                                            << step.CurvatureLimit.SmallestRatio << ")");
+    // The core's coordinates: the channel [0, 6] x [0, 1] centred on the origin and scaled by s.
+    const double s = (step.Dom->GetHi().x - step.Dom->GetLo().x) / 6.0;
+    auto core = [&](double x, double y) { return step.Dom->GetLo() + Vec2{ s * x, s * y }; };
+    // 0.01 from the corner along its bisector into the domain: across it, the kink limit of the
+    // corner's cell height 0.0025 (2 c h / theta) grown by 0.1 per unit of distance.
+    const double r = 0.01, expected = s * (2.0 * 0.5 * 0.0025 / (0.5 * M_PI) + 0.1 * r);
+    const Vec2 at = core(1.0 + r * M_SQRT1_2, 0.5 + r * M_SQRT1_2);
+    const double fan = SizeAlong(step.Field->At(at), { -M_SQRT1_2, M_SQRT1_2 });
+    AQM_CHECK(Relative(fan, expected) < 1e-6,
+      "the step: across its corner's fan 0.01 from it " << fan / s << ", not " << expected / s);
     const QuadMesh with = MeshQuads(*step.Dom, *step.Field, QuadMesherSettings());
-    const Problem raw = aqmcases::Read(argv[1], "step_layers.vtp", 1, 1.0, 0.0);
-    const QuadMesh without = MeshQuads(*raw.Dom, *raw.Field, QuadMesherSettings());
-    const double worstWith = ComputeMeshQuality(with.Mesh, *step.Field).MetricJacobianMin;
-    const double worstWithout = ComputeMeshQuality(without.Mesh, *raw.Field).MetricJacobianMin;
-    std::cout << "the step: metric SJ min " << worstWith << " with the limit, " << worstWithout
-              << " without\n";
-    AQM_CHECK(
-      CheckMesh(with.Mesh, step.Dom.get(), 30.0).Valid() && worstWith >= 0.45 && worstWithout < 0.3,
-      "the step: metric SJ min " << worstWith << " with the limit, " << worstWithout << " without");
+    const double worst = ComputeMeshQuality(with.Mesh, *step.Field).MetricJacobianMin;
+    AQM_CHECK(CheckMesh(with.Mesh, step.Dom.get(), 30.0).Valid() && worst >= 0.45,
+      "the step: valid, metric SJ min " << worst);
   }
 
   // Where the limit does not apply, the field comes back unchanged (the same object).

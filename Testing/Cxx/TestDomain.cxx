@@ -66,6 +66,34 @@ int main()
     wrong == 0, "inside test agrees with brute force on 20000 points (" << wrong << " wrong)");
   AQM_CHECK(std::fabs(d.Integrate([](Vec2) { return 1.0; }) - d.GetArea()) < 0.01 * d.GetArea(),
     "integral of 1 is the area");
+
+  // Walls through the raster's cell centres: a channel [0, 6] x [0, 1] less a step [0, w] x [0, h]
+  // (six segments: a raster of 20 x 4 cells of 0.3 x 0.25). With h = 0.375 the step's top lies on
+  // the centre line of the second row, with w = 1.05 its face on that of the fourth column, and
+  // (1.05, 0.375) is a centre itself. Every point off the walls by more than 1e-6 is classified
+  // as it is (before the raster gave such centres another reference point, the lower half of the
+  // row under the step's top came out inside: the backward-facing step's packing put nodes
+  // there).
+  for (const double w : { 1.0, 1.05 })
+  {
+    for (const double h : { 0.375, 0.5 })
+    {
+      const Domain step({ { { w, 0 }, { 6, 0 }, { 6, 1 }, { 0, 1 }, { 0, h }, { w, h } } });
+      std::uniform_real_distribution<double> ux(0.0, 6.0), uy(0.0, 1.0);
+      int misclassified = 0;
+      for (int k = 0; k < 20000; ++k)
+      {
+        const Vec2 p{ ux(rng), uy(rng) };
+        if (std::fabs(p.x - w) < 1e-6 || std::fabs(p.y - h) < 1e-6)
+        {
+          continue;
+        }
+        misclassified += step.Inside(p) != !(p.x < w && p.y < h);
+      }
+      AQM_CHECK(misclassified == 0,
+        "a step " << w << " x " << h << ": " << misclassified << " of 20000 points misclassified");
+    }
+  }
   AQM_CHECK(d.Crosses({ 7, 2 }, { 7, 7 }), "segment leaving through the re-entrant part crosses");
   AQM_CHECK(!d.Crosses({ 6, 1 }, { 9, 4 }), "segment inside does not cross");
   // Leaving a boundary point (a boundary node's insertions and moves start there): inwards is no

@@ -579,8 +579,7 @@ void BundledCases(const char* dir)
       // seed, its layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before
       // its isotropic far field was oriented, aqmCrossField.h; the airfoil: 0.9 / 7.9 degrees,
       // 2.3%, its p90 11.1 before the global solve held the edges leaving the band near their
-      // start lengths; the step: 0.0 / 1.0 degrees, 0.8%, with the limit around its top corner,
-      // TestCurvatureLimit).
+      // start lengths; the step: 0.0 / 1.5 degrees, 0.8%).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);
@@ -594,12 +593,10 @@ void BundledCases(const char* dir)
       settings.ValenceCost = 0.0;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
-      // Strictly fewer but on the layers grown from their walls (the boundary layer: 0% either
-      // way, it leaves no triangle; the step: 0.83% either way, its 19 leftover triangles at the
-      // ends of its layers' rows, where no move gains).
-      const bool grown = name == "boundary_layer.vtp" || name == "step_layers.vtp";
-      const bool fewer = grown ? q.IrregularVertices <= oq.IrregularVertices
-                               : q.IrregularVertices < oq.IrregularVertices;
+      // Strictly fewer but on the boundary layer (0% either way: grown from its wall, it leaves no
+      // triangle).
+      const bool fewer = name == "boundary_layer.vtp" ? q.IrregularVertices <= oq.IrregularVertices
+                                                      : q.IrregularVertices < oq.IrregularVertices;
       AQM_CHECK(fewer,
         name << ": irregular " << q.IrregularVertices << " with the triangle moves, "
              << oq.IrregularVertices << " without");
@@ -639,10 +636,7 @@ void BundledCases(const char* dir)
 
     // The edge-length repair puts more edges in the metric band than none (BenchmarkMesher: +0.015
     // on fig10 to +0.038 on fig11), and its mesh is valid; the boundary layer, grown from its
-    // wall, has every edge in the band either way. Both without the global solve. Not on the
-    // step: 0.979 with it, 0.981 without (each move raises the worst margin of a node's edges,
-    // and there pushes a few edges within the band out; kept so, docs/limits.md).
-    if (name != "step_layers.vtp")
+    // wall, has every edge in the band either way. Both without the global solve.
     {
       aqm::QuadMesherSettings settings = noGlobal;
       settings.RepairEdgeLengths = false;

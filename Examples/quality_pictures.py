@@ -2,7 +2,9 @@
 bundled cases, for docs/limits.md (and docs/mesh.md) (docs/images/fig10_alignment.png,
 docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and at its wall
 (docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), the airfoil's, whole and at its
-trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the cylinder's isotropic far field with
+trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the
+backward-facing step's layers, around the step and at its top corner (docs/images/step_layers.png,
+docs/images/step_corner.png), the cylinder's isotropic far field with
 and without the cross field that orients it (docs/images/cylinder_far_field.png,
 docs/images/cylinder_far_field_off.png: the mesh's edges only), and a quad mended by the edge
 rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png).
@@ -101,12 +103,17 @@ def main():
         sj = picture(mesher, args.data, "airfoil_layer.vtp", mode, "MetricScaledJacobian",
                      (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
     print("airfoil_layer: %d cells, metric scaled Jacobian min %.3f" % (len(sj), float(sj.min())))
+    tensor = dict(MetricMode="Tensor", TensorArray="Metric")
+    for out, camera in (("step_layers.png", (1.0, 0.5, 0.55)),
+                        ("step_corner.png", (1.0, 0.5, 0.03))):
+        sj = picture(mesher, args.data, "step_layers.vtp", tensor, "MetricScaledJacobian",
+                     (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
+    print("step_layers: %d cells, metric scaled Jacobian min %.3f" % (len(sj), float(sj.min())))
     for out, orient in (("cylinder_far_field.png", 1), ("cylinder_far_field_off.png", 0)):
         picture(mesher, args.data, "cylinder_layer.vtp", dict(mode, OrientIsotropicRegions=orient),
                 None, None, None, os.path.join(args.out, out), (0.0, 1.2, 0.8))
     # The edge rotations at poor quads: the quad below 0.3 that one rotation mends, with and
     # without them.
-    tensor = dict(MetricMode="Tensor", TensorArray="Metric")
     for out, rotate in (("rotation_on.png", 1), ("rotation_off.png", 0)):
         sj = picture(mesher, args.data, "wavy_annulus_turning.vtp",
                      dict(tensor, RotatePoorQuads=rotate), "MetricScaledJacobian", (0.2, 1.0),

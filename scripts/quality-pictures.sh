@@ -1,5 +1,5 @@
 #!/bin/bash
-# Pictures of where the meshes miss the metric, for docs/limits.md and docs/mesh.md:
+# Pictures of where the meshes miss the metric, for docs/limits.md, docs/mesh.md and README.md:
 # docs/images/fig10_alignment.png and docs/images/holes_edge_ratio.png (Examples/quality_pictures.py
 # under pvbatch and Xvfb). Needs a built ParaView-flavour tree (bash scripts/build.sh).
 #   bash scripts/quality-pictures.sh [BUILD_DIR] [OUT_DIR]

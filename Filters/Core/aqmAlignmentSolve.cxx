@@ -20,12 +20,14 @@ namespace
 constexpr double FloorSlack = 0.01;
 
 /// A quad's floor from its quality before: the guard, or that quality less the slack if lower,
-/// but never below half of it, so that a convex quad stays convex (a quad of 0.005, an absurd
-/// metric's sliver, could otherwise fold: 866 quads of a step with a spiky metric did; the
-/// smoothing's moves never take a quad below the worst before).
+/// but for a convex quad never below half of it, so that it stays convex (a quad of 0.005, an
+/// absurd metric's sliver, could otherwise fold: 291 quads of Data/spiky_step.vtp did; the
+/// smoothing's moves never take a quad below the worst before). A quad not convex before (0 or
+/// less) keeps the slack, which its start always meets.
 double QuadFloor(double guard, double before)
 {
-  return std::min(guard, std::max(before - FloorSlack, 0.5 * before));
+  return std::min(
+    guard, before > 0.0 ? std::max(before - FloorSlack, 0.5 * before) : before - FloorSlack);
 }
 /// The largest weight holding an edge to its vector: a quad still poor with its edges held so hard
 /// has its nodes held where they start (beyond it the normal equations lose their digits).

@@ -101,12 +101,12 @@
 // rounds' result, no quad's floor below the mesh's worst) spreads it over the rows beside them;
 // it is kept only if the percentile and the share of edges past 10 degrees fall, the median
 // stays within 2 degrees (or its value before) and the worst metric scaled Jacobian within 0.01
-// (or at least 0.5). Seeds 1 to 8 (aqmesh, without -> with): 90th percentile fig10 19.4 ->
-// 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 7 seeds of 8, 1 before; the eighth 10.02), the
-// thin band 10.2 -> 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86; holes never
-// takes it (its median would pass 2 degrees), the layers never run it. Weight 5: the band 9.35,
-// fig10's scaled Jacobian mean 0.937 against 0.944. A hinge (an angle within tan 6 or 8 degrees
-// costing nothing) did about as well where kept and no better (docs/limits.md).
+// (half of it below 0.02; or at least 0.5). Seeds 1 to 8 (aqmesh, without -> with): 90th percentile
+// fig10 19.4 -> 17.2, fig11 11.9 -> 9.6 (within 10 degrees on 7 seeds of 8, 1 before; the
+// eighth 10.02), the thin band 10.2 -> 9.0 (8, 7 before); medians 1.33/1.07/0.88 -> 1.43/1.41/0.86;
+// holes never takes it (its median would pass 2 degrees), the layers never run it. Weight 5: the
+// band 9.35, fig10's scaled Jacobian mean 0.937 against 0.944. A hinge (an angle within tan 6 or 8
+// degrees costing nothing) did about as well where kept and no better (docs/limits.md).
 //
 // Isotropic edges are held to their vectors (the cross field's lattice stays: with a length row
 // instead, the cylinder's far field fell from 0.89 to 0.77 of its edges within 10 degrees of
@@ -171,7 +171,8 @@ struct GlobalAlignmentOptions
   /// past PolishFrom degrees: a plain least-squares solve from their result, kept only if it
   /// lowers that percentile and the share of edges more than 10 degrees off, the median staying
   /// within max(PolishMedian, its value before) degrees and the worst metric scaled Jacobian
-  /// within 0.01 of its value before (or at least Guard). The band is held as in the rounds (at
+  /// within 0.01 of its value before (half of it, below 0.02; or at least Guard). The band is
+  /// held as in the rounds (at
   /// most 1% of the edges may leave it).
   bool Polish = true;
   double PolishFrom = 10.0;   ///< the quality targets' 90th percentile

@@ -43,8 +43,9 @@
 // sharp ones that the domain wraps around (a trailing edge, a wedge: the walls turn away from the
 // domain by more than 100 degrees): there the cells wrap around the corner as around a wall of
 // radius their distance from it (two walls' first cells and one quad of a right angle cover a
-// corner up to a turn of 90 degrees; a reentrant right-angled corner, limited, measured worse:
-// holes_reentrant's alignment median 9.3 -> 10.5 deg and irregular vertices 8.5 -> 10.1%), and
+// corner up to a turn of 90 degrees where the cells are about as long as high; every re-entrant
+// right-angled corner limited, measured worse on an earlier version: holes_reentrant's alignment
+// median 9.3 -> 10.5 deg and irregular vertices 8.5 -> 10.1%; for layers, see below), and
 // its kink limit applies, along the bisector of its walls. On an airfoil's layer (aspect ratio 40,
 // a trailing edge turning by 168 degrees; Data/airfoil_layer.vtp) the worst quads at the trailing
 // edge went from a metric scaled Jacobian of 0.25 to 0.42 (0.46 with the spacing in L^4). Corners
@@ -100,7 +101,8 @@ struct CurvatureLimitOptions
   /// ending at the wall where the columns thin out fast), 1 and 2 a lower band (0.96) and minimum
   /// (0.40).
   double Growth = 0.1;
-  /// Boundary vertices turning by more than this (degrees) are corners: no limit there.
+  /// Boundary vertices turning by more than this (degrees) are corners: no limit there, but at
+  /// the sharp ones and the right angles a layer wraps around (see the header).
   double FeatureAngle = 30.0;
 };
 

@@ -459,6 +459,7 @@ void Domain::BuildRaster()
   std::vector<int> row;
   for (int j = 0; j < this->Ny; ++j)
   {
+    row.clear(); // the row's segments, each once, gathered at its first such cell
     for (int i = 0; i < this->Nx; ++i)
     {
       const size_t c = this->Cell(i, j);
@@ -490,15 +491,17 @@ void Domain::BuildRaster()
       }
       // The crossing number of the ray from r towards +x, with the half-open rule at vertices and
       // the exact orientation deciding the side: each segment of the row once.
-      row.clear();
-      for (int ii = 0; ii < this->Nx; ++ii)
+      if (row.empty())
       {
-        const size_t cc = this->Cell(ii, j);
-        row.insert(row.end(), this->CellSegments.begin() + this->CellStart[cc],
-          this->CellSegments.begin() + this->CellStart[cc + 1]);
+        for (int ii = 0; ii < this->Nx; ++ii)
+        {
+          const size_t cc = this->Cell(ii, j);
+          row.insert(row.end(), this->CellSegments.begin() + this->CellStart[cc],
+            this->CellSegments.begin() + this->CellStart[cc + 1]);
+        }
+        std::sort(row.begin(), row.end());
+        row.erase(std::unique(row.begin(), row.end()), row.end());
       }
-      std::sort(row.begin(), row.end());
-      row.erase(std::unique(row.begin(), row.end()), row.end());
       bool in = false;
       for (int k : row)
       {

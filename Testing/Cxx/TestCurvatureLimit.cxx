@@ -338,18 +338,28 @@ int main(int argc, char* argv[])
   // and the field comes back unchanged; the bundled step's top corner, where every wall's layer
   // (aspect ratio 20) fans around it, is limited with its walls (the corner's kink limit 2 c h /
   // theta is 2 / pi of its cells' spacing h there, and grows by 0.1 per unit of distance across
-  // the fan). Its mesh is valid and its worst quad 0.54 (at sizes x0.25, 0.60 with the limit and
-  // 0.26 without it: docs/limits.md).
+  // the fan); at a quarter of its sizes its mesh is valid and its worst quad 0.60 (0.26 without
+  // the limit: docs/limits.md).
   {
-    const Domain l({ { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } } });
+    // The L as an outer loop (the domain on its left) and as a hole in a square (its corners the
+    // other way round: the domain wraps around five of them).
+    const Loop l{ { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } };
+    const Loop hole(l.rbegin(), l.rend());
+    const Loop around{ { -1, -1 }, { 3, -1 }, { 3, 3 }, { -1, 3 } };
     const double a = 20.0 * M_PI / 180.0;
-    MetricField* base =
-      new UniformMetricField(FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, 0.05, 2.0));
-    CurvatureLimitReport report;
-    auto field = LimitBoundaryCurvature(
-      l, std::unique_ptr<MetricField>(base), CurvatureLimitOptions(), &report);
-    AQM_CHECK(field.get() == base && report.LimitedVertices == 0,
-      "an L of cells about as long as high: no limit (" << report.LimitedVertices << " vertices)");
+    for (const std::vector<Loop>& loops :
+      { std::vector<Loop>{ l }, std::vector<Loop>{ around, hole } })
+    {
+      MetricField* base =
+        new UniformMetricField(FromDirectionSizeAspect({ -std::sin(a), std::cos(a) }, 0.05, 2.0));
+      const Domain domain(loops);
+      CurvatureLimitReport report;
+      auto field = LimitBoundaryCurvature(
+        domain, std::unique_ptr<MetricField>(base), CurvatureLimitOptions(), &report);
+      AQM_CHECK(field.get() == base && report.LimitedVertices == 0,
+        "an L of cells about as long as high (" << loops.size() << " loops): no limit ("
+                                                << report.LimitedVertices << " vertices)");
+    }
 
     const Problem step = aqmcases::Read(argv[1], "step_layers.vtp", 1);
     AQM_CHECK(step.CurvatureLimit.LimitedVertices > 0 &&
@@ -367,10 +377,13 @@ int main(int argc, char* argv[])
     const double fan = SizeAlong(step.Field->At(at), { -M_SQRT1_2, M_SQRT1_2 });
     AQM_CHECK(Relative(fan, expected) < 1e-6,
       "the step: across its corner's fan 0.01 from it " << fan / s << ", not " << expected / s);
-    const QuadMesh with = MeshQuads(*step.Dom, *step.Field, QuadMesherSettings());
-    const double worst = ComputeMeshQuality(with.Mesh, *step.Field).MetricJacobianMin;
-    AQM_CHECK(CheckMesh(with.Mesh, step.Dom.get(), 30.0).Valid() && worst >= 0.45,
-      "the step: valid, metric SJ min " << worst);
+    // At a quarter of its sizes (97,023 quads, 1.8 s) its worst quad, at that corner, is 0.26
+    // without the limit (17.7 s) and 0.60 with it.
+    const Problem fine = aqmcases::Read(argv[1], "step_layers.vtp", 1, 0.25);
+    const QuadMesh with = MeshQuads(*fine.Dom, *fine.Field, QuadMesherSettings());
+    const double worst = ComputeMeshQuality(with.Mesh, *fine.Field).MetricJacobianMin;
+    AQM_CHECK(CheckMesh(with.Mesh, fine.Dom.get(), 30.0).Valid() && worst >= 0.45,
+      "the step at sizes x0.25: valid, metric SJ min " << worst);
   }
 
   // Where the limit does not apply, the field comes back unchanged (the same object).

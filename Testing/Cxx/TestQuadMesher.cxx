@@ -245,7 +245,7 @@ void GlobalAlignmentRepair(const std::string& dir)
 /// A spiky metric (Data/spiky_step.vtp: a backward-facing step whose layers were intersected by a
 /// faulty formula, sizes from 2e-7 to 0.05 and aspect ratios up to 2e5 between neighbouring
 /// points). The mesh is poor, as the metric asks, but valid: the global alignment solve let a quad
-/// that was nearly flat before it lose 0.01 of its metric scaled Jacobian, past zero (129 quads
+/// that was nearly flat before it lose 0.01 of its metric scaled Jacobian, past zero (291 quads
 /// folded, and the mesher failed its validity check, before every quad's floor was kept above
 /// half its quality before). The solve runs and keeps a round.
 void SpikyMetric(const std::string& dir)

@@ -37,6 +37,28 @@ struct Case
   double SagittaRatio = MetricOptions().SagittaRatio;
 };
 
+/// Whether p is inside the domain by the even-odd rule over every segment of every loop (the
+/// crossing number of the ray towards +x, half-open at vertices): a check of the packing that does
+/// not go through Domain::Inside, which the packing and its statistics use (a raster cell whose
+/// centre lay on a wall once put a strip of the solid inside for both, and the step's packing had
+/// 98 nodes there).
+bool InsideByAllSegments(const Domain& d, Vec2 p)
+{
+  bool in = false;
+  for (const Loop& l : d.GetLoops())
+  {
+    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+    {
+      const Vec2 a = l[j], b = l[i];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+      {
+        in = !in;
+      }
+    }
+  }
+  return in;
+}
+
 void RunCase(const std::string& dir, const Case& c)
 {
   const Problem pb = aqmcases::Read(dir, c.File, c.Mode, c.SizeScale, c.SagittaRatio);
@@ -67,6 +89,13 @@ void RunCase(const std::string& dir, const Case& c)
   AQM_CHECK(s.BoundarySpacingP05 >= 0.80 && s.BoundarySpacingP95 <= 1.20,
     n << " boundary spacing percentiles " << s.BoundarySpacingP05 << " " << s.BoundarySpacingP95);
   AQM_CHECK(s.InteriorOutside == 0, n << " interior nodes outside: " << s.InteriorOutside);
+  int outside = 0;
+  for (size_t i = 0; i < packing.Nodes.X.size(); ++i)
+  {
+    outside +=
+      packing.Nodes.Kind[i] == Interior && !InsideByAllSegments(*pb.Dom, packing.Nodes.X[i]);
+  }
+  AQM_CHECK(outside == 0, n << " interior nodes outside by every segment's crossing: " << outside);
   AQM_CHECK(
     s.BoundaryOffPolyline == 0, n << " boundary nodes off the polyline: " << s.BoundaryOffPolyline);
   AQM_CHECK(s.MissingCorners == 0, n << " corners without a node: " << s.MissingCorners);
@@ -97,6 +126,9 @@ int main(int argc, char* argv[])
     // steep size gradient; the boundary's nodes must fill it. They did not while leaving a
     // boundary node along an axis-aligned side counted as crossing it: 41% of the nodes.
     { "shock_band.vtp", 2, standard, 50.0, 0.5 },
+    // A backward-facing step whose inlet floor runs along the centre line of a row of the
+    // domain's raster (Data/README.md).
+    { "step_layers.vtp", 1, standard },
   };
   for (const Case& c : cases)
   {

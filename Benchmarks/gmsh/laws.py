@@ -46,7 +46,12 @@ LAWS = {
     "cylinder_layer": {"cx": "x", "cy": "y", "h1": _CYL_HT, "h2": _min(_CYL_HN, _CYL_HT)},
 }
 
-CASES = list(LAWS)
+# Cases whose metric has no closed formula for Gmsh: write_geo.py gives Gmsh the file's "Metric"
+# array as a tensor view (a PostView background field), and the measurement takes the law from
+# Data/make_cases.py itself. The step's metric is the intersection of its four walls' layers.
+FUNCTION_LAWS = {"step_layers": "step_law"}
+
+CASES = list(LAWS) + list(FUNCTION_LAWS)
 
 
 def _p(s):
@@ -80,7 +85,23 @@ def tensor_strings(case):
 
 
 def tensor_function(case):
-    """A Python function (x, y) -> (M11, M12, M22), compiled from the very strings given to Gmsh."""
+    """A Python function (x, y) -> (M11, M12, M22), compiled from the very strings given to Gmsh
+    (or, for FUNCTION_LAWS, make_cases.py's law of the case)."""
+    if case in FUNCTION_LAWS:
+        import os
+        import sys
+
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data"))
+        import make_cases
+
+        law = getattr(make_cases, FUNCTION_LAWS[case])
+
+        def g(x, y):
+            x2, h2, aspect = law(float(x), float(y))
+            m = make_cases.metric_tensor(x2, h2, aspect)
+            return m[0], m[1], m[4]
+
+        return g
     codes = [compile(s, "<%s law>" % case, "eval") for s in tensor_strings(case)]
 
     def f(x, y):

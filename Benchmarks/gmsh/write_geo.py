@@ -15,7 +15,9 @@ outer Curve Loop (counter-clockwise), the others holes of the Plane Surface (clo
   corners and puts its other boundary nodes anywhere on the polyline.
 
 The metric is a MathEvalAniso background field built from laws.py, i.e. from the same strings the
-measurement evaluates; before writing, the law is checked against the file's "Metric" array.
+measurement evaluates; before writing, the law is checked against the file's "Metric" array. A
+case of laws.FUNCTION_LAWS (no closed formula: the step's intersected layers) gets the file's
+"Metric" array instead, as a tensor view (OUT.pos, a PostView background field).
 The Gmsh options (BAMG, blossom full-quad recombination, ...) are written at the end.
 """
 
@@ -159,6 +161,21 @@ def check_law(pd, case):
     return worst
 
 
+def write_tensor_view(pd, path):
+    """The file's Metric array as a Gmsh tensor view (TT elements), each polygon fanned into
+    triangles."""
+    metric = pd.GetPointData().GetArray("Metric")
+    with open(path, "w") as fh:
+        fh.write('View "metric" {\n')
+        for c in cells(pd.GetPolys()):
+            for k in range(1, len(c) - 1):
+                tri = (c[0], c[k], c[k + 1])
+                xs = ",".join("%.17g,%.17g,0" % pd.GetPoint(i)[:2] for i in tri)
+                ts = ",".join(",".join("%.17g" % v for v in metric.GetTuple9(i)) for i in tri)
+                fh.write("TT(%s){%s};\n" % (xs, ts))
+        fh.write("};\n")
+
+
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
     mode = "segments"
@@ -187,11 +204,12 @@ def main(argv):
     # outer loop counter-clockwise, holes clockwise
     loops = [l if (signed_area(xy, l) > 0) == (i == 0) else l[::-1] for i, l in enumerate(loops)]
 
-    m11, m12, m22 = laws.tensor_strings(case)
     w = []
     w.append("// %s: domain of %s, metric of laws.py (written by write_geo.py, boundary: %s)"
              % (case, os.path.basename(vtp), mode))
-    w.append("// M = e1 e1^T/h1^2 + e2 e2^T/h2^2, h_i the final edge lengths: %s" % laws.LAWS[case])
+    if case in laws.LAWS:
+        w.append("// M = e1 e1^T/h1^2 + e2 e2^T/h2^2, h_i the final edge lengths: %s"
+                 % laws.LAWS[case])
     point_tag = {}
 
     def point(pid):
@@ -232,13 +250,23 @@ def main(argv):
         loop_tags.append(li + 1)
     w.append("Plane Surface(1) = {%s};" % ", ".join(map(str, loop_tags)))
     w.append("")
-    w.append("Field[1] = MathEvalAniso;")
-    w.append('Field[1].M11 = "%s";' % m11)
-    w.append('Field[1].M12 = "%s";' % m12)
-    w.append('Field[1].M13 = "0";')
-    w.append('Field[1].M22 = "%s";' % m22)
-    w.append('Field[1].M23 = "0";')
-    w.append('Field[1].M33 = "1";')
+    if case in laws.LAWS:
+        m11, m12, m22 = laws.tensor_strings(case)
+        w.append("Field[1] = MathEvalAniso;")
+        w.append('Field[1].M11 = "%s";' % m11)
+        w.append('Field[1].M12 = "%s";' % m12)
+        w.append('Field[1].M13 = "0";')
+        w.append('Field[1].M22 = "%s";' % m22)
+        w.append('Field[1].M23 = "0";')
+        w.append('Field[1].M33 = "1";')
+    else:
+        # No closed formula: the file's Metric array as a tensor view on its cells (split into
+        # triangles), interpolated linearly by Gmsh.
+        pos = os.path.splitext(out)[0] + ".pos"
+        write_tensor_view(pd, pos)
+        w.append('Merge "%s";' % os.path.basename(pos))
+        w.append("Field[1] = PostView;")
+        w.append("Field[1].ViewIndex = 0;")
     w.append("Background Field = 1;")
     w.append("")
     w.append("Mesh.MeshSizeExtendFromBoundary = 0;")

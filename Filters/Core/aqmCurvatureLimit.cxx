@@ -259,6 +259,10 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       // Either way round: the midpoint leaves the chord into the domain (convex walls) or out of
       // it (concave walls).
       const auto [u, v, turn, t] = vertex(k);
+      if (!(turn > 0.0))
+      {
+        continue;
+      }
       const Vec2 normal{ -t.y, t.x };
       const Metric m = base->At(loop[k]);
       const double along = SpacingAlong(m, t), across = 1.0 / m.Length(normal);
@@ -267,7 +271,7 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
         (turn > SharpCornerTurn ||
           (turn >= RightCornerTurn && corner[k] &&
             LayerWraps(*base, loop[k], u, v, domainLeft, turn, WrapRings * across)));
-      if ((corner[k] && !sharp) || !(turn > 0.0))
+      if (corner[k] && !sharp)
       {
         continue;
       }

@@ -456,6 +456,26 @@ void Domain::BuildRaster()
     }
     return false;
   };
+  // The first point of sub-grids of the cell (7, 31 and 127 a side) off its segments.
+  auto offSegments = [&](size_t c, int i, int j, Vec2& r)
+  {
+    for (int n = 7; n <= 127; n = 4 * n + 3)
+    {
+      for (int b = 0; b < n; ++b)
+      {
+        for (int a = 0; a < n; ++a)
+        {
+          r = { this->Lo.x + (i + (a + 0.5) / n) * this->Dx,
+            this->Lo.y + (j + (b + 0.5) / n) * this->Dy };
+          if (!nearSegment(c, r))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  };
   std::vector<int> row;
   for (int j = 0; j < this->Ny; ++j)
   {
@@ -467,25 +487,8 @@ void Domain::BuildRaster()
       {
         continue;
       }
-      Vec2 r = this->CellCentre(i, j);
-      bool found = false;
-      for (int n = 7; n <= 127 && !found; n = 4 * n + 3)
-      {
-        for (int b = 0; b < n && !found; ++b)
-        {
-          for (int a = 0; a < n && !found; ++a)
-          {
-            const Vec2 q{ this->Lo.x + (i + (a + 0.5) / n) * this->Dx,
-              this->Lo.y + (j + (b + 0.5) / n) * this->Dy };
-            if (!nearSegment(c, q))
-            {
-              r = q;
-              found = true;
-            }
-          }
-        }
-      }
-      if (!found)
+      Vec2 r;
+      if (!offSegments(c, i, j, r))
       {
         continue; // a cell covered by its segments to rounding: the centre, as before
       }

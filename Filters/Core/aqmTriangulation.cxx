@@ -595,7 +595,15 @@ int Triangulation::FlipToMetricDelaunay(const std::function<Metric(Vec2)>& metri
     {
       continue;
     }
-    const Vec2 bary = 0.25 * (pa + pb + pc + pd);
+    // The barycentre summed in the nodes' index order, so that both diagonals of a quad are
+    // tested on the very same points in the metric's unit space, whose exact incircle signs then
+    // agree. Summed in the order of the diagonal tested, its rounding (and the metric there)
+    // differed between the two, and where the four nodes are cocircular in the metric, as in a
+    // layer's lattice, one edge was flipped back and forth until the budget ran out (1.1 million
+    // times in the ramp's triangulation at sizes x0.25, 17 s; 410,000 in the boundary layer's).
+    std::array<int, 4> q{ a, b, c, d };
+    std::sort(q.begin(), q.end());
+    const Vec2 bary = 0.25 * (((this->P[q[0]] + this->P[q[1]]) + this->P[q[2]]) + this->P[q[3]]);
     const Frame f = Decompose(metric(bary));
     const Vec2 ta = f.ToUnit(pa - bary), tb = f.ToUnit(pb - bary), tc = f.ToUnit(pc - bary),
                td = f.ToUnit(pd - bary);

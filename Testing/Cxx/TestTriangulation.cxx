@@ -1,5 +1,7 @@
 // Exact predicates and the constrained, metric Delaunay triangulation, on random and degenerate
-// inputs: signs agree with exact integer arithmetic; every triangulation is valid
+// inputs: signs agree with exact integer arithmetic (128-bit integers for integer inputs, a
+// big-integer evaluation of the doubles as dyadic rationals for near-degenerate real inputs, whose
+// differences are not exact in double precision); every triangulation is valid
 // (counter-clockwise, symmetric adjacency, constraints present, Delaunay where unconstrained);
 // errors are named.
 #include "Core/aqmError.h"
@@ -8,9 +10,12 @@
 #include "Core/aqmTriangulation.h"
 #include "aqmTest.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <random>
+#include <vector>
 
 using namespace aqm;
 
@@ -34,6 +39,145 @@ int InCircleInt(const long long* a, const long long* b, const long long* c, cons
   return Sign((adx * adx + ady * ady) * (bdx * cdy - bdy * cdx) +
     (bdx * bdx + bdy * bdy) * (cdx * ady - cdy * adx) +
     (cdx * cdx + cdy * cdy) * (adx * bdy - ady * bdx));
+}
+
+/// A signed integer of any size (magnitude in 32-bit limbs, least significant first): the exact
+/// reference for the predicates on doubles, each read as its integer multiple of 2^-Shift.
+struct BigInt
+{
+  static constexpr int Shift = 200; // doubles down to 2^-147 in magnitude are integers times 2^-200
+  bool Negative = false;
+  std::vector<uint32_t> L;
+
+  static BigInt FromDouble(double v)
+  {
+    BigInt r;
+    int e;
+    const double f = std::frexp(std::fabs(v), &e);     // |v| = f 2^e, f in [0.5, 1)
+    auto m = static_cast<uint64_t>(std::ldexp(f, 53)); // |v| = m 2^(e - 53), exactly
+    const int bits = e - 53 + Shift;
+    if (m == 0 || bits < 0)
+    {
+      return r;
+    }
+    r.Negative = v < 0.0;
+    r.L.assign(bits / 32 + 3, 0);
+    const int limb = bits / 32, offset = bits % 32;
+    const unsigned __int128 shifted = static_cast<unsigned __int128>(m) << offset;
+    for (int k = 0; k < 3; ++k)
+    {
+      r.L[limb + k] = static_cast<uint32_t>(shifted >> (32 * k));
+    }
+    r.Trim();
+    return r;
+  }
+  void Trim()
+  {
+    while (!this->L.empty() && this->L.back() == 0)
+    {
+      this->L.pop_back();
+    }
+    this->Negative = this->Negative && !this->L.empty();
+  }
+  static int CompareMagnitude(const BigInt& a, const BigInt& b)
+  {
+    if (a.L.size() != b.L.size())
+    {
+      return a.L.size() < b.L.size() ? -1 : 1;
+    }
+    for (size_t k = a.L.size(); k-- > 0;)
+    {
+      if (a.L[k] != b.L[k])
+      {
+        return a.L[k] < b.L[k] ? -1 : 1;
+      }
+    }
+    return 0;
+  }
+  friend BigInt operator+(const BigInt& a, const BigInt& b)
+  {
+    BigInt r;
+    if (a.Negative == b.Negative)
+    {
+      r.Negative = a.Negative;
+      r.L.assign(std::max(a.L.size(), b.L.size()) + 1, 0);
+      uint64_t carry = 0;
+      for (size_t k = 0; k + 1 < r.L.size(); ++k)
+      {
+        carry += uint64_t(k < a.L.size() ? a.L[k] : 0) + (k < b.L.size() ? b.L[k] : 0);
+        r.L[k] = static_cast<uint32_t>(carry);
+        carry >>= 32;
+      }
+      r.L.back() = static_cast<uint32_t>(carry);
+    }
+    else
+    {
+      const bool aLarger = CompareMagnitude(a, b) >= 0;
+      const BigInt& big = aLarger ? a : b;
+      const BigInt& small = aLarger ? b : a;
+      r.Negative = big.Negative;
+      r.L.assign(big.L.size(), 0);
+      int64_t borrow = 0;
+      for (size_t k = 0; k < big.L.size(); ++k)
+      {
+        int64_t d = int64_t(big.L[k]) - (k < small.L.size() ? small.L[k] : 0) - borrow;
+        borrow = d < 0;
+        r.L[k] = static_cast<uint32_t>(d + (borrow << 32));
+      }
+    }
+    r.Trim();
+    return r;
+  }
+  friend BigInt operator-(const BigInt& a, BigInt b)
+  {
+    b.Negative = !b.Negative && !b.L.empty();
+    return a + b;
+  }
+  friend BigInt operator*(const BigInt& a, const BigInt& b)
+  {
+    BigInt r;
+    r.L.assign(a.L.size() + b.L.size() + 1, 0);
+    for (size_t i = 0; i < a.L.size(); ++i)
+    {
+      uint64_t carry = 0;
+      for (size_t j = 0; j < b.L.size(); ++j)
+      {
+        carry += uint64_t(a.L[i]) * b.L[j] + r.L[i + j];
+        r.L[i + j] = static_cast<uint32_t>(carry);
+        carry >>= 32;
+      }
+      for (size_t k = i + b.L.size(); carry; ++k)
+      {
+        carry += r.L[k];
+        r.L[k] = static_cast<uint32_t>(carry);
+        carry >>= 32;
+      }
+    }
+    r.Negative = a.Negative != b.Negative;
+    r.Trim();
+    return r;
+  }
+  int Sign() const { return this->L.empty() ? 0 : (this->Negative ? -1 : 1); }
+};
+
+int OrientBig(Vec2 a, Vec2 b, Vec2 c)
+{
+  const BigInt ax = BigInt::FromDouble(a.x), ay = BigInt::FromDouble(a.y);
+  const BigInt bx = BigInt::FromDouble(b.x), by = BigInt::FromDouble(b.y);
+  const BigInt cx = BigInt::FromDouble(c.x), cy = BigInt::FromDouble(c.y);
+  return ((ax - cx) * (by - cy) - (ay - cy) * (bx - cx)).Sign();
+}
+
+int InCircleBig(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
+{
+  const BigInt dx = BigInt::FromDouble(d.x), dy = BigInt::FromDouble(d.y);
+  const BigInt adx = BigInt::FromDouble(a.x) - dx, ady = BigInt::FromDouble(a.y) - dy;
+  const BigInt bdx = BigInt::FromDouble(b.x) - dx, bdy = BigInt::FromDouble(b.y) - dy;
+  const BigInt cdx = BigInt::FromDouble(c.x) - dx, cdy = BigInt::FromDouble(c.y) - dy;
+  return ((adx * adx + ady * ady) * (bdx * cdy - bdy * cdx) +
+    (bdx * bdx + bdy * bdy) * (cdx * ady - cdy * adx) +
+    (cdx * cdx + cdy * cdy) * (adx * bdy - ady * bdx))
+    .Sign();
 }
 
 /// Validity of a triangulation; `segments` must all be edges.
@@ -115,6 +259,47 @@ int main()
   }
   AQM_CHECK(wrongOrient == 0, "orientation signs exact (" << wrongOrient << " wrong)");
   AQM_CHECK(wrongCircle == 0, "incircle signs exact (" << wrongCircle << " wrong)");
+  // Near-degenerate real inputs, against the big-integer reference: the four corners of a
+  // rectangle of aspect ratio up to 50 turned by a random angle and moved by a random offset (each
+  // coordinate rounded: the plain evaluation cannot decide), as a layer's lattice along an oblique
+  // wall gives the metric incircle test, and the triangle's vertices, one nudged by an ulp or two.
+  {
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), offset(-3.0, 3.0),
+      aspect(1.0, 50.0), scale(-20.0, 5.0);
+    std::uniform_int_distribution<int> ulps(-2, 2);
+    int wrongOrientReal = 0, wrongCircleReal = 0, zeroCircles = 0, exactCases = 0;
+    for (int k = 0; k < 20000; ++k)
+    {
+      const double s = std::ldexp(1.0, static_cast<int>(scale(rng))), t = angle(rng);
+      const double w = s * aspect(rng), h = s;
+      const Vec2 o{ offset(rng), offset(rng) }, e1{ std::cos(t), std::sin(t) },
+        e2{ -std::sin(t), std::cos(t) };
+      auto corner = [&](double u, double v) { return o + (u * w) * e1 + (v * h) * e2; };
+      Vec2 q[4] = { corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1) };
+      const int nudge = ulps(rng);
+      for (int n = 0; n < std::abs(nudge); ++n)
+      {
+        q[3].x = std::nextafter(q[3].x, nudge > 0 ? 10.0 : -10.0);
+      }
+      const int wantCircle = InCircleBig(q[0], q[1], q[2], q[3]);
+      const int wantOrient = OrientBig(q[0], q[2], q[1] + 1e-300 * Vec2{ 1.0, 1.0 });
+      wrongCircleReal += InCircle(q[0], q[1], q[2], q[3]) != wantCircle;
+      wrongOrientReal += Orient2D(q[0], q[2], q[1] + 1e-300 * Vec2{ 1.0, 1.0 }) != wantOrient;
+      zeroCircles += wantCircle == 0;
+      // Collinear in exact arithmetic: a point on the line through two others at a power-of-two
+      // fraction, which only the exact path decides (the plain one sees round-off).
+      const Vec2 m{ q[0].x + 0.5 * (q[2].x - q[0].x), q[0].y + 0.5 * (q[2].y - q[0].y) };
+      exactCases += OrientBig(q[0], q[2], m) == 0;
+      wrongOrientReal += Orient2D(q[0], q[2], m) != OrientBig(q[0], q[2], m);
+    }
+    AQM_CHECK(wrongOrientReal == 0,
+      "orientation signs exact on real inputs (" << wrongOrientReal << " wrong)");
+    AQM_CHECK(wrongCircleReal == 0,
+      "incircle signs exact on near-cocircular real inputs (" << wrongCircleReal << " wrong)");
+    // The reference itself: the rounded rectangles are rarely cocircular, but some are.
+    AQM_CHECK(zeroCircles < 20000, "rounded rectangles not all cocircular (" << zeroCircles << ")");
+    AQM_CHECK(exactCases > 0, "some midpoints exactly collinear (" << exactCases << ")");
+  }
   // Cocircular points: exactly zero.
   AQM_CHECK(InCircle({ 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 }) == 0,
     "four corners of a square are cocircular");
@@ -160,6 +345,48 @@ int main()
     // A strongly anisotropic metric (long along x) flips the diagonals, and keeps the mesh valid.
     t.FlipToMetricDelaunay([](Vec2) { return FromDirectionSizeAspect({ 0, 1 }, 1.0, 4.0); });
     CheckTriangulation(g, t, frame, "grid after metric flips", false);
+  }
+  // A lattice of rectangles of aspect ratio 20 along an oblique wall, in its own metric: every
+  // quad's four nodes are cocircular in the metric but for round-off, as in a wall's layer. The
+  // flips converge, each edge removed at most once (the barycentre summed in the order of the
+  // diagonal tested let one edge flip back and forth until the budget ran out: flips 16 times
+  // the number of edges).
+  {
+    const double angle = 0.7, w = 0.05, h = 0.0025;
+    const Vec2 e1{ std::cos(angle), std::sin(angle) }, e2{ -std::sin(angle), std::cos(angle) };
+    const int nx = 20, ny = 60;
+    std::vector<Vec2> lp;
+    std::vector<std::array<int, 2>> border;
+    auto lid = [&](int i, int j) { return j * (nx + 1) + i; };
+    for (int j = 0; j <= ny; ++j)
+    {
+      for (int i = 0; i <= nx; ++i)
+      {
+        lp.push_back(Vec2{ 1.3, 0.7 } + (i * w) * e1 + (j * h * (1.0 + 0.01 * j)) * e2);
+      }
+    }
+    for (int i = 0; i < nx; ++i)
+    {
+      border.push_back({ { lid(i, 0), lid(i + 1, 0) } });
+      border.push_back({ { lid(i + 1, ny), lid(i, ny) } });
+    }
+    for (int j = 0; j < ny; ++j)
+    {
+      border.push_back({ { lid(nx, j), lid(nx, j + 1) } });
+      border.push_back({ { lid(0, j + 1), lid(0, j) } });
+    }
+    Triangulation t(lp, border);
+    const int flips = t.FlipToMetricDelaunay(
+      [&](Vec2 x)
+      {
+        const double v = Dot(x - Vec2{ 1.3, 0.7 }, e2);
+        return FromDirectionSizeAspect(
+          e2, h * (1.0 + 0.02 * v / h), w / (h * (1.0 + 0.02 * v / h)));
+      });
+    CheckTriangulation(lp, t, border, "oblique layer lattice after metric flips", false);
+    const int edges = 3 * nx * ny;
+    AQM_CHECK(
+      flips <= edges, "oblique layer lattice: the metric flips converge (" << flips << " flips)");
   }
   // A hole: a square ring; the inside of the inner square is not meshed.
   {

@@ -28,12 +28,14 @@ constexpr BundledCase Cases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp",
 
 /// The cases of the quad mesher (issue 3): those five, a thin anisotropic band (a shock), a
 /// wall-resolved layer around a cylinder (aspect ratio 50 on a curved wall), one around an
-/// airfoil (aspect ratio 40, a sharp trailing edge) and a backward-facing step with a layer on
-/// each wall (aspect ratio 20, the layers' metrics intersected, a re-entrant right angle).
+/// airfoil (aspect ratio 40, a sharp trailing edge), a backward-facing step with a layer on each
+/// wall (aspect ratio 20, the layers' metrics intersected, a re-entrant right angle) and a
+/// backward-facing ramp of 45 degrees with the same layers (an oblique wall, a corner of 45
+/// degrees that the layer wraps around).
 constexpr BundledCase MesherCases[] = { { "fig10_disk.vtp", 2 }, { "fig11_domain.vtp", 2 },
   { "rect30.vtp", 1 }, { "boundary_layer.vtp", 1 }, { "holes_reentrant.vtp", 2 },
   { "shock_band.vtp", 2 }, { "cylinder_layer.vtp", 2 }, { "airfoil_layer.vtp", 2 },
-  { "step_layers.vtp", 1 } };
+  { "step_layers.vtp", 1 }, { "ramp_layers.vtp", 1 } };
 
 /// The law of front_solution.vtp's point array "u" (make_cases.py's front_law): a front along
 /// y = 0.5 + 0.15 sin(2 pi x), of width about 0.1.

@@ -869,14 +869,18 @@ def faulty_intersection(m1, m2):
                  for (u, w) in ((0, 0), (0, 1), (1, 1)))
 
 
-def step_law(x, y, length=6.0, intersect=intersect_metrics):
+def walls_law(x, y, walls, intersect=intersect_metrics):
     """(X2, BaseSize, AspectRatio) of the far field's isotropic metric intersected with every
     wall's layer."""
     m = (1.0 / (STEP_HT * STEP_HT), 0.0, 1.0 / (STEP_HT * STEP_HT))
-    for wall in step_walls(length):
+    for wall in walls:
         m = intersect(m, wall_tensor((x, y), wall))
     l1, l2, x2 = eig2(*m)
     return x2, 1.0 / math.sqrt(l1), math.sqrt(l1 / l2)
+
+
+def step_law(x, y, length=6.0, intersect=intersect_metrics):
+    return walls_law(x, y, step_walls(length), intersect)
 
 
 def graded_lines(lo, hi, walls, first, ratio, far):
@@ -923,6 +927,44 @@ def case_spiky_step():
     return step_case(2.0, 0.008, faulty_intersection)
 
 
+# ----------------------------------------------------------------------------------------------
+# case 13: a backward-facing ramp of 45 degrees with the step's layers on each wall
+# ----------------------------------------------------------------------------------------------
+
+RAMP_LENGTH, RAMP_ANGLE = 6.0, 45.0  # the channel's length; the ramp's slope, degrees
+RAMP_FOOT = STEP_X + STEP_Y / math.tan(math.radians(RAMP_ANGLE))  # where the ramp meets the floor
+
+
+def ramp_floor(x):
+    if x <= STEP_X:
+        return STEP_Y
+    if x >= RAMP_FOOT:
+        return 0.0
+    return STEP_Y * (RAMP_FOOT - x) / (RAMP_FOOT - STEP_X)
+
+
+def ramp_walls():
+    """The inlet's floor, the ramp, the floor behind it, the top."""
+    return [((0.0, STEP_Y), (STEP_X, STEP_Y)), ((STEP_X, STEP_Y), (RAMP_FOOT, 0.0)),
+            ((RAMP_FOOT, 0.0), (RAMP_LENGTH, 0.0)), ((0.0, 1.0), (RAMP_LENGTH, 1.0))]
+
+
+def ramp_law(x, y):
+    return walls_law(x, y, ramp_walls())
+
+
+def case_ramp_layers():
+    """The channel [0, 6] x [0, 1] whose floor falls from 0.5 to 0 along a ramp of 45 degrees
+    from x = 1, as the quads of a grid mapped between the floor and the top: vertical lines graded
+    towards the ramp's ends, on each of them points graded towards both walls."""
+    first = 0.002
+    xs = graded_lines(0.0, RAMP_LENGTH, [STEP_X, RAMP_FOOT], first, 1.12, STEP_HT)
+    etas = graded_lines(0.0, 1.0, [0.0, 1.0], first, 1.12, STEP_HT)
+    pts = [(x, ramp_floor(x) + (1.0 - ramp_floor(x)) * e) for e in etas for x in xs]
+    _, quads = structured_quads(xs, etas)
+    return make_polydata(pts, polys=quads, metric=lambda i, x, y: ramp_law(x, y))
+
+
 SOLUTIONS = [("front_solution.vtp", case_front_solution)]
 
 CASES = [
@@ -937,6 +979,7 @@ CASES = [
     ("airfoil_layer.vtp", case_airfoil_layer),
     ("step_layers.vtp", case_step_layers),
     ("spiky_step.vtp", case_spiky_step),
+    ("ramp_layers.vtp", case_ramp_layers),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -971,6 +1014,7 @@ EXPECTED_AREA = {
     "airfoil_layer.vtp": abs(polygon_area(airfoil_rings()[-1])) - abs(polygon_area(airfoil_rings()[0])),
     "step_layers.vtp": 6.0 - STEP_X * STEP_Y,
     "spiky_step.vtp": 2.0 - STEP_X * STEP_Y,
+    "ramp_layers.vtp": RAMP_LENGTH - STEP_X * STEP_Y - 0.5 * (RAMP_FOOT - STEP_X) * STEP_Y,
 }
 
 # ----------------------------------------------------------------------------------------------
@@ -1002,6 +1046,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "cylinder_layer.vtp": cylinder_law,
         "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 150.0, 3.0 - x / 750.0),
         "step_layers.vtp": step_law,
+        "ramp_layers.vtp": ramp_law,
     }
     if name not in laws:
         return None

@@ -49,7 +49,7 @@ LAWS = {
 # Cases whose metric has no closed formula for Gmsh: write_geo.py gives Gmsh the file's "Metric"
 # array as a tensor view (a PostView background field), and the measurement takes the law from
 # Data/make_cases.py itself. The step's metric is the intersection of its four walls' layers.
-FUNCTION_LAWS = {"step_layers": "step_law"}
+FUNCTION_LAWS = {"step_layers": "step_law", "ramp_layers": "ramp_law"}
 
 CASES = list(LAWS) + list(FUNCTION_LAWS)
 

@@ -19,7 +19,7 @@ build=${AQM_BUILD:-$top/build}
 out=${1:-$here/out}
 aqmesh=$build/bin/aqmesh
 plugin=$build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so
-cases=(fig10_disk rect30 boundary_layer holes_reentrant cylinder_layer step_layers) # fig11_domain: metric from smoothing, no formula
+cases=(fig10_disk rect30 boundary_layer holes_reentrant cylinder_layer step_layers ramp_layers) # fig11_domain: metric from smoothing, no formula
 read -r -a variants <<< "${GMSH_BOUNDARY:-segments chains}"
 repeats=${GMSH_REPEATS:-4}
 limit=${GMSH_TIMEOUT:-600} # seconds per Gmsh run; a run cut off counts as failed

@@ -129,6 +129,7 @@ int main(int argc, char* argv[])
     // A backward-facing step whose inlet floor runs along the centre line of a row of the
     // domain's raster (Data/README.md).
     { "step_layers.vtp", 1, standard },
+    { "ramp_layers.vtp", 1, standard },
   };
   for (const Case& c : cases)
   {

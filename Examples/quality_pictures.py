@@ -4,7 +4,8 @@ docs/images/holes_edge_ratio.png), the cylinder's wall-resolved layer, whole and
 (docs/images/cylinder_layer.png, docs/images/cylinder_wall.png), the airfoil's, whole and at its
 trailing edge (docs/images/airfoil_layer.png, docs/images/airfoil_trailing_edge.png), the
 backward-facing step's layers, around the step and at its top corner (docs/images/step_layers.png,
-docs/images/step_corner.png), the cylinder's isotropic far field with
+docs/images/step_corner.png), the same for the ramp of 45 degrees (docs/images/ramp_layers.png,
+docs/images/ramp_corner.png), the cylinder's isotropic far field with
 and without the cross field that orients it (docs/images/cylinder_far_field.png,
 docs/images/cylinder_far_field_off.png: the mesh's edges only), and a quad mended by the edge
 rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png).
@@ -109,6 +110,11 @@ def main():
         sj = picture(mesher, args.data, "step_layers.vtp", tensor, "MetricScaledJacobian",
                      (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
     print("step_layers: %d cells, metric scaled Jacobian min %.3f" % (len(sj), float(sj.min())))
+    for out, camera in (("ramp_layers.png", (1.25, 0.5, 0.55)),
+                        ("ramp_corner.png", (1.0, 0.5, 0.03))):
+        sj = picture(mesher, args.data, "ramp_layers.vtp", tensor, "MetricScaledJacobian",
+                     (0.5, 1.0), "metric scaled Jacobian", os.path.join(args.out, out), camera)
+    print("ramp_layers: %d cells, metric scaled Jacobian min %.3f" % (len(sj), float(sj.min())))
     for out, orient in (("cylinder_far_field.png", 1), ("cylinder_far_field_off.png", 0)):
         picture(mesher, args.data, "cylinder_layer.vtp", dict(mode, OrientIsotropicRegions=orient),
                 None, None, None, os.path.join(args.out, out), (0.0, 1.2, 0.8))

@@ -65,3 +65,9 @@ vtk_module_add_module(AQM::Filters
 vtk_module_include(AQM::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(AQM::Filters PRIVATE Eigen3::Eigen)
+# The exact predicates' error-free transformations (TwoSum, TwoProduct) need every operation
+# rounded as written: no contraction into fused multiply-adds (GCC's default in its GNU modes,
+# effective wherever the target has FMA instructions). aqmPredicates.cxx refuses -ffast-math.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(Core/aqmPredicates.cxx PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif()

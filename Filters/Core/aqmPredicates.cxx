@@ -5,6 +5,10 @@
 #include <limits>
 #include <utility>
 
+#ifdef __FAST_MATH__
+#error "aqmPredicates.cxx needs IEEE arithmetic rounded as written: build it without -ffast-math"
+#endif
+
 namespace aqm
 {
 namespace

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <map>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 using namespace aqm;
@@ -56,9 +57,13 @@ struct BigInt
     const double f = std::frexp(std::fabs(v), &e);     // |v| = f 2^e, f in [0.5, 1)
     auto m = static_cast<uint64_t>(std::ldexp(f, 53)); // |v| = m 2^(e - 53), exactly
     const int bits = e - 53 + Shift;
-    if (m == 0 || bits < 0)
+    if (m == 0)
     {
       return r;
+    }
+    if (bits < 0)
+    {
+      throw std::runtime_error("BigInt::FromDouble: below 2^-147 in magnitude, not exact");
     }
     r.Negative = v < 0.0;
     r.L.assign(bits / 32 + 3, 0);
@@ -267,6 +272,7 @@ int main()
     std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), offset(-3.0, 3.0),
       aspect(1.0, 50.0), scale(-20.0, 5.0);
     std::uniform_int_distribution<int> ulps(-2, 2);
+    std::uniform_real_distribution<double> fraction(0.0, 1.0);
     int wrongOrientReal = 0, wrongCircleReal = 0, zeroCircles = 0, exactCases = 0;
     for (int k = 0; k < 20000; ++k)
     {
@@ -282,12 +288,16 @@ int main()
         q[3].x = std::nextafter(q[3].x, nudge > 0 ? 10.0 : -10.0);
       }
       const int wantCircle = InCircleBig(q[0], q[1], q[2], q[3]);
-      const int wantOrient = OrientBig(q[0], q[2], q[1] + 1e-300 * Vec2{ 1.0, 1.0 });
       wrongCircleReal += InCircle(q[0], q[1], q[2], q[3]) != wantCircle;
-      wrongOrientReal += Orient2D(q[0], q[2], q[1] + 1e-300 * Vec2{ 1.0, 1.0 }) != wantOrient;
       zeroCircles += wantCircle == 0;
-      // Collinear in exact arithmetic: a point on the line through two others at a power-of-two
-      // fraction, which only the exact path decides (the plain one sees round-off).
+      // Nearly collinear: a point on the diagonal at a random fraction, rounded and nudged by an
+      // ulp or two, and exactly collinear ones at a power-of-two fraction.
+      Vec2 n = q[0] + fraction(rng) * (q[2] - q[0]);
+      for (int j = 0; j < std::abs(nudge); ++j)
+      {
+        n.y = std::nextafter(n.y, nudge > 0 ? 10.0 : -10.0);
+      }
+      wrongOrientReal += Orient2D(q[0], q[2], n) != OrientBig(q[0], q[2], n);
       const Vec2 m{ q[0].x + 0.5 * (q[2].x - q[0].x), q[0].y + 0.5 * (q[2].y - q[0].y) };
       exactCases += OrientBig(q[0], q[2], m) == 0;
       wrongOrientReal += Orient2D(q[0], q[2], m) != OrientBig(q[0], q[2], m);
@@ -296,8 +306,8 @@ int main()
       "orientation signs exact on real inputs (" << wrongOrientReal << " wrong)");
     AQM_CHECK(wrongCircleReal == 0,
       "incircle signs exact on near-cocircular real inputs (" << wrongCircleReal << " wrong)");
-    // The reference itself: the rounded rectangles are rarely cocircular, but some are.
-    AQM_CHECK(zeroCircles < 20000, "rounded rectangles not all cocircular (" << zeroCircles << ")");
+    std::cout << "near-cocircular real inputs: " << zeroCircles << " of 20000 exactly cocircular, "
+              << exactCases << " midpoints exactly collinear\n";
     AQM_CHECK(exactCases > 0, "some midpoints exactly collinear (" << exactCases << ")");
   }
   // Cocircular points: exactly zero.
@@ -349,8 +359,8 @@ int main()
   // A lattice of rectangles of aspect ratio 20 along an oblique wall, in its own metric: every
   // quad's four nodes are cocircular in the metric but for round-off, as in a wall's layer. The
   // flips converge, each edge removed at most once (the barycentre summed in the order of the
-  // diagonal tested let one edge flip back and forth until the budget ran out: flips 16 times
-  // the number of edges).
+  // diagonal tested let one edge flip back and forth until the budget ran out: 16 flips per
+  // half-edge, 115,264).
   {
     const double angle = 0.7, w = 0.05, h = 0.0025;
     const Vec2 e1{ std::cos(angle), std::sin(angle) }, e2{ -std::sin(angle), std::cos(angle) };

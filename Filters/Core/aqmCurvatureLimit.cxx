@@ -16,6 +16,11 @@ constexpr double SharpCornerTurn = 100.0 * M_PI / 180.0;
 /// corner's cell heights out.
 constexpr double RightCornerTurn = 60.0 * M_PI / 180.0;
 constexpr double WrapRings = 4.0;
+/// Oblique corners that the domain wraps around (turning by this much up to RightCornerTurn, a
+/// ramp's top corner) are limited where the layer's cells there are even longer against the arc:
+/// ObliqueWrapFactor times the right angles' threshold (see the header).
+constexpr double ObliqueCornerTurn = 30.0 * M_PI / 180.0;
+constexpr double ObliqueWrapFactor = 4.0;
 /// 2^(1/4): the boundary's cells are at most this many times the metric's size apart
 /// (SpacingAlong).
 constexpr double FourthRootOfTwo = 1.189207115002721;
@@ -80,14 +85,14 @@ Vec2 WallDirection(Vec2 u, Vec2 v, double turn)
 /// cells across the bisector farther apart than the arc of the corner's turn there (turn * r), as
 /// a wall's layer does, whose cells along the wall are many times its height. A right-angled
 /// corner of cells about as long as high needs no limit (two walls' first cells and one quad cover
-/// it).
-bool LayerWraps(
-  const MetricField& base, Vec2 corner, Vec2 u, Vec2 v, bool domainLeft, double turn, double r)
+/// it). `factor` scales the arc (1 for right angles, ObliqueWrapFactor below them).
+bool LayerWraps(const MetricField& base, Vec2 corner, Vec2 u, Vec2 v, bool domainLeft, double turn,
+  double r, double factor)
 {
   const Vec2 nu = Unit(Vec2{ -u.y, u.x }), nv = Unit(Vec2{ -v.y, v.x });
   const Vec2 into = Unit(domainLeft ? nu + nv : -1.0 * (nu + nv));
   const Vec2 across{ -into.y, into.x };
-  return SpacingAlong(base.At(corner + r * into), across) > turn * r;
+  return SpacingAlong(base.At(corner + r * into), across) > factor * turn * r;
 }
 
 /// A boundary vertex's limit: 1 / L_v (0: none) and the wall's direction there (the bisector of
@@ -269,8 +274,9 @@ std::unique_ptr<MetricField> LimitBoundaryCurvature(const Domain& domain,
       const bool wrapped = domainLeft ? Cross(u, v) < 0.0 : Cross(u, v) > 0.0;
       const bool sharp = wrapped &&
         (turn > SharpCornerTurn ||
-          (turn >= RightCornerTurn && corner[k] &&
-            LayerWraps(*base, loop[k], u, v, domainLeft, turn, WrapRings * across)));
+          (turn >= ObliqueCornerTurn && corner[k] &&
+            LayerWraps(*base, loop[k], u, v, domainLeft, turn, WrapRings * across,
+              turn >= RightCornerTurn ? 1.0 : ObliqueWrapFactor)));
       if (corner[k] && !sharp)
       {
         continue;

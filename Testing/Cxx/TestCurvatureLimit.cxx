@@ -338,7 +338,7 @@ int main(int argc, char* argv[])
   // and the field comes back unchanged; the bundled step's top corner, where every wall's layer
   // (aspect ratio 20) fans around it, is limited with its walls (the corner's kink limit 2 c h /
   // theta is 2 / pi of its cells' spacing h there, and grows by 0.1 per unit of distance across
-  // the fan); at a quarter of its sizes its mesh is valid and its worst quad 0.60 (0.26 without
+  // the fan); at a quarter of its sizes its mesh is valid and its worst quad 0.60 (0.21 without
   // the limit: docs/limits.md).
   {
     // The L as an outer loop (the domain on its left) and as a hole in a square (its corners the
@@ -377,13 +377,26 @@ int main(int argc, char* argv[])
     const double fan = SizeAlong(step.Field->At(at), { -M_SQRT1_2, M_SQRT1_2 });
     AQM_CHECK(Relative(fan, expected) < 1e-6,
       "the step: across its corner's fan 0.01 from it " << fan / s << ", not " << expected / s);
-    // At a quarter of its sizes (97,023 quads, 1.8 s) its worst quad, at that corner, is 0.26
-    // without the limit (17.7 s) and 0.60 with it.
+    // At a quarter of its sizes (97,023 quads, 1.8 s) its worst quad, at that corner, is 0.21
+    // without the limit and 0.60 with it (0.26 without in 17.7 s, before the triangulation's
+    // flips were made to converge).
     const Problem fine = aqmcases::Read(argv[1], "step_layers.vtp", 1, 0.25);
     const QuadMesh with = MeshQuads(*fine.Dom, *fine.Field, QuadMesherSettings());
     const double worst = ComputeMeshQuality(with.Mesh, *fine.Field).MetricJacobianMin;
     AQM_CHECK(CheckMesh(with.Mesh, fine.Dom.get(), 30.0).Valid() && worst >= 0.45,
       "the step at sizes x0.25: valid, metric SJ min " << worst);
+  }
+  // The ramp of 45 degrees with the step's layers: its top corner turns by less than a right
+  // angle, and is limited where the layer's cells are more than ObliqueWrapFactor (4) times its
+  // arc apart (5 to 8 times at its own sizes); at half of them (23,524 quads) its worst quad
+  // is 0.51 with the limit, 0.37 without (at the corner).
+  {
+    const Problem ramp = aqmcases::Read(argv[1], "ramp_layers.vtp", 1, 0.5);
+    const QuadMesh mesh = MeshQuads(*ramp.Dom, *ramp.Field, QuadMesherSettings());
+    const double worst = ComputeMeshQuality(mesh.Mesh, *ramp.Field).MetricJacobianMin;
+    AQM_CHECK(ramp.CurvatureLimit.LimitedVertices > 0, "the ramp's top corner is limited");
+    AQM_CHECK(CheckMesh(mesh.Mesh, ramp.Dom.get(), 30.0).Valid() && worst >= 0.45,
+      "the ramp at sizes x0.5: valid, metric SJ min " << worst);
   }
 
   // Where the limit does not apply, the field comes back unchanged (the same object).

@@ -580,7 +580,7 @@ void BundledCases(const char* dir)
       // seed, its layer grown from the wall; the p90 was 17.7 to 18.4 before, 19.1 to 20.4 before
       // its isotropic far field was oriented, aqmCrossField.h; the airfoil: 0.9 / 7.9 degrees,
       // 2.3%, its p90 11.1 before the global solve held the edges leaving the band near their
-      // start lengths; the step: 0.0 / 1.5 degrees, 0.8%; the ramp: 0.0 / 0.8 degrees, 1.0%).
+      // start lengths; the step: 0.0 / 1.5 degrees, 0.8%; the ramp: 0.0 / 1.6 degrees, 1.1%).
       AQM_CHECK(q.AlignmentMedian <= 3.0 && q.IrregularVertices <= 0.05 && q.AlignmentP90 <= 10.0,
         name << ": alignment " << q.AlignmentMedian << " / " << q.AlignmentP90 << ", irregular "
              << q.IrregularVertices);
@@ -595,12 +595,10 @@ void BundledCases(const char* dir)
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
       // Strictly fewer but on the boundary layer (0% either way: grown from its wall, it leaves no
-      // triangle) and the ramp, whose layers leave few triangles, and where the moves cost three
-      // vertices of 5,900 (0.97% against 0.92%): within 0.1 points there.
-      const bool fewer = name == "boundary_layer.vtp"
-        ? q.IrregularVertices <= oq.IrregularVertices
-        : (name == "ramp_layers.vtp" ? q.IrregularVertices <= oq.IrregularVertices + 0.001
-                                     : q.IrregularVertices < oq.IrregularVertices);
+      // triangle; the ramp 1.1% against 1.3%, 0.97% against 0.92% before its top corner was
+      // limited).
+      const bool fewer = name == "boundary_layer.vtp" ? q.IrregularVertices <= oq.IrregularVertices
+                                                      : q.IrregularVertices < oq.IrregularVertices;
       AQM_CHECK(fewer,
         name << ": irregular " << q.IrregularVertices << " with the triangle moves, "
              << oq.IrregularVertices << " without");

@@ -55,19 +55,22 @@
 // the corner's arc there (its turn times that distance). A backward-facing step with a layer of
 // aspect ratio 20 on each wall (Data/step_layers.vtp, the layers' metrics intersected, so that
 // past the step's top corner the layer fans around it), seed 1, without -> with the limit: at
-// sizes x0.25 the metric scaled Jacobian's minimum 0.21 -> 0.60 (at the corner; 0.26 in 17.7 s
-// before the triangulation's flips were made to converge, the time theirs),
+// sizes x0.25 the metric scaled Jacobian's minimum 0.21 -> 0.60 (at the corner; 0.26 and 17.7 s
+// before the triangulation's flips were made to converge, the time spent in their cycle),
 // at x0.5 0.49 -> 0.54, at x1 0.51 -> 0.54 (its mean 0.995 -> 0.989, the alignment's 90th
 // percentile 0.4 -> 1.5 degrees, the band 0.995 either way). Every
 // right-angled corner without that test (2026-12-24, seeds 1 to 4): holes_reentrant's alignment
 // median 2.14-2.55 -> 2.87-3.56 degrees and its metric scaled Jacobian mean 0.911-0.929 ->
-// 0.896-0.909, where cells about as long as high turn its corners unlimited. Corners turning by
-// 30 to 60 degrees (a ramp's top corner) are limited where those cells are more than four times
-// the arc's length apart (ObliqueWrapFactor): on a backward-facing ramp of 45 degrees with the
-// step's layers (Data/ramp_layers.vtp, 5 to 8 times there: limited with a factor of 5, not 8), seed
-// 1, without -> with: at x1 0.51 -> 0.55 (the worst quad 0.17 above the corner -> next to it; the
-// 90th percentile 0.8 -> 1.6 degrees), at x0.5 0.37 -> 0.51 (at the corner); at x0.25 the test does
-// not hold (0.51 either way; limited with a factor of 1, 0.60) (2026-12-24). With the right angles'
+// 0.896-0.909, where cells about as long as high turn its corners unlimited. Corners that the
+// domain wraps around by 30 to 60 degrees (a ramp's top corner) are limited only where the
+// layer's cells across the bisector are more than ObliqueWrapFactor (4) times the corner's arc
+// apart there: on a backward-facing ramp of 45 degrees with the step's layers
+// (Data/ramp_layers.vtp; 5 to 8 times at sizes x1, so a factor of up to 5 would still limit it, 8
+// would not), seed 1, without -> with: at x1 0.51 -> 0.55 (the worst quad 0.17 above the corner
+// -> next to it; the 90th percentile 0.8 -> 1.6 degrees), at x0.5 0.37 -> 0.51 (at the corner);
+// at x0.25 the cells there are less than four times the arc apart, so the corner is not limited
+// (0.51; limited with a factor of 1, 0.60) (2026-12-24). Four rather than five leaves room for
+// layers with somewhat shorter cells. With the right angles'
 // threshold there (a factor of 1), 11 of the 300 random inputs changed, worse about as often as
 // better (81 poor against 80); with 4, two (the worst quad 0.08 -> 0.15 on one, 0.512 -> 0.505
 // and the band 0.809 -> 0.791 on the other); with 5 one (the first). Where no

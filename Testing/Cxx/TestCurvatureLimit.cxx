@@ -388,7 +388,7 @@ int main(int argc, char* argv[])
   }
   // The ramp of 45 degrees with the step's layers: its top corner turns by less than a right
   // angle, and is limited where the layer's cells are more than ObliqueWrapFactor (4) times its
-  // arc apart (5 to 8 times at its own sizes); at half of them (23,524 quads) its worst quad
+  // arc apart (5 to 8 times at sizes x1); at half of them (23,524 quads) its worst quad
   // is 0.51 with the limit, 0.37 without (at the corner).
   {
     const Problem ramp = aqmcases::Read(argv[1], "ramp_layers.vtp", 1, 0.5);

@@ -177,8 +177,8 @@ void ConversionProperties(const std::string& dir)
 }
 
 /// Other seeds and sizes than the bundled ones: every mesh valid, the worst metric scaled Jacobian
-/// at least 0.3 (BenchmarkMesher's sweep of 7 cases x 3 sizes x 10 seeds: 0.467 at worst, the
-/// cylinder's runs 0.50 to 0.57; this is a sample).
+/// at least 0.3 (BenchmarkMesher's sweep of 10 cases x 3 sizes x 10 seeds: 0.414 at worst, fig10
+/// at sizes x1, seed 2; this is a sample).
 void OtherSeedsAndSizes(const std::string& dir)
 {
   for (const auto& k : aqmcases::MesherCases)

@@ -16,6 +16,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <string>
 
 using namespace aqm;
 
@@ -140,6 +141,16 @@ vtkSmartPointer<vtkPolyData> PipeLayer()
 double Relative(double a, double b)
 {
   return std::fabs(a - b) / std::fabs(b);
+}
+
+/// The problem's mesh with the default settings: valid, its worst metric scaled Jacobian at least
+/// `floor`.
+void CheckDefaultMesh(const Problem& pb, double floor, const std::string& what)
+{
+  const QuadMesh mesh = MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings());
+  const double worst = ComputeMeshQuality(mesh.Mesh, *pb.Field).MetricJacobianMin;
+  AQM_CHECK(CheckMesh(mesh.Mesh, pb.Dom.get(), 30.0).Valid() && worst >= floor,
+    what << ": valid, metric SJ min " << worst);
 }
 }
 
@@ -380,11 +391,8 @@ int main(int argc, char* argv[])
     // At a quarter of its sizes (97,023 quads, 1.8 s) its worst quad, at that corner, is 0.21
     // without the limit and 0.60 with it (0.26 without in 17.7 s, before the triangulation's
     // flips were made to converge).
-    const Problem fine = aqmcases::Read(argv[1], "step_layers.vtp", 1, 0.25);
-    const QuadMesh with = MeshQuads(*fine.Dom, *fine.Field, QuadMesherSettings());
-    const double worst = ComputeMeshQuality(with.Mesh, *fine.Field).MetricJacobianMin;
-    AQM_CHECK(CheckMesh(with.Mesh, fine.Dom.get(), 30.0).Valid() && worst >= 0.45,
-      "the step at sizes x0.25: valid, metric SJ min " << worst);
+    CheckDefaultMesh(
+      aqmcases::Read(argv[1], "step_layers.vtp", 1, 0.25), 0.45, "the step at sizes x0.25");
   }
   // The ramp of 45 degrees with the step's layers: its top corner turns by less than a right
   // angle, and is limited where the layer's cells are more than ObliqueWrapFactor (4) times its
@@ -392,11 +400,8 @@ int main(int argc, char* argv[])
   // is 0.51 with the limit, 0.37 without (at the corner).
   {
     const Problem ramp = aqmcases::Read(argv[1], "ramp_layers.vtp", 1, 0.5);
-    const QuadMesh mesh = MeshQuads(*ramp.Dom, *ramp.Field, QuadMesherSettings());
-    const double worst = ComputeMeshQuality(mesh.Mesh, *ramp.Field).MetricJacobianMin;
     AQM_CHECK(ramp.CurvatureLimit.LimitedVertices > 0, "the ramp's top corner is limited");
-    AQM_CHECK(CheckMesh(mesh.Mesh, ramp.Dom.get(), 30.0).Valid() && worst >= 0.45,
-      "the ramp at sizes x0.5: valid, metric SJ min " << worst);
+    CheckDefaultMesh(ramp, 0.45, "the ramp at sizes x0.5");
   }
 
   // Where the limit does not apply, the field comes back unchanged (the same object).

@@ -11,6 +11,7 @@
 #include "aqmTest.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -28,18 +29,31 @@ int Sign(I128 v)
   return v > 0 ? 1 : (v < 0 ? -1 : 0);
 }
 
+/// The orientation and incircle determinants from the other points' differences to the last, in
+/// an exact number type (I128 for integer inputs, BigInt for doubles).
+template <class N>
+N OrientDet(const N& acx, const N& acy, const N& bcx, const N& bcy)
+{
+  return acx * bcy - acy * bcx;
+}
+
+template <class N>
+N InCircleDet(const N& adx, const N& ady, const N& bdx, const N& bdy, const N& cdx, const N& cdy)
+{
+  return (adx * adx + ady * ady) * (bdx * cdy - bdy * cdx) +
+    (bdx * bdx + bdy * bdy) * (cdx * ady - cdy * adx) +
+    (cdx * cdx + cdy * cdy) * (adx * bdy - ady * bdx);
+}
+
 int OrientInt(const long long* a, const long long* b, const long long* c)
 {
-  return Sign(I128(a[0] - c[0]) * (b[1] - c[1]) - I128(a[1] - c[1]) * (b[0] - c[0]));
+  return Sign(OrientDet<I128>(a[0] - c[0], a[1] - c[1], b[0] - c[0], b[1] - c[1]));
 }
 
 int InCircleInt(const long long* a, const long long* b, const long long* c, const long long* d)
 {
-  const I128 adx = a[0] - d[0], ady = a[1] - d[1], bdx = b[0] - d[0], bdy = b[1] - d[1];
-  const I128 cdx = c[0] - d[0], cdy = c[1] - d[1];
-  return Sign((adx * adx + ady * ady) * (bdx * cdy - bdy * cdx) +
-    (bdx * bdx + bdy * bdy) * (cdx * ady - cdy * adx) +
-    (cdx * cdx + cdy * cdy) * (adx * bdy - ady * bdx));
+  return Sign(InCircleDet<I128>(
+    a[0] - d[0], a[1] - d[1], b[0] - d[0], b[1] - d[1], c[0] - d[0], c[1] - d[1]));
 }
 
 /// A signed integer of any size (magnitude in 32-bit limbs, least significant first): the exact
@@ -165,24 +179,23 @@ struct BigInt
   int Sign() const { return this->L.empty() ? 0 : (this->Negative ? -1 : 1); }
 };
 
+/// p - o exactly, each coordinate as a BigInt.
+std::array<BigInt, 2> BigDiff(Vec2 p, Vec2 o)
+{
+  return { BigInt::FromDouble(p.x) - BigInt::FromDouble(o.x),
+    BigInt::FromDouble(p.y) - BigInt::FromDouble(o.y) };
+}
+
 int OrientBig(Vec2 a, Vec2 b, Vec2 c)
 {
-  const BigInt ax = BigInt::FromDouble(a.x), ay = BigInt::FromDouble(a.y);
-  const BigInt bx = BigInt::FromDouble(b.x), by = BigInt::FromDouble(b.y);
-  const BigInt cx = BigInt::FromDouble(c.x), cy = BigInt::FromDouble(c.y);
-  return ((ax - cx) * (by - cy) - (ay - cy) * (bx - cx)).Sign();
+  const auto ac = BigDiff(a, c), bc = BigDiff(b, c);
+  return OrientDet(ac[0], ac[1], bc[0], bc[1]).Sign();
 }
 
 int InCircleBig(Vec2 a, Vec2 b, Vec2 c, Vec2 d)
 {
-  const BigInt dx = BigInt::FromDouble(d.x), dy = BigInt::FromDouble(d.y);
-  const BigInt adx = BigInt::FromDouble(a.x) - dx, ady = BigInt::FromDouble(a.y) - dy;
-  const BigInt bdx = BigInt::FromDouble(b.x) - dx, bdy = BigInt::FromDouble(b.y) - dy;
-  const BigInt cdx = BigInt::FromDouble(c.x) - dx, cdy = BigInt::FromDouble(c.y) - dy;
-  return ((adx * adx + ady * ady) * (bdx * cdy - bdy * cdx) +
-    (bdx * bdx + bdy * bdy) * (cdx * ady - cdy * adx) +
-    (cdx * cdx + cdy * cdy) * (adx * bdy - ady * bdx))
-    .Sign();
+  const auto ad = BigDiff(a, d), bd = BigDiff(b, d), cd = BigDiff(c, d);
+  return InCircleDet(ad[0], ad[1], bd[0], bd[1], cd[0], cd[1]).Sign();
 }
 
 /// Validity of a triangulation; `segments` must all be edges.

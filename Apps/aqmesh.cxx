@@ -58,13 +58,16 @@ INPUT is .vtp, .vtu or legacy .vtk: polygonal cells covering the domain (a backg
 the metric), or closed polylines only (outer loops and holes by even-odd nesting).
 
 OUTPUT: one or more files, each written in the format of its extension (the same mesh in each):
-  .vtu   VTK XML unstructured grid (appended), with the metric, the quality arrays and
-         BoundaryLoop (at each point: 0 inside, k on the boundary loop k of the .msh below)
+  .vtu   VTK XML unstructured grid (appended), with the metric, the quality arrays,
+         BoundaryLoop (at each point: 0 inside, k on the boundary loop k of the .msh below) and
+         BoundaryCurve (0 inside, c on a boundary point whose next edge is on curve c below)
   .vtk   legacy VTK, binary, the same arrays
   .msh   Gmsh MSH 4.1 ASCII, for deal.II, FEniCS/dolfinx, MFEM: nodes and elements only, the 2D
          physical group 1 "domain" (every cell) and one 1D physical group per boundary loop,
-         tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes
-         (line elements with the domain on their left; node tag = point index + 1)
+         tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes,
+         and one per boundary curve, "curve_c" (the loops cut at the input's corners, numbered
+         loop by loop, each from its lowest corner: a rectangle's bottom, right, top, left are
+         1 to 4) (line elements with the domain on their left; node tag = point index + 1)
 
 Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^T / h_i^2):
   --tensors NAME         point tensor array, 9 or 6 (XX YY ZZ XY YZ XZ) components (default: none)

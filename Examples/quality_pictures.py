@@ -7,8 +7,10 @@ backward-facing step's layers, around the step and at its top corner (docs/image
 docs/images/step_corner.png), the same for the ramp of 45 degrees (docs/images/ramp_layers.png,
 docs/images/ramp_corner.png), the cylinder's isotropic far field with
 and without the cross field that orients it (docs/images/cylinder_far_field.png,
-docs/images/cylinder_far_field_off.png: the mesh's edges only), and a quad mended by the edge
-rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png).
+docs/images/cylinder_far_field_off.png: the mesh's edges only), a quad mended by the edge
+rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png), and the
+boundary curves of the step, for boundary conditions (docs/images/step_curves.png: the boundary
+edges coloured by the mesh's "BoundaryCurve" point array at their first point).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -73,6 +75,75 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera
     return values
 
 
+def curves_picture(mesher_cls, data, name, mode_args, out):
+    """The mesh's edges, and its boundary edges thick, coloured by curve (BoundaryCurve at the
+    point each leaves, the domain on its left). Returns {curve: edges}."""
+    from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    mesh = mesher_cls(Input=reader, **mode_args)
+    mesh.UpdatePipeline()
+    grid = servermanager.Fetch(mesh)
+    curve = grid.GetPointData().GetArray("BoundaryCurve")
+    directed = {}
+    for c in range(grid.GetNumberOfCells()):
+        ids = grid.GetCell(c).GetPointIds()
+        n = ids.GetNumberOfIds()
+        for k in range(n):
+            a, b = ids.GetId(k), ids.GetId((k + 1) % n)
+            directed.setdefault((min(a, b), max(a, b)), []).append((a, b))
+    lines, labels = vtkCellArray(), vtkIntArray()
+    labels.SetName("curve")
+    counts = {}
+    for uses in directed.values():
+        if len(uses) == 1:
+            a, b = uses[0]
+            lines.InsertNextCell(2, (a, b))
+            labels.InsertNextValue(curve.GetValue(a))
+            counts[curve.GetValue(a)] = counts.get(curve.GetValue(a), 0) + 1
+    boundary = vtkPolyData()
+    points = vtkPoints()
+    points.DeepCopy(grid.GetPoints())
+    boundary.SetPoints(points)
+    boundary.SetLines(lines)
+    boundary.GetCellData().AddArray(labels)
+    source = pvs.TrivialProducer()
+    source.GetClientSideObject().SetOutput(boundary)
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [1600, 560]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    shown_mesh = Show(mesh, view)
+    shown_mesh.SetRepresentationType("Wireframe")
+    shown_mesh.ColorArrayName = ["POINTS", ""]
+    shown_mesh.AmbientColor = shown_mesh.DiffuseColor = [0.7, 0.7, 0.7]
+    shown = Show(source, view)
+    shown.LineWidth = 6.0
+    ColorBy(shown, ("CELLS", "curve"))
+    lut = GetColorTransferFunction("curve")
+    lut.InterpretValuesAsCategories = 1
+    lut.Annotations = sum(([str(c), "curve %d" % c] for c in sorted(counts)), [])
+    lut.ApplyPreset("Brewer Qualitative Set1", True)
+    bar = GetScalarBar(lut, view)
+    bar.Title = "BoundaryCurve"
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    shown.SetScalarBarVisibility(view, True)
+    view.CameraParallelProjection = 1
+    x0, x1, y0, y1 = grid.GetBounds()[:4]
+    view.CameraPosition = [0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1), 10.0]
+    view.CameraFocalPoint = [0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1), 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraParallelScale = 0.6 * max(y1 - y0, (x1 - x0) * 560.0 / 1600.0)
+    SaveScreenshot(out, view, ImageResolution=[1600, 560])
+    shown.SetScalarBarVisibility(view, False)
+    view.Representations.remove(shown)
+    view.Representations.remove(shown_mesh)
+    view.ViewSize = [900, 900]
+    return counts
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--plugin", required=True)
@@ -127,6 +198,9 @@ def main():
                      (0.0034, -0.0035, 0.006))
         print("wavy_annulus_turning, rotations %d: metric scaled Jacobian min %.3f"
               % (rotate, float(sj.min())))
+    counts = curves_picture(mesher, args.data, "step_layers.vtp", tensor,
+                            os.path.join(args.out, "step_curves.png"))
+    print("step_layers: boundary curves (edges) %s" % sorted(counts.items()))
 
 
 if __name__ == "__main__":

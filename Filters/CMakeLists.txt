@@ -28,6 +28,7 @@ set(private_sources
   Core/aqmQuadSmoothing.cxx
   Core/aqmMeshQuality.cxx
   Core/aqmGmshWriter.cxx
+  Core/aqmBoundaryCurves.cxx
   Core/aqmHessianMetric.cxx
   aqmVTKInput.cxx)
 set(headers
@@ -54,6 +55,7 @@ set(headers
   Core/aqmQuadSmoothing.h
   Core/aqmMeshQuality.h
   Core/aqmGmshWriter.h
+  Core/aqmBoundaryCurves.h
   Core/aqmHessianMetric.h
   Core/aqmError.h
   Core/aqmEdgeKey.h

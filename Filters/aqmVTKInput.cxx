@@ -998,6 +998,26 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
       cell[k] = static_cast<int>(ids->GetId(k));
     }
   }
+  // Boundary curves, where the mesh says them (vtkAnisotropicQuadMesher's point array).
+  if (vtkDataArray* curves = input->GetPointData()->GetArray("BoundaryCurve"))
+  {
+    if (curves->GetNumberOfComponents() != 1)
+    {
+      throw InputError("the BoundaryCurve point array has " +
+        std::to_string(curves->GetNumberOfComponents()) + " components, not 1");
+    }
+    mesh.BoundaryCurve.resize(mesh.Points.size());
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      const double v = curves->GetTuple1(i);
+      if (!(v >= 0.0 && v <= std::numeric_limits<int>::max()) || v != std::floor(v))
+      {
+        throw InputError("the BoundaryCurve point array is " + std::to_string(v) + " at point " +
+          std::to_string(i) + ", not a whole number >= 0");
+      }
+      mesh.BoundaryCurve[static_cast<size_t>(i)] = static_cast<int>(v);
+    }
+  }
   return mesh;
 }
 }

@@ -129,7 +129,9 @@ AQMFILTERS_EXPORT SampledField ToSampledField(
   vtkDataSet* input, const std::vector<std::string>& arrayNames);
 
 /// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
-/// of `input`, as vtkGmshMeshWriter hands them to the core; throws aqm::InputError on other cells.
+/// of `input`, as vtkGmshMeshWriter hands them to the core, with its "BoundaryCurve" point array if
+/// it has one (one component of whole numbers >= 0); throws aqm::InputError on other cells or such
+/// an array that is not.
 AQMFILTERS_EXPORT PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input);
 }
 

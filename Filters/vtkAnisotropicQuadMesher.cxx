@@ -1,5 +1,6 @@
 #include "vtkAnisotropicQuadMesher.h"
 
+#include "Core/aqmBoundaryCurves.h"
 #include "Core/aqmError.h"
 #include "Core/aqmGmshWriter.h"
 #include "Core/aqmMeshCheck.h"
@@ -36,11 +37,15 @@ vtkStandardNewMacro(vtkAnisotropicQuadMesher);
 
 namespace
 {
-/// The "BoundaryLoop" point array: 0 at interior points, k on the k-th of the loops that the
-/// boundary edges (directed, the mesh on their left) make, numbered as vtkGmshMeshWriter numbers
-/// its groups "boundary_k" (aqm::ChainBoundaryLoops; `xyz` the output's points, 3 per point).
-vtkSmartPointer<vtkIntArray> BoundaryLoopArray(
-  const std::vector<std::pair<int, int>>& boundaryEdges, const double* xyz, vtkIdType np)
+/// The "BoundaryLoop" and "BoundaryCurve" point arrays. BoundaryLoop: 0 at interior points, k on
+/// the k-th of the loops that the boundary edges (directed, the mesh on their left) make, numbered
+/// as vtkGmshMeshWriter numbers its groups "boundary_k" (aqm::ChainBoundaryLoops; `xyz` the
+/// output's points, 3 per point). BoundaryCurve: 0 at interior points, at a boundary point the
+/// curve (the boundary between two corners, aqm::FindBoundaryCurves) of the boundary edge that
+/// leaves it; `points` in the core's units, as `domain`.
+std::array<vtkSmartPointer<vtkIntArray>, 2> BoundaryArrays(
+  const std::vector<std::pair<int, int>>& boundaryEdges, const double* xyz, vtkIdType np,
+  const std::vector<aqm::Vec2>& points, const aqm::Domain& domain, double featureAngle)
 {
   std::vector<int> next(static_cast<size_t>(np), -1);
   for (const auto& [from, to] : boundaryEdges)
@@ -52,14 +57,15 @@ vtkSmartPointer<vtkIntArray> BoundaryLoopArray(
     }
     next[from] = to;
   }
-  auto loop = vtkSmartPointer<vtkIntArray>::New();
-  loop->SetName("BoundaryLoop");
-  loop->SetNumberOfValues(np);
-  loop->FillValue(0);
   const std::vector<aqm::BoundaryLoop> loops = aqm::ChainBoundaryLoops(next,
     [xyz](int i) {
       return std::array<double, 2>{ xyz[3 * i], xyz[3 * i + 1] };
     });
+  const aqm::BoundaryCurves curves = aqm::FindBoundaryCurves(points, loops, domain, featureAngle);
+  auto loop = vtkSmartPointer<vtkIntArray>::New();
+  loop->SetName("BoundaryLoop");
+  loop->SetNumberOfValues(np);
+  loop->FillValue(0);
   for (size_t k = 0; k < loops.size(); ++k)
   {
     for (const int p : loops[k].Nodes)
@@ -67,7 +73,14 @@ vtkSmartPointer<vtkIntArray> BoundaryLoopArray(
       loop->SetValue(p, static_cast<int>(k + 1));
     }
   }
-  return loop;
+  auto curve = vtkSmartPointer<vtkIntArray>::New();
+  curve->SetName("BoundaryCurve");
+  curve->SetNumberOfValues(np);
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    curve->SetValue(p, curves.Curve[p]);
+  }
+  return { loop, curve };
 }
 }
 
@@ -258,7 +271,11 @@ int vtkAnisotropicQuadMesher::RequestData(
     cells->SetData(offsets, connectivity);
     mesh->SetCells(types, cells);
     mesh->GetPointData()->AddArray(metric);
-    mesh->GetPointData()->AddArray(BoundaryLoopArray(boundaryEdges, xyz, np));
+    for (const auto& array :
+      BoundaryArrays(boundaryEdges, xyz, np, m.Points, *pb.Dom, this->CornerAngle()))
+    {
+      mesh->GetPointData()->AddArray(array);
+    }
     aqm::AddQualityArrays(mesh, std::move(quality));
     mesh->GetPointData()->SetActiveTensors("Metric");
     aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());

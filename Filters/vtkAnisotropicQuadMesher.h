@@ -16,7 +16,12 @@
  * larger in-plane eigenvalue as ZZ) and "BoundaryLoop" (int: 0 at an interior point, k >= 1 on
  * the k-th boundary loop, the loops numbered by decreasing |area| as vtkGmshMeshWriter numbers its
  * physical groups "boundary_k": loop 1 is the outer boundary of a connected domain; for boundary
- * conditions). Cell data:
+ * conditions) and "BoundaryCurve" (int: 0 at an interior point; at a boundary point, the curve of
+ * the boundary edge that leaves it, the domain on its left, where the curves are the pieces of the
+ * loops between the input's corners (FeatureAngle) and a loop without corners is one curve;
+ * numbered from 1 loop by loop, each loop from its lowest corner (smallest y, then x): a
+ * rectangle's bottom, right, top and left sides are curves 1 to 4; vtkGmshMeshWriter writes them
+ * as the groups "curve_c"; see Filters/Core/aqmBoundaryCurves.h). Cell data:
  * "MetricScaledJacobian", "PhysicalScaledJacobian", "EdgeLengthRatio", "Alignment". Field data
  * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
  * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage),

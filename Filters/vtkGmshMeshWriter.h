@@ -1,22 +1,28 @@
 /**
  * @class   vtkGmshMeshWriter
  * @brief   Writes a planar quad/triangle mesh as a Gmsh MSH 4.1 ASCII file, with a physical
- *          group per boundary loop (for deal.II, FEniCS/dolfinx, MFEM and Gmsh itself).
+ *          group per boundary loop and per boundary curve (for deal.II, FEniCS/dolfinx, MFEM and
+ *          Gmsh itself).
  *
  * Input: any vtkDataSet (vtkUnstructuredGrid, vtkPolyData, ...) whose cells are VTK_QUAD,
  * VTK_TRIANGLE or VTK_POLYGON of 3 or 4 points, counter-clockwise in the xy plane (as
- * vtkAnisotropicQuadMesher makes them). Points and cells only are written: no point or cell data.
+ * vtkAnisotropicQuadMesher makes them). Points and cells only are written, and the boundary's
+ * curves when the input has a "BoundaryCurve" point array (vtkAnisotropicQuadMesher's): no other
+ * point or cell data.
  *
  * The file: the 2D physical group 1 "domain" holds every cell; boundary loop k (loop 1 the largest
  * by area, i.e. the outer boundary of a connected mesh, then the holes) is the 1D physical group k
- * "boundary_k", one line element per boundary edge, the domain on its left. Node tag i + 1 is
+ * "boundary_k", one line element per boundary edge, the domain on its left; with a
+ * "BoundaryCurve" array, the edges of curve c (those leaving the points where the array is c, a
+ * whole number > 0 at every boundary point) are also the 1D physical group "curve_c", tags
+ * following the loops'. Node tag i + 1 is
  * point i (when every point is used by a cell), element tag c + 1 is cell c. The full layout:
  * Filters/Core/aqmGmshWriter.h.
  *
  * Errors (other cell types, empty input, clockwise or degenerate cells, non-manifold edges or a
- * boundary that touches itself, a file that cannot be written) go through vtkErrorMacro, set the
- * error code and leave no file: the mesh goes to FileName + ".part" first, which is renamed to
- * FileName only once complete. Write() returns 0 on any error.
+ * boundary that touches itself, a BoundaryCurve array not as above, a file that cannot be written)
+ * go through vtkErrorMacro, set the error code and leave no file: the mesh goes to FileName +
+ * ".part" first, which is renamed to FileName only once complete. Write() returns 0 on any error.
  */
 #ifndef vtkGmshMeshWriter_h
 #define vtkGmshMeshWriter_h

@@ -19,7 +19,10 @@
         data "Metric" (9 components; ZZ is the larger in-plane eigenvalue) and "BoundaryLoop" (0
         inside, k on the k-th boundary loop by decreasing area, as the Gmsh writer's groups
         boundary_k: for a connected domain 1 is the outer boundary; Find Data on it selects a
-        boundary's points for boundary conditions),
+        boundary's points for boundary conditions) and "BoundaryCurve" (0 inside; at a boundary
+        point, the curve of the edge leaving it, the curves being the loops' pieces between the
+        input's corners, numbered loop by loop from each loop's lowest corner, as the Gmsh
+        writer's groups curve_c: a rectangle's bottom, right, top and left are 1 to 4),
         per-cell quality arrays ("MetricScaledJacobian", "PhysicalScaledJacobian",
         "EdgeLengthRatio", "Alignment") and field data "MeshQuality" and "MeshValidity". Output
         port 1: the packed cells. The mesh always passes the validity check: an invalid result is

@@ -8,12 +8,14 @@
                  label="Gmsh MSH 4.1 Writer">
       <Documentation
         short_help="Write a planar quad/triangle mesh as a Gmsh MSH 4.1 ASCII file."
-        long_help="Writes the mesh as Gmsh MSH 4.1 ASCII, with a physical group per boundary loop, for deal.II, FEniCS/dolfinx, MFEM and Gmsh.">
+        long_help="Writes the mesh as Gmsh MSH 4.1 ASCII, with a physical group per boundary loop and per boundary curve, for deal.II, FEniCS/dolfinx, MFEM and Gmsh.">
         Writes the points and the cells (VTK_QUAD, VTK_TRIANGLE, VTK_POLYGON of 3 or 4 points,
         counter-clockwise in the xy plane) as Gmsh MSH 4.1 ASCII. The 2D physical group 1
         "domain" holds every cell; each boundary loop is a 1D physical group of line elements,
         tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes.
-        Node tag i + 1 is point i, element tag c + 1 is cell c. Point and cell data are not
+        With a "BoundaryCurve" point array (the Anisotropic Quad Mesher's), each boundary curve c
+        (the edges leaving the points where it is c) is also the 1D physical group "curve_c".
+        Node tag i + 1 is point i, element tag c + 1 is cell c. No other point or cell data is
         written. Other cell types, clockwise cells or a non-manifold boundary are an error and
         leave no file.
       </Documentation>

@@ -247,11 +247,98 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
   return ChainBoundaryLoops(BoundaryNext(mesh), MeshXY(mesh));
 }
 
+namespace
+{
+/// A run of a loop's boundary edges on one curve: the edges from the loop's node First (after
+/// the loop is turned to start at a curve's first node) to First + Edges (mod the loop's size).
+struct CurvePiece
+{
+  int Loop = 0;     ///< 0-based, in file order
+  size_t First = 0; ///< index in the turned loop's nodes
+  size_t Edges = 0;
+  int Curve = 0;    ///< the BoundaryCurve value (0: none given)
+  int EndPoint = 0; ///< point entity at its last node (its own start for a closed piece)
+  int StartPoint = 0;
+};
+
+/// The pieces of every loop (turned in place to start at a piece's first node), and their point
+/// entities 1, 2, ... at the pieces' first nodes. Without curves, a loop is one closed piece from
+/// its smallest node, as before curves were written.
+std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<BoundaryLoop>& loops)
+{
+  std::vector<CurvePiece> pieces;
+  const bool curves = !mesh.BoundaryCurve.empty();
+  if (curves && mesh.BoundaryCurve.size() != mesh.Points.size())
+  {
+    throw InputError("the BoundaryCurve array has " + std::to_string(mesh.BoundaryCurve.size()) +
+      " values for " + std::to_string(mesh.Points.size()) + " points");
+  }
+  int point = 0;
+  for (size_t k = 0; k < loops.size(); ++k)
+  {
+    std::vector<int>& nodes = loops[k].Nodes;
+    const size_t n = nodes.size();
+    auto curveAt = [&](size_t i) { return curves ? mesh.BoundaryCurve[nodes[i % n]] : 0; };
+    std::vector<size_t> starts;
+    for (size_t i = 0; i < n && curves; ++i)
+    {
+      if (curveAt(i) <= 0)
+      {
+        throw InputError("the BoundaryCurve array is " + std::to_string(curveAt(i)) +
+          ", not a positive curve number, at the boundary " + PointName(mesh, nodes[i]));
+      }
+      if (curveAt(i) != curveAt(i + n - 1))
+      {
+        starts.push_back(i);
+      }
+    }
+    if (starts.empty())
+    {
+      starts.push_back(0);
+    }
+    std::rotate(nodes.begin(), nodes.begin() + static_cast<std::ptrdiff_t>(starts[0]), nodes.end());
+    const size_t shift = starts[0];
+    const int firstPoint = point + 1;
+    for (size_t j = 0; j < starts.size(); ++j)
+    {
+      CurvePiece piece;
+      piece.Loop = static_cast<int>(k);
+      piece.First = starts[j] - shift;
+      piece.Edges = (j + 1 < starts.size() ? starts[j + 1] - shift : n) - piece.First;
+      piece.Curve = curveAt(piece.First);
+      piece.StartPoint = ++point;
+      piece.EndPoint = j + 1 < starts.size() ? point + 1 : firstPoint;
+      pieces.push_back(piece);
+    }
+  }
+  return pieces;
+}
+}
+
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
 {
-  const std::vector<BoundaryLoop> loops = FindBoundaryLoops(mesh);
+  std::vector<BoundaryLoop> loops = FindBoundaryLoops(mesh);
+  const std::vector<CurvePiece> pieces = SplitLoops(mesh, loops);
   const int numLoops = static_cast<int>(loops.size());
+  const int numPieces = static_cast<int>(pieces.size());
   const int numCells = static_cast<int>(mesh.Cells.size());
+  // The curves' physical groups follow the loops' (tags numLoops + 1, ...), in curve order.
+  std::vector<int> curveIds;
+  for (const CurvePiece& piece : pieces)
+  {
+    if (piece.Curve > 0)
+    {
+      curveIds.push_back(piece.Curve);
+    }
+  }
+  std::sort(curveIds.begin(), curveIds.end());
+  curveIds.erase(std::unique(curveIds.begin(), curveIds.end()), curveIds.end());
+  auto curveTag = [&](int curve)
+  {
+    return numLoops + 1 +
+      static_cast<int>(
+        std::lower_bound(curveIds.begin(), curveIds.end(), curve) - curveIds.begin());
+  };
 
   // Dense node tags in input order, over the points that cells use.
   std::vector<long long> tag(mesh.Points.size(), 0);
@@ -299,32 +386,66 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     summary.LoopEdges.push_back(static_cast<int>(loop.Nodes.size()));
     numLines += static_cast<long long>(loop.Nodes.size());
   }
+  summary.CurveEdges.assign(curveIds.size(), 0);
+  for (const CurvePiece& piece : pieces)
+  {
+    if (piece.Curve > 0)
+    {
+      summary.CurveEdges[curveTag(piece.Curve) - numLoops - 1] += static_cast<int>(piece.Edges);
+    }
+  }
+  summary.Curves = curveIds;
 
   out << "$MeshFormat\n";
   Row(out, "4.1", 0, 8);
   out << "$EndMeshFormat\n";
 
   out << "$PhysicalNames\n";
-  Row(out, numLoops + 1);
+  Row(out, numLoops + static_cast<int>(curveIds.size()) + 1);
   for (int k = 1; k <= numLoops; ++k)
   {
     Row(out, 1, k, "\"boundary_" + std::to_string(k) + "\"");
+  }
+  for (const int c : curveIds)
+  {
+    Row(out, 1, curveTag(c), "\"curve_" + std::to_string(c) + "\"");
   }
   Row(out, 2, 1, "\"domain\"");
   out << "$EndPhysicalNames\n";
 
   // Entities: points, curves, surfaces (tag, position or bounding box, physical groups, boundary).
   out << "$Entities\n";
-  Row(out, numLoops, numLoops, 1, 0);
-  for (int k = 1; k <= numLoops; ++k)
+  Row(out, numPieces, numPieces, 1, 0);
+  for (const CurvePiece& piece : pieces)
   {
-    const auto& x = mesh.Points[loops[k - 1].Nodes[0]];
-    Row(out, k, x[0], x[1], x[2], 0);
+    const auto& x = mesh.Points[loops[piece.Loop].Nodes[piece.First]];
+    Row(out, piece.StartPoint, x[0], x[1], x[2], 0);
   }
-  for (int k = 1; k <= numLoops; ++k)
+  std::vector<int> ids;
+  auto pieceNodes = [&](const CurvePiece& piece)
   {
-    const auto b = Bounds(mesh, loops[k - 1].Nodes);
-    Row(out, k, b[0], b[1], b[2], b[3], b[4], b[5], 1, k, 2, k, -k);
+    const auto& nodes = loops[piece.Loop].Nodes;
+    ids.clear();
+    for (size_t i = 0; i <= piece.Edges; ++i)
+    {
+      ids.push_back(nodes[(piece.First + i) % nodes.size()]);
+    }
+    return ids;
+  };
+  for (int c = 1; c <= numPieces; ++c)
+  {
+    const CurvePiece& piece = pieces[c - 1];
+    const auto b = Bounds(mesh, pieceNodes(piece));
+    if (piece.Curve > 0)
+    {
+      Row(out, c, b[0], b[1], b[2], b[3], b[4], b[5], 2, piece.Loop + 1, curveTag(piece.Curve), 2,
+        piece.StartPoint, -piece.EndPoint);
+    }
+    else
+    {
+      Row(out, c, b[0], b[1], b[2], b[3], b[4], b[5], 1, piece.Loop + 1, 2, piece.StartPoint,
+        -piece.EndPoint);
+    }
   }
   const auto b = Bounds(mesh, used);
   Put(out, 1);
@@ -334,11 +455,11 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     Put(out, v);
   }
   out << " 1 1 ";
-  Put(out, numLoops);
-  for (int k = 1; k <= numLoops; ++k)
+  Put(out, numPieces);
+  for (int c = 1; c <= numPieces; ++c)
   {
     out << ' ';
-    Put(out, k);
+    Put(out, c);
   }
   out << "\n$EndEntities\n";
 
@@ -357,14 +478,16 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     }
   };
   out << "$Nodes\n";
-  Row(out, 2 * numLoops + (interior.empty() ? 0 : 1), numNodes, 1, numNodes);
-  for (int k = 1; k <= numLoops; ++k)
+  Row(out, 2 * numPieces + (interior.empty() ? 0 : 1), numNodes, 1, numNodes);
+  for (const CurvePiece& piece : pieces)
   {
-    nodeBlock(0, k, loops[k - 1].Nodes.data(), 1);
+    nodeBlock(0, piece.StartPoint, &loops[piece.Loop].Nodes[piece.First], 1);
   }
-  for (int k = 1; k <= numLoops; ++k)
+  // A curve's nodes but its first and last (on point entities); a closed curve's last is its first.
+  for (int c = 1; c <= numPieces; ++c)
   {
-    nodeBlock(1, k, loops[k - 1].Nodes.data() + 1, loops[k - 1].Nodes.size() - 1);
+    const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
+    nodeBlock(1, c, nodes.data() + 1, nodes.size() - 2);
   }
   if (!interior.empty())
   {
@@ -372,19 +495,19 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   }
   out << "$EndNodes\n";
 
-  // Elements: cell c has tag c + 1; the lines follow, loop by loop.
+  // Elements: cell c has tag c + 1; the lines follow, curve by curve.
   const int cellBlocks = (summary.Quads > 0 ? 1 : 0) + (summary.Triangles > 0 ? 1 : 0);
   const long long numElements = numCells + numLines;
   out << "$Elements\n";
-  Row(out, numLoops + cellBlocks, numElements, 1, numElements);
+  Row(out, numPieces + cellBlocks, numElements, 1, numElements);
   long long lineTag = numCells;
-  for (int k = 1; k <= numLoops; ++k)
+  for (int c = 1; c <= numPieces; ++c)
   {
-    const auto& nodes = loops[k - 1].Nodes;
-    Row(out, 1, k, 1, nodes.size());
-    for (size_t i = 0; i < nodes.size(); ++i)
+    const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
+    Row(out, 1, c, 1, nodes.size() - 1);
+    for (size_t i = 0; i + 1 < nodes.size(); ++i)
     {
-      Row(out, ++lineTag, tag[nodes[i]], tag[nodes[(i + 1) % nodes.size()]]);
+      Row(out, ++lineTag, tag[nodes[i]], tag[nodes[i + 1]]);
     }
   }
   for (int size : { 4, 3 })

@@ -1,22 +1,29 @@
 // Gmsh MSH 4.1 ASCII output of a planar mesh of quads and triangles, with a physical group per
-// boundary loop, for solvers that read Gmsh meshes (deal.II, FEniCS/dolfinx, MFEM). Written from
-// the format's description in the Gmsh reference manual (section "MSH file format"); Gmsh itself is
-// not linked.
+// boundary loop and, when given, per boundary curve, for solvers that read Gmsh meshes (deal.II,
+// FEniCS/dolfinx, MFEM). Written from the format's description in the Gmsh reference manual
+// (section "MSH file format"); Gmsh itself is not linked.
 //
 // What is written, section by section:
 //  - $MeshFormat "4.1 0 8" (ASCII, 8-byte size_t).
-//  - $PhysicalNames: the 2D physical group 1 "domain" (every cell) and, per boundary loop k
-//    (k = 1, 2, ...), the 1D physical group k "boundary_k" (its line elements). Physical tags are
-//    per dimension in Gmsh, so "domain" and "boundary_1" both have tag 1.
-//  - $Entities, as Gmsh writes a closed curve: per loop k a point entity k at the loop's first node
-//    and a curve entity k bounded by that point at both ends ("2 k -k"), in physical group k; one
-//    surface entity 1 bounded by curves 1..L (positive: the curves run with the surface's
-//    orientation), in physical group 1. Point entities carry no physical group and no element.
-//  - $Nodes, one block per entity: the first node of loop k on point k, the other nodes of loop k
-//    on curve k in loop order, the interior nodes on surface 1 in input order (blocks without nodes
-//    are left out).
-//  - $Elements: per loop k a block of 2-node lines (type 1) on curve k, in loop order, each
-//    oriented as the edge of its cell (the domain on its left: outer loops counter-clockwise, holes
+//  - $PhysicalNames: the 2D physical group 1 "domain" (every cell); per boundary loop k (k = 1, 2,
+//    ...), the 1D physical group k "boundary_k" (its line elements); with boundary curves (the
+//    mesh's BoundaryCurve values, below), per curve number c the 1D physical group "curve_c", tags
+//    L + 1, L + 2, ... (L the number of loops) in increasing c. Physical tags are per dimension in
+//    Gmsh, so "domain" and "boundary_1" both have tag 1.
+//  - $Entities. A loop is cut into pieces, the runs of its edges on one curve (a loop without
+//    curves, or on one curve only, is one closed piece starting at its smallest node, as Gmsh
+//    writes a closed curve). Per piece, in loop order, a point entity at its first node and a
+//    curve entity from that point to the next piece's (a closed piece: "2 p -p"), in the physical
+//    groups of its loop and of its curve (the loop's first: a reader that takes one physical tag
+//    per entity sees the loops); one surface entity 1 bounded by every curve entity (positive:
+//    the curves run with the surface's orientation), in physical group 1. Point entities carry no
+//    physical group and no element. A loop with curves starts at the first node, in its order from
+//    its smallest, whose curve differs from its predecessor's.
+//  - $Nodes, one block per entity: each piece's first node on its point entity, the nodes between
+//    its first and last on its curve entity (a block may be empty), the interior nodes on surface
+//    1 in input order (that block is left out when there are none).
+//  - $Elements: per curve entity a block of 2-node lines (type 1), in loop order, each oriented as
+//    the edge of its cell (the domain on its left: outer loops counter-clockwise, holes
 //    clockwise); then the quads (type 3) and the triangles (type 2) on surface 1, nodes in the
 //    input's (counter-clockwise) order.
 //
@@ -32,7 +39,8 @@
 // Requirements (aqm::InputError otherwise, before anything is written): at least one cell; cells of
 // 3 or 4 distinct, valid point indices, counter-clockwise in the xy plane (positive signed area; z
 // is written as given); every edge shared by at most two cells, in opposite directions; every
-// boundary node on one boundary loop only (the boundary does not touch itself).
+// boundary node on one boundary loop only (the boundary does not touch itself); BoundaryCurve,
+// when given, a value per point, positive at the boundary points.
 #ifndef aqmGmshWriter_h
 #define aqmGmshWriter_h
 
@@ -49,6 +57,10 @@ struct PlanarCellMesh
 {
   std::vector<std::array<double, 3>> Points;
   std::vector<std::array<int, 4>> Cells;
+  /// Optional: per point, the boundary curve (a number > 0 at every boundary point) of the
+  /// boundary edge leaving it (to the next node of its loop, the domain on the left), as
+  /// vtkAnisotropicQuadMesher's "BoundaryCurve" array; empty for no curve groups.
+  std::vector<int> BoundaryCurve;
 };
 
 /// A closed chain of boundary edges, in the cells' direction (the domain on its left).
@@ -76,7 +88,9 @@ struct GmshSummary
   int Nodes = 0;
   int Quads = 0;
   int Triangles = 0;
-  std::vector<int> LoopEdges; ///< line elements of loop k at index k - 1
+  std::vector<int> LoopEdges;  ///< line elements of loop k at index k - 1
+  std::vector<int> Curves;     ///< the curve numbers, increasing (empty without BoundaryCurve)
+  std::vector<int> CurveEdges; ///< line elements of each of them
 };
 
 /// Writes `mesh` as MSH 4.1 ASCII to `out`. Every check runs before the first byte is written

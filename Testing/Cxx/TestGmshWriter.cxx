@@ -2,15 +2,22 @@
 // square hole, built by hand, is written and parsed back here section by section (order, counts,
 // tags, physical groups, one line element per boundary edge with the domain on its left, cells
 // with their nodes and orientation as given, coordinates exact); bad input is an error that
-// leaves no file and keeps an older file intact. Usage: TestGmshWriter OUTPUT_DIR
+// leaves no file and keeps an older file intact. The boundary curves (aqmBoundaryCurves.h) of the
+// same mesh, found from its corners and written as curve groups, are checked side by side and
+// edge by edge. Usage: TestGmshWriter OUTPUT_DIR
 #include "aqmTest.h"
 
+#include "Core/aqmBoundaryCurves.h"
 #include "Core/aqmError.h"
 #include "Core/aqmGmshWriter.h"
+#include "aqmVTKInput.h"
 #include "vtkGmshMeshWriter.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -394,6 +401,184 @@ void TestHoleGrid(const std::string& dir)
   AQM_CHECK(ok == 1 && sa.str() == sb.str(), "vtkPolyData input writes the same file");
 }
 
+/// Boundary curves: FindBoundaryCurves on the hole grid (its loops' corners the domain's), then
+/// the writer's curve groups, their pieces and ends; a curve of one edge (an empty node block);
+/// bad BoundaryCurve arrays.
+void TestCurves(const std::string& dir)
+{
+  auto grid = HoleGrid();
+  const double x0 = 1000.0, x1 = 1000.6, y0 = -5.0, y1 = -5.0 + 0.3 * (N - 1);
+  const double hx0 = 1000.2, hx1 = 1000.4, hy0 = -5.0 + 0.6, hy1 = -5.0 + 1.2;
+  // The domain: the outer square counter-clockwise, the hole clockwise, corners only.
+  const aqm::Domain domain({ { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y1 } },
+    { { hx0, hy0 }, { hx0, hy1 }, { hx1, hy1 }, { hx1, hy0 } } });
+  aqm::PlanarCellMesh planar = aqm::ToPlanarCellMesh(grid);
+  std::vector<aqm::Vec2> points;
+  for (const auto& x : planar.Points)
+  {
+    points.push_back({ x[0], x[1] });
+  }
+  const auto loops = aqm::FindBoundaryLoops(planar);
+  const aqm::BoundaryCurves curves = aqm::FindBoundaryCurves(points, loops, domain, 30.0);
+  AQM_CHECK(curves.Count == 8, "8 curves (4 sides, 4 sides of the hole): " << curves.Count);
+  // Each boundary point's curve is that of the side its edge runs along (the domain on the left:
+  // the outer sides counter-clockwise from (x0, y0), the hole's clockwise from (hx0, hy0)).
+  auto near = [](double a, double b) { return std::abs(a - b) < 1e-9; };
+  auto expected = [&](aqm::Vec2 p)
+  {
+    if (near(p.y, y0) && !near(p.x, x1))
+      return 1;
+    if (near(p.x, x1) && !near(p.y, y1))
+      return 2;
+    if (near(p.y, y1) && !near(p.x, x0))
+      return 3;
+    if (near(p.x, x0) && !near(p.y, y0))
+      return 4;
+    if (p.x < hx0 - 1e-9 || p.x > hx1 + 1e-9 || p.y < hy0 - 1e-9 || p.y > hy1 + 1e-9)
+      return 0;
+    if (near(p.x, hx0) && !near(p.y, hy1))
+      return 5;
+    if (near(p.y, hy1) && !near(p.x, hx1))
+      return 6;
+    if (near(p.x, hx1) && !near(p.y, hy0))
+      return 7;
+    if (near(p.y, hy0) && !near(p.x, hx0))
+      return 8;
+    return 0;
+  };
+  int right = 0, boundary = 0;
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    const int want = expected(points[p]);
+    right += curves.Curve[p] == want;
+    boundary += want > 0;
+  }
+  AQM_CHECK(right == static_cast<int>(points.size()) && boundary == 4 * (N - 1) + 8,
+    "every point's curve as its side's (" << right << " of " << points.size() << ")");
+
+  // Written through the VTK writer from the array: the loops' groups and then a group per curve.
+  vtkNew<vtkIntArray> array;
+  array->SetName("BoundaryCurve");
+  for (const int c : curves.Curve)
+  {
+    array->InsertNextValue(c);
+  }
+  grid->GetPointData()->AddArray(array);
+  const std::string path = dir + "/gmsh_curves.msh";
+  int ok = 0;
+  std::string errors = WriteWithVTK(grid, path, ok);
+  AQM_CHECK(ok == 1 && errors.empty(), "the writer succeeds with curves: " << errors);
+  MshFile f = ReadSections(path);
+  Tokens names(f.Sections["PhysicalNames"]);
+  AQM_CHECK(names.Int() == 11, "11 physical names (2 loops, 8 curves, the domain)");
+  for (int tag = 1; tag <= 10; ++tag)
+  {
+    const std::string name = tag <= 2 ? "\"boundary_" + std::to_string(tag) + "\""
+                                      : "\"curve_" + std::to_string(tag - 2) + "\"";
+    AQM_CHECK(names.Int() == 1 && names.Int() == tag && names.Word() == name, "1D tag " << tag);
+  }
+  // Entities: a point at each curve's first node, each curve from its point to the next one's
+  // of its loop, in its loop's group and its own.
+  Tokens entities(f.Sections["Entities"]);
+  AQM_CHECK(
+    entities.Int() == 8 && entities.Int() == 8 && entities.Int() == 1 && entities.Int() == 0,
+    "8 points, 8 curves, 1 surface");
+  std::map<int, aqm::Vec2> at;
+  for (int k = 1; k <= 8; ++k)
+  {
+    AQM_CHECK(entities.Int() == k, "point entity " << k);
+    at[k] = { entities.Real(), entities.Real() };
+    entities.Real();
+    AQM_CHECK(entities.Int() == 0, "point entity without physical group");
+  }
+  std::map<int, int> curveOfEntity;
+  for (int k = 1; k <= 8; ++k)
+  {
+    AQM_CHECK(entities.Int() == k, "curve entity " << k);
+    for (int i = 0; i < 6; ++i)
+    {
+      entities.Real();
+    }
+    const long long groups = entities.Int(), loop = entities.Int(), tag = entities.Int();
+    curveOfEntity[k] = static_cast<int>(tag - 2);
+    AQM_CHECK(
+      groups == 2 && loop == (k <= 4 ? 1 : 2), "curve entity " << k << " in its loop's group");
+    const long long bounds = entities.Int(), from = entities.Int(), to = entities.Int();
+    const int next = k == 4 ? 1 : (k == 8 ? 5 : k + 1);
+    AQM_CHECK(bounds == 2 && from == k && to == -next,
+      "curve entity " << k << " from point " << k << " to point " << next);
+    // Its first point is a corner, and its group that of the curve leaving that corner.
+    const aqm::Vec2 p = at[k];
+    AQM_CHECK(tag - 2 == expected(p) && domain.Corners(k <= 4 ? 0 : 1, 30.0).size() == 4,
+      "curve entity " << k << " starts at a corner of curve " << expected(p) << " (" << tag - 2
+                      << ")");
+  }
+  Tokens elements(f.Sections["Elements"]);
+  elements.Int();
+  elements.Int();
+  elements.Int();
+  elements.Int();
+  for (int k = 1; k <= 8; ++k)
+  {
+    const long long dim = elements.Int(), entity = elements.Int(), type = elements.Int(),
+                    n = elements.Int();
+    AQM_CHECK(dim == 1 && entity == k && type == 1 && n == (k <= 4 ? N - 1 : 2),
+      "curve entity " << k << ": " << n << " lines");
+    for (long long e = 0; e < 3 * n; ++e)
+    {
+      elements.Int();
+    }
+  }
+
+  // A curve of one edge: its node block is empty, its element block one line.
+  int first = -1;
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    first = near(points[p].x, x0) && near(points[p].y, y0) ? static_cast<int>(p) : first;
+  }
+  array->SetValue(first, 9);
+  const std::string oneEdge = dir + "/gmsh_curves_one_edge.msh";
+  WriteWithVTK(grid, oneEdge, ok);
+  f = ReadSections(oneEdge);
+  Tokens nodes(f.Sections["Nodes"]);
+  const long long blocks = nodes.Int();
+  nodes.Int();
+  nodes.Int();
+  nodes.Int();
+  int empty = 0;
+  for (long long b = 0; b < blocks; ++b)
+  {
+    nodes.Int();
+    nodes.Int();
+    nodes.Int();
+    const long long n = nodes.Int();
+    empty += n == 0;
+    for (long long i = 0; i < 4 * n; ++i)
+    {
+      nodes.Real();
+    }
+  }
+  AQM_CHECK(ok == 1 && blocks == 19 && empty == 1,
+    "a one-edge curve: 9 points, 9 curves, the surface; one empty node block (" << blocks << ", "
+                                                                                << empty << ")");
+
+  // Bad arrays: an error naming BoundaryCurve, no file.
+  std::remove(path.c_str());
+  array->SetValue(first, 0);
+  errors = WriteWithVTK(grid, path, ok);
+  AQM_CHECK(ok == 0 && errors.find("BoundaryCurve") != std::string::npos && !Exists(path),
+    "a boundary point of curve 0: " << errors);
+  vtkNew<vtkDoubleArray> twoComponents;
+  twoComponents->SetName("BoundaryCurve");
+  twoComponents->SetNumberOfComponents(2);
+  twoComponents->SetNumberOfTuples(grid->GetNumberOfPoints());
+  twoComponents->Fill(1.0);
+  grid->GetPointData()->AddArray(twoComponents);
+  errors = WriteWithVTK(grid, path, ok);
+  AQM_CHECK(ok == 0 && errors.find("components") != std::string::npos && !Exists(path),
+    "a BoundaryCurve of two components: " << errors);
+}
+
 /// Core: loop order and starts; its errors.
 void TestCore()
 {
@@ -549,6 +734,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   TestHoleGrid(argv[1]);
+  TestCurves(argv[1]);
   TestCore();
   TestBadInput(argv[1]);
   return aqmtest::Finish("TestGmshWriter");

@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -366,19 +367,19 @@ struct Tally
   int Poor = 0, Warned = 0, PoorWarned = 0; ///< poor: band < 0.85 or metric SJ min < 0.15
 };
 
-/// The mesh's "BoundaryLoop" point array is the loop numbering of vtkGmshMeshWriter's groups
-/// "boundary_k" (aqm::FindBoundaryLoops on the cells as the writer reads them): k on every point of
-/// the k-th loop by decreasing |area|, 0 elsewhere.
-void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
+/// The mesh's int point array `name` (a failed check without one) and its boundary loops as
+/// vtkGmshMeshWriter finds them (aqm::FindBoundaryLoops on the cells as the writer reads them; a
+/// failed check if that throws); nullptr when either fails.
+vtkIntArray* LabelsAndLoops(vtkUnstructuredGrid* mesh, const char* name, const std::string& what,
+  std::vector<aqm::BoundaryLoop>& loops)
 {
-  auto* labels = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray("BoundaryLoop"));
+  auto* labels = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray(name));
   AQM_CHECK(labels && labels->GetNumberOfValues() == mesh->GetNumberOfPoints(),
-    what << ": a BoundaryLoop point array");
+    what << ": a " << name << " point array");
   if (!labels)
   {
-    return;
+    return nullptr;
   }
-  std::vector<aqm::BoundaryLoop> loops;
   try
   {
     loops = aqm::FindBoundaryLoops(aqm::ToPlanarCellMesh(mesh));
@@ -386,6 +387,20 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
   catch (const std::exception& e)
   {
     AQM_CHECK(false, what << ": the mesh's boundary loops: " << e.what());
+    return nullptr;
+  }
+  return labels;
+}
+
+/// The mesh's "BoundaryLoop" point array is the loop numbering of vtkGmshMeshWriter's groups
+/// "boundary_k" (aqm::FindBoundaryLoops on the cells as the writer reads them): k on every point of
+/// the k-th loop by decreasing |area|, 0 elsewhere.
+void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
+{
+  std::vector<aqm::BoundaryLoop> loops;
+  vtkIntArray* labels = LabelsAndLoops(mesh, "BoundaryLoop", what, loops);
+  if (!labels)
+  {
     return;
   }
   std::vector<int> expected(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
@@ -403,6 +418,116 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
   }
   AQM_CHECK(wrong == 0 && !loops.empty(),
     what << ": BoundaryLoop differs from the loops by decreasing area at " << wrong << " points");
+}
+
+/// The input's corners: the vertices of its boundary (the edges of one polygon, or the lines)
+/// that turn by more than `angle` degrees.
+std::vector<std::array<double, 2>> InputCorners(vtkPolyData* input, double angle)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    input->GetCellPoints(c, n, ids);
+    const bool ring = input->GetCellType(c) != VTK_LINE && input->GetCellType(c) != VTK_POLY_LINE;
+    for (vtkIdType k = 0; k < (ring ? n : n - 1); ++k)
+    {
+      ++uses[{ std::min(ids[k], ids[(k + 1) % n]), std::max(ids[k], ids[(k + 1) % n]) }];
+    }
+  }
+  std::map<vtkIdType, std::vector<vtkIdType>> neighbours;
+  for (const auto& [e, n] : uses)
+  {
+    if (n == 1)
+    {
+      neighbours[e.first].push_back(e.second);
+      neighbours[e.second].push_back(e.first);
+    }
+  }
+  std::vector<std::array<double, 2>> corners;
+  for (const auto& [p, ab] : neighbours)
+  {
+    double a[3], b[3], c[3];
+    input->GetPoint(ab[0], a);
+    input->GetPoint(p, b);
+    input->GetPoint(ab[1], c);
+    const double u[2] = { b[0] - a[0], b[1] - a[1] }, v[2] = { c[0] - b[0], c[1] - b[1] };
+    if (u[0] * v[0] + u[1] * v[1] <
+      std::cos(angle * M_PI / 180.0) * std::hypot(u[0], u[1]) * std::hypot(v[0], v[1]))
+    {
+      corners.push_back({ b[0], b[1] });
+    }
+  }
+  return corners;
+}
+
+/// The mesh's "BoundaryCurve" point array: 0 inside; along each loop, a new curve exactly at the
+/// input's corners (a loop without corners one curve); each curve one run; numbered 1, 2, ...
+/// without gaps.
+void CheckBoundaryCurves(
+  vtkUnstructuredGrid* mesh, vtkPolyData* input, double angle, const std::string& what)
+{
+  std::vector<aqm::BoundaryLoop> loops;
+  vtkIntArray* curves = LabelsAndLoops(mesh, "BoundaryCurve", what, loops);
+  if (!curves)
+  {
+    return;
+  }
+  const auto corners = InputCorners(input, angle);
+  double bounds[6];
+  input->GetBounds(bounds);
+  const double tol = 1e-9 * std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+  std::vector<char> onBoundary(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
+  std::map<int, int> runs;
+  int wrongStarts = 0, cornersSeen = 0;
+  for (const auto& loop : loops)
+  {
+    const size_t n = loop.Nodes.size();
+    int starts = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      const int p = loop.Nodes[i];
+      onBoundary[p] = 1;
+      double x[3];
+      mesh->GetPoint(p, x);
+      bool corner = false;
+      for (const auto& c : corners)
+      {
+        corner = corner || std::hypot(x[0] - c[0], x[1] - c[1]) <= tol;
+      }
+      cornersSeen += corner;
+      const bool start = curves->GetValue(p) != curves->GetValue(loop.Nodes[(i + n - 1) % n]);
+      wrongStarts += start != corner;
+      if (start)
+      {
+        ++runs[curves->GetValue(p)];
+        ++starts;
+      }
+    }
+    if (starts == 0)
+    {
+      ++runs[curves->GetValue(loop.Nodes[0])];
+    }
+  }
+  int insideNonZero = 0;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    insideNonZero += !onBoundary[p] && curves->GetValue(p) != 0;
+  }
+  int numbered = 0, oneRun = 0;
+  for (const auto& [c, r] : runs)
+  {
+    numbered += c == numbered + 1;
+    oneRun += r == 1;
+  }
+  const int count = static_cast<int>(runs.size());
+  AQM_CHECK(wrongStarts == 0 && insideNonZero == 0 && numbered == count && oneRun == count &&
+      cornersSeen == static_cast<int>(corners.size()),
+    what << ": BoundaryCurve: " << count << " curves for " << corners.size() << " corners ("
+         << cornersSeen << " at nodes), " << wrongStarts << " curve starts off the corners, "
+         << insideNonZero << " interior points on a curve, numbered 1.." << numbered << ", "
+         << oneRun << " in one piece");
 }
 
 void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
@@ -521,6 +646,8 @@ void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)
   AQM_CHECK(allQuads, what.str() << ": every cell a quad");
   AQM_CHECK(aqmtest::IsValidMesh(validity), what.str() << ": a valid mesh, got " << validity);
   CheckBoundaryLoops(mesh, what.str());
+  CheckBoundaryCurves(
+    mesh, input, std::min(mesher->GetFeatureAngle(), mesher->GetMaximumBoundaryTurn()), what.str());
   if (turn < 0.2 && longest <= 0.5)
   {
     AQM_CHECK(sjMin >= 0.03 && band >= 0.6 && count >= 0.85 && count <= 1.3,

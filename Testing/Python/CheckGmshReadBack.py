@@ -7,16 +7,22 @@ which rewrites it from Gmsh's own data structures). Checks:
     physical group "domain" as the .vtu has cells, nothing else in 2D; as many line elements in
     the 1D physical groups as the .vtu has boundary edges (edges of one cell), and, per loop, the
     group "boundary_k" has the edge count of the k-th boundary loop of the .vtu by decreasing
-    |area|.
+    |area|; per boundary curve c of the .vtu's "BoundaryCurve" array, the group "curve_c" has the
+    edge count of that curve (the edges leaving the points where the array is c), and no line is
+    in two curves;
+  - the boundary curves are what the mesher says: each curve's edges chain from one end to the
+    other, and the curves meet at the input's corners (its boundary's vertices that turn by more
+    than 30 degrees), one at each, or run round a loop without corners.
 Usage: python3 CheckGmshReadBack.py GMSH AQMESH INPUT.vtp OUT_DIR [aqmesh options...]
 Needs vtkmodules (ParaView's, or python3-vtk9) to read the .vtu. Exit status 1 on a failed check.
 """
+import math
 import os
 import re
 import subprocess
 import sys
 
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 from aqmchecks import check, summary
 
@@ -28,8 +34,40 @@ def run(command):
     return p.returncode, p.stdout
 
 
-def vtu_figures(path):
-    """(points, cells, cell types, [edges of each boundary loop, by decreasing |area|])."""
+def input_corners(path):
+    """The points of the input's boundary (the edges of one polygon, or the lines) that turn by
+    more than 30 degrees, and the input's extent."""
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    count = {}
+    for c in range(data.GetNumberOfCells()):
+        ids = data.GetCell(c).GetPointIds()
+        n = ids.GetNumberOfIds()
+        ring = data.GetCellType(c) not in (3, 4)  # polygons close, lines and polylines do not
+        for k in range(n if ring else n - 1):
+            a, b = ids.GetId(k), ids.GetId((k + 1) % n)
+            key = (min(a, b), max(a, b))
+            count[key] = count.get(key, 0) + 1
+    neighbours = {}
+    for (a, b), uses in count.items():
+        if uses == 1:
+            neighbours.setdefault(a, []).append(b)
+            neighbours.setdefault(b, []).append(a)
+    corners = []
+    for p, (a, b) in neighbours.items():
+        x, y, z = (data.GetPoint(q) for q in (a, p, b))
+        u, v = (y[0] - x[0], y[1] - x[1]), (z[0] - y[0], z[1] - y[1])
+        if (u[0] * v[0] + u[1] * v[1]) < math.cos(math.radians(30.0)) * math.hypot(*u) * math.hypot(*v):
+            corners.append(y)
+    bounds = data.GetBounds()
+    return corners, math.hypot(bounds[1] - bounds[0], bounds[3] - bounds[2])
+
+
+def vtu_figures(path, corners, extent):
+    """(points, cells, cell types, [edges of each boundary loop, by decreasing |area|],
+    {curve: edges}, [problems with the curves])."""
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
@@ -62,9 +100,39 @@ def vtu_figures(path):
             xa, ya, _ = grid.GetPoint(a)
             xb, yb, _ = grid.GetPoint(loop[(i + 1) % len(loop)])
             area += 0.5 * (xa * yb - xb * ya)
-        loops.append((abs(area), len(loop)))
+        loops.append((abs(area), loop))
     loops.sort(key=lambda x: -x[0])
-    return grid.GetNumberOfPoints(), grid.GetNumberOfCells(), types, [n for _, n in loops]
+    curve_array = grid.GetPointData().GetArray("BoundaryCurve")
+    curves, problems = {}, []
+    if curve_array is None:
+        problems.append("the .vtu has no BoundaryCurve array")
+    else:
+        curve = [int(curve_array.GetValue(p)) for p in range(grid.GetNumberOfPoints())]
+        runs = {}
+        for _, loop in loops:
+            n = len(loop)
+            # Where the curve changes, and whether the boundary turns there (a corner).
+            changes = [i for i in range(n) if curve[loop[i]] != curve[loop[i - 1]]]
+            for i in range(n):
+                x = grid.GetPoint(loop[i])
+                corner = any(math.hypot(x[0] - c[0], x[1] - c[1]) <= 1e-9 * extent
+                             for c in corners)
+                if corner != (i in changes):
+                    problems.append("point %d is %sa corner and %s a curve"
+                                    % (loop[i], "" if corner else "not ",
+                                       "starts" if i in changes else "does not start"))
+            for i in range(n):
+                c = curve[loop[i]]
+                curves[c] = curves.get(c, 0) + 1
+                if c <= 0:
+                    problems.append("boundary point %d has curve %d" % (loop[i], c))
+            for i in (changes or [0]):
+                runs[curve[loop[i]]] = runs.get(curve[loop[i]], 0) + 1
+        problems += ["curve %d is %d pieces" % (c, r) for c, r in sorted(runs.items()) if r != 1]
+        if sorted(curves) != list(range(1, len(curves) + 1)):
+            problems.append("the curves are not numbered 1 to %d: %s" % (len(curves), sorted(curves)))
+    return (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), types,
+            [len(loop) for _, loop in loops], curves, problems)
 
 
 def read_msh41(path):
@@ -126,10 +194,14 @@ def main(argv):
     if not check(rc == 0 and os.path.isfile(msh) and os.path.isfile(vtu),
                  "aqmesh wrote the .msh and the .vtu (exit %d) %s" % (rc, text.strip())):
         return 1
-    points, cells, types, loop_edges = vtu_figures(vtu)
-    print(".vtu: %d points, %d cells (types %s), %d boundary loops with %s edges"
-          % (points, cells, sorted(types), len(loop_edges), loop_edges))
+    corners, extent = input_corners(data)
+    points, cells, types, loop_edges, curve_edges, problems = vtu_figures(vtu, corners, extent)
+    print(".vtu: %d points, %d cells (types %s), %d boundary loops with %s edges, %d curves with "
+          "%s edges" % (points, cells, sorted(types), len(loop_edges), loop_edges,
+                        len(curve_edges), [curve_edges[c] for c in sorted(curve_edges)]))
     check(types == {9}, "the .vtu holds quads only")
+    check(not problems, "the boundary curves chain from corner to corner%s"
+          % ("" if not problems else ": " + "; ".join(problems)))
 
     for command in ([gmsh, "-check", msh], [gmsh, msh, "-0", "-format", "msh41", "-o", back]):
         rc, text = run(command)
@@ -164,16 +236,26 @@ def main(argv):
     check(quads == cells, "%d quads (type 3) in 'domain', the .vtu has %d cells" % (quads, cells))
     other2d = sum(c for (d, n, t), c in by_group.items() if d == 2 and (n, t) != ("domain", 3))
     check(other2d == 0, "no other 2D elements (%d)" % other2d)
-    lines = sum(c for (d, n, t), c in by_group.items() if d == 1 and t == 1)
-    check(lines == sum(loop_edges), "%d line elements in the boundary groups, the .vtu has %d "
+    lines = sum(c for (d, n, t), c in by_group.items()
+                if d == 1 and t == 1 and n.startswith("boundary_"))
+    check(lines == sum(loop_edges), "%d line elements in the loops' groups, the .vtu has %d "
           "boundary edges" % (lines, sum(loop_edges)))
     for k, edges in enumerate(loop_edges, start=1):
         got = by_group.get((1, "boundary_%d" % k, 1), 0)
         check(got == edges, "boundary_%d: %d line elements, loop %d of the .vtu has %d edges"
               % (k, got, k, edges))
+    in_curves = sum(c for (d, n, t), c in by_group.items()
+                    if d == 1 and t == 1 and n.startswith("curve_"))
+    check(in_curves == sum(loop_edges), "%d line elements in the curves' groups, the .vtu has %d "
+          "boundary edges" % (in_curves, sum(loop_edges)))
+    for c, edges in sorted(curve_edges.items()):
+        got = by_group.get((1, "curve_%d" % c, 1), 0)
+        check(got == edges, "curve_%d: %d line elements, curve %d of the .vtu has %d edges"
+              % (c, got, c, edges))
     one_d = sorted(n for (d, _), n in names.items() if d == 1)
-    wanted = sorted("boundary_%d" % k for k in range(1, len(loop_edges) + 1))
-    check(one_d == wanted, "one 1D physical group per loop: %s" % one_d)
+    wanted = sorted(["boundary_%d" % k for k in range(1, len(loop_edges) + 1)] +
+                    ["curve_%d" % c for c in curve_edges])
+    check(one_d == wanted, "one 1D physical group per loop and per curve: %s" % one_d)
 
     return summary("CheckGmshReadBack")
 

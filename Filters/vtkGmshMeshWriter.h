@@ -14,8 +14,9 @@
  * by area, i.e. the outer boundary of a connected mesh, then the holes) is the 1D physical group k
  * "boundary_k", one line element per boundary edge, the domain on its left; with a
  * "BoundaryCurve" array, the edges of curve c (those leaving the points where the array is c, a
- * whole number > 0 at every boundary point) are also the 1D physical group "curve_c", tags
- * following the loops'. Node tag i + 1 is
+ * whole number > 0) are also the 1D physical group "curve_c", tags following the loops'; edges
+ * leaving points where it is 0 (a boundary changed by a filter after the mesher) are on no
+ * curve, in their loop's group only. Node tag i + 1 is
  * point i (when every point is used by a cell), element tag c + 1 is cell c. The full layout:
  * Filters/Core/aqmGmshWriter.h.
  *

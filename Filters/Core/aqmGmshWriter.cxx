@@ -282,10 +282,10 @@ std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<Bound
     std::vector<size_t> starts;
     for (size_t i = 0; i < n && curves; ++i)
     {
-      if (curveAt(i) <= 0)
+      if (curveAt(i) < 0)
       {
         throw InputError("the BoundaryCurve array is " + std::to_string(curveAt(i)) +
-          ", not a positive curve number, at the boundary " + PointName(mesh, nodes[i]));
+          ", not a curve number (>= 0), at the boundary " + PointName(mesh, nodes[i]));
       }
       if (curveAt(i) != curveAt(i + n - 1))
       {

@@ -7,18 +7,19 @@
 //  - $MeshFormat "4.1 0 8" (ASCII, 8-byte size_t).
 //  - $PhysicalNames: the 2D physical group 1 "domain" (every cell); per boundary loop k (k = 1, 2,
 //    ...), the 1D physical group k "boundary_k" (its line elements); with boundary curves (the
-//    mesh's BoundaryCurve values, below), per curve number c the 1D physical group "curve_c", tags
-//    L + 1, L + 2, ... (L the number of loops) in increasing c. Physical tags are per dimension in
-//    Gmsh, so "domain" and "boundary_1" both have tag 1.
+//    mesh's BoundaryCurve values, below), per curve number c > 0 the 1D physical group "curve_c",
+//    tags L + 1, L + 2, ... (L the number of loops) in increasing c. Physical tags are per
+//    dimension in Gmsh, so "domain" and "boundary_1" both have tag 1.
 //  - $Entities. A loop is cut into pieces, the runs of its edges on one curve (a loop without
 //    curves, or on one curve only, is one closed piece starting at its smallest node, as Gmsh
 //    writes a closed curve). Per piece, in loop order, a point entity at its first node and a
 //    curve entity from that point to the next piece's (a closed piece: "2 p -p"), in the physical
 //    groups of its loop and of its curve (the loop's first: a reader that takes one physical tag
-//    per entity sees the loops); one surface entity 1 bounded by every curve entity (positive:
-//    the curves run with the surface's orientation), in physical group 1. Point entities carry no
-//    physical group and no element. A loop with curves starts at the first node, in its order from
-//    its smallest, whose curve differs from its predecessor's.
+//    per entity sees the loops; a piece on curve 0, no curve, in its loop's only); one surface
+//    entity 1 bounded by every curve entity (positive: the curves run with the surface's
+//    orientation), in physical group 1. Point entities carry no physical group and no element. A
+//    loop with curves starts at the first node, in its order from its smallest, whose curve differs
+//    from its predecessor's.
 //  - $Nodes, one block per entity: each piece's first node on its point entity, the nodes between
 //    its first and last on its curve entity (a block may be empty), the interior nodes on surface
 //    1 in input order (that block is left out when there are none).
@@ -40,7 +41,7 @@
 // 3 or 4 distinct, valid point indices, counter-clockwise in the xy plane (positive signed area; z
 // is written as given); every edge shared by at most two cells, in opposite directions; every
 // boundary node on one boundary loop only (the boundary does not touch itself); BoundaryCurve,
-// when given, a value per point, positive at the boundary points.
+// when given, a value >= 0 per point.
 #ifndef aqmGmshWriter_h
 #define aqmGmshWriter_h
 
@@ -57,9 +58,10 @@ struct PlanarCellMesh
 {
   std::vector<std::array<double, 3>> Points;
   std::vector<std::array<int, 4>> Cells;
-  /// Optional: per point, the boundary curve (a number > 0 at every boundary point) of the
-  /// boundary edge leaving it (to the next node of its loop, the domain on the left), as
-  /// vtkAnisotropicQuadMesher's "BoundaryCurve" array; empty for no curve groups.
+  /// Optional: per point, the boundary curve (a number > 0; 0 for none) of the boundary edge
+  /// leaving it (to the next node of its loop, the domain on the left), as
+  /// vtkAnisotropicQuadMesher's "BoundaryCurve" array; empty for no curve groups. An edge on no
+  /// curve (a boundary that a filter changed after the mesher) is in its loop's group only.
   std::vector<int> BoundaryCurve;
 };
 

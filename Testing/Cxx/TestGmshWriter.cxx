@@ -562,12 +562,50 @@ void TestCurves(const std::string& dir)
     "a one-edge curve: 9 points, 9 curves, the surface; one empty node block (" << blocks << ", "
                                                                                 << empty << ")");
 
+  // A boundary point of curve 0 (as after a filter that changed the boundary): its edge is on
+  // no curve, a piece in boundary_1's group only; the file is written.
+  array->SetValue(first, 0);
+  errors = WriteWithVTK(grid, oneEdge, ok);
+  f = ReadSections(oneEdge);
+  Tokens noCurve(f.Sections["Entities"]);
+  const long long numPoints = noCurve.Int();
+  for (int i = 0; i < 3; ++i)
+  {
+    noCurve.Int();
+  }
+  for (long long k = 0; k < 5 * numPoints; ++k)
+  {
+    noCurve.Real();
+  }
+  int loopOnly = 0;
+  for (long long k = 0; k < numPoints; ++k)
+  {
+    for (int i = 0; i < 7; ++i)
+    {
+      noCurve.Real();
+    }
+    const long long groups = noCurve.Int();
+    std::vector<long long> tags;
+    for (long long g = 0; g < groups; ++g)
+    {
+      tags.push_back(noCurve.Int());
+    }
+    loopOnly += groups == 1 && tags[0] == 1;
+    for (long long b = noCurve.Int(); b > 0; --b)
+    {
+      noCurve.Int();
+    }
+  }
+  AQM_CHECK(ok == 1 && errors.empty() && numPoints == 9 && loopOnly == 1,
+    "an edge on curve 0: 9 curve entities, one in boundary_1 only (" << numPoints << ", "
+                                                                     << loopOnly << ") " << errors);
+
   // Bad arrays: an error naming BoundaryCurve, no file.
   std::remove(path.c_str());
-  array->SetValue(first, 0);
+  array->SetValue(first, -1);
   errors = WriteWithVTK(grid, path, ok);
   AQM_CHECK(ok == 0 && errors.find("BoundaryCurve") != std::string::npos && !Exists(path),
-    "a boundary point of curve 0: " << errors);
+    "a boundary point of curve -1: " << errors);
   vtkNew<vtkDoubleArray> twoComponents;
   twoComponents->SetName("BoundaryCurve");
   twoComponents->SetNumberOfComponents(2);

@@ -39,6 +39,10 @@ def check_boundary_loop(mesh, mode):
           set(i for i, label in enumerate(labels) if label == 1) == boundary and on_circle,
           "%s: BoundaryLoop is 1 on the %d boundary points, all on the circle, 0 inside"
           % (mode, len(boundary)))
+    # The circle has no corners: one boundary curve, the same points.
+    curve = mesh.GetPointData().GetArray("BoundaryCurve")
+    curves = [int(curve.GetValue(i)) for i in range(mesh.GetNumberOfPoints())] if curve else []
+    check(curves == labels, "%s: BoundaryCurve is 1 on the circle (no corners), 0 inside" % mode)
 
 
 def main(data_dir):

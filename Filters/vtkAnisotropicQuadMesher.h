@@ -18,7 +18,8 @@
  * physical groups "boundary_k": loop 1 is the outer boundary of a connected domain; for boundary
  * conditions) and "BoundaryCurve" (int: 0 at an interior point; at a boundary point, the curve of
  * the boundary edge that leaves it, the domain on its left, where the curves are the pieces of the
- * loops between the input's corners (FeatureAngle) and a loop without corners is one curve;
+ * loops between the input's corners (turning by more than the smaller of FeatureAngle and
+ * MaximumBoundaryTurn) and a loop with no corner or one is one curve;
  * numbered from 1 loop by loop, each loop from its lowest corner (smallest y, then x): a
  * rectangle's bottom, right, top and left sides are curves 1 to 4; vtkGmshMeshWriter writes them
  * as the groups "curve_c"; see Filters/Core/aqmBoundaryCurves.h). Cell data:

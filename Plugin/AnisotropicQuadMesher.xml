@@ -21,7 +21,8 @@
         boundary_k: for a connected domain 1 is the outer boundary; Find Data on it selects a
         boundary's points for boundary conditions) and "BoundaryCurve" (0 inside; at a boundary
         point, the curve of the edge leaving it, the curves being the loops' pieces between the
-        input's corners, numbered loop by loop from each loop's lowest corner, as the Gmsh
+        input's corners (Feature Angle, Maximum Boundary Turn), numbered loop by loop from each
+        loop's lowest corner, as the Gmsh
         writer's groups curve_c: a rectangle's bottom, right, top and left are 1 to 4),
         per-cell quality arrays ("MetricScaledJacobian", "PhysicalScaledJacobian",
         "EdgeLengthRatio", "Alignment") and field data "MeshQuality" and "MeshValidity". Output

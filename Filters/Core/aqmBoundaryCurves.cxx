@@ -5,35 +5,46 @@
 namespace aqm
 {
 BoundaryCurves FindBoundaryCurves(const std::vector<Vec2>& points,
-  const std::vector<BoundaryLoop>& loops, const Domain& domain, double featureAngle)
+  const std::vector<BoundaryLoop>& loops, const Domain& domain, double cornerAngle)
 {
+  // Each corner of the domain marks the boundary node nearest to it, within 1e-9 of the domain's
+  // extent (the validity check's tolerance): one node per corner, found among the nodes sorted
+  // by x.
   const double tol = 1e-9 * Norm(domain.GetHi() - domain.GetLo());
+  std::vector<int> byX;
+  for (const BoundaryLoop& loop : loops)
+  {
+    byX.insert(byX.end(), loop.Nodes.begin(), loop.Nodes.end());
+  }
+  std::sort(byX.begin(), byX.end(),
+    [&](int a, int b)
+    { return points[a].x < points[b].x || (points[a].x == points[b].x && a < b); });
+  std::vector<char> isCorner(points.size(), 0);
   const auto& domainLoops = domain.GetLoops();
-  std::vector<std::vector<int>> corners(domainLoops.size());
   for (size_t l = 0; l < domainLoops.size(); ++l)
   {
-    corners[l] = domain.Corners(static_cast<int>(l), featureAngle);
-  }
-  // A node is at a corner when one end of the boundary segment nearest to it is a corner within
-  // `tol`.
-  auto atCorner = [&](Vec2 p)
-  {
-    const Domain::BoundaryPoint b = domain.Nearest(p, tol, false);
-    if (b.Loop < 0)
+    for (const int v : domain.Corners(static_cast<int>(l), cornerAngle))
     {
-      return false;
-    }
-    const auto& loop = domainLoops[b.Loop];
-    const auto& cs = corners[b.Loop];
-    for (const int v : { b.Index, static_cast<int>((b.Index + 1) % loop.size()) })
-    {
-      if (Norm(p - loop[v]) <= tol && std::binary_search(cs.begin(), cs.end(), v))
+      const Vec2 c = domainLoops[l][v];
+      auto it = std::lower_bound(
+        byX.begin(), byX.end(), c.x - tol, [&](int a, double x) { return points[a].x < x; });
+      int nearest = -1;
+      double best = tol;
+      for (; it != byX.end() && points[*it].x <= c.x + tol; ++it)
       {
-        return true;
+        const double d = Norm(points[*it] - c);
+        if (d <= best)
+        {
+          best = d;
+          nearest = *it;
+        }
+      }
+      if (nearest >= 0)
+      {
+        isCorner[nearest] = 1;
       }
     }
-    return false;
-  };
+  }
 
   BoundaryCurves curves;
   curves.Curve.assign(points.size(), 0);
@@ -45,7 +56,7 @@ BoundaryCurves FindBoundaryCurves(const std::vector<Vec2>& points,
     std::vector<size_t> at;
     for (size_t i = 0; i < n; ++i)
     {
-      if (atCorner(points[nodes[i]]))
+      if (isCorner[nodes[i]])
       {
         at.push_back(i);
       }

@@ -422,7 +422,8 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     Row(out, piece.StartPoint, x[0], x[1], x[2], 0);
   }
   std::vector<int> ids;
-  auto pieceNodes = [&](const CurvePiece& piece)
+  // A piece's nodes, first to last (a closed piece's last is its first), in `ids`.
+  auto pieceNodes = [&](const CurvePiece& piece) -> const std::vector<int>&
   {
     const auto& nodes = loops[piece.Loop].Nodes;
     ids.clear();

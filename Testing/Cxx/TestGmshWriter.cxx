@@ -491,7 +491,6 @@ void TestCurves(const std::string& dir)
     entities.Real();
     AQM_CHECK(entities.Int() == 0, "point entity without physical group");
   }
-  std::map<int, int> curveOfEntity;
   for (int k = 1; k <= 8; ++k)
   {
     AQM_CHECK(entities.Int() == k, "curve entity " << k);
@@ -500,7 +499,6 @@ void TestCurves(const std::string& dir)
       entities.Real();
     }
     const long long groups = entities.Int(), loop = entities.Int(), tag = entities.Int();
-    curveOfEntity[k] = static_cast<int>(tag - 2);
     AQM_CHECK(
       groups == 2 && loop == (k <= 4 ? 1 : 2), "curve entity " << k << " in its loop's group");
     const long long bounds = entities.Int(), from = entities.Int(), to = entities.Int();
@@ -509,7 +507,7 @@ void TestCurves(const std::string& dir)
       "curve entity " << k << " from point " << k << " to point " << next);
     // Its first point is a corner, and its group that of the curve leaving that corner.
     const aqm::Vec2 p = at[k];
-    AQM_CHECK(tag - 2 == expected(p) && domain.Corners(k <= 4 ? 0 : 1, 30.0).size() == 4,
+    AQM_CHECK(tag - 2 == expected(p),
       "curve entity " << k << " starts at a corner of curve " << expected(p) << " (" << tag - 2
                       << ")");
   }
@@ -558,9 +556,29 @@ void TestCurves(const std::string& dir)
       nodes.Real();
     }
   }
-  AQM_CHECK(ok == 1 && blocks == 19 && empty == 1,
-    "a one-edge curve: 9 points, 9 curves, the surface; one empty node block (" << blocks << ", "
-                                                                                << empty << ")");
+  Tokens lines(f.Sections["Elements"]);
+  const long long elementBlocks = lines.Int();
+  for (int i = 0; i < 3; ++i)
+  {
+    lines.Int();
+  }
+  int oneLine = 0;
+  for (long long b = 0; b < elementBlocks; ++b)
+  {
+    lines.Int();
+    lines.Int();
+    const long long type = lines.Int(), n = lines.Int();
+    oneLine += type == 1 && n == 1;
+    const int size = type == 1 ? 2 : (type == 2 ? 3 : 4);
+    for (long long i = 0; i < (size + 1) * n; ++i)
+    {
+      lines.Int();
+    }
+  }
+  AQM_CHECK(ok == 1 && blocks == 19 && empty == 1 && oneLine == 1 && lines.AtEnd(),
+    "a one-edge curve: 9 points, 9 curves, the surface; one empty node block, one block of one "
+    "line ("
+      << blocks << ", " << empty << ", " << oneLine << ")");
 
   // A boundary point of curve 0 (as after a filter that changed the boundary): its edge is on
   // no curve, a piece in boundary_1's group only; the file is written.
@@ -690,6 +708,13 @@ void TestCore()
   chainFails("a chain into a loop", { 1, 2, 0, 1 }, "touches itself at point 1");
   chainFails("an open chain", { 1, 2, -1 }, "not closed at point 2");
   chainFails("no boundary", { -1, -1 }, "no boundary");
+  // BoundaryCurve given to the core: one value per point, none negative.
+  aqm::PlanarCellMesh curves = m;
+  curves.BoundaryCurve.assign(m.Points.size() - 1, 1);
+  fails("BoundaryCurve of the wrong size", curves, "7 values for 8 points");
+  curves.BoundaryCurve.assign(m.Points.size(), 1);
+  curves.BoundaryCurve[5] = -2;
+  fails("a negative BoundaryCurve", curves, "is -2, not a curve number");
   // The same quad twice.
   aqm::PlanarCellMesh twice = m;
   twice.Cells.push_back(m.Cells[0]);

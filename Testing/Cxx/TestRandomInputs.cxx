@@ -37,6 +37,7 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -463,8 +464,9 @@ std::vector<std::array<double, 2>> InputCorners(vtkPolyData* input, double angle
 }
 
 /// The mesh's "BoundaryCurve" point array: 0 inside; along each loop, a new curve exactly at the
-/// input's corners (a loop without corners one curve); each curve one run; numbered 1, 2, ...
-/// without gaps.
+/// input's corners (a loop without corners, or with one, one curve); each curve one run; numbered
+/// 1, 2, ... without gaps, loop after loop (the loops by decreasing |area|), each loop's first
+/// curve from its lowest corner (smallest y, then x).
 void CheckBoundaryCurves(
   vtkUnstructuredGrid* mesh, vtkPolyData* input, double angle, const std::string& what)
 {
@@ -480,11 +482,11 @@ void CheckBoundaryCurves(
   const double tol = 1e-9 * std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
   std::vector<char> onBoundary(static_cast<size_t>(mesh->GetNumberOfPoints()), 0);
   std::map<int, int> runs;
-  int wrongStarts = 0, cornersSeen = 0;
+  int wrongStarts = 0, cornersSeen = 0, wrongFirst = 0, wrongOrder = 0, previous = 0;
   for (const auto& loop : loops)
   {
     const size_t n = loop.Nodes.size();
-    int starts = 0;
+    std::vector<size_t> atCorner, starts;
     for (size_t i = 0; i < n; ++i)
     {
       const int p = loop.Nodes[i];
@@ -496,18 +498,48 @@ void CheckBoundaryCurves(
       {
         corner = corner || std::hypot(x[0] - c[0], x[1] - c[1]) <= tol;
       }
-      cornersSeen += corner;
-      const bool start = curves->GetValue(p) != curves->GetValue(loop.Nodes[(i + n - 1) % n]);
-      wrongStarts += start != corner;
-      if (start)
+      if (corner)
       {
+        atCorner.push_back(i);
+      }
+      if (curves->GetValue(p) != curves->GetValue(loop.Nodes[(i + n - 1) % n]))
+      {
+        starts.push_back(i);
         ++runs[curves->GetValue(p)];
-        ++starts;
       }
     }
-    if (starts == 0)
+    cornersSeen += static_cast<int>(atCorner.size());
+    // A new curve at each corner and nowhere else; a loop with one corner is one curve.
+    wrongStarts += starts != atCorner && !(atCorner.size() == 1 && starts.empty());
+    if (starts.empty())
     {
       ++runs[curves->GetValue(loop.Nodes[0])];
+    }
+    // The loop's curves follow the previous loop's, the first from its lowest corner.
+    int first = 1 << 30;
+    for (size_t i = 0; i < n; ++i)
+    {
+      first = std::min(first, curves->GetValue(loop.Nodes[i]));
+    }
+    size_t firstAt = 0;
+    for (const size_t i : starts)
+    {
+      firstAt = curves->GetValue(loop.Nodes[i]) == first ? i : firstAt;
+    }
+    wrongOrder += first != previous + 1;
+    previous = first + std::max(0, static_cast<int>(starts.size()) - 1);
+    if (!atCorner.empty())
+    {
+      auto lower = [&](size_t a, size_t b)
+      {
+        double pa[3], pb[3];
+        mesh->GetPoint(loop.Nodes[a], pa);
+        mesh->GetPoint(loop.Nodes[b], pb);
+        return pa[1] < pb[1] || (pa[1] == pb[1] && pa[0] < pb[0]);
+      };
+      const size_t lowest = *std::min_element(atCorner.begin(), atCorner.end(), lower);
+      // (With one curve, its first point in the loop's order is the loop's smallest node.)
+      wrongFirst += starts.empty() ? 0 : lowest != firstAt;
     }
   }
   int insideNonZero = 0;
@@ -523,11 +555,13 @@ void CheckBoundaryCurves(
   }
   const int count = static_cast<int>(runs.size());
   AQM_CHECK(wrongStarts == 0 && insideNonZero == 0 && numbered == count && oneRun == count &&
-      cornersSeen == static_cast<int>(corners.size()),
+      cornersSeen == static_cast<int>(corners.size()) && wrongFirst == 0 && wrongOrder == 0,
     what << ": BoundaryCurve: " << count << " curves for " << corners.size() << " corners ("
-         << cornersSeen << " at nodes), " << wrongStarts << " curve starts off the corners, "
-         << insideNonZero << " interior points on a curve, numbered 1.." << numbered << ", "
-         << oneRun << " in one piece");
+         << cornersSeen << " at nodes), " << wrongStarts << " loops with curve starts off the "
+         << "corners, " << insideNonZero << " interior points on a curve, numbered 1.." << numbered
+         << ", " << oneRun << " in one piece, " << wrongFirst
+         << " loops not starting at their lowest corner, " << wrongOrder
+         << " loops not following the previous one");
 }
 
 void RunOne(uint64_t seed, const std::string& dumpDir, Tally& tally)

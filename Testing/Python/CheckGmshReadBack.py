@@ -12,7 +12,7 @@ which rewrites it from Gmsh's own data structures). Checks:
     in two curves;
   - the boundary curves are what the mesher says: each curve's edges chain from one end to the
     other, and the curves meet at the input's corners (its boundary's vertices that turn by more
-    than 30 degrees), one at each, or run round a loop without corners.
+    than 30 degrees), one at each, or run round a loop with no corner or one.
 Usage: python3 CheckGmshReadBack.py GMSH AQMESH INPUT.vtp OUT_DIR [aqmesh options...]
 Needs vtkmodules (ParaView's, or python3-vtk9) to read the .vtu. Exit status 1 on a failed check.
 """
@@ -113,14 +113,14 @@ def vtu_figures(path, corners, extent):
             n = len(loop)
             # Where the curve changes, and whether the boundary turns there (a corner).
             changes = [i for i in range(n) if curve[loop[i]] != curve[loop[i - 1]]]
-            for i in range(n):
-                x = grid.GetPoint(loop[i])
-                corner = any(math.hypot(x[0] - c[0], x[1] - c[1]) <= 1e-9 * extent
-                             for c in corners)
-                if corner != (i in changes):
-                    problems.append("point %d is %sa corner and %s a curve"
-                                    % (loop[i], "" if corner else "not ",
-                                       "starts" if i in changes else "does not start"))
+            at_corner = [i for i in range(n)
+                         if any(math.hypot(grid.GetPoint(loop[i])[0] - c[0],
+                                           grid.GetPoint(loop[i])[1] - c[1]) <= 1e-9 * extent
+                                for c in corners)]
+            # (a loop with one corner is one curve)
+            if at_corner != changes and not (len(at_corner) == 1 and not changes):
+                problems.append("a loop with corners at its points %s has curves starting at %s"
+                                % ([loop[i] for i in at_corner], [loop[i] for i in changes]))
             for i in range(n):
                 c = curve[loop[i]]
                 curves[c] = curves.get(c, 0) + 1

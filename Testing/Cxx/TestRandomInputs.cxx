@@ -422,8 +422,11 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
 }
 
 /// The input's corners: the vertices of its boundary (the edges of one polygon, or the lines)
-/// that turn by more than `angle` degrees.
-std::vector<std::array<double, 2>> InputCorners(vtkPolyData* input, double angle)
+/// that turn by more than `angle` degrees; in `borderline`, those that turn by `angle` to within
+/// 1e-6 degrees (a regular 12-gon's at 30: the mesher, on its scaled coordinates, may count them
+/// either way).
+std::vector<std::array<double, 2>> InputCorners(
+  vtkPolyData* input, double angle, std::vector<std::array<double, 2>>& borderline)
 {
   std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
@@ -454,8 +457,16 @@ std::vector<std::array<double, 2>> InputCorners(vtkPolyData* input, double angle
     input->GetPoint(p, b);
     input->GetPoint(ab[1], c);
     const double u[2] = { b[0] - a[0], b[1] - a[1] }, v[2] = { c[0] - b[0], c[1] - b[1] };
-    if (u[0] * v[0] + u[1] * v[1] <
-      std::cos(angle * M_PI / 180.0) * std::hypot(u[0], u[1]) * std::hypot(v[0], v[1]))
+    const double turn =
+      std::acos(std::max(-1.0,
+        std::min(
+          1.0, (u[0] * v[0] + u[1] * v[1]) / (std::hypot(u[0], u[1]) * std::hypot(v[0], v[1]))))) *
+      180.0 / M_PI;
+    if (std::abs(turn - angle) <= 1e-6)
+    {
+      borderline.push_back({ b[0], b[1] });
+    }
+    else if (turn > angle)
     {
       corners.push_back({ b[0], b[1] });
     }
@@ -476,7 +487,8 @@ void CheckBoundaryCurves(
   {
     return;
   }
-  const auto corners = InputCorners(input, angle);
+  std::vector<std::array<double, 2>> borderline;
+  const auto corners = InputCorners(input, angle, borderline);
   double bounds[6];
   input->GetBounds(bounds);
   const double tol = 1e-9 * std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
@@ -486,19 +498,20 @@ void CheckBoundaryCurves(
   for (const auto& loop : loops)
   {
     const size_t n = loop.Nodes.size();
-    std::vector<size_t> atCorner, starts;
+    std::vector<size_t> atCorner, starts, clearStarts;
     for (size_t i = 0; i < n; ++i)
     {
       const int p = loop.Nodes[i];
       onBoundary[p] = 1;
       double x[3];
       mesh->GetPoint(p, x);
-      bool corner = false;
-      for (const auto& c : corners)
+      auto at = [&](const std::vector<std::array<double, 2>>& points)
       {
-        corner = corner || std::hypot(x[0] - c[0], x[1] - c[1]) <= tol;
-      }
-      if (corner)
+        return std::any_of(points.begin(), points.end(),
+          [&](const std::array<double, 2>& c)
+          { return std::hypot(x[0] - c[0], x[1] - c[1]) <= tol; });
+      };
+      if (at(corners))
       {
         atCorner.push_back(i);
       }
@@ -506,11 +519,16 @@ void CheckBoundaryCurves(
       {
         starts.push_back(i);
         ++runs[curves->GetValue(p)];
+        if (!at(borderline))
+        {
+          clearStarts.push_back(i);
+        }
       }
     }
     cornersSeen += static_cast<int>(atCorner.size());
-    // A new curve at each corner and nowhere else; a loop with one corner is one curve.
-    wrongStarts += starts != atCorner && !(atCorner.size() == 1 && starts.empty());
+    // A new curve at each corner and nowhere else (a borderline vertex either way); a loop with
+    // one corner is one curve.
+    wrongStarts += clearStarts != atCorner && !(atCorner.size() == 1 && starts.empty());
     if (starts.empty())
     {
       ++runs[curves->GetValue(loop.Nodes[0])];

@@ -6,6 +6,7 @@
 #include "aqmRender.h"
 #include "aqmVTKInput.h"
 #include "vtkAnisotropicQuadMesher.h"
+#include "vtkCellType.h"
 #include "vtkGmshMeshWriter.h"
 #include "vtkHessianMetric.h"
 #include "vtkRectanglePacking.h"
@@ -96,6 +97,10 @@ Options:
   --packed FILE          also write the packed cells (.vtp): one rectangle and one vertex per node
                          (default: not written)
   --mode all-quad|quad-dominant|triangles   the stage written to OUTPUT     (default all-quad)
+  --cells quad|quad8|quad9   all-quad mode: linear quads, or second-order ones with a node at
+                         the middle of each edge (on the input boundary for boundary edges)
+                         and, quad9, at the centre; VTK_QUADRATIC_QUAD / VTK_BIQUADRATIC_QUAD
+                         in .vtu and .vtk                                (default quad)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it
@@ -340,6 +345,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> hessianArrays; // --hessian's names
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
+  int cellType = VTK_QUAD;
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
@@ -557,6 +563,14 @@ int main(int argc, char* argv[])
         return bad("--mode needs all-quad, quad-dominant or triangles");
       mode = m == "all-quad" ? 0 : (m == "quad-dominant" ? 1 : 2);
     }
+    else if (a == "--cells")
+    {
+      std::string c;
+      if (!value(c) || (c != "quad" && c != "quad8" && c != "quad9"))
+        return bad("--cells needs quad, quad8 or quad9");
+      cellType =
+        c == "quad" ? VTK_QUAD : (c == "quad8" ? VTK_QUADRATIC_QUAD : VTK_BIQUADRATIC_QUAD);
+    }
     else if (a == "--score")
     {
       conversionOption = true;
@@ -749,6 +763,7 @@ int main(int argc, char* argv[])
   if (mode >= 0)
   {
     mesher->SetOutputMode(mode);
+    mesher->SetOutputCellType(cellType);
     mesher->SetMergeScore(score);
     mesher->SetAugmentDepth(augment);
     mesher->SetValenceCost(valenceCost);

@@ -29,6 +29,7 @@ set(private_sources
   Core/aqmMeshQuality.cxx
   Core/aqmGmshWriter.cxx
   Core/aqmBoundaryCurves.cxx
+  Core/aqmQuadraticCells.cxx
   Core/aqmHessianMetric.cxx
   aqmVTKInput.cxx)
 set(headers
@@ -56,6 +57,7 @@ set(headers
   Core/aqmMeshQuality.h
   Core/aqmGmshWriter.h
   Core/aqmBoundaryCurves.h
+  Core/aqmQuadraticCells.h
   Core/aqmHessianMetric.h
   Core/aqmError.h
   Core/aqmEdgeKey.h

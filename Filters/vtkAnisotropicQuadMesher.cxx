@@ -7,6 +7,7 @@
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmQuadMesher.h"
+#include "Core/aqmQuadraticCells.h"
 #include "aqmVTKInput.h"
 #include "vtkQuadMeshQuality.h"
 
@@ -199,16 +200,32 @@ int vtkAnisotropicQuadMesher::RequestData(
     this->SetProgressText("Measuring the mesh and building the outputs");
     this->UpdateProgress(0.92);
     const auto& m = result.Mesh;
-    const vtkIdType np = static_cast<vtkIdType>(m.Points.size());
+    // Second-order cells: the nodes at the edges' middles (and the centres) after the corners.
+    const bool quadratic = this->OutputCellType != VTK_QUAD;
+    aqm::QuadraticQuads second;
+    if (quadratic)
+    {
+      second = aqm::MakeQuadraticQuads(m, *pb.Dom, this->OutputCellType == VTK_BIQUADRATIC_QUAD);
+      if (second.FoldedCells > 0)
+      {
+        throw aqm::InputError(std::to_string(second.FoldedCells) +
+          " quadratic cells fold (their Jacobian is not positive everywhere): curved sides bulge "
+          "too far into thin cells; lower BoundarySagittaRatio (now " +
+          std::to_string(metricOptions.SagittaRatio) + ") or output linear cells");
+      }
+    }
+    const std::vector<aqm::Vec2>& outPoints = quadratic ? second.Points : m.Points;
+    const vtkIdType np = static_cast<vtkIdType>(outPoints.size());
+    const vtkIdType corners = static_cast<vtkIdType>(m.Points.size());
     // The metric at every point, once (in parallel), and the quality first: its temporaries are
     // gone before the output arrays exist (a lower peak of memory).
-    std::vector<aqm::Metric> internalMetrics(m.Points.size());
+    std::vector<aqm::Metric> internalMetrics(outPoints.size());
     vtkSMPTools::For(0, np,
       [&](vtkIdType b, vtkIdType e)
       {
         for (vtkIdType i = b; i < e; ++i)
         {
-          internalMetrics[i] = pb.Field->At(m.Points[i]);
+          internalMetrics[i] = pb.Field->At(outPoints[i]);
         }
       });
     aqm::MeshQuality quality = aqm::ComputeMeshQuality(m, internalMetrics);
@@ -229,7 +246,7 @@ int vtkAnisotropicQuadMesher::RequestData(
       {
         for (vtkIdType i = b; i < e; ++i)
         {
-          const aqm::Vec2 p = pb.ToWorld(m.Points[i]);
+          const aqm::Vec2 p = pb.ToWorld(outPoints[i]);
           xyz[3 * i] = p.x;
           xyz[3 * i + 1] = p.y;
           xyz[3 * i + 2] = pb.Z;
@@ -243,37 +260,48 @@ int vtkAnisotropicQuadMesher::RequestData(
     // Cells: one connectivity array, offsets and types, built directly.
     const vtkIdType nq = static_cast<vtkIdType>(m.Quads.size()),
                     nt = static_cast<vtkIdType>(m.Triangles.size());
+    const int quadSize = this->OutputCellType == VTK_QUADRATIC_QUAD ? 8
+      : this->OutputCellType == VTK_BIQUADRATIC_QUAD                ? 9
+                                                                    : 4;
     vtkNew<vtkIdTypeArray> offsets, connectivity;
     offsets->SetNumberOfValues(nq + nt + 1);
-    connectivity->SetNumberOfValues(4 * nq + 3 * nt);
+    connectivity->SetNumberOfValues(quadSize * nq + 3 * nt);
     vtkNew<vtkUnsignedCharArray> types;
     types->SetNumberOfValues(nq + nt);
     for (vtkIdType c = 0; c < nq; ++c)
     {
-      offsets->SetValue(c, 4 * c);
-      for (int k = 0; k < 4; ++k)
+      offsets->SetValue(c, quadSize * c);
+      for (int k = 0; k < quadSize; ++k)
       {
-        connectivity->SetValue(4 * c + k, m.Quads[c][k]);
+        connectivity->SetValue(quadSize * c + k, quadratic ? second.Quads[c][k] : m.Quads[c][k]);
       }
-      types->SetValue(c, VTK_QUAD);
+      types->SetValue(c, this->OutputCellType);
     }
     for (vtkIdType c = 0; c < nt; ++c)
     {
-      offsets->SetValue(nq + c, 4 * nq + 3 * c);
+      offsets->SetValue(nq + c, quadSize * nq + 3 * c);
       for (int k = 0; k < 3; ++k)
       {
-        connectivity->SetValue(4 * nq + 3 * c + k, m.Triangles[c][k]);
+        connectivity->SetValue(quadSize * nq + 3 * c + k, m.Triangles[c][k]);
       }
       types->SetValue(nq + c, VTK_TRIANGLE);
     }
-    offsets->SetValue(nq + nt, 4 * nq + 3 * nt);
+    offsets->SetValue(nq + nt, quadSize * nq + 3 * nt);
     vtkNew<vtkCellArray> cells;
     cells->SetData(offsets, connectivity);
     mesh->SetCells(types, cells);
     mesh->GetPointData()->AddArray(metric);
     for (const auto& array :
-      BoundaryArrays(boundaryEdges, xyz, np, m.Points, *pb.Dom, this->CornerAngle()))
+      BoundaryArrays(boundaryEdges, xyz, corners, m.Points, *pb.Dom, this->CornerAngle()))
     {
+      // A new node of a boundary edge takes the edge's loop and curve (those of its first point,
+      // whose next edge it is); the others are inside.
+      array->SetNumberOfValues(np);
+      for (vtkIdType i = corners; i < np; ++i)
+      {
+        const size_t k = static_cast<size_t>(i - corners);
+        array->SetValue(i, second.OnBoundary[k] ? array->GetValue(second.NewNodes[k].first) : 0);
+      }
       mesh->GetPointData()->AddArray(array);
     }
     aqm::AddQualityArrays(mesh, std::move(quality));
@@ -324,12 +352,24 @@ void vtkAnisotropicQuadMesher::CheckProperties() const
   {
     throw aqm::InputError("ValenceCost is not a number (NaN)");
   }
+  if (this->OutputCellType != VTK_QUAD && this->OutputCellType != VTK_QUADRATIC_QUAD &&
+    this->OutputCellType != VTK_BIQUADRATIC_QUAD)
+  {
+    throw aqm::InputError("OutputCellType " + std::to_string(this->OutputCellType) +
+      " is none of VTK_QUAD (9), VTK_QUADRATIC_QUAD (23), VTK_BIQUADRATIC_QUAD (28)");
+  }
+  if (this->OutputCellType != VTK_QUAD && this->OutputMode != ALL_QUAD)
+  {
+    throw aqm::InputError("quadratic cells (OutputCellType " +
+      std::to_string(this->OutputCellType) + ") are made in the ALL_QUAD output mode only");
+  }
 }
 
 void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputMode: " << this->OutputMode << "\n";
+  os << indent << "OutputCellType: " << this->OutputCellType << "\n";
   os << indent << "MergeScore: " << this->MergeScore << "\n";
   os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
   os << indent << "ValenceCost: " << this->ValenceCost << "\n";

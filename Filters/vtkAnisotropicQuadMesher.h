@@ -79,6 +79,24 @@ public:
 
   ///@{
   /**
+   * The cells of the all-quad mesh: VTK_QUAD (default), VTK_QUADRATIC_QUAD (8 nodes: a node at
+   * the middle of every edge) or VTK_BIQUADRATIC_QUAD (9 nodes: and one at the centre), for
+   * second-order finite elements. A boundary edge's middle node lies on the input boundary, half
+   * way along it between the edge's ends, so the cells follow curved walls to second order; an
+   * interior edge's is its midpoint; the centre is the transfinite centre (Filters/Core/
+   * aqmQuadraticCells.h). The new nodes come after the corners (the edges' nodes, then the
+   * centres) and carry the metric and BoundaryLoop / BoundaryCurve (the values of their boundary
+   * edge; 0 inside); the quality arrays and summary measure the corners' quads. A cell whose map's
+   * Jacobian is not positive on a 5 x 5 grid of points is an error (a curved side bulging too far
+   * into a thin cell: lower BoundarySagittaRatio). Other values, or quadratic cells outside the
+   * ALL_QUAD mode, are an error.
+   */
+  vtkSetMacro(OutputCellType, int);
+  vtkGetMacro(OutputCellType, int);
+  ///@}
+
+  ///@{
+  /**
    * How triangle pairs are ranked for merging (step 6). Default METRIC_SCORE.
    */
   vtkSetClampMacro(MergeScore, int, METRIC_SCORE, PAPER_SCORE);
@@ -246,10 +264,11 @@ protected:
 
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// The base's check, and ValenceCost.
+  /// The base's check, ValenceCost and OutputCellType.
   void CheckProperties() const override;
 
   int OutputMode = ALL_QUAD;
+  int OutputCellType = 9; // VTK_QUAD
   int MergeScore = METRIC_SCORE;
   int AugmentDepth = 6;
   double ValenceCost = 0.3;

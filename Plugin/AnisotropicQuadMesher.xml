@@ -48,6 +48,23 @@
           c and d).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OutputCellType"
+                         label="Output Cell Type"
+                         command="SetOutputCellType"
+                         number_of_elements="1"
+                         default_values="9">
+        <EnumerationDomain name="enum">
+          <Entry value="9" text="Linear Quad"/>
+          <Entry value="23" text="Quadratic Quad (8 nodes)"/>
+          <Entry value="28" text="Biquadratic Quad (9 nodes)"/>
+        </EnumerationDomain>
+        <Documentation>
+          The all-quad mesh's cells: linear quads (default), or second-order quads for finite
+          elements on curved boundaries, with a node at the middle of every edge (on the input
+          boundary for boundary edges, half way along it between the edge's ends) and, for 9
+          nodes, at the centre. Quadratic cells need the All Quad output mode.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MergeScore"
                          label="Merge Score"
                          command="SetMergeScore"
@@ -236,6 +253,7 @@
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>
+        <Property name="OutputCellType"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Anisotropic Quad Meshing"/>

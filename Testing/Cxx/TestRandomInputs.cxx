@@ -428,26 +428,11 @@ void CheckBoundaryLoops(vtkUnstructuredGrid* mesh, const std::string& what)
 std::vector<std::array<double, 2>> InputCorners(
   vtkPolyData* input, double angle, std::vector<std::array<double, 2>>& borderline)
 {
-  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    input->GetCellPoints(c, n, ids);
-    const bool ring = input->GetCellType(c) != VTK_LINE && input->GetCellType(c) != VTK_POLY_LINE;
-    for (vtkIdType k = 0; k < (ring ? n : n - 1); ++k)
-    {
-      ++uses[{ std::min(ids[k], ids[(k + 1) % n]), std::max(ids[k], ids[(k + 1) % n]) }];
-    }
-  }
   std::map<vtkIdType, std::vector<vtkIdType>> neighbours;
-  for (const auto& [e, n] : uses)
+  for (const auto& e : aqmtest::BoundarySegments(input))
   {
-    if (n == 1)
-    {
-      neighbours[e.first].push_back(e.second);
-      neighbours[e.second].push_back(e.first);
-    }
+    neighbours[e.first].push_back(e.second);
+    neighbours[e.second].push_back(e.first);
   }
   std::vector<std::array<double, 2>> corners;
   for (const auto& [p, ab] : neighbours)

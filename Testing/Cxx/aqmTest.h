@@ -5,6 +5,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
@@ -21,8 +22,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aqmtest
@@ -42,6 +45,33 @@ inline int& Failures()
       ++aqmtest::Failures();                                                                       \
     }                                                                                              \
   } while (0)
+
+/// The edges of an input's boundary as point id pairs (smaller first): its polygons' edges used
+/// by one polygon, and its lines' segments.
+inline std::vector<std::pair<vtkIdType, vtkIdType>> BoundarySegments(vtkPolyData* input)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    input->GetCellPoints(c, n, ids);
+    const bool ring = input->GetCellType(c) != VTK_LINE && input->GetCellType(c) != VTK_POLY_LINE;
+    for (vtkIdType k = 0; k < (ring ? n : n - 1); ++k)
+    {
+      ++uses[{ std::min(ids[k], ids[(k + 1) % n]), std::max(ids[k], ids[(k + 1) % n]) }];
+    }
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> segments;
+  for (const auto& [e, n] : uses)
+  {
+    if (n == 1)
+    {
+      segments.push_back(e);
+    }
+  }
+  return segments;
+}
 
 inline vtkSmartPointer<vtkPolyData> ReadCase(const std::string& dataDir, const std::string& name)
 {

@@ -100,7 +100,8 @@ Options:
   --cells quad|quad8|quad9   all-quad mode: linear quads, or second-order ones with a node at
                          the middle of each edge (on the input boundary for boundary edges)
                          and, quad9, at the centre; VTK_QUADRATIC_QUAD / VTK_BIQUADRATIC_QUAD
-                         in .vtu and .vtk                                (default quad)
+                         in .vtu and .vtk, Gmsh types 16 / 10 (3-node boundary lines, type
+                         8) in .msh                                      (default quad)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it

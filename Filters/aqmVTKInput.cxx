@@ -981,21 +981,38 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
     const int type = input->GetCellType(c);
     input->GetCellPoints(c, ids);
     const vtkIdType n = ids->GetNumberOfIds();
-    const bool supported =
-      type == VTK_TRIANGLE || type == VTK_QUAD || (type == VTK_POLYGON && (n == 3 || n == 4));
+    const bool quadratic = type == VTK_QUADRATIC_QUAD || type == VTK_BIQUADRATIC_QUAD;
+    const bool supported = type == VTK_TRIANGLE || type == VTK_QUAD || quadratic ||
+      (type == VTK_POLYGON && (n == 3 || n == 4));
     if (!supported)
     {
       throw InputError("cell " + std::to_string(c) + " is a " +
         vtkCellTypes::GetClassNameFromTypeId(type) +
         (type == VTK_POLYGON ? " of " + std::to_string(n) + " points" : std::string()) +
         "; Gmsh output takes triangles and quads (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 "
-        "points) only");
+        "points) or second-order quads (VTK_QUADRATIC_QUAD, VTK_BIQUADRATIC_QUAD) only");
+    }
+    if (c > 0 && quadratic != !mesh.SecondOrder.empty())
+    {
+      throw InputError("cell " + std::to_string(c) + " is a " +
+        vtkCellTypes::GetClassNameFromTypeId(type) +
+        " and cell 0 is not of its order; Gmsh output takes linear or second-order cells, not "
+        "both");
     }
     auto& cell = mesh.Cells[static_cast<size_t>(c)];
     cell = { -1, -1, -1, -1 };
-    for (vtkIdType k = 0; k < n; ++k)
+    for (vtkIdType k = 0; k < std::min<vtkIdType>(n, 4); ++k)
     {
       cell[k] = static_cast<int>(ids->GetId(k));
+    }
+    if (quadratic)
+    {
+      std::array<int, 5> extra = { -1, -1, -1, -1, -1 };
+      for (vtkIdType k = 4; k < n; ++k)
+      {
+        extra[k - 4] = static_cast<int>(ids->GetId(k));
+      }
+      mesh.SecondOrder.push_back(extra);
     }
   }
   // Boundary curves, where the mesh says them (vtkAnisotropicQuadMesher's point array).

@@ -6,7 +6,9 @@
  *
  * Input: any vtkDataSet (vtkUnstructuredGrid, vtkPolyData, ...) whose cells are VTK_QUAD,
  * VTK_TRIANGLE or VTK_POLYGON of 3 or 4 points, counter-clockwise in the xy plane (as
- * vtkAnisotropicQuadMesher makes them). Points and cells only are written, and the boundary's
+ * vtkAnisotropicQuadMesher makes them), or second-order quads of one kind, VTK_QUADRATIC_QUAD or
+ * VTK_BIQUADRATIC_QUAD (Gmsh's 8-node and 9-node quads, types 16 and 10, with 3-node boundary
+ * lines, type 8). Points and cells only are written, and the boundary's
  * curves when the input has a "BoundaryCurve" point array (vtkAnisotropicQuadMesher's): no other
  * point or cell data.
  *

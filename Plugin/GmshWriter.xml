@@ -10,7 +10,8 @@
         short_help="Write a planar quad/triangle mesh as a Gmsh MSH 4.1 ASCII file."
         long_help="Writes the mesh as Gmsh MSH 4.1 ASCII, with a physical group per boundary loop and per boundary curve, for deal.II, FEniCS/dolfinx, MFEM and Gmsh.">
         Writes the points and the cells (VTK_QUAD, VTK_TRIANGLE, VTK_POLYGON of 3 or 4 points,
-        counter-clockwise in the xy plane) as Gmsh MSH 4.1 ASCII. The 2D physical group 1
+        counter-clockwise in the xy plane; or second-order quads of one kind, 8 or 9 nodes, with
+        3-node boundary lines) as Gmsh MSH 4.1 ASCII. The 2D physical group 1
         "domain" holds every cell; each boundary loop is a 1D physical group of line elements,
         tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes.
         With a "BoundaryCurve" point array (the Anisotropic Quad Mesher's), each boundary curve c

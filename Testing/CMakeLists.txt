@@ -273,6 +273,13 @@ if (AQM_GMSH_EXECUTABLE)
       --direction X2 --size BaseSize --aspect AspectRatio)
     set_tests_properties(CLI.GmshReadBack PROPERTIES TIMEOUT 120 LABELS "gmsh"
       FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    # The same with 9-node quads (3-node boundary lines), in a directory of its own.
+    add_test(NAME CLI.GmshReadBackQuad9 COMMAND "${Python3_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
+      "${AQM_DATA_DIR}/holes_reentrant.vtp" "${AQM_TEST_OUTPUT_DIR}/quad9"
+      --direction X2 --size BaseSize --aspect AspectRatio --cells quad9)
+    set_tests_properties(CLI.GmshReadBackQuad9 PROPERTIES TIMEOUT 120 LABELS "gmsh"
+      FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
   endif ()
 endif ()
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <type_traits>
@@ -315,9 +316,66 @@ std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<Bound
 }
 }
 
+namespace
+{
+/// The node at the middle of each directed edge of a second-order mesh's cells (empty for a
+/// linear mesh); throws where SecondOrder does not fit the cells.
+std::map<std::pair<int, int>, int> EdgeNodes(const PlanarCellMesh& mesh)
+{
+  std::map<std::pair<int, int>, int> nodes;
+  if (mesh.SecondOrder.empty())
+  {
+    return nodes;
+  }
+  if (mesh.SecondOrder.size() != mesh.Cells.size())
+  {
+    throw InputError("second-order nodes for " + std::to_string(mesh.SecondOrder.size()) +
+      " cells of " + std::to_string(mesh.Cells.size()));
+  }
+  const int np = static_cast<int>(mesh.Points.size());
+  const bool centres = mesh.SecondOrder[0][4] >= 0;
+  for (size_t c = 0; c < mesh.Cells.size(); ++c)
+  {
+    const auto& cell = mesh.Cells[c];
+    const auto& extra = mesh.SecondOrder[c];
+    if (CellSize(cell) != 4 || (extra[4] >= 0) != centres)
+    {
+      throw InputError("cell " + std::to_string(c) +
+        (CellSize(cell) != 4 ? " is a triangle"
+                             : " has a centre node where others have none, or "
+                               "the other way round") +
+        "; second-order Gmsh output takes quads of one kind only (8 or 9 nodes)");
+    }
+    for (int k = 0; k < (centres ? 5 : 4); ++k)
+    {
+      if (extra[k] < 0 || extra[k] >= np)
+      {
+        throw InputError("cell " + std::to_string(c) + " refers to point " +
+          std::to_string(extra[k]) + ", which does not exist (" + std::to_string(np) + " points)");
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const int a = cell[k], b = cell[(k + 1) % 4];
+      const auto other = nodes.find({ b, a });
+      if (other != nodes.end() && other->second != extra[k])
+      {
+        throw InputError("cells on the edge of points " + std::to_string(a) + " and " +
+          std::to_string(b) + " give it different middle nodes");
+      }
+      nodes[{ a, b }] = extra[k];
+    }
+  }
+  return nodes;
+}
+}
+
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
 {
   std::vector<BoundaryLoop> loops = FindBoundaryLoops(mesh);
+  const std::map<std::pair<int, int>, int> edgeNodes = EdgeNodes(mesh);
+  const bool second = !edgeNodes.empty();
+  const bool centres = second && mesh.SecondOrder[0][4] >= 0;
   const std::vector<CurvePiece> pieces = SplitLoops(mesh, loops);
   const int numLoops = static_cast<int>(loops.size());
   const int numPieces = static_cast<int>(pieces.size());
@@ -349,17 +407,32 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
       tag[cell[i]] = 1;
     }
   }
+  for (const auto& extra : mesh.SecondOrder)
+  {
+    for (const int p : extra)
+    {
+      if (p >= 0)
+      {
+        tag[p] = 1;
+      }
+    }
+  }
   long long numNodes = 0;
   for (auto& t : tag)
   {
     t = t ? ++numNodes : 0;
   }
   std::vector<char> onBoundary(mesh.Points.size(), 0);
+  auto middle = [&](int a, int b) { return edgeNodes.at({ a, b }); };
   for (const auto& loop : loops)
   {
-    for (int p : loop.Nodes)
+    for (size_t i = 0; i < loop.Nodes.size(); ++i)
     {
-      onBoundary[p] = 1;
+      onBoundary[loop.Nodes[i]] = 1;
+      if (second)
+      {
+        onBoundary[middle(loop.Nodes[i], loop.Nodes[(i + 1) % loop.Nodes.size()])] = 1;
+      }
     }
   }
   std::vector<int> interior, used;
@@ -485,10 +558,16 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     nodeBlock(0, piece.StartPoint, &loops[piece.Loop].Nodes[piece.First], 1);
   }
   // A curve's nodes but its first and last (on point entities); a closed curve's last is its first.
+  std::vector<int> onCurve;
   for (int c = 1; c <= numPieces; ++c)
   {
     const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
-    nodeBlock(1, c, nodes.data() + 1, nodes.size() - 2);
+    onCurve.assign(nodes.begin() + 1, nodes.end() - 1);
+    for (size_t i = 0; second && i + 1 < nodes.size(); ++i)
+    {
+      onCurve.push_back(middle(nodes[i], nodes[i + 1]));
+    }
+    nodeBlock(1, c, onCurve.data(), onCurve.size());
   }
   if (!interior.empty())
   {
@@ -505,10 +584,17 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   for (int c = 1; c <= numPieces; ++c)
   {
     const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
-    Row(out, 1, c, 1, nodes.size() - 1);
+    Row(out, 1, c, second ? 8 : 1, nodes.size() - 1);
     for (size_t i = 0; i + 1 < nodes.size(); ++i)
     {
-      Row(out, ++lineTag, tag[nodes[i]], tag[nodes[i + 1]]);
+      if (second)
+      {
+        Row(out, ++lineTag, tag[nodes[i]], tag[nodes[i + 1]], tag[middle(nodes[i], nodes[i + 1])]);
+      }
+      else
+      {
+        Row(out, ++lineTag, tag[nodes[i]], tag[nodes[i + 1]]);
+      }
     }
   }
   for (int size : { 4, 3 })
@@ -518,11 +604,27 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     {
       continue;
     }
-    Row(out, 2, 1, size == 4 ? 3 : 2, count);
+    Row(out, 2, 1, size == 3 ? 2 : (!second ? 3 : (centres ? 10 : 16)), count);
     for (int c = 0; c < numCells; ++c)
     {
       const auto& cell = mesh.Cells[c];
-      if (size == 4 && CellSize(cell) == 4)
+      if (size == 4 && CellSize(cell) == 4 && second)
+      {
+        const auto& e = mesh.SecondOrder[c];
+        Put(out, c + 1);
+        for (const int p : { cell[0], cell[1], cell[2], cell[3], e[0], e[1], e[2], e[3] })
+        {
+          out << ' ';
+          Put(out, tag[p]);
+        }
+        if (centres)
+        {
+          out << ' ';
+          Put(out, tag[e[4]]);
+        }
+        out << '\n';
+      }
+      else if (size == 4 && CellSize(cell) == 4)
       {
         Row(out, c + 1, tag[cell[0]], tag[cell[1]], tag[cell[2]], tag[cell[3]]);
       }

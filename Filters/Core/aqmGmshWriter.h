@@ -26,7 +26,10 @@
 //  - $Elements: per curve entity a block of 2-node lines (type 1), in loop order, each oriented as
 //    the edge of its cell (the domain on its left: outer loops counter-clockwise, holes
 //    clockwise); then the quads (type 3) and the triangles (type 2) on surface 1, nodes in the
-//    input's (counter-clockwise) order.
+//    input's (counter-clockwise) order. Second-order quads (SecondOrder, below): 3-node lines
+//    (type 8: the ends, then the middle) and 8-node (type 16) or 9-node (type 10) quads (the
+//    corners, the edges' middles, the centre: VTK's order); a boundary edge's middle node is on
+//    its curve entity, the others on the surface.
 //
 // Tags. Node tags are 1-based and follow the input's point order: the point of index i has tag
 // i + 1 when every point is used by a cell (unused points are left out and the tags stay dense, in
@@ -58,6 +61,11 @@ struct PlanarCellMesh
 {
   std::vector<std::array<double, 3>> Points;
   std::vector<std::array<int, 4>> Cells;
+  /// Optional, for second-order quads: per cell, the nodes at the middles of its edges 0-1, 1-2,
+  /// 2-3, 3-0 and at its centre (-1: 8-node quads), written as Gmsh's 8-node (type 16) or 9-node
+  /// (type 10) quads and the boundary as 3-node lines (type 8); every cell then a quad, all of
+  /// one kind, each edge's node shared by the cells on it. Empty for linear cells.
+  std::vector<std::array<int, 5>> SecondOrder;
   /// Optional: per point, the boundary curve (a number > 0; 0 for none) of the boundary edge
   /// leaving it (to the next node of its loop, the domain on the left), as
   /// vtkAnisotropicQuadMesher's "BoundaryCurve" array; empty for no curve groups. An edge on no

@@ -715,6 +715,28 @@ void TestCore()
   curves.BoundaryCurve.assign(m.Points.size(), 1);
   curves.BoundaryCurve[5] = -2;
   fails("a negative BoundaryCurve", curves, "is -2, not a curve number");
+  // Second-order nodes given to the core: one set per cell, quads only, shared middles.
+  aqm::PlanarCellMesh strip; // two unit squares side by side, the edge 1-4 shared
+  strip.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 2, 0, 0 }, { 2, 1, 0 } };
+  strip.Cells = { { 0, 1, 2, 3 }, { 1, 4, 5, 2 } };
+  for (int i = 0; i < 8; ++i)
+  {
+    strip.Points.push_back({ 0.1 * i, 0.5, 0 }); // points 6.. (placement not checked)
+  }
+  strip.SecondOrder = { { 6, 7, 8, 9, -1 }, { 10, 11, 12, 7, -1 } };
+  std::ostringstream good;
+  AQM_CHECK(
+    aqm::WriteGmsh(strip, good).Quads == 2 && good.str().find("\n2 1 16 2\n") != std::string::npos,
+    "two 8-node quads written as one block of type 16");
+  aqm::PlanarCellMesh bad = strip;
+  bad.SecondOrder.pop_back();
+  fails("second-order nodes for one cell of two", bad, "second-order nodes for 1 cells of 2");
+  bad = strip;
+  bad.SecondOrder[1][3] = 13;
+  fails("two middles for one edge", bad, "different middle nodes");
+  bad = strip;
+  bad.SecondOrder[1][4] = 13;
+  fails("a 9-node quad among 8-node ones", bad, "of one kind only");
   // The same quad twice.
   aqm::PlanarCellMesh twice = m;
   twice.Cells.push_back(m.Cells[0]);

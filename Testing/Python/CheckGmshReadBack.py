@@ -7,7 +7,8 @@ which rewrites it from Gmsh's own data structures). Checks:
     physical group "domain" as the .vtu has cells, nothing else in 2D; as many line elements in
     the 1D physical groups as the .vtu has boundary edges (edges of one cell), and, per loop, the
     group "boundary_k" has the edge count of the k-th boundary loop of the .vtu by decreasing
-    |area|; per boundary curve c of the .vtu's "BoundaryCurve" array, the group "curve_c" has the
+    |area| (for second-order quads, --cells quad8 or quad9: Gmsh's types 16 or 10, and 3-node
+    lines, type 8); per boundary curve c of the .vtu's "BoundaryCurve" array, the group "curve_c" has the
     edge count of that curve (the edges leaving the points where the array is c), and no line is
     in two curves;
   - the boundary curves are what the mesher says: each curve's edges chain from one end to the
@@ -76,7 +77,7 @@ def vtu_figures(path, corners, extent):
     uses = {}
     for c in range(grid.GetNumberOfCells()):
         ids = grid.GetCell(c).GetPointIds()
-        n = ids.GetNumberOfIds()
+        n = min(ids.GetNumberOfIds(), 4)  # the corners (of second-order quads too)
         for k in range(n):
             a, b = ids.GetId(k), ids.GetId((k + 1) % n)
             uses.setdefault((min(a, b), max(a, b)), []).append((a, b))
@@ -199,7 +200,9 @@ def main(argv):
     print(".vtu: %d points, %d cells (types %s), %d boundary loops with %s edges, %d curves with "
           "%s edges" % (points, cells, sorted(types), len(loop_edges), loop_edges,
                         len(curve_edges), [curve_edges[c] for c in sorted(curve_edges)]))
-    check(types == {9}, "the .vtu holds quads only")
+    # Linear quads, or second-order ones (--cells quad8 / quad9): Gmsh's quad and line types.
+    check(len(types) == 1 and types <= {9, 23, 28}, "the .vtu holds quads of one kind: %s" % types)
+    quad_type, line_type = {9: (3, 1), 23: (16, 8), 28: (10, 8)}.get(min(types), (3, 1))
     check(not problems, "the boundary curves chain from corner to corner%s"
           % ("" if not problems else ": " + "; ".join(problems)))
 
@@ -232,24 +235,26 @@ def main(argv):
         for tag in physicals.get((dim, entity), []):
             key = (dim, names.get((dim, tag), "?"), etype)
             by_group[key] = by_group.get(key, 0) + count
-    quads = by_group.get((2, "domain", 3), 0)
-    check(quads == cells, "%d quads (type 3) in 'domain', the .vtu has %d cells" % (quads, cells))
-    other2d = sum(c for (d, n, t), c in by_group.items() if d == 2 and (n, t) != ("domain", 3))
+    quads = by_group.get((2, "domain", quad_type), 0)
+    check(quads == cells, "%d quads (type %d) in 'domain', the .vtu has %d cells"
+          % (quads, quad_type, cells))
+    other2d = sum(c for (d, n, t), c in by_group.items()
+                  if d == 2 and (n, t) != ("domain", quad_type))
     check(other2d == 0, "no other 2D elements (%d)" % other2d)
     lines = sum(c for (d, n, t), c in by_group.items()
-                if d == 1 and t == 1 and n.startswith("boundary_"))
+                if d == 1 and t == line_type and n.startswith("boundary_"))
     check(lines == sum(loop_edges), "%d line elements in the loops' groups, the .vtu has %d "
           "boundary edges" % (lines, sum(loop_edges)))
     for k, edges in enumerate(loop_edges, start=1):
-        got = by_group.get((1, "boundary_%d" % k, 1), 0)
+        got = by_group.get((1, "boundary_%d" % k, line_type), 0)
         check(got == edges, "boundary_%d: %d line elements, loop %d of the .vtu has %d edges"
               % (k, got, k, edges))
     in_curves = sum(c for (d, n, t), c in by_group.items()
-                    if d == 1 and t == 1 and n.startswith("curve_"))
+                    if d == 1 and t == line_type and n.startswith("curve_"))
     check(in_curves == sum(loop_edges), "%d line elements in the curves' groups, the .vtu has %d "
           "boundary edges" % (in_curves, sum(loop_edges)))
     for c, edges in sorted(curve_edges.items()):
-        got = by_group.get((1, "curve_%d" % c, 1), 0)
+        got = by_group.get((1, "curve_%d" % c, line_type), 0)
         check(got == edges, "curve_%d: %d line elements, curve %d of the .vtu has %d edges"
               % (c, got, c, edges))
     one_d = sorted(n for (d, _), n in names.items() if d == 1)

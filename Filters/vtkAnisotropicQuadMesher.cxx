@@ -155,6 +155,9 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::MeshValidity validity;
     std::vector<std::pair<int, int>> boundaryEdges;
     double checkSeconds = 0.0;
+    const bool quadratic = this->OutputCellType != VTK_QUAD;
+    aqm::QuadraticQuads second;
+    bool quadraticFolds = false, quadraticRetry = false;
     for (int retry = 0;; ++retry)
     {
       this->SetProgressText("Reading the domain and the metric");
@@ -165,13 +168,27 @@ int vtkAnisotropicQuadMesher::RequestData(
       this->SetProgressText("Checking the mesh");
       this->UpdateProgress(0.9);
       validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle(), &boundaryEdges);
+      // Second-order cells: the nodes at the edges' middles (and the centres), after the
+      // corners. Folded ones (curved sides bulging far into thin cells) are mended as folded
+      // quads are, with the limit along curved walls halved.
+      if (validity.Valid() && quadratic)
+      {
+        second = aqm::MakeQuadraticQuads(
+          result.Mesh, *pb.Dom, this->OutputCellType == VTK_BIQUADRATIC_QUAD);
+        quadraticFolds = second.FoldedCells > 0;
+      }
       checkSeconds += since(t0);
-      if (validity.Valid() || !validity.FoldsAtBoundary() || !(metricOptions.SagittaRatio > 0.0) ||
-        retry == MaximumCurvatureRetries)
+      const bool folds = validity.Valid() ? quadraticFolds : validity.FoldsAtBoundary();
+      if (!folds || !(metricOptions.SagittaRatio > 0.0) || retry == MaximumCurvatureRetries)
       {
         break;
       }
+      quadraticRetry = quadraticRetry || validity.Valid();
       metricOptions.SagittaRatio *= 0.5;
+    }
+    if (this->GetAbortExecute())
+    {
+      throw aqm::Aborted();
     }
     // Its areas in the input's units (the check ran in the core's, the bounding box's diagonal
     // 1); what is valid does not change with them.
@@ -190,7 +207,8 @@ int vtkAnisotropicQuadMesher::RequestData(
     if (metricOptions.SagittaRatio != this->BoundarySagittaRatio)
     {
       vtkWarningMacro(<< "with BoundarySagittaRatio " << this->BoundarySagittaRatio
-                      << " quads folded at the boundary (cells too long for a curved wall); "
+                      << (quadraticRetry ? " quadratic cells" : " quads")
+                      << " folded at the boundary (cells too long for a curved wall); "
                          "meshed with the limit along curved walls at "
                       << metricOptions.SagittaRatio << " instead");
     }
@@ -200,19 +218,12 @@ int vtkAnisotropicQuadMesher::RequestData(
     this->SetProgressText("Measuring the mesh and building the outputs");
     this->UpdateProgress(0.92);
     const auto& m = result.Mesh;
-    // Second-order cells: the nodes at the edges' middles (and the centres) after the corners.
-    const bool quadratic = this->OutputCellType != VTK_QUAD;
-    aqm::QuadraticQuads second;
-    if (quadratic)
+    if (quadraticFolds)
     {
-      second = aqm::MakeQuadraticQuads(m, *pb.Dom, this->OutputCellType == VTK_BIQUADRATIC_QUAD);
-      if (second.FoldedCells > 0)
-      {
-        throw aqm::InputError(std::to_string(second.FoldedCells) +
-          " quadratic cells fold (their Jacobian is not positive everywhere): curved sides bulge "
-          "too far into thin cells; lower BoundarySagittaRatio (now " +
-          std::to_string(metricOptions.SagittaRatio) + ") or output linear cells");
-      }
+      throw aqm::InputError(std::to_string(second.FoldedCells) +
+        " quadratic cells fold (their Jacobian is not positive everywhere): curved sides bulge "
+        "too far into thin cells; lower BoundarySagittaRatio (now " +
+        std::to_string(metricOptions.SagittaRatio) + ") or output linear cells");
     }
     const std::vector<aqm::Vec2>& outPoints = quadratic ? second.Points : m.Points;
     const vtkIdType np = static_cast<vtkIdType>(outPoints.size());
@@ -304,6 +315,7 @@ int vtkAnisotropicQuadMesher::RequestData(
       }
       mesh->GetPointData()->AddArray(array);
     }
+    second = aqm::QuadraticQuads(); // its points, cells and labels are in the output now
     aqm::AddQualityArrays(mesh, std::move(quality));
     mesh->GetPointData()->SetActiveTensors("Metric");
     aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());

@@ -86,9 +86,10 @@ public:
    * interior edge's is its midpoint; the centre is the transfinite centre (Filters/Core/
    * aqmQuadraticCells.h). The new nodes come after the corners (the edges' nodes, then the
    * centres) and carry the metric and BoundaryLoop / BoundaryCurve (the values of their boundary
-   * edge; 0 inside); the quality arrays and summary measure the corners' quads. A cell whose map's
-   * Jacobian is not positive on a 5 x 5 grid of points is an error (a curved side bulging too far
-   * into a thin cell: lower BoundarySagittaRatio). Other values, or quadratic cells outside the
+   * edge; 0 inside); the quality arrays and summary measure the corners' quads. Cells whose map's
+   * Jacobian is not positive on a 5 x 5 grid of points (curved sides bulging too far into thin
+   * cells) are mended as folded quads are, with BoundarySagittaRatio halved up to three times (a
+   * warning says so), and an error if they remain. Other values, or quadratic cells outside the
    * ALL_QUAD mode, are an error.
    */
   vtkSetMacro(OutputCellType, int);

@@ -318,11 +318,14 @@ std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<Bound
 
 namespace
 {
-/// The node at the middle of each directed edge of a second-order mesh's cells (empty for a
-/// linear mesh); throws where SecondOrder does not fit the cells.
-std::map<std::pair<int, int>, int> EdgeNodes(const PlanarCellMesh& mesh)
+/// The node at the middle of each edge of a second-order mesh's cells, by edge key (EdgeKey of
+/// its two points), sorted (empty for a linear mesh). Throws where SecondOrder does not fit the
+/// cells: not one set per cell, a triangle, 8-node and 9-node quads mixed, a point that does not
+/// exist, two middle nodes for one edge, or a node that is the middle of two edges, a centre too,
+/// or a corner.
+std::vector<std::pair<std::uint64_t, int>> EdgeNodes(const PlanarCellMesh& mesh)
 {
-  std::map<std::pair<int, int>, int> nodes;
+  std::vector<std::pair<std::uint64_t, int>> nodes;
   if (mesh.SecondOrder.empty())
   {
     return nodes;
@@ -334,6 +337,33 @@ std::map<std::pair<int, int>, int> EdgeNodes(const PlanarCellMesh& mesh)
   }
   const int np = static_cast<int>(mesh.Points.size());
   const bool centres = mesh.SecondOrder[0][4] >= 0;
+  // What each point is: free, a corner, a centre, or the middle of the edge of that key.
+  constexpr std::uint64_t Free = ~std::uint64_t(0), Corner = Free - 1, Centre = Free - 2;
+  std::vector<std::uint64_t> owner(mesh.Points.size(), Free);
+  for (const auto& cell : mesh.Cells)
+  {
+    for (int k = 0; k < CellSize(cell); ++k)
+    {
+      owner[cell[k]] = Corner;
+    }
+  }
+  auto claim = [&](size_t c, int p, std::uint64_t what)
+  {
+    if (p < 0 || p >= np)
+    {
+      throw InputError("cell " + std::to_string(c) + " refers to point " + std::to_string(p) +
+        ", which does not exist (" + std::to_string(np) + " points)");
+    }
+    if (owner[p] != Free && (owner[p] != what || what == Centre))
+    {
+      throw InputError("cell " + std::to_string(c) + "'s second-order node " + PointName(mesh, p) +
+        " is also " +
+        (owner[p] == Corner ? std::string("a corner")
+                            : (owner[p] == Centre ? "a centre" : "the middle of another edge")));
+    }
+    owner[p] = what;
+  };
+  nodes.reserve(4 * mesh.Cells.size());
   for (size_t c = 0; c < mesh.Cells.size(); ++c)
   {
     const auto& cell = mesh.Cells[c];
@@ -346,24 +376,25 @@ std::map<std::pair<int, int>, int> EdgeNodes(const PlanarCellMesh& mesh)
                                "the other way round") +
         "; second-order Gmsh output takes quads of one kind only (8 or 9 nodes)");
     }
-    for (int k = 0; k < (centres ? 5 : 4); ++k)
-    {
-      if (extra[k] < 0 || extra[k] >= np)
-      {
-        throw InputError("cell " + std::to_string(c) + " refers to point " +
-          std::to_string(extra[k]) + ", which does not exist (" + std::to_string(np) + " points)");
-      }
-    }
     for (int k = 0; k < 4; ++k)
     {
-      const int a = cell[k], b = cell[(k + 1) % 4];
-      const auto other = nodes.find({ b, a });
-      if (other != nodes.end() && other->second != extra[k])
-      {
-        throw InputError("cells on the edge of points " + std::to_string(a) + " and " +
-          std::to_string(b) + " give it different middle nodes");
-      }
-      nodes[{ a, b }] = extra[k];
+      const std::uint64_t key = EdgeKey(cell[k], cell[(k + 1) % 4]);
+      claim(c, extra[k], key);
+      nodes.emplace_back(key, extra[k]);
+    }
+    if (centres)
+    {
+      claim(c, extra[4], Centre);
+    }
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  for (size_t i = 1; i < nodes.size(); ++i)
+  {
+    if (nodes[i].first == nodes[i - 1].first)
+    {
+      throw InputError("cells on the edge of points " + std::to_string(nodes[i].first >> 32) +
+        " and " + std::to_string(nodes[i].first & 0xffffffffu) + " give it different middle nodes");
     }
   }
   return nodes;
@@ -373,7 +404,7 @@ std::map<std::pair<int, int>, int> EdgeNodes(const PlanarCellMesh& mesh)
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
 {
   std::vector<BoundaryLoop> loops = FindBoundaryLoops(mesh);
-  const std::map<std::pair<int, int>, int> edgeNodes = EdgeNodes(mesh);
+  const std::vector<std::pair<std::uint64_t, int>> edgeNodes = EdgeNodes(mesh);
   const bool second = !edgeNodes.empty();
   const bool centres = second && mesh.SecondOrder[0][4] >= 0;
   const std::vector<CurvePiece> pieces = SplitLoops(mesh, loops);
@@ -423,7 +454,11 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     t = t ? ++numNodes : 0;
   }
   std::vector<char> onBoundary(mesh.Points.size(), 0);
-  auto middle = [&](int a, int b) { return edgeNodes.at({ a, b }); };
+  auto middle = [&](int a, int b)
+  {
+    return std::lower_bound(edgeNodes.begin(), edgeNodes.end(), std::make_pair(EdgeKey(a, b), -1))
+      ->second;
+  };
   for (const auto& loop : loops)
   {
     for (size_t i = 0; i < loop.Nodes.size(); ++i)
@@ -509,7 +544,12 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   for (int c = 1; c <= numPieces; ++c)
   {
     const CurvePiece& piece = pieces[c - 1];
-    const auto b = Bounds(mesh, pieceNodes(piece));
+    std::vector<int> withMiddles = pieceNodes(piece);
+    for (size_t i = 0; second && i + 1 < ids.size(); ++i)
+    {
+      withMiddles.push_back(middle(ids[i], ids[i + 1]));
+    }
+    const auto b = Bounds(mesh, withMiddles);
     if (piece.Curve > 0)
     {
       Row(out, c, b[0], b[1], b[2], b[3], b[4], b[5], 2, piece.Loop + 1, curveTag(piece.Curve), 2,

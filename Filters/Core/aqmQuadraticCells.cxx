@@ -11,9 +11,32 @@ namespace aqm
 {
 namespace
 {
+/// Per loop of the domain, computed once: the arc length at each vertex (and the whole loop's at
+/// the end), and whether the domain is on the loop's left.
+struct LoopArcs
+{
+  std::vector<std::vector<double>> S;
+  std::vector<char> Forward;
+  explicit LoopArcs(const Domain& domain)
+  {
+    for (size_t l = 0; l < domain.GetLoops().size(); ++l)
+    {
+      const Loop& loop = domain.GetLoops()[l];
+      const size_t n = loop.size();
+      std::vector<double> s(n + 1, 0.0);
+      for (size_t k = 0; k < n; ++k)
+      {
+        s[k + 1] = s[k] + Norm(loop[(k + 1) % n] - loop[k]);
+      }
+      this->S.push_back(std::move(s));
+      this->Forward.push_back(domain.DomainOnLeft(static_cast<int>(l)));
+    }
+  }
+};
+
 /// The point of the boundary half way along it from a to b (both on it), in the direction with
 /// the domain on the left; the chord's midpoint where a and b are not on one loop within `tol`.
-Vec2 BoundaryHalfway(const Domain& domain, Vec2 a, Vec2 b, double tol)
+Vec2 BoundaryHalfway(const Domain& domain, const LoopArcs& arcs, Vec2 a, Vec2 b, double tol)
 {
   const Domain::BoundaryPoint pa = domain.Nearest(a, tol), pb = domain.Nearest(b, tol);
   if (!(pa.Distance <= tol && pb.Distance <= tol) || pa.Loop != pb.Loop)
@@ -22,17 +45,12 @@ Vec2 BoundaryHalfway(const Domain& domain, Vec2 a, Vec2 b, double tol)
   }
   const Loop& loop = domain.GetLoops()[pa.Loop];
   const size_t n = loop.size();
-  // Arc length at the vertices, and of the two points.
-  std::vector<double> s(n + 1, 0.0);
-  for (size_t k = 0; k < n; ++k)
-  {
-    s[k + 1] = s[k] + Norm(loop[(k + 1) % n] - loop[k]);
-  }
+  const std::vector<double>& s = arcs.S[pa.Loop];
   const double length = s[n];
   auto arc = [&](const Domain::BoundaryPoint& p)
   { return s[p.Index] + p.T * (s[p.Index + 1] - s[p.Index]); };
   const double sa = arc(pa), sb = arc(pb);
-  const bool forward = domain.DomainOnLeft(pa.Loop);
+  const bool forward = arcs.Forward[pa.Loop];
   double d = forward ? sb - sa : sa - sb;
   d = d <= 0.0 ? d + length : d;
   double t = sa + (forward ? 0.5 : -0.5) * d;
@@ -106,6 +124,7 @@ QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, b
       std::to_string(mesh.Triangles.size()) + " triangles)");
   }
   const double tol = 1e-9 * Norm(domain.GetHi() - domain.GetLo());
+  const LoopArcs arcs(domain);
   QuadraticQuads out;
   out.Points = mesh.Points;
   // Every edge once, with its uses: the boundary edges are used once, as their quad runs.
@@ -147,7 +166,7 @@ QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, b
     const bool boundary = j - i == 1;
     const Vec2 a = mesh.Points[u.From], b = mesh.Points[u.To];
     const int node = static_cast<int>(out.Points.size());
-    out.Points.push_back(boundary ? BoundaryHalfway(domain, a, b, tol) : 0.5 * (a + b));
+    out.Points.push_back(boundary ? BoundaryHalfway(domain, arcs, a, b, tol) : 0.5 * (a + b));
     out.NewNodes.emplace_back(u.From, u.To);
     out.OnBoundary.push_back(boundary);
     for (size_t k = i; k < j; ++k)

@@ -12,9 +12,10 @@
 // cell is VTK's (and Gmsh's): the corners, the nodes of edges 0-1, 1-2, 2-3, 3-0, the centre.
 //
 // The check: the Jacobian of each cell's map from [-1, 1]^2 is evaluated on a 5 x 5 grid of
-// points (corners and edges included); a cell where it is not positive at one of them is counted
-// (a curved side bulging into its cell by about its height: the limit along curved walls,
-// BoundarySagittaRatio, keeps the bulge of a side to an eighth of its cell's height).
+// points (corners and edges included; a sample, not a proof); a cell where it is not positive at
+// one of them is counted (a curved side bulging into its cell by about its height: the limit
+// along curved walls, BoundarySagittaRatio R, keeps the bulge of a side to R / 4 of its cell's
+// height, an eighth at the default 0.5).
 #ifndef aqmQuadraticCells_h
 #define aqmQuadraticCells_h
 

@@ -725,9 +725,75 @@ void TestCore()
   }
   strip.SecondOrder = { { 6, 7, 8, 9, -1 }, { 10, 11, 12, 7, -1 } };
   std::ostringstream good;
+  aqm::WriteGmsh(strip, good);
+  const std::string text = good.str();
+  // Tags are indices + 1. The quads' rows: the corners, then the edges' middles; the boundary's
+  // 3-node lines: the ends, then the middle, the middle of the shared edge 1-2 (node 8) on none.
   AQM_CHECK(
-    aqm::WriteGmsh(strip, good).Quads == 2 && good.str().find("\n2 1 16 2\n") != std::string::npos,
-    "two 8-node quads written as one block of type 16");
+    text.find("\n2 1 16 2\n1 1 2 3 4 7 8 9 10\n2 2 5 6 3 11 12 13 8\n") != std::string::npos,
+    "two 8-node quads in one block of type 16, nodes in VTK's order");
+  int lines = 0, middlesRight = 0;
+  const std::map<std::pair<int, int>, int> middleOf = { { { 1, 2 }, 7 }, { { 2, 5 }, 11 },
+    { { 5, 6 }, 12 }, { { 6, 3 }, 13 }, { { 3, 4 }, 9 }, { { 4, 1 }, 10 } };
+  const std::string tmp = "gmsh_strip.msh";
+  std::ofstream(tmp) << text;
+  const MshFile parsed = ReadSections(tmp);
+  std::remove(tmp.c_str());
+  Tokens elements(parsed.Sections.at("Elements"));
+  const long long blocks = elements.Int();
+  for (int i = 0; i < 3; ++i)
+  {
+    elements.Int();
+  }
+  for (long long b = 0; b < blocks; ++b)
+  {
+    elements.Int();
+    elements.Int();
+    const long long type = elements.Int(), n = elements.Int();
+    const int size = type == 8 ? 3 : 8;
+    for (long long e = 0; e < n; ++e)
+    {
+      elements.Int();
+      std::vector<long long> v(size);
+      for (auto& x : v)
+      {
+        x = elements.Int();
+      }
+      if (type == 8)
+      {
+        ++lines;
+        const auto it = middleOf.find({ static_cast<int>(v[0]), static_cast<int>(v[1]) });
+        middlesRight += it != middleOf.end() && it->second == v[2];
+      }
+    }
+  }
+  AQM_CHECK(lines == 6 && middlesRight == 6,
+    "six 3-node boundary lines (type 8), each its two ends then its middle (" << middlesRight
+                                                                              << ")");
+  Tokens nodes(parsed.Sections.at("Nodes"));
+  const long long nodeBlocks = nodes.Int(), numNodes = nodes.Int();
+  nodes.Int();
+  nodes.Int();
+  std::set<long long> seen;
+  long long listed = 0;
+  for (long long b = 0; b < nodeBlocks; ++b)
+  {
+    nodes.Int();
+    nodes.Int();
+    nodes.Int();
+    const long long n = nodes.Int();
+    for (long long i = 0; i < n; ++i)
+    {
+      seen.insert(nodes.Int());
+      ++listed;
+    }
+    for (long long i = 0; i < 3 * n; ++i)
+    {
+      nodes.Real();
+    }
+  }
+  AQM_CHECK(numNodes == 13 && listed == 13 && seen.size() == 13,
+    "every node once in $Nodes (" << numNodes << ", " << listed << ", " << seen.size() << ")");
   aqm::PlanarCellMesh bad = strip;
   bad.SecondOrder.pop_back();
   fails("second-order nodes for one cell of two", bad, "second-order nodes for 1 cells of 2");
@@ -737,6 +803,12 @@ void TestCore()
   bad = strip;
   bad.SecondOrder[1][4] = 13;
   fails("a 9-node quad among 8-node ones", bad, "of one kind only");
+  bad = strip;
+  bad.SecondOrder[1][0] = 4;
+  fails("a corner as a middle node", bad, "is also a corner");
+  bad = strip;
+  bad.SecondOrder[1][1] = 6;
+  fails("one node the middle of two edges", bad, "the middle of another edge");
   // The same quad twice.
   aqm::PlanarCellMesh twice = m;
   twice.Cells.push_back(m.Cells[0]);
@@ -780,6 +852,18 @@ void TestBadInput(const std::string& dir)
   vtkNew<vtkUnstructuredGrid> empty;
   empty->SetPoints(points);
   expectFailure("empty mesh", empty, "no cells");
+
+  vtkNew<vtkUnstructuredGrid> mixed; // a linear quad and an 8-node one
+  vtkNew<vtkPoints> mixedPoints;
+  for (int i = 0; i < 12; ++i)
+  {
+    mixedPoints->InsertNextPoint(0.5 * (i % 6), i < 6 ? 0.0 : 1.0, 0.0);
+  }
+  mixed->SetPoints(mixedPoints);
+  const vtkIdType q4[4] = { 0, 2, 8, 6 }, q8[8] = { 2, 4, 10, 8, 3, 5, 9, 7 };
+  mixed->InsertNextCell(VTK_QUAD, 4, q4);
+  mixed->InsertNextCell(VTK_QUADRATIC_QUAD, 8, q8);
+  expectFailure("linear and second-order cells", mixed, "not both");
 
   vtkNew<vtkPolyData> pentagon;
   pentagon->SetPoints(points);

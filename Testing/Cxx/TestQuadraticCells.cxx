@@ -293,6 +293,24 @@ void TestFold()
                      << q.FoldedCells << " folded");
     }
   }
+  // The same square with its loop stored clockwise (the domain on the loop's right): every
+  // edge's node half way along the side it is on.
+  {
+    const aqm::Domain domain({ { { 0, 1 }, { 1, 1 }, { 1, 0 }, { 0.5, 0.2 }, { 0, 0 } } });
+    aqm::MixedMesh mesh;
+    mesh.Points = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+    mesh.Quads = { { 0, 1, 2, 3 } };
+    const aqm::QuadraticQuads q = aqm::MakeQuadraticQuads(mesh, domain, false);
+    const aqm::Vec2 want[4] = { { 0.5, 0.2 }, { 1, 0.5 }, { 0.5, 1 }, { 0, 0.5 } };
+    int right = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const aqm::Vec2 p = q.Points[q.Quads[0][4 + k]];
+      right += std::hypot(p.x - want[k].x, p.y - want[k].y) < 1e-12;
+    }
+    AQM_CHECK(right == 4 && q.FoldedCells == 0,
+      "a clockwise loop: the four edges' nodes half way along their sides (" << right << ")");
+  }
   aqm::MixedMesh withTriangle;
   withTriangle.Points = { { 0, 0 }, { 1, 0 }, { 0, 1 } };
   withTriangle.Triangles = { { 0, 1, 2 } };

@@ -35,6 +35,22 @@ def run(command):
     return p.returncode, p.stdout
 
 
+def vtu_cells(path):
+    """The cells' point ids, and for second-order quads the middle node of each directed edge."""
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    cells, middle_of = [], {}
+    for c in range(grid.GetNumberOfCells()):
+        ids = grid.GetCell(c).GetPointIds()
+        cells.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
+        if len(cells[-1]) >= 8:
+            for k in range(4):
+                middle_of[(cells[-1][k], cells[-1][(k + 1) % 4])] = cells[-1][4 + k]
+    return cells, middle_of
+
+
 def input_corners(path):
     """The points of the input's boundary (the edges of one polygon, or the lines) that turn by
     more than 30 degrees, and the input's extent."""
@@ -172,7 +188,8 @@ def read_msh41(path):
     row = 1
     while row < len(elements):
         dim, entity, etype, count = (int(v) for v in elements[row].split())
-        blocks.append((dim, entity, etype, count))
+        blocks.append((dim, entity, etype, count,
+                       [[int(v) for v in r.split()] for r in elements[row + 1:row + 1 + count]]))
         row += 1 + count
     return names, physicals, nodes, blocks
 
@@ -200,9 +217,30 @@ def main(argv):
     print(".vtu: %d points, %d cells (types %s), %d boundary loops with %s edges, %d curves with "
           "%s edges" % (points, cells, sorted(types), len(loop_edges), loop_edges,
                         len(curve_edges), [curve_edges[c] for c in sorted(curve_edges)]))
-    # Linear quads, or second-order ones (--cells quad8 / quad9): Gmsh's quad and line types.
-    check(len(types) == 1 and types <= {9, 23, 28}, "the .vtu holds quads of one kind: %s" % types)
-    quad_type, line_type = {9: (3, 1), 23: (16, 8), 28: (10, 8)}.get(min(types), (3, 1))
+    # Linear quads, or second-order ones as --cells asks: Gmsh's quad and line types.
+    asked = options[options.index("--cells") + 1] if "--cells" in options else "quad"
+    vtk_type = {"quad": 9, "quad8": 23, "quad9": 28}[asked]
+    check(types == {vtk_type}, "the .vtu holds the cells asked (%s, VTK type %d): %s"
+          % (asked, vtk_type, sorted(types)))
+    quad_type, line_type = {9: (3, 1), 23: (16, 8), 28: (10, 8)}[vtk_type]
+    # Our .msh row by row: element c + 1 is cell c with its nodes in VTK's order (tag = index +
+    # 1), and each boundary line's middle (3-node lines) the middle node of its cell's edge.
+    grid_cells, middle_of = vtu_cells(vtu)
+    _, _, _, own_blocks = read_msh41(msh)
+    rows_right = rows = lines_right = lines_seen = 0
+    for dim, _, etype, _, elems in own_blocks:
+        for e in elems:
+            if dim == 2 and etype == quad_type:
+                rows += 1
+                rows_right += e[1:] == [p + 1 for p in grid_cells[e[0] - 1]]
+            elif dim == 1 and etype == line_type:
+                lines_seen += 1
+                lines_right += line_type == 1 or middle_of.get((e[1] - 1, e[2] - 1)) == e[3] - 1
+    check(rows == cells and rows_right == cells,
+          "the .msh's %d quads are the .vtu's cells, nodes in order (%d)" % (rows, rows_right))
+    check(lines_seen == sum(loop_edges) and lines_right == lines_seen,
+          "the .msh's %d boundary lines run along the cells' edges, the middle node last (%d)"
+          % (lines_seen, lines_right))
     check(not problems, "the boundary curves chain from corner to corner%s"
           % ("" if not problems else ": " + "; ".join(problems)))
 
@@ -228,10 +266,10 @@ def main(argv):
         return 1
     names, physicals, nodes, blocks = read_msh41(back)
     print("back.msh: physical groups %s, %d nodes, element blocks (dim, entity, type, count) %s"
-          % (sorted(names.items()), nodes, blocks))
+          % (sorted(names.items()), nodes, [b[:4] for b in blocks]))
     check(nodes == points, "back.msh has %d nodes, the .vtu %d" % (nodes, points))
     by_group = {}
-    for dim, entity, etype, count in blocks:
+    for dim, entity, etype, count, _ in blocks:
         for tag in physicals.get((dim, entity), []):
             key = (dim, names.get((dim, tag), "?"), etype)
             by_group[key] = by_group.get(key, 0) + count

@@ -98,6 +98,30 @@ def main(data_dir):
     os.rmdir(directory)
     check(written == 1 and text.startswith("$MeshFormat\n4.1 0 8\n") and
           ("\n2 1 3 %d\n" % n) in text, "vtkGmshMeshWriter writes the %d quads as MSH 4.1" % n)
+    # Second-order quads from Python: 9-node cells on the same corners, one node per edge and
+    # per cell added, the boundary's on the circle (within the input 240-gon's sagitta).
+    linear = mesh.NewInstance()
+    linear.ShallowCopy(mesh)
+    mesh = linear
+    mesher.SetOutputCellType(28)  # VTK_BIQUADRATIC_QUAD
+    mesher.Update()
+    second = mesher.GetOutput()
+    edges = set()
+    for c in range(n):
+        ids = [mesh.GetCell(c).GetPointId(k) for k in range(4)]
+        edges.update(tuple(sorted((ids[k], ids[(k + 1) % 4]))) for k in range(4))
+    loop = second.GetPointData().GetArray("BoundaryLoop")
+    on_circle = all(49.99 < math.hypot(*second.GetPoint(i)[:2]) < 50.0 + 1e-9
+                    for i in range(mesh.GetNumberOfPoints(), second.GetNumberOfPoints())
+                    if loop.GetValue(i) == 1)
+    check(second.GetNumberOfCells() == n and
+          all(second.GetCellType(i) == 28 for i in range(n)) and
+          second.GetNumberOfPoints() == mesh.GetNumberOfPoints() + len(edges) + n and on_circle,
+          "SetOutputCellType(VTK_BIQUADRATIC_QUAD): %d 9-node quads, %d points (%d corners, %d "
+          "edges, %d centres), the boundary's on the circle"
+          % (second.GetNumberOfCells(), second.GetNumberOfPoints(), mesh.GetNumberOfPoints(),
+             len(edges), n))
+    mesher.SetOutputCellType(9)
     # Bad input: a clear error and empty outputs.
     bad = aqm.vtkAnisotropicQuadMesher()
     bad.SetInputConnection(reader.GetOutputPort())

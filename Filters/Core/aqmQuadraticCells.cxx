@@ -3,6 +3,8 @@
 #include "aqmEdgeKey.h"
 #include "aqmError.h"
 
+#include "vtkSMPTools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -191,18 +193,24 @@ QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, b
       out.OnBoundary.push_back(0);
     }
   }
-  for (const auto& ids : out.Quads)
-  {
-    bool folded = false;
-    for (int i = 0; i <= 4 && !folded; ++i)
+  // The fold test, in parallel (each cell's flag is its own; the count is their sum).
+  std::vector<char> folded(out.Quads.size(), 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(out.Quads.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      for (int j = 0; j <= 4 && !folded; ++j)
+      for (vtkIdType q = begin; q < end; ++q)
       {
-        folded = !(QuadraticJacobian(out.Points, ids, -1.0 + 0.5 * i, -1.0 + 0.5 * j) > 0.0);
+        for (int i = 0; i <= 4 && !folded[q]; ++i)
+        {
+          for (int j = 0; j <= 4 && !folded[q]; ++j)
+          {
+            folded[q] =
+              !(QuadraticJacobian(out.Points, out.Quads[q], -1.0 + 0.5 * i, -1.0 + 0.5 * j) > 0.0);
+          }
+        }
       }
-    }
-    out.FoldedCells += folded;
-  }
+    });
+  out.FoldedCells = static_cast<int>(std::count(folded.begin(), folded.end(), 1));
   return out;
 }
 }

@@ -678,7 +678,9 @@ double Domain::Integrate(const std::function<double(Vec2)>& f) const
 std::vector<int> Domain::Corners(int l, double featureAngleDeg) const
 {
   const Loop& loop = this->Loops[l];
-  const double cosLimit = std::cos(featureAngleDeg * M_PI / 180.0);
+  // A vertex turning by the angle itself, to within 1e-6 degrees (every vertex of a regular
+  // 12-gon at 30), is not a corner: left to rounding, some would be and some not.
+  const double cosLimit = std::cos(std::min(featureAngleDeg + 1e-6, 180.0) * M_PI / 180.0);
   std::vector<int> corners;
   const int n = static_cast<int>(loop.size());
   for (int k = 0; k < n; ++k)

@@ -65,7 +65,8 @@ public:
   /// `considered` (if given) counts the segments measured (for the tests).
   BoundaryPoint Nearest(
     Vec2 p, double near, bool wholeBoundary = true, int* considered = nullptr) const;
-  /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg`.
+  /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg` by more
+  /// than 1e-6 degrees (a regular 12-gon at 30 has no corner, whatever the rounding).
   std::vector<int> Corners(int l, double featureAngleDeg) const;
 
 private:

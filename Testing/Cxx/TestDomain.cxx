@@ -186,6 +186,23 @@ int main()
   }
   AQM_CHECK(d.Corners(0, 30.0).size() == 6, "the L-shape has 6 corners");
   AQM_CHECK(d.Corners(1, 30.0).empty(), "a fine circle has no corner");
+  // Regular 12-gons, turning by 30 degrees at every vertex, rotated, moved and scaled so that the
+  // turns differ from 30 in their last bits: no corner at 30 on any of them, all twelve at 29.99.
+  int atThreshold = 0, below = 0;
+  for (int k = 0; k < 50; ++k)
+  {
+    Loop gon;
+    for (int i = 0; i < 12; ++i)
+    {
+      const double t = 0.1 * k + M_PI * i / 6.0;
+      gon.push_back({ 1e3 * k + (1.0 + k) * std::cos(t), -7.0 * k + (1.0 + k) * std::sin(t) });
+    }
+    const Domain g({ gon });
+    atThreshold += static_cast<int>(g.Corners(0, 30.0).size());
+    below += static_cast<int>(g.Corners(0, 29.99).size());
+  }
+  AQM_CHECK(atThreshold == 0 && below == 12 * 50,
+    "regular 12-gons: " << atThreshold << " corners at 30 degrees, " << below << " at 29.99");
 
   AQM_CHECK(Throws({ { { 0, 0 }, { 2, 2 }, { 2, 0 }, { 0, 1 } } }, "intersects itself"), "bow-tie");
   AQM_CHECK(Throws({ outer, Circle({ 5, 5 }, 2, 16, true) }, "cross"), "crossing loops");

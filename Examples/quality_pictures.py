@@ -10,7 +10,8 @@ and without the cross field that orients it (docs/images/cylinder_far_field.png,
 docs/images/cylinder_far_field_off.png: the mesh's edges only), a quad mended by the edge
 rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png), and the
 boundary curves of the step, for boundary conditions (docs/images/step_curves.png: the boundary
-edges coloured by the mesh's "BoundaryCurve" point array at their first point).
+edges coloured by the mesh's "BoundaryCurve" point array at their first point), and 9-node quads
+against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -73,6 +74,38 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera
         shown.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)
     return values
+
+
+def quadratic_picture(mesher_cls, data, name, mode_args, out, camera):
+    """The same wall with linear quads (grey) and 9-node quads (their curved edges, blue)."""
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    linear = mesher_cls(Input=reader, **mode_args)
+    second = mesher_cls(Input=reader, OutputCellType=28, **mode_args)
+    second.UpdatePipeline()
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [900, 900]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    shown = []
+    for source, colour, width in ((linear, [0.6, 0.6, 0.6], 1.0), (second, [0.1, 0.3, 0.9], 2.0)):
+        s = Show(source, view)
+        s.SetRepresentationType("Wireframe")
+        s.ColorArrayName = ["POINTS", ""]
+        s.AmbientColor = s.DiffuseColor = colour
+        s.LineWidth = width
+        s.NonlinearSubdivisionLevel = 4
+        shown.append(s)
+    view.CameraParallelProjection = 1
+    view.CameraPosition = [camera[0], camera[1], 10.0]
+    view.CameraFocalPoint = [camera[0], camera[1], 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraParallelScale = camera[2]
+    SaveScreenshot(out, view, ImageResolution=[900, 900])
+    for s in shown:
+        view.Representations.remove(s)
+    grid = servermanager.Fetch(second)
+    return grid.GetNumberOfCells(), grid.GetNumberOfPoints()
 
 
 def curves_picture(mesher_cls, data, name, mode_args, out):
@@ -198,6 +231,10 @@ def main():
                      (0.0034, -0.0035, 0.006))
         print("wavy_annulus_turning, rotations %d: metric scaled Jacobian min %.3f"
               % (rotate, float(sj.min())))
+    cells, points = quadratic_picture(mesher, args.data, "holes_reentrant.vtp", mode,
+                                      os.path.join(args.out, "holes_quad9.png"),
+                                      (25.0, 25.0, 10.0))
+    print("holes_reentrant, 9-node quads: %d cells, %d points" % (cells, points))
     counts = curves_picture(mesher, args.data, "step_layers.vtp", tensor,
                             os.path.join(args.out, "step_curves.png"))
     print("step_layers: boundary curves (edges) %s" % sorted(counts.items()))

@@ -666,6 +666,10 @@ int main(int argc, char* argv[])
   {
     return bad("--mode needs an OUTPUT mesh file");
   }
+  if (cellType != VTK_QUAD && (outputs.empty() || mode > 0))
+  {
+    return bad("--cells quad8 and quad9 need an OUTPUT mesh file and the all-quad --mode");
+  }
   if (outputs.empty() && conversionOption)
   {
     std::string names = "--score, --augment, --valence-cost, --alignment, --smoothing, "

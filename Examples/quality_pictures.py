@@ -17,11 +17,12 @@ against linear ones around a round hole of the case with holes (docs/images/hole
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
         --data Data --out docs/images
 
-(bash scripts/quality-pictures.sh does this.) Each picture is the all-quad mesh with its edges,
-coloured by one cell array: "Alignment" (the worst angle, in degrees, of a cell's edges to the
+(bash scripts/quality-pictures.sh does this.) Each quality picture is the all-quad mesh with its
+edges, coloured by one cell array: "Alignment" (the worst angle, in degrees, of a cell's edges to the
 nearer principal axis of the metric) on the Figure 10 disk, "EdgeLengthRatio" (the worst metric
 edge length ratio max(l, 1/l); the band [1/sqrt 2, sqrt 2] is below sqrt 2 = 1.41) on the case with
-holes. Prints the share of cells beyond the targets' thresholds.
+holes. Prints the share of cells beyond the targets' thresholds, and for the last two
+pictures the 9-node mesh's cells and points and each boundary curve's edges.
 """
 
 import argparse

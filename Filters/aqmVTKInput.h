@@ -129,9 +129,11 @@ AQMFILTERS_EXPORT SampledField ToSampledField(
   vtkDataSet* input, const std::vector<std::string>& arrayNames);
 
 /// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
-/// of `input`, as vtkGmshMeshWriter hands them to the core, with its "BoundaryCurve" point array if
-/// it has one (one component of whole numbers >= 0); throws aqm::InputError on other cells or such
-/// an array that is not.
+/// of `input`, or its second-order quads (VTK_QUADRATIC_QUAD, VTK_BIQUADRATIC_QUAD: the corners
+/// in Cells, the other nodes in SecondOrder), as vtkGmshMeshWriter hands them to the core, with
+/// its "BoundaryCurve" point array if it has one (one component of whole numbers >= 0); throws
+/// aqm::InputError on other cells, on linear and second-order cells together, or on such an array
+/// that is not.
 AQMFILTERS_EXPORT PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input);
 }
 

@@ -120,9 +120,10 @@ public:
 
   ///@{
   /**
-   * Boundary vertices whose turning angle exceeds this (degrees) are corners and become nodes.
-   * Default 30. Those turning by more than MaximumBoundaryTurn are corners whatever this is: no
-   * boundary cell may turn by more than that, so a node must lie there.
+   * Boundary vertices whose turning angle exceeds this (degrees; by more than 1e-6, so that the
+   * vertices of a regular 12-gon at 30 are all alike) are corners and become nodes. Default 30.
+   * Those turning by more than MaximumBoundaryTurn are corners whatever this is: no boundary cell
+   * may turn by more than that, so a node must lie there.
    */
   vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);

@@ -10,8 +10,9 @@
  * edges with the metric's axes and smooths it without lowering its worst metric quality.
  *
  * Output port 0: a vtkUnstructuredGrid in the input plane, counter-clockwise cells: VTK_QUAD only
- * in the ALL_QUAD mode (default), VTK_QUAD and VTK_TRIANGLE in QUAD_DOMINANT, VTK_TRIANGLE in
- * TRIANGLES (the stages of the paper's Figures 10 and 11). Point data "Metric": the metric tensor
+ * in the ALL_QUAD mode (default; or the second-order quads OutputCellType asks for), VTK_QUAD and
+ * VTK_TRIANGLE in QUAD_DOMINANT, VTK_TRIANGLE in TRIANGLES (the stages of the paper's Figures 10
+ * and 11). Point data "Metric": the metric tensor
  * (9 components, final size, the size scale applied; the in-plane block M, zero XZ and YZ, and the
  * larger in-plane eigenvalue as ZZ) and "BoundaryLoop" (int: 0 at an interior point, k >= 1 on
  * the k-th boundary loop, the loops numbered by decreasing |area| as vtkGmshMeshWriter numbers its

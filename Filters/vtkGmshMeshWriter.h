@@ -23,7 +23,9 @@
  * Filters/Core/aqmGmshWriter.h.
  *
  * Errors (other cell types, empty input, clockwise or degenerate cells, non-manifold edges or a
- * boundary that touches itself, a BoundaryCurve array not as above, a file that cannot be written)
+ * boundary that touches itself, a BoundaryCurve array not as above; second-order cells mixed with
+ * linear ones, 8- with 9-node quads, or triangles with them, two middle nodes for one edge, or a
+ * middle node that is also a corner, a centre or another edge's; a file that cannot be written)
  * go through vtkErrorMacro, set the error code and leave no file: the mesh goes to FileName +
  * ".part" first, which is renamed to FileName only once complete. Write() returns 0 on any error.
  */

@@ -95,12 +95,14 @@ int vtkQuadMeshQuality::RequestData(
     {
       vtkCell* cell = input->GetCell(c);
       const int type = cell->GetCellType();
-      if (type != VTK_QUAD && type != VTK_TRIANGLE)
+      const bool second = type == VTK_QUADRATIC_QUAD || type == VTK_BIQUADRATIC_QUAD;
+      if (type != VTK_QUAD && type != VTK_TRIANGLE && !second)
       {
         throw std::runtime_error("cell " + std::to_string(c) + " is neither a quad nor a triangle");
       }
+      // A second-order quad is measured by its corners' quad.
       std::vector<int> ids;
-      for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+      for (vtkIdType k = 0; k < (second ? 4 : cell->GetNumberOfPoints()); ++k)
       {
         ids.push_back(static_cast<int>(cell->GetPointId(k)));
       }

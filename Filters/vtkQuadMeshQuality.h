@@ -3,8 +3,9 @@
  * @brief   Quality of any 2D mesh (quads and triangles) against a metric tensor point array,
  *          measured the same way whoever made the mesh.
  *
- * Input: a vtkDataSet in the XY plane whose cells are quads and triangles, with a point tensor
- * array (TensorArray, 9 or 6 components, the project's convention: final edge lengths, see
+ * Input: a vtkDataSet in the XY plane whose cells are quads and triangles (second-order quads,
+ * VTK_QUADRATIC_QUAD and VTK_BIQUADRATIC_QUAD, are measured by their corners' quads), with a point
+ * tensor array (TensorArray, 9 or 6 components, the project's convention: final edge lengths, see
  * vtkAnisotropicMeshingBase). Output: the input with cell arrays "MetricScaledJacobian",
  * "PhysicalScaledJacobian", "EdgeLengthRatio" (worst max(l, 1/l) of the metric edge lengths l) and
  * "Alignment" (worst angle of an edge to the nearer principal axis, degrees; edges where the metric

@@ -1,7 +1,8 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="writers">
     <!-- File > Save Data offers "Gmsh MSH 4.1 (*.msh)" for datasets (not composite data) whose
-         cells are quads and triangles, e.g. the mesh port of Anisotropic Quad Mesher. Python:
+         cells are quads and triangles (or second-order quads), e.g. the mesh port of Anisotropic
+         Quad Mesher. Python:
          SaveData("out.msh", proxy=mesh), or GmshMeshWriter(Input=mesh, FileName="out.msh"). -->
     <WriterProxy name="GmshMeshWriter"
                  class="vtkGmshMeshWriter"
@@ -25,7 +26,7 @@
           <DataType value="vtkDataSet"/>
         </DataTypeDomain>
         <Documentation>
-          The mesh: a dataset of quads and triangles in the xy plane.
+          The mesh: a dataset of quads and triangles (or second-order quads) in the xy plane.
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName"

@@ -254,6 +254,15 @@ add_test(NAME CLI.RecutNeedsMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
   out.vtp --no-recut)
 set_tests_properties(CLI.RecutNeedsMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "--no-recut, .*need an OUTPUT mesh file")
+# Second-order quads are made in the all-quad mode only, and only for a mesh file.
+add_test(NAME CLI.CellsNeedAllQuad COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_cells.vtu" --mode triangles --cells quad9)
+set_tests_properties(CLI.CellsNeedAllQuad PROPERTIES
+  PASS_REGULAR_EXPRESSION "--cells quad8 and quad9 need an OUTPUT mesh file and the all-quad")
+add_test(NAME CLI.CellsNeedMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_cells.vtp" --cells quad8)
+set_tests_properties(CLI.CellsNeedMesh PROPERTIES
+  PASS_REGULAR_EXPRESSION "--cells quad8 and quad9 need an OUTPUT mesh file")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge

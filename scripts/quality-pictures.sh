@@ -1,7 +1,8 @@
 #!/bin/bash
 # Pictures of where the meshes miss the metric, for docs/limits.md, docs/mesh.md and README.md:
-# docs/images/fig10_alignment.png and docs/images/holes_edge_ratio.png (Examples/quality_pictures.py
-# under pvbatch and Xvfb). Needs a built ParaView-flavour tree (bash scripts/build.sh).
+# docs/images/fig10_alignment.png, docs/images/holes_edge_ratio.png and the others that
+# Examples/quality_pictures.py lists (the layers, the rotation, 9-node quads, the step's boundary
+# curves), under pvbatch and Xvfb. Needs a built ParaView-flavour tree (bash scripts/build.sh).
 #   bash scripts/quality-pictures.sh [BUILD_DIR] [OUT_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"

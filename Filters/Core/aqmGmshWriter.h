@@ -44,9 +44,9 @@
 // 3 or 4 distinct, valid point indices, counter-clockwise in the xy plane (positive signed area; z
 // is written as given); every edge shared by at most two cells, in opposite directions; every
 // boundary node on one boundary loop only (the boundary does not touch itself); BoundaryCurve,
-// when given, a value >= 0 per point; SecondOrder, when given, a set per cell, quads only, all 8-
-// or all 9-node, valid point indices, one middle node per edge (shared by its cells), none of
-// them a corner, a centre or the middle of another edge.
+// when given, a value per point, >= 0 at the boundary points; SecondOrder, when given, a set per
+// cell, quads only, all 8- or all 9-node, valid point indices, one middle node per edge (shared by
+// its cells), none of them a corner, a centre or the middle of another edge.
 #ifndef aqmGmshWriter_h
 #define aqmGmshWriter_h
 

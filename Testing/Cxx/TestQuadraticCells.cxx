@@ -12,6 +12,7 @@
 #include "Core/aqmDomain.h"
 #include "Core/aqmQuadraticCells.h"
 #include "vtkAnisotropicQuadMesher.h"
+#include "vtkQuadMeshQuality.h"
 
 #include "vtkBiQuadraticQuad.h"
 #include "vtkCellType.h"
@@ -115,6 +116,12 @@ void TestCase(const std::string& dataDir, const Case& c, int cellType)
   AQM_CHECK(
     aqmtest::FieldString(mesh, "MeshQuality") == aqmtest::FieldString(linear, "MeshQuality"),
     what << ": the quality summary of the linear mesh (the same corners)");
+  vtkNew<vtkQuadMeshQuality> measure;
+  measure->SetInputData(mesh);
+  measure->Update();
+  AQM_CHECK(aqmtest::FieldString(measure->GetOutput(), "MeshQuality") ==
+      aqmtest::FieldString(linear, "MeshQuality"),
+    what << ": vtkQuadMeshQuality on the second-order cells measures the corners' quads");
   const Boundary boundary(input);
   const double tol = 1e-9 * boundary.Extent;
   auto* curve = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray("BoundaryCurve"));

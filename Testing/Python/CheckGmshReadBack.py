@@ -1,19 +1,22 @@
 """Gmsh reads our .msh back: one aqmesh run writes the mesh as OUT.msh and OUT.vtu, then Debian's
 gmsh reads the .msh twice (`gmsh -check OUT.msh`, and `gmsh OUT.msh -0 -format msh41 -o back.msh`,
 which rewrites it from Gmsh's own data structures). Checks:
-  - aqmesh succeeds; gmsh exits 0 and prints no "Error" (its warnings are reported);
-  - the node count gmsh reports, and the nodes in back.msh, equal the .vtu's points;
-  - in back.msh (Gmsh keeps the elements of physical groups only): as many quads in the 2D
-    physical group "domain" as the .vtu has cells, nothing else in 2D; as many line elements in
-    the 1D physical groups as the .vtu has boundary edges (edges of one cell), and, per loop, the
-    group "boundary_k" has the edge count of the k-th boundary loop of the .vtu by decreasing
-    |area| (for second-order quads, --cells quad8 or quad9: Gmsh's types 16 or 10, and 3-node
-    lines, type 8); per boundary curve c of the .vtu's "BoundaryCurve" array, the group "curve_c" has the
-    edge count of that curve (the edges leaving the points where the array is c), and no line is
-    in two curves;
+  - aqmesh succeeds; its .vtu holds the cells --cells asked (VTK_QUAD, or 8- / 9-node quads);
   - the boundary curves are what the mesher says: each curve's edges chain from one end to the
     other, and the curves meet at the input's corners (its boundary's vertices that turn by more
-    than 30 degrees), one at each, or run round a loop with no corner or one.
+    than 30 degrees: run it without --feature-angle), one at each, or run round a loop with no
+    corner or one;
+  - our .msh row by row: element c + 1 is the .vtu's cell c with its nodes in VTK's order (node
+    tag = point index + 1), and each 3-node boundary line's middle is its cell's edge's middle;
+  - gmsh exits 0 and prints no "Error" (its warnings are reported), both times; the node and
+    element counts it reports are the .vtu's points, and its cells plus boundary edges;
+  - in back.msh (Gmsh keeps the elements of physical groups only): as many quads (type 3, or 16 /
+    10 for second-order quads) in the 2D physical group "domain" as the .vtu has cells, nothing
+    else in 2D; as many line elements (type 1, or 3-node type 8) in the loops' groups as the .vtu
+    has boundary edges, and, per loop, the group "boundary_k" has the edge count of the k-th
+    boundary loop of the .vtu by decreasing |area|; per boundary curve c of the .vtu's
+    "BoundaryCurve" array, the group "curve_c" has the edge count of that curve (the edges leaving
+    the points where the array is c), and no line is in two curves.
 Usage: python3 CheckGmshReadBack.py GMSH AQMESH INPUT.vtp OUT_DIR [aqmesh options...]
 Needs vtkmodules (ParaView's, or python3-vtk9) to read the .vtu. Exit status 1 on a failed check.
 """

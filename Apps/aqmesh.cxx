@@ -977,7 +977,8 @@ int main(int argc, char* argv[])
         << field(mesher->GetOutput(), "MeshValidity")
         << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings")
         << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment")
-        << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp");
+        << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp")
+        << ", \"BoundaryCurves\": " << field(mesher->GetOutput(), "BoundaryCurves");
     }
     o << ", \"Seconds\": " << seconds
       << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";

@@ -32,6 +32,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 vtkStandardNewMacro(vtkAnisotropicQuadMesher);
@@ -43,10 +44,13 @@ namespace
 /// as vtkGmshMeshWriter numbers its groups "boundary_k" (aqm::ChainBoundaryLoops; `xyz` the
 /// output's points, 3 per point). BoundaryCurve: 0 at interior points, at a boundary point the
 /// curve (the boundary between two corners, aqm::FindBoundaryCurves) of the boundary edge that
-/// leaves it; `points` in the core's units, as `domain`.
+/// leaves it; `points` in the core's units, as `domain`. In `summary`, the curves as JSON: per
+/// curve its number, its loop, its edges and its ends (the first node, at its first corner, and
+/// the last; the same node for a loop that is one curve), in the output's coordinates.
 std::array<vtkSmartPointer<vtkIntArray>, 2> BoundaryArrays(
   const std::vector<std::pair<int, int>>& boundaryEdges, const double* xyz, vtkIdType np,
-  const std::vector<aqm::Vec2>& points, const aqm::Domain& domain, double featureAngle)
+  const std::vector<aqm::Vec2>& points, const aqm::Domain& domain, double featureAngle,
+  std::string& summary)
 {
   std::vector<int> next(static_cast<size_t>(np), -1);
   for (const auto& [from, to] : boundaryEdges)
@@ -81,6 +85,40 @@ std::array<vtkSmartPointer<vtkIntArray>, 2> BoundaryArrays(
   {
     curve->SetValue(p, curves.Curve[p]);
   }
+  // Each curve's loop, edges and end nodes (a curve is one run of its loop's edges).
+  std::vector<int> curveLoop(curves.Count + 1, 0), edges(curves.Count + 1, 0),
+    from(curves.Count + 1, -1), to(curves.Count + 1, -1);
+  for (size_t k = 0; k < loops.size(); ++k)
+  {
+    const std::vector<int>& nodes = loops[k].Nodes;
+    const size_t n = nodes.size();
+    for (size_t i = 0; i < n; ++i)
+    {
+      const int c = curves.Curve[nodes[i]], before = curves.Curve[nodes[(i + n - 1) % n]];
+      curveLoop[c] = static_cast<int>(k + 1);
+      ++edges[c];
+      if (c != before || from[c] < 0)
+      {
+        from[c] = nodes[i];
+      }
+      if (c != curves.Curve[nodes[(i + 1) % n]])
+      {
+        to[c] = nodes[(i + 1) % n];
+      }
+    }
+  }
+  std::ostringstream json;
+  json << std::setprecision(12) << "[";
+  for (int c = 1; c <= curves.Count; ++c)
+  {
+    const int end = to[c] >= 0 ? to[c] : from[c];
+    json << (c > 1 ? ", " : "") << "{\"Curve\": " << c << ", \"Loop\": " << curveLoop[c]
+         << ", \"Edges\": " << edges[c] << ", \"From\": [" << xyz[3 * from[c]] << ", "
+         << xyz[3 * from[c] + 1] << "], \"To\": [" << xyz[3 * end] << ", " << xyz[3 * end + 1]
+         << "]}";
+  }
+  json << "]";
+  summary = json.str();
   return { loop, curve };
 }
 }
@@ -302,8 +340,9 @@ int vtkAnisotropicQuadMesher::RequestData(
     cells->SetData(offsets, connectivity);
     mesh->SetCells(types, cells);
     mesh->GetPointData()->AddArray(metric);
-    for (const auto& array :
-      BoundaryArrays(boundaryEdges, xyz, corners, m.Points, *pb.Dom, this->CornerAngle()))
+    std::string curveSummary;
+    for (const auto& array : BoundaryArrays(
+           boundaryEdges, xyz, corners, m.Points, *pb.Dom, this->CornerAngle(), curveSummary))
     {
       // A new node of a boundary edge takes the edge's loop and curve (those of its first point,
       // whose next edge it is); the others are inside.
@@ -319,6 +358,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::AddQualityArrays(mesh, std::move(quality));
     mesh->GetPointData()->SetActiveTensors("Metric");
     aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());
+    aqm::AddFieldString(mesh, "BoundaryCurves", curveSummary);
     vtkAnisotropicMeshingBase::AddMetricReports(mesh, pb);
 
     // Port 1: the packed cells.

@@ -30,7 +30,8 @@
  * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
  * skipped them past GlobalAlignmentMaxNodes, the round it kept, the polish's round and whether
  * it was kept) and "CleanUp" (JSON: the leftover
- * triangles' regions recut, the edges rotated at poor quads, the alignment repair's node moves).
+ * triangles' regions recut, the edges rotated at poor quads, the alignment repair's node moves)
+ * and "BoundaryCurves" (JSON: per boundary curve its number, loop, edges and end points).
  * Output port 1: the packed cells, as the output of vtkRectanglePacking.
  *
  * Progress: the stage's name (SetProgressText) and its fraction, from the calling thread, within

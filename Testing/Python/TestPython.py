@@ -45,17 +45,53 @@ def check_boundary_loop(mesh, mode):
     check(curves == labels, "%s: BoundaryCurve is 1 on the circle (no corners), 0 inside" % mode)
 
 
-def main(data_dir):
-    print("VTK %s, vtkmodules from %s, aqm from %s" % (vtkVersion.GetVTKVersion(),
-          os.path.dirname(vtkmodules.__file__), os.path.dirname(aqm.__file__)))
+def direction_mesher(path):
+    """A reader of the bundled case at `path` and a mesher on it, with its direction, size and
+    aspect ratio arrays."""
     reader = vtkXMLPolyDataReader()
-    reader.SetFileName(data_dir + "/fig10_disk.vtp")
+    reader.SetFileName(path)
     mesher = aqm.vtkAnisotropicQuadMesher()
     mesher.SetInputConnection(reader.GetOutputPort())
     mesher.SetMetricMode(mesher.DIRECTION_SIZE_ASPECT)
     mesher.SetDirectionArray("X2")
     mesher.SetSizeArray("BaseSize")
     mesher.SetAspectRatioArray("AspectRatio")
+    return reader, mesher
+
+
+def check_boundary_curves(data_dir):
+    """The holes case's "BoundaryCurves" summary: twelve curves (the L's six sides from its lowest
+    corner (0, 0), counter-clockwise; the holes by decreasing area, the square's four sides), each
+    one's edges those whose first point carries its number in BoundaryCurve, its ends those of
+    that run of edges."""
+    reader, mesher = direction_mesher(data_dir + "/holes_reentrant.vtp")
+    mesher.Update()
+    mesh = mesher.GetOutput()
+    curves = json.loads(mesh.GetFieldData().GetAbstractArray("BoundaryCurves").GetValue(0))
+    labels = mesh.GetPointData().GetArray("BoundaryCurve")
+    counted = {}
+    for i in range(mesh.GetNumberOfPoints()):
+        if labels.GetValue(i) > 0:
+            counted[labels.GetValue(i)] = counted.get(labels.GetValue(i), 0) + 1
+    near = lambda p, q: math.hypot(p[0] - q[0], p[1] - q[1]) < 1e-9
+    sides = [((0, 0), (100, 0)), ((100, 0), (100, 50)), ((100, 50), (50, 50)),
+             ((50, 50), (50, 100)), ((50, 100), (0, 100)), ((0, 100), (0, 0))]
+    check(len(curves) == 12 and [c["Curve"] for c in curves] == list(range(1, 13)) and
+          [c["Loop"] for c in curves] == [1] * 6 + [2] + [3] * 4 + [4],
+          "BoundaryCurves: 12 curves, the L's 6 on loop 1, then the holes' (%s)"
+          % [c["Loop"] for c in curves])
+    check(all(near(c["From"], s[0]) and near(c["To"], s[1]) for c, s in zip(curves, sides)),
+          "BoundaryCurves: the L's sides from (0, 0) counter-clockwise: %s"
+          % [(c["From"], c["To"]) for c in curves[:6]])
+    check(all(counted.get(c["Curve"]) == c["Edges"] for c in curves) and
+          near(curves[6]["From"], curves[6]["To"]) and near(curves[11]["From"], curves[11]["To"]),
+          "BoundaryCurves: each curve's edges as BoundaryCurve counts them, the round holes closed")
+
+
+def main(data_dir):
+    print("VTK %s, vtkmodules from %s, aqm from %s" % (vtkVersion.GetVTKVersion(),
+          os.path.dirname(vtkmodules.__file__), os.path.dirname(aqm.__file__)))
+    reader, mesher = direction_mesher(data_dir + "/fig10_disk.vtp")
     mesher.Update()
     mesh = mesher.GetOutput()
     n = mesh.GetNumberOfCells()
@@ -169,6 +205,7 @@ def main(data_dir):
           and hessian.GetSolutionArrayName(0) == "v" and 480 <= m <= 750 and both > 5 * alone,
           "vtkHessianMetric of u and v: %d fields, %d quads, det M on v's front %.3g (u alone %.3g)"
           % (report["Fields"], m, both, alone))
+    check_boundary_curves(data_dir)
     return summary("TestPython")
 
 

@@ -18,10 +18,11 @@ OPTIONS = ["--size-scale", "--feature-angle", "--max-boundary-turn", "--sagitta-
            "--augment", "--valence-cost", "--alignment", "--smoothing",
            "--global-alignment-max-nodes", "--mode", "--score", "--initial", "--tensors",
            "--direction", "--hessian", "--elements", "--error-norm", "--min-size", "--max-size",
-           "--max-aspect", "--gradation"]
+           "--max-aspect", "--gradation", "--cells"]
 VALUES = ["-1", "0", "1", "2.5", "7", "1e308", "-1e308", "nan", "inf", "-inf", "abc", "", "3x",
           "0x10", "100000000000000000000", "quad-dominant", "triangles", "all-quad", "paper",
-          "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u", "u,v", "v,u,v", "u,"]
+          "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u", "u,v", "v,u,v", "u,",
+          "quad", "quad8", "quad9"]
 FLAGS = ["--stats", "--no-cross-field", "--no-recut", "--no-slide", "--no-length-repair",
          "--no-global-alignment", "--interpolate-scattered", "--no-rotate",
          "--no-alignment-repair"]
@@ -36,7 +37,9 @@ def main():
     failures = 0
     for run in range(runs):
         out = os.path.join(work, "fuzz_%d.vtu" % run)
-        args = [aqmesh, os.path.join(data, rng.choice(CASES)), out]
+        # Sometimes a Gmsh file too: both are written, or neither.
+        outs = [out] + ([os.path.join(work, "fuzz_%d.msh" % run)] if rng.random() < 0.3 else [])
+        args = [aqmesh, os.path.join(data, rng.choice(CASES))] + outs
         if rng.random() < 0.5:
             args += ["--tensors", "Metric"]
         for _ in range(rng.randint(1, 3)):
@@ -54,9 +57,13 @@ def main():
             continue
         messages = [l for l in p.stderr.splitlines()
                     if l.startswith("aqmesh: ") and not l.startswith("aqmesh: warning")]
-        written = os.path.exists(out)
+        present = [os.path.exists(o) for o in outs]
+        written = all(present)
         leftovers = [f for f in os.listdir(work)
-                     if f.startswith("fuzz_%d." % run) and f != os.path.basename(out)]
+                     if f.startswith("fuzz_%d." % run) and
+                     f not in [os.path.basename(o) for o in outs]]
+        if any(present) and not written:
+            leftovers += [os.path.basename(o) for o, here in zip(outs, present) if here]
         problems = []
         if p.returncode not in (0, 1, 2):
             problems.append("exit code %d" % p.returncode)
@@ -67,13 +74,14 @@ def main():
             problems.append("no 'aqmesh: ...' message")
         if leftovers:
             problems.append("left behind: %s" % leftovers)
-        print("%d: %s -> %d %s" % (run, " ".join(args[3:]), p.returncode,
+        print("%d: %s -> %d %s" % (run, " ".join(args[2 + len(outs):]), p.returncode,
                                   messages[0][:120] if messages else ""))
         if problems:
             print("FAIL: %s: %s" % (" ".join(args[1:]), "; ".join(problems)))
             failures += 1
-        if written:
-            os.remove(out)
+        for o, here in zip(outs, present):
+            if here:
+                os.remove(o)
     print("%d runs, %d failures" % (runs, failures))
     return 1 if failures else 0
 

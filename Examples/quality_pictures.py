@@ -35,17 +35,32 @@ import paraview.simple as pvs
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 
 
+def white_view(size):
+    """The render view, of `size` pixels, white, without the orientation axes."""
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [1, 1, 1]
+    return view
+
+
+def look_at(view, x, y, half_height):
+    """Looks down at (x, y) with `half_height` of the plane above and below it (set as properties:
+    a reset camera would keep them)."""
+    view.CameraPosition = [x, y, 10.0]
+    view.CameraFocalPoint = [x, y, 0.0]
+    view.CameraViewUp = [0.0, 1.0, 0.0]
+    view.CameraParallelScale = half_height
+
+
 def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera=None):
     reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
     mesh = mesher_cls(Input=reader, **mode_args)
     mesh.UpdatePipeline()
     grid = dsa.WrapDataObject(servermanager.Fetch(mesh))
     values = grid.CellData[array] if array else None
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [900, 900]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1, 1, 1]
+    view = white_view([900, 900])
     shown = Show(mesh, view)
     shown.SetRepresentationType("Surface With Edges")
     shown.EdgeColor = [0.2, 0.2, 0.2]
@@ -65,11 +80,8 @@ def picture(mesher_cls, data, name, mode_args, array, limits, title, out, camera
     view.CameraParallelProjection = 1
     if not camera:
         view.ResetCamera()
-    else:  # centre x, centre y, half height (set as properties: a reset camera would keep them)
-        view.CameraPosition = [camera[0], camera[1], 10.0]
-        view.CameraFocalPoint = [camera[0], camera[1], 0.0]
-        view.CameraViewUp = [0.0, 1.0, 0.0]
-        view.CameraParallelScale = camera[2]
+    else:  # centre x, centre y, half height
+        look_at(view, *camera)
     SaveScreenshot(out, view, ImageResolution=[900, 900])
     if array:
         shown.SetScalarBarVisibility(view, False)
@@ -83,11 +95,7 @@ def quadratic_picture(mesher_cls, data, name, mode_args, out, camera):
     linear = mesher_cls(Input=reader, **mode_args)
     second = mesher_cls(Input=reader, OutputCellType=28, **mode_args)
     second.UpdatePipeline()
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [900, 900]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1, 1, 1]
+    view = white_view([900, 900])
     shown = []
     for source, colour, width in ((linear, [0.6, 0.6, 0.6], 1.0), (second, [0.1, 0.3, 0.9], 2.0)):
         s = Show(source, view)
@@ -98,10 +106,7 @@ def quadratic_picture(mesher_cls, data, name, mode_args, out, camera):
         s.NonlinearSubdivisionLevel = 4
         shown.append(s)
     view.CameraParallelProjection = 1
-    view.CameraPosition = [camera[0], camera[1], 10.0]
-    view.CameraFocalPoint = [camera[0], camera[1], 0.0]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelScale = camera[2]
+    look_at(view, *camera)
     SaveScreenshot(out, view, ImageResolution=[900, 900])
     for s in shown:
         view.Representations.remove(s)
@@ -143,11 +148,7 @@ def curves_picture(mesher_cls, data, name, mode_args, out):
     boundary.GetCellData().AddArray(labels)
     source = pvs.TrivialProducer()
     source.GetClientSideObject().SetOutput(boundary)
-    view = GetActiveViewOrCreate("RenderView")
-    view.ViewSize = [1600, 560]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [1, 1, 1]
+    view = white_view([1600, 560])
     shown_mesh = Show(mesh, view)
     shown_mesh.SetRepresentationType("Wireframe")
     shown_mesh.ColorArrayName = ["POINTS", ""]
@@ -166,10 +167,8 @@ def curves_picture(mesher_cls, data, name, mode_args, out):
     shown.SetScalarBarVisibility(view, True)
     view.CameraParallelProjection = 1
     x0, x1, y0, y1 = grid.GetBounds()[:4]
-    view.CameraPosition = [0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1), 10.0]
-    view.CameraFocalPoint = [0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1), 0.0]
-    view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelScale = 0.6 * max(y1 - y0, (x1 - x0) * 560.0 / 1600.0)
+    look_at(view, 0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1),
+            0.6 * max(y1 - y0, (x1 - x0) * 560.0 / 1600.0))
     SaveScreenshot(out, view, ImageResolution=[1600, 560])
     shown.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)

@@ -675,6 +675,34 @@ double Domain::Integrate(const std::function<double(Vec2)>& f) const
   return sum;
 }
 
+LoopArc::LoopArc(const Loop& loop)
+  : L(loop)
+  , S(loop.size() + 1, 0.0)
+{
+  const size_t n = loop.size();
+  for (size_t k = 0; k < n; ++k)
+  {
+    this->S[k + 1] = this->S[k] + Norm(loop[(k + 1) % n] - loop[k]);
+  }
+}
+
+Vec2 LoopArc::Point(double t) const
+{
+  const size_t n = this->L.size();
+  const double length = this->Length();
+  t = std::fmod(t, length);
+  if (t < 0.0)
+  {
+    t += length;
+  }
+  size_t k =
+    static_cast<size_t>(std::upper_bound(this->S.begin(), this->S.end(), t) - this->S.begin());
+  k = std::min(std::max<size_t>(k, 1), n) - 1;
+  const double span = this->S[k + 1] - this->S[k];
+  const double f = span > 0.0 ? (t - this->S[k]) / span : 0.0;
+  return this->L[k] + f * (this->L[(k + 1) % n] - this->L[k]);
+}
+
 std::vector<int> Domain::Corners(int l, double featureAngleDeg) const
 {
   const Loop& loop = this->Loops[l];

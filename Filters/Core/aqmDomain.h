@@ -21,6 +21,25 @@ using Loop = std::vector<Vec2>;
 /// Signed area of a closed polyline (the shoelace formula): positive counter-clockwise.
 double SignedArea(const Loop& l);
 
+/// Arc length along a closed polyline, from its first point in its order.
+class LoopArc
+{
+public:
+  explicit LoopArc(const Loop& loop);
+  double Length() const { return this->S.back(); }
+  /// The arc length of the point at parameter t in [0, 1] on the segment from point `segment`.
+  double At(int segment, double t) const
+  {
+    return this->S[segment] + t * (this->S[segment + 1] - this->S[segment]);
+  }
+  /// The point at arc length t, taken modulo the length.
+  Vec2 Point(double t) const;
+
+private:
+  const Loop& L;
+  std::vector<double> S; ///< at each point, and the whole length at the end
+};
+
 class Domain
 {
 public:

@@ -15,29 +15,8 @@ std::map<std::pair<int, int>, Vec2> BoundaryMidpoints(
   const auto& loops = domain.GetLoops();
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    const Loop& loop = loops[l];
-    const size_t n = loop.size();
-    std::vector<double> s(n + 1, 0.0); // arc length at each vertex
-    for (size_t k = 0; k < n; ++k)
-    {
-      s[k + 1] = s[k] + Norm(loop[(k + 1) % n] - loop[k]);
-    }
-    const double length = s[n];
-    auto arc = [&](const BoundaryNode& b)
-    { return s[b.Segment] + b.T * (s[b.Segment + 1] - s[b.Segment]); };
-    auto at = [&](double t)
-    {
-      t = std::fmod(t, length);
-      if (t < 0.0)
-      {
-        t += length;
-      }
-      size_t k = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin());
-      k = std::min(std::max<size_t>(k, 1), n) - 1;
-      const double span = s[k + 1] - s[k];
-      const double f = span > 0.0 ? (t - s[k]) / span : 0.0;
-      return loop[k] + f * (loop[(k + 1) % n] - loop[k]);
-    };
+    const LoopArc along(loops[l]);
+    auto arc = [&](const BoundaryNode& b) { return along.At(b.Segment, b.T); };
     const auto& ids = boundary.LoopNodes[l];
     for (size_t k = 0; k < ids.size(); ++k)
     {
@@ -45,9 +24,9 @@ std::map<std::pair<int, int>, Vec2> BoundaryMidpoints(
       double sa = arc(boundary.Nodes[a]), sb = arc(boundary.Nodes[b]);
       if (sb <= sa)
       {
-        sb += length;
+        sb += along.Length();
       }
-      out[{ std::min(a, b), std::max(a, b) }] = at(0.5 * (sa + sb));
+      out[{ std::min(a, b), std::max(a, b) }] = along.Point(0.5 * (sa + sb));
     }
   }
   return out;

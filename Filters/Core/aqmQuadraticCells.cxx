@@ -13,24 +13,16 @@ namespace aqm
 {
 namespace
 {
-/// Per loop of the domain, computed once: the arc length at each vertex (and the whole loop's at
-/// the end), and whether the domain is on the loop's left.
+/// Per loop of the domain, computed once: its arc lengths, and whether the domain is on its left.
 struct LoopArcs
 {
-  std::vector<std::vector<double>> S;
+  std::vector<LoopArc> Arcs;
   std::vector<char> Forward;
   explicit LoopArcs(const Domain& domain)
   {
     for (size_t l = 0; l < domain.GetLoops().size(); ++l)
     {
-      const Loop& loop = domain.GetLoops()[l];
-      const size_t n = loop.size();
-      std::vector<double> s(n + 1, 0.0);
-      for (size_t k = 0; k < n; ++k)
-      {
-        s[k + 1] = s[k] + Norm(loop[(k + 1) % n] - loop[k]);
-      }
-      this->S.push_back(std::move(s));
+      this->Arcs.emplace_back(domain.GetLoops()[l]);
       this->Forward.push_back(domain.DomainOnLeft(static_cast<int>(l)));
     }
   }
@@ -45,24 +37,12 @@ Vec2 BoundaryHalfway(const Domain& domain, const LoopArcs& arcs, Vec2 a, Vec2 b,
   {
     return 0.5 * (a + b);
   }
-  const Loop& loop = domain.GetLoops()[pa.Loop];
-  const size_t n = loop.size();
-  const std::vector<double>& s = arcs.S[pa.Loop];
-  const double length = s[n];
-  auto arc = [&](const Domain::BoundaryPoint& p)
-  { return s[p.Index] + p.T * (s[p.Index + 1] - s[p.Index]); };
-  const double sa = arc(pa), sb = arc(pb);
+  const LoopArc& along = arcs.Arcs[pa.Loop];
+  const double sa = along.At(pa.Index, pa.T), sb = along.At(pb.Index, pb.T);
   const bool forward = arcs.Forward[pa.Loop];
   double d = forward ? sb - sa : sa - sb;
-  d = d <= 0.0 ? d + length : d;
-  double t = sa + (forward ? 0.5 : -0.5) * d;
-  t = std::fmod(t, length);
-  t = t < 0.0 ? t + length : t;
-  size_t k = static_cast<size_t>(std::upper_bound(s.begin(), s.end(), t) - s.begin());
-  k = std::min(std::max<size_t>(k, 1), n) - 1;
-  const double span = s[k + 1] - s[k];
-  const double f = span > 0.0 ? (t - s[k]) / span : 0.0;
-  return loop[k] + f * (loop[(k + 1) % n] - loop[k]);
+  d = d <= 0.0 ? d + along.Length() : d;
+  return along.Point(sa + (forward ? 0.5 : -0.5) * d);
 }
 
 /// 1D quadratic Lagrange basis on {-1, 0, 1} and its derivative.

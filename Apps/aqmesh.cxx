@@ -68,7 +68,9 @@ OUTPUT: one or more files, each written in the format of its extension (the same
          tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes,
          and one per boundary curve, "curve_c" (the loops cut at the input's corners, numbered
          loop by loop, each from its lowest corner: a rectangle's bottom, right, top, left are
-         1 to 4) (line elements with the domain on their left; node tag = point index + 1)
+         1 to 4) (line elements with the domain on their left; node tag = point index + 1);
+         with --regions, the 2D groups "region_L" instead of "domain" and the 1D groups
+         "interface_A_B" (the lines between two regions' cells)
 
 Metric (final quad edge lengths h_i along the eigenvectors e_i: M = sum e_i e_i^T / h_i^2):
   --tensors NAME         point tensor array, 9 or 6 (XX YY ZZ XY YZ XZ) components (default: none)
@@ -102,6 +104,10 @@ Options:
                          and, quad9, at the centre; VTK_QUADRATIC_QUAD / VTK_BIQUADRATIC_QUAD
                          in .vtu and .vtk, Gmsh types 16 / 10 (3-node boundary lines, type
                          8) in .msh                                      (default quad)
+  --regions NAME         cell array of INPUT's polygonal cells labelling regions (materials) by
+                         whole numbers: each cell of the mesh in one region (its label in the
+                         cell array Region), the interfaces' nodes shared, their ends corners;
+                         in .msh one 2D physical group per region, "region_L"  (default: none)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it
@@ -347,6 +353,7 @@ int main(int argc, char* argv[])
   std::vector<std::string> outputs;
   int mode = -1; // -1: no mesh (packing only)
   int cellType = VTK_QUAD;
+  std::string regions;
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
@@ -564,6 +571,11 @@ int main(int argc, char* argv[])
         return bad("--mode needs all-quad, quad-dominant or triangles");
       mode = m == "all-quad" ? 0 : (m == "quad-dominant" ? 1 : 2);
     }
+    else if (a == "--regions")
+    {
+      if (!value(regions) || regions.empty())
+        return bad("--regions needs a cell array name");
+    }
     else if (a == "--cells")
     {
       std::string c;
@@ -670,6 +682,10 @@ int main(int argc, char* argv[])
   {
     return bad("--cells quad8 and quad9 need an OUTPUT mesh file and the all-quad --mode");
   }
+  if (!regions.empty() && outputs.empty())
+  {
+    return bad("--regions needs an OUTPUT mesh file");
+  }
   if (outputs.empty() && conversionOption)
   {
     std::string names = "--score, --augment, --valence-cost, --alignment, --smoothing, "
@@ -769,6 +785,7 @@ int main(int argc, char* argv[])
   {
     mesher->SetOutputMode(mode);
     mesher->SetOutputCellType(cellType);
+    mesher->SetRegionArray(regions.empty() ? nullptr : regions.c_str());
     mesher->SetMergeScore(score);
     mesher->SetAugmentDepth(augment);
     mesher->SetValenceCost(valenceCost);

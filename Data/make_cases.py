@@ -24,7 +24,7 @@ import os
 import sys
 import tempfile
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkDelaunay2D
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
@@ -965,6 +965,55 @@ def case_ramp_layers():
     return make_polydata(pts, polys=quads, metric=lambda i, x, y: ramp_law(x, y))
 
 
+# ----------------------------------------------------------------------------------------------
+# materials: three regions (a cell array "Region") with interfaces the mesh must follow
+# ----------------------------------------------------------------------------------------------
+
+MAT_CENTRE = (70.0, 0.0)
+MAT_R = 30.0
+
+
+def materials_law(x, y):
+    t = math.radians(110.0)
+    return (math.cos(t), math.sin(t)), 2.0 + 0.01 * x, 3.0
+
+
+def case_materials():
+    """The rectangle [0,200]x[0,100] as three polygons: region 2 the half disk of radius 30 on the
+    bottom side centred at (70,0), region 3 the part right of the line from (130,0) to (110,100),
+    region 1 the rest; straight sides sampled every 5 at most, the arc every 2."""
+    pts = []
+    index = {}
+
+    def pid(p):
+        key = (round(p[0], 12), round(p[1], 12))
+        if key not in index:
+            index[key] = len(pts)
+            pts.append(p)
+        return index[key]
+
+    def line(a, b, spacing=5.0):
+        seg, _ = sample_segment(a, b, spacing)
+        return [pid(p) for p in seg]
+
+    arc_pts, _ = sample_arc(MAT_CENTRE, MAT_R, 0.0, math.pi, 2.0)
+    arc = [pid(p) for p in arc_pts] + [pid((MAT_CENTRE[0] - MAT_R, 0.0))]  # (100,0) .. (40,0)
+    left = (line((0.0, 0.0), (40.0, 0.0)) + list(reversed(arc))[:-1] + line((100.0, 0.0), (130.0, 0.0))
+            + line((130.0, 0.0), (110.0, 100.0)) + line((110.0, 100.0), (0.0, 100.0))
+            + line((0.0, 100.0), (0.0, 0.0)))
+    disk = line((40.0, 0.0), (100.0, 0.0)) + arc[:-1]
+    right = (line((130.0, 0.0), (200.0, 0.0)) + line((200.0, 0.0), (200.0, 100.0))
+             + line((200.0, 100.0), (110.0, 100.0)) + line((110.0, 100.0), (130.0, 0.0)))
+    polys = [ccw(pts, left), ccw(pts, disk), ccw(pts, right)]
+    pd = make_polydata(pts, polys=polys, metric=lambda i, x, y: materials_law(x, y))
+    region = vtkIntArray()
+    region.SetName("Region")
+    for label in (1, 2, 3):
+        region.InsertNextValue(label)
+    pd.GetCellData().AddArray(region)
+    return pd
+
+
 SOLUTIONS = [("front_solution.vtp", case_front_solution)]
 
 CASES = [
@@ -980,6 +1029,7 @@ CASES = [
     ("step_layers.vtp", case_step_layers),
     ("spiky_step.vtp", case_spiky_step),
     ("ramp_layers.vtp", case_ramp_layers),
+    ("materials.vtp", case_materials),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -1014,6 +1064,7 @@ EXPECTED_AREA = {
     "airfoil_layer.vtp": abs(polygon_area(airfoil_rings()[-1])) - abs(polygon_area(airfoil_rings()[0])),
     "step_layers.vtp": 6.0 - STEP_X * STEP_Y,
     "spiky_step.vtp": 2.0 - STEP_X * STEP_Y,
+    "materials.vtp": 200.0 * 100.0,
     "ramp_layers.vtp": RAMP_LENGTH - STEP_X * STEP_Y - 0.5 * (RAMP_FOOT - STEP_X) * STEP_Y,
 }
 
@@ -1047,6 +1098,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "fig11_domain.vtp": lambda x, y: (None, 10.0 - x / 150.0, 3.0 - x / 750.0),
         "step_layers.vtp": step_law,
         "ramp_layers.vtp": ramp_law,
+        "materials.vtp": materials_law,
     }
     if name not in laws:
         return None

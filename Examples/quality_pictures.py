@@ -11,7 +11,9 @@ docs/images/cylinder_far_field_off.png: the mesh's edges only), a quad mended by
 rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.png), and the
 boundary curves of the step, for boundary conditions (docs/images/step_curves.png: the boundary
 edges coloured by the mesh's "BoundaryCurve" point array at their first point), and 9-node quads
-against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png).
+against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png),
+and the three regions of the materials case, their interfaces followed
+(docs/images/materials_regions.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -114,40 +116,54 @@ def quadratic_picture(mesher_cls, data, name, mode_args, out, camera):
     return grid.GetNumberOfCells(), grid.GetNumberOfPoints()
 
 
-def curves_picture(mesher_cls, data, name, mode_args, out):
-    """The mesh's edges, and its boundary edges thick, coloured by curve (BoundaryCurve at the
-    point each leaves, the domain on its left). Returns {curve: edges}."""
-    from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
-    mesh = mesher_cls(Input=reader, **mode_args)
-    mesh.UpdatePipeline()
-    grid = servermanager.Fetch(mesh)
-    curve = grid.GetPointData().GetArray("BoundaryCurve")
+def edge_uses(grid):
+    """{(smaller, larger point): [(a, b) as each cell runs the edge, ...]} of a mesh's cells."""
     directed = {}
     for c in range(grid.GetNumberOfCells()):
         ids = grid.GetCell(c).GetPointIds()
         n = ids.GetNumberOfIds()
         for k in range(n):
             a, b = ids.GetId(k), ids.GetId((k + 1) % n)
-            directed.setdefault((min(a, b), max(a, b)), []).append((a, b))
+            directed.setdefault((min(a, b), max(a, b)), []).append((a, b, c))
+    return directed
+
+
+def edge_source(grid, edges, name, values):
+    """A source of the lines `edges` (point pairs of grid) with the cell array `name`."""
+    from vtkmodules.vtkCommonCore import vtkIntArray, vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
     lines, labels = vtkCellArray(), vtkIntArray()
-    labels.SetName("curve")
-    counts = {}
-    for uses in directed.values():
-        if len(uses) == 1:
-            a, b = uses[0]
-            lines.InsertNextCell(2, (a, b))
-            labels.InsertNextValue(curve.GetValue(a))
-            counts[curve.GetValue(a)] = counts.get(curve.GetValue(a), 0) + 1
-    boundary = vtkPolyData()
+    labels.SetName(name)
+    for (a, b), v in zip(edges, values):
+        lines.InsertNextCell(2, (a, b))
+        labels.InsertNextValue(v)
+    data = vtkPolyData()
     points = vtkPoints()
     points.DeepCopy(grid.GetPoints())
-    boundary.SetPoints(points)
-    boundary.SetLines(lines)
-    boundary.GetCellData().AddArray(labels)
+    data.SetPoints(points)
+    data.SetLines(lines)
+    data.GetCellData().AddArray(labels)
     source = pvs.TrivialProducer()
-    source.GetClientSideObject().SetOutput(boundary)
+    source.GetClientSideObject().SetOutput(data)
+    return source
+
+
+def curves_picture(mesher_cls, data, name, mode_args, out):
+    """The mesh's edges, and its boundary edges thick, coloured by curve (BoundaryCurve at the
+    point each leaves, the domain on its left). Returns {curve: edges}."""
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    mesh = mesher_cls(Input=reader, **mode_args)
+    mesh.UpdatePipeline()
+    grid = servermanager.Fetch(mesh)
+    curve = grid.GetPointData().GetArray("BoundaryCurve")
+    edges, values, counts = [], [], {}
+    for uses in edge_uses(grid).values():
+        if len(uses) == 1:
+            a, b, _ = uses[0]
+            edges.append((a, b))
+            values.append(curve.GetValue(a))
+            counts[curve.GetValue(a)] = counts.get(curve.GetValue(a), 0) + 1
+    source = edge_source(grid, edges, "curve", values)
     view = white_view([1600, 560])
     shown_mesh = Show(mesh, view)
     shown_mesh.SetRepresentationType("Wireframe")
@@ -175,6 +191,50 @@ def curves_picture(mesher_cls, data, name, mode_args, out):
     view.Representations.remove(shown_mesh)
     view.ViewSize = [900, 900]
     return counts
+
+
+def regions_picture(mesher_cls, data, name, mode_args, out):
+    """The mesh of a domain of regions, its cells coloured by Region, the edges between regions
+    thick and black. Returns ({label: cells}, edges between regions)."""
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    mesh = mesher_cls(Input=reader, RegionArray="Region", **mode_args)
+    mesh.UpdatePipeline()
+    grid = servermanager.Fetch(mesh)
+    region = grid.GetCellData().GetArray("Region")
+    cells = {}
+    for c in range(grid.GetNumberOfCells()):
+        cells[region.GetValue(c)] = cells.get(region.GetValue(c), 0) + 1
+    between = [(u[0][0], u[0][1]) for u in edge_uses(grid).values()
+               if len(u) == 2 and region.GetValue(u[0][2]) != region.GetValue(u[1][2])]
+    view = white_view([1600, 820])
+    shown_mesh = Show(mesh, view)
+    shown_mesh.SetRepresentationType("Surface With Edges")
+    shown_mesh.EdgeColor = [0.25, 0.25, 0.25]
+    shown_mesh.Ambient, shown_mesh.Diffuse = 0.4, 0.7  # the pastel colours as they are
+    ColorBy(shown_mesh, ("CELLS", "Region"))
+    lut = GetColorTransferFunction("Region")
+    lut.InterpretValuesAsCategories = 1
+    lut.Annotations = sum(([str(c), "region %d" % c] for c in sorted(cells)), [])
+    lut.ApplyPreset("Brewer Qualitative Pastel1", True)
+    bar = GetScalarBar(lut, view)
+    bar.Title = "Region"
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    shown_mesh.SetScalarBarVisibility(view, True)
+    shown = Show(edge_source(grid, between, "interface", [1] * len(between)), view)
+    shown.LineWidth = 5.0
+    shown.ColorArrayName = ["POINTS", ""]
+    shown.AmbientColor = shown.DiffuseColor = [0.0, 0.0, 0.0]
+    view.CameraParallelProjection = 1
+    x0, x1, y0, y1 = grid.GetBounds()[:4]
+    look_at(view, 0.5 * (x0 + x1) + 0.06 * (x1 - x0), 0.5 * (y0 + y1),
+            0.6 * max(y1 - y0, (x1 - x0) * 820.0 / 1600.0))
+    SaveScreenshot(out, view, ImageResolution=[1600, 820])
+    shown_mesh.SetScalarBarVisibility(view, False)
+    view.Representations.remove(shown)
+    view.Representations.remove(shown_mesh)
+    view.ViewSize = [900, 900]
+    return cells, len(between)
 
 
 def main():
@@ -238,6 +298,9 @@ def main():
     counts = curves_picture(mesher, args.data, "step_layers.vtp", tensor,
                             os.path.join(args.out, "step_curves.png"))
     print("step_layers: boundary curves (edges) %s" % sorted(counts.items()))
+    cells, between = regions_picture(mesher, args.data, "materials.vtp", mode,
+                                     os.path.join(args.out, "materials_regions.png"))
+    print("materials: cells per region %s, %d edges between regions" % (sorted(cells.items()), between))
 
 
 if __name__ == "__main__":

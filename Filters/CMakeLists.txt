@@ -30,6 +30,7 @@ set(private_sources
   Core/aqmGmshWriter.cxx
   Core/aqmBoundaryCurves.cxx
   Core/aqmQuadraticCells.cxx
+  Core/aqmRegions.cxx
   Core/aqmHessianMetric.cxx
   aqmVTKInput.cxx)
 set(headers
@@ -58,6 +59,7 @@ set(headers
   Core/aqmGmshWriter.h
   Core/aqmBoundaryCurves.h
   Core/aqmQuadraticCells.h
+  Core/aqmRegions.h
   Core/aqmHessianMetric.h
   Core/aqmError.h
   Core/aqmEdgeKey.h

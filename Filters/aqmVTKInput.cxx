@@ -256,6 +256,74 @@ std::vector<std::vector<vtkIdType>> ChainLoops(
   }
   return loops;
 }
+
+/// Each region's domain (Problem::Regions), from the background mesh's triangles and their
+/// labels: the edges in one of its triangles chained into its loops, each segment's neighbour the
+/// region of the triangle across it (-1: none, the outer boundary).
+void ReadRegions(Problem& pb, const std::vector<std::array<vtkIdType, 3>>& triangles,
+  const std::vector<int>& labels, const std::function<Vec2(vtkIdType)>& internalPoint,
+  vtkPolyData* pd)
+{
+  std::map<int, int> index;
+  for (int l : labels)
+  {
+    index.emplace(l, 0);
+  }
+  for (auto& [label, i] : index)
+  {
+    i = static_cast<int>(pb.RegionLabels.size());
+    pb.RegionLabels.push_back(label);
+  }
+  // Per edge, the regions of the (at most two) triangles at it.
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> at;
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      at[{ std::min(a, b), std::max(a, b) }].push_back(index[labels[t]]);
+    }
+  }
+  const int count = static_cast<int>(pb.RegionLabels.size());
+  std::vector<std::vector<std::pair<vtkIdType, vtkIdType>>> boundary(count);
+  for (const auto& [e, rs] : at)
+  {
+    if (rs.size() == 1 || rs[0] != rs[1])
+    {
+      for (int r : rs)
+      {
+        boundary[r].push_back(e);
+      }
+    }
+  }
+  for (int r = 0; r < count; ++r)
+  {
+    const std::string what = "boundary of region " + std::to_string(pb.RegionLabels[r]);
+    std::vector<Loop> geometry;
+    std::vector<std::vector<int>> neighbours;
+    for (const auto& l : ChainLoops(boundary[r], pd, what.c_str()))
+    {
+      geometry.emplace_back();
+      neighbours.emplace_back();
+      for (size_t k = 0; k < l.size(); ++k)
+      {
+        geometry.back().push_back(internalPoint(l[k]));
+        const vtkIdType a = l[k], b = l[(k + 1) % l.size()];
+        const std::vector<int>& rs = at[{ std::min(a, b), std::max(a, b) }];
+        neighbours.back().push_back(rs.size() == 2 ? (rs[0] == r ? rs[1] : rs[0]) : -1);
+      }
+    }
+    try
+    {
+      pb.Regions.emplace_back(std::move(geometry));
+    }
+    catch (const InputError& e)
+    {
+      throw InputError("region " + std::to_string(pb.RegionLabels[r]) + ": " + e.what());
+    }
+    pb.Regions.back().SetNeighbours(std::move(neighbours));
+  }
+}
 }
 
 std::vector<Metric> ReadPointMetrics(vtkDataSet* input, const MetricOptions& options)
@@ -414,9 +482,45 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     }
   }
 
-  // (a) Polygonal cells: a background mesh.
+  // (a) Polygonal cells: a background mesh; with regions, each triangle's label.
   std::vector<std::array<vtkIdType, 3>> triangles;
+  std::vector<int> labels;
+  const bool regions = !options.RegionArray.empty();
+  vtkDataArray* regionArray = nullptr;
+  if (regions)
   {
+    regionArray = pd->GetCellData()->GetArray(options.RegionArray.c_str());
+    if (!regionArray)
+    {
+      throw InputError("the input has no cell array \"" + options.RegionArray + "\" (the regions)");
+    }
+    if (regionArray->GetNumberOfComponents() != 1)
+    {
+      throw InputError("the region array \"" + options.RegionArray + "\" has " +
+        std::to_string(regionArray->GetNumberOfComponents()) + " components; it needs one");
+    }
+  }
+  auto labelOf = [&](vtkIdType cell)
+  {
+    const double v = regionArray->GetTuple1(cell);
+    if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 1e9)
+    {
+      throw InputError("the region array \"" + options.RegionArray + "\" holds " +
+        std::to_string(v) + " at cell " + std::to_string(cell) + ", not a whole number");
+    }
+    return static_cast<int>(v);
+  };
+  {
+    // Cell ids of the polygons and strips: after the vertices and lines.
+    vtkIdType cellId = pd->GetNumberOfVerts() + pd->GetNumberOfLines();
+    auto label = [&]()
+    {
+      if (regions)
+      {
+        labels.resize(triangles.size(), labelOf(cellId));
+      }
+      ++cellId;
+    };
     vtkNew<vtkIdList> tri;
     vtkNew<vtkPolygon> polygon;
     const vtkIdType* ids = nullptr;
@@ -431,6 +535,7 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       if (n == 3)
       {
         triangles.push_back({ canon[ids[0]], canon[ids[1]], canon[ids[2]] });
+        label();
         continue;
       }
       polygon->Initialize(n, ids, pd->GetPoints());
@@ -444,6 +549,7 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
         triangles.push_back({ canon[ids[tri->GetId(k)]], canon[ids[tri->GetId(k + 1)]],
           canon[ids[tri->GetId(k + 2)]] });
       }
+      label();
     }
     vtkCellArray* strips = pd->GetStrips();
     for (strips->InitTraversal(); strips->GetNextCell(n, ids);)
@@ -452,7 +558,13 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       {
         triangles.push_back({ canon[ids[k]], canon[ids[k + 1]], canon[ids[k + 2]] });
       }
+      label();
     }
+  }
+  if (regions && triangles.empty())
+  {
+    throw InputError(
+      "regions (the cell array \"" + options.RegionArray + "\") need a domain of polygonal cells");
   }
 
   std::vector<std::vector<vtkIdType>> loops;
@@ -460,10 +572,23 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   {
     // A triangle with a repeated point (merged coordinates, a strip's restart) has no area, and its
     // remaining edge would count twice.
-    triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
-                      [](const std::array<vtkIdType, 3>& t)
-                      { return t[0] == t[1] || t[1] == t[2] || t[0] == t[2]; }),
-      triangles.end());
+    {
+      size_t kept = 0;
+      for (size_t i = 0; i < triangles.size(); ++i)
+      {
+        const auto& t = triangles[i];
+        if (t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+        {
+          if (regions)
+          {
+            labels[kept] = labels[i];
+          }
+          triangles[kept++] = t;
+        }
+      }
+      triangles.resize(kept);
+      labels.resize(regions ? kept : 0);
+    }
     if (triangles.empty())
     {
       throw InputError("every polygon of the input is degenerate (repeated points)");
@@ -534,6 +659,10 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       }
     }
     loops = ChainLoops(boundary, pd, "boundary of the polygonal cells");
+    if (regions)
+    {
+      ReadRegions(pb, triangles, labels, internalPoint, pd);
+    }
   }
   else
   {
@@ -1033,6 +1162,25 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
           std::to_string(i) + ", not a whole number >= 0");
       }
       mesh.BoundaryCurve[static_cast<size_t>(i)] = static_cast<int>(v);
+    }
+  }
+  // Regions, where the mesh has them (vtkAnisotropicQuadMesher's cell array).
+  if (vtkDataArray* regions = input->GetCellData()->GetArray("Region"))
+  {
+    if (regions->GetNumberOfComponents() != 1)
+    {
+      throw InputError("the Region cell array has " +
+        std::to_string(regions->GetNumberOfComponents()) + " components, not 1");
+    }
+    for (vtkIdType c = 0; c < static_cast<vtkIdType>(mesh.Cells.size()); ++c)
+    {
+      const double v = regions->GetTuple1(c);
+      if (!(std::fabs(v) <= 1e9) || v != std::floor(v))
+      {
+        throw InputError("the Region cell array is " + std::to_string(v) + " at cell " +
+          std::to_string(c) + ", not a whole number");
+      }
+      mesh.Region.push_back(static_cast<int>(v));
     }
   }
   return mesh;

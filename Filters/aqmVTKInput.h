@@ -52,6 +52,9 @@ struct MetricOptions
   /// triangulation of those points (constrained by the loops) instead of spread over a 128 x 128
   /// grid by Laplacian smoothing (the paper's section 4.3, the default).
   bool InterpolateScattered = false;
+  /// Material interfaces (aqmRegions.h): a cell array of the polygonal cells whose whole numbers
+  /// label the regions the mesh must follow (empty: none). ReadPointMetrics ignores it.
+  std::string RegionArray;
 };
 
 struct Problem
@@ -60,6 +63,10 @@ struct Problem
   double Scale = 1.0;
   double Z = 0.0;
   std::unique_ptr<Domain> Dom; ///< in internal coordinates
+  /// With MetricOptions::RegionArray: each region (by increasing label) as a domain of its own,
+  /// its neighbours set (Domain::SetNeighbours), and its label.
+  std::vector<Domain> Regions;
+  std::vector<int> RegionLabels;
   /// In internal coordinates, limited along curved walls, its isotropic regions oriented.
   std::unique_ptr<MetricField> Field;
   CurvatureLimitReport CurvatureLimit;
@@ -131,7 +138,8 @@ AQMFILTERS_EXPORT SampledField ToSampledField(
 /// The points and the quad/triangle cells (VTK_TRIANGLE, VTK_QUAD, VTK_POLYGON of 3 or 4 points)
 /// of `input`, or its second-order quads (VTK_QUADRATIC_QUAD, VTK_BIQUADRATIC_QUAD: the corners
 /// in Cells, the other nodes in SecondOrder), as vtkGmshMeshWriter hands them to the core, with
-/// its "BoundaryCurve" point array if it has one (one component of whole numbers >= 0); throws
+/// its "BoundaryCurve" point array if it has one (one component of whole numbers >= 0) and its
+/// "Region" cell array if it has one (one component of whole numbers); throws
 /// aqm::InputError on other cells, on linear and second-order cells together, or on such an array
 /// that is not.
 AQMFILTERS_EXPORT PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input);

@@ -8,10 +8,12 @@
 #include "Core/aqmPackingStats.h"
 #include "Core/aqmQuadMesher.h"
 #include "Core/aqmQuadraticCells.h"
+#include "Core/aqmRegions.h"
 #include "aqmVTKInput.h"
 #include "vtkQuadMeshQuality.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -128,7 +130,10 @@ vtkAnisotropicQuadMesher::vtkAnisotropicQuadMesher()
   this->SetNumberOfOutputPorts(2);
 }
 
-vtkAnisotropicQuadMesher::~vtkAnisotropicQuadMesher() = default;
+vtkAnisotropicQuadMesher::~vtkAnisotropicQuadMesher()
+{
+  this->SetRegionArray(nullptr);
+}
 
 vtkUnstructuredGrid* vtkAnisotropicQuadMesher::GetOutput()
 {
@@ -188,8 +193,11 @@ int vtkAnisotropicQuadMesher::RequestData(
     // measured pairs by both nodes' sizes; before the smoothing of a metric given at loop points
     // ignored isotropic points' directions, 7, of which 2 needed 0.125).
     aqm::MetricOptions metricOptions = this->GetMetricOptions();
+    const std::string regionArray = aqm::FromProperty(this->RegionArray);
+    metricOptions.RegionArray = aqm::IsNoArray(regionArray) ? std::string() : regionArray;
     aqm::Problem pb;
     aqm::QuadMesh result;
+    std::vector<int> cellRegion;
     aqm::MeshValidity validity;
     std::vector<std::pair<int, int>> boundaryEdges;
     double checkSeconds = 0.0;
@@ -201,7 +209,17 @@ int vtkAnisotropicQuadMesher::RequestData(
       this->SetProgressText("Reading the domain and the metric");
       this->UpdateProgress(0.0);
       pb = aqm::ReadProblem(input, metricOptions);
-      result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      if (pb.Regions.empty())
+      {
+        result = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      }
+      else
+      {
+        aqm::RegionMesh joined =
+          aqm::MeshRegions(*pb.Dom, pb.Regions, *pb.Field, settings, pb.RegionLabels);
+        result = std::move(joined.Mesh);
+        cellRegion = std::move(joined.CellRegion);
+      }
       auto t0 = Clock::now();
       this->SetProgressText("Checking the mesh");
       this->UpdateProgress(0.9);
@@ -356,6 +374,17 @@ int vtkAnisotropicQuadMesher::RequestData(
     }
     second = aqm::QuadraticQuads(); // its points, cells and labels are in the output now
     aqm::AddQualityArrays(mesh, std::move(quality));
+    if (!cellRegion.empty())
+    {
+      vtkNew<vtkIntArray> region;
+      region->SetName("Region");
+      region->SetNumberOfValues(static_cast<vtkIdType>(cellRegion.size()));
+      for (size_t c = 0; c < cellRegion.size(); ++c)
+      {
+        region->SetValue(static_cast<vtkIdType>(c), pb.RegionLabels[cellRegion[c]]);
+      }
+      mesh->GetCellData()->AddArray(region);
+    }
     mesh->GetPointData()->SetActiveTensors("Metric");
     aqm::AddFieldString(mesh, "MeshValidity", validity.Describe());
     aqm::AddFieldString(mesh, "BoundaryCurves", curveSummary);
@@ -422,6 +451,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "OutputMode: " << this->OutputMode << "\n";
   os << indent << "OutputCellType: " << this->OutputCellType << "\n";
+  os << indent << "RegionArray: " << (this->RegionArray ? this->RegionArray : "(none)") << "\n";
   os << indent << "MergeScore: " << this->MergeScore << "\n";
   os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
   os << indent << "ValenceCost: " << this->ValenceCost << "\n";

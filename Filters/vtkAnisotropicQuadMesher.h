@@ -100,6 +100,22 @@ public:
 
   ///@{
   /**
+   * Material interfaces: the name of a cell array of the input's polygonal cells (a background
+   * mesh) whose whole numbers label regions (materials, subdomains). Each region is meshed with
+   * the others' nodes on the interfaces between them shared (an interface's ends are corners
+   * whatever their angle; its nodes do not slide): every output cell lies in one region, its label
+   * in the cell array "Region", and the mesh is conforming across the interfaces
+   * (Filters/Core/aqmRegions.h). A second-order cell's node on an interface is the edge's
+   * midpoint. Default none (null, empty, "(none)" or "None"): the cells' union is one domain. A
+   * missing array, one of more than one component or of other than whole numbers, or regions
+   * without polygonal cells are an error.
+   */
+  vtkSetStringMacro(RegionArray);
+  vtkGetStringMacro(RegionArray);
+  ///@}
+
+  ///@{
+  /**
    * How triangle pairs are ranked for merging (step 6). Default METRIC_SCORE.
    */
   vtkSetClampMacro(MergeScore, int, METRIC_SCORE, PAPER_SCORE);
@@ -272,6 +288,7 @@ protected:
 
   int OutputMode = ALL_QUAD;
   int OutputCellType = 9; // VTK_QUAD
+  char* RegionArray = nullptr;
   int MergeScore = METRIC_SCORE;
   int AugmentDepth = 6;
   double ValenceCost = 0.3;

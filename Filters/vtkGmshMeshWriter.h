@@ -18,15 +18,19 @@
  * "BoundaryCurve" array, the edges of curve c (those leaving the points where the array is c, a
  * whole number > 0) are also the 1D physical group "curve_c", tags following the loops'; edges
  * leaving points where it is 0 (a boundary changed by a filter after the mesher) are on no
- * curve, in their loop's group only. Node tag i + 1 is
+ * curve, in their loop's group only. With a "Region" cell array (vtkAnisotropicQuadMesher's
+ * RegionArray: whole numbers), each region L is a surface entity and the 2D physical group
+ * "region_L" instead of "domain", and the edges between two regions' cells are the 1D groups
+ * "interface_A_B" (A < B). Node tag i + 1 is
  * point i (when every point is used by a cell), element tag c + 1 is cell c. The full layout:
  * Filters/Core/aqmGmshWriter.h.
  *
  * Errors (other cell types, empty input, clockwise or degenerate cells, non-manifold edges or a
- * boundary that touches itself, a BoundaryCurve array not as above; second-order cells mixed with
- * linear ones, 8- with 9-node quads, or triangles with them, two middle nodes for one edge, or a
- * middle node that is also a corner, a centre or another edge's; a file that cannot be written)
- * go through vtkErrorMacro, set the error code and leave no file: the mesh goes to FileName +
+ * boundary that touches itself, a BoundaryCurve or Region array not as above; second-order cells
+ * mixed with linear ones, 8- with 9-node quads, or triangles with them, two middle nodes for one
+ * edge, or a middle node that is also a corner, a centre or another edge's; a file that cannot be
+ * written) go through vtkErrorMacro, set the error code and leave no file: the mesh goes to
+ * FileName +
  * ".part" first, which is renamed to FileName only once complete. Write() returns 0 on any error.
  */
 #ifndef vtkGmshMeshWriter_h

@@ -65,6 +65,26 @@
           nodes, at the centre. Quadratic cells need the All Quad output mode.
         </Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="RegionArray"
+                            label="Region Array"
+                            command="SetRegionArray"
+                            number_of_elements="1"
+                            default_values="(none)">
+        <ArrayListDomain name="array_list" attribute_type="Scalars"
+                         input_domain_name="input_cell_scalar" none_string="(none)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          Material interfaces: a cell array of the input's polygonal cells whose whole numbers
+          label regions (materials). Every output cell lies in one region and carries its label
+          in the cell array "Region"; the mesh follows the interfaces between regions (their
+          nodes shared, their ends corners) and is conforming across them; the Gmsh writer writes
+          one 2D physical group per region and one 1D group per interface. "(none)" (default):
+          the cells' union is one domain.
+        </Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="MergeScore"
                          label="Merge Score"
                          command="SetMergeScore"
@@ -254,6 +274,9 @@
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>
         <Property name="OutputCellType"/>
+      </PropertyGroup>
+      <PropertyGroup label="Regions">
+        <Property name="RegionArray"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Anisotropic Quad Meshing"/>

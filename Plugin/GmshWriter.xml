@@ -17,6 +17,9 @@
         tag k "boundary_k": boundary_1 the largest loop (the outer boundary), then the holes.
         With a "BoundaryCurve" point array (the Anisotropic Quad Mesher's), each boundary curve c
         (the edges leaving the points where it is c) is also the 1D physical group "curve_c".
+        With a "Region" cell array (the mesher's Region Array), each region L is the 2D group
+        "region_L" instead of "domain", and the edges between two regions' cells are the 1D
+        groups "interface_A_B".
         Node tag i + 1 is point i, element tag c + 1 is cell c. No other point or cell data is
         written. Other cell types, clockwise cells or a non-manifold boundary are an error and
         leave no file.

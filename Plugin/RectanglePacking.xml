@@ -39,6 +39,9 @@
                           optional="1"/>
         <InputArrayDomain name="input_scalar" attribute_type="point" number_of_components="1"
                           optional="1"/>
+        <!-- The mesher's regions (a cell array). -->
+        <InputArrayDomain name="input_cell_scalar" attribute_type="cell"
+                          number_of_components="1" optional="1"/>
         <Documentation>
           A dataset in a plane z = constant: polygonal cells covering the domain, or closed
           polylines bounding it (with optional vertex cells carrying metric samples inside). An

@@ -44,6 +44,7 @@ aqm_add_cxx_test(TestAlignmentRepair ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestAlignmentPolish ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestQuadraticCells ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
+aqm_add_cxx_test(TestRegions ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestProgressAbort ARGS "${AQM_DATA_DIR}")
@@ -263,6 +264,16 @@ add_test(NAME CLI.CellsNeedMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" 
   "${AQM_TEST_OUTPUT_DIR}/cli_cells.vtp" --cells quad8)
 set_tests_properties(CLI.CellsNeedMesh PROPERTIES
   PASS_REGULAR_EXPRESSION "--cells quad8 and quad9 need an OUTPUT mesh file")
+# Regions: they need a mesh; a missing region array is an error naming it, once.
+add_test(NAME CLI.RegionsNeedMesh COMMAND ${_aqmesh} "${AQM_DATA_DIR}/materials.vtp" --packed
+  "${AQM_TEST_OUTPUT_DIR}/cli_regions.vtp" --regions Region)
+set_tests_properties(CLI.RegionsNeedMesh PROPERTIES
+  PASS_REGULAR_EXPRESSION "--regions needs an OUTPUT mesh file")
+add_test(NAME CLI.MissingRegionArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/materials.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_no_regions.vtu" --regions Nope)
+set_tests_properties(CLI.MissingRegionArray PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: the input has no cell array .Nope. [(]the regions[)]"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge
@@ -289,6 +300,17 @@ if (AQM_GMSH_EXECUTABLE)
       --direction X2 --size BaseSize --aspect AspectRatio --cells quad9)
     set_tests_properties(CLI.GmshReadBackQuad9 PROPERTIES TIMEOUT 120 LABELS "gmsh"
       FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    # Regions: a surface and a group per region, the interfaces as curves; linear and 9-node.
+    add_test(NAME CLI.GmshReadBackRegions COMMAND "${Python3_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
+      "${AQM_DATA_DIR}/materials.vtp" "${AQM_TEST_OUTPUT_DIR}/regions"
+      --direction X2 --size BaseSize --aspect AspectRatio --regions Region)
+    add_test(NAME CLI.GmshReadBackRegionsQuad9 COMMAND "${Python3_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
+      "${AQM_DATA_DIR}/materials.vtp" "${AQM_TEST_OUTPUT_DIR}/regions_quad9"
+      --direction X2 --size BaseSize --aspect AspectRatio --regions Region --cells quad9)
+    set_tests_properties(CLI.GmshReadBackRegions CLI.GmshReadBackRegionsQuad9 PROPERTIES
+      TIMEOUT 120 LABELS "gmsh" FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
   endif ()
 endif ()
 

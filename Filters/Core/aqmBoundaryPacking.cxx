@@ -1,7 +1,10 @@
 #include "aqmBoundaryPacking.h"
 
+#include "aqmError.h"
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace aqm
 {
@@ -71,6 +74,48 @@ ArcTable Tabulate(const Loop& loop, int first, int count, const std::function<Me
   return t;
 }
 
+/// An interface's chain (between two corners, or a whole loop) as both regions beside it see it:
+/// its points from its lexicographically smaller end, or, closed, from its start towards the
+/// smaller of its start's two neighbours. The two regions run the chain in opposite directions;
+/// taken this way, they compute its nodes with the same arithmetic on the same points, so the
+/// nodes are the same to the last bit.
+struct Chain
+{
+  Loop P; ///< the chain's count + 1 points (closed: the first repeated at the end)
+  bool Reversed = false;
+};
+
+Chain CanonicalChain(const Loop& loop, int first, int count)
+{
+  const int n = static_cast<int>(loop.size());
+  Chain c;
+  for (int k = 0; k <= count; ++k)
+  {
+    c.P.push_back(loop[(first + k) % n]);
+  }
+  auto less = [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); };
+  c.Reversed = count == n ? less(c.P[count - 1], c.P[1]) : less(c.P[count], c.P[0]);
+  if (c.Reversed)
+  {
+    std::reverse(c.P.begin(), c.P.end());
+  }
+  return c;
+}
+
+/// The sum of the turning angles at the inner points of points[first .. first + count] (mod n).
+double ChainTurn(const Loop& loop, int first, int count)
+{
+  const int n = static_cast<int>(loop.size());
+  double turn = 0.0;
+  for (int k = 1; k < count; ++k)
+  {
+    const int v = (first + k) % n;
+    const Vec2 a = loop[v] - loop[(v + n - 1) % n], b = loop[(v + 1) % n] - loop[v];
+    turn += TurningAngle(a, b);
+  }
+  return turn;
+}
+
 BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
 {
   auto it = std::upper_bound(t.S1.begin(), t.S1.end(), s);
@@ -112,28 +157,43 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
     const bool hasCorners = !corners.empty();
     if (!hasCorners)
     {
-      corners.push_back(0); // a smooth loop: start anywhere, the start is not a corner
+      // A smooth loop: start anywhere, the start is not a corner; an interface's at its
+      // lexicographically smallest point, where the region beyond starts too.
+      int start = 0;
+      for (int k = 1; domain.Neighbour(static_cast<int>(l), 0) >= 0 && k < n; ++k)
+      {
+        const Vec2 a = loop[k], b = loop[start];
+        start = a.x < b.x || (a.x == b.x && a.y < b.y) ? k : start;
+      }
+      corners.push_back(start);
     }
-    // First pass: the cell count of every chain, so that the loop gets at least 3 nodes.
+    // First pass: the cell count of every chain, so that the loop gets at least 3 nodes. An
+    // interface's chain is measured along its canonical points (CanonicalChain).
     std::vector<ArcTable> tables;
+    std::vector<Chain> chains(corners.size());
+    std::vector<char> shared(corners.size(), 0);
     std::vector<int> cells;
     for (size_t c = 0; c < corners.size(); ++c)
     {
       const int first = corners[c];
       const int last = corners[(c + 1) % corners.size()];
       const int count = ((last - first) % n + n) % n == 0 ? n : ((last - first) % n + n) % n;
-      tables.push_back(Tabulate(loop, first, count, packingMetric));
+      shared[c] = domain.Neighbour(static_cast<int>(l), first) >= 0;
+      if (shared[c])
+      {
+        chains[c] = CanonicalChain(loop, first, count);
+      }
+      const Loop& points = shared[c] ? chains[c].P : loop;
+      const int from = shared[c] ? 0 : first;
+      tables.push_back(Tabulate(points, from, count, packingMetric));
       // Enough cells that no segment turns by more than MaxTurn along the curve, so that the chord
       // stays close to the curve (the conversion moves boundary midpoints onto the curve).
-      double turn = 0.0;
-      for (int k = 1; k < count; ++k)
-      {
-        const int v = (first + k) % n;
-        const Vec2 a = loop[v] - loop[(v + n - 1) % n], b = loop[(v + 1) % n] - loop[v];
-        turn += TurningAngle(a, b);
-      }
+      const double turn = ChainTurn(points, from, count);
       const int byTurn = static_cast<int>(std::ceil(turn / maxTurn - 1e-9));
-      cells.push_back(std::max({ 1, byTurn, static_cast<int>(std::lround(tables.back().Length)) }));
+      // A closed interface gets its 3 nodes here, where both regions agree.
+      const int least = shared[c] && count == n ? 3 : 1;
+      cells.push_back(
+        std::max({ least, byTurn, static_cast<int>(std::lround(tables.back().Length)) }));
     }
     int total = 0;
     for (int c : cells)
@@ -142,14 +202,22 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
     }
     while (total < 3)
     {
-      // Give the extra cell to the chain with the longest cells.
-      size_t best = 0;
-      for (size_t c = 1; c < cells.size(); ++c)
+      // Give the extra cell to the chain with the longest cells, not to an interface's (the
+      // region beyond would not know).
+      int best = -1;
+      for (size_t c = 0; c < cells.size(); ++c)
       {
-        if (tables[c].Length / cells[c] > tables[best].Length / cells[best])
+        if (!shared[c] &&
+          (best < 0 || tables[c].Length / cells[c] > tables[best].Length / cells[best]))
         {
-          best = c;
+          best = static_cast<int>(c);
         }
+      }
+      if (best < 0)
+      {
+        throw InputError("a region bounded by interfaces only is too small for the metric: its "
+                         "boundary takes " +
+          std::to_string(total) + " cells, 3 are needed");
       }
       ++cells[best];
       ++total;
@@ -167,8 +235,33 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       for (int k = 1; k < cells[c]; ++k)
       {
         out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
-        out.Nodes.push_back(
-          NodeAt(loop, static_cast<int>(l), tables[c], tables[c].Length * k / cells[c]));
+        if (!shared[c])
+        {
+          out.Nodes.push_back(
+            NodeAt(loop, static_cast<int>(l), tables[c], tables[c].Length * k / cells[c]));
+          continue;
+        }
+        // On the canonical points, then back to the loop's segments.
+        const Chain& chain = chains[c];
+        const int j = chain.Reversed ? cells[c] - k : k;
+        BoundaryNode node =
+          NodeAt(chain.P, static_cast<int>(l), tables[c], tables[c].Length * j / cells[c]);
+        const int count = static_cast<int>(chain.P.size()) - 1;
+        if (!chain.Reversed)
+        {
+          node.Segment = (corners[c] + node.Segment) % n;
+        }
+        else
+        {
+          node.Segment = (corners[c] + count - node.Segment - 1) % n;
+          node.T = 1.0 - node.T;
+          if (node.T >= 1.0)
+          {
+            node.Segment = (node.Segment + 1) % n;
+            node.T = 0.0;
+          }
+        }
+        out.Nodes.push_back(node);
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <sstream>
+#include <string>
 
 namespace aqm
 {
@@ -715,11 +716,30 @@ std::vector<int> Domain::Corners(int l, double featureAngleDeg) const
   {
     const Vec2 u = loop[k] - loop[(k + n - 1) % n], v = loop[(k + 1) % n] - loop[k];
     const double c = Dot(u, v) / (Norm(u) * Norm(v));
-    if (c < cosLimit)
+    if (c < cosLimit || this->Neighbour(l, (k + n - 1) % n) != this->Neighbour(l, k))
     {
       corners.push_back(k);
     }
   }
   return corners;
+}
+
+void Domain::SetNeighbours(std::vector<std::vector<int>> neighbours)
+{
+  if (neighbours.size() != this->Loops.size())
+  {
+    throw InputError("the interfaces name " + std::to_string(neighbours.size()) +
+      " loops; the domain has " + std::to_string(this->Loops.size()));
+  }
+  for (size_t l = 0; l < neighbours.size(); ++l)
+  {
+    if (neighbours[l].size() != this->Loops[l].size())
+    {
+      throw InputError("the interfaces of loop " + std::to_string(l) + " name " +
+        std::to_string(neighbours[l].size()) + " segments; it has " +
+        std::to_string(this->Loops[l].size()));
+    }
+  }
+  this->Neighbours = std::move(neighbours);
 }
 }

@@ -86,7 +86,22 @@ public:
     Vec2 p, double near, bool wholeBoundary = true, int* considered = nullptr) const;
   /// Indices of the vertices of loop `l` whose turning angle exceeds `featureAngleDeg` by more
   /// than 1e-6 degrees (a regular 12-gon at 30 has no corner, whatever the rounding).
+  /// With neighbours set (SetNeighbours), also every vertex where the region on the other side
+  /// changes (each end of an interface), whatever its angle.
   std::vector<int> Corners(int l, double featureAngleDeg) const;
+
+  /// Material interfaces (aqmRegions.h): for every loop, for every segment (from point k to k + 1),
+  /// the region on its other side, or -1 (the outer boundary; the default). Boundary nodes on a
+  /// segment with a region beyond it are shared with that region: its packing places them the same
+  /// way from either side and the smoothing does not move them. Throws InputError on sizes that do
+  /// not match the loops.
+  void SetNeighbours(std::vector<std::vector<int>> neighbours);
+  /// The region beyond segment `segment` of loop `l` (-1: none).
+  int Neighbour(int l, int segment) const
+  {
+    return this->Neighbours.empty() ? -1 : this->Neighbours[l][segment];
+  }
+  bool HasInterfaces() const { return !this->Neighbours.empty(); }
 
 private:
   struct Segment
@@ -109,6 +124,7 @@ private:
 
   std::vector<Loop> Loops;
   std::vector<int> Depths;
+  std::vector<std::vector<int>> Neighbours; ///< empty: no interfaces
   std::vector<Segment> Segments;
   Vec2 Lo, Hi;
   double Area = 0.0;

@@ -250,25 +250,31 @@ std::vector<BoundaryLoop> FindBoundaryLoops(const PlanarCellMesh& mesh)
 
 namespace
 {
-/// A run of a loop's boundary edges on one curve: the edges from the loop's node First (after
-/// the loop is turned to start at a curve's first node) to First + Edges (mod the loop's size).
+/// A run of a loop's boundary edges on one curve (and, with regions, at cells of one region): the
+/// edges from the loop's node First (after the loop is turned to start at a piece's first node)
+/// to First + Edges (mod the loop's size).
 struct CurvePiece
 {
   int Loop = 0;     ///< 0-based, in file order
   size_t First = 0; ///< index in the turned loop's nodes
   size_t Edges = 0;
   int Curve = 0;    ///< the BoundaryCurve value (0: none given)
+  int Region = 0;   ///< the index of its cells' region (0 without regions)
   int EndPoint = 0; ///< point entity at its last node (its own start for a closed piece)
   int StartPoint = 0;
 };
 
 /// The pieces of every loop (turned in place to start at a piece's first node), and their point
-/// entities 1, 2, ... at the pieces' first nodes. Without curves, a loop is one closed piece from
-/// its smallest node, as before curves were written.
-std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<BoundaryLoop>& loops)
+/// entities 1, 2, ... at the pieces' first nodes. Without curves and regions, a loop is one closed
+/// piece from its smallest node, as before curves were written. With regions (`edgeRegion`, per
+/// boundary point the region of the edge leaving it), a loop is also cut where that region
+/// changes and at the nodes `interfaceEnd` marks (where an interface meets the boundary).
+std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<BoundaryLoop>& loops,
+  const std::vector<int>& edgeRegion, const std::vector<char>& interfaceEnd)
 {
   std::vector<CurvePiece> pieces;
   const bool curves = !mesh.BoundaryCurve.empty();
+  const bool regions = !edgeRegion.empty();
   if (curves && mesh.BoundaryCurve.size() != mesh.Points.size())
   {
     throw InputError("the BoundaryCurve array has " + std::to_string(mesh.BoundaryCurve.size()) +
@@ -280,15 +286,17 @@ std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<Bound
     std::vector<int>& nodes = loops[k].Nodes;
     const size_t n = nodes.size();
     auto curveAt = [&](size_t i) { return curves ? mesh.BoundaryCurve[nodes[i % n]] : 0; };
+    auto regionAt = [&](size_t i) { return regions ? edgeRegion[nodes[i % n]] : 0; };
     std::vector<size_t> starts;
-    for (size_t i = 0; i < n && curves; ++i)
+    for (size_t i = 0; i < n && (curves || regions); ++i)
     {
       if (curveAt(i) < 0)
       {
         throw InputError("the BoundaryCurve array is " + std::to_string(curveAt(i)) +
           ", not a curve number (>= 0), at the boundary " + PointName(mesh, nodes[i]));
       }
-      if (curveAt(i) != curveAt(i + n - 1))
+      if (curveAt(i) != curveAt(i + n - 1) || regionAt(i) != regionAt(i + n - 1) ||
+        (regions && interfaceEnd[nodes[i]]))
       {
         starts.push_back(i);
       }
@@ -307,9 +315,188 @@ std::vector<CurvePiece> SplitLoops(const PlanarCellMesh& mesh, std::vector<Bound
       piece.First = starts[j] - shift;
       piece.Edges = (j + 1 < starts.size() ? starts[j + 1] - shift : n) - piece.First;
       piece.Curve = curveAt(piece.First);
+      piece.Region = regionAt(piece.First);
       piece.StartPoint = ++point;
       piece.EndPoint = j + 1 < starts.size() ? point + 1 : firstPoint;
       pieces.push_back(piece);
+    }
+  }
+  return pieces;
+}
+
+/// The regions of a mesh with PlanarCellMesh::Region: their labels, increasing (a region's index
+/// is its place there), each cell's region, per boundary point the region of the boundary edge
+/// leaving it (-1 elsewhere), and the interfaces' edges: those between cells of two regions,
+/// directed as the cell of the lower region runs them (that region on the left). Empty without
+/// regions. Call after the boundary check (FindBoundaryLoops): every edge is in one or two cells.
+struct Regions
+{
+  struct Edge
+  {
+    int From, To, A, B; ///< A < B, the region indices on the left and on the right
+  };
+  std::vector<int> Labels;
+  std::vector<int> OfCell;
+  std::vector<int> EdgeRegion;
+  std::vector<Edge> Interface;
+};
+
+Regions ReadRegions(const PlanarCellMesh& mesh)
+{
+  Regions r;
+  if (mesh.Region.empty())
+  {
+    return r;
+  }
+  if (mesh.Region.size() != mesh.Cells.size())
+  {
+    throw InputError("the Region array has " + std::to_string(mesh.Region.size()) + " values for " +
+      std::to_string(mesh.Cells.size()) + " cells");
+  }
+  r.Labels = mesh.Region;
+  std::sort(r.Labels.begin(), r.Labels.end());
+  r.Labels.erase(std::unique(r.Labels.begin(), r.Labels.end()), r.Labels.end());
+  for (const int label : mesh.Region)
+  {
+    r.OfCell.push_back(static_cast<int>(
+      std::lower_bound(r.Labels.begin(), r.Labels.end(), label) - r.Labels.begin()));
+  }
+  struct Use
+  {
+    std::uint64_t Key;
+    int Cell, From, To;
+  };
+  std::vector<Use> uses;
+  for (size_t c = 0; c < mesh.Cells.size(); ++c)
+  {
+    const auto& cell = mesh.Cells[c];
+    const int n = CellSize(cell);
+    for (int i = 0; i < n; ++i)
+    {
+      uses.push_back(
+        { EdgeKey(cell[i], cell[(i + 1) % n]), static_cast<int>(c), cell[i], cell[(i + 1) % n] });
+    }
+  }
+  std::sort(uses.begin(), uses.end(),
+    [](const Use& u, const Use& v) { return u.Key != v.Key ? u.Key < v.Key : u.Cell < v.Cell; });
+  r.EdgeRegion.assign(mesh.Points.size(), -1);
+  for (size_t i = 0; i < uses.size();)
+  {
+    const size_t j = i + 1 < uses.size() && uses[i + 1].Key == uses[i].Key ? i + 2 : i + 1;
+    if (j == i + 1)
+    {
+      r.EdgeRegion[uses[i].From] = r.OfCell[uses[i].Cell];
+    }
+    else
+    {
+      const Use& u = uses[i];
+      const Use& v = uses[i + 1];
+      const int a = r.OfCell[u.Cell], b = r.OfCell[v.Cell];
+      if (a != b)
+      {
+        const Use& left = a < b ? u : v;
+        r.Interface.push_back({ left.From, left.To, std::min(a, b), std::max(a, b) });
+      }
+    }
+    i = j;
+  }
+  return r;
+}
+
+/// A run of interface edges between the same two regions (A on its left), from a vertex of the
+/// interfaces to the next (a node on the boundary, or where other than two interface edges, or
+/// two of different regions, meet), or closed (its first node repeated at the end, its smallest).
+struct InterfacePiece
+{
+  int A = 0, B = 0;
+  std::vector<int> Nodes;
+  int StartPoint = 0, EndPoint = 0;
+};
+
+/// The interfaces' pieces: from each vertex in increasing order, along each edge leaving it (by
+/// increasing end node), then the closed ones by their smallest node.
+std::vector<InterfacePiece> ChainInterfaces(
+  const Regions& regions, const std::vector<char>& onBoundary)
+{
+  const auto& edges = regions.Interface;
+  const size_t np = onBoundary.size();
+  std::vector<int> order(edges.size());
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    order[e] = static_cast<int>(e);
+  }
+  std::sort(order.begin(), order.end(),
+    [&](int u, int v)
+    {
+      return edges[u].From != edges[v].From ? edges[u].From < edges[v].From
+                                            : edges[u].To < edges[v].To;
+    });
+  std::vector<int> start(np + 1, 0), inCount(np, 0), inEdge(np, -1);
+  for (const auto& e : edges)
+  {
+    ++start[e.From + 1];
+  }
+  for (size_t v = 0; v < np; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    ++inCount[edges[e].To];
+    inEdge[edges[e].To] = static_cast<int>(e);
+  }
+  auto vertex = [&](int v)
+  {
+    if (onBoundary[v] || inCount[v] != 1 || start[v + 1] - start[v] != 1)
+    {
+      return true;
+    }
+    const auto& in = edges[inEdge[v]];
+    const auto& out = edges[order[start[v]]];
+    return in.A != out.A || in.B != out.B;
+  };
+  std::vector<char> visited(edges.size(), 0);
+  std::vector<InterfacePiece> pieces;
+  auto walk = [&](int e)
+  {
+    InterfacePiece piece;
+    piece.A = edges[e].A;
+    piece.B = edges[e].B;
+    piece.Nodes.push_back(edges[e].From);
+    while (true)
+    {
+      visited[e] = 1;
+      const int to = edges[e].To;
+      piece.Nodes.push_back(to);
+      if (to == piece.Nodes.front() || vertex(to))
+      {
+        break;
+      }
+      e = order[start[to]];
+    }
+    return piece;
+  };
+  for (size_t v = 0; v < np; ++v)
+  {
+    if (start[v + 1] == start[v] || !vertex(static_cast<int>(v)))
+    {
+      continue;
+    }
+    for (int i = start[v]; i < start[v + 1]; ++i)
+    {
+      pieces.push_back(walk(order[i]));
+    }
+  }
+  for (const int e : order)
+  {
+    if (!visited[e])
+    {
+      InterfacePiece piece = walk(e); // closed: it comes back to its first node
+      piece.Nodes.pop_back();
+      std::rotate(piece.Nodes.begin(), std::min_element(piece.Nodes.begin(), piece.Nodes.end()),
+        piece.Nodes.end());
+      piece.Nodes.push_back(piece.Nodes.front());
+      pieces.push_back(std::move(piece));
     }
   }
   return pieces;
@@ -407,11 +594,30 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   const std::vector<std::pair<std::uint64_t, int>> edgeNodes = EdgeNodes(mesh);
   const bool second = !edgeNodes.empty();
   const bool centres = second && mesh.SecondOrder[0][4] >= 0;
-  const std::vector<CurvePiece> pieces = SplitLoops(mesh, loops);
+  const Regions regions = ReadRegions(mesh);
+  const bool withRegions = !regions.Labels.empty();
+  std::vector<char> onBoundary(mesh.Points.size(), 0);
+  for (const auto& loop : loops)
+  {
+    for (const int p : loop.Nodes)
+    {
+      onBoundary[p] = 1;
+    }
+  }
+  std::vector<char> interfaceEnd(withRegions ? mesh.Points.size() : 0, 0);
+  for (const auto& e : regions.Interface)
+  {
+    interfaceEnd[e.From] = interfaceEnd[e.To] = 1;
+  }
+  const std::vector<CurvePiece> pieces = SplitLoops(mesh, loops, regions.EdgeRegion, interfaceEnd);
+  std::vector<InterfacePiece> interfaces = ChainInterfaces(regions, onBoundary);
   const int numLoops = static_cast<int>(loops.size());
   const int numPieces = static_cast<int>(pieces.size());
+  const int numCurves = numPieces + static_cast<int>(interfaces.size());
   const int numCells = static_cast<int>(mesh.Cells.size());
-  // The curves' physical groups follow the loops' (tags numLoops + 1, ...), in curve order.
+  const int numSurfaces = withRegions ? static_cast<int>(regions.Labels.size()) : 1;
+  // The curves' physical groups follow the loops' (tags numLoops + 1, ...), in curve order; the
+  // interfaces' follow the curves', by their regions.
   std::vector<int> curveIds;
   for (const CurvePiece& piece : pieces)
   {
@@ -428,6 +634,42 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
       static_cast<int>(
         std::lower_bound(curveIds.begin(), curveIds.end(), curve) - curveIds.begin());
   };
+  std::vector<std::pair<int, int>> interfaceIds;
+  for (const InterfacePiece& piece : interfaces)
+  {
+    interfaceIds.emplace_back(piece.A, piece.B);
+  }
+  std::sort(interfaceIds.begin(), interfaceIds.end());
+  interfaceIds.erase(std::unique(interfaceIds.begin(), interfaceIds.end()), interfaceIds.end());
+  auto interfaceTag = [&](const InterfacePiece& piece)
+  {
+    return numLoops + static_cast<int>(curveIds.size()) + 1 +
+      static_cast<int>(std::lower_bound(interfaceIds.begin(), interfaceIds.end(),
+                         std::make_pair(piece.A, piece.B)) -
+        interfaceIds.begin());
+  };
+  // Point entities: the loops' pieces' first nodes (1 ... numPieces), then the interfaces' ends
+  // that are not among them.
+  std::map<int, int> pointAt;
+  std::vector<int> pointNodes;
+  for (const CurvePiece& piece : pieces)
+  {
+    pointAt[loops[piece.Loop].Nodes[piece.First]] = piece.StartPoint;
+    pointNodes.push_back(loops[piece.Loop].Nodes[piece.First]);
+  }
+  for (InterfacePiece& piece : interfaces)
+  {
+    for (const int node : { piece.Nodes.front(), piece.Nodes.back() })
+    {
+      if (pointAt.emplace(node, static_cast<int>(pointNodes.size()) + 1).second)
+      {
+        pointNodes.push_back(node);
+      }
+    }
+    piece.StartPoint = pointAt[piece.Nodes.front()];
+    piece.EndPoint = pointAt[piece.Nodes.back()];
+  }
+  const int numPoints = static_cast<int>(pointNodes.size());
 
   // Dense node tags in input order, over the points that cells use.
   std::vector<long long> tag(mesh.Points.size(), 0);
@@ -453,32 +695,88 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   {
     t = t ? ++numNodes : 0;
   }
-  std::vector<char> onBoundary(mesh.Points.size(), 0);
   auto middle = [&](int a, int b)
   {
     return std::lower_bound(edgeNodes.begin(), edgeNodes.end(), std::make_pair(EdgeKey(a, b), -1))
       ->second;
   };
+  // Nodes on a curve entity or a point entity; the others are on their cells' surface.
+  std::vector<char> onCurves = onBoundary;
   for (const auto& loop : loops)
   {
-    for (size_t i = 0; i < loop.Nodes.size(); ++i)
+    for (size_t i = 0; second && i < loop.Nodes.size(); ++i)
     {
-      onBoundary[loop.Nodes[i]] = 1;
-      if (second)
+      onCurves[middle(loop.Nodes[i], loop.Nodes[(i + 1) % loop.Nodes.size()])] = 1;
+    }
+  }
+  for (const auto& e : regions.Interface)
+  {
+    onCurves[e.From] = onCurves[e.To] = 1;
+    if (second)
+    {
+      onCurves[middle(e.From, e.To)] = 1;
+    }
+  }
+  // Per surface, its nodes (for its bounding box) and its interior nodes, in input order.
+  std::vector<int> surfaceOf(mesh.Points.size(), -1);
+  for (int c = 0; c < numCells; ++c)
+  {
+    const int s = withRegions ? regions.OfCell[c] : 0;
+    for (int i = 0; i < CellSize(mesh.Cells[c]); ++i)
+    {
+      surfaceOf[mesh.Cells[c][i]] = s;
+    }
+    for (size_t i = 0; second && i < mesh.SecondOrder[c].size(); ++i)
+    {
+      if (mesh.SecondOrder[c][i] >= 0)
       {
-        onBoundary[middle(loop.Nodes[i], loop.Nodes[(i + 1) % loop.Nodes.size()])] = 1;
+        surfaceOf[mesh.SecondOrder[c][i]] = s;
       }
     }
   }
-  std::vector<int> interior, used;
+  std::vector<std::vector<int>> surfaceNodes(numSurfaces), interior(numSurfaces);
   for (size_t p = 0; p < mesh.Points.size(); ++p)
   {
     if (tag[p])
     {
-      used.push_back(static_cast<int>(p));
-      if (!onBoundary[p])
+      surfaceNodes[surfaceOf[p]].push_back(static_cast<int>(p));
+      if (!onCurves[p])
       {
-        interior.push_back(static_cast<int>(p));
+        interior[surfaceOf[p]].push_back(static_cast<int>(p));
+      }
+    }
+  }
+  if (withRegions)
+  {
+    // A surface's bounding box takes the nodes of all its cells, those on curves too.
+    for (auto& nodes : surfaceNodes)
+    {
+      nodes.clear();
+    }
+    std::vector<char> seen;
+    for (int s = 0; s < numSurfaces; ++s)
+    {
+      seen.assign(mesh.Points.size(), 0);
+      for (int c = 0; c < numCells; ++c)
+      {
+        if (regions.OfCell[c] != s)
+        {
+          continue;
+        }
+        std::vector<int> ids(
+          mesh.Cells[c].begin(), mesh.Cells[c].begin() + CellSize(mesh.Cells[c]));
+        if (second)
+        {
+          ids.insert(ids.end(), mesh.SecondOrder[c].begin(), mesh.SecondOrder[c].end());
+        }
+        for (const int p : ids)
+        {
+          if (p >= 0 && !seen[p])
+          {
+            seen[p] = 1;
+            surfaceNodes[s].push_back(p);
+          }
+        }
       }
     }
   }
@@ -503,13 +801,27 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     }
   }
   summary.Curves = curveIds;
+  summary.Regions = regions.Labels;
+  summary.InterfaceEdges.assign(interfaceIds.size(), 0);
+  for (const auto& [a, b] : interfaceIds)
+  {
+    summary.Interfaces.push_back({ regions.Labels[a], regions.Labels[b] });
+  }
+  for (const InterfacePiece& piece : interfaces)
+  {
+    const int edges = static_cast<int>(piece.Nodes.size()) - 1;
+    summary
+      .InterfaceEdges[interfaceTag(piece) - numLoops - static_cast<int>(curveIds.size()) - 1] +=
+      edges;
+    numLines += edges;
+  }
 
   out << "$MeshFormat\n";
   Row(out, "4.1", 0, 8);
   out << "$EndMeshFormat\n";
 
   out << "$PhysicalNames\n";
-  Row(out, numLoops + static_cast<int>(curveIds.size()) + 1);
+  Row(out, numLoops + static_cast<int>(curveIds.size() + interfaceIds.size()) + numSurfaces);
   for (int k = 1; k <= numLoops; ++k)
   {
     Row(out, 1, k, "\"boundary_" + std::to_string(k) + "\"");
@@ -518,21 +830,42 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
   {
     Row(out, 1, curveTag(c), "\"curve_" + std::to_string(c) + "\"");
   }
-  Row(out, 2, 1, "\"domain\"");
+  for (size_t i = 0; i < interfaceIds.size(); ++i)
+  {
+    Row(out, 1, numLoops + static_cast<int>(curveIds.size() + i) + 1,
+      "\"interface_" + std::to_string(regions.Labels[interfaceIds[i].first]) + "_" +
+        std::to_string(regions.Labels[interfaceIds[i].second]) + "\"");
+  }
+  if (withRegions)
+  {
+    for (int s = 0; s < numSurfaces; ++s)
+    {
+      Row(out, 2, s + 1, "\"region_" + std::to_string(regions.Labels[s]) + "\"");
+    }
+  }
+  else
+  {
+    Row(out, 2, 1, "\"domain\"");
+  }
   out << "$EndPhysicalNames\n";
 
   // Entities: points, curves, surfaces (tag, position or bounding box, physical groups, boundary).
   out << "$Entities\n";
-  Row(out, numPieces, numPieces, 1, 0);
-  for (const CurvePiece& piece : pieces)
+  Row(out, numPoints, numCurves, numSurfaces, 0);
+  for (int p = 0; p < numPoints; ++p)
   {
-    const auto& x = mesh.Points[loops[piece.Loop].Nodes[piece.First]];
-    Row(out, piece.StartPoint, x[0], x[1], x[2], 0);
+    const auto& x = mesh.Points[pointNodes[p]];
+    Row(out, p + 1, x[0], x[1], x[2], 0);
   }
   std::vector<int> ids;
   // A piece's nodes, first to last (a closed piece's last is its first), in `ids`.
-  auto pieceNodes = [&](const CurvePiece& piece) -> const std::vector<int>&
+  auto pieceNodes = [&](int c) -> const std::vector<int>&
   {
+    if (c > numPieces)
+    {
+      return interfaces[c - numPieces - 1].Nodes;
+    }
+    const CurvePiece& piece = pieces[c - 1];
     const auto& nodes = loops[piece.Loop].Nodes;
     ids.clear();
     for (size_t i = 0; i <= piece.Edges; ++i)
@@ -541,15 +874,23 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     }
     return ids;
   };
-  for (int c = 1; c <= numPieces; ++c)
+  for (int c = 1; c <= numCurves; ++c)
   {
-    const CurvePiece& piece = pieces[c - 1];
-    std::vector<int> withMiddles = pieceNodes(piece);
-    for (size_t i = 0; second && i + 1 < ids.size(); ++i)
+    const std::vector<int>& nodes = pieceNodes(c);
+    std::vector<int> withMiddles = nodes;
+    for (size_t i = 0; second && i + 1 < nodes.size(); ++i)
     {
-      withMiddles.push_back(middle(ids[i], ids[i + 1]));
+      withMiddles.push_back(middle(nodes[i], nodes[i + 1]));
     }
     const auto b = Bounds(mesh, withMiddles);
+    if (c > numPieces)
+    {
+      const InterfacePiece& piece = interfaces[c - numPieces - 1];
+      Row(out, c, b[0], b[1], b[2], b[3], b[4], b[5], 1, interfaceTag(piece), 2, piece.StartPoint,
+        -piece.EndPoint);
+      continue;
+    }
+    const CurvePiece& piece = pieces[c - 1];
     if (piece.Curve > 0)
     {
       Row(out, c, b[0], b[1], b[2], b[3], b[4], b[5], 2, piece.Loop + 1, curveTag(piece.Curve), 2,
@@ -561,23 +902,47 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
         -piece.EndPoint);
     }
   }
-  const auto b = Bounds(mesh, used);
-  Put(out, 1);
-  for (double v : b)
+  // A surface: its loops' pieces (with it), the interfaces with it on their left (with it) and on
+  // their right (against it).
+  for (int s = 0; s < numSurfaces; ++s)
   {
+    std::vector<int> bounding;
+    for (int c = 1; c <= numPieces; ++c)
+    {
+      if (pieces[c - 1].Region == s)
+      {
+        bounding.push_back(c);
+      }
+    }
+    for (size_t i = 0; i < interfaces.size(); ++i)
+    {
+      const int c = numPieces + static_cast<int>(i) + 1;
+      if (interfaces[i].A == s || interfaces[i].B == s)
+      {
+        bounding.push_back(interfaces[i].A == s ? c : -c);
+      }
+    }
+    const auto b = Bounds(mesh, surfaceNodes[s]);
+    Put(out, s + 1);
+    for (double v : b)
+    {
+      out << ' ';
+      Put(out, v);
+    }
+    out << " 1 ";
+    Put(out, s + 1);
     out << ' ';
-    Put(out, v);
+    Put(out, bounding.size());
+    for (const int c : bounding)
+    {
+      out << ' ';
+      Put(out, c);
+    }
+    out << '\n';
   }
-  out << " 1 1 ";
-  Put(out, numPieces);
-  for (int c = 1; c <= numPieces; ++c)
-  {
-    out << ' ';
-    Put(out, c);
-  }
-  out << "\n$EndEntities\n";
+  out << "$EndEntities\n";
 
-  // Nodes: points, then curves, then the surface (per entity block: the tags, then coordinates).
+  // Nodes: points, then curves, then the surfaces (per entity block: the tags, then coordinates).
   auto nodeBlock = [&](int dim, int entity, const int* ids, size_t n)
   {
     Row(out, dim, entity, 0, n);
@@ -591,17 +956,22 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
       Row(out, x[0], x[1], x[2]);
     }
   };
-  out << "$Nodes\n";
-  Row(out, 2 * numPieces + (interior.empty() ? 0 : 1), numNodes, 1, numNodes);
-  for (const CurvePiece& piece : pieces)
+  int surfaceBlocks = 0;
+  for (const auto& nodes : interior)
   {
-    nodeBlock(0, piece.StartPoint, &loops[piece.Loop].Nodes[piece.First], 1);
+    surfaceBlocks += nodes.empty() ? 0 : 1;
+  }
+  out << "$Nodes\n";
+  Row(out, numPoints + numCurves + surfaceBlocks, numNodes, 1, numNodes);
+  for (int p = 0; p < numPoints; ++p)
+  {
+    nodeBlock(0, p + 1, &pointNodes[p], 1);
   }
   // A curve's nodes but its first and last (on point entities); a closed curve's last is its first.
   std::vector<int> onCurve;
-  for (int c = 1; c <= numPieces; ++c)
+  for (int c = 1; c <= numCurves; ++c)
   {
-    const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
+    const std::vector<int>& nodes = pieceNodes(c);
     onCurve.assign(nodes.begin() + 1, nodes.end() - 1);
     for (size_t i = 0; second && i + 1 < nodes.size(); ++i)
     {
@@ -609,21 +979,34 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     }
     nodeBlock(1, c, onCurve.data(), onCurve.size());
   }
-  if (!interior.empty())
+  for (int s = 0; s < numSurfaces; ++s)
   {
-    nodeBlock(2, 1, interior.data(), interior.size());
+    if (!interior[s].empty())
+    {
+      nodeBlock(2, s + 1, interior[s].data(), interior[s].size());
+    }
   }
   out << "$EndNodes\n";
 
-  // Elements: cell c has tag c + 1; the lines follow, curve by curve.
-  const int cellBlocks = (summary.Quads > 0 ? 1 : 0) + (summary.Triangles > 0 ? 1 : 0);
+  // Elements: cell c has tag c + 1; the lines follow, curve by curve (the loops', then the
+  // interfaces'); the cells by surface, quads first.
+  std::vector<std::array<int, 2>> cellCounts(numSurfaces, { 0, 0 }); // quads, triangles
+  for (int c = 0; c < numCells; ++c)
+  {
+    ++cellCounts[withRegions ? regions.OfCell[c] : 0][CellSize(mesh.Cells[c]) == 4 ? 0 : 1];
+  }
+  int cellBlocks = 0;
+  for (const auto& counts : cellCounts)
+  {
+    cellBlocks += (counts[0] > 0 ? 1 : 0) + (counts[1] > 0 ? 1 : 0);
+  }
   const long long numElements = numCells + numLines;
   out << "$Elements\n";
-  Row(out, numPieces + cellBlocks, numElements, 1, numElements);
+  Row(out, numCurves + cellBlocks, numElements, 1, numElements);
   long long lineTag = numCells;
-  for (int c = 1; c <= numPieces; ++c)
+  for (int c = 1; c <= numCurves; ++c)
   {
-    const std::vector<int>& nodes = pieceNodes(pieces[c - 1]);
+    const std::vector<int>& nodes = pieceNodes(c);
     Row(out, 1, c, second ? 8 : 1, nodes.size() - 1);
     for (size_t i = 0; i + 1 < nodes.size(); ++i)
     {
@@ -637,40 +1020,47 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
       }
     }
   }
-  for (int size : { 4, 3 })
+  for (int s = 0; s < numSurfaces; ++s)
   {
-    const int count = size == 4 ? summary.Quads : summary.Triangles;
-    if (count == 0)
+    for (int size : { 4, 3 })
     {
-      continue;
-    }
-    Row(out, 2, 1, size == 3 ? 2 : (!second ? 3 : (centres ? 10 : 16)), count);
-    for (int c = 0; c < numCells; ++c)
-    {
-      const auto& cell = mesh.Cells[c];
-      if (size == 4 && CellSize(cell) == 4 && second)
+      const int count = cellCounts[s][size == 4 ? 0 : 1];
+      if (count == 0)
       {
-        const auto& e = mesh.SecondOrder[c];
-        Put(out, c + 1);
-        for (const int p : { cell[0], cell[1], cell[2], cell[3], e[0], e[1], e[2], e[3] })
-        {
-          out << ' ';
-          Put(out, tag[p]);
-        }
-        if (centres)
-        {
-          out << ' ';
-          Put(out, tag[e[4]]);
-        }
-        out << '\n';
+        continue;
       }
-      else if (size == 4 && CellSize(cell) == 4)
+      Row(out, 2, s + 1, size == 3 ? 2 : (!second ? 3 : (centres ? 10 : 16)), count);
+      for (int c = 0; c < numCells; ++c)
       {
-        Row(out, c + 1, tag[cell[0]], tag[cell[1]], tag[cell[2]], tag[cell[3]]);
-      }
-      else if (size == 3 && CellSize(cell) == 3)
-      {
-        Row(out, c + 1, tag[cell[0]], tag[cell[1]], tag[cell[2]]);
+        const auto& cell = mesh.Cells[c];
+        if (withRegions && regions.OfCell[c] != s)
+        {
+          continue;
+        }
+        if (size == 4 && CellSize(cell) == 4 && second)
+        {
+          const auto& e = mesh.SecondOrder[c];
+          Put(out, c + 1);
+          for (const int p : { cell[0], cell[1], cell[2], cell[3], e[0], e[1], e[2], e[3] })
+          {
+            out << ' ';
+            Put(out, tag[p]);
+          }
+          if (centres)
+          {
+            out << ' ';
+            Put(out, tag[e[4]]);
+          }
+          out << '\n';
+        }
+        else if (size == 4 && CellSize(cell) == 4)
+        {
+          Row(out, c + 1, tag[cell[0]], tag[cell[1]], tag[cell[2]], tag[cell[3]]);
+        }
+        else if (size == 3 && CellSize(cell) == 3)
+        {
+          Row(out, c + 1, tag[cell[0]], tag[cell[1]], tag[cell[2]]);
+        }
       }
     }
   }

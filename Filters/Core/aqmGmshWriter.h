@@ -9,7 +9,10 @@
 //    ...), the 1D physical group k "boundary_k" (its line elements); with boundary curves (the
 //    mesh's BoundaryCurve values, below), per curve number c > 0 the 1D physical group "curve_c",
 //    tags L + 1, L + 2, ... (L the number of loops) in increasing c. Physical tags are per
-//    dimension in Gmsh, so "domain" and "boundary_1" both have tag 1.
+//    dimension in Gmsh, so "domain" and "boundary_1" both have tag 1. With regions (Region,
+//    below), instead of "domain" the 2D groups "region_L", tags 1, 2, ... by increasing label L,
+//    and after the curves' groups the 1D groups "interface_A_B" (A < B the labels of two regions
+//    with edges between their cells), in increasing (A, B).
 //  - $Entities. A loop is cut into pieces, the runs of its edges on one curve (a loop without
 //    curves, or on one curve only, is one closed piece starting at its smallest node, as Gmsh
 //    writes a closed curve). Per piece, in loop order, a point entity at its first node and a
@@ -20,13 +23,22 @@
 //    orientation), in physical group 1. Point entities carry no physical group and no element. A
 //    loop with curves starts at the first node, in its order from its smallest, whose curve differs
 //    from its predecessor's.
+//    With regions, a loop's pieces are also cut where the region of its edges' cells changes and
+//    where an interface meets it; each interface is cut into pieces at the nodes where it meets
+//    the boundary or other interfaces (closed ones start at their smallest node), each a curve
+//    entity after the loops' in its "interface_A_B" group, running with region A on its left,
+//    between point entities at its ends (after the loops' ones, for ends not on a loop); one
+//    surface entity per region (tag = its group's), bounded by its loops' pieces (positive) and
+//    its interfaces (positive where it is on their left, negative where on their right).
 //  - $Nodes, one block per entity: each piece's first node on its point entity, the nodes between
 //    its first and last on its curve entity (a block may be empty), the interior nodes on surface
-//    1 in input order (that block is left out when there are none).
+//    1 in input order (that block is left out when there are none; with regions, on their cells'
+//    region's surface, a block per surface).
 //  - $Elements: per curve entity a block of 2-node lines (type 1), in loop order, each oriented as
 //    the edge of its cell (the domain on its left: outer loops counter-clockwise, holes
-//    clockwise); then the quads (type 3) and the triangles (type 2) on surface 1, nodes in the
-//    input's (counter-clockwise) order. Second-order quads (SecondOrder, below): 3-node lines
+//    clockwise), then the interfaces' lines; then the quads (type 3) and the triangles (type 2)
+//    on surface 1 (with regions: surface by surface, each its quads then its triangles), nodes in
+//    the input's (counter-clockwise) order. Second-order quads (SecondOrder, below): 3-node lines
 //    (type 8: the ends, then the middle) and 8-node (type 16) or 9-node (type 10) quads (the
 //    corners, the edges' middles, the centre: VTK's order); a boundary edge's middle node is on
 //    its curve entity, the others on the surface.
@@ -73,6 +85,10 @@ struct PlanarCellMesh
   /// vtkAnisotropicQuadMesher's "BoundaryCurve" array; empty for no curve groups. An edge on no
   /// curve (a boundary that a filter changed after the mesher) is in its loop's group only.
   std::vector<int> BoundaryCurve;
+  /// Optional: per cell, the label of its region (material), as vtkAnisotropicQuadMesher's
+  /// "Region" cell array; empty for one domain. With regions, each region is a surface entity
+  /// and a 2D physical group "region_L", and the interfaces between regions are curves.
+  std::vector<int> Region;
 };
 
 /// A closed chain of boundary edges, in the cells' direction (the domain on its left).
@@ -103,6 +119,9 @@ struct GmshSummary
   std::vector<int> LoopEdges;  ///< line elements of loop k at index k - 1
   std::vector<int> Curves;     ///< the curve numbers, increasing (empty without BoundaryCurve)
   std::vector<int> CurveEdges; ///< line elements of each of them
+  std::vector<int> Regions;    ///< the region labels, increasing (empty without Region)
+  std::vector<std::array<int, 2>> Interfaces; ///< the interfaces' region labels, in group order
+  std::vector<int> InterfaceEdges;            ///< line elements of each of them
 };
 
 /// Writes `mesh` as MSH 4.1 ASCII to `out`. Every check runs before the first byte is written

@@ -16,7 +16,11 @@ which rewrites it from Gmsh's own data structures). Checks:
     has boundary edges, and, per loop, the group "boundary_k" has the edge count of the k-th
     boundary loop of the .vtu by decreasing |area|; per boundary curve c of the .vtu's
     "BoundaryCurve" array, the group "curve_c" has the edge count of that curve (the edges leaving
-    the points where the array is c), and no line is in two curves.
+    the points where the array is c), and no line is in two curves;
+  - with regions (the .vtu's "Region" cell array, aqmesh --regions): the 2D groups are
+    "region_L", each with the .vtu's cells of label L and no "domain"; the 1D groups
+    "interface_A_B" hold as many lines as the .vtu has edges between cells of labels A and B, and
+    gmsh's element count includes them.
 Usage: python3 CheckGmshReadBack.py GMSH AQMESH INPUT.vtp OUT_DIR [aqmesh options...]
 Needs vtkmodules (ParaView's, or python3-vtk9) to read the .vtu. Exit status 1 on a failed check.
 """
@@ -83,6 +87,33 @@ def input_corners(path):
             corners.append(y)
     bounds = data.GetBounds()
     return corners, math.hypot(bounds[1] - bounds[0], bounds[3] - bounds[2])
+
+
+def vtu_regions(path):
+    """({label: cells}, {(A, B): edges between cells of labels A < B}) of the .vtu's "Region"
+    cell array (both empty without it)."""
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    region = grid.GetCellData().GetArray("Region")
+    if region is None:
+        return {}, {}
+    cells, at = {}, {}
+    for c in range(grid.GetNumberOfCells()):
+        label = int(region.GetValue(c))
+        cells[label] = cells.get(label, 0) + 1
+        ids = grid.GetCell(c).GetPointIds()
+        n = min(ids.GetNumberOfIds(), 4)
+        for k in range(n):
+            a, b = ids.GetId(k), ids.GetId((k + 1) % n)
+            at.setdefault((min(a, b), max(a, b)), []).append(label)
+    interfaces = {}
+    for labels in at.values():
+        if len(labels) == 2 and labels[0] != labels[1]:
+            key = (min(labels), max(labels))
+            interfaces[key] = interfaces.get(key, 0) + 1
+    return cells, interfaces
 
 
 def vtu_figures(path, corners, extent):
@@ -217,6 +248,11 @@ def main(argv):
         return 1
     corners, extent = input_corners(data)
     points, cells, types, loop_edges, curve_edges, problems = vtu_figures(vtu, corners, extent)
+    region_cells, interface_edges = vtu_regions(vtu)
+    all_lines = sum(loop_edges) + sum(interface_edges.values())
+    if region_cells:
+        print(".vtu: regions %s (cells), interfaces %s (edges)"
+              % (sorted(region_cells.items()), sorted(interface_edges.items())))
     print(".vtu: %d points, %d cells (types %s), %d boundary loops with %s edges, %d curves with "
           "%s edges" % (points, cells, sorted(types), len(loop_edges), loop_edges,
                         len(curve_edges), [curve_edges[c] for c in sorted(curve_edges)]))
@@ -241,9 +277,9 @@ def main(argv):
                 lines_right += line_type == 1 or middle_of.get((e[1] - 1, e[2] - 1)) == e[3] - 1
     check(rows == cells and rows_right == cells,
           "the .msh's %d quads are the .vtu's cells, nodes in order (%d)" % (rows, rows_right))
-    check(lines_seen == sum(loop_edges) and lines_right == lines_seen,
-          "the .msh's %d boundary lines run along the cells' edges, the middle node last (%d)"
-          % (lines_seen, lines_right))
+    check(lines_seen == all_lines and lines_right == lines_seen,
+          "the .msh's %d boundary and interface lines run along the cells' edges, the middle node "
+          "last (%d)" % (lines_seen, lines_right))
     check(not problems, "the boundary curves chain from corner to corner%s"
           % ("" if not problems else ": " + "; ".join(problems)))
 
@@ -260,10 +296,10 @@ def main(argv):
               "gmsh reads %s nodes, the .vtu has %d"
               % (reported.group(1) if reported else "no", points))
         reported = re.search(r"Info\s*:\s*(\d+) elements", text)
-        expected = cells + sum(loop_edges)
+        expected = cells + all_lines
         check(reported is not None and int(reported.group(1)) == expected,
-              "gmsh reads %s elements, the .vtu has %d cells + %d boundary edges = %d"
-              % (reported.group(1) if reported else "no", cells, sum(loop_edges), expected))
+              "gmsh reads %s elements, the .vtu has %d cells + %d boundary and interface edges = %d"
+              % (reported.group(1) if reported else "no", cells, all_lines, expected))
 
     if not check(os.path.isfile(back), "gmsh rewrote the mesh as %s" % back):
         return 1
@@ -276,12 +312,18 @@ def main(argv):
         for tag in physicals.get((dim, entity), []):
             key = (dim, names.get((dim, tag), "?"), etype)
             by_group[key] = by_group.get(key, 0) + count
-    quads = by_group.get((2, "domain", quad_type), 0)
-    check(quads == cells, "%d quads (type %d) in 'domain', the .vtu has %d cells"
-          % (quads, quad_type, cells))
+    surfaces = {"region_%d" % label: n for label, n in region_cells.items()} or {"domain": cells}
+    for name, want in sorted(surfaces.items()):
+        quads = by_group.get((2, name, quad_type), 0)
+        check(quads == want, "%d quads (type %d) in '%s', the .vtu has %d such cells"
+              % (quads, quad_type, name, want))
     other2d = sum(c for (d, n, t), c in by_group.items()
-                  if d == 2 and (n, t) != ("domain", quad_type))
+                  if d == 2 and (n not in surfaces or t != quad_type))
     check(other2d == 0, "no other 2D elements (%d)" % other2d)
+    for (a, b), edges in sorted(interface_edges.items()):
+        got = by_group.get((1, "interface_%d_%d" % (a, b), line_type), 0)
+        check(got == edges, "interface_%d_%d: %d line elements, the .vtu has %d edges between "
+              "regions %d and %d" % (a, b, got, edges, a, b))
     lines = sum(c for (d, n, t), c in by_group.items()
                 if d == 1 and t == line_type and n.startswith("boundary_"))
     check(lines == sum(loop_edges), "%d line elements in the loops' groups, the .vtu has %d "
@@ -300,8 +342,10 @@ def main(argv):
               % (c, got, c, edges))
     one_d = sorted(n for (d, _), n in names.items() if d == 1)
     wanted = sorted(["boundary_%d" % k for k in range(1, len(loop_edges) + 1)] +
-                    ["curve_%d" % c for c in curve_edges])
-    check(one_d == wanted, "one 1D physical group per loop and per curve: %s" % one_d)
+                    ["curve_%d" % c for c in curve_edges] +
+                    ["interface_%d_%d" % ab for ab in interface_edges])
+    check(one_d == wanted, "one 1D physical group per loop, per curve and per interface: %s"
+          % one_d)
 
     return summary("CheckGmshReadBack")
 

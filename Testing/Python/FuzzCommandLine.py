@@ -18,15 +18,16 @@ OPTIONS = ["--size-scale", "--feature-angle", "--max-boundary-turn", "--sagitta-
            "--augment", "--valence-cost", "--alignment", "--smoothing",
            "--global-alignment-max-nodes", "--mode", "--score", "--initial", "--tensors",
            "--direction", "--hessian", "--elements", "--error-norm", "--min-size", "--max-size",
-           "--max-aspect", "--gradation", "--cells"]
+           "--max-aspect", "--gradation", "--cells", "--regions"]
 VALUES = ["-1", "0", "1", "2.5", "7", "1e308", "-1e308", "nan", "inf", "-inf", "abc", "", "3x",
           "0x10", "100000000000000000000", "quad-dominant", "triangles", "all-quad", "paper",
           "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u", "u,v", "v,u,v", "u,",
-          "quad", "quad8", "quad9"]
+          "quad", "quad8", "quad9", "Region"]
 FLAGS = ["--stats", "--no-cross-field", "--no-recut", "--no-slide", "--no-length-repair",
          "--no-global-alignment", "--interpolate-scattered", "--no-rotate",
          "--no-alignment-repair"]
-CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp", "front_solution.vtp"]
+CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp", "front_solution.vtp",
+         "materials.vtp"]
 
 
 def main():

@@ -369,6 +369,19 @@ def main(argv):
         check(measured.GetCellData().GetArray("MetricScaledJacobian") is not None,
               "quality filter: per-cell scaled Jacobian")
         check_gmsh_writer(mesher, mesh)
+        # Regions: the panel lists the input's cell arrays of one component, "(none)" first.
+        materials = XMLPolyDataReader(
+            FileName=[os.path.join(os.path.dirname(data_path), "materials.vtp")])
+        materials.UpdatePipeline()
+        regions = globals()["AnisotropicQuadMesher"](Input=materials)
+        listed = list(regions.GetProperty("RegionArray").Available)
+        check(regions.RegionArray == "(none)" and listed == ["(none)", "Region"],
+              "Region Array: '(none)' by default, the choices %s" % listed)
+        regions.RegionArray = "Region"
+        regions.UpdatePipeline()
+        labels = servermanager.Fetch(regions).GetCellData().GetArray("Region")
+        check(labels is not None and labels.GetRange() == (1.0, 3.0),
+              "Region Array: the mesh's Region labels %s" % ((labels.GetRange() if labels else None),))
 
     # 5. Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.
     if check("MetricFromHessian" in globals(), "the plugin defines MetricFromHessian"):

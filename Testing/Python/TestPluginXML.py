@@ -2,8 +2,8 @@
   - every filter proxy is in the one menu category "Anisotropic Quad Meshing";
   - every property (except the input) has a non-empty <Documentation> (the panel's help);
   - every property of a filter appears in exactly one <PropertyGroup>;
-  - every array property has an ArrayListDomain tied to an InputArrayDomain that filters by the
-    number of components (tensors 6 or 9, vectors 3, scalars 1), but for lists of arrays
+  - every array property has an ArrayListDomain tied to an InputArrayDomain (of its proxy's
+    input, or of the input of the proxy it inherits from) that filters by the number of components (tensors 6 or 9, vectors 3, scalars 1), but for lists of arrays
     (repeat_command, such as the Hessian's solution arrays, whose every component is a field);
   - every proxy has a short and a long help.
 Usage: python3 TestPluginXML.py PLUGIN_DIR. Exit 1 with one FAIL line per problem.
@@ -31,7 +31,7 @@ def documentation(element):
     return "" if doc is None else " ".join((doc.text or "").split())
 
 
-def check_proxy(path, group, proxy):
+def check_proxy(path, group, proxy, bases):
     name = proxy.get("name")
     where = "%s: %s" % (os.path.basename(path), name)
     doc = proxy.find("Documentation")
@@ -40,7 +40,14 @@ def check_proxy(path, group, proxy):
     menu = proxy.find("Hints/ShowInMenu")
     if group == "filters" and (menu is None or menu.get("category") != CATEGORY):
         fail(where + ": not in the menu category '%s'" % CATEGORY)
-    inputs = {d.get("name"): d for d in proxy.iter("InputArrayDomain")}
+    # The input's array domains, its own and those of the proxy it inherits from (the mesher's
+    # input is RectanglePacking's).
+    inputs = {}
+    base = proxy
+    while base is not None:
+        for d in base.iter("InputArrayDomain"):
+            inputs.setdefault(d.get("name"), d)
+        base = bases.get(base.get("base_proxyname"))
     grouped = [p.get("name") for g in proxy.findall("PropertyGroup") for p in g.findall("Property")]
     checked = 0
     for prop in proxy:
@@ -71,6 +78,11 @@ def main(argv):
         print(__doc__)
         return 2
     files = sorted(glob.glob(os.path.join(argv[0], "*.xml")))
+    bases = {}
+    for path in files:
+        for group in ET.parse(path).getroot().findall("ProxyGroup"):
+            for proxy in group:
+                bases[proxy.get("name")] = proxy
     proxies = 0
     for path in files:
         root = ET.parse(path).getroot()
@@ -78,7 +90,7 @@ def main(argv):
             for proxy in group:
                 if proxy.tag.endswith("Proxy"):
                     proxies += 1
-                    check_proxy(path, group.get("name"), proxy)
+                    check_proxy(path, group.get("name"), proxy, bases)
     if proxies < 4:
         fail("only %d proxies found in %s" % (proxies, argv[0]))
     if failures:

@@ -1,7 +1,7 @@
 """The module from Python (Debian's /usr/bin/python3 with the vtkmodules of the VTK it was built
 against: ParaView's, or the standalone VTK's python3-vtk9): mesh the Figure 10 case and check the mesh: every cell a quad, the validity check clean, the quality summary within
 the bounds the C++ tests use; write it with vtkGmshMeshWriter; mesh the bundled front from its
-solution's Hessian (vtkHessianMetric).
+solution's Hessian (vtkHessianMetric); mesh the materials case's regions.
 
 Usage: python3 TestPython.py DATA_DIR   (with <build>/lib/python3/dist-packages on PYTHONPATH)
 """
@@ -86,6 +86,23 @@ def check_boundary_curves(data_dir):
     check(all(counted.get(c["Curve"]) == c["Edges"] for c in curves) and
           near(curves[6]["From"], curves[6]["To"]) and near(curves[11]["From"], curves[11]["To"]),
           "BoundaryCurves: each curve's edges as BoundaryCurve counts them, the round holes closed")
+
+
+def check_regions(data_dir):
+    """The materials case with SetRegionArray from Python: every cell a quad with a label of the
+    input, each of the three regions meshed, the validity check clean."""
+    reader, mesher = direction_mesher(data_dir + "/materials.vtp")
+    mesher.SetRegionArray("Region")
+    mesher.Update()
+    mesh = mesher.GetOutput()
+    region = mesh.GetCellData().GetArray("Region")
+    cells = {}
+    for c in range(mesh.GetNumberOfCells() if region else 0):
+        cells[region.GetValue(c)] = cells.get(region.GetValue(c), 0) + 1
+    validity = mesh.GetFieldData().GetAbstractArray("MeshValidity").GetValue(0)
+    check(mesher.GetRegionArray() == "Region" and sorted(cells) == [1, 2, 3] and
+          sum(cells.values()) == mesh.GetNumberOfCells() and " 0 non-manifold edges" in validity,
+          "regions from Python: cells per region %s, %s" % (sorted(cells.items()), validity))
 
 
 def main(data_dir):
@@ -206,6 +223,7 @@ def main(data_dir):
           "vtkHessianMetric of u and v: %d fields, %d quads, det M on v's front %.3g (u alone %.3g)"
           % (report["Fields"], m, both, alone))
     check_boundary_curves(data_dir)
+    check_regions(data_dir)
     return summary("TestPython")
 
 

@@ -1,0 +1,563 @@
+// Material interfaces (vtkAnisotropicQuadMesher's RegionArray, Filters/Core/aqmRegions.h) on the
+// bundled three-region case (Data/materials.vtp: a half disk on the bottom side, a slanted
+// interface meeting the top and the bottom). Each output, measured against the input's polygons:
+// valid (the mesher's check), no two points at one place (the interfaces welded), every quad's
+// corners in or on its region's polygon and its centroid inside it, every interface point where an
+// interface meets the boundary a node, the edges between two regions' quads on the interfaces and
+// as long as them (to the chords' error on the arc), the regions' areas, the quality targets, the
+// same mesh twice; one label everywhere gives the mesh without regions, point for point; the
+// quad-dominant mode and 9-node cells keep the labels; bad region arrays are errors with empty
+// output.
+// Random grids of labelled squares (RandomGrids) follow.
+// Usage: TestRegions DATA_DIR [RUNS [SEED]]
+#include "aqmTest.h"
+
+#include "vtkAnisotropicQuadMesher.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkIntArray.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace
+{
+using P2 = std::array<double, 2>;
+
+vtkSmartPointer<vtkUnstructuredGrid> Mesh(vtkPolyData* input, const char* regions,
+  std::string& errors, int mode = vtkAnisotropicQuadMesher::ALL_QUAD, int cellType = VTK_QUAD)
+{
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture capture(mesher);
+  mesher->SetInputData(input);
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::DIRECTION_SIZE_ASPECT);
+  mesher->SetDirectionArray("X2");
+  mesher->SetSizeArray("BaseSize");
+  mesher->SetAspectRatioArray("AspectRatio");
+  mesher->SetRegionArray(regions);
+  mesher->SetOutputMode(mode);
+  mesher->SetOutputCellType(cellType);
+  mesher->Update();
+  errors = capture.Text;
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->ShallowCopy(mesher->GetOutput());
+  return out;
+}
+
+double SegmentDistance(P2 p, P2 a, P2 b)
+{
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double l2 = dx * dx + dy * dy;
+  double t = l2 > 0.0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2 : 0.0;
+  t = std::max(0.0, std::min(1.0, t));
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+double PolygonArea(const std::vector<P2>& poly)
+{
+  double a = 0.0;
+  for (size_t k = 0; k < poly.size(); ++k)
+  {
+    const P2 p = poly[k], q = poly[(k + 1) % poly.size()];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return 0.5 * a;
+}
+
+/// Even-odd test, and the distance to the polygon's boundary.
+bool InPolygon(P2 p, const std::vector<P2>& poly)
+{
+  bool in = false;
+  for (size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
+  {
+    const P2 a = poly[k], b = poly[j];
+    if ((a[1] > p[1]) != (b[1] > p[1]) &&
+      p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
+    {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+double ToPolygon(P2 p, const std::vector<P2>& poly)
+{
+  double d = 1e300;
+  for (size_t k = 0; k < poly.size(); ++k)
+  {
+    d = std::min(d, SegmentDistance(p, poly[k], poly[(k + 1) % poly.size()]));
+  }
+  return d;
+}
+
+struct Input
+{
+  std::map<int, std::vector<P2>> Polygons; ///< by label
+  /// The interfaces: input edges in two polygons of different labels.
+  std::vector<std::array<P2, 2>> Interfaces;
+  std::vector<P2> Junctions; ///< interface points on the outer boundary
+};
+
+Input ReadInput(vtkPolyData* pd)
+{
+  Input in;
+  auto* labels = pd->GetCellData()->GetArray("Region");
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> edges;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    pd->GetCellPoints(c, ids);
+    const int label = static_cast<int>(labels->GetTuple1(c));
+    std::vector<P2>& poly = in.Polygons[label];
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      pd->GetPoint(ids->GetId(k), x);
+      poly.push_back({ x[0], x[1] });
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % ids->GetNumberOfIds());
+      edges[{ std::min(a, b), std::max(a, b) }].push_back(label);
+    }
+  }
+  std::map<vtkIdType, int> interfaceDegree, boundaryDegree;
+  for (const auto& [e, ls] : edges)
+  {
+    double x[3], y[3];
+    pd->GetPoint(e.first, x);
+    pd->GetPoint(e.second, y);
+    if (ls.size() == 2 && ls[0] != ls[1])
+    {
+      in.Interfaces.push_back({ P2{ x[0], x[1] }, P2{ y[0], y[1] } });
+      ++interfaceDegree[e.first];
+      ++interfaceDegree[e.second];
+    }
+    else if (ls.size() == 1)
+    {
+      ++boundaryDegree[e.first];
+      ++boundaryDegree[e.second];
+    }
+  }
+  for (const auto& [v, n] : interfaceDegree)
+  {
+    if (boundaryDegree.count(v))
+    {
+      double x[3];
+      pd->GetPoint(v, x);
+      in.Junctions.push_back({ x[0], x[1] });
+    }
+  }
+  return in;
+}
+
+P2 PointOf(vtkUnstructuredGrid* g, vtkIdType i)
+{
+  double x[3];
+  g->GetPoint(i, x);
+  return { x[0], x[1] };
+}
+
+/// The checks of one mesh against the input; `where` names the run. A region's area is within
+/// `areaTolerance` (relative) of its polygon's: the cells' chords cut the arc.
+void CheckAgainstInput(
+  vtkUnstructuredGrid* g, const Input& in, const std::string& where, double areaTolerance = 0.01)
+{
+  const double tol = 1e-7; // the domain is 200 x 100
+  auto* region = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("Region"));
+  AQM_CHECK(region && region->GetNumberOfValues() == g->GetNumberOfCells(),
+    where << ": a Region value per cell");
+  if (!region)
+  {
+    return;
+  }
+  // Points: none twice.
+  std::vector<std::pair<P2, vtkIdType>> sorted;
+  for (vtkIdType i = 0; i < g->GetNumberOfPoints(); ++i)
+  {
+    sorted.push_back({ PointOf(g, i), i });
+  }
+  std::sort(sorted.begin(), sorted.end());
+  int twice = 0;
+  for (size_t i = 0; i < sorted.size(); ++i)
+  {
+    for (size_t j = i + 1; j < sorted.size() && sorted[j].first[0] - sorted[i].first[0] <= tol; ++j)
+    {
+      twice += std::hypot(sorted[j].first[0] - sorted[i].first[0],
+                 sorted[j].first[1] - sorted[i].first[1]) <= tol;
+    }
+  }
+  AQM_CHECK(twice == 0, where << ": " << twice << " pairs of points at one place (not welded)");
+  // Cells in their regions; areas per region; the edges between regions.
+  std::map<int, double> area;
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> edges;
+  int outside = 0, cornersOut = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+  {
+    const int label = region->GetValue(c);
+    const auto poly = in.Polygons.find(label);
+    AQM_CHECK(poly != in.Polygons.end(), where << ": cell " << c << " has label " << label);
+    if (poly == in.Polygons.end())
+    {
+      continue;
+    }
+    g->GetCellPoints(c, ids);
+    const vtkIdType n = g->GetCellType(c) == VTK_TRIANGLE ? 3 : 4; // the corners come first
+    std::vector<P2> cell;
+    P2 centroid{ 0.0, 0.0 };
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const P2 p = PointOf(g, ids->GetId(k));
+      cell.push_back(p);
+      centroid[0] += p[0] / n;
+      centroid[1] += p[1] / n;
+      cornersOut += !InPolygon(p, poly->second) && ToPolygon(p, poly->second) > tol;
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % n);
+      edges[{ std::min(a, b), std::max(a, b) }].push_back(label);
+    }
+    outside += !InPolygon(centroid, poly->second);
+    area[label] += PolygonArea(cell);
+  }
+  AQM_CHECK(outside == 0, where << ": " << outside << " cells' centroids outside their region");
+  AQM_CHECK(cornersOut == 0, where << ": " << cornersOut << " corners outside their cell's region");
+  double total = 0.0;
+  for (const auto& [label, poly] : in.Polygons)
+  {
+    const double want = std::fabs(PolygonArea(poly));
+    total += area[label];
+    AQM_CHECK(std::fabs(area[label] - want) <= areaTolerance * want,
+      where << ": region " << label << " has area " << area[label] << " for " << want);
+  }
+  AQM_CHECK(std::fabs(total - 20000.0) <= 1e-6 * 20000.0, where << ": area " << total);
+  // The edges between two regions lie on the interfaces and cover them.
+  double between = 0.0, interfaceLength = 0.0;
+  int off = 0;
+  for (const auto& [e, ls] : edges)
+  {
+    if (ls.size() != 2 || ls[0] == ls[1])
+    {
+      continue;
+    }
+    const P2 a = PointOf(g, e.first), b = PointOf(g, e.second);
+    between += std::hypot(b[0] - a[0], b[1] - a[1]);
+    for (const P2& p : { a, b })
+    {
+      double d = 1e300;
+      for (const auto& s : in.Interfaces)
+      {
+        d = std::min(d, SegmentDistance(p, s[0], s[1]));
+      }
+      off += d > tol;
+    }
+  }
+  for (const auto& s : in.Interfaces)
+  {
+    interfaceLength += std::hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]);
+  }
+  AQM_CHECK(off == 0, where << ": " << off << " ends of edges between regions off the interfaces");
+  AQM_CHECK(between <= interfaceLength * (1.0 + 1e-9) && between >= 0.995 * interfaceLength,
+    where << ": the edges between regions are " << between << " long, the interfaces "
+          << interfaceLength);
+  for (const P2& j : in.Junctions)
+  {
+    bool found = false;
+    for (vtkIdType i = 0; i < g->GetNumberOfPoints() && !found; ++i)
+    {
+      const P2 p = PointOf(g, i);
+      found = std::hypot(p[0] - j[0], p[1] - j[1]) <= tol;
+    }
+    AQM_CHECK(found,
+      where << ": no node where an interface meets the boundary at (" << j[0] << ", " << j[1]
+            << ")");
+  }
+}
+
+/// Random inputs: a grid of nx x ny unit squares (polygons), each labelled by the nearest of a few
+/// random seeds (regions that wind, meet three at a point, enclose others, or touch at a corner,
+/// which is an error), a random uniform metric. Each must give a valid mesh whose cells lie in
+/// cells of their label, whose regions' areas are their squares' (the interfaces are straight
+/// between grid points, their turns corners), and whose edges between regions lie on grid lines
+/// between squares of those labels; or an error with empty output. Returns the meshes made.
+int RandomGrids(int count, uint64_t seed)
+{
+  aqmtest::Random random(seed);
+  int meshed = 0;
+  for (int run = 0; run < count; ++run)
+  {
+    const int nx = random.Integer(3, 8), ny = random.Integer(3, 8), seeds = random.Integer(2, 4);
+    std::vector<P2> centres;
+    for (int k = 0; k < seeds; ++k)
+    {
+      centres.push_back({ random.Uniform(0.0, nx), random.Uniform(0.0, ny) });
+    }
+    std::vector<std::array<double, 3>> pts;
+    for (int j = 0; j <= ny; ++j)
+    {
+      for (int i = 0; i <= nx; ++i)
+      {
+        pts.push_back({ double(i), double(j), 0.0 });
+      }
+    }
+    std::vector<std::vector<vtkIdType>> quads;
+    std::vector<int> label(static_cast<size_t>(nx * ny));
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        const vtkIdType a = j * (nx + 1) + i;
+        quads.push_back({ a, a + 1, a + nx + 2, a + nx + 1 });
+        int best = 0;
+        for (int k = 1; k < seeds; ++k)
+        {
+          auto d = [&](int q)
+          { return std::hypot(i + 0.5 - centres[q][0], j + 0.5 - centres[q][1]); };
+          best = d(k) < d(best) ? k : best;
+        }
+        label[static_cast<size_t>(j * nx + i)] = 10 * best - 5;
+      }
+    }
+    auto input = aqmtest::MakePolyData(pts, quads, {});
+    vtkNew<vtkIntArray> region;
+    region->SetName("Region");
+    for (int l : label)
+    {
+      region->InsertNextValue(l);
+    }
+    input->GetCellData()->AddArray(region);
+    vtkNew<vtkAnisotropicQuadMesher> mesher;
+    aqmtest::ErrorCapture capture(mesher);
+    mesher->SetInputData(input);
+    mesher->SetRegionArray("Region");
+    mesher->SetUniformSize(random.Uniform(0.15, 0.45));
+    mesher->SetUniformAspectRatio(random.Uniform(1.0, 4.0));
+    mesher->SetUniformAngle(random.Uniform(0.0, 180.0));
+    mesher->Update();
+    vtkUnstructuredGrid* g = mesher->GetOutput();
+    const std::string where = "random grid " + std::to_string(run) + " (" + std::to_string(nx) +
+      " x " + std::to_string(ny) + ", " + std::to_string(seeds) + " seeds)";
+    if (!capture.Text.empty())
+    {
+      AQM_CHECK(g->GetNumberOfCells() == 0, where << ": an error and cells");
+      std::cout << where << ": error: " << capture.Text.substr(0, 160) << "\n";
+      continue;
+    }
+    ++meshed;
+    AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(g, "MeshValidity")),
+      where << ": " << aqmtest::FieldString(g, "MeshValidity"));
+    auto* out = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("Region"));
+    AQM_CHECK(out && out->GetNumberOfValues() == g->GetNumberOfCells(), where << ": Region");
+    if (!out)
+    {
+      continue;
+    }
+    const double tol = 1e-9;
+    // The labels of the squares at a point (one inside a square, up to four at a grid point).
+    auto labelsAt = [&](P2 p)
+    {
+      std::set<int> at;
+      for (int j = 0; j < ny; ++j)
+      {
+        for (int i = 0; i < nx; ++i)
+        {
+          if (p[0] >= i - tol && p[0] <= i + 1 + tol && p[1] >= j - tol && p[1] <= j + 1 + tol)
+          {
+            at.insert(label[static_cast<size_t>(j * nx + i)]);
+          }
+        }
+      }
+      return at;
+    };
+    std::map<int, double> area, want;
+    for (int l : label)
+    {
+      want[l] += 1.0;
+    }
+    std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> edges;
+    int misplaced = 0;
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+    {
+      g->GetCellPoints(c, ids);
+      std::vector<P2> cell;
+      P2 centroid{ 0.0, 0.0 };
+      for (vtkIdType k = 0; k < 4; ++k)
+      {
+        cell.push_back(PointOf(g, ids->GetId(k)));
+        centroid[0] += cell.back()[0] / 4;
+        centroid[1] += cell.back()[1] / 4;
+        misplaced += labelsAt(cell.back()).count(out->GetValue(c)) == 0;
+        const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 4);
+        edges[{ std::min(a, b), std::max(a, b) }].push_back(out->GetValue(c));
+      }
+      misplaced += labelsAt(centroid).count(out->GetValue(c)) == 0;
+      area[out->GetValue(c)] += PolygonArea(cell);
+    }
+    AQM_CHECK(misplaced == 0,
+      where << ": " << misplaced << " corners or centroids in no square "
+            << "of their cell's label");
+    for (const auto& [l, a] : want)
+    {
+      AQM_CHECK(std::fabs(area[l] - a) <= 1e-9 * nx * ny,
+        where << ": region " << l << " has area " << area[l] << " for " << a);
+    }
+    int offGrid = 0;
+    for (const auto& [e, ls] : edges)
+    {
+      if (ls.size() == 2 && ls[0] != ls[1])
+      {
+        const P2 a = PointOf(g, e.first), b = PointOf(g, e.second);
+        const P2 m{ 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]) };
+        const bool onLine =
+          std::fabs(m[0] - std::round(m[0])) <= tol || std::fabs(m[1] - std::round(m[1])) <= tol;
+        const std::set<int> at = labelsAt(m);
+        offGrid += !onLine || !at.count(ls[0]) || !at.count(ls[1]);
+      }
+    }
+    AQM_CHECK(offGrid == 0,
+      where << ": " << offGrid << " edges between regions off the squares' "
+            << "sides between those regions");
+  }
+  return meshed;
+}
+
+bool SamePoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    if (PointOf(a, i) != PointOf(b, i))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestRegions DATA_DIR\n";
+    return 2;
+  }
+  const auto input = aqmtest::ReadCase(argv[1], "materials.vtp");
+  const Input in = ReadInput(input);
+  AQM_CHECK(in.Polygons.size() == 3 && in.Junctions.size() == 4,
+    "the input: " << in.Polygons.size() << " regions, " << in.Junctions.size() << " junctions");
+
+  std::string errors;
+  const auto mesh = Mesh(input, "Region", errors);
+  AQM_CHECK(errors.empty(), "materials: " << errors);
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(mesh, "MeshValidity")),
+    "materials: " << aqmtest::FieldString(mesh, "MeshValidity"));
+  int notQuads = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    notQuads += mesh->GetCellType(c) != VTK_QUAD;
+  }
+  AQM_CHECK(
+    mesh->GetNumberOfCells() > 0 && notQuads == 0, "materials: " << notQuads << " not quads");
+  CheckAgainstInput(mesh, in, "materials");
+  const std::string quality = aqmtest::FieldString(mesh, "MeshQuality");
+  const double band = aqmtest::JsonNumber(quality, "EdgesInBand"),
+               sj = aqmtest::JsonNumber(quality, "MetricJacobianMin"),
+               count = aqmtest::JsonNumber(quality, "ElementsOverMetricArea"),
+               median = aqmtest::JsonNumber(quality, "AlignmentMedian");
+  std::cout << "materials: " << mesh->GetNumberOfCells() << " quads, band " << band
+            << ", metric SJ min " << sj << ", elements / metric area " << count
+            << ", alignment median " << median << "\n";
+  AQM_CHECK(band >= 0.9 && sj >= 0.3 && count >= 0.85 && count <= 1.15 && median <= 3.0,
+    "materials: the quality targets: " << quality);
+
+  // The same mesh again.
+  const auto again = Mesh(input, "Region", errors);
+  AQM_CHECK(SamePoints(mesh, again), "materials: a second run differs");
+
+  // One label everywhere: the mesh without regions, point for point.
+  {
+    vtkNew<vtkPolyData> one;
+    one->DeepCopy(input);
+    vtkNew<vtkIntArray> same;
+    same->SetName("Same");
+    same->SetNumberOfValues(one->GetNumberOfCells());
+    same->FillValue(7);
+    one->GetCellData()->AddArray(same);
+    const auto plain = Mesh(one, nullptr, errors);
+    const auto single = Mesh(one, "Same", errors);
+    AQM_CHECK(SamePoints(plain, single), "one region: not the mesh without regions");
+    auto* labels = vtkIntArray::SafeDownCast(single->GetCellData()->GetArray("Region"));
+    AQM_CHECK(labels && labels->GetValueRange()[0] == 7 && labels->GetValueRange()[1] == 7,
+      "one region: its label on every cell");
+    AQM_CHECK(!plain->GetCellData()->GetArray("Region"), "no regions: no Region array");
+  }
+
+  // The quad-dominant mode and 9-node cells.
+  {
+    const auto dominant =
+      Mesh(input, "Region", errors, vtkAnisotropicQuadMesher::QUAD_DOMINANT, VTK_QUAD);
+    AQM_CHECK(errors.empty() && dominant->GetNumberOfCells() > 0, "quad-dominant: " << errors);
+    // Its cells are twice as long: their chords cut the arc by four times as much.
+    CheckAgainstInput(dominant, in, "quad-dominant", 0.04);
+    const auto nine =
+      Mesh(input, "Region", errors, vtkAnisotropicQuadMesher::ALL_QUAD, VTK_BIQUADRATIC_QUAD);
+    AQM_CHECK(
+      errors.empty() && nine->GetNumberOfCells() == mesh->GetNumberOfCells(), "quad9: " << errors);
+    CheckAgainstInput(nine, in, "quad9");
+  }
+
+  // Bad region arrays: an error naming the problem, empty output.
+  {
+    auto bad = [&](vtkPolyData* pd, const char* name, const std::string& says)
+    {
+      const auto out = Mesh(pd, name, errors);
+      AQM_CHECK(errors.find(says) != std::string::npos && out->GetNumberOfCells() == 0,
+        "bad regions (" << says << "): " << errors << ", " << out->GetNumberOfCells() << " cells");
+    };
+    bad(input, "Nope", "no cell array \"Nope\"");
+    vtkNew<vtkPolyData> twoComponents;
+    twoComponents->DeepCopy(input);
+    vtkNew<vtkDoubleArray> pair;
+    pair->SetName("Pair");
+    pair->SetNumberOfComponents(2);
+    pair->SetNumberOfTuples(twoComponents->GetNumberOfCells());
+    pair->Fill(1.0);
+    twoComponents->GetCellData()->AddArray(pair);
+    bad(twoComponents, "Pair", "has 2 components");
+    vtkNew<vtkPolyData> fraction;
+    fraction->DeepCopy(input);
+    vtkNew<vtkDoubleArray> half;
+    half->SetName("Half");
+    half->SetNumberOfValues(fraction->GetNumberOfCells());
+    half->Fill(1.0);
+    half->SetValue(1, 1.5);
+    fraction->GetCellData()->AddArray(half);
+    bad(fraction, "Half", "not a whole number");
+    vtkNew<vtkPolyData> loops;
+    loops->DeepCopy(aqmtest::ReadCase(argv[1], "fig11_domain.vtp"));
+    vtkNew<vtkIntArray> lineLabels;
+    lineLabels->SetName("Region");
+    lineLabels->SetNumberOfValues(loops->GetNumberOfCells());
+    lineLabels->FillValue(1);
+    loops->GetCellData()->AddArray(lineLabels);
+    bad(loops, "Region", "need a domain of polygonal cells");
+  }
+  const int runs = argc > 2 ? std::atoi(argv[2]) : 30;
+  const int meshed = RandomGrids(runs, argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1);
+  std::cout << "random grids: " << meshed << " of " << runs << " meshed\n";
+  AQM_CHECK(2 * meshed >= runs, "random grids: " << meshed << " of " << runs << " meshed");
+  return aqmtest::Finish("TestRegions");
+}

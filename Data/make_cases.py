@@ -966,11 +966,13 @@ def case_ramp_layers():
 
 
 # ----------------------------------------------------------------------------------------------
-# materials: three regions (a cell array "Region") with interfaces the mesh must follow
+# materials: four regions (a cell array "Region") with interfaces the mesh must follow
 # ----------------------------------------------------------------------------------------------
 
 MAT_CENTRE = (70.0, 0.0)
 MAT_R = 30.0
+MAT_INCLUSION = (165.0, 50.0)
+MAT_INCLUSION_R = 12.0
 
 
 def materials_law(x, y):
@@ -979,9 +981,11 @@ def materials_law(x, y):
 
 
 def case_materials():
-    """The rectangle [0,200]x[0,100] as three polygons: region 2 the half disk of radius 30 on the
-    bottom side centred at (70,0), region 3 the part right of the line from (130,0) to (110,100),
-    region 1 the rest; straight sides sampled every 5 at most, the arc every 2."""
+    """The rectangle [0,200]x[0,100] as five polygons of four regions: region 2 the half disk of
+    radius 30 on the bottom side centred at (70,0), region 4 the disk of radius 12 centred at
+    (165,50), region 3 the part right of the line from (130,0) to (110,100) around that disk (two
+    polygons, split by the line x = 165), region 1 the rest; straight sides sampled every 5 at
+    most, the arcs every 2."""
     pts = []
     index = {}
 
@@ -996,19 +1000,33 @@ def case_materials():
         seg, _ = sample_segment(a, b, spacing)
         return [pid(p) for p in seg]
 
-    arc_pts, _ = sample_arc(MAT_CENTRE, MAT_R, 0.0, math.pi, 2.0)
-    arc = [pid(p) for p in arc_pts] + [pid((MAT_CENTRE[0] - MAT_R, 0.0))]  # (100,0) .. (40,0)
-    left = (line((0.0, 0.0), (40.0, 0.0)) + list(reversed(arc))[:-1] + line((100.0, 0.0), (130.0, 0.0))
+    def arc(c, r, t0, t1):
+        """The arc's points from t0 to t1, both ends included."""
+        a, _ = sample_arc(c, r, t0, t1, 2.0)
+        return [pid(p) for p in a] + [pid((c[0] + r * math.cos(t1), c[1] + r * math.sin(t1)))]
+
+    half = arc(MAT_CENTRE, MAT_R, 0.0, math.pi)  # (100,0) .. (40,0)
+    cx, cy = MAT_INCLUSION
+    bottom, top = (cx, cy - MAT_INCLUSION_R), (cx, cy + MAT_INCLUSION_R)
+    right_arc = arc(MAT_INCLUSION, MAT_INCLUSION_R, -0.5 * math.pi, 0.5 * math.pi)  # bottom .. top
+    left_arc = arc(MAT_INCLUSION, MAT_INCLUSION_R, 0.5 * math.pi, 1.5 * math.pi)  # top .. bottom
+    left = (line((0.0, 0.0), (40.0, 0.0)) + list(reversed(half))[:-1] + line((100.0, 0.0), (130.0, 0.0))
             + line((130.0, 0.0), (110.0, 100.0)) + line((110.0, 100.0), (0.0, 100.0))
             + line((0.0, 100.0), (0.0, 0.0)))
-    disk = line((40.0, 0.0), (100.0, 0.0)) + arc[:-1]
-    right = (line((130.0, 0.0), (200.0, 0.0)) + line((200.0, 0.0), (200.0, 100.0))
-             + line((200.0, 100.0), (110.0, 100.0)) + line((110.0, 100.0), (130.0, 0.0)))
-    polys = [ccw(pts, left), ccw(pts, disk), ccw(pts, right)]
+    disk = line((40.0, 0.0), (100.0, 0.0)) + half[:-1]
+    right_of_line = (line((130.0, 0.0), (cx, 0.0)) + line((cx, 0.0), bottom) + list(reversed(left_arc))[:-1]
+                     + line(top, (cx, 100.0)) + line((cx, 100.0), (110.0, 100.0))
+                     + line((110.0, 100.0), (130.0, 0.0)))
+    right_of_seam = (line((cx, 0.0), (200.0, 0.0)) + line((200.0, 0.0), (200.0, 100.0))
+                     + line((200.0, 100.0), (cx, 100.0)) + line((cx, 100.0), top)
+                     + list(reversed(right_arc))[:-1] + line(bottom, (cx, 0.0)))
+    inclusion = right_arc[:-1] + left_arc[:-1]
+    polys = [ccw(pts, left), ccw(pts, disk), ccw(pts, right_of_line), ccw(pts, right_of_seam),
+             ccw(pts, inclusion)]
     pd = make_polydata(pts, polys=polys, metric=lambda i, x, y: materials_law(x, y))
     region = vtkIntArray()
     region.SetName("Region")
-    for label in (1, 2, 3):
+    for label in (1, 2, 3, 3, 4):
         region.InsertNextValue(label)
     pd.GetCellData().AddArray(region)
     return pd

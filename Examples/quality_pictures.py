@@ -12,7 +12,7 @@ rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.p
 boundary curves of the step, for boundary conditions (docs/images/step_curves.png: the boundary
 edges coloured by the mesh's "BoundaryCurve" point array at their first point), and 9-node quads
 against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png),
-and the three regions of the materials case, their interfaces followed
+and the four regions of the materials case, their interfaces followed
 (docs/images/materials_regions.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\

@@ -19,20 +19,25 @@ double PredictNodeCount(const Domain& domain, const std::function<Metric(Vec2)>&
   return area + 0.5 * BoundaryMetricLength(domain, packingMetric);
 }
 
+void CheckNodeCount(double predicted, double maximum)
+{
+  if (!(predicted <= maximum))
+  {
+    std::ostringstream msg;
+    msg << "the metric asks for about " << std::llround(predicted)
+        << " nodes, more than the limit of " << std::llround(maximum)
+        << " (raise the size scale or the node limit)";
+    throw InputError(msg.str());
+  }
+}
+
 RectanglePacking PackRectangles(
   const Domain& domain, const MetricField& field, const RectanglePackerSettings& settings)
 {
   const auto metric = PackingMetric(field);
   RectanglePacking out;
   out.PredictedCount = PredictNodeCount(domain, metric);
-  if (!(out.PredictedCount <= settings.MaximumNodes))
-  {
-    std::ostringstream msg;
-    msg << "the metric asks for about " << std::llround(out.PredictedCount)
-        << " nodes, more than the limit of " << std::llround(settings.MaximumNodes)
-        << " (raise the size scale or the node limit)";
-    throw InputError(msg.str());
-  }
+  CheckNodeCount(out.PredictedCount, settings.MaximumNodes);
   // Steps 1 and 2: corners, then boundary edges.
   out.Boundary = PackBoundary(domain, metric, settings.FeatureAngle, settings.MaximumBoundaryTurn);
   // Steps 3 and 4: faces; the cell centres are the nodes.

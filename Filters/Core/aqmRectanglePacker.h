@@ -37,6 +37,9 @@ std::function<Metric(Vec2)> PackingMetric(const MetricField& field);
 /// lattice of unit spacing whose boundary nodes lie on the boundary has that many nodes).
 double PredictNodeCount(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric);
 
+/// Throws InputError when a predicted node count exceeds the limit, naming both.
+void CheckNodeCount(double predicted, double maximum);
+
 /// Throws InputError when the prediction exceeds settings.MaximumNodes, Aborted on abort.
 RectanglePacking PackRectangles(
   const Domain& domain, const MetricField& field, const RectanglePackerSettings& settings);

@@ -216,6 +216,13 @@ RegionMesh MeshRegions(const Domain& whole, const std::vector<Domain>& regions,
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangleRegion;
   const double count = static_cast<double>(regions.size());
+  // The node limit holds for the whole mesh, before any region is packed.
+  double predicted = 0.0;
+  for (const Domain& region : regions)
+  {
+    predicted += PredictNodeCount(region, PackingMetric(field));
+  }
+  CheckNodeCount(predicted, settings.Packing.MaximumNodes);
   for (size_t r = 0; r < regions.size(); ++r)
   {
     QuadMesherSettings s = settings;

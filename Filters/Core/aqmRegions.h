@@ -11,10 +11,13 @@
 //   3  the smoothing holds them (aqmQuadSmoothing), so they stay shared.
 // Then the meshes are joined: each region's boundary points (of edges in one element) are welded
 // to earlier regions' within 1e-9 of the domain's extent (the packed nodes coincide exactly, the
-// split's midpoints on an interface to rounding). Across an interface nothing else couples the
-// regions: one region's packing sees the other's nodes on the interface only, which are fixed, as
-// a boundary's. The metric field is the whole domain's, so both sides read the same metric at
-// the interface.
+// split's midpoints on an interface to rounding). Nothing else couples the regions: each packs
+// its interfaces' nodes itself (the same nodes as the region beyond, computed the same way) and
+// holds them fixed, as a boundary's. The metric field is the whole domain's, so both sides read
+// the same metric at the interface. The node limit (RectanglePackerSettings::MaximumNodes) holds
+// for the regions' sum; the global alignment solve's (GlobalAlignmentOptions::MaxNodes) for each.
+// On the packing port (JoinPackings) interface nodes keep their regions' kinds: boundary nodes,
+// their ends corners.
 #ifndef aqmRegions_h
 #define aqmRegions_h
 

@@ -4,7 +4,8 @@
 // with their nodes and orientation as given, coordinates exact); bad input is an error that
 // leaves no file and keeps an older file intact. The boundary curves (aqmBoundaryCurves.h) of the
 // same mesh, found from its corners and written as curve groups, are checked side by side and
-// edge by edge. Usage: TestGmshWriter OUTPUT_DIR
+// edge by edge. Regions (a surface and a group per region, the interfaces as curves) on a grid with
+// an island and a triple junction. Usage: TestGmshWriter OUTPUT_DIR
 #include "aqmTest.h"
 
 #include "Core/aqmBoundaryCurves.h"
@@ -895,6 +896,243 @@ void TestBadInput(const std::string& dir)
 }
 }
 
+/// Regions (PlanarCellMesh::Region) on a grid of 6 x 4 unit squares: columns 0 to 2 region 1 but
+/// for an island of two squares (label 9: a closed interface); columns 3 to 5 region 2 below y = 2
+/// and region 3 above (a triple junction of 1, 2, 3 inside at (3, 2)). Parsed back: the groups,
+/// every node in one entity block (a region's inner nodes on its surface), each interface line
+/// between a cell of its lower region on its left and one of its higher on its right, each
+/// surface's signed curves running exactly along its cells' outer edges in their direction, the
+/// closed interface on one point entity; and a Region array of the wrong size is an error.
+void TestRegions(const std::string& dir)
+{
+  aqm::PlanarCellMesh m;
+  const int nx = 6, ny = 4;
+  for (int j = 0; j <= ny; ++j)
+  {
+    for (int i = 0; i <= nx; ++i)
+    {
+      m.Points.push_back({ double(i), double(j), 0.0 });
+    }
+  }
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const int a = j * (nx + 1) + i;
+      m.Cells.push_back({ a, a + 1, a + nx + 2, a + nx + 1 });
+      m.Region.push_back(i < 3 ? ((i == 1 && (j == 1 || j == 2)) ? 9 : 1) : (j < 2 ? 2 : 3));
+    }
+  }
+  const std::string path = dir + "/gmsh_regions.msh";
+  {
+    std::ofstream out(path);
+    const auto summary = aqm::WriteGmsh(m, out);
+    AQM_CHECK(summary.Regions == std::vector<int>({ 1, 2, 3, 9 }) &&
+        summary.Interfaces.size() == 4 &&
+        summary.InterfaceEdges == std::vector<int>({ 2, 2, 6, 3 }),
+      "regions: summary " << summary.Regions.size() << " regions, " << summary.Interfaces.size()
+                          << " interfaces");
+  }
+  MshFile f = ReadSections(path);
+  // Physical names.
+  std::map<std::pair<int, int>, std::string> names;
+  {
+    Tokens t(f.Sections["PhysicalNames"]);
+    const long long n = t.Int();
+    for (long long k = 0; k < n; ++k)
+    {
+      const int dim = static_cast<int>(t.Int()), tag = static_cast<int>(t.Int());
+      names[{ dim, tag }] = t.Word();
+    }
+  }
+  const std::map<std::pair<int, int>, std::string> wantNames = { { { 1, 1 }, "\"boundary_1\"" },
+    { { 1, 2 }, "\"interface_1_2\"" }, { { 1, 3 }, "\"interface_1_3\"" },
+    { { 1, 4 }, "\"interface_1_9\"" }, { { 1, 5 }, "\"interface_2_3\"" },
+    { { 2, 1 }, "\"region_1\"" }, { { 2, 2 }, "\"region_2\"" }, { { 2, 3 }, "\"region_3\"" },
+    { { 2, 4 }, "\"region_9\"" } };
+  AQM_CHECK(names == wantNames, "regions: the physical names (" << names.size() << ")");
+  // Entities: curves' groups and end points, surfaces' signed curves.
+  Tokens e(f.Sections["Entities"]);
+  const long long numPoints = e.Int(), numCurves = e.Int(), numSurfaces = e.Int();
+  e.Int();
+  for (long long k = 0; k < numPoints; ++k)
+  {
+    e.Int();
+    e.Real();
+    e.Real();
+    e.Real();
+    e.Int();
+  }
+  std::map<long long, long long> curveGroup;
+  std::map<long long, std::pair<long long, long long>> curveEnds;
+  for (long long k = 0; k < numCurves; ++k)
+  {
+    const long long tag = e.Int();
+    for (int b = 0; b < 6; ++b)
+    {
+      e.Real();
+    }
+    const long long groups = e.Int();
+    curveGroup[tag] = e.Int(); // the loop's, or the interface's
+    for (long long g = 1; g < groups; ++g)
+    {
+      e.Int();
+    }
+    e.Int(); // 2 bounding points
+    const long long from = e.Int(), to = -e.Int();
+    curveEnds[tag] = { from, to };
+  }
+  std::map<long long, std::vector<long long>> surfaceCurves;
+  for (long long k = 0; k < numSurfaces; ++k)
+  {
+    const long long tag = e.Int();
+    for (int b = 0; b < 6; ++b)
+    {
+      e.Real();
+    }
+    AQM_CHECK(e.Int() == 1 && e.Int() == tag, "regions: surface " << tag << " in its group");
+    const long long bounding = e.Int();
+    for (long long c = 0; c < bounding; ++c)
+    {
+      surfaceCurves[tag].push_back(e.Int());
+    }
+  }
+  AQM_CHECK(numSurfaces == 4 && e.AtEnd(), "regions: 4 surfaces, nothing else in $Entities");
+  int closed = 0;
+  for (const auto& [tag, group] : curveGroup)
+  {
+    closed += group == 4 && curveEnds[tag].first == curveEnds[tag].second;
+  }
+  AQM_CHECK(closed == 1, "regions: the island's interface one closed curve (" << closed << ")");
+  // Nodes: each in one block; a node of one region's cells only, and on none of its outer
+  // edges, on that region's surface.
+  const int regionTag[10] = { 0, 1, 2, 3, 0, 0, 0, 0, 0, 4 };
+  std::map<int, std::set<int>> regionsAt;
+  std::map<std::pair<int, int>, int> cellOf; // directed edge -> cell
+  for (size_t c = 0; c < m.Cells.size(); ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      regionsAt[m.Cells[c][k]].insert(m.Region[c]);
+      cellOf[{ m.Cells[c][k], m.Cells[c][(k + 1) % 4] }] = static_cast<int>(c);
+    }
+  }
+  Tokens nodes(f.Sections["Nodes"]);
+  const long long blocks = nodes.Int(), numNodes = nodes.Int();
+  nodes.Int();
+  nodes.Int();
+  std::map<long long, int> seen;
+  int misplaced = 0;
+  for (long long b = 0; b < blocks; ++b)
+  {
+    const long long dim = nodes.Int(), entity = nodes.Int();
+    nodes.Int();
+    const long long n = nodes.Int();
+    std::vector<long long> tags;
+    for (long long k = 0; k < n; ++k)
+    {
+      tags.push_back(nodes.Int());
+      ++seen[tags.back()];
+    }
+    for (long long k = 0; k < 3 * n; ++k)
+    {
+      nodes.Real();
+    }
+    for (const long long t : tags)
+    {
+      const auto& at = regionsAt[static_cast<int>(t - 1)];
+      misplaced += dim == 2 && (at.size() != 1 || regionTag[*at.begin()] != entity);
+    }
+  }
+  int twice = 0;
+  for (const auto& [t, count] : seen)
+  {
+    twice += count != 1;
+  }
+  AQM_CHECK(numNodes == 35 && seen.size() == 35 && twice == 0 && misplaced == 0,
+    "regions: every node in one block (" << seen.size() << ", " << twice << " twice), " << misplaced
+                                         << " on another region's surface");
+  // Elements: the lines of each curve.
+  Tokens el(f.Sections["Elements"]);
+  const long long elementBlocks = el.Int();
+  el.Int();
+  el.Int();
+  el.Int();
+  std::map<long long, std::vector<std::pair<int, int>>> lines; // curve -> its lines
+  int wrongSide = 0;
+  for (long long b = 0; b < elementBlocks; ++b)
+  {
+    const long long dim = el.Int(), entity = el.Int(), type = el.Int(), n = el.Int();
+    for (long long k = 0; k < n; ++k)
+    {
+      el.Int();
+      const int size = type == 1 ? 2 : (type == 3 ? 4 : 3);
+      std::vector<int> ids;
+      for (int i = 0; i < size; ++i)
+      {
+        ids.push_back(static_cast<int>(el.Int()) - 1);
+      }
+      if (dim == 1)
+      {
+        lines[entity].push_back({ ids[0], ids[1] });
+        const auto left = cellOf.find({ ids[0], ids[1] });
+        const auto right = cellOf.find({ ids[1], ids[0] });
+        // An interface's lower region on its left; the boundary's cells on theirs.
+        wrongSide += left == cellOf.end() ||
+          (right != cellOf.end() && m.Region[left->second] >= m.Region[right->second]);
+      }
+    }
+  }
+  AQM_CHECK(wrongSide == 0, "regions: " << wrongSide << " lines with the wrong cells beside them");
+  // Each surface's curves, oriented by their signs, are its cells' outer edges in their direction.
+  for (const auto& [surface, curves] : surfaceCurves)
+  {
+    std::set<std::pair<int, int>> fromCurves, outer;
+    for (const long long c : curves)
+    {
+      for (const auto& [a, b] : lines[c > 0 ? c : -c])
+      {
+        fromCurves.insert(c > 0 ? std::make_pair(a, b) : std::make_pair(b, a));
+      }
+    }
+    for (size_t c = 0; c < m.Cells.size(); ++c)
+    {
+      if (regionTag[m.Region[c]] != surface)
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const int a = m.Cells[c][k], b = m.Cells[c][(k + 1) % 4];
+        const auto twin = cellOf.find({ b, a });
+        if (twin == cellOf.end() || regionTag[m.Region[twin->second]] != surface)
+        {
+          outer.insert({ a, b });
+        }
+      }
+    }
+    AQM_CHECK(fromCurves == outer && !outer.empty(),
+      "regions: surface " << surface << "'s curves run along its " << outer.size()
+                          << " outer edges (" << fromCurves.size() << ")");
+  }
+  // A Region array of the wrong size.
+  aqm::PlanarCellMesh bad = m;
+  bad.Region.pop_back();
+  std::ostringstream o;
+  std::string message;
+  try
+  {
+    aqm::WriteGmsh(bad, o);
+  }
+  catch (const aqm::InputError& err)
+  {
+    message = err.what();
+  }
+  AQM_CHECK(message.find("the Region array has 23 values for 24 cells") != std::string::npos &&
+      o.str().empty(),
+    "regions: a Region array of the wrong size: " << message);
+}
+
 int main(int argc, char* argv[])
 {
   if (argc < 2)
@@ -906,5 +1144,6 @@ int main(int argc, char* argv[])
   TestCurves(argv[1]);
   TestCore();
   TestBadInput(argv[1]);
+  TestRegions(argv[1]);
   return aqmtest::Finish("TestGmshWriter");
 }

@@ -1,15 +1,14 @@
 // Material interfaces (vtkAnisotropicQuadMesher's RegionArray, Filters/Core/aqmRegions.h) on the
-// bundled three-region case (Data/materials.vtp: a half disk on the bottom side, a slanted
-// interface meeting the top and the bottom). Each output, measured against the input's polygons:
-// valid (the mesher's check), no two points at one place (the interfaces welded), every quad's
-// corners in or on its region's polygon and its centroid inside it, every interface point where an
-// interface meets the boundary a node, the edges between two regions' quads on the interfaces and
-// as long as them (to the chords' error on the arc), the regions' areas, the quality targets, the
-// same mesh twice; one label everywhere gives the mesh without regions, point for point; the
-// quad-dominant mode and 9-node cells keep the labels; bad region arrays are errors with empty
-// output.
-// Random grids of labelled squares (RandomGrids) follow.
-// Usage: TestRegions DATA_DIR [RUNS [SEED]]
+// bundled four-region case (Data/materials.vtp: a half disk on the bottom side, a slanted
+// interface meeting the top and the bottom, a disk inside, its interface closed and smooth). Each
+// output, measured against the input's polygons: valid (the mesher's check), no two points at one
+// place (the interfaces welded), every quad's corners in or on its region's polygon and its
+// centroid inside it, every interface point where an interface meets the boundary a node, the edges
+// between two regions' quads on the interfaces and as long as them (to the chords' error on the
+// arc), the regions' areas, the quality targets, the same mesh twice; one label everywhere gives
+// the mesh without regions, point for point; the quad-dominant mode and 9-node cells keep the
+// labels; bad region arrays are errors with empty output. Random grids of labelled squares
+// (RandomGrids) follow. Usage: TestRegions DATA_DIR [RUNS [SEED]]
 #include "aqmTest.h"
 
 #include "vtkAnisotropicQuadMesher.h"
@@ -101,9 +100,38 @@ double ToPolygon(P2 p, const std::vector<P2>& poly)
   return d;
 }
 
+/// A region: its polygons.
+using Region = std::vector<std::vector<P2>>;
+
+bool InRegion(P2 p, const Region& r)
+{
+  return std::any_of(
+    r.begin(), r.end(), [p](const std::vector<P2>& poly) { return InPolygon(p, poly); });
+}
+
+double ToRegion(P2 p, const Region& r)
+{
+  double d = 1e300;
+  for (const auto& poly : r)
+  {
+    d = std::min(d, ToPolygon(p, poly));
+  }
+  return d;
+}
+
+double RegionArea(const Region& r)
+{
+  double a = 0.0;
+  for (const auto& poly : r)
+  {
+    a += std::fabs(PolygonArea(poly));
+  }
+  return a;
+}
+
 struct Input
 {
-  std::map<int, std::vector<P2>> Polygons; ///< by label
+  std::map<int, Region> Polygons; ///< by label
   /// The interfaces: input edges in two polygons of different labels.
   std::vector<std::array<P2, 2>> Interfaces;
   std::vector<P2> Junctions; ///< interface points on the outer boundary
@@ -119,7 +147,8 @@ Input ReadInput(vtkPolyData* pd)
   {
     pd->GetCellPoints(c, ids);
     const int label = static_cast<int>(labels->GetTuple1(c));
-    std::vector<P2>& poly = in.Polygons[label];
+    in.Polygons[label].emplace_back();
+    std::vector<P2>& poly = in.Polygons[label].back();
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
       double x[3];
@@ -167,9 +196,10 @@ P2 PointOf(vtkUnstructuredGrid* g, vtkIdType i)
 }
 
 /// The checks of one mesh against the input; `where` names the run. A region's area is within
-/// `areaTolerance` (relative) of its polygon's: the cells' chords cut the arc.
+/// its polygon's to its interfaces' chords' slack, and the edges between regions at least
+/// `shortest` times the interfaces' length (chords of the arcs).
 void CheckAgainstInput(
-  vtkUnstructuredGrid* g, const Input& in, const std::string& where, double areaTolerance = 0.01)
+  vtkUnstructuredGrid* g, const Input& in, const std::string& where, double shortest = 0.99)
 {
   const double tol = 1e-7; // the domain is 200 x 100
   auto* region = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("Region"));
@@ -220,27 +250,21 @@ void CheckAgainstInput(
       cell.push_back(p);
       centroid[0] += p[0] / n;
       centroid[1] += p[1] / n;
-      cornersOut += !InPolygon(p, poly->second) && ToPolygon(p, poly->second) > tol;
+      cornersOut += !InRegion(p, poly->second) && ToRegion(p, poly->second) > tol;
       const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % n);
       edges[{ std::min(a, b), std::max(a, b) }].push_back(label);
     }
-    outside += !InPolygon(centroid, poly->second);
+    outside += !InRegion(centroid, poly->second);
     area[label] += PolygonArea(cell);
   }
   AQM_CHECK(outside == 0, where << ": " << outside << " cells' centroids outside their region");
   AQM_CHECK(cornersOut == 0, where << ": " << cornersOut << " corners outside their cell's region");
-  double total = 0.0;
-  for (const auto& [label, poly] : in.Polygons)
-  {
-    const double want = std::fabs(PolygonArea(poly));
-    total += area[label];
-    AQM_CHECK(std::fabs(area[label] - want) <= areaTolerance * want,
-      where << ": region " << label << " has area " << area[label] << " for " << want);
-  }
-  AQM_CHECK(std::fabs(total - 20000.0) <= 1e-6 * 20000.0, where << ": area " << total);
-  // The edges between two regions lie on the interfaces and cover them.
+  // The edges between two regions lie on the interfaces and cover them. Each is a chord of its
+  // interface: the area between them, on one region's side or the other's, is at most its length
+  // times the largest distance of the interface's points between its ends from it (its slack).
   double between = 0.0, interfaceLength = 0.0;
   int off = 0;
+  std::map<int, double> slack;
   for (const auto& [e, ls] : edges)
   {
     if (ls.size() != 2 || ls[0] == ls[1])
@@ -248,7 +272,8 @@ void CheckAgainstInput(
       continue;
     }
     const P2 a = PointOf(g, e.first), b = PointOf(g, e.second);
-    between += std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
+    between += length;
     for (const P2& p : { a, b })
     {
       double d = 1e300;
@@ -258,13 +283,37 @@ void CheckAgainstInput(
       }
       off += d > tol;
     }
+    double sag = 0.0;
+    for (const auto& s : in.Interfaces)
+    {
+      const P2 p = s[0];
+      const double t =
+        ((p[0] - a[0]) * (b[0] - a[0]) + (p[1] - a[1]) * (b[1] - a[1])) / (length * length);
+      const double d = SegmentDistance(p, a, b);
+      if (t > 0.0 && t < 1.0 && d < 0.5 * length)
+      {
+        sag = std::max(sag, d);
+      }
+    }
+    slack[ls[0]] += length * sag;
+    slack[ls[1]] += length * sag;
   }
+  double total = 0.0;
+  for (const auto& [label, poly] : in.Polygons)
+  {
+    const double want = RegionArea(poly);
+    total += area[label];
+    AQM_CHECK(std::fabs(area[label] - want) <= slack[label] + 1e-9 * want,
+      where << ": region " << label << " has area " << area[label] << " for " << want
+            << " (its interfaces' chords allow " << slack[label] << ")");
+  }
+  AQM_CHECK(std::fabs(total - 20000.0) <= 1e-6 * 20000.0, where << ": area " << total);
   for (const auto& s : in.Interfaces)
   {
     interfaceLength += std::hypot(s[1][0] - s[0][0], s[1][1] - s[0][1]);
   }
   AQM_CHECK(off == 0, where << ": " << off << " ends of edges between regions off the interfaces");
-  AQM_CHECK(between <= interfaceLength * (1.0 + 1e-9) && between >= 0.995 * interfaceLength,
+  AQM_CHECK(between <= interfaceLength * (1.0 + 1e-9) && between >= shortest * interfaceLength,
     where << ": the edges between regions are " << between << " long, the interfaces "
           << interfaceLength);
   for (const P2& j : in.Junctions)
@@ -346,7 +395,10 @@ int RandomGrids(int count, uint64_t seed)
       " x " + std::to_string(ny) + ", " + std::to_string(seeds) + " seeds)";
     if (!capture.Text.empty())
     {
-      AQM_CHECK(g->GetNumberOfCells() == 0, where << ": an error and cells");
+      // The one error expected: a region's squares meeting at a corner only.
+      AQM_CHECK(g->GetNumberOfCells() == 0 &&
+          capture.Text.find("branches or touches itself") != std::string::npos,
+        where << ": " << capture.Text);
       std::cout << where << ": error: " << capture.Text.substr(0, 160) << "\n";
       continue;
     }
@@ -456,7 +508,7 @@ int main(int argc, char* argv[])
   }
   const auto input = aqmtest::ReadCase(argv[1], "materials.vtp");
   const Input in = ReadInput(input);
-  AQM_CHECK(in.Polygons.size() == 3 && in.Junctions.size() == 4,
+  AQM_CHECK(in.Polygons.size() == 4 && in.Junctions.size() == 4,
     "the input: " << in.Polygons.size() << " regions, " << in.Junctions.size() << " junctions");
 
   std::string errors;
@@ -510,8 +562,8 @@ int main(int argc, char* argv[])
     const auto dominant =
       Mesh(input, "Region", errors, vtkAnisotropicQuadMesher::QUAD_DOMINANT, VTK_QUAD);
     AQM_CHECK(errors.empty() && dominant->GetNumberOfCells() > 0, "quad-dominant: " << errors);
-    // Its cells are twice as long: their chords cut the arc by four times as much.
-    CheckAgainstInput(dominant, in, "quad-dominant", 0.04);
+    // Its cells are twice as long: their chords fall shorter of the arcs.
+    CheckAgainstInput(dominant, in, "quad-dominant", 0.98);
     const auto nine =
       Mesh(input, "Region", errors, vtkAnisotropicQuadMesher::ALL_QUAD, VTK_BIQUADRATIC_QUAD);
     AQM_CHECK(
@@ -554,6 +606,21 @@ int main(int argc, char* argv[])
     lineLabels->FillValue(1);
     loops->GetCellData()->AddArray(lineLabels);
     bad(loops, "Region", "need a domain of polygonal cells");
+    // The node limit counts the whole mesh's nodes, not each region's (about 240 in all, the
+    // largest region's about 130).
+    vtkNew<vtkAnisotropicQuadMesher> limited;
+    aqmtest::ErrorCapture capture(limited);
+    limited->SetInputData(input);
+    limited->SetRegionArray("Region");
+    limited->SetMetricMode(vtkAnisotropicQuadMesher::DIRECTION_SIZE_ASPECT);
+    limited->SetDirectionArray("X2");
+    limited->SetSizeArray("BaseSize");
+    limited->SetAspectRatioArray("AspectRatio");
+    limited->SetMaximumNumberOfNodes(200);
+    limited->Update();
+    AQM_CHECK(capture.Text.find("more than the limit of 200") != std::string::npos &&
+        limited->GetOutput()->GetNumberOfCells() == 0,
+      "the node limit with regions: " << capture.Text);
   }
   const int runs = argc > 2 ? std::atoi(argv[2]) : 30;
   const int meshed = RandomGrids(runs, argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1);

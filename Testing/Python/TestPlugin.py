@@ -380,7 +380,7 @@ def main(argv):
         regions.RegionArray = "Region"
         regions.UpdatePipeline()
         labels = servermanager.Fetch(regions).GetCellData().GetArray("Region")
-        check(labels is not None and labels.GetRange() == (1.0, 3.0),
+        check(labels is not None and labels.GetRange() == (1.0, 4.0),
               "Region Array: the mesh's Region labels %s" % ((labels.GetRange() if labels else None),))
 
     # 5. Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.

@@ -90,7 +90,7 @@ def check_boundary_curves(data_dir):
 
 def check_regions(data_dir):
     """The materials case with SetRegionArray from Python: every cell a quad with a label of the
-    input, each of the three regions meshed, the validity check clean."""
+    input, each of the four regions meshed, the validity check clean."""
     reader, mesher = direction_mesher(data_dir + "/materials.vtp")
     mesher.SetRegionArray("Region")
     mesher.Update()
@@ -100,7 +100,7 @@ def check_regions(data_dir):
     for c in range(mesh.GetNumberOfCells() if region else 0):
         cells[region.GetValue(c)] = cells.get(region.GetValue(c), 0) + 1
     validity = mesh.GetFieldData().GetAbstractArray("MeshValidity").GetValue(0)
-    check(mesher.GetRegionArray() == "Region" and sorted(cells) == [1, 2, 3] and
+    check(mesher.GetRegionArray() == "Region" and sorted(cells) == [1, 2, 3, 4] and
           sum(cells.values()) == mesh.GetNumberOfCells() and " 0 non-manifold edges" in validity,
           "regions from Python: cells per region %s, %s" % (sorted(cells.items()), validity))
 

@@ -837,6 +837,17 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   limit.SagittaRatio = options.SagittaRatio;
   limit.FeatureAngle = options.FeatureAngle;
   pb.Field = LimitBoundaryCurvature(*pb.Dom, std::move(pb.Field), limit, &pb.CurvatureLimit);
+  // Regions: along their interfaces too, from either side (each region's loops; along the outer
+  // boundary the field is limited already, and a second limit there changes nothing). One field
+  // for all regions, so both sides of an interface read the same limit.
+  for (const Domain& region : pb.Regions)
+  {
+    CurvatureLimitReport report;
+    pb.Field = LimitBoundaryCurvature(region, std::move(pb.Field), limit, &report);
+    pb.CurvatureLimit.LimitedVertices += report.LimitedVertices;
+    pb.CurvatureLimit.SmallestRatio =
+      std::min(pb.CurvatureLimit.SmallestRatio, report.SmallestRatio);
+  }
   if (options.OrientIsotropic)
   {
     pb.Field = OrientIsotropicRegions(*pb.Dom, std::move(pb.Field), &pb.CrossField);

@@ -198,6 +198,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     aqm::Problem pb;
     aqm::QuadMesh result;
     std::vector<int> cellRegion;
+    std::vector<char> onInterface; // with regions: folds at a curved interface are at a wall
     aqm::MeshValidity validity;
     std::vector<std::pair<int, int>> boundaryEdges;
     double checkSeconds = 0.0;
@@ -219,11 +220,13 @@ int vtkAnisotropicQuadMesher::RequestData(
           aqm::MeshRegions(*pb.Dom, pb.Regions, *pb.Field, settings, pb.RegionLabels);
         result = std::move(joined.Mesh);
         cellRegion = std::move(joined.CellRegion);
+        onInterface = std::move(joined.OnInterface);
       }
       auto t0 = Clock::now();
       this->SetProgressText("Checking the mesh");
       this->UpdateProgress(0.9);
-      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle(), &boundaryEdges);
+      validity = aqm::CheckMesh(result.Mesh, pb.Dom.get(), this->CornerAngle(), &boundaryEdges,
+        onInterface.empty() ? nullptr : &onInterface);
       // Second-order cells: the nodes at the edges' middles (and the centres), after the
       // corners. Folded ones (curved sides bulging far into thin cells) are mended as folded
       // quads are, with the limit along curved walls halved.

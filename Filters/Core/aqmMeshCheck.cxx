@@ -41,7 +41,7 @@ std::string MeshValidity::Advice() const
 }
 
 MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle,
-  std::vector<std::pair<int, int>>* boundaryEdgesOut)
+  std::vector<std::pair<int, int>>* boundaryEdgesOut, const std::vector<char>* interfaceNodes)
 {
   MeshValidity v;
   v.DomainArea = domain ? domain->GetArea() : 0.0;
@@ -129,7 +129,10 @@ MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featu
     {
       if (std::any_of(ids, ids + n,
             [&](int id)
-            { return std::binary_search(boundaryNodes.begin(), boundaryNodes.end(), id); }))
+            {
+              return std::binary_search(boundaryNodes.begin(), boundaryNodes.end(), id) ||
+                (interfaceNodes && (*interfaceNodes)[id]);
+            }))
       {
         for (int j = 0; j < n; ++j)
         {

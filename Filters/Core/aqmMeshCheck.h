@@ -62,9 +62,12 @@ struct MeshValidity
 
 /// With no domain, the checks that need it (boundary on the input, corners, domain area) are
 /// skipped. With `boundaryEdgesOut`, it receives the edges used by one element, directed with
-/// their element on the left, in the order of their smaller node.
+/// their element on the left, in the order of their smaller node. `interfaceNodes` (per point,
+/// nonzero on a material interface, aqmRegions.h) count as the boundary for the rows at it
+/// (MeshValidity::NotConvexAtBoundary): a fold at a curved interface is a fold at a wall.
 MeshValidity CheckMesh(const MixedMesh& mesh, const Domain* domain, double featureAngle,
-  std::vector<std::pair<int, int>>* boundaryEdgesOut = nullptr);
+  std::vector<std::pair<int, int>>* boundaryEdgesOut = nullptr,
+  const std::vector<char>* interfaceNodes = nullptr);
 }
 
 #endif

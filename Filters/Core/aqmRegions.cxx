@@ -213,6 +213,7 @@ RegionMesh MeshRegions(const Domain& whole, const std::vector<Domain>& regions,
   const double tol = 1e-9 * Norm(whole.GetHi() - whole.GetLo());
   Welder welder(tol);
   std::vector<RectanglePacking> packings;
+  std::vector<int> shared; ///< points welded: on an interface
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangleRegion;
   const double count = static_cast<double>(regions.size());
@@ -253,6 +254,7 @@ RegionMesh MeshRegions(const Domain& whole, const std::vector<Domain>& regions,
       if (found >= 0)
       {
         index[v] = found;
+        shared.push_back(found);
         continue;
       }
       index[v] = static_cast<int>(joined.Mesh.Points.size());
@@ -296,6 +298,12 @@ RegionMesh MeshRegions(const Domain& whole, const std::vector<Domain>& regions,
   }
   joined.Mesh.Triangles = std::move(triangles);
   out.CellRegion.insert(out.CellRegion.end(), triangleRegion.begin(), triangleRegion.end());
+  // The interfaces' points: each region's boundary points that another region shares.
+  out.OnInterface.assign(joined.Mesh.Points.size(), 0);
+  for (const int p : shared)
+  {
+    out.OnInterface[p] = 1;
+  }
   joined.Packing = JoinPackings(whole, packings, tol);
   return out;
 }

@@ -14,10 +14,13 @@
 // split's midpoints on an interface to rounding). Nothing else couples the regions: each packs
 // its interfaces' nodes itself (the same nodes as the region beyond, computed the same way) and
 // holds them fixed, as a boundary's. The metric field is the whole domain's, so both sides read
-// the same metric at the interface. The node limit (RectanglePackerSettings::MaximumNodes) holds
-// for the regions' sum; the global alignment solve's (GlobalAlignmentOptions::MaxNodes) for each.
-// On the packing port (JoinPackings) interface nodes keep their regions' kinds: boundary nodes,
-// their ends corners.
+// the same metric at the interface; the VTK input (aqm::ReadProblem) limits it along every
+// region's loops as along curved walls (aqmCurvatureLimit.h), so along curved interfaces from
+// either side, and the mesher counts folds at an interface as folds at a wall (CheckMesh's
+// interfaceNodes: OnInterface below), which a stricter limit mends. The node limit
+// (RectanglePackerSettings::MaximumNodes) holds for the regions' sum; the global alignment solve's
+// (GlobalAlignmentOptions::MaxNodes) for each. On the packing port (JoinPackings) interface nodes
+// keep their regions' kinds: boundary nodes, their ends corners.
 #ifndef aqmRegions_h
 #define aqmRegions_h
 
@@ -29,8 +32,9 @@ namespace aqm
 {
 struct RegionMesh
 {
-  QuadMesh Mesh;               ///< the regions' meshes joined (timings and counts summed)
-  std::vector<int> CellRegion; ///< per quad, then per triangle: the index of its region
+  QuadMesh Mesh;                 ///< the regions' meshes joined (timings and counts summed)
+  std::vector<int> CellRegion;   ///< per quad, then per triangle: the index of its region
+  std::vector<char> OnInterface; ///< per point: 1 on an edge between two regions' cells
 };
 
 /// `whole` is the union of the regions (for the joined packing's boundary), `regions` the regions

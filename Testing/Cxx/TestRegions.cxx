@@ -18,6 +18,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -481,6 +482,154 @@ int RandomGrids(int count, uint64_t seed)
   return meshed;
 }
 
+/// A solid cylinder (region 2, radius 0.5) in a fluid annulus (region 1, out to 2) with a
+/// wall-resolved layer on both sides of the interface, as in conjugate heat transfer: normal
+/// size 1e-3 + 0.1 d at distance d from the circle, tangential 0.05 + 0.02 d (aspect ratio 50
+/// at it), given at the points of a polar background mesh (200 around). Without the limit along
+/// the curved interface its thin cells fold (136 quads not convex, an error); with it, valid, each
+/// cell on its side of the circle, the interface's nodes on the circle's polygon, and the limit
+/// reported (CurvatureLimit's LimitedVertices).
+void SolidCylinder()
+{
+  const double radius = 0.5, outer = 2.0;
+  const int n = 200;
+  auto law = [&](double r)
+  {
+    const double d = std::fabs(r - radius);
+    const double ht = 0.05 + 0.02 * d;
+    return std::array<double, 2>{ std::min(1e-3 + 0.1 * d, ht), ht };
+  };
+  std::vector<double> radii = { radius };
+  while (radii.back() < outer)
+  {
+    radii.push_back(std::min(outer, radii.back() + law(radii.back())[0]));
+  }
+  std::vector<double> inner = { radius };
+  while (inner.back() > 0.08)
+  {
+    inner.push_back(std::max(0.05, inner.back() - law(inner.back())[0]));
+  }
+  std::vector<double> all(inner.rbegin(), inner.rend() - 1);
+  all.insert(all.end(), radii.begin(), radii.end());
+  std::vector<std::array<double, 3>> pts = { { 0.0, 0.0, 0.0 } };
+  for (double r : all)
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      const double t = 2.0 * M_PI * k / n;
+      pts.push_back({ r * std::cos(t), r * std::sin(t), 0.0 });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> cells;
+  std::vector<int> labels;
+  for (int k = 0; k < n; ++k)
+  {
+    cells.push_back({ 0, 1 + k, 1 + (k + 1) % n });
+    labels.push_back(2);
+  }
+  const size_t inside = inner.size() - 1;
+  for (size_t i = 0; i + 1 < all.size(); ++i)
+  {
+    for (int k = 0; k < n; ++k)
+    {
+      const vtkIdType a = 1 + static_cast<vtkIdType>(i) * n + k,
+                      b = 1 + static_cast<vtkIdType>(i) * n + (k + 1) % n;
+      cells.push_back({ a, b, b + n, a + n });
+      labels.push_back(i < inside ? 2 : 1);
+    }
+  }
+  auto input = aqmtest::MakePolyData(pts, cells, {});
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  vtkNew<vtkDoubleArray> metric;
+  metric->SetName("Metric");
+  metric->SetNumberOfComponents(9);
+  for (int l : labels)
+  {
+    region->InsertNextValue(l);
+  }
+  for (const auto& p : pts)
+  {
+    const double r = std::hypot(p[0], p[1]);
+    const auto h = law(r);
+    const double c = r > 0.0 ? p[0] / r : 1.0, sn = r > 0.0 ? p[1] / r : 0.0;
+    // M = e2 e2^T / hn^2 + e1 e1^T / ht^2, e2 the radial direction.
+    const double a = 1.0 / (h[0] * h[0]), b = 1.0 / (h[1] * h[1]);
+    const double xx = a * c * c + b * sn * sn, yy = a * sn * sn + b * c * c, xy = (a - b) * c * sn;
+    const double t[9] = { xx, xy, 0.0, xy, yy, 0.0, 0.0, 0.0, 1.0 };
+    metric->InsertNextTuple(t);
+  }
+  input->GetCellData()->AddArray(region);
+  input->GetPointData()->AddArray(metric);
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture capture(mesher);
+  mesher->SetInputData(input);
+  mesher->SetMetricMode(vtkAnisotropicQuadMesher::TENSOR);
+  mesher->SetTensorArray("Metric");
+  mesher->SetRegionArray("Region");
+  mesher->Update();
+  vtkUnstructuredGrid* g = mesher->GetOutput();
+  AQM_CHECK(
+    capture.Text.empty() && g->GetNumberOfCells() > 5000, "solid cylinder: " << capture.Text);
+  auto* out = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("Region"));
+  if (!out)
+  {
+    return;
+  }
+  // The circle's polygon: a point is on it when its distance to the nearest side is tiny.
+  auto toCircle = [&](P2 p)
+  {
+    const double t = std::atan2(p[1], p[0]);
+    const int k = static_cast<int>(std::floor((t < 0.0 ? t + 2.0 * M_PI : t) / (2.0 * M_PI) * n));
+    double d = 1e300;
+    for (int j = k - 1; j <= k + 1; ++j)
+    {
+      const double t0 = 2.0 * M_PI * j / n, t1 = 2.0 * M_PI * (j + 1) / n;
+      d = std::min(d,
+        SegmentDistance(p, { radius * std::cos(t0), radius * std::sin(t0) },
+          { radius * std::cos(t1), radius * std::sin(t1) }));
+    }
+    return d;
+  };
+  int wrongSide = 0, offCircle = 0, interfaceEdges = 0;
+  std::map<std::pair<vtkIdType, vtkIdType>, std::vector<int>> edges;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < g->GetNumberOfCells(); ++c)
+  {
+    g->GetCellPoints(c, ids);
+    P2 centroid{ 0.0, 0.0 };
+    for (vtkIdType k = 0; k < 4; ++k)
+    {
+      const P2 p = PointOf(g, ids->GetId(k));
+      centroid[0] += p[0] / 4;
+      centroid[1] += p[1] / 4;
+      const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 4);
+      edges[{ std::min(a, b), std::max(a, b) }].push_back(out->GetValue(c));
+    }
+    wrongSide += (std::hypot(centroid[0], centroid[1]) < radius) != (out->GetValue(c) == 2);
+  }
+  for (const auto& [e, ls] : edges)
+  {
+    if (ls.size() == 2 && ls[0] != ls[1])
+    {
+      ++interfaceEdges;
+      offCircle += toCircle(PointOf(g, e.first)) > 1e-9 || toCircle(PointOf(g, e.second)) > 1e-9;
+    }
+  }
+  const std::string limit = aqmtest::FieldString(g, "CurvatureLimit");
+  std::cout << "solid cylinder: " << g->GetNumberOfCells() << " quads, " << interfaceEdges
+            << " interface edges, metric SJ min "
+            << aqmtest::JsonNumber(aqmtest::FieldString(g, "MeshQuality"), "MetricJacobianMin")
+            << ", limit " << limit << "\n";
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(g, "MeshValidity")) && wrongSide == 0 &&
+      offCircle == 0 && interfaceEdges >= n / 2,
+    "solid cylinder: " << wrongSide << " cells on the wrong side, " << offCircle
+                       << " interface edges off the circle, " << interfaceEdges << " in all");
+  AQM_CHECK(aqmtest::JsonNumber(limit, "LimitedVertices") > 0 &&
+      aqmtest::JsonNumber(aqmtest::FieldString(g, "MeshQuality"), "MetricJacobianMin") >= 0.3,
+    "solid cylinder: the limit along the interface " << limit);
+}
+
 bool SamePoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
 {
   if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
@@ -622,6 +771,7 @@ int main(int argc, char* argv[])
         limited->GetOutput()->GetNumberOfCells() == 0,
       "the node limit with regions: " << capture.Text);
   }
+  SolidCylinder();
   const int runs = argc > 2 ? std::atoi(argv[2]) : 30;
   const int meshed = RandomGrids(runs, argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1);
   std::cout << "random grids: " << meshed << " of " << runs << " meshed\n";

@@ -232,8 +232,9 @@ int vtkAnisotropicQuadMesher::RequestData(
       // quads are, with the limit along curved walls halved.
       if (validity.Valid() && quadratic)
       {
-        second = aqm::MakeQuadraticQuads(
-          result.Mesh, *pb.Dom, this->OutputCellType == VTK_BIQUADRATIC_QUAD);
+        second = aqm::MakeQuadraticQuads(result.Mesh, *pb.Dom,
+          this->OutputCellType == VTK_BIQUADRATIC_QUAD, cellRegion.empty() ? nullptr : &pb.Regions,
+          cellRegion.empty() ? nullptr : &cellRegion);
         quadraticFolds = second.FoldedCells > 0;
       }
       checkSeconds += since(t0);

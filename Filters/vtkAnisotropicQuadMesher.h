@@ -105,10 +105,10 @@ public:
    * the others' nodes on the interfaces between them shared (an interface's ends are corners
    * whatever their angle; its nodes do not slide): every output cell lies in one region, its label
    * in the cell array "Region", and the mesh is conforming across the interfaces
-   * (Filters/Core/aqmRegions.h). A second-order cell's node on an interface is the edge's
-   * midpoint. Default none (null, empty, "(none)" or "None"): the cells' union is one domain. A
-   * missing array, one of more than one component or of other than whole numbers, or regions
-   * without polygonal cells are an error.
+   * (Filters/Core/aqmRegions.h). A second-order cell's node on an interface lies on it, half
+   * way between the edge's ends, as on the boundary. Default none (null, empty, "(none)" or
+   * "None"): the cells' union is one domain. A missing array, one of more than one component or of
+   * other than whole numbers, or regions without polygonal cells are an error.
    */
   vtkSetStringMacro(RegionArray);
   vtkGetStringMacro(RegionArray);

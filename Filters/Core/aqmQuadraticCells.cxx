@@ -98,7 +98,8 @@ double QuadraticJacobian(
   return Cross(dXi, dEta);
 }
 
-QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, bool centres)
+QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, bool centres,
+  const std::vector<Domain>* regions, const std::vector<int>* quadRegion)
 {
   if (!mesh.Triangles.empty())
   {
@@ -107,6 +108,11 @@ QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, b
   }
   const double tol = 1e-9 * Norm(domain.GetHi() - domain.GetLo());
   const LoopArcs arcs(domain);
+  std::vector<LoopArcs> regionArcs;
+  for (size_t r = 0; regions && quadRegion && r < regions->size(); ++r)
+  {
+    regionArcs.emplace_back((*regions)[r]);
+  }
   QuadraticQuads out;
   out.Points = mesh.Points;
   // Every edge once, with its uses: the boundary edges are used once, as their quad runs.
@@ -148,7 +154,20 @@ QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, b
     const bool boundary = j - i == 1;
     const Vec2 a = mesh.Points[u.From], b = mesh.Points[u.To];
     const int node = static_cast<int>(out.Points.size());
-    out.Points.push_back(boundary ? BoundaryHalfway(domain, arcs, a, b, tol) : 0.5 * (a + b));
+    Vec2 x = boundary ? BoundaryHalfway(domain, arcs, a, b, tol) : 0.5 * (a + b);
+    if (j - i == 2 && !regionArcs.empty())
+    {
+      // An interface: half way along it, as the lower region's quad runs along the edge.
+      const int ru = (*quadRegion)[u.Quad], rv = (*quadRegion)[uses[i + 1].Quad];
+      const Use& lower = ru <= rv ? u : uses[i + 1];
+      if (ru != rv)
+      {
+        const int r = std::min(ru, rv);
+        x = BoundaryHalfway(
+          (*regions)[r], regionArcs[r], mesh.Points[lower.From], mesh.Points[lower.To], tol);
+      }
+    }
+    out.Points.push_back(x);
     out.NewNodes.emplace_back(u.From, u.To);
     out.OnBoundary.push_back(boundary);
     for (size_t k = i; k < j; ++k)

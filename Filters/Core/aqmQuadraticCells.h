@@ -4,7 +4,8 @@
 //  - An interior edge's node is its midpoint.
 //  - A boundary edge's node lies on the input boundary, half way along it between the edge's two
 //    nodes (by arc length along the polyline, as the split's midpoints), so the cells follow a
-//    curved wall to second order instead of cutting its chords.
+//    curved wall to second order instead of cutting its chords; so does an interface's between
+//    two regions.
 //  - The centre is the transfinite (Coons) centre, half the mid-edge nodes' sum less a quarter of
 //    the corners' sum: the bilinear centre where the sides are straight.
 // The nodes are numbered after the mesh's points: the edges' nodes in the order of their edges
@@ -41,8 +42,12 @@ struct QuadraticQuads
 };
 
 /// Throws InputError if `mesh` has triangles (quadratic cells are made from all-quad meshes
-/// only). `domain` (the one the mesh was made on, its units) gives the boundary.
-QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, bool centres);
+/// only). `domain` (the one the mesh was made on, its units) gives the boundary. With regions
+/// (aqmRegions.h: `regions` and each quad's index among them, `quadRegion`), an edge between two
+/// regions' quads is on an interface: its node lies half way along it, on the lower region's
+/// loop, as a boundary edge's.
+QuadraticQuads MakeQuadraticQuads(const MixedMesh& mesh, const Domain& domain, bool centres,
+  const std::vector<Domain>* regions = nullptr, const std::vector<int>* quadRegion = nullptr);
 
 /// The Jacobian determinant of the 8-node (centre < 0 in `ids`) or 9-node quad map at (xi, eta)
 /// in [-1, 1]^2, nodes in VTK's order.

@@ -13,6 +13,7 @@
 
 #include "vtkAnisotropicQuadMesher.h"
 
+#include "vtkBiQuadraticQuad.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
@@ -715,9 +716,85 @@ int main(int argc, char* argv[])
     CheckAgainstInput(dominant, in, "quad-dominant", 0.98);
     const auto nine =
       Mesh(input, "Region", errors, vtkAnisotropicQuadMesher::ALL_QUAD, VTK_BIQUADRATIC_QUAD);
-    AQM_CHECK(
-      errors.empty() && nine->GetNumberOfCells() == mesh->GetNumberOfCells(), "quad9: " << errors);
+    // The same cells as the linear mesh, or, where cells with two sides along an arc fold once
+    // those sides are curved (a corner of 180 degrees), a mesh made again with the limit along
+    // curved walls and interfaces lowered, as the warning says.
+    const bool retried = errors.find("quadratic cells folded at the boundary") != std::string::npos;
+    std::cout << "quad9: " << nine->GetNumberOfCells() << " cells"
+              << (retried ? ", made again with a lower limit along curved walls" : "") << "\n";
+    AQM_CHECK(nine->GetNumberOfCells() > 0 &&
+        (retried || (errors.empty() && nine->GetNumberOfCells() == mesh->GetNumberOfCells())),
+      "quad9: " << errors);
     CheckAgainstInput(nine, in, "quad9");
+    // The Jacobian positive on a 7 x 7 grid of every cell, by VTK's shape functions.
+    int folded = 0;
+    {
+      vtkNew<vtkBiQuadraticQuad> shape;
+      vtkNew<vtkIdList> cell;
+      for (vtkIdType c = 0; c < nine->GetNumberOfCells(); ++c)
+      {
+        nine->GetCellPoints(c, cell);
+        bool positive = cell->GetNumberOfIds() == 9;
+        for (int i = 0; i <= 6 && positive; ++i)
+        {
+          for (int j = 0; j <= 6 && positive; ++j)
+          {
+            const double pc[3] = { i / 6.0, j / 6.0, 0.0 };
+            double d[18];
+            shape->InterpolateDerivs(pc, d);
+            double xr = 0.0, yr = 0.0, xs = 0.0, ys = 0.0;
+            for (int k = 0; k < 9; ++k)
+            {
+              const P2 x = PointOf(nine, cell->GetId(k));
+              xr += d[k] * x[0];
+              yr += d[k] * x[1];
+              xs += d[9 + k] * x[0];
+              ys += d[9 + k] * x[1];
+            }
+            positive = xr * ys - yr * xs > 0.0;
+          }
+        }
+        folded += !positive;
+      }
+    }
+    AQM_CHECK(folded == 0, "quad9: " << folded << " cells whose Jacobian is not positive");
+    // The middle nodes of the edges between regions lie on the interfaces, off the chords on
+    // the arcs.
+    std::map<std::pair<vtkIdType, vtkIdType>, std::vector<std::pair<int, vtkIdType>>> at;
+    auto* labels = vtkIntArray::SafeDownCast(nine->GetCellData()->GetArray("Region"));
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; labels && c < nine->GetNumberOfCells(); ++c)
+    {
+      nine->GetCellPoints(c, ids);
+      for (int k = 0; k < 4 && ids->GetNumberOfIds() == 9; ++k)
+      {
+        const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 4);
+        at[{ std::min(a, b), std::max(a, b) }].push_back(
+          { labels->GetValue(c), ids->GetId(4 + k) });
+      }
+    }
+    int middles = 0, offInterface = 0, offChord = 0;
+    for (const auto& [e, uses] : at)
+    {
+      if (uses.size() != 2 || uses[0].first == uses[1].first)
+      {
+        continue;
+      }
+      ++middles;
+      const P2 m = PointOf(nine, uses[0].second);
+      double d = 1e300;
+      for (const auto& s : in.Interfaces)
+      {
+        d = std::min(d, SegmentDistance(m, s[0], s[1]));
+      }
+      offInterface += d > 1e-7 || uses[0].second != uses[1].second;
+      offChord += SegmentDistance(m, PointOf(nine, e.first), PointOf(nine, e.second)) > 1e-6;
+    }
+    std::cout << "quad9: " << middles << " middle nodes on interfaces, " << offChord
+              << " off their chords\n";
+    AQM_CHECK(middles > 50 && offInterface == 0 && offChord > 10,
+      "quad9: " << offInterface << " of " << middles << " interface edges' middle nodes off the "
+                << "interface or not shared, " << offChord << " off their chords");
   }
 
   // Bad region arrays: an error naming the problem, empty output.

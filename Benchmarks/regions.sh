@@ -15,7 +15,8 @@ top=$(cd "$here/.." && pwd)
 aqmesh=${AQM_BUILD:-$top/build}/bin/aqmesh
 [ -x "$aqmesh" ] || { echo "missing $aqmesh (build first: bash scripts/build.sh)" >&2; exit 1; }
 # GNU time (Debian's package time) for the peak memory: installed if missing.
-[ -x /usr/bin/time ] || { apt-get update -qq && apt-get install -y -qq time > /dev/null; }
+[ -x /usr/bin/time ] || { apt-get update -qq && apt-get install -y -qq time > /dev/null; } ||
+  { echo "GNU time is missing and could not be installed (apt-get install time, as root)" >&2; exit 1; }
 read -r -a scales <<< "${1:-1 0.1 0.03}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

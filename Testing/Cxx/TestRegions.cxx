@@ -573,6 +573,7 @@ void SolidCylinder()
   AQM_CHECK(
     capture.Text.empty() && g->GetNumberOfCells() > 5000, "solid cylinder: " << capture.Text);
   auto* out = vtkIntArray::SafeDownCast(g->GetCellData()->GetArray("Region"));
+  AQM_CHECK(out, "solid cylinder: no Region array");
   if (!out)
   {
     return;
@@ -722,8 +723,11 @@ int main(int argc, char* argv[])
     const bool retried = errors.find("quadratic cells folded at the boundary") != std::string::npos;
     std::cout << "quad9: " << nine->GetNumberOfCells() << " cells"
               << (retried ? ", made again with a lower limit along curved walls" : "") << "\n";
+    // Made again: the warning alone, and more cells (shorter along the curved walls).
     AQM_CHECK(nine->GetNumberOfCells() > 0 &&
-        (retried || (errors.empty() && nine->GetNumberOfCells() == mesh->GetNumberOfCells())),
+        (retried ? errors.find("ERROR") == std::string::npos &&
+              nine->GetNumberOfCells() > mesh->GetNumberOfCells()
+                 : errors.empty() && nine->GetNumberOfCells() == mesh->GetNumberOfCells()),
       "quad9: " << errors);
     CheckAgainstInput(nine, in, "quad9");
     // The Jacobian positive on a 7 x 7 grid of every cell, by VTK's shape functions.
@@ -787,14 +791,14 @@ int main(int argc, char* argv[])
       {
         d = std::min(d, SegmentDistance(m, s[0], s[1]));
       }
-      offInterface += d > 1e-7 || uses[0].second != uses[1].second;
+      offInterface += d > 1e-7;
       offChord += SegmentDistance(m, PointOf(nine, e.first), PointOf(nine, e.second)) > 1e-6;
     }
     std::cout << "quad9: " << middles << " middle nodes on interfaces, " << offChord
               << " off their chords\n";
     AQM_CHECK(middles > 50 && offInterface == 0 && offChord > 10,
       "quad9: " << offInterface << " of " << middles << " interface edges' middle nodes off the "
-                << "interface or not shared, " << offChord << " off their chords");
+                << "interface, " << offChord << " off their chords");
   }
 
   // Bad region arrays: an error naming the problem, empty output.

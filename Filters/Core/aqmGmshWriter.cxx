@@ -93,15 +93,19 @@ void CheckCells(const PlanarCellMesh& mesh)
 /// For every point, the next point along the boundary (-1 when not on it): the edges used by one
 /// cell, in that cell's direction. Throws on edges shared by more than two cells or twice in the
 /// same direction, and on points where the boundary touches itself.
-std::vector<int> BoundaryNext(const PlanarCellMesh& mesh)
+/// A cell's edge, as the cell runs it.
+struct EdgeUse
 {
-  struct Use
-  {
-    std::uint64_t Key; ///< smaller index in the high half, larger in the low half
-    int Cell;
-    bool Forward; ///< the cell runs from the smaller index to the larger
-  };
-  std::vector<Use> uses;
+  std::uint64_t Key; ///< EdgeKey: smaller index in the high half, larger in the low half
+  int Cell;
+  int From, To;
+  bool Forward() const { return From < To; } ///< the cell runs from the smaller index up
+};
+
+/// Every cell's edges, sorted by edge, then by cell: an edge's uses are consecutive.
+std::vector<EdgeUse> EdgeUses(const PlanarCellMesh& mesh)
+{
+  std::vector<EdgeUse> uses;
   uses.reserve(mesh.Cells.size() * 4);
   for (size_t c = 0; c < mesh.Cells.size(); ++c)
   {
@@ -110,12 +114,18 @@ std::vector<int> BoundaryNext(const PlanarCellMesh& mesh)
     for (int i = 0; i < n; ++i)
     {
       const int a = cell[i], b = cell[(i + 1) % n];
-      uses.push_back({ EdgeKey(a, b), static_cast<int>(c), a < b });
+      uses.push_back({ EdgeKey(a, b), static_cast<int>(c), a, b });
     }
   }
   std::sort(uses.begin(), uses.end(),
-    [](const Use& u, const Use& v) { return u.Key != v.Key ? u.Key < v.Key : u.Cell < v.Cell; });
+    [](const EdgeUse& u, const EdgeUse& v)
+    { return u.Key != v.Key ? u.Key < v.Key : u.Cell < v.Cell; });
+  return uses;
+}
 
+std::vector<int> BoundaryNext(const PlanarCellMesh& mesh)
+{
+  const std::vector<EdgeUse> uses = EdgeUses(mesh);
   std::vector<int> next(mesh.Points.size(), -1), previous(mesh.Points.size(), -1);
   for (size_t i = 0; i < uses.size();)
   {
@@ -133,15 +143,15 @@ std::vector<int> BoundaryNext(const PlanarCellMesh& mesh)
       throw InputError(
         edge + " is shared by " + std::to_string(j - i) + " cells (a non-manifold mesh)");
     }
-    if (j - i == 2 && uses[i].Forward == uses[i + 1].Forward)
+    if (j - i == 2 && uses[i].Forward() == uses[i + 1].Forward())
     {
       throw InputError(edge + " runs the same way in cells " + std::to_string(uses[i].Cell) +
         " and " + std::to_string(uses[i + 1].Cell) + " (overlapping or inconsistently oriented)");
     }
     if (j - i == 1)
     {
-      const int from = uses[i].Forward ? lo : hi;
-      const int to = uses[i].Forward ? hi : lo;
+      const int from = uses[i].From;
+      const int to = uses[i].To;
       if (next[from] >= 0 || previous[to] >= 0)
       {
         throw InputError(PointName(mesh, next[from] >= 0 ? from : to) +
@@ -361,24 +371,7 @@ Regions ReadRegions(const PlanarCellMesh& mesh)
     r.OfCell.push_back(static_cast<int>(
       std::lower_bound(r.Labels.begin(), r.Labels.end(), label) - r.Labels.begin()));
   }
-  struct Use
-  {
-    std::uint64_t Key;
-    int Cell, From, To;
-  };
-  std::vector<Use> uses;
-  for (size_t c = 0; c < mesh.Cells.size(); ++c)
-  {
-    const auto& cell = mesh.Cells[c];
-    const int n = CellSize(cell);
-    for (int i = 0; i < n; ++i)
-    {
-      uses.push_back(
-        { EdgeKey(cell[i], cell[(i + 1) % n]), static_cast<int>(c), cell[i], cell[(i + 1) % n] });
-    }
-  }
-  std::sort(uses.begin(), uses.end(),
-    [](const Use& u, const Use& v) { return u.Key != v.Key ? u.Key < v.Key : u.Cell < v.Cell; });
+  const std::vector<EdgeUse> uses = EdgeUses(mesh);
   r.EdgeRegion.assign(mesh.Points.size(), -1);
   for (size_t i = 0; i < uses.size();)
   {
@@ -389,12 +382,12 @@ Regions ReadRegions(const PlanarCellMesh& mesh)
     }
     else
     {
-      const Use& u = uses[i];
-      const Use& v = uses[i + 1];
+      const EdgeUse& u = uses[i];
+      const EdgeUse& v = uses[i + 1];
       const int a = r.OfCell[u.Cell], b = r.OfCell[v.Cell];
       if (a != b)
       {
-        const Use& left = a < b ? u : v;
+        const EdgeUse& left = a < b ? u : v;
         r.Interface.push_back({ left.From, left.To, std::min(a, b), std::max(a, b) });
       }
     }
@@ -717,67 +710,41 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
       onCurves[middle(e.From, e.To)] = 1;
     }
   }
-  // Per surface, its nodes (for its bounding box) and its interior nodes, in input order.
+  // Per surface: its bounding box (over its cells' nodes, those on curves too) and its interior
+  // nodes in input order (a node's surface is that of its cells).
   std::vector<int> surfaceOf(mesh.Points.size(), -1);
+  std::vector<std::array<double, 6>> surfaceBox(
+    numSurfaces, { INFINITY, INFINITY, INFINITY, -INFINITY, -INFINITY, -INFINITY });
   for (int c = 0; c < numCells; ++c)
   {
     const int s = withRegions ? regions.OfCell[c] : 0;
+    auto take = [&](int p)
+    {
+      surfaceOf[p] = s;
+      for (int k = 0; k < 3; ++k)
+      {
+        surfaceBox[s][k] = std::min(surfaceBox[s][k], mesh.Points[p][k]);
+        surfaceBox[s][k + 3] = std::max(surfaceBox[s][k + 3], mesh.Points[p][k]);
+      }
+    };
     for (int i = 0; i < CellSize(mesh.Cells[c]); ++i)
     {
-      surfaceOf[mesh.Cells[c][i]] = s;
+      take(mesh.Cells[c][i]);
     }
     for (size_t i = 0; second && i < mesh.SecondOrder[c].size(); ++i)
     {
       if (mesh.SecondOrder[c][i] >= 0)
       {
-        surfaceOf[mesh.SecondOrder[c][i]] = s;
+        take(mesh.SecondOrder[c][i]);
       }
     }
   }
-  std::vector<std::vector<int>> surfaceNodes(numSurfaces), interior(numSurfaces);
+  std::vector<std::vector<int>> interior(numSurfaces);
   for (size_t p = 0; p < mesh.Points.size(); ++p)
   {
-    if (tag[p])
+    if (tag[p] && !onCurves[p])
     {
-      surfaceNodes[surfaceOf[p]].push_back(static_cast<int>(p));
-      if (!onCurves[p])
-      {
-        interior[surfaceOf[p]].push_back(static_cast<int>(p));
-      }
-    }
-  }
-  if (withRegions)
-  {
-    // A surface's bounding box takes the nodes of all its cells, those on curves too.
-    for (auto& nodes : surfaceNodes)
-    {
-      nodes.clear();
-    }
-    std::vector<char> seen;
-    for (int s = 0; s < numSurfaces; ++s)
-    {
-      seen.assign(mesh.Points.size(), 0);
-      for (int c = 0; c < numCells; ++c)
-      {
-        if (regions.OfCell[c] != s)
-        {
-          continue;
-        }
-        std::vector<int> ids(
-          mesh.Cells[c].begin(), mesh.Cells[c].begin() + CellSize(mesh.Cells[c]));
-        if (second)
-        {
-          ids.insert(ids.end(), mesh.SecondOrder[c].begin(), mesh.SecondOrder[c].end());
-        }
-        for (const int p : ids)
-        {
-          if (p >= 0 && !seen[p])
-          {
-            seen[p] = 1;
-            surfaceNodes[s].push_back(p);
-          }
-        }
-      }
+      interior[surfaceOf[p]].push_back(static_cast<int>(p));
     }
   }
   GmshSummary summary;
@@ -922,7 +889,7 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
         bounding.push_back(interfaces[i].A == s ? c : -c);
       }
     }
-    const auto b = Bounds(mesh, surfaceNodes[s]);
+    const auto& b = surfaceBox[s];
     Put(out, s + 1);
     for (double v : b)
     {

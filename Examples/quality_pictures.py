@@ -148,6 +148,30 @@ def edge_source(grid, edges, name, values):
     return source
 
 
+def categories(shown, view, array, title, word, values, preset):
+    """Colours `shown` by the cell array `array` as categories (the keys of `values`, each
+    annotated "word k"), with a black-lettered scalar bar titled `title`."""
+    ColorBy(shown, ("CELLS", array))
+    lut = GetColorTransferFunction(array)
+    lut.InterpretValuesAsCategories = 1
+    lut.Annotations = sum(([str(c), "%s %d" % (word, c)] for c in sorted(values)), [])
+    lut.ApplyPreset(preset, True)
+    bar = GetScalarBar(lut, view)
+    bar.Title = title
+    bar.ComponentTitle = ""
+    bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    shown.SetScalarBarVisibility(view, True)
+
+
+def frame(view, grid, size, shift, margin):
+    """A parallel view of the whole of `grid` in a picture of `size` pixels: its centre moved right
+    by `shift` of its width (room for the scalar bar), `margin` times the larger half extent."""
+    view.CameraParallelProjection = 1
+    x0, x1, y0, y1 = grid.GetBounds()[:4]
+    look_at(view, 0.5 * (x0 + x1) + shift * (x1 - x0), 0.5 * (y0 + y1),
+            margin * max(y1 - y0, (x1 - x0) * size[1] / float(size[0])))
+
+
 def curves_picture(mesher_cls, data, name, mode_args, out):
     """The mesh's edges, and its boundary edges thick, coloured by curve (BoundaryCurve at the
     point each leaves, the domain on its left). Returns {curve: edges}."""
@@ -171,20 +195,8 @@ def curves_picture(mesher_cls, data, name, mode_args, out):
     shown_mesh.AmbientColor = shown_mesh.DiffuseColor = [0.7, 0.7, 0.7]
     shown = Show(source, view)
     shown.LineWidth = 6.0
-    ColorBy(shown, ("CELLS", "curve"))
-    lut = GetColorTransferFunction("curve")
-    lut.InterpretValuesAsCategories = 1
-    lut.Annotations = sum(([str(c), "curve %d" % c] for c in sorted(counts)), [])
-    lut.ApplyPreset("Brewer Qualitative Set1", True)
-    bar = GetScalarBar(lut, view)
-    bar.Title = "BoundaryCurve"
-    bar.ComponentTitle = ""
-    bar.TitleColor = bar.LabelColor = [0, 0, 0]
-    shown.SetScalarBarVisibility(view, True)
-    view.CameraParallelProjection = 1
-    x0, x1, y0, y1 = grid.GetBounds()[:4]
-    look_at(view, 0.5 * (x0 + x1) + 0.04 * (x1 - x0), 0.5 * (y0 + y1),
-            0.6 * max(y1 - y0, (x1 - x0) * 560.0 / 1600.0))
+    categories(shown, view, "curve", "BoundaryCurve", "curve", counts, "Brewer Qualitative Set1")
+    frame(view, grid, [1600, 560], 0.04, 0.6)
     SaveScreenshot(out, view, ImageResolution=[1600, 560])
     shown.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)
@@ -211,24 +223,12 @@ def regions_picture(mesher_cls, data, name, mode_args, out):
     shown_mesh.SetRepresentationType("Surface With Edges")
     shown_mesh.EdgeColor = [0.25, 0.25, 0.25]
     shown_mesh.Ambient, shown_mesh.Diffuse = 0.4, 0.7  # the pastel colours as they are
-    ColorBy(shown_mesh, ("CELLS", "Region"))
-    lut = GetColorTransferFunction("Region")
-    lut.InterpretValuesAsCategories = 1
-    lut.Annotations = sum(([str(c), "region %d" % c] for c in sorted(cells)), [])
-    lut.ApplyPreset("Brewer Qualitative Pastel1", True)
-    bar = GetScalarBar(lut, view)
-    bar.Title = "Region"
-    bar.ComponentTitle = ""
-    bar.TitleColor = bar.LabelColor = [0, 0, 0]
-    shown_mesh.SetScalarBarVisibility(view, True)
+    categories(shown_mesh, view, "Region", "Region", "region", cells, "Brewer Qualitative Pastel1")
     shown = Show(edge_source(grid, between, "interface", [1] * len(between)), view)
     shown.LineWidth = 5.0
     shown.ColorArrayName = ["POINTS", ""]
     shown.AmbientColor = shown.DiffuseColor = [0.0, 0.0, 0.0]
-    view.CameraParallelProjection = 1
-    x0, x1, y0, y1 = grid.GetBounds()[:4]
-    look_at(view, 0.5 * (x0 + x1) + 0.06 * (x1 - x0), 0.5 * (y0 + y1),
-            0.6 * max(y1 - y0, (x1 - x0) * 820.0 / 1600.0))
+    frame(view, grid, [1600, 820], 0.06, 0.6)
     SaveScreenshot(out, view, ImageResolution=[1600, 820])
     shown_mesh.SetScalarBarVisibility(view, False)
     view.Representations.remove(shown)

@@ -287,30 +287,24 @@ find_package(Python3 COMPONENTS Interpreter)
 find_program(AQM_GMSH_EXECUTABLE NAMES gmsh DOC "Gmsh, to read the written .msh files back (tests only)")
 if (AQM_GMSH_EXECUTABLE)
   if (Python3_Interpreter_FOUND)
-    add_test(NAME CLI.GmshReadBack COMMAND "${Python3_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
-      "${AQM_DATA_DIR}/holes_reentrant.vtp" "${AQM_TEST_OUTPUT_DIR}"
-      --direction X2 --size BaseSize --aspect AspectRatio)
-    set_tests_properties(CLI.GmshReadBack PROPERTIES TIMEOUT 120 LABELS "gmsh"
-      FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    # One read-back test: NAME, the bundled INPUT, the output directory DIR, then aqmesh's options.
+    function(aqm_gmsh_readback name input dir)
+      add_test(NAME ${name} COMMAND "${Python3_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}"
+        ${_aqmesh} "${AQM_DATA_DIR}/${input}" "${dir}" --direction X2 --size BaseSize
+        --aspect AspectRatio ${ARGN})
+      set_tests_properties(${name} PROPERTIES TIMEOUT 120 LABELS "gmsh"
+        FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    endfunction()
+    aqm_gmsh_readback(CLI.GmshReadBack holes_reentrant.vtp "${AQM_TEST_OUTPUT_DIR}")
     # The same with 9-node quads (3-node boundary lines), in a directory of its own.
-    add_test(NAME CLI.GmshReadBackQuad9 COMMAND "${Python3_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
-      "${AQM_DATA_DIR}/holes_reentrant.vtp" "${AQM_TEST_OUTPUT_DIR}/quad9"
-      --direction X2 --size BaseSize --aspect AspectRatio --cells quad9)
-    set_tests_properties(CLI.GmshReadBackQuad9 PROPERTIES TIMEOUT 120 LABELS "gmsh"
-      FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    aqm_gmsh_readback(CLI.GmshReadBackQuad9 holes_reentrant.vtp "${AQM_TEST_OUTPUT_DIR}/quad9"
+      --cells quad9)
     # Regions: a surface and a group per region, the interfaces as curves; linear and 9-node.
-    add_test(NAME CLI.GmshReadBackRegions COMMAND "${Python3_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
-      "${AQM_DATA_DIR}/materials.vtp" "${AQM_TEST_OUTPUT_DIR}/regions"
-      --direction X2 --size BaseSize --aspect AspectRatio --regions Region)
-    add_test(NAME CLI.GmshReadBackRegionsQuad9 COMMAND "${Python3_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/CheckGmshReadBack.py" "${AQM_GMSH_EXECUTABLE}" ${_aqmesh}
-      "${AQM_DATA_DIR}/materials.vtp" "${AQM_TEST_OUTPUT_DIR}/regions_quad9"
-      --direction X2 --size BaseSize --aspect AspectRatio --regions Region --cells quad9)
-    set_tests_properties(CLI.GmshReadBackRegions CLI.GmshReadBackRegionsQuad9 PROPERTIES
-      TIMEOUT 120 LABELS "gmsh" FAIL_REGULAR_EXPRESSION "FAIL:;Traceback")
+    aqm_gmsh_readback(CLI.GmshReadBackRegions materials.vtp "${AQM_TEST_OUTPUT_DIR}/regions"
+      --regions Region)
+    aqm_gmsh_readback(CLI.GmshReadBackRegionsQuad9 materials.vtp
+      "${AQM_TEST_OUTPUT_DIR}/regions_quad9" --regions Region --cells quad9)
   endif ()
 endif ()
 

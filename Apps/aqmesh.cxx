@@ -33,6 +33,7 @@
 #include "vtkXMLUnstructuredGridWriter.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -108,6 +109,12 @@ Options:
                          whole numbers: each cell of the mesh in one region (its label in the
                          cell array Region), the interfaces' nodes shared, their ends corners;
                          in .msh one 2D physical group per region, "region_L"  (default: none)
+  --periodic DX,DY       periodic boundaries: every boundary curve (between two corners) that is
+                         another translated by (DX, DY), their points matching one for one,
+                         gets that curve's nodes translated; the .vtu's point array
+                         PeriodicSource gives each such point its source, the .msh a $Periodic
+                         section; twice for a cell periodic both ways; not with --regions
+                                                                        (default: none)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it
@@ -354,6 +361,7 @@ int main(int argc, char* argv[])
   int mode = -1; // -1: no mesh (packing only)
   int cellType = VTK_QUAD;
   std::string regions;
+  std::vector<std::array<double, 2>> periodic; // --periodic's translations
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
@@ -570,6 +578,19 @@ int main(int argc, char* argv[])
       if (!value(m) || (m != "all-quad" && m != "quad-dominant" && m != "triangles"))
         return bad("--mode needs all-quad, quad-dominant or triangles");
       mode = m == "all-quad" ? 0 : (m == "quad-dominant" ? 1 : 2);
+    }
+    else if (a == "--periodic")
+    {
+      std::string s;
+      const size_t comma = value(s) ? s.find(',') : std::string::npos;
+      std::array<double, 2> t{ 0.0, 0.0 };
+      if (comma == std::string::npos || !ParseNumber(s.substr(0, comma), t[0]) ||
+        !ParseNumber(s.substr(comma + 1), t[1]) || !std::isfinite(t[0]) || !std::isfinite(t[1]) ||
+        (t[0] == 0.0 && t[1] == 0.0))
+        return bad("--periodic needs a translation DX,DY of two finite numbers, not both 0");
+      if (periodic.size() == 2)
+        return bad("--periodic is given at most twice");
+      periodic.push_back(t);
     }
     else if (a == "--regions")
     {
@@ -806,6 +827,14 @@ int main(int argc, char* argv[])
     filter = packingFilter.GetPointer();
   }
   filter->SetInputData(data);
+  if (!periodic.empty())
+  {
+    filter->SetPeriodicTranslation1(periodic[0].data());
+  }
+  if (periodic.size() > 1)
+  {
+    filter->SetPeriodicTranslation2(periodic[1].data());
+  }
   double number = 0.0;
   if (!tensors.empty())
   {

@@ -1032,6 +1032,49 @@ def case_materials():
     return pd
 
 
+# ----------------------------------------------------------------------------------------------
+# periodic_channel: a wavy channel periodic in x (aqmesh --periodic 100,0), layers at both walls
+# ----------------------------------------------------------------------------------------------
+
+CHANNEL_PERIOD = 100.0
+CHANNEL_HEIGHT = 50.0
+CHANNEL_WAVE = 8.0
+
+
+def channel_wall(x):
+    """The bottom wall's height and slope at x (the top wall is it raised by CHANNEL_HEIGHT)."""
+    k = 2.0 * math.pi / CHANNEL_PERIOD
+    return CHANNEL_WAVE * math.sin(k * x), CHANNEL_WAVE * k * math.cos(k * x)
+
+
+def channel_law(x, y):
+    """Across the nearer wall (its normal at the same x) 0.8 + 0.25 d at height d above it, at
+    most 6; along it 6: aspect ratio 7.5 at the walls, 1 in the core. Periodic in x."""
+    yb, slope = channel_wall(x)
+    d = min(y - yb, yb + CHANNEL_HEIGHT - y)
+    h = min(6.0, 0.8 + 0.25 * max(0.0, d))
+    return unit(-slope, 1.0), h, 6.0 / h
+
+
+def case_periodic_channel():
+    """The channel between the walls y = 8 sin(2 pi x / 100) and 50 above it, for x in [0, 100],
+    as 50 x 40 quads (columns every 2, rows evenly between the walls); its left and right sides
+    have the same points, 100 apart."""
+    nx, ny = 50, 40
+    pts = []
+    for j in range(ny + 1):
+        for i in range(nx + 1):
+            x = CHANNEL_PERIOD * i / nx
+            yb = channel_wall(x)[0] if 0 < i < nx else 0.0
+            pts.append((x, yb + CHANNEL_HEIGHT * j / ny))
+    quads = []
+    for j in range(ny):
+        for i in range(nx):
+            a = j * (nx + 1) + i
+            quads.append([a, a + 1, a + 2 + nx, a + 1 + nx])
+    return make_polydata(pts, polys=quads, metric=lambda i, x, y: channel_law(x, y))
+
+
 SOLUTIONS = [("front_solution.vtp", case_front_solution)]
 
 CASES = [
@@ -1048,6 +1091,7 @@ CASES = [
     ("spiky_step.vtp", case_spiky_step),
     ("ramp_layers.vtp", case_ramp_layers),
     ("materials.vtp", case_materials),
+    ("periodic_channel.vtp", case_periodic_channel),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -1083,6 +1127,7 @@ EXPECTED_AREA = {
     "step_layers.vtp": 6.0 - STEP_X * STEP_Y,
     "spiky_step.vtp": 2.0 - STEP_X * STEP_Y,
     "materials.vtp": 200.0 * 100.0,
+    "periodic_channel.vtp": CHANNEL_PERIOD * CHANNEL_HEIGHT,
     "ramp_layers.vtp": RAMP_LENGTH - STEP_X * STEP_Y - 0.5 * (RAMP_FOOT - STEP_X) * STEP_Y,
 }
 
@@ -1117,6 +1162,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "step_layers.vtp": step_law,
         "ramp_layers.vtp": ramp_law,
         "materials.vtp": materials_law,
+        "periodic_channel.vtp": channel_law,
     }
     if name not in laws:
         return None

@@ -31,6 +31,7 @@ set(private_sources
   Core/aqmBoundaryCurves.cxx
   Core/aqmQuadraticCells.cxx
   Core/aqmRegions.cxx
+  Core/aqmPeriodic.cxx
   Core/aqmHessianMetric.cxx
   aqmVTKInput.cxx)
 set(headers
@@ -60,6 +61,7 @@ set(headers
   Core/aqmBoundaryCurves.h
   Core/aqmQuadraticCells.h
   Core/aqmRegions.h
+  Core/aqmPeriodic.h
   Core/aqmHessianMetric.h
   Core/aqmError.h
   Core/aqmEdgeKey.h

@@ -1,6 +1,7 @@
 #include "aqmVTKInput.h"
 
 #include "Core/aqmError.h"
+#include "Core/aqmPeriodic.h"
 #include "Core/aqmPredicates.h"
 #include "Core/aqmTriangulation.h"
 
@@ -710,6 +711,25 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     geometry.push_back(std::move(g));
   }
   pb.Dom.reset(new Domain(std::move(geometry)));
+  if (!options.PeriodicTranslations.empty())
+  {
+    if (regions)
+    {
+      throw InputError("periodic boundaries with regions (the cell array \"" + options.RegionArray +
+        "\") are not supported yet");
+    }
+    std::vector<Vec2> shifts;
+    std::vector<std::string> names;
+    for (const Vec2 t : options.PeriodicTranslations)
+    {
+      std::ostringstream name;
+      name << "(" << t.x << ", " << t.y << ")";
+      names.push_back(name.str());
+      shifts.push_back((1.0 / pb.Scale) * t);
+    }
+    pb.Dom->SetPeriodic(FindPeriodicChains(
+      *pb.Dom, shifts, options.FeatureAngle, names, [&](Vec2 p) { return pb.ToWorld(p); }));
+  }
 
   // The metric field.
   if (reader.IsUniform())
@@ -1192,6 +1212,26 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
           std::to_string(c) + ", not a whole number");
       }
       mesh.Region.push_back(static_cast<int>(v));
+    }
+  }
+  // Periodic sources, where the mesh has them (vtkAnisotropicQuadMesher's point array); the
+  // writer checks the indices.
+  if (vtkDataArray* sources = input->GetPointData()->GetArray("PeriodicSource"))
+  {
+    if (sources->GetNumberOfComponents() != 1)
+    {
+      throw InputError("the PeriodicSource point array has " +
+        std::to_string(sources->GetNumberOfComponents()) + " components, not 1");
+    }
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      const double v = sources->GetTuple1(i);
+      if (!(v >= -1.0 && v < static_cast<double>(numPoints)) || v != std::floor(v))
+      {
+        throw InputError("the PeriodicSource point array is " + std::to_string(v) + " at point " +
+          std::to_string(i) + ", not -1 nor a point index");
+      }
+      mesh.PeriodicSource.push_back(static_cast<int>(v));
     }
   }
   return mesh;

@@ -55,6 +55,9 @@ struct MetricOptions
   /// Material interfaces (aqmRegions.h): a cell array of the polygonal cells whose whole numbers
   /// label the regions the mesh must follow (empty: none). ReadPointMetrics ignores it.
   std::string RegionArray;
+  /// Periodic boundaries (aqmPeriodic.h): translations in the input's units, each pairing the
+  /// boundary curves it maps onto one another (empty: none). ReadPointMetrics ignores them.
+  std::vector<Vec2> PeriodicTranslations;
 };
 
 struct Problem

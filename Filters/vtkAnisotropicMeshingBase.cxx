@@ -79,6 +79,13 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
   options.FeatureAngle = this->CornerAngle();
   options.OrientIsotropic = this->OrientIsotropicRegions;
   options.InterpolateScattered = this->InterpolateScatteredMetric;
+  for (const double* t : { this->PeriodicTranslation1, this->PeriodicTranslation2 })
+  {
+    if (t[0] != 0.0 || t[1] != 0.0)
+    {
+      options.PeriodicTranslations.push_back({ t[0], t[1] });
+    }
+  }
   return options;
 }
 
@@ -236,6 +243,10 @@ void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BoundarySagittaRatio: " << this->BoundarySagittaRatio << "\n";
   os << indent << "OrientIsotropicRegions: " << this->OrientIsotropicRegions << "\n";
   os << indent << "InterpolateScatteredMetric: " << this->InterpolateScatteredMetric << "\n";
+  os << indent << "PeriodicTranslation1: (" << this->PeriodicTranslation1[0] << ", "
+     << this->PeriodicTranslation1[1] << ")\n";
+  os << indent << "PeriodicTranslation2: (" << this->PeriodicTranslation2[0] << ", "
+     << this->PeriodicTranslation2[1] << ")\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";

@@ -185,6 +185,23 @@ public:
 
   ///@{
   /**
+   * Periodic boundaries: each translation (dx, dy), in the input's units, that is not (0, 0)
+   * pairs every boundary curve (the boundary between two corners) with the curve that is it
+   * translated by (dx, dy), their points matching one for one (to 1e-7 of the domain's extent):
+   * the translated curve gets the nodes of the other, translated, and the mesh's point array
+   * "PeriodicSource" gives each of its points the point it is the image of (-1 elsewhere;
+   * vtkGmshMeshWriter writes the pairs as Gmsh's $Periodic section). Two translations make a
+   * unit cell periodic both ways. A translation that pairs no curve is an error, and so are
+   * periodic boundaries with a RegionArray (not supported yet). Default (0, 0): none.
+   */
+  vtkSetVector2Macro(PeriodicTranslation1, double);
+  vtkGetVector2Macro(PeriodicTranslation1, double);
+  vtkSetVector2Macro(PeriodicTranslation2, double);
+  vtkGetVector2Macro(PeriodicTranslation2, double);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the (deterministic) packing. Default 1.
    */
   vtkSetMacro(Seed, int);
@@ -287,6 +304,8 @@ protected:
   double BoundarySagittaRatio = 0.5;
   bool OrientIsotropicRegions = true;
   bool InterpolateScatteredMetric = false;
+  double PeriodicTranslation1[2] = { 0.0, 0.0 };
+  double PeriodicTranslation2[2] = { 0.0, 0.0 };
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;

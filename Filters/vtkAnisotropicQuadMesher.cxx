@@ -6,6 +6,7 @@
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
 #include "Core/aqmPackingStats.h"
+#include "Core/aqmPeriodic.h"
 #include "Core/aqmQuadMesher.h"
 #include "Core/aqmQuadraticCells.h"
 #include "Core/aqmRegions.h"
@@ -288,6 +289,10 @@ int vtkAnisotropicQuadMesher::RequestData(
     const std::vector<aqm::Vec2>& outPoints = quadratic ? second.Points : m.Points;
     const vtkIdType np = static_cast<vtkIdType>(outPoints.size());
     const vtkIdType corners = static_cast<vtkIdType>(m.Points.size());
+    // Periodic boundaries: each image point's source (an error if a point has no partner).
+    const std::vector<int> periodicSource = pb.Dom->GetPeriodic().empty()
+      ? std::vector<int>()
+      : aqm::PeriodicSources(*pb.Dom, outPoints, [&](aqm::Vec2 p) { return pb.ToWorld(p); });
     // The metric at every point, once (in parallel), and the quality first: its temporaries are
     // gone before the output arrays exist (a lower peak of memory).
     std::vector<aqm::Metric> internalMetrics(outPoints.size());
@@ -375,6 +380,22 @@ int vtkAnisotropicQuadMesher::RequestData(
         array->SetValue(i, second.OnBoundary[k] ? array->GetValue(second.NewNodes[k].first) : 0);
       }
       mesh->GetPointData()->AddArray(array);
+    }
+    if (!periodicSource.empty())
+    {
+      vtkNew<vtkIntArray> source;
+      source->SetName("PeriodicSource");
+      source->SetNumberOfValues(np);
+      vtkIdType pairs = 0;
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        source->SetValue(i, periodicSource[i]);
+        pairs += periodicSource[i] >= 0;
+      }
+      mesh->GetPointData()->AddArray(source);
+      aqm::AddFieldString(mesh, "Periodic",
+        "{\"Curves\": " + std::to_string(pb.Dom->GetPeriodic().size()) +
+          ", \"Points\": " + std::to_string(pairs) + "}");
     }
     second = aqm::QuadraticQuads(); // its points, cells and labels are in the output now
     aqm::AddQualityArrays(mesh, std::move(quality));

@@ -359,6 +359,33 @@
         </Documentation>
       </IntVectorProperty>
 
+      <!-- ============================== Periodic ============================== -->
+      <DoubleVectorProperty name="PeriodicTranslation1"
+                            label="Periodic Translation 1"
+                            command="SetPeriodicTranslation1"
+                            number_of_elements="2"
+                            default_values="0 0">
+        <Documentation>
+          Periodic boundaries: a translation (dx, dy), in the input's units, that pairs every
+          boundary curve (the boundary between two corners) with the curve that is it
+          translated, their points matching one for one. The translated curve gets the nodes of
+          the other, translated; the mesh's point array PeriodicSource names each of its points'
+          source, and the Gmsh writer writes the pairs as a $Periodic section. (0, 0): none.
+          Not with a Region Array.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PeriodicTranslation2"
+                            label="Periodic Translation 2"
+                            command="SetPeriodicTranslation2"
+                            number_of_elements="2"
+                            default_values="0 0">
+        <Documentation>
+          A second periodic translation, for a cell periodic both ways (its corners then all
+          name one master). (0, 0): none.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -394,6 +421,10 @@
         <Property name="Seed"/>
         <Property name="MaximumNumberOfIterations"/>
         <Property name="MaximumNumberOfNodes"/>
+      </PropertyGroup>
+      <PropertyGroup label="Periodic Boundaries">
+        <Property name="PeriodicTranslation1"/>
+        <Property name="PeriodicTranslation2"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputRectangles"/>

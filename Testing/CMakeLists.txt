@@ -45,6 +45,7 @@ aqm_add_cxx_test(TestAlignmentPolish ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestMeshQuality)
 aqm_add_cxx_test(TestQuadraticCells ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestRegions ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
+aqm_add_cxx_test(TestPeriodic ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestMetricTensor ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestHessianMetric ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestProgressAbort ARGS "${AQM_DATA_DIR}")
@@ -274,6 +275,16 @@ add_test(NAME CLI.MissingRegionArray COMMAND ${_aqmesh} "${AQM_DATA_DIR}/materia
 set_tests_properties(CLI.MissingRegionArray PROPERTIES
   PASS_REGULAR_EXPRESSION "aqmesh: the input has no cell array .Nope. [(]the regions[)]"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
+add_test(NAME CLI.PeriodicBadTranslation COMMAND ${_aqmesh} "${AQM_DATA_DIR}/periodic_channel.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_periodic_bad.vtu" --periodic 100)
+set_tests_properties(CLI.PeriodicBadTranslation PROPERTIES
+  PASS_REGULAR_EXPRESSION "--periodic needs a translation DX,DY")
+add_test(NAME CLI.PeriodicNoMatch COMMAND ${_aqmesh} "${AQM_DATA_DIR}/periodic_channel.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_periodic_none.vtu" --direction X2 --size BaseSize
+  --aspect AspectRatio --periodic 50,0)
+set_tests_properties(CLI.PeriodicNoMatch PROPERTIES
+  PASS_REGULAR_EXPRESSION "aqmesh: no boundary curve is another translated by the periodic translation [(]50, 0[)]"
+  FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
 # (gmsh -check, and a rewrite with -0) without error, with the .vtu's node, quad and boundary-edge
@@ -305,6 +316,11 @@ if (AQM_GMSH_EXECUTABLE)
       --regions Region)
     aqm_gmsh_readback(CLI.GmshReadBackRegionsQuad9 materials.vtp
       "${AQM_TEST_OUTPUT_DIR}/regions_quad9" --regions Region --cells quad9)
+    # Periodic boundaries: the $Periodic section, kept by gmsh; linear and 9-node.
+    aqm_gmsh_readback(CLI.GmshReadBackPeriodic periodic_channel.vtp
+      "${AQM_TEST_OUTPUT_DIR}/periodic" --periodic 100,0)
+    aqm_gmsh_readback(CLI.GmshReadBackPeriodicQuad9 periodic_channel.vtp
+      "${AQM_TEST_OUTPUT_DIR}/periodic_quad9" --periodic 100,0 --cells quad9)
   endif ()
 endif ()
 

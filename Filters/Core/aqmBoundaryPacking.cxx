@@ -140,6 +140,31 @@ BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
   }
   return node;
 }
+
+/// Node k of the `cells` of a periodic image: where node k of its source is (node cells - k,
+/// reversed), on the image's own segments at the same parameter. `table` is the source's.
+BoundaryNode ImageNode(const std::vector<Loop>& loops, const PeriodicChain& image,
+  const ArcTable& table, int cells, int k)
+{
+  const Loop& source = loops[image.SourceLoop];
+  const Loop& loop = loops[image.Loop];
+  const int ns = static_cast<int>(source.size()), n = static_cast<int>(loop.size());
+  const int j = image.Reversed ? cells - k : k;
+  const BoundaryNode at = NodeAt(source, image.SourceLoop, table, table.Length * j / cells);
+  const int offset = ((at.Segment - image.SourceFirst) % ns + ns) % ns;
+  BoundaryNode node;
+  node.Loop = image.Loop;
+  node.Segment = (image.First + (image.Reversed ? image.Count - offset - 1 : offset)) % n;
+  node.T = image.Reversed ? 1.0 - at.T : at.T;
+  if (node.T >= 1.0)
+  {
+    node.Segment = (node.Segment + 1) % n;
+    node.T = 0.0;
+  }
+  const Vec2 a = loop[node.Segment], b = loop[(node.Segment + 1) % n];
+  node.X = node.T == 0.0 ? a : a + node.T * (b - a);
+  return node;
+}
 }
 
 BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Vec2)>& packingMetric,
@@ -168,10 +193,12 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       corners.push_back(start);
     }
     // First pass: the cell count of every chain, so that the loop gets at least 3 nodes. An
-    // interface's chain is measured along its canonical points (CanonicalChain).
+    // interface's chain is measured along its canonical points (CanonicalChain), a periodic
+    // image along its source (its nodes are the source's, translated).
     std::vector<ArcTable> tables;
     std::vector<Chain> chains(corners.size());
-    std::vector<char> shared(corners.size(), 0);
+    std::vector<char> shared(corners.size(), 0), held(corners.size(), 0);
+    std::vector<const PeriodicChain*> images(corners.size(), nullptr);
     std::vector<int> cells;
     for (size_t c = 0; c < corners.size(); ++c)
     {
@@ -179,12 +206,19 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       const int last = corners[(c + 1) % corners.size()];
       const int count = ((last - first) % n + n) % n == 0 ? n : ((last - first) % n + n) % n;
       shared[c] = domain.Neighbour(static_cast<int>(l), first) >= 0;
+      held[c] = domain.Held(static_cast<int>(l), first);
+      images[c] = hasCorners ? domain.PeriodicImage(static_cast<int>(l), first) : nullptr;
+      if (images[c] && images[c]->Count != count)
+      {
+        throw InputError("a periodic chain does not run between two corners");
+      }
       if (shared[c])
       {
         chains[c] = CanonicalChain(loop, first, count);
       }
-      const Loop& points = shared[c] ? chains[c].P : loop;
-      const int from = shared[c] ? 0 : first;
+      const Loop& points =
+        images[c] ? loops[images[c]->SourceLoop] : (shared[c] ? chains[c].P : loop);
+      const int from = images[c] ? images[c]->SourceFirst : (shared[c] ? 0 : first);
       tables.push_back(Tabulate(points, from, count, packingMetric));
       // Enough cells that no segment turns by more than MaxTurn along the curve, so that the chord
       // stays close to the curve (the conversion moves boundary midpoints onto the curve).
@@ -203,11 +237,11 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
     while (total < 3)
     {
       // Give the extra cell to the chain with the longest cells, not to an interface's (the
-      // region beyond would not know).
+      // region beyond would not know) or a periodic one's (its partner would not).
       int best = -1;
       for (size_t c = 0; c < cells.size(); ++c)
       {
-        if (!shared[c] &&
+        if (!held[c] &&
           (best < 0 || tables[c].Length / cells[c] > tables[best].Length / cells[best]))
         {
           best = static_cast<int>(c);
@@ -215,8 +249,8 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       }
       if (best < 0)
       {
-        throw InputError("a region bounded by interfaces only is too small for the metric: its "
-                         "boundary takes " +
+        throw InputError("a region bounded by interfaces or periodic boundaries only is too "
+                         "small for the metric: its boundary takes " +
           std::to_string(total) + " cells, 3 are needed");
       }
       ++cells[best];
@@ -235,6 +269,11 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       for (int k = 1; k < cells[c]; ++k)
       {
         out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
+        if (images[c])
+        {
+          out.Nodes.push_back(ImageNode(loops, *images[c], tables[c], cells[c], k));
+          continue;
+        }
         if (!shared[c])
         {
           out.Nodes.push_back(

@@ -742,4 +742,47 @@ void Domain::SetNeighbours(std::vector<std::vector<int>> neighbours)
   }
   this->Neighbours = std::move(neighbours);
 }
+
+void Domain::SetPeriodic(std::vector<PeriodicChain> chains)
+{
+  std::vector<std::vector<char>> segments;
+  for (const Loop& loop : this->Loops)
+  {
+    segments.emplace_back(loop.size(), 0);
+  }
+  auto mark = [&](int l, int first, int count)
+  {
+    if (l < 0 || l >= static_cast<int>(this->Loops.size()) || first < 0 ||
+      first >= static_cast<int>(this->Loops[l].size()) || count < 1 ||
+      count >= static_cast<int>(this->Loops[l].size()))
+    {
+      throw InputError("a periodic chain is not in the domain's loops");
+    }
+    const int n = static_cast<int>(this->Loops[l].size());
+    for (int k = 0; k < count; ++k)
+    {
+      segments[l][(first + k) % n] = 1;
+    }
+  };
+  for (const PeriodicChain& c : chains)
+  {
+    mark(c.Loop, c.First, c.Count);
+    mark(c.SourceLoop, c.SourceFirst, c.Count);
+  }
+  this->Periodic = std::move(chains);
+  this->PeriodicSegments =
+    this->Periodic.empty() ? std::vector<std::vector<char>>() : std::move(segments);
+}
+
+const PeriodicChain* Domain::PeriodicImage(int l, int first) const
+{
+  for (const PeriodicChain& c : this->Periodic)
+  {
+    if (c.Loop == l && c.First == first)
+    {
+      return &c;
+    }
+  }
+  return nullptr;
+}
 }

@@ -40,6 +40,18 @@ private:
   std::vector<double> S; ///< at each point, and the whole length at the end
 };
 
+/// A periodic boundary chain (aqmPeriodic.h): the image, the points First .. First + Count of loop
+/// Loop (a chain between two corners), is its source translated by Shift, the points
+/// SourceFirst .. SourceFirst + Count of loop SourceLoop, in the same order or, Reversed, in the
+/// opposite one (the image's point First + k is the source's SourceFirst + Count - k).
+struct PeriodicChain
+{
+  int Loop = 0, First = 0, Count = 0;
+  int SourceLoop = 0, SourceFirst = 0;
+  bool Reversed = true;
+  Vec2 Shift;
+};
+
 class Domain
 {
 public:
@@ -103,6 +115,21 @@ public:
   }
   bool HasInterfaces() const { return !this->Neighbours.empty(); }
 
+  /// Periodic boundaries (aqmPeriodic.h): the image chains, each with its source. The boundary
+  /// packing places an image's nodes where its source's are, translated; the smoothing moves the
+  /// nodes of neither. Throws InputError on chains that are not in the loops.
+  void SetPeriodic(std::vector<PeriodicChain> chains);
+  const std::vector<PeriodicChain>& GetPeriodic() const { return this->Periodic; }
+  /// The periodic chain whose image starts at point `first` of loop `l`, or null.
+  const PeriodicChain* PeriodicImage(int l, int first) const;
+  /// Whether the nodes on segment `segment` of loop `l` stay where the boundary packing put them:
+  /// on an interface, or on a periodic chain (an image or a source).
+  bool Held(int l, int segment) const
+  {
+    return this->Neighbour(l, segment) >= 0 ||
+      (!this->PeriodicSegments.empty() && this->PeriodicSegments[l][segment]);
+  }
+
 private:
   struct Segment
   {
@@ -125,6 +152,8 @@ private:
   std::vector<Loop> Loops;
   std::vector<int> Depths;
   std::vector<std::vector<int>> Neighbours; ///< empty: no interfaces
+  std::vector<PeriodicChain> Periodic;
+  std::vector<std::vector<char>> PeriodicSegments; ///< empty: no periodic chains
   std::vector<Segment> Segments;
   Vec2 Lo, Hi;
   double Area = 0.0;

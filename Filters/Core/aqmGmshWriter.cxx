@@ -581,6 +581,130 @@ std::vector<std::pair<std::uint64_t, int>> EdgeNodes(const PlanarCellMesh& mesh)
 }
 }
 
+/// A $Periodic link: entity Tag of dimension Dim is its Master translated by Shift, node for node.
+struct PeriodicLink
+{
+  int Dim = 0, Tag = 0, Master = 0;
+  std::array<double, 3> Shift{ { 0.0, 0.0, 0.0 } };
+  std::vector<std::pair<int, int>> Pairs; ///< (image point, source point)
+};
+
+/// The links of PlanarCellMesh::PeriodicSource: a point entity (at node pointNodes[p]) whose node
+/// has a source on a point entity; a loop piece (1 ... numPieces; `curveNodes(c)` its ends, then
+/// its other nodes) whose other nodes all have their sources among another piece's other nodes, by
+/// one translation, its ends paired with that piece's ends by the same translation. Throws
+/// InputError on a PeriodicSource array of the wrong size or with an index out of range, and on a
+/// piece whose end has no partner.
+std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
+  const std::vector<int>& pointNodes, int numPieces,
+  const std::function<std::vector<int>(int)>& curveNodes)
+{
+  std::vector<PeriodicLink> links;
+  const std::vector<int>& source = mesh.PeriodicSource;
+  if (source.empty())
+  {
+    return links;
+  }
+  const int np = static_cast<int>(mesh.Points.size());
+  if (source.size() != mesh.Points.size())
+  {
+    throw InputError("the PeriodicSource array has " + std::to_string(source.size()) +
+      " values for " + std::to_string(np) + " points");
+  }
+  for (int p = 0; p < np; ++p)
+  {
+    if (source[p] < -1 || source[p] >= np || source[p] == p)
+    {
+      throw InputError("the PeriodicSource array is " + std::to_string(source[p]) + " at " +
+        PointName(mesh, p) + ": not -1 nor the index of another point");
+    }
+  }
+  const auto box = Bounds(mesh, pointNodes);
+  const double tol = 1e-7 * std::hypot(box[3] - box[0], box[4] - box[1]) + 1e-300;
+  auto shift = [&](int image, int from)
+  {
+    const auto &a = mesh.Points[image], &b = mesh.Points[from];
+    return std::array<double, 3>{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
+  };
+  auto near = [&](const std::array<double, 3>& s, const std::array<double, 3>& t)
+  { return std::hypot(s[0] - t[0], s[1] - t[1]) <= tol && std::fabs(s[2] - t[2]) <= tol; };
+  std::map<int, int> pointOf;
+  for (size_t p = 0; p < pointNodes.size(); ++p)
+  {
+    pointOf[pointNodes[p]] = static_cast<int>(p) + 1;
+  }
+  for (size_t p = 0; p < pointNodes.size(); ++p)
+  {
+    const int node = pointNodes[p];
+    const auto master = source[node] >= 0 ? pointOf.find(source[node]) : pointOf.end();
+    if (master != pointOf.end())
+    {
+      PeriodicLink link;
+      link.Tag = static_cast<int>(p) + 1;
+      link.Master = master->second;
+      link.Shift = shift(node, source[node]);
+      link.Pairs.emplace_back(node, source[node]);
+      links.push_back(link);
+    }
+  }
+  // The piece of every node strictly inside one.
+  std::vector<std::vector<int>> nodes(numPieces + 1);
+  std::vector<int> pieceOf(np, 0);
+  for (int c = 1; c <= numPieces; ++c)
+  {
+    nodes[c] = curveNodes(c);
+    for (size_t i = 2; i < nodes[c].size(); ++i)
+    {
+      pieceOf[nodes[c][i]] = c;
+    }
+  }
+  for (int c = 1; c <= numPieces; ++c)
+  {
+    const std::vector<int>& own = nodes[c];
+    if (own.size() < 3 || source[own[2]] < 0 || pieceOf[source[own[2]]] == 0)
+    {
+      continue;
+    }
+    PeriodicLink link;
+    link.Dim = 1;
+    link.Tag = c;
+    link.Master = pieceOf[source[own[2]]];
+    link.Shift = shift(own[2], source[own[2]]);
+    bool all = link.Master != c;
+    for (size_t i = 2; all && i < own.size(); ++i)
+    {
+      const int from = source[own[i]];
+      all = from >= 0 && pieceOf[from] == link.Master && near(shift(own[i], from), link.Shift);
+    }
+    if (!all)
+    {
+      continue;
+    }
+    const std::vector<int>& master = nodes[link.Master];
+    for (size_t e = 0; e < 2; ++e)
+    {
+      const int end = own[e];
+      int partner = -1;
+      for (size_t f = 0; f < 2; ++f)
+      {
+        partner = near(shift(end, master[f]), link.Shift) ? master[f] : partner;
+      }
+      if (partner < 0)
+      {
+        throw InputError("the periodic boundary's end " + PointName(mesh, end) +
+          " has no partner at an end of its source");
+      }
+      link.Pairs.emplace_back(end, partner);
+    }
+    for (size_t i = 2; i < own.size(); ++i)
+    {
+      link.Pairs.emplace_back(own[i], source[own[i]]);
+    }
+    links.push_back(link);
+  }
+  return links;
+}
+
 GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
 {
   std::vector<BoundaryLoop> loops = FindBoundaryLoops(mesh);
@@ -693,6 +817,35 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     return std::lower_bound(edgeNodes.begin(), edgeNodes.end(), std::make_pair(EdgeKey(a, b), -1))
       ->second;
   };
+  std::vector<int> ids;
+  // A piece's nodes, first to last (a closed piece's last is its first), in `ids`.
+  auto pieceNodes = [&](int c) -> const std::vector<int>&
+  {
+    if (c > numPieces)
+    {
+      return interfaces[c - numPieces - 1].Nodes;
+    }
+    const CurvePiece& piece = pieces[c - 1];
+    const auto& nodes = loops[piece.Loop].Nodes;
+    ids.clear();
+    for (size_t i = 0; i <= piece.Edges; ++i)
+    {
+      ids.push_back(nodes[(piece.First + i) % nodes.size()]);
+    }
+    return ids;
+  };
+  const std::vector<PeriodicLink> periodic = PeriodicLinks(mesh, pointNodes, numPieces,
+    [&](int c)
+    {
+      const std::vector<int>& run = pieceNodes(c);
+      std::vector<int> nodes{ run.front(), run.back() };
+      nodes.insert(nodes.end(), run.begin() + 1, run.end() - 1);
+      for (size_t i = 0; second && i + 1 < run.size(); ++i)
+      {
+        nodes.push_back(middle(run[i], run[i + 1]));
+      }
+      return nodes;
+    });
   // Nodes on a curve entity or a point entity; the others are on their cells' surface.
   std::vector<char> onCurves = onBoundary;
   for (const auto& loop : loops)
@@ -824,23 +977,6 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     const auto& x = mesh.Points[pointNodes[p]];
     Row(out, p + 1, x[0], x[1], x[2], 0);
   }
-  std::vector<int> ids;
-  // A piece's nodes, first to last (a closed piece's last is its first), in `ids`.
-  auto pieceNodes = [&](int c) -> const std::vector<int>&
-  {
-    if (c > numPieces)
-    {
-      return interfaces[c - numPieces - 1].Nodes;
-    }
-    const CurvePiece& piece = pieces[c - 1];
-    const auto& nodes = loops[piece.Loop].Nodes;
-    ids.clear();
-    for (size_t i = 0; i <= piece.Edges; ++i)
-    {
-      ids.push_back(nodes[(piece.First + i) % nodes.size()]);
-    }
-    return ids;
-  };
   for (int c = 1; c <= numCurves; ++c)
   {
     const std::vector<int>& nodes = pieceNodes(c);
@@ -1032,6 +1168,25 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     }
   }
   out << "$EndElements\n";
+
+  if (!periodic.empty())
+  {
+    out << "$Periodic\n";
+    Row(out, periodic.size());
+    for (const PeriodicLink& link : periodic)
+    {
+      Row(out, link.Dim, link.Tag, link.Master);
+      Row(out, 16, 1, 0, 0, link.Shift[0], 0, 1, 0, link.Shift[1], 0, 0, 1, link.Shift[2], 0, 0, 0,
+        1);
+      Row(out, link.Pairs.size());
+      for (const auto& [image, source] : link.Pairs)
+      {
+        Row(out, tag[image], tag[source]);
+      }
+    }
+    out << "$EndPeriodic\n";
+  }
+  summary.PeriodicLinks = static_cast<int>(periodic.size());
   return summary;
 }
 }

@@ -42,6 +42,12 @@
 //    (type 8: the ends, then the middle) and 8-node (type 16) or 9-node (type 10) quads (the
 //    corners, the edges' middles, the centre: VTK's order); a boundary edge's middle node is on
 //    its curve entity, the others on the surface.
+//  - $Periodic, with PeriodicSource (below): a link per point entity whose node has a source on
+//    a point entity, and per loop piece whose nodes other than its ends (the middles of its edges
+//    too) all have their sources among another piece's, by one translation: "dim tag master",
+//    the 4 x 4 affine transform by rows (16 numbers: the translation), then the node pairs
+//    (image, source), the piece's ends paired with its master's ends by that translation. A
+//    piece of one linear edge has no link (its ends' points have theirs).
 //
 // Tags. Node tags are 1-based and follow the input's point order: the point of index i has tag
 // i + 1 when every point is used by a cell (unused points are left out and the tags stay dense, in
@@ -89,6 +95,10 @@ struct PlanarCellMesh
   /// "Region" cell array; empty for one domain. With regions, each region is a surface entity
   /// and a 2D physical group "region_L", and the interfaces between regions are curves.
   std::vector<int> Region;
+  /// Optional: per point, the point it is the periodic image of (-1: none), as
+  /// vtkAnisotropicQuadMesher's "PeriodicSource" array; empty for none. Written as the $Periodic
+  /// section (see above).
+  std::vector<int> PeriodicSource;
 };
 
 /// A closed chain of boundary edges, in the cells' direction (the domain on its left).
@@ -122,6 +132,7 @@ struct GmshSummary
   std::vector<int> Regions;    ///< the region labels, increasing (empty without Region)
   std::vector<std::array<int, 2>> Interfaces; ///< the interfaces' region labels, in group order
   std::vector<int> InterfaceEdges;            ///< line elements of each of them
+  int PeriodicLinks = 0;                      ///< entities in the $Periodic section
 };
 
 /// Writes `mesh` as MSH 4.1 ASCII to `out`. Every check runs before the first byte is written

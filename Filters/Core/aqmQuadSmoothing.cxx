@@ -822,8 +822,9 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
         (Norm(mesh.Points[v] - loop[k]) <= tol && corner[l][k]) ||
         (Norm(mesh.Points[v] - loop[k1]) <= tol && corner[l][k1]);
       const double best = b.Distance;
-      // A node on an interface is shared with the region beyond (aqmRegions.h): it stays.
-      if (best <= tol && !atCorner && domain->Neighbour(l, k) < 0)
+      // A node on an interface is shared with the region beyond (aqmRegions.h), one on a periodic
+      // boundary has its partner across the domain (aqmPeriodic.h): it stays.
+      if (best <= tol && !atCorner && !domain->Held(l, k))
       {
         fixed[v] = 0;
         sliding[v] = 1;

@@ -20,7 +20,10 @@ which rewrites it from Gmsh's own data structures). Checks:
   - with regions (the .vtu's "Region" cell array, aqmesh --regions): the 2D groups are
     "region_L", each with the .vtu's cells of label L and no "domain"; the 1D groups
     "interface_A_B" hold as many lines as the .vtu has edges between cells of labels A and B, and
-    gmsh's element count includes them.
+    gmsh's element count includes them;
+  - with periodic boundaries (the .vtu's "PeriodicSource" point array, aqmesh --periodic): our
+    .msh has a $Periodic section whose node pairs are apart by their link's translation and name
+    every image point of the .vtu, and back.msh has the same section.
 Usage: python3 CheckGmshReadBack.py GMSH AQMESH INPUT.vtp OUT_DIR [aqmesh options...]
 Needs vtkmodules (ParaView's, or python3-vtk9) to read the .vtu. Exit status 1 on a failed check.
 """
@@ -228,6 +231,37 @@ def read_msh41(path):
     return names, physicals, nodes, blocks
 
 
+def periodic_links(path):
+    """The $Periodic section of an MSH 4.1 file: {(dim, tag, master): (translation, [(node,
+    master node)], sorted)} (empty without the section)."""
+    with open(path) as f:
+        text = f.read()
+    if "$Periodic\n" not in text:
+        return {}
+    values = text.split("$Periodic\n", 1)[1].split("$EndPeriodic", 1)[0].split()
+    links, at = {}, 1
+    for _ in range(int(values[0])):
+        dim, tag, master, n = (int(v) for v in values[at:at + 4])
+        affine = [float(v) for v in values[at + 4:at + 4 + n]]
+        at += 4 + n
+        count = int(values[at])
+        pairs = [(int(values[at + 1 + 2 * k]), int(values[at + 2 + 2 * k])) for k in range(count)]
+        at += 1 + 2 * count
+        links[(dim, tag, master)] = ((affine[3], affine[7], affine[11]), sorted(pairs))
+    return links
+
+
+def vtu_periodic(path):
+    """The .vtu's points and its PeriodicSource array (None without it)."""
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    source = grid.GetPointData().GetArray("PeriodicSource")
+    points = [grid.GetPoint(i) for i in range(grid.GetNumberOfPoints())]
+    return points, None if source is None else [int(source.GetValue(i)) for i in range(len(points))]
+
+
 def main(argv):
     if len(argv) < 5:
         print(__doc__)
@@ -346,6 +380,28 @@ def main(argv):
                     ["interface_%d_%d" % ab for ab in interface_edges])
     check(one_d == wanted, "one 1D physical group per loop, per curve and per interface: %s"
           % one_d)
+
+    # Periodic boundaries (the .vtu's PeriodicSource): our $Periodic section pairs nodes apart by
+    # their link's translation and names every image point, and gmsh keeps it as it is.
+    coords, source = vtu_periodic(vtu)
+    ours, theirs = periodic_links(msh), periodic_links(back)
+    if source is not None or ours:
+        print("periodic: %d image points, %d links, back.msh %d links"
+              % (sum(s >= 0 for s in (source or [])), len(ours), len(theirs)))
+        check(source is not None and ours, "a PeriodicSource array and a $Periodic section")
+        named, apart = set(), 0
+        for (dim, tag, master), (shift, pairs) in ours.items():
+            for image, master_node in pairs:
+                a, b = coords[image - 1], coords[master_node - 1]
+                apart += any(abs(a[k] - b[k] - shift[k]) > 1e-9 for k in range(3))
+                named.add(image - 1)
+        check(apart == 0, "every pair of the $Periodic section apart by its translation (%d not)"
+              % apart)
+        images = {p for p, s in enumerate(source or []) if s >= 0}
+        check(images <= named, "every image point of the .vtu in a link (%d missing)"
+              % len(images - named))
+        check(theirs == ours, "gmsh's rewrite keeps the $Periodic section (its links, their "
+              "translations and node pairs)")
 
     return summary("CheckGmshReadBack")
 

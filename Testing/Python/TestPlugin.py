@@ -382,6 +382,22 @@ def main(argv):
         labels = servermanager.Fetch(regions).GetCellData().GetArray("Region")
         check(labels is not None and labels.GetRange() == (1.0, 4.0),
               "Region Array: the mesh's Region labels %s" % ((labels.GetRange() if labels else None),))
+        # Periodic boundaries: (0, 0) by default; the channel's outlet paired with its inlet.
+        channel = XMLPolyDataReader(
+            FileName=[os.path.join(os.path.dirname(data_path), "periodic_channel.vtp")])
+        periodic = globals()["AnisotropicQuadMesher"](Input=channel)
+        default = list(periodic.PeriodicTranslation1) + list(periodic.PeriodicTranslation2)
+        periodic.MetricMode = "Direction/Size/Aspect"
+        periodic.DirectionArray = "X2"
+        periodic.SizeArray = "BaseSize"
+        periodic.AspectRatioArray = "AspectRatio"
+        periodic.PeriodicTranslation1 = [100.0, 0.0]
+        periodic.UpdatePipeline()
+        sources = servermanager.Fetch(periodic).GetPointData().GetArray("PeriodicSource")
+        paired = sum(sources.GetValue(i) >= 0 for i in range(sources.GetNumberOfTuples())) \
+            if sources else 0
+        check(default == [0.0, 0.0, 0.0, 0.0] and paired >= 3,
+              "Periodic Translation: default %s, %d points paired" % (default, paired))
 
     # 5. Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.
     if check("MetricFromHessian" in globals(), "the plugin defines MetricFromHessian"):

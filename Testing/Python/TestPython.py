@@ -105,6 +105,28 @@ def check_regions(data_dir):
           "regions from Python: cells per region %s, %s" % (sorted(cells.items()), validity))
 
 
+def check_periodic(data_dir):
+    """The wavy channel with SetPeriodicTranslation1 from Python: every point on the outlet
+    (x = 100) has as PeriodicSource the inlet's point 100 to its left, every other point -1."""
+    reader, mesher = direction_mesher(data_dir + "/periodic_channel.vtp")
+    mesher.SetPeriodicTranslation1(100.0, 0.0)
+    mesher.Update()
+    mesh = mesher.GetOutput()
+    source = mesh.GetPointData().GetArray("PeriodicSource")
+    paired = wrong = 0
+    for p in range(mesh.GetNumberOfPoints() if source else 0):
+        x, s = mesh.GetPoint(p), source.GetValue(p)
+        if abs(x[0] - 100.0) <= 1e-9:
+            y = mesh.GetPoint(s) if s >= 0 else (1e300, 1e300, 0)
+            paired += 1
+            wrong += abs(y[0]) > 1e-9 or abs(y[1] - x[1]) > 1e-9
+        else:
+            wrong += s != -1
+    check(tuple(mesher.GetPeriodicTranslation1()) == (100.0, 0.0) and source is not None and
+          paired >= 3 and wrong == 0,
+          "periodic from Python: %d outlet points paired, %d wrong" % (paired, wrong))
+
+
 def main(data_dir):
     print("VTK %s, vtkmodules from %s, aqm from %s" % (vtkVersion.GetVTKVersion(),
           os.path.dirname(vtkmodules.__file__), os.path.dirname(aqm.__file__)))
@@ -224,6 +246,7 @@ def main(data_dir):
           % (report["Fields"], m, both, alone))
     check_boundary_curves(data_dir)
     check_regions(data_dir)
+    check_periodic(data_dir)
     return summary("TestPython")
 
 

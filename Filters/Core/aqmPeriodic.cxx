@@ -1,0 +1,247 @@
+#include "aqmPeriodic.h"
+
+#include "aqmError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace aqm
+{
+namespace
+{
+/// A boundary chain between two consecutive corners: points First .. First + Count of Loop.
+struct Piece
+{
+  int Loop, First, Count;
+};
+
+std::vector<Piece> OpenChains(const Domain& domain, double featureAngleDeg)
+{
+  std::vector<Piece> pieces;
+  const auto& loops = domain.GetLoops();
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    const int n = static_cast<int>(loops[l].size());
+    const std::vector<int> corners = domain.Corners(static_cast<int>(l), featureAngleDeg);
+    for (size_t c = 0; corners.size() >= 2 && c < corners.size(); ++c)
+    {
+      const int first = corners[c], last = corners[(c + 1) % corners.size()];
+      pieces.push_back({ static_cast<int>(l), first, ((last - first) % n + n) % n });
+    }
+  }
+  return pieces;
+}
+
+Vec2 PointOf(const Domain& domain, const Piece& p, int k)
+{
+  const Loop& loop = domain.GetLoops()[p.Loop];
+  return loop[(p.First + k) % loop.size()];
+}
+
+std::string Describe(const Domain& domain, const Piece& p, const std::function<Vec2(Vec2)>& toWorld)
+{
+  const Vec2 a = toWorld(PointOf(domain, p, 0)), b = toWorld(PointOf(domain, p, p.Count));
+  std::ostringstream s;
+  s << "the boundary from (" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
+  return s.str();
+}
+
+/// Whether point p lies on segment [a, b] within tol.
+bool OnSegment(Vec2 p, Vec2 a, Vec2 b, double tol)
+{
+  const Vec2 d = b - a;
+  const double dd = Dot(d, d);
+  const double t = dd > 0.0 ? std::clamp(Dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
+  return Norm(p - (a + t * d)) <= tol;
+}
+}
+
+std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& shifts,
+  double featureAngleDeg, const std::vector<std::string>& names,
+  const std::function<Vec2(Vec2)>& toWorld)
+{
+  const double tol = PeriodicTolerance * Norm(domain.GetHi() - domain.GetLo());
+  const std::vector<Piece> pieces = OpenChains(domain, featureAngleDeg);
+  std::vector<int> imageOf(pieces.size(), -1);
+  std::vector<char> isSource(pieces.size(), 0);
+  std::vector<PeriodicChain> chains;
+  auto name = [&](size_t s) { return s < names.size() ? names[s] : std::to_string(s + 1); };
+  for (size_t s = 0; s < shifts.size(); ++s)
+  {
+    const Vec2 t = shifts[s];
+    if (!std::isfinite(t.x) || !std::isfinite(t.y) || Norm(t) <= tol)
+    {
+      throw InputError("the periodic translation " + name(s) + " is zero or not finite");
+    }
+    int matched = 0;
+    for (size_t a = 0; a < pieces.size(); ++a)
+    {
+      for (size_t b = 0; b < pieces.size(); ++b)
+      {
+        const Piece &pa = pieces[a], &pb = pieces[b];
+        if (a == b || pa.Count != pb.Count)
+        {
+          continue;
+        }
+        auto matches = [&](bool reversed)
+        {
+          for (int k = 0; k <= pa.Count; ++k)
+          {
+            const Vec2 from = PointOf(domain, pa, reversed ? pa.Count - k : k);
+            if (Norm(PointOf(domain, pb, k) - (from + t)) > tol)
+            {
+              return false;
+            }
+          }
+          return true;
+        };
+        const bool reversed = matches(true);
+        if (!reversed && !matches(false))
+        {
+          continue;
+        }
+        if (imageOf[b] >= 0)
+        {
+          throw InputError(Describe(domain, pb, toWorld) +
+            " is the periodic image of two boundary curves (translations " +
+            name(static_cast<size_t>(imageOf[b])) + " and " + name(s) + ")");
+        }
+        imageOf[b] = static_cast<int>(s);
+        isSource[a] = 1;
+        PeriodicChain c;
+        c.Loop = pb.Loop;
+        c.First = pb.First;
+        c.Count = pb.Count;
+        c.SourceLoop = pa.Loop;
+        c.SourceFirst = pa.First;
+        c.Reversed = reversed;
+        c.Shift = t;
+        chains.push_back(c);
+        ++matched;
+      }
+    }
+    if (matched == 0)
+    {
+      throw InputError("no boundary curve is another translated by the periodic translation " +
+        name(s) +
+        " (the curves run between the boundary's corners, its vertices turning by "
+        "more than the feature angle; their points must match one for one)");
+    }
+  }
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (imageOf[p] >= 0 && isSource[p])
+    {
+      throw InputError(Describe(domain, pieces[p], toWorld) +
+        " is both a periodic image and the source of another");
+    }
+  }
+  return chains;
+}
+
+std::vector<int> PeriodicSources(
+  const Domain& domain, const std::vector<Vec2>& points, const std::function<Vec2(Vec2)>& toWorld)
+{
+  std::vector<int> source(points.size(), -1);
+  const auto& chains = domain.GetPeriodic();
+  if (chains.empty())
+  {
+    return source;
+  }
+  const double tol = PeriodicTolerance * Norm(domain.GetHi() - domain.GetLo());
+  // The points on the boundary, by x.
+  std::vector<int> onBoundary;
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    if (domain.Nearest(points[p], tol, false).Loop >= 0)
+    {
+      onBoundary.push_back(static_cast<int>(p));
+    }
+  }
+  std::sort(onBoundary.begin(), onBoundary.end(),
+    [&](int a, int b)
+    { return points[a].x < points[b].x || (points[a].x == points[b].x && a < b); });
+  // The boundary points on points First .. First + count of loop l.
+  auto on = [&](int l, int first, int count)
+  {
+    const Loop& loop = domain.GetLoops()[l];
+    std::vector<int> found;
+    for (const int p : onBoundary)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        if (OnSegment(
+              points[p], loop[(first + k) % loop.size()], loop[(first + k + 1) % loop.size()], tol))
+        {
+          found.push_back(p);
+          break;
+        }
+      }
+    }
+    return found;
+  };
+  auto describe = [&](Vec2 p)
+  {
+    p = toWorld(p);
+    std::ostringstream s;
+    s << "(" << p.x << ", " << p.y << ")";
+    return s.str();
+  };
+  for (const PeriodicChain& c : chains)
+  {
+    const std::vector<int> image = on(c.Loop, c.First, c.Count);
+    std::vector<int> sources = on(c.SourceLoop, c.SourceFirst, c.Count);
+    std::sort(sources.begin(), sources.end());
+    std::vector<int> found;
+    for (const int p : image)
+    {
+      const Vec2 want = points[p] - c.Shift;
+      auto it = std::lower_bound(onBoundary.begin(), onBoundary.end(), want.x - tol,
+        [&](int a, double x) { return points[a].x < x; });
+      int best = -1;
+      for (; it != onBoundary.end() && points[*it].x <= want.x + tol; ++it)
+      {
+        if (Norm(points[*it] - want) <= tol &&
+          std::binary_search(sources.begin(), sources.end(), *it))
+        {
+          best = *it;
+          break;
+        }
+      }
+      if (best < 0)
+      {
+        throw InputError("the periodic boundary's point " + describe(points[p]) +
+          " has no partner at " + describe(want));
+      }
+      if (source[p] < 0)
+      {
+        source[p] = best;
+      }
+      found.push_back(best);
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    if (found.size() != sources.size() || found.size() != image.size())
+    {
+      throw InputError("a periodic boundary has " + std::to_string(image.size()) +
+        " points and its source " + std::to_string(sources.size()) + ", " +
+        std::to_string(found.size()) + " of them paired");
+    }
+  }
+  // A point on two images (a corner of a cell periodic both ways) takes the source of its
+  // source, down to a point that is no image: every image point names its one master.
+  for (size_t p = 0; p < source.size(); ++p)
+  {
+    for (int step = 0; source[p] >= 0 && source[source[p]] >= 0; ++step)
+    {
+      if (step == static_cast<int>(chains.size()))
+      {
+        throw InputError("the periodic boundaries map a point onto itself");
+      }
+      source[p] = source[source[p]];
+    }
+  }
+  return source;
+}
+}

@@ -1,0 +1,51 @@
+// Periodic boundaries: a boundary curve that is another translated (a channel's outlet its inlet,
+// the sides of a unit cell) gets the same nodes, translated, so that a solver can tie each node
+// of the image to its source (periodic boundary conditions; Gmsh's $Periodic section).
+//
+// The user gives translations t. A boundary chain (the boundary between two consecutive corners,
+// the curves of aqmBoundaryCurves.h) B is the image of a chain A by t when B's points are A's
+// translated by t, one for one, in the same or the opposite order, within PeriodicTolerance of the
+// domain's extent. Then (aqmBoundaryPacking.h) A is packed as any chain, and B's nodes are A's
+// moved onto B's segments at the same parameters; the smoothing moves neither (Domain::Held); the
+// split's midpoints on both lie half way along their polylines between corresponding nodes, so
+// every node of B, corners included, has its source on A at its position less t, to rounding.
+//
+// Errors (InputError): a translation not finite, or shorter than the tolerance; a translation
+// that maps no chain onto another; a chain that would be the image of two, or both an image and
+// a source.
+#ifndef aqmPeriodic_h
+#define aqmPeriodic_h
+
+#include "aqmDomain.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace aqm
+{
+/// How far apart the points of an image and its translated source may be, per unit of the
+/// domain's extent (the bounding box's diagonal).
+constexpr double PeriodicTolerance = 1e-7;
+
+/// The image chains of `domain` under the translations `shifts` (its chains cut at the corners
+/// of Domain::Corners(l, featureAngleDeg)); `names` are the translations as the user gave them,
+/// and `toWorld` maps the domain's points to the user's coordinates, for the errors. Throws
+/// InputError (above).
+std::vector<PeriodicChain> FindPeriodicChains(
+  const Domain& domain, const std::vector<Vec2>& shifts, double featureAngleDeg,
+  const std::vector<std::string>& names,
+  const std::function<Vec2(Vec2)>& toWorld = [](Vec2 p) { return p; });
+
+/// For every point of `points` on a periodic image of `domain` (within PeriodicTolerance of the
+/// extent), the index of the point at its position less the image's shift (its source), -1 at
+/// the others; a point on two images (the corners of a cell periodic both ways) the source of its
+/// source, so that every image point names a point that is no image (its master). Throws InputError
+/// when a point on an image has no source, or a point on a source no image (a mesh whose periodic
+/// nodes do not match). `toWorld` maps points to the user's coordinates, for the errors.
+std::vector<int> PeriodicSources(
+  const Domain& domain, const std::vector<Vec2>& points,
+  const std::function<Vec2(Vec2)>& toWorld = [](Vec2 p) { return p; });
+}
+
+#endif

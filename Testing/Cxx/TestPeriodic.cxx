@@ -1,0 +1,380 @@
+// Periodic boundaries (vtkAnisotropicMeshingBase::PeriodicTranslation1/2, Filters/Core/
+// aqmPeriodic.h). On the bundled wavy channel (Data/periodic_channel.vtp, periodic in x by 100)
+// and on a cell with a hole periodic both ways (built here, a metric at 30 degrees to its sides),
+// linear and 9-node: the mesh valid; every point on an image side has as PeriodicSource the point
+// at its position less the translation (the corners of the cell periodic both ways: the one
+// corner that is no image), every other point -1, the sources one for one; the same mesh twice.
+// Without the translation the sides' nodes do not match (the check can fail). The Gmsh writer's
+// $Periodic section: its links, each pair of nodes apart by its link's translation. Errors, with
+// empty output: a translation pairing no curve, a curve both image and source, periodic
+// boundaries with regions; the writer's bad PeriodicSource arrays. Usage: TestPeriodic DATA_DIR
+#include "aqmTest.h"
+
+#include "Core/aqmError.h"
+#include "Core/aqmGmshWriter.h"
+#include "aqmVTKInput.h"
+#include "vtkAnisotropicQuadMesher.h"
+
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Run
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Mesh;
+  std::string Errors;
+};
+
+/// The mesher on `input` with the translations (none where both are 0); the channel's arrays when
+/// `arrays`, else a uniform metric of size 0.08, aspect ratio 2.5, long side at 30 degrees.
+Run MeshIt(vtkPolyData* input, bool arrays, const double t1[2], const double t2[2],
+  int cellType = VTK_QUAD, const char* regions = nullptr)
+{
+  vtkNew<vtkAnisotropicQuadMesher> mesher;
+  aqmtest::ErrorCapture capture(mesher);
+  mesher->SetInputData(input);
+  if (arrays)
+  {
+    mesher->SetMetricMode(vtkAnisotropicQuadMesher::DIRECTION_SIZE_ASPECT);
+    mesher->SetDirectionArray("X2");
+    mesher->SetSizeArray("BaseSize");
+    mesher->SetAspectRatioArray("AspectRatio");
+  }
+  else
+  {
+    mesher->SetUniformSize(0.08);
+    mesher->SetUniformAspectRatio(2.5);
+    mesher->SetUniformAngle(30.0);
+  }
+  mesher->SetPeriodicTranslation1(t1[0], t1[1]);
+  mesher->SetPeriodicTranslation2(t2[0], t2[1]);
+  mesher->SetOutputCellType(cellType);
+  mesher->SetRegionArray(regions);
+  mesher->Update();
+  Run run;
+  run.Errors = capture.Text;
+  run.Mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  run.Mesh->ShallowCopy(mesher->GetOutput());
+  return run;
+}
+
+/// A point's coordinates (a copy: vtkDataSet::GetPoint(id) returns one buffer for every call).
+std::array<double, 3> At(vtkDataSet* mesh, vtkIdType p)
+{
+  std::array<double, 3> x;
+  mesh->GetPoint(p, x.data());
+  return x;
+}
+
+/// The points of `mesh` on the line `coordinate` (0: x, 1: y) = value, within 1e-9.
+std::vector<vtkIdType> OnLine(vtkUnstructuredGrid* mesh, int coordinate, double value)
+{
+  std::vector<vtkIdType> ids;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    if (std::fabs(At(mesh, p)[coordinate] - value) <= 1e-9)
+    {
+      ids.push_back(p);
+    }
+  }
+  return ids;
+}
+
+/// Checks the PeriodicSource array of a valid `mesh` periodic by `shifts` (each along one axis,
+/// its image side at `image[k]` on that axis): a point on one image side only has its source at
+/// its position less that shift; a corner on two, the corner less both; every other point -1; on
+/// each image side as many points as on its source side, their sources distinct.
+void CheckSources(const std::string& what, vtkUnstructuredGrid* mesh,
+  const std::vector<std::array<double, 2>>& shifts, const std::vector<double>& image)
+{
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(mesh, "MeshValidity")),
+    what << ": " << aqmtest::FieldString(mesh, "MeshValidity"));
+  vtkDataArray* source = mesh->GetPointData()->GetArray("PeriodicSource");
+  AQM_CHECK(source, what << ": no PeriodicSource array");
+  if (!source)
+  {
+    return;
+  }
+  int pairs = 0;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    const auto x = At(mesh, p);
+    double want[2] = { x[0], x[1] };
+    bool onImage = false;
+    for (size_t k = 0; k < shifts.size(); ++k)
+    {
+      const int axis = shifts[k][0] != 0.0 ? 0 : 1;
+      if (std::fabs(x[axis] - image[k]) <= 1e-9)
+      {
+        onImage = true;
+        want[0] -= shifts[k][0];
+        want[1] -= shifts[k][1];
+      }
+    }
+    const vtkIdType s = static_cast<vtkIdType>(source->GetTuple1(p));
+    if (!onImage)
+    {
+      AQM_CHECK(s == -1, what << ": point " << p << " off the image sides has source " << s);
+      continue;
+    }
+    ++pairs;
+    AQM_CHECK(s >= 0 && s < mesh->GetNumberOfPoints(), what << ": point " << p << " source " << s);
+    if (s >= 0 && s < mesh->GetNumberOfPoints())
+    {
+      const auto y = At(mesh, s);
+      AQM_CHECK(std::hypot(y[0] - want[0], y[1] - want[1]) <= 1e-9,
+        what << ": point " << p << " at (" << x[0] << ", " << x[1] << ") has its source at ("
+             << y[0] << ", " << y[1] << "), not (" << want[0] << ", " << want[1] << ")");
+    }
+  }
+  for (size_t k = 0; k < shifts.size(); ++k)
+  {
+    const int axis = shifts[k][0] != 0.0 ? 0 : 1;
+    const double from = image[k] - shifts[k][axis];
+    const auto images = OnLine(mesh, axis, image[k]), sources = OnLine(mesh, axis, from);
+    AQM_CHECK(images.size() == sources.size() && images.size() >= 3,
+      what << ": " << images.size() << " points on the image side, " << sources.size()
+           << " on the source side");
+  }
+  AQM_CHECK(aqmtest::JsonNumber(aqmtest::FieldString(mesh, "Periodic"), "Points") == pairs,
+    what << ": the summary " << aqmtest::FieldString(mesh, "Periodic") << " against " << pairs);
+}
+
+/// The largest distance from a point of the side `axis` = `image` to the nearest point of the
+/// side at `image - shift`, translated (0 when every node has its partner).
+double Mismatch(vtkUnstructuredGrid* mesh, int axis, double image, double shift)
+{
+  const auto images = OnLine(mesh, axis, image), sources = OnLine(mesh, axis, image - shift);
+  double worst = images.size() == sources.size() ? 0.0 : 1e300;
+  for (const vtkIdType p : images)
+  {
+    double best = 1e300;
+    for (const vtkIdType s : sources)
+    {
+      best = std::min(best, std::fabs(At(mesh, p)[1 - axis] - At(mesh, s)[1 - axis]));
+    }
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+bool SamePoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells())
+  {
+    return false;
+  }
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    if (At(a, p) != At(b, p))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The rectangle [0, 2] x [0, 1] (its sides sampled every 0.25) with a hole of radius 0.3 at
+/// (1, 0.5), as closed polylines.
+vtkSmartPointer<vtkPolyData> Cell()
+{
+  std::vector<std::array<double, 3>> pts;
+  std::vector<vtkIdType> outer, hole;
+  const double corners[4][2] = { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 0, 1 } };
+  for (int k = 0; k < 4; ++k)
+  {
+    const double* a = corners[k];
+    const double* b = corners[(k + 1) % 4];
+    const int n = static_cast<int>(std::lround(std::hypot(b[0] - a[0], b[1] - a[1]) / 0.25));
+    for (int i = 0; i < n; ++i)
+    {
+      outer.push_back(static_cast<vtkIdType>(pts.size()));
+      pts.push_back({ a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n, 0.0 });
+    }
+  }
+  outer.push_back(outer.front());
+  for (int i = 0; i < 48; ++i)
+  {
+    const double t = -2.0 * M_PI * i / 48;
+    hole.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back({ 1.0 + 0.3 * std::cos(t), 0.5 + 0.3 * std::sin(t), 0.0 });
+  }
+  hole.push_back(hole.front());
+  return aqmtest::MakePolyData(pts, {}, { outer, hole });
+}
+
+/// The $Periodic section of a .msh: its links' translations and node pairs' positions checked;
+/// returns the number of links of each dimension (points, curves).
+std::array<int, 2> CheckGmshLinks(const std::string& what, vtkUnstructuredGrid* mesh)
+{
+  std::array<int, 2> count{ { 0, 0 } };
+  std::ostringstream out;
+  try
+  {
+    aqm::WriteGmsh(aqm::ToPlanarCellMesh(mesh), out);
+  }
+  catch (const aqm::InputError& e)
+  {
+    AQM_CHECK(false, what << ": the writer failed: " << e.what());
+    return count;
+  }
+  const std::string text = out.str();
+  const size_t at = text.find("$Periodic\n");
+  AQM_CHECK(at != std::string::npos, what << ": no $Periodic section");
+  if (at == std::string::npos)
+  {
+    return count;
+  }
+  std::istringstream in(text.substr(at + 10));
+  size_t links = 0;
+  in >> links;
+  for (size_t l = 0; l < links && in; ++l)
+  {
+    int dim = 0, tag = 0, master = 0, affine = 0;
+    in >> dim >> tag >> master >> affine;
+    double a[16] = {};
+    for (int k = 0; k < 16; ++k)
+    {
+      in >> a[k];
+    }
+    AQM_CHECK(affine == 16 && a[0] == 1 && a[5] == 1 && a[10] == 1 && a[15] == 1,
+      what << ": link " << l << " is not a translation");
+    ++count[dim == 0 ? 0 : 1];
+    size_t pairs = 0;
+    in >> pairs;
+    for (size_t k = 0; k < pairs; ++k)
+    {
+      long long image = 0, source = 0;
+      in >> image >> source;
+      const auto x = At(mesh, image - 1);
+      const auto y = At(mesh, source - 1);
+      AQM_CHECK(std::hypot(x[0] - y[0] - a[3], x[1] - y[1] - a[7]) <= 1e-9,
+        what << ": link " << l << " pairs node " << image << " with " << source
+             << ", not apart by its translation");
+    }
+  }
+  std::string end;
+  in >> end;
+  AQM_CHECK(end == "$EndPeriodic", what << ": the section ends with " << end);
+  return count;
+}
+
+void Channel(const std::string& dataDir)
+{
+  auto input = aqmtest::ReadCase(dataDir, "periodic_channel.vtp");
+  const double t[2] = { 100.0, 0.0 }, none[2] = { 0.0, 0.0 };
+  for (const int cellType : { VTK_QUAD, VTK_BIQUADRATIC_QUAD })
+  {
+    const std::string what =
+      std::string("channel") + (cellType == VTK_QUAD ? "" : " (9-node cells)");
+    const Run run = MeshIt(input, true, t, none, cellType);
+    AQM_CHECK(run.Errors.empty(), what << ": " << run.Errors);
+    CheckSources(what, run.Mesh, { { { 100.0, 0.0 } } }, { 100.0 });
+    AQM_CHECK(Mismatch(run.Mesh, 0, 100.0, 100.0) <= 1e-9, what << ": the sides differ");
+    const Run again = MeshIt(input, true, t, none, cellType);
+    AQM_CHECK(SamePoints(run.Mesh, again.Mesh), what << ": not the same mesh twice");
+    const auto links = CheckGmshLinks(what, run.Mesh);
+    AQM_CHECK(links[0] == 2 && links[1] == 1,
+      what << ": " << links[0] << " point links and " << links[1] << " curve links");
+  }
+  // Without the translation the smoothing slides the sides' nodes each its own way.
+  const Run free = MeshIt(input, true, none, none);
+  AQM_CHECK(!free.Mesh->GetPointData()->GetArray("PeriodicSource"), "a PeriodicSource array");
+  AQM_CHECK(Mismatch(free.Mesh, 0, 100.0, 100.0) > 1e-6,
+    "without the translation the sides match anyway: the check could not fail");
+
+  // Errors, with empty output.
+  struct Bad
+  {
+    double T1[2], T2[2];
+    const char* Regions;
+    const char* Expected;
+  };
+  const Bad bad[] = {
+    { { 50.0, 0.0 }, { 0.0, 0.0 }, nullptr, "no boundary curve is another translated" },
+    { { 100.0, 0.0 }, { -100.0, 0.0 }, nullptr, "both a periodic image and the source" },
+    { { 0.0, 1e-12 }, { 0.0, 0.0 }, nullptr, "is zero or not finite" },
+  };
+  for (const Bad& b : bad)
+  {
+    const Run run = MeshIt(input, true, b.T1, b.T2, VTK_QUAD, b.Regions);
+    AQM_CHECK(run.Errors.find(b.Expected) != std::string::npos,
+      "(" << b.T1[0] << ", " << b.T1[1] << "): the error " << run.Errors);
+    AQM_CHECK(run.Mesh->GetNumberOfCells() == 0, "an output despite the error " << run.Errors);
+  }
+  auto materials = aqmtest::ReadCase(dataDir, "materials.vtp");
+  const double across[2] = { 200.0, 0.0 };
+  const Run regions = MeshIt(materials, true, across, none, VTK_QUAD, "Region");
+  AQM_CHECK(regions.Errors.find("periodic boundaries with regions") != std::string::npos,
+    "with regions: " << regions.Errors);
+  AQM_CHECK(regions.Mesh->GetNumberOfCells() == 0, "with regions: an output");
+}
+
+void UnitCell()
+{
+  auto input = Cell();
+  const double tx[2] = { 2.0, 0.0 }, ty[2] = { 0.0, 1.0 }, none[2] = { 0.0, 0.0 };
+  for (const int cellType : { VTK_QUAD, VTK_BIQUADRATIC_QUAD })
+  {
+    const std::string what = std::string("cell") + (cellType == VTK_QUAD ? "" : " (9-node cells)");
+    const Run run = MeshIt(input, false, tx, ty, cellType);
+    AQM_CHECK(run.Errors.empty(), what << ": " << run.Errors);
+    CheckSources(what, run.Mesh, { { { 2.0, 0.0 } }, { { 0.0, 1.0 } } }, { 2.0, 1.0 });
+    const auto links = CheckGmshLinks(what, run.Mesh);
+    // The three image corners to the origin's; the right side to the left, the top to the bottom.
+    AQM_CHECK(links[0] == 3 && links[1] == 2,
+      what << ": " << links[0] << " point links and " << links[1] << " curve links");
+  }
+  const Run free = MeshIt(input, false, none, none);
+  AQM_CHECK(Mismatch(free.Mesh, 0, 2.0, 2.0) > 1e-6 || Mismatch(free.Mesh, 1, 1.0, 1.0) > 1e-6,
+    "cell: without the translations the sides match anyway");
+}
+
+void WriterErrors()
+{
+  aqm::PlanarCellMesh m;
+  m.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
+  m.Cells = { { 0, 1, 2, 3 } };
+  for (const std::vector<int>& source :
+    { std::vector<int>{ -1, 0 }, std::vector<int>{ -1, 0, 7, 0 }, std::vector<int>{ -1, 1, 0, 0 } })
+  {
+    m.PeriodicSource = source;
+    std::ostringstream out;
+    bool threw = false;
+    try
+    {
+      aqm::WriteGmsh(m, out);
+    }
+    catch (const aqm::InputError& e)
+    {
+      threw = std::string(e.what()).find("PeriodicSource") != std::string::npos;
+    }
+    AQM_CHECK(threw && out.str().empty(), "a bad PeriodicSource array written or a wrong error");
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: TestPeriodic DATA_DIR\n";
+    return 2;
+  }
+  Channel(argv[1]);
+  UnitCell();
+  WriterErrors();
+  return aqmtest::Finish("TestPeriodic");
+}

@@ -113,7 +113,8 @@ Options:
                          another translated by (DX, DY), their points matching one for one,
                          gets that curve's nodes translated; the .vtu's point array
                          PeriodicSource gives each such point its source, the .msh a $Periodic
-                         section; twice for a cell periodic both ways; not with --regions
+                         section; twice for a cell periodic both ways; with --regions, the
+                         regions must meet both curves at the same places
                                                                         (default: none)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)

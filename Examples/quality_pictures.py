@@ -12,8 +12,9 @@ rotations at poor quads (docs/images/rotation_on.png, docs/images/rotation_off.p
 boundary curves of the step, for boundary conditions (docs/images/step_curves.png: the boundary
 edges coloured by the mesh's "BoundaryCurve" point array at their first point), and 9-node quads
 against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png),
-and the four regions of the materials case, their interfaces followed
-(docs/images/materials_regions.png).
+the four regions of the materials case, their interfaces followed
+(docs/images/materials_regions.png), and the wavy channel periodic in x beside its copy moved by
+its period, the nodes of its outlet on those of its inlet (docs/images/periodic_channel.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -237,6 +238,52 @@ def regions_picture(mesher_cls, data, name, mode_args, out):
     return cells, len(between)
 
 
+def periodic_picture(mesher_cls, data, name, mode_args, shift, out):
+    """The mesh of a domain periodic by `shift` (PeriodicTranslation1) beside its copy moved by
+    `shift`: the edges grey, the copy's blue, the points that have a source (PeriodicSource) as
+    black dots, where the copy's source points fall on them. Returns (cells, image points)."""
+    reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
+    mesh = mesher_cls(Input=reader, PeriodicTranslation1=list(shift), **mode_args)
+    mesh.UpdatePipeline()
+    grid = servermanager.Fetch(mesh)
+    source = grid.GetPointData().GetArray("PeriodicSource")
+    images = [p for p in range(grid.GetNumberOfPoints()) if source.GetValue(p) >= 0]
+    copy = pvs.Transform(Input=mesh)
+    copy.Transform.Translate = [shift[0], shift[1], 0.0]
+    view = white_view([1600, 640])
+    for shown_source, colour in ((mesh, [0.35, 0.35, 0.35]), (copy, [0.2, 0.45, 0.85])):
+        shown = Show(shown_source, view)
+        shown.SetRepresentationType("Wireframe")
+        shown.ColorArrayName = ["POINTS", ""]
+        shown.AmbientColor = shown.DiffuseColor = colour
+        shown.LineWidth = 1.5
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    dots, verts = vtkPoints(), vtkCellArray()
+    for p in images:
+        verts.InsertNextCell(1, (dots.InsertNextPoint(grid.GetPoint(p)),))
+    marked = vtkPolyData()
+    marked.SetPoints(dots)
+    marked.SetVerts(verts)
+    producer = pvs.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(marked)
+    shown = Show(producer, view)
+    shown.SetRepresentationType("Points")
+    shown.PointSize = 9.0
+    shown.RenderPointsAsSpheres = 1
+    shown.ColorArrayName = ["POINTS", ""]
+    shown.AmbientColor = shown.DiffuseColor = [0.0, 0.0, 0.0]
+    x0, x1, y0, y1 = grid.GetBounds()[:4]
+    view.CameraParallelProjection = 1
+    look_at(view, 0.5 * (x0 + x1 + shift[0]), 0.5 * (y0 + y1 + shift[1]),
+            0.55 * max(y1 - y0 + abs(shift[1]), (x1 - x0 + abs(shift[0])) * 640 / 1600.0))
+    SaveScreenshot(out, view, ImageResolution=[1600, 640])
+    for r in list(view.Representations):
+        view.Representations.remove(r)
+    view.ViewSize = [900, 900]
+    return grid.GetNumberOfCells(), len(images)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--plugin", required=True)
@@ -301,6 +348,9 @@ def main():
     cells, between = regions_picture(mesher, args.data, "materials.vtp", mode,
                                      os.path.join(args.out, "materials_regions.png"))
     print("materials: cells per region %s, %d edges between regions" % (sorted(cells.items()), between))
+    cells, images = periodic_picture(mesher, args.data, "periodic_channel.vtp", mode, (100.0, 0.0),
+                                     os.path.join(args.out, "periodic_channel.png"))
+    print("periodic_channel: %d cells, %d points paired with their sources" % (cells, images))
 
 
 if __name__ == "__main__":

@@ -713,11 +713,6 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
   pb.Dom.reset(new Domain(std::move(geometry)));
   if (!options.PeriodicTranslations.empty())
   {
-    if (regions)
-    {
-      throw InputError("periodic boundaries with regions (the cell array \"" + options.RegionArray +
-        "\") are not supported yet");
-    }
     std::vector<Vec2> shifts;
     std::vector<std::string> names;
     for (const Vec2 t : options.PeriodicTranslations)
@@ -727,8 +722,15 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
       names.push_back(name.str());
       shifts.push_back((1.0 / pb.Scale) * t);
     }
-    pb.Dom->SetPeriodic(FindPeriodicChains(
-      *pb.Dom, shifts, options.FeatureAngle, names, [&](Vec2 p) { return pb.ToWorld(p); }));
+    auto toWorld = [&](Vec2 p) { return pb.ToWorld(p); };
+    pb.Dom->SetPeriodic(FindPeriodicChains(*pb.Dom, shifts, options.FeatureAngle, names, toWorld));
+    // With regions, each region's share of them (the whole domain's pair the mesh's points).
+    std::vector<PeriodicSet> sets =
+      RegionPeriodicSets(pb.Regions, *pb.Dom, options.FeatureAngle, toWorld);
+    for (size_t r = 0; r < pb.Regions.size(); ++r)
+    {
+      pb.Regions[r].SetPeriodic(std::move(sets[r]));
+    }
   }
 
   // The metric field.

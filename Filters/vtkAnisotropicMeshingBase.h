@@ -191,8 +191,11 @@ public:
    * the translated curve gets the nodes of the other, translated, and the mesh's point array
    * "PeriodicSource" gives each of its points the point it is the image of (-1 elsewhere;
    * vtkGmshMeshWriter writes the pairs as Gmsh's $Periodic section). Two translations make a
-   * unit cell periodic both ways. A translation that pairs no curve is an error, and so are
-   * periodic boundaries with a RegionArray (not supported yet). Default (0, 0): none.
+   * unit cell periodic both ways (its corners then all name the one that is no image). With a
+   * RegionArray, the regions must meet an image and its source at the same places (their
+   * interfaces' ends are corners): each region's piece of an image is the piece of a region,
+   * maybe another, that runs there less the translation. A translation that pairs no curve is an
+   * error, and so are regions that do not match across. Default (0, 0): none.
    */
   vtkSetVector2Macro(PeriodicTranslation1, double);
   vtkGetVector2Macro(PeriodicTranslation1, double);

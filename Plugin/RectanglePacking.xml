@@ -371,7 +371,8 @@
           translated, their points matching one for one. The translated curve gets the nodes of
           the other, translated; the mesh's point array PeriodicSource names each of its points'
           source, and the Gmsh writer writes the pairs as a $Periodic section. (0, 0): none.
-          Not with a Region Array.
+          With a Region Array (the mesher), the regions must meet both curves at the same
+          places.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -143,18 +143,16 @@ BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
 
 /// Node k of the `cells` of a periodic image: where node k of its source is (node cells - k,
 /// reversed), on the image's own segments at the same parameter. `table` is the source's.
-BoundaryNode ImageNode(const std::vector<Loop>& loops, const PeriodicChain& image,
-  const ArcTable& table, int cells, int k)
+BoundaryNode ImageNode(
+  const Loop& loop, const PeriodicChain& image, const ArcTable& table, int cells, int k)
 {
-  const Loop& source = loops[image.SourceLoop];
-  const Loop& loop = loops[image.Loop];
-  const int ns = static_cast<int>(source.size()), n = static_cast<int>(loop.size());
+  const int n = static_cast<int>(loop.size());
   const int j = image.Reversed ? cells - k : k;
-  const BoundaryNode at = NodeAt(source, image.SourceLoop, table, table.Length * j / cells);
-  const int offset = ((at.Segment - image.SourceFirst) % ns + ns) % ns;
+  const BoundaryNode at = NodeAt(image.Source, image.Image.Loop, table, table.Length * j / cells);
   BoundaryNode node;
-  node.Loop = image.Loop;
-  node.Segment = (image.First + (image.Reversed ? image.Count - offset - 1 : offset)) % n;
+  node.Loop = image.Image.Loop;
+  node.Segment =
+    (image.Image.First + (image.Reversed ? image.Image.Count - at.Segment - 1 : at.Segment)) % n;
   node.T = image.Reversed ? 1.0 - at.T : at.T;
   if (node.T >= 1.0)
   {
@@ -208,7 +206,7 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       shared[c] = domain.Neighbour(static_cast<int>(l), first) >= 0;
       held[c] = domain.Held(static_cast<int>(l), first);
       images[c] = hasCorners ? domain.PeriodicImage(static_cast<int>(l), first) : nullptr;
-      if (images[c] && images[c]->Count != count)
+      if (images[c] && images[c]->Image.Count != count)
       {
         throw InputError("a periodic chain does not run between two corners");
       }
@@ -216,9 +214,8 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
       {
         chains[c] = CanonicalChain(loop, first, count);
       }
-      const Loop& points =
-        images[c] ? loops[images[c]->SourceLoop] : (shared[c] ? chains[c].P : loop);
-      const int from = images[c] ? images[c]->SourceFirst : (shared[c] ? 0 : first);
+      const Loop& points = images[c] ? images[c]->Source : (shared[c] ? chains[c].P : loop);
+      const int from = images[c] || shared[c] ? 0 : first;
       tables.push_back(Tabulate(points, from, count, packingMetric));
       // Enough cells that no segment turns by more than MaxTurn along the curve, so that the chord
       // stays close to the curve (the conversion moves boundary midpoints onto the curve).
@@ -271,7 +268,7 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
         out.LoopNodes[l].push_back(static_cast<int>(out.Nodes.size()));
         if (images[c])
         {
-          out.Nodes.push_back(ImageNode(loops, *images[c], tables[c], cells[c], k));
+          out.Nodes.push_back(ImageNode(loop, *images[c], tables[c], cells[c], k));
           continue;
         }
         if (!shared[c])

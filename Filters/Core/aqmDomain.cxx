@@ -743,42 +743,49 @@ void Domain::SetNeighbours(std::vector<std::vector<int>> neighbours)
   this->Neighbours = std::move(neighbours);
 }
 
-void Domain::SetPeriodic(std::vector<PeriodicChain> chains)
+void Domain::SetPeriodic(PeriodicSet periodic)
 {
   std::vector<std::vector<char>> segments;
   for (const Loop& loop : this->Loops)
   {
     segments.emplace_back(loop.size(), 0);
   }
-  auto mark = [&](int l, int first, int count)
+  auto mark = [&](const ChainRange& c)
   {
-    if (l < 0 || l >= static_cast<int>(this->Loops.size()) || first < 0 ||
-      first >= static_cast<int>(this->Loops[l].size()) || count < 1 ||
-      count >= static_cast<int>(this->Loops[l].size()))
+    if (c.Loop < 0 || c.Loop >= static_cast<int>(this->Loops.size()) || c.First < 0 ||
+      c.First >= static_cast<int>(this->Loops[c.Loop].size()) || c.Count < 1 ||
+      c.Count >= static_cast<int>(this->Loops[c.Loop].size()))
     {
       throw InputError("a periodic chain is not in the domain's loops");
     }
-    const int n = static_cast<int>(this->Loops[l].size());
-    for (int k = 0; k < count; ++k)
+    const int n = static_cast<int>(this->Loops[c.Loop].size());
+    for (int k = 0; k < c.Count; ++k)
     {
-      segments[l][(first + k) % n] = 1;
+      segments[c.Loop][(c.First + k) % n] = 1;
     }
   };
-  for (const PeriodicChain& c : chains)
+  for (const PeriodicChain& c : periodic.Images)
   {
-    mark(c.Loop, c.First, c.Count);
-    mark(c.SourceLoop, c.SourceFirst, c.Count);
+    mark(c.Image);
+    if (c.Source.size() != static_cast<size_t>(c.Image.Count) + 1)
+    {
+      throw InputError("a periodic image and its source have different point counts");
+    }
   }
-  this->Periodic = std::move(chains);
-  this->PeriodicSegments =
-    this->Periodic.empty() ? std::vector<std::vector<char>>() : std::move(segments);
+  for (const ChainRange& c : periodic.Sources)
+  {
+    mark(c);
+  }
+  const bool any = !periodic.Images.empty() || !periodic.Sources.empty();
+  this->Periodic = std::move(periodic);
+  this->PeriodicSegments = any ? std::move(segments) : std::vector<std::vector<char>>();
 }
 
 const PeriodicChain* Domain::PeriodicImage(int l, int first) const
 {
-  for (const PeriodicChain& c : this->Periodic)
+  for (const PeriodicChain& c : this->Periodic.Images)
   {
-    if (c.Loop == l && c.First == first)
+    if (c.Image.Loop == l && c.Image.First == first)
     {
       return &c;
     }

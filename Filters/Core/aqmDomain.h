@@ -40,16 +40,30 @@ private:
   std::vector<double> S; ///< at each point, and the whole length at the end
 };
 
-/// A periodic boundary chain (aqmPeriodic.h): the image, the points First .. First + Count of loop
-/// Loop (a chain between two corners), is its source translated by Shift, the points
-/// SourceFirst .. SourceFirst + Count of loop SourceLoop, in the same order or, Reversed, in the
-/// opposite one (the image's point First + k is the source's SourceFirst + Count - k).
-struct PeriodicChain
+/// Points First .. First + Count of loop Loop (mod its size): a boundary chain.
+struct ChainRange
 {
   int Loop = 0, First = 0, Count = 0;
-  int SourceLoop = 0, SourceFirst = 0;
+};
+
+/// A periodic image (aqmPeriodic.h): the chain Image (between two corners) is its source
+/// translated by Shift. Source holds the source's Count + 1 points as its own loop runs them (in
+/// this domain or, with regions, in another region's); the image runs them in the same order or,
+/// Reversed, in the opposite one (the image's point First + k is the source's point Count - k).
+struct PeriodicChain
+{
+  ChainRange Image;
+  Loop Source;
   bool Reversed = true;
   Vec2 Shift;
+};
+
+/// A domain's periodic boundaries: its image chains, and the chains of its loops that are the
+/// sources of images (here or in other regions), whose nodes must stay too.
+struct PeriodicSet
+{
+  std::vector<PeriodicChain> Images;
+  std::vector<ChainRange> Sources;
 };
 
 class Domain
@@ -115,11 +129,12 @@ public:
   }
   bool HasInterfaces() const { return !this->Neighbours.empty(); }
 
-  /// Periodic boundaries (aqmPeriodic.h): the image chains, each with its source. The boundary
-  /// packing places an image's nodes where its source's are, translated; the smoothing moves the
-  /// nodes of neither. Throws InputError on chains that are not in the loops.
-  void SetPeriodic(std::vector<PeriodicChain> chains);
-  const std::vector<PeriodicChain>& GetPeriodic() const { return this->Periodic; }
+  /// Periodic boundaries (aqmPeriodic.h): the image chains, each with its source, and the source
+  /// chains of the loops. The boundary packing places an image's nodes where its source's are,
+  /// translated; the smoothing moves the nodes of neither. Throws InputError on chains that are
+  /// not in the loops.
+  void SetPeriodic(PeriodicSet periodic);
+  const std::vector<PeriodicChain>& GetPeriodic() const { return this->Periodic.Images; }
   /// The periodic chain whose image starts at point `first` of loop `l`, or null.
   const PeriodicChain* PeriodicImage(int l, int first) const;
   /// Whether the nodes on segment `segment` of loop `l` stay where the boundary packing put them:
@@ -152,7 +167,7 @@ private:
   std::vector<Loop> Loops;
   std::vector<int> Depths;
   std::vector<std::vector<int>> Neighbours; ///< empty: no interfaces
-  std::vector<PeriodicChain> Periodic;
+  PeriodicSet Periodic;
   std::vector<std::vector<char>> PeriodicSegments; ///< empty: no periodic chains
   std::vector<Segment> Segments;
   Vec2 Lo, Hi;

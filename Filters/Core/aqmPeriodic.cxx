@@ -10,12 +10,9 @@ namespace aqm
 {
 namespace
 {
-/// A boundary chain between two consecutive corners: points First .. First + Count of Loop.
-struct Piece
-{
-  int Loop, First, Count;
-};
+using Piece = ChainRange;
 
+/// The chains of `domain`'s loops between consecutive corners (loops with two corners or more).
 std::vector<Piece> OpenChains(const Domain& domain, double featureAngleDeg)
 {
   std::vector<Piece> pieces;
@@ -41,7 +38,13 @@ Vec2 PointOf(const Domain& domain, const Piece& p, int k)
 
 std::string Describe(const Domain& domain, const Piece& p, const std::function<Vec2(Vec2)>& toWorld)
 {
-  const Vec2 a = toWorld(PointOf(domain, p, 0)), b = toWorld(PointOf(domain, p, p.Count));
+  Vec2 a = toWorld(PointOf(domain, p, 0)), b = toWorld(PointOf(domain, p, p.Count));
+  // Rounding's traces of the internal coordinates (1e-14 for 0) shown as 0.
+  const double scale = std::max({ std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y) });
+  for (double* v : { &a.x, &a.y, &b.x, &b.y })
+  {
+    *v = std::fabs(*v) <= 1e-12 * scale ? 0.0 : *v;
+  }
   std::ostringstream s;
   s << "the boundary from (" << a.x << ", " << a.y << ") to (" << b.x << ", " << b.y << ")";
   return s.str();
@@ -55,9 +58,65 @@ bool OnSegment(Vec2 p, Vec2 a, Vec2 b, double tol)
   const double t = dd > 0.0 ? std::clamp(Dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
   return Norm(p - (a + t * d)) <= tol;
 }
+
+/// Whether chain b of domain `db` is chain a of domain `da` translated by t, point for point, in
+/// the opposite order (`reversed`) or the same, within tol.
+bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b, Vec2 t,
+  bool reversed, double tol)
+{
+  if (a.Count != b.Count)
+  {
+    return false;
+  }
+  for (int k = 0; k <= a.Count; ++k)
+  {
+    if (Norm(PointOf(db, b, k) - (PointOf(da, a, reversed ? a.Count - k : k) + t)) > tol)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
-std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& shifts,
+/// The periodic image `image` with its source, chain `source` of domain `ds` (its points).
+PeriodicChain Link(const Piece& image, const Domain& ds, const Piece& source, bool reversed, Vec2 t)
+{
+  PeriodicChain c;
+  c.Image = image;
+  for (int k = 0; k <= source.Count; ++k)
+  {
+    c.Source.push_back(PointOf(ds, source, k));
+  }
+  c.Reversed = reversed;
+  c.Shift = t;
+  return c;
+}
+
+/// The points of a domain's chain.
+Loop ChainPoints(const Domain& domain, const Piece& p)
+{
+  Loop points;
+  for (int k = 0; k <= p.Count; ++k)
+  {
+    points.push_back(PointOf(domain, p, k));
+  }
+  return points;
+}
+
+bool OnLine(Vec2 p, const Loop& line, double tol)
+{
+  for (size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    if (OnSegment(p, line[k], line[k + 1], tol))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& shifts,
   double featureAngleDeg, const std::vector<std::string>& names,
   const std::function<Vec2(Vec2)>& toWorld)
 {
@@ -65,7 +124,7 @@ std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::v
   const std::vector<Piece> pieces = OpenChains(domain, featureAngleDeg);
   std::vector<int> imageOf(pieces.size(), -1);
   std::vector<char> isSource(pieces.size(), 0);
-  std::vector<PeriodicChain> chains;
+  PeriodicSet chains;
   auto name = [&](size_t s) { return s < names.size() ? names[s] : std::to_string(s + 1); };
   for (size_t s = 0; s < shifts.size(); ++s)
   {
@@ -80,24 +139,8 @@ std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::v
       for (size_t b = 0; b < pieces.size(); ++b)
       {
         const Piece &pa = pieces[a], &pb = pieces[b];
-        if (a == b || pa.Count != pb.Count)
-        {
-          continue;
-        }
-        auto matches = [&](bool reversed)
-        {
-          for (int k = 0; k <= pa.Count; ++k)
-          {
-            const Vec2 from = PointOf(domain, pa, reversed ? pa.Count - k : k);
-            if (Norm(PointOf(domain, pb, k) - (from + t)) > tol)
-            {
-              return false;
-            }
-          }
-          return true;
-        };
-        const bool reversed = matches(true);
-        if (!reversed && !matches(false))
+        const bool reversed = a != b && Matches(domain, pa, domain, pb, t, true, tol);
+        if (a == b || (!reversed && !Matches(domain, pa, domain, pb, t, false, tol)))
         {
           continue;
         }
@@ -109,15 +152,8 @@ std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::v
         }
         imageOf[b] = static_cast<int>(s);
         isSource[a] = 1;
-        PeriodicChain c;
-        c.Loop = pb.Loop;
-        c.First = pb.First;
-        c.Count = pb.Count;
-        c.SourceLoop = pa.Loop;
-        c.SourceFirst = pa.First;
-        c.Reversed = reversed;
-        c.Shift = t;
-        chains.push_back(c);
+        chains.Images.push_back(Link(pb, domain, pa, reversed, t));
+        chains.Sources.push_back(pa);
         ++matched;
       }
     }
@@ -138,6 +174,58 @@ std::vector<PeriodicChain> FindPeriodicChains(const Domain& domain, const std::v
     }
   }
   return chains;
+}
+
+std::vector<PeriodicSet> RegionPeriodicSets(const std::vector<Domain>& regions, const Domain& whole,
+  double featureAngleDeg, const std::function<Vec2(Vec2)>& toWorld)
+{
+  std::vector<PeriodicSet> sets(regions.size());
+  const double tol = PeriodicTolerance * Norm(whole.GetHi() - whole.GetLo());
+  std::vector<std::vector<Piece>> chains;
+  for (const Domain& r : regions)
+  {
+    chains.push_back(OpenChains(r, featureAngleDeg));
+  }
+  for (const PeriodicChain& w : whole.GetPeriodic())
+  {
+    const Loop line = ChainPoints(whole, w.Image);
+    for (size_t r = 0; r < regions.size(); ++r)
+    {
+      for (const Piece& c : chains[r])
+      {
+        // On the whole domain's image: every point on it, and its segments on the boundary.
+        const Loop points = ChainPoints(regions[r], c);
+        if (regions[r].Neighbour(c.Loop, c.First) >= 0 ||
+          !std::all_of(points.begin(), points.end(), [&](Vec2 p) { return OnLine(p, line, tol); }))
+        {
+          continue;
+        }
+        bool found = false;
+        for (size_t s = 0; s < regions.size() && !found; ++s)
+        {
+          for (const Piece& d : chains[s])
+          {
+            const bool reversed = Matches(regions[s], d, regions[r], c, w.Shift, true, tol);
+            if (reversed || Matches(regions[s], d, regions[r], c, w.Shift, false, tol))
+            {
+              sets[r].Images.push_back(Link(c, regions[s], d, reversed, w.Shift));
+              sets[s].Sources.push_back(d);
+              found = true;
+              break;
+            }
+          }
+        }
+        if (!found)
+        {
+          throw InputError(Describe(regions[r], c, toWorld) +
+            " is on a periodic boundary, but no region's boundary runs where it is less the "
+            "translation: the regions must meet the periodic boundaries at the same places on "
+            "both sides");
+        }
+      }
+    }
+  }
+  return sets;
 }
 
 std::vector<int> PeriodicSources(
@@ -162,21 +250,15 @@ std::vector<int> PeriodicSources(
   std::sort(onBoundary.begin(), onBoundary.end(),
     [&](int a, int b)
     { return points[a].x < points[b].x || (points[a].x == points[b].x && a < b); });
-  // The boundary points on points First .. First + count of loop l.
-  auto on = [&](int l, int first, int count)
+  // The boundary points on the polyline `line`.
+  auto on = [&](const Loop& line)
   {
-    const Loop& loop = domain.GetLoops()[l];
     std::vector<int> found;
     for (const int p : onBoundary)
     {
-      for (int k = 0; k < count; ++k)
+      if (OnLine(points[p], line, tol))
       {
-        if (OnSegment(
-              points[p], loop[(first + k) % loop.size()], loop[(first + k + 1) % loop.size()], tol))
-        {
-          found.push_back(p);
-          break;
-        }
+        found.push_back(p);
       }
     }
     return found;
@@ -190,8 +272,8 @@ std::vector<int> PeriodicSources(
   };
   for (const PeriodicChain& c : chains)
   {
-    const std::vector<int> image = on(c.Loop, c.First, c.Count);
-    std::vector<int> sources = on(c.SourceLoop, c.SourceFirst, c.Count);
+    const std::vector<int> image = on(ChainPoints(domain, c.Image));
+    std::vector<int> sources = on(c.Source);
     std::sort(sources.begin(), sources.end());
     std::vector<int> found;
     for (const int p : image)

@@ -28,13 +28,23 @@ namespace aqm
 /// domain's extent (the bounding box's diagonal).
 constexpr double PeriodicTolerance = 1e-7;
 
-/// The image chains of `domain` under the translations `shifts` (its chains cut at the corners
-/// of Domain::Corners(l, featureAngleDeg)); `names` are the translations as the user gave them,
-/// and `toWorld` maps the domain's points to the user's coordinates, for the errors. Throws
-/// InputError (above).
-std::vector<PeriodicChain> FindPeriodicChains(
+/// The periodic boundaries of `domain` under the translations `shifts` (its chains cut at the
+/// corners of Domain::Corners(l, featureAngleDeg)): the images with their sources, and the source
+/// chains. `names` are the translations as the user gave them and `toWorld` maps the domain's
+/// points to the user's coordinates, for the errors. Throws InputError (above).
+PeriodicSet FindPeriodicChains(
   const Domain& domain, const std::vector<Vec2>& shifts, double featureAngleDeg,
   const std::vector<std::string>& names,
+  const std::function<Vec2(Vec2)>& toWorld = [](Vec2 p) { return p; });
+
+/// With regions (aqmRegions.h): each region's periodic set, from the whole domain's (`whole`,
+/// its periodic images set). A region's chain (between its corners, the interfaces' ends among
+/// them) on an image of the whole domain is an image of the chain of a region, maybe another,
+/// that is it less the translation, point for point; that chain is a source of its region. Throws
+/// InputError when no region's chain is there (the regions meet the image and its source at
+/// different places).
+std::vector<PeriodicSet> RegionPeriodicSets(
+  const std::vector<Domain>& regions, const Domain& whole, double featureAngleDeg,
   const std::function<Vec2(Vec2)>& toWorld = [](Vec2 p) { return p; });
 
 /// For every point of `points` on a periodic image of `domain` (within PeriodicTolerance of the

@@ -1,13 +1,16 @@
 // Periodic boundaries (vtkAnisotropicMeshingBase::PeriodicTranslation1/2, Filters/Core/
-// aqmPeriodic.h). On the bundled wavy channel (Data/periodic_channel.vtp, periodic in x by 100)
-// and on a cell with a hole periodic both ways (built here, a metric at 30 degrees to its sides),
-// linear and 9-node: the mesh valid; every point on an image side has as PeriodicSource the point
-// at its position less the translation (the corners of the cell periodic both ways: the one
-// corner that is no image), every other point -1, the sources one for one; the same mesh twice.
-// Without the translation the sides' nodes do not match (the check can fail). The Gmsh writer's
-// $Periodic section: its links, each pair of nodes apart by its link's translation. Errors, with
-// empty output: a translation pairing no curve, a curve both image and source, periodic
-// boundaries with regions; the writer's bad PeriodicSource arrays. Usage: TestPeriodic DATA_DIR
+// aqmPeriodic.h). On the bundled wavy channel (Data/periodic_channel.vtp, periodic in x by 100),
+// on the bundled materials case periodic in x (regions: its sides in regions 1 and 3), on a
+// laminate of two regions periodic both ways and on a cell with a hole periodic both ways (both
+// built here, a metric at 30 degrees to the sides), linear and 9-node: the mesh valid; every
+// point on an image side has as PeriodicSource the point at its position less the translation
+// (the corners of a cell periodic both ways: the one corner that is no image), every other point
+// -1, the sources one for one; the same mesh twice. Without the translation the sides' nodes do
+// not match (the check can fail). The Gmsh writer's $Periodic section: its links, each pair of
+// nodes apart by its link's translation. Errors, with empty output: a translation pairing no
+// curve, a curve both image and source, a translation of zero length, regions meeting an image
+// and its source at different places (materials periodic in y); the writer's bad PeriodicSource
+// arrays. Usage: TestPeriodic DATA_DIR
 #include "aqmTest.h"
 
 #include "Core/aqmError.h"
@@ -15,8 +18,10 @@
 #include "aqmVTKInput.h"
 #include "vtkAnisotropicQuadMesher.h"
 
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
+#include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
@@ -314,12 +319,78 @@ void Channel(const std::string& dataDir)
       "(" << b.T1[0] << ", " << b.T1[1] << "): the error " << run.Errors);
     AQM_CHECK(run.Mesh->GetNumberOfCells() == 0, "an output despite the error " << run.Errors);
   }
+}
+
+/// Regions: the bundled materials case periodic in x (its left side in region 1, its right side
+/// in region 3), linear and 9-node; in y its interfaces meet the top and the bottom at different
+/// places, an error.
+void Materials(const std::string& dataDir)
+{
   auto materials = aqmtest::ReadCase(dataDir, "materials.vtp");
-  const double across[2] = { 200.0, 0.0 };
-  const Run regions = MeshIt(materials, true, across, none, VTK_QUAD, "Region");
-  AQM_CHECK(regions.Errors.find("periodic boundaries with regions") != std::string::npos,
-    "with regions: " << regions.Errors);
-  AQM_CHECK(regions.Mesh->GetNumberOfCells() == 0, "with regions: an output");
+  const double across[2] = { 200.0, 0.0 }, up[2] = { 0.0, 100.0 }, none[2] = { 0.0, 0.0 };
+  for (const int cellType : { VTK_QUAD, VTK_BIQUADRATIC_QUAD })
+  {
+    const std::string what =
+      std::string("materials") + (cellType == VTK_QUAD ? "" : " (9-node cells)");
+    const Run run = MeshIt(materials, true, across, none, cellType, "Region");
+    AQM_CHECK(run.Errors.empty() || cellType != VTK_QUAD, what << ": " << run.Errors);
+    AQM_CHECK(run.Mesh->GetCellData()->GetArray("Region"), what << ": no Region array");
+    CheckSources(what, run.Mesh, { { { 200.0, 0.0 } } }, { 200.0 });
+    const auto links = CheckGmshLinks(what, run.Mesh);
+    AQM_CHECK(links[0] == 2 && links[1] == 1,
+      what << ": " << links[0] << " point links and " << links[1] << " curve links");
+  }
+  const Run both = MeshIt(materials, true, across, up, VTK_QUAD, "Region");
+  AQM_CHECK(both.Errors.find("no region's boundary runs where it is less the translation") !=
+        std::string::npos &&
+      both.Errors.find("the boundary from (0, 100) to (110, 100)") != std::string::npos,
+    "materials periodic in y: " << both.Errors);
+  AQM_CHECK(both.Mesh->GetNumberOfCells() == 0, "materials periodic in y: an output");
+}
+
+/// A laminate periodic both ways: [0, 2] x [0, 1], a layer of region 2 between the curves
+/// y = 0.4 + 0.1 sin(pi x) and 0.3 above them in region 1, as 16 x 10 quads (rows 4 to 6 in the
+/// layer); its interfaces meet both sides, whose points match.
+void Laminate()
+{
+  const int nx = 16, ny = 10;
+  std::vector<std::array<double, 3>> pts;
+  for (int j = 0; j <= ny; ++j)
+  {
+    for (int i = 0; i <= nx; ++i)
+    {
+      const double x = 2.0 * i / nx;
+      const double wave = i == 0 || i == nx ? 0.0 : 0.1 * std::sin(M_PI * x);
+      const double a = 0.4 + wave, b = 0.7 + wave;
+      const double y = j <= 4
+        ? a * j / 4.0
+        : (j <= 7 ? a + (b - a) * (j - 4) / 3.0 : b + (1.0 - b) * (j - 7) / 3.0);
+      pts.push_back({ x, y, 0.0 });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> quads;
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const vtkIdType a = j * (nx + 1) + i;
+      quads.push_back({ a, a + 1, a + nx + 2, a + nx + 1 });
+      region->InsertNextValue(j >= 4 && j < 7 ? 2 : 1);
+    }
+  }
+  auto input = aqmtest::MakePolyData(pts, quads, {});
+  input->GetCellData()->AddArray(region);
+  const double tx[2] = { 2.0, 0.0 }, ty[2] = { 0.0, 1.0 };
+  const Run run = MeshIt(input, false, tx, ty, VTK_QUAD, "Region");
+  AQM_CHECK(run.Errors.empty(), "laminate: " << run.Errors);
+  CheckSources("laminate", run.Mesh, { { { 2.0, 0.0 } }, { { 0.0, 1.0 } } }, { 2.0, 1.0 });
+  const auto links = CheckGmshLinks("laminate", run.Mesh);
+  // Points: the three image corners, the two interface ends on the right side; curves: the
+  // right side's three pieces (its regions'), the top.
+  AQM_CHECK(links[0] == 5 && links[1] == 4,
+    "laminate: " << links[0] << " point links and " << links[1] << " curve links");
 }
 
 void UnitCell()
@@ -374,6 +445,8 @@ int main(int argc, char* argv[])
     return 2;
   }
   Channel(argv[1]);
+  Materials(argv[1]);
+  Laminate();
   UnitCell();
   WriterErrors();
   return aqmtest::Finish("TestPeriodic");

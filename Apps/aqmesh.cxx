@@ -176,6 +176,7 @@ Options:
                          (default: no image)
   --stats                print the figures as JSON on stdout: packing, the metric (its limit along
                          curved walls, cross field and turn), and mesh quality and validity
+                         (with --periodic, "Periodic": the image curves and points)
                          (default: off)
   --progress             print the stage and the share of the work done on stderr: on a terminal
                          one line rewritten in place, otherwise a line per stage and per tenth
@@ -1026,6 +1027,10 @@ int main(int argc, char* argv[])
         << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment")
         << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp")
         << ", \"BoundaryCurves\": " << field(mesher->GetOutput(), "BoundaryCurves");
+      if (!periodic.empty())
+      {
+        o << ", \"Periodic\": " << field(mesher->GetOutput(), "Periodic");
+      }
     }
     o << ", \"Seconds\": " << seconds
       << ", \"Threads\": " << vtkSMPTools::GetEstimatedNumberOfThreads() << "}";

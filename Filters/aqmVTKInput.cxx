@@ -1180,10 +1180,11 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
   // Boundary curves, where the mesh says them (vtkAnisotropicQuadMesher's point array).
   if (vtkDataArray* curves = input->GetPointData()->GetArray("BoundaryCurve"))
   {
-    if (curves->GetNumberOfComponents() != 1)
+    if (curves->GetNumberOfComponents() != 1 || curves->GetNumberOfTuples() != numPoints)
     {
       throw InputError("the BoundaryCurve point array has " +
-        std::to_string(curves->GetNumberOfComponents()) + " components, not 1");
+        std::to_string(curves->GetNumberOfComponents()) + " components and " +
+        std::to_string(curves->GetNumberOfTuples()) + " values, not 1 per point");
     }
     mesh.BoundaryCurve.resize(mesh.Points.size());
     for (vtkIdType i = 0; i < numPoints; ++i)
@@ -1200,10 +1201,12 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
   // Regions, where the mesh has them (vtkAnisotropicQuadMesher's cell array).
   if (vtkDataArray* regions = input->GetCellData()->GetArray("Region"))
   {
-    if (regions->GetNumberOfComponents() != 1)
+    if (regions->GetNumberOfComponents() != 1 ||
+      regions->GetNumberOfTuples() != static_cast<vtkIdType>(mesh.Cells.size()))
     {
       throw InputError("the Region cell array has " +
-        std::to_string(regions->GetNumberOfComponents()) + " components, not 1");
+        std::to_string(regions->GetNumberOfComponents()) + " components and " +
+        std::to_string(regions->GetNumberOfTuples()) + " values, not 1 per cell");
     }
     for (vtkIdType c = 0; c < static_cast<vtkIdType>(mesh.Cells.size()); ++c)
     {
@@ -1220,10 +1223,11 @@ PlanarCellMesh ToPlanarCellMesh(vtkDataSet* input)
   // writer checks the indices.
   if (vtkDataArray* sources = input->GetPointData()->GetArray("PeriodicSource"))
   {
-    if (sources->GetNumberOfComponents() != 1)
+    if (sources->GetNumberOfComponents() != 1 || sources->GetNumberOfTuples() != numPoints)
     {
       throw InputError("the PeriodicSource point array has " +
-        std::to_string(sources->GetNumberOfComponents()) + " components, not 1");
+        std::to_string(sources->GetNumberOfComponents()) + " components and " +
+        std::to_string(sources->GetNumberOfTuples()) + " values, not 1 per point");
     }
     for (vtkIdType i = 0; i < numPoints; ++i)
     {

@@ -21,12 +21,16 @@
  * curve, in their loop's group only. With a "Region" cell array (vtkAnisotropicQuadMesher's
  * RegionArray: whole numbers), each region L is a surface entity and the 2D physical group
  * "region_L" instead of "domain", and the edges between two regions' cells are the 1D groups
- * "interface_A_B" (A < B). Node tag i + 1 is
+ * "interface_A_B" (A < B). With a "PeriodicSource" point array (vtkAnisotropicQuadMesher's
+ * periodic boundaries: per point the index of the point it is the image of, -1 elsewhere), a
+ * $Periodic section ties each image corner and each image curve piece to its master, with the
+ * translation and the node pairs. Node tag i + 1 is
  * point i (when every point is used by a cell), element tag c + 1 is cell c. The full layout:
  * Filters/Core/aqmGmshWriter.h.
  *
  * Errors (other cell types, empty input, clockwise or degenerate cells, non-manifold edges or a
- * boundary that touches itself, a BoundaryCurve or Region array not as above; second-order cells
+ * boundary that touches itself, a BoundaryCurve, Region or PeriodicSource array not as above;
+ * second-order cells
  * mixed with linear ones, 8- with 9-node quads, or triangles with them, two middle nodes for one
  * edge, or a middle node that is also a corner, a centre or another edge's; a file that cannot be
  * written) go through vtkErrorMacro, set the error code and leave no file: the mesh goes to

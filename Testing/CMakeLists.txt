@@ -321,6 +321,9 @@ if (AQM_GMSH_EXECUTABLE)
       "${AQM_TEST_OUTPUT_DIR}/periodic" --periodic 100,0)
     aqm_gmsh_readback(CLI.GmshReadBackPeriodicQuad9 periodic_channel.vtp
       "${AQM_TEST_OUTPUT_DIR}/periodic_quad9" --periodic 100,0 --cells quad9)
+    # Periodic both ways: the corners' links to the one master corner.
+    aqm_gmsh_readback(CLI.GmshReadBackPeriodic2 rect30.vtp "${AQM_TEST_OUTPUT_DIR}/periodic2"
+      --periodic 120,0 --periodic 0,80)
   endif ()
 endif ()
 

@@ -619,12 +619,32 @@ std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
         PointName(mesh, p) + ": not -1 nor the index of another point");
     }
   }
-  const auto box = Bounds(mesh, pointNodes);
-  const double tol = 1e-7 * std::hypot(box[3] - box[0], box[4] - box[1]) + 1e-300;
+  for (int p = 0; p < np; ++p)
+  {
+    if (source[p] >= 0 && source[source[p]] >= 0)
+    {
+      throw InputError("the PeriodicSource array at " + PointName(mesh, p) + " names " +
+        PointName(mesh, source[p]) + ", itself an image: it must name its master");
+    }
+  }
+  std::vector<int> all(mesh.Points.size());
+  for (size_t p = 0; p < all.size(); ++p)
+  {
+    all[p] = static_cast<int>(p);
+  }
+  const auto box = Bounds(mesh, all);
+  const double extent = std::hypot(box[3] - box[0], box[4] - box[1]);
+  const double tol = 1e-7 * extent + 1e-300;
+  // The translation from a source to its image, rounding's traces (1e-14 for 0) as 0.
   auto shift = [&](int image, int from)
   {
     const auto &a = mesh.Points[image], &b = mesh.Points[from];
-    return std::array<double, 3>{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
+    std::array<double, 3> s{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
+    for (double& v : s)
+    {
+      v = std::fabs(v) <= 1e-12 * extent ? 0.0 : v;
+    }
+    return s;
   };
   auto near = [&](const std::array<double, 3>& s, const std::array<double, 3>& t)
   { return std::hypot(s[0] - t[0], s[1] - t[1]) <= tol && std::fabs(s[2] - t[2]) <= tol; };
@@ -670,13 +690,13 @@ std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
     link.Tag = c;
     link.Master = pieceOf[source[own[2]]];
     link.Shift = shift(own[2], source[own[2]]);
-    bool all = link.Master != c;
-    for (size_t i = 2; all && i < own.size(); ++i)
+    bool paired = link.Master != c && nodes[link.Master].size() == own.size();
+    for (size_t i = 2; paired && i < own.size(); ++i)
     {
       const int from = source[own[i]];
-      all = from >= 0 && pieceOf[from] == link.Master && near(shift(own[i], from), link.Shift);
+      paired = from >= 0 && pieceOf[from] == link.Master && near(shift(own[i], from), link.Shift);
     }
-    if (!all)
+    if (!paired)
     {
       continue;
     }
@@ -701,6 +721,26 @@ std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
       link.Pairs.emplace_back(own[i], source[own[i]]);
     }
     links.push_back(link);
+  }
+  // Every image point in a link: a piece whose points are images of no one other piece's (a
+  // loop left whole without BoundaryCurve, pieces cut differently on both sides) is an error
+  // rather than a file without its periodicity.
+  std::vector<char> linked(np, 0);
+  for (const PeriodicLink& link : links)
+  {
+    for (const auto& pair : link.Pairs)
+    {
+      linked[pair.first] = 1;
+    }
+  }
+  for (int p = 0; p < np; ++p)
+  {
+    if (source[p] >= 0 && !linked[p])
+    {
+      throw InputError("the PeriodicSource array's point " + PointName(mesh, p) +
+        " is in no periodic link: the points of a boundary piece (between corners, by the "
+        "BoundaryCurve array) must all be images of one other piece's, one for one");
+    }
   }
   return links;
 }

@@ -47,7 +47,9 @@
 //    too) all have their sources among another piece's, by one translation: "dim tag master",
 //    the 4 x 4 affine transform by rows (16 numbers: the translation), then the node pairs
 //    (image, source), the piece's ends paired with its master's ends by that translation. A
-//    piece of one linear edge has no link (its ends' points have theirs).
+//    piece of one linear edge has no link (its ends' points have theirs). Every point with a
+//    source must be in a link (else InputError): without BoundaryCurve a loop is one piece,
+//    whose points cannot all be another piece's.
 //
 // Tags. Node tags are 1-based and follow the input's point order: the point of index i has tag
 // i + 1 when every point is used by a cell (unused points are left out and the tags stay dense, in
@@ -96,8 +98,8 @@ struct PlanarCellMesh
   /// and a 2D physical group "region_L", and the interfaces between regions are curves.
   std::vector<int> Region;
   /// Optional: per point, the point it is the periodic image of (-1: none), as
-  /// vtkAnisotropicQuadMesher's "PeriodicSource" array; empty for none. Written as the $Periodic
-  /// section (see above).
+  /// vtkAnisotropicQuadMesher's "PeriodicSource" array: a master, itself no image; empty for
+  /// none. Written as the $Periodic section (see above); needs BoundaryCurve.
   std::vector<int> PeriodicSource;
 };
 

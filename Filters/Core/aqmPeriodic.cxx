@@ -131,7 +131,8 @@ PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& sh
     const Vec2 t = shifts[s];
     if (!std::isfinite(t.x) || !std::isfinite(t.y) || Norm(t) <= tol)
     {
-      throw InputError("the periodic translation " + name(s) + " is zero or not finite");
+      throw InputError("the periodic translation " + name(s) +
+        " is not finite or shorter than 1e-7 of the domain's extent");
     }
     int matched = 0;
     for (size_t a = 0; a < pieces.size(); ++a)

@@ -42,9 +42,9 @@ struct Run
 };
 
 /// The mesher on `input` with the translations (none where both are 0); the channel's arrays when
-/// `arrays`, else a uniform metric of size 0.08, aspect ratio 2.5, long side at 30 degrees.
+/// `arrays`, else a uniform metric of size `size`, aspect ratio 2.5, long side at 30 degrees.
 Run MeshIt(vtkPolyData* input, bool arrays, const double t1[2], const double t2[2],
-  int cellType = VTK_QUAD, const char* regions = nullptr)
+  int cellType = VTK_QUAD, const char* regions = nullptr, double size = 0.08)
 {
   vtkNew<vtkAnisotropicQuadMesher> mesher;
   aqmtest::ErrorCapture capture(mesher);
@@ -58,7 +58,7 @@ Run MeshIt(vtkPolyData* input, bool arrays, const double t1[2], const double t2[
   }
   else
   {
-    mesher->SetUniformSize(0.08);
+    mesher->SetUniformSize(size);
     mesher->SetUniformAspectRatio(2.5);
     mesher->SetUniformAngle(30.0);
   }
@@ -310,7 +310,7 @@ void Channel(const std::string& dataDir)
   const Bad bad[] = {
     { { 50.0, 0.0 }, { 0.0, 0.0 }, nullptr, "no boundary curve is another translated" },
     { { 100.0, 0.0 }, { -100.0, 0.0 }, nullptr, "both a periodic image and the source" },
-    { { 0.0, 1e-12 }, { 0.0, 0.0 }, nullptr, "is zero or not finite" },
+    { { 0.0, 1e-12 }, { 0.0, 0.0 }, nullptr, "shorter than 1e-7 of the domain's extent" },
   };
   for (const Bad& b : bad)
   {
@@ -413,13 +413,82 @@ void UnitCell()
     "cell: without the translations the sides match anyway");
 }
 
+/// Two square holes of side 0.5, the second the first moved by (1.5, 0), in the rectangle
+/// [0, 3] x [0, 1], under the uniform metric of size 0.05: the holes' sides (several packed
+/// cells each) are the only chains that translation pairs, each run the same way as its source
+/// (not reversed, as the sides of one loop are).
+void TwoHoles()
+{
+  std::vector<std::array<double, 3>> pts;
+  std::vector<std::vector<vtkIdType>> lines;
+  auto loop = [&](const std::vector<std::array<double, 2>>& corners, double spacing)
+  {
+    std::vector<vtkIdType> ids;
+    for (size_t k = 0; k < corners.size(); ++k)
+    {
+      const auto a = corners[k], b = corners[(k + 1) % corners.size()];
+      const int n =
+        std::max(1, static_cast<int>(std::lround(std::hypot(b[0] - a[0], b[1] - a[1]) / spacing)));
+      for (int i = 0; i < n; ++i)
+      {
+        ids.push_back(static_cast<vtkIdType>(pts.size()));
+        pts.push_back({ a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n, 0.0 });
+      }
+    }
+    ids.push_back(ids.front());
+    lines.push_back(ids);
+  };
+  loop({ { 0, 0 }, { 3, 0 }, { 3, 1 }, { 0, 1 } }, 0.25);
+  for (const double cx : { 0.75, 2.25 })
+  {
+    loop(
+      { { cx - 0.25, 0.25 }, { cx - 0.25, 0.75 }, { cx + 0.25, 0.75 }, { cx + 0.25, 0.25 } }, 0.1);
+  }
+  auto input = aqmtest::MakePolyData(pts, {}, lines);
+  const double t[2] = { 1.5, 0.0 }, none[2] = { 0.0, 0.0 };
+  const Run run = MeshIt(input, false, t, none, VTK_QUAD, nullptr, 0.05);
+  AQM_CHECK(run.Errors.empty(), "two holes: " << run.Errors);
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(run.Mesh, "MeshValidity")),
+    "two holes: " << aqmtest::FieldString(run.Mesh, "MeshValidity"));
+  vtkDataArray* source = run.Mesh->GetPointData()->GetArray("PeriodicSource");
+  AQM_CHECK(source, "two holes: no PeriodicSource array");
+  auto onHole = [&](const std::array<double, 3>& x, double cx)
+  { return std::fabs(std::max(std::fabs(x[0] - cx), std::fabs(x[1] - 0.5)) - 0.25) <= 1e-9; };
+  int images = 0, onSecond = 0, onFirst = 0;
+  for (vtkIdType p = 0; source && p < run.Mesh->GetNumberOfPoints(); ++p)
+  {
+    const auto x = At(run.Mesh, p);
+    onSecond += onHole(x, 2.25);
+    onFirst += onHole(x, 0.75);
+    const vtkIdType s = static_cast<vtkIdType>(source->GetTuple1(p));
+    if (s < 0)
+    {
+      AQM_CHECK(!onHole(x, 2.25), "two holes: point " << p << " on the second hole has no source");
+      continue;
+    }
+    ++images;
+    const auto y = At(run.Mesh, s);
+    AQM_CHECK(onHole(x, 2.25) && std::hypot(x[0] - y[0] - 1.5, x[1] - y[1]) <= 1e-9,
+      "two holes: point " << p << " has its source " << s << " elsewhere");
+  }
+  AQM_CHECK(images == onSecond && onFirst == onSecond && images >= 24,
+    "two holes: " << images << " images, " << onFirst << " and " << onSecond
+                  << " points on the holes");
+  const auto links = CheckGmshLinks("two holes", run.Mesh);
+  AQM_CHECK(links[0] == 4, "two holes: " << links[0] << " point links (the second hole's corners)");
+}
+
 void WriterErrors()
 {
   aqm::PlanarCellMesh m;
   m.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } };
   m.Cells = { { 0, 1, 2, 3 } };
+  // Too short, an index out of range, a point its own source, a chain (2 -> 1 -> 0), a cycle, a
+  // point in no link (without BoundaryCurve the loop is one piece).
   for (const std::vector<int>& source :
-    { std::vector<int>{ -1, 0 }, std::vector<int>{ -1, 0, 7, 0 }, std::vector<int>{ -1, 1, 0, 0 } })
+    { std::vector<int>{ -1, 0 }, std::vector<int>{ -1, 0, 7, 0 }, std::vector<int>{ -1, 1, 0, 0 },
+      std::vector<int>{ -1, 0, 1, -1 }, std::vector<int>{ 1, 0, -1, -1 },
+      std::vector<int>{ -1, 0, -1, -1 } })
   {
     m.PeriodicSource = source;
     std::ostringstream out;
@@ -448,6 +517,7 @@ int main(int argc, char* argv[])
   Materials(argv[1]);
   Laminate();
   UnitCell();
+  TwoHoles();
   WriterErrors();
   return aqmtest::Finish("TestPeriodic");
 }

@@ -400,8 +400,12 @@ def main(argv):
         images = {p for p, s in enumerate(source or []) if s >= 0}
         check(images <= named, "every image point of the .vtu in a link (%d missing)"
               % len(images - named))
-        check(theirs == ours, "gmsh's rewrite keeps the $Periodic section (its links, their "
-              "translations and node pairs)")
+        same = theirs.keys() == ours.keys() and all(
+            theirs[k][1] == ours[k][1] and
+            all(abs(a - b) <= 1e-9 * (1.0 + abs(b)) for a, b in zip(theirs[k][0], ours[k][0]))
+            for k in ours)
+        check(same, "gmsh's rewrite keeps the $Periodic section (its links, their translations "
+              "to gmsh's digits, and node pairs)")
 
     return summary("CheckGmshReadBack")
 

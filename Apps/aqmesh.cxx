@@ -116,6 +116,9 @@ Options:
                          section; twice for a cell periodic both ways; with --regions, the
                          regions must meet both curves at the same places
                                                                         (default: none)
+  --periodic-rotation CX,CY,DEG  the same for the curves that a rotation by DEG degrees
+                         (counter-clockwise) about (CX, CY) pairs: the two sides of a sector
+                                                                        (default: none)
   --score metric|paper   ranking of the triangle pairs merged into quads: in metric space, or the
                          paper's direction score Omega                  (default metric)
   --augment N            longest augmenting path re-pairing leftover triangles, taken when it
@@ -176,7 +179,8 @@ Options:
                          (default: no image)
   --stats                print the figures as JSON on stdout: packing, the metric (its limit along
                          curved walls, cross field and turn), and mesh quality and validity
-                         (with --periodic, "Periodic": the image curves and points)
+                         (with --periodic or --periodic-rotation, "Periodic": the image
+                         curves and points)
                          (default: off)
   --progress             print the stage and the share of the work done on stderr: on a terminal
                          one line rewritten in place, otherwise a line per stage and per tenth
@@ -363,7 +367,8 @@ int main(int argc, char* argv[])
   int mode = -1; // -1: no mesh (packing only)
   int cellType = VTK_QUAD;
   std::string regions;
-  std::vector<std::array<double, 2>> periodic; // --periodic's translations
+  std::vector<std::array<double, 2>> periodic;         // --periodic's translations
+  std::array<double, 3> rotation{ { 0.0, 0.0, 0.0 } }; // --periodic-rotation's
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
@@ -593,6 +598,22 @@ int main(int argc, char* argv[])
       if (periodic.size() == 2)
         return bad("--periodic is given at most twice");
       periodic.push_back(t);
+    }
+    else if (a == "--periodic-rotation")
+    {
+      std::string s;
+      std::array<double, 3> r{ { 0.0, 0.0, 0.0 } };
+      bool ok = value(s);
+      for (int k = 0; ok && k < 3; ++k)
+      {
+        const size_t comma = k < 2 ? s.find(',') : s.size();
+        ok = comma != std::string::npos && ParseNumber(s.substr(0, comma), r[k]) &&
+          std::isfinite(r[k]);
+        s = comma < s.size() ? s.substr(comma + 1) : std::string();
+      }
+      if (!ok || r[2] == 0.0)
+        return bad("--periodic-rotation needs CX,CY,DEG: three finite numbers, DEG not 0");
+      rotation = r;
     }
     else if (a == "--regions")
     {
@@ -837,6 +858,7 @@ int main(int argc, char* argv[])
   {
     filter->SetPeriodicTranslation2(periodic[1].data());
   }
+  filter->SetPeriodicRotation(rotation.data());
   double number = 0.0;
   if (!tensors.empty())
   {
@@ -1027,7 +1049,7 @@ int main(int argc, char* argv[])
         << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment")
         << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp")
         << ", \"BoundaryCurves\": " << field(mesher->GetOutput(), "BoundaryCurves");
-      if (!periodic.empty())
+      if (!periodic.empty() || rotation[2] != 0.0)
       {
         o << ", \"Periodic\": " << field(mesher->GetOutput(), "Periodic");
       }

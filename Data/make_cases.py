@@ -1075,6 +1075,41 @@ def case_periodic_channel():
     return make_polydata(pts, polys=quads, metric=lambda i, x, y: channel_law(x, y))
 
 
+# ----------------------------------------------------------------------------------------------
+# periodic_sector: a sector of a rotor, periodic by a rotation (aqmesh --periodic-rotation 0,0,45)
+# ----------------------------------------------------------------------------------------------
+
+SECTOR_DEGREES = 45.0
+
+
+def sector_law(x, y):
+    """Radial cells 0.015 + 0.12 (2 - r) across (fine at the air gap, r = 2), 0.1 along the arcs
+    where that is shorter: aspect ratio 6.7 at r = 2, 1 from r = 1.29 in."""
+    r = math.hypot(x, y)
+    h = 0.015 + 0.12 * (2.0 - r)
+    return unit(x, y), h, max(1.0, 0.1 / h)
+
+
+def case_periodic_sector():
+    """The sector 1 <= r <= 2, 0 <= angle <= 45 degrees as 20 x 30 polar quads (rows evenly in r,
+    columns every 1.5 degrees); its straight sides have the same radii, the side at 45 degrees is
+    the first rotated."""
+    nr, nt = 20, 30
+    pts = []
+    for j in range(nr + 1):
+        r = 1.0 + j / nr
+        for i in range(nt + 1):
+            t = math.radians(SECTOR_DEGREES * i / nt)
+            pts.append((r * math.cos(t), r * math.sin(t)) if i < nt else
+                       (r * math.sqrt(0.5), r * math.sqrt(0.5)))
+    quads = []
+    for j in range(nr):
+        for i in range(nt):
+            a = j * (nt + 1) + i
+            quads.append([a, a + 1 + nt, a + 2 + nt, a + 1])
+    return make_polydata(pts, polys=quads, metric=lambda i, x, y: sector_law(x, y))
+
+
 SOLUTIONS = [("front_solution.vtp", case_front_solution)]
 
 CASES = [
@@ -1092,6 +1127,7 @@ CASES = [
     ("ramp_layers.vtp", case_ramp_layers),
     ("materials.vtp", case_materials),
     ("periodic_channel.vtp", case_periodic_channel),
+    ("periodic_sector.vtp", case_periodic_sector),
 ]
 
 # expected domain areas (of the polygonal/ sampled domains, computed independently of the files)
@@ -1128,6 +1164,8 @@ EXPECTED_AREA = {
     "spiky_step.vtp": 2.0 - STEP_X * STEP_Y,
     "materials.vtp": 200.0 * 100.0,
     "periodic_channel.vtp": CHANNEL_PERIOD * CHANNEL_HEIGHT,
+    "periodic_sector.vtp": 0.5 * 30 * (math.sin(math.radians(1.5)))
+    * (2.0 ** 2 - 1.0 ** 2),
     "ramp_layers.vtp": RAMP_LENGTH - STEP_X * STEP_Y - 0.5 * (RAMP_FOOT - STEP_X) * STEP_Y,
 }
 
@@ -1163,6 +1201,7 @@ def check_laws(name, xy, verts, lines, x2a, bsa, ara):
         "ramp_layers.vtp": ramp_law,
         "materials.vtp": materials_law,
         "periodic_channel.vtp": channel_law,
+        "periodic_sector.vtp": sector_law,
     }
     if name not in laws:
         return None

@@ -711,19 +711,44 @@ Problem ReadProblem(vtkPolyData* pd, const MetricOptions& options)
     geometry.push_back(std::move(g));
   }
   pb.Dom.reset(new Domain(std::move(geometry)));
-  if (!options.PeriodicTranslations.empty())
+  if (!options.PeriodicTranslations.empty() || !options.PeriodicRotations.empty())
   {
-    std::vector<Vec2> shifts;
+    // The motions in the core's coordinates x = (X - Origin) / Scale: X -> R (X - c) + c + t
+    // is x -> R x + (R (Origin - c) + c + t - Origin) / Scale.
+    std::vector<Motion> motions;
     std::vector<std::string> names;
+    auto add = [&](double degrees, Vec2 c, Vec2 t, const std::string& name)
+    {
+      Motion m;
+      m.C = std::cos(degrees * M_PI / 180.0);
+      m.S = std::sin(degrees * M_PI / 180.0);
+      // Whole quarter turns exactly.
+      for (double* v : { &m.C, &m.S })
+      {
+        *v = std::fabs(*v) < 1e-15
+          ? 0.0
+          : (std::fabs(std::fabs(*v) - 1.0) < 1e-15 ? std::copysign(1.0, *v) : *v);
+      }
+      const Vec2 d = pb.Origin - c;
+      const Vec2 rd{ m.C * d.x - m.S * d.y, m.S * d.x + m.C * d.y };
+      m.T = degrees == 0.0 ? (1.0 / pb.Scale) * t : (1.0 / pb.Scale) * (rd + c + t - pb.Origin);
+      motions.push_back(m);
+      names.push_back(name);
+    };
     for (const Vec2 t : options.PeriodicTranslations)
     {
       std::ostringstream name;
-      name << "(" << t.x << ", " << t.y << ")";
-      names.push_back(name.str());
-      shifts.push_back((1.0 / pb.Scale) * t);
+      name << "translation (" << t.x << ", " << t.y << ")";
+      add(0.0, pb.Origin, t, name.str());
+    }
+    for (const auto& r : options.PeriodicRotations)
+    {
+      std::ostringstream name;
+      name << "rotation by " << r[2] << " degrees about (" << r[0] << ", " << r[1] << ")";
+      add(r[2], { r[0], r[1] }, { 0.0, 0.0 }, name.str());
     }
     auto toWorld = [&](Vec2 p) { return pb.ToWorld(p); };
-    pb.Dom->SetPeriodic(FindPeriodicChains(*pb.Dom, shifts, options.FeatureAngle, names, toWorld));
+    pb.Dom->SetPeriodic(FindPeriodicChains(*pb.Dom, motions, options.FeatureAngle, names, toWorld));
     // With regions, each region's share of them (the whole domain's pair the mesh's points).
     std::vector<PeriodicSet> sets =
       RegionPeriodicSets(pb.Regions, *pb.Dom, options.FeatureAngle, toWorld);

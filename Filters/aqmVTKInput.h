@@ -19,6 +19,7 @@
 #include "vtkIndent.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <ostream>
@@ -58,6 +59,9 @@ struct MetricOptions
   /// Periodic boundaries (aqmPeriodic.h): translations in the input's units, each pairing the
   /// boundary curves it maps onto one another (empty: none). ReadPointMetrics ignores them.
   std::vector<Vec2> PeriodicTranslations;
+  /// Rotations pairing curves: (centre x, centre y, degrees counter-clockwise) in the input's
+  /// units.
+  std::vector<std::array<double, 3>> PeriodicRotations;
 };
 
 struct Problem

@@ -86,6 +86,11 @@ aqm::MetricOptions vtkAnisotropicMeshingBase::GetMetricOptions() const
       options.PeriodicTranslations.push_back({ t[0], t[1] });
     }
   }
+  if (this->PeriodicRotation[2] != 0.0)
+  {
+    options.PeriodicRotations.push_back(
+      { this->PeriodicRotation[0], this->PeriodicRotation[1], this->PeriodicRotation[2] });
+  }
   return options;
 }
 
@@ -247,6 +252,8 @@ void vtkAnisotropicMeshingBase::PrintSelf(ostream& os, vtkIndent indent)
      << this->PeriodicTranslation1[1] << ")\n";
   os << indent << "PeriodicTranslation2: (" << this->PeriodicTranslation2[0] << ", "
      << this->PeriodicTranslation2[1] << ")\n";
+  os << indent << "PeriodicRotation: (" << this->PeriodicRotation[0] << ", "
+     << this->PeriodicRotation[1] << ", " << this->PeriodicRotation[2] << ")\n";
   os << indent << "Seed: " << this->Seed << "\n";
   os << indent << "MaximumNumberOfIterations: " << this->MaximumNumberOfIterations << "\n";
   os << indent << "MaximumNumberOfNodes: " << this->MaximumNumberOfNodes << "\n";

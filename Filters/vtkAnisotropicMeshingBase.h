@@ -205,6 +205,18 @@ public:
 
   ///@{
   /**
+   * Periodic boundaries by a rotation: (cx, cy, degrees), the centre in the input's units and the
+   * angle counter-clockwise, pairs every boundary curve with the curve that is it rotated so (the
+   * two straight sides of a sector of a rotor: the angle is the sector's), as the translations
+   * do; PeriodicSource and the $Periodic section (its affine matrix the rotation) likewise. With
+   * the translations, every motion pairs its own curves. Default (0, 0, 0): none.
+   */
+  vtkSetVector3Macro(PeriodicRotation, double);
+  vtkGetVector3Macro(PeriodicRotation, double);
+  ///@}
+
+  ///@{
+  /**
    * Seed of the (deterministic) packing. Default 1.
    */
   vtkSetMacro(Seed, int);
@@ -309,6 +321,7 @@ protected:
   bool InterpolateScatteredMetric = false;
   double PeriodicTranslation1[2] = { 0.0, 0.0 };
   double PeriodicTranslation2[2] = { 0.0, 0.0 };
+  double PeriodicRotation[3] = { 0.0, 0.0, 0.0 };
   int Seed = 1;
   int MaximumNumberOfIterations = 200;
   vtkIdType MaximumNumberOfNodes = 5000000;

@@ -387,6 +387,18 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <DoubleVectorProperty name="PeriodicRotation"
+                            label="Periodic Rotation"
+                            command="SetPeriodicRotation"
+                            number_of_elements="3"
+                            default_values="0 0 0">
+        <Documentation>
+          Periodic boundaries by a rotation: the centre (x, y) and the angle in degrees
+          (counter-clockwise) that map one boundary curve onto another, such as the two sides
+          of a sector of a rotor. Angle 0: none.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- ============================== Output ============================== -->
       <IntVectorProperty name="OutputRectangles"
                          label="Output Rectangles"
@@ -426,6 +438,7 @@
       <PropertyGroup label="Periodic Boundaries">
         <Property name="PeriodicTranslation1"/>
         <Property name="PeriodicTranslation2"/>
+        <Property name="PeriodicRotation"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputRectangles"/>

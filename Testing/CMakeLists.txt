@@ -279,11 +279,15 @@ add_test(NAME CLI.PeriodicBadTranslation COMMAND ${_aqmesh} "${AQM_DATA_DIR}/per
   "${AQM_TEST_OUTPUT_DIR}/cli_periodic_bad.vtu" --periodic 100)
 set_tests_properties(CLI.PeriodicBadTranslation PROPERTIES
   PASS_REGULAR_EXPRESSION "--periodic needs a translation DX,DY")
+add_test(NAME CLI.PeriodicBadRotation COMMAND ${_aqmesh} "${AQM_DATA_DIR}/periodic_sector.vtp"
+  "${AQM_TEST_OUTPUT_DIR}/cli_periodic_bad_rotation.vtu" --periodic-rotation 0,0)
+set_tests_properties(CLI.PeriodicBadRotation PROPERTIES
+  PASS_REGULAR_EXPRESSION "--periodic-rotation needs CX,CY,DEG")
 add_test(NAME CLI.PeriodicNoMatch COMMAND ${_aqmesh} "${AQM_DATA_DIR}/periodic_channel.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_periodic_none.vtu" --direction X2 --size BaseSize
   --aspect AspectRatio --periodic 50,0)
 set_tests_properties(CLI.PeriodicNoMatch PROPERTIES
-  PASS_REGULAR_EXPRESSION "aqmesh: no boundary curve is another translated by the periodic translation [(]50, 0[)]"
+  PASS_REGULAR_EXPRESSION "aqmesh: no boundary curve is another moved by the periodic translation [(]50, 0[)]"
   FAIL_REGULAR_EXPRESSION "${_aqm_vtk_noise}")
 
 # Gmsh reads our .msh back: one aqmesh run writes .msh and .vtu, Debian's gmsh reads the .msh
@@ -324,6 +328,9 @@ if (AQM_GMSH_EXECUTABLE)
     # Periodic both ways: the corners' links to the one master corner.
     aqm_gmsh_readback(CLI.GmshReadBackPeriodic2 rect30.vtp "${AQM_TEST_OUTPUT_DIR}/periodic2"
       --periodic 120,0 --periodic 0,80)
+    # Periodic by a rotation: the links' affine matrices rotations by 45 degrees.
+    aqm_gmsh_readback(CLI.GmshReadBackPeriodicRotation periodic_sector.vtp
+      "${AQM_TEST_OUTPUT_DIR}/periodic_rotation" --periodic-rotation 0,0,45)
   endif ()
 endif ()
 

@@ -46,8 +46,23 @@ struct ChainRange
   int Loop = 0, First = 0, Count = 0;
 };
 
-/// A periodic image (aqmPeriodic.h): the chain Image (between two corners) is its source
-/// translated by Shift. Source holds the source's Count + 1 points as its own loop runs them (in
+/// A rigid motion of the plane, x -> R x + T, R the rotation whose cosine and sine are C and S (a
+/// translation when C = 1 and S = 0).
+struct Motion
+{
+  double C = 1.0, S = 0.0;
+  Vec2 T;
+  Vec2 operator()(Vec2 p) const { return { C * p.x - S * p.y + T.x, S * p.x + C * p.y + T.y }; }
+  /// The point that the motion moves onto p.
+  Vec2 Inverse(Vec2 p) const
+  {
+    const Vec2 q = p - T;
+    return { C * q.x + S * q.y, C * q.y - S * q.x };
+  }
+};
+
+/// A periodic image (aqmPeriodic.h): the chain Image (between two corners) is its source moved
+/// by Map. Source holds the source's Count + 1 points as its own loop runs them (in
 /// this domain or, with regions, in another region's); the image runs them in the same order or,
 /// Reversed, in the opposite one (the image's point First + k is the source's point Count - k).
 struct PeriodicChain
@@ -55,7 +70,7 @@ struct PeriodicChain
   ChainRange Image;
   Loop Source;
   bool Reversed = true;
-  Vec2 Shift;
+  Motion Map;
 };
 
 /// A domain's periodic boundaries: its image chains, and the chains of its loops that are the

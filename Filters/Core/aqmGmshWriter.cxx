@@ -581,20 +581,36 @@ std::vector<std::pair<std::uint64_t, int>> EdgeNodes(const PlanarCellMesh& mesh)
 }
 }
 
-/// A $Periodic link: entity Tag of dimension Dim is its Master translated by Shift, node for node.
+/// A rigid motion of the mesh's plane, x -> R x + T (R the rotation of cosine C and sine S), z
+/// shifted by T[2]: a $Periodic link's affine matrix.
+struct Rigid
+{
+  double C = 1.0, S = 0.0;
+  std::array<double, 3> T{ { 0.0, 0.0, 0.0 } };
+  std::array<double, 3> operator()(const std::array<double, 3>& p) const
+  {
+    return { { C * p[0] - S * p[1] + T[0], S * p[0] + C * p[1] + T[1], p[2] + T[2] } };
+  }
+};
+
+/// A $Periodic link: entity Tag of dimension Dim is its Master moved by Map, node for node.
 struct PeriodicLink
 {
   int Dim = 0, Tag = 0, Master = 0;
-  std::array<double, 3> Shift{ { 0.0, 0.0, 0.0 } };
+  Rigid Map;
   std::vector<std::pair<int, int>> Pairs; ///< (image point, source point)
 };
 
-/// The links of PlanarCellMesh::PeriodicSource: a point entity (at node pointNodes[p]) whose node
-/// has a source on a point entity; a loop piece (1 ... numPieces; `curveNodes(c)` its ends, then
-/// its other nodes) whose other nodes all have their sources among another piece's other nodes, by
-/// one translation, its ends paired with that piece's ends by the same translation. Throws
-/// InputError on a PeriodicSource array of the wrong size or with an index out of range, and on a
-/// piece whose end has no partner.
+/// The links of PlanarCellMesh::PeriodicSource: a loop piece (1 ... numPieces; `curveNodes(c)`
+/// its ends, then its other nodes) whose other nodes all have their sources among another
+/// piece's other nodes, one for one, by one rigid motion (a translation, or a rotation: the
+/// translation of its first other node is tried first, then the motions that also take a second
+/// node, or an end, to its source), its ends paired with that piece's ends by the same motion;
+/// then a point entity (at node pointNodes[p]) whose node has a source on a point entity, by the
+/// motion of a piece that pairs them, else the translation between them (links of points
+/// first). Throws InputError on a PeriodicSource array of the wrong size, with an index out of
+/// range, naming an image, or whose image points are in no link, and on a piece whose end has no
+/// partner.
 std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
   const std::vector<int>& pointNodes, int numPieces,
   const std::function<std::vector<int>(int)>& curveNodes)
@@ -635,19 +651,115 @@ std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
   const auto box = Bounds(mesh, all);
   const double extent = std::hypot(box[3] - box[0], box[4] - box[1]);
   const double tol = 1e-7 * extent + 1e-300;
-  // The translation from a source to its image, rounding's traces (1e-14 for 0) as 0.
-  auto shift = [&](int image, int from)
+  // Rounding's traces (1e-14 for 0) as 0.
+  auto clean = [](double v, double scale) { return std::fabs(v) <= 1e-12 * scale ? 0.0 : v; };
+  // The translation from a source to its image.
+  auto translation = [&](int image, int from)
   {
     const auto &a = mesh.Points[image], &b = mesh.Points[from];
-    std::array<double, 3> s{ { a[0] - b[0], a[1] - b[1], a[2] - b[2] } };
-    for (double& v : s)
+    Rigid m;
+    for (int k = 0; k < 3; ++k)
     {
-      v = std::fabs(v) <= 1e-12 * extent ? 0.0 : v;
+      m.T[k] = clean(a[k] - b[k], extent);
     }
-    return s;
+    return m;
   };
-  auto near = [&](const std::array<double, 3>& s, const std::array<double, 3>& t)
-  { return std::hypot(s[0] - t[0], s[1] - t[1]) <= tol && std::fabs(s[2] - t[2]) <= tol; };
+  // The rigid motion taking from0 to image0 and the direction from from0 to from1 to that from
+  // image0 to image1 (the translation when from0 and from1 are too close).
+  auto motion = [&](int image0, int from0, int image1, int from1)
+  {
+    const auto &a0 = mesh.Points[image0], &a1 = mesh.Points[image1];
+    const auto &b0 = mesh.Points[from0], &b1 = mesh.Points[from1];
+    const double ax = a1[0] - a0[0], ay = a1[1] - a0[1], bx = b1[0] - b0[0], by = b1[1] - b0[1];
+    const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
+    if (!(la > tol && lb > tol))
+    {
+      return translation(image0, from0);
+    }
+    Rigid m;
+    m.C = clean((bx * ax + by * ay) / (la * lb), 1.0);
+    m.S = clean((bx * ay - by * ax) / (la * lb), 1.0);
+    m.T[0] = clean(a0[0] - (m.C * b0[0] - m.S * b0[1]), extent);
+    m.T[1] = clean(a0[1] - (m.S * b0[0] + m.C * b0[1]), extent);
+    m.T[2] = clean(a0[2] - b0[2], extent);
+    return m;
+  };
+  auto maps = [&](const Rigid& m, int image, int from)
+  {
+    const auto x = m(mesh.Points[from]);
+    const auto& y = mesh.Points[image];
+    return std::hypot(x[0] - y[0], x[1] - y[1]) <= tol && std::fabs(x[2] - y[2]) <= tol;
+  };
+  // The piece of every node strictly inside one.
+  std::vector<std::vector<int>> nodes(numPieces + 1);
+  std::vector<int> pieceOf(np, 0);
+  for (int c = 1; c <= numPieces; ++c)
+  {
+    nodes[c] = curveNodes(c);
+    for (size_t i = 2; i < nodes[c].size(); ++i)
+    {
+      pieceOf[nodes[c][i]] = c;
+    }
+  }
+  std::vector<PeriodicLink> curves;
+  for (int c = 1; c <= numPieces; ++c)
+  {
+    const std::vector<int>& own = nodes[c];
+    if (own.size() < 3 || source[own[2]] < 0 || pieceOf[source[own[2]]] == 0)
+    {
+      continue;
+    }
+    PeriodicLink link;
+    link.Dim = 1;
+    link.Tag = c;
+    link.Master = pieceOf[source[own[2]]];
+    const std::vector<int>& master = nodes[link.Master];
+    if (link.Master == c || master.size() != own.size())
+    {
+      continue;
+    }
+    // The candidate motions, the translation first.
+    std::vector<Rigid> candidates{ translation(own[2], source[own[2]]) };
+    for (const size_t i : { own.size() - 1, size_t(0), size_t(1) })
+    {
+      if (i != 2 && source[own[i]] >= 0)
+      {
+        candidates.push_back(motion(own[2], source[own[2]], own[i], source[own[i]]));
+      }
+    }
+    bool paired = false;
+    for (const Rigid& m : candidates)
+    {
+      paired = true;
+      for (size_t i = 2; paired && i < own.size(); ++i)
+      {
+        const int from = source[own[i]];
+        paired = from >= 0 && pieceOf[from] == link.Master && maps(m, own[i], from);
+      }
+      for (size_t e = 0; paired && e < 2; ++e)
+      {
+        paired = maps(m, own[e], master[0]) || maps(m, own[e], master[1]);
+      }
+      if (paired)
+      {
+        link.Map = m;
+        break;
+      }
+    }
+    if (!paired)
+    {
+      continue;
+    }
+    for (size_t e = 0; e < 2; ++e)
+    {
+      link.Pairs.emplace_back(own[e], maps(link.Map, own[e], master[0]) ? master[0] : master[1]);
+    }
+    for (size_t i = 2; i < own.size(); ++i)
+    {
+      link.Pairs.emplace_back(own[i], source[own[i]]);
+    }
+    curves.push_back(link);
+  }
   std::map<int, int> pointOf;
   for (size_t p = 0; p < pointNodes.size(); ++p)
   {
@@ -662,66 +774,22 @@ std::vector<PeriodicLink> PeriodicLinks(const PlanarCellMesh& mesh,
       PeriodicLink link;
       link.Tag = static_cast<int>(p) + 1;
       link.Master = master->second;
-      link.Shift = shift(node, source[node]);
+      link.Map = translation(node, source[node]);
+      for (const PeriodicLink& curve : curves)
+      {
+        const std::pair<int, int> pair(node, source[node]);
+        if (std::find(curve.Pairs.begin(), curve.Pairs.begin() + 2, pair) !=
+          curve.Pairs.begin() + 2)
+        {
+          link.Map = curve.Map;
+          break;
+        }
+      }
       link.Pairs.emplace_back(node, source[node]);
       links.push_back(link);
     }
   }
-  // The piece of every node strictly inside one.
-  std::vector<std::vector<int>> nodes(numPieces + 1);
-  std::vector<int> pieceOf(np, 0);
-  for (int c = 1; c <= numPieces; ++c)
-  {
-    nodes[c] = curveNodes(c);
-    for (size_t i = 2; i < nodes[c].size(); ++i)
-    {
-      pieceOf[nodes[c][i]] = c;
-    }
-  }
-  for (int c = 1; c <= numPieces; ++c)
-  {
-    const std::vector<int>& own = nodes[c];
-    if (own.size() < 3 || source[own[2]] < 0 || pieceOf[source[own[2]]] == 0)
-    {
-      continue;
-    }
-    PeriodicLink link;
-    link.Dim = 1;
-    link.Tag = c;
-    link.Master = pieceOf[source[own[2]]];
-    link.Shift = shift(own[2], source[own[2]]);
-    bool paired = link.Master != c && nodes[link.Master].size() == own.size();
-    for (size_t i = 2; paired && i < own.size(); ++i)
-    {
-      const int from = source[own[i]];
-      paired = from >= 0 && pieceOf[from] == link.Master && near(shift(own[i], from), link.Shift);
-    }
-    if (!paired)
-    {
-      continue;
-    }
-    const std::vector<int>& master = nodes[link.Master];
-    for (size_t e = 0; e < 2; ++e)
-    {
-      const int end = own[e];
-      int partner = -1;
-      for (size_t f = 0; f < 2; ++f)
-      {
-        partner = near(shift(end, master[f]), link.Shift) ? master[f] : partner;
-      }
-      if (partner < 0)
-      {
-        throw InputError("the periodic boundary's end " + PointName(mesh, end) +
-          " has no partner at an end of its source");
-      }
-      link.Pairs.emplace_back(end, partner);
-    }
-    for (size_t i = 2; i < own.size(); ++i)
-    {
-      link.Pairs.emplace_back(own[i], source[own[i]]);
-    }
-    links.push_back(link);
-  }
+  links.insert(links.end(), curves.begin(), curves.end());
   // Every image point in a link: a piece whose points are images of no one other piece's (a
   // loop left whole without BoundaryCurve, pieces cut differently on both sides) is an error
   // rather than a file without its periodicity.
@@ -1216,8 +1284,10 @@ GmshSummary WriteGmsh(const PlanarCellMesh& mesh, std::ostream& out)
     for (const PeriodicLink& link : periodic)
     {
       Row(out, link.Dim, link.Tag, link.Master);
-      Row(out, 16, 1, 0, 0, link.Shift[0], 0, 1, 0, link.Shift[1], 0, 0, 1, link.Shift[2], 0, 0, 0,
-        1);
+      // By rows: [C -S 0 Tx; S C 0 Ty; 0 0 1 Tz; 0 0 0 1] (no "-0" for a translation).
+      const Rigid& m = link.Map;
+      Row(out, 16, m.C, m.S == 0.0 ? 0.0 : -m.S, 0, m.T[0], m.S, m.C, 0, m.T[1], 0, 0, 1, m.T[2], 0,
+        0, 0, 1);
       Row(out, link.Pairs.size());
       for (const auto& [image, source] : link.Pairs)
       {

@@ -59,9 +59,9 @@ bool OnSegment(Vec2 p, Vec2 a, Vec2 b, double tol)
   return Norm(p - (a + t * d)) <= tol;
 }
 
-/// Whether chain b of domain `db` is chain a of domain `da` translated by t, point for point, in
-/// the opposite order (`reversed`) or the same, within tol.
-bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b, Vec2 t,
+/// Whether chain b of domain `db` is chain a of domain `da` moved by m, point for point, in the
+/// opposite order (`reversed`) or the same, within tol.
+bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b, const Motion& m,
   bool reversed, double tol)
 {
   if (a.Count != b.Count)
@@ -70,7 +70,7 @@ bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b,
   }
   for (int k = 0; k <= a.Count; ++k)
   {
-    if (Norm(PointOf(db, b, k) - (PointOf(da, a, reversed ? a.Count - k : k) + t)) > tol)
+    if (Norm(PointOf(db, b, k) - m(PointOf(da, a, reversed ? a.Count - k : k))) > tol)
     {
       return false;
     }
@@ -79,7 +79,8 @@ bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b,
 }
 
 /// The periodic image `image` with its source, chain `source` of domain `ds` (its points).
-PeriodicChain Link(const Piece& image, const Domain& ds, const Piece& source, bool reversed, Vec2 t)
+PeriodicChain Link(
+  const Piece& image, const Domain& ds, const Piece& source, bool reversed, const Motion& m)
 {
   PeriodicChain c;
   c.Image = image;
@@ -88,7 +89,7 @@ PeriodicChain Link(const Piece& image, const Domain& ds, const Piece& source, bo
     c.Source.push_back(PointOf(ds, source, k));
   }
   c.Reversed = reversed;
-  c.Shift = t;
+  c.Map = m;
   return c;
 }
 
@@ -116,7 +117,7 @@ bool OnLine(Vec2 p, const Loop& line, double tol)
 }
 }
 
-PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& shifts,
+PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Motion>& motions,
   double featureAngleDeg, const std::vector<std::string>& names,
   const std::function<Vec2(Vec2)>& toWorld)
 {
@@ -126,13 +127,21 @@ PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& sh
   std::vector<char> isSource(pieces.size(), 0);
   PeriodicSet chains;
   auto name = [&](size_t s) { return s < names.size() ? names[s] : std::to_string(s + 1); };
-  for (size_t s = 0; s < shifts.size(); ++s)
+  const Vec2 lo = domain.GetLo(), hi = domain.GetHi();
+  for (size_t s = 0; s < motions.size(); ++s)
   {
-    const Vec2 t = shifts[s];
-    if (!std::isfinite(t.x) || !std::isfinite(t.y) || Norm(t) <= tol)
+    const Motion& t = motions[s];
+    // The identity, to the tolerance, on the domain's bounding box.
+    double moves = 0.0;
+    for (const Vec2 corner : { lo, hi, Vec2{ lo.x, hi.y }, Vec2{ hi.x, lo.y } })
     {
-      throw InputError("the periodic translation " + name(s) +
-        " is not finite or shorter than 1e-7 of the domain's extent");
+      moves = std::max(moves, Norm(t(corner) - corner));
+    }
+    if (!std::isfinite(t.C) || !std::isfinite(t.S) || !std::isfinite(t.T.x) ||
+      !std::isfinite(t.T.y) || !(moves > tol))
+    {
+      throw InputError("the periodic " + name(s) +
+        " is not finite or moves the domain by less than 1e-7 of its extent");
     }
     int matched = 0;
     for (size_t a = 0; a < pieces.size(); ++a)
@@ -148,7 +157,7 @@ PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& sh
         if (imageOf[b] >= 0)
         {
           throw InputError(Describe(domain, pb, toWorld) +
-            " is the periodic image of two boundary curves (translations " +
+            " is the periodic image of two boundary curves (the " +
             name(static_cast<size_t>(imageOf[b])) + " and " + name(s) + ")");
         }
         imageOf[b] = static_cast<int>(s);
@@ -160,8 +169,7 @@ PeriodicSet FindPeriodicChains(const Domain& domain, const std::vector<Vec2>& sh
     }
     if (matched == 0)
     {
-      throw InputError("no boundary curve is another translated by the periodic translation " +
-        name(s) +
+      throw InputError("no boundary curve is another moved by the periodic " + name(s) +
         " (the curves run between the boundary's corners, its vertices turning by "
         "more than the feature angle; their points must match one for one)");
     }
@@ -206,10 +214,10 @@ std::vector<PeriodicSet> RegionPeriodicSets(const std::vector<Domain>& regions, 
         {
           for (const Piece& d : chains[s])
           {
-            const bool reversed = Matches(regions[s], d, regions[r], c, w.Shift, true, tol);
-            if (reversed || Matches(regions[s], d, regions[r], c, w.Shift, false, tol))
+            const bool reversed = Matches(regions[s], d, regions[r], c, w.Map, true, tol);
+            if (reversed || Matches(regions[s], d, regions[r], c, w.Map, false, tol))
             {
-              sets[r].Images.push_back(Link(c, regions[s], d, reversed, w.Shift));
+              sets[r].Images.push_back(Link(c, regions[s], d, reversed, w.Map));
               sets[s].Sources.push_back(d);
               found = true;
               break;
@@ -219,9 +227,8 @@ std::vector<PeriodicSet> RegionPeriodicSets(const std::vector<Domain>& regions, 
         if (!found)
         {
           throw InputError(Describe(regions[r], c, toWorld) +
-            " is on a periodic boundary, but no region's boundary runs where it is less the "
-            "translation: the regions must meet the periodic boundaries at the same places on "
-            "both sides");
+            " is on a periodic boundary, but no region's boundary runs where it is moved back: "
+            "the regions must meet the periodic boundaries at the same places on both sides");
         }
       }
     }
@@ -279,7 +286,7 @@ std::vector<int> PeriodicSources(
     std::vector<int> found;
     for (const int p : image)
     {
-      const Vec2 want = points[p] - c.Shift;
+      const Vec2 want = c.Map.Inverse(points[p]);
       auto it = std::lower_bound(onBoundary.begin(), onBoundary.end(), want.x - tol,
         [&](int a, double x) { return points[a].x < x; });
       int best = -1;

@@ -44,7 +44,8 @@ struct Run
 /// The mesher on `input` with the translations (none where both are 0); the channel's arrays when
 /// `arrays`, else a uniform metric of size `size`, aspect ratio 2.5, long side at 30 degrees.
 Run MeshIt(vtkPolyData* input, bool arrays, const double t1[2], const double t2[2],
-  int cellType = VTK_QUAD, const char* regions = nullptr, double size = 0.08)
+  int cellType = VTK_QUAD, const char* regions = nullptr, double size = 0.08,
+  const double rotation[3] = nullptr)
 {
   vtkNew<vtkAnisotropicQuadMesher> mesher;
   aqmtest::ErrorCapture capture(mesher);
@@ -64,6 +65,10 @@ Run MeshIt(vtkPolyData* input, bool arrays, const double t1[2], const double t2[
   }
   mesher->SetPeriodicTranslation1(t1[0], t1[1]);
   mesher->SetPeriodicTranslation2(t2[0], t2[1]);
+  if (rotation)
+  {
+    mesher->SetPeriodicRotation(rotation);
+  }
   mesher->SetOutputCellType(cellType);
   mesher->SetRegionArray(regions);
   mesher->Update();
@@ -254,8 +259,12 @@ std::array<int, 2> CheckGmshLinks(const std::string& what, vtkUnstructuredGrid* 
     {
       in >> a[k];
     }
-    AQM_CHECK(affine == 16 && a[0] == 1 && a[5] == 1 && a[10] == 1 && a[15] == 1,
-      what << ": link " << l << " is not a translation");
+    // A rigid motion of the plane: [C -S 0 Tx; S C 0 Ty; 0 0 1 0; 0 0 0 1].
+    AQM_CHECK(affine == 16 && a[0] == a[5] && a[1] == -a[4] &&
+        std::fabs(a[0] * a[0] + a[4] * a[4] - 1.0) <= 1e-12 && a[10] == 1 && a[15] == 1 &&
+        a[2] == 0 && a[6] == 0 && a[8] == 0 && a[9] == 0 && a[11] == 0 && a[12] == 0 &&
+        a[13] == 0 && a[14] == 0,
+      what << ": link " << l << " is not a rigid motion of the plane");
     ++count[dim == 0 ? 0 : 1];
     size_t pairs = 0;
     in >> pairs;
@@ -265,9 +274,10 @@ std::array<int, 2> CheckGmshLinks(const std::string& what, vtkUnstructuredGrid* 
       in >> image >> source;
       const auto x = At(mesh, image - 1);
       const auto y = At(mesh, source - 1);
-      AQM_CHECK(std::hypot(x[0] - y[0] - a[3], x[1] - y[1] - a[7]) <= 1e-9,
+      AQM_CHECK(std::hypot(a[0] * y[0] + a[1] * y[1] + a[3] - x[0],
+                  a[4] * y[0] + a[5] * y[1] + a[7] - x[1]) <= 1e-9,
         what << ": link " << l << " pairs node " << image << " with " << source
-             << ", not apart by its translation");
+             << ", which its motion does not take there");
     }
   }
   std::string end;
@@ -308,9 +318,10 @@ void Channel(const std::string& dataDir)
     const char* Expected;
   };
   const Bad bad[] = {
-    { { 50.0, 0.0 }, { 0.0, 0.0 }, nullptr, "no boundary curve is another translated" },
+    { { 50.0, 0.0 }, { 0.0, 0.0 }, nullptr,
+      "no boundary curve is another moved by the periodic translation (50, 0)" },
     { { 100.0, 0.0 }, { -100.0, 0.0 }, nullptr, "both a periodic image and the source" },
-    { { 0.0, 1e-12 }, { 0.0, 0.0 }, nullptr, "shorter than 1e-7 of the domain's extent" },
+    { { 0.0, 1e-12 }, { 0.0, 0.0 }, nullptr, "moves the domain by less than 1e-7 of its extent" },
   };
   for (const Bad& b : bad)
   {
@@ -341,8 +352,8 @@ void Materials(const std::string& dataDir)
       what << ": " << links[0] << " point links and " << links[1] << " curve links");
   }
   const Run both = MeshIt(materials, true, across, up, VTK_QUAD, "Region");
-  AQM_CHECK(both.Errors.find("no region's boundary runs where it is less the translation") !=
-        std::string::npos &&
+  AQM_CHECK(
+    both.Errors.find("no region's boundary runs where it is moved back") != std::string::npos &&
       both.Errors.find("the boundary from (0, 100) to (110, 100)") != std::string::npos,
     "materials periodic in y: " << both.Errors);
   AQM_CHECK(both.Mesh->GetNumberOfCells() == 0, "materials periodic in y: an output");
@@ -478,6 +489,87 @@ void TwoHoles()
   AQM_CHECK(links[0] == 4, "two holes: " << links[0] << " point links (the second hole's corners)");
 }
 
+/// A sector of the annulus 1 <= r <= 2 between the angles 0 and 60 degrees (its arcs every 3
+/// degrees, its straight sides in four segments, the second the first rotated), periodic by the
+/// rotation by 60 degrees about the origin, linear and 9-node: every point of the side at 60
+/// degrees has as source the point at its position rotated back, no other point one; the .msh's
+/// links (the two corners, the side) rotations by 60 degrees. A rotation about another centre
+/// pairs nothing: an error.
+void Sector()
+{
+  std::vector<std::array<double, 3>> pts;
+  std::vector<vtkIdType> loop;
+  const double c = 0.5, s = std::sqrt(0.75); // 60 degrees
+  auto add = [&](double x, double y)
+  {
+    loop.push_back(static_cast<vtkIdType>(pts.size()));
+    pts.push_back({ x, y, 0.0 });
+  };
+  for (int i = 0; i < 4; ++i)
+  {
+    add(1.0 + 0.25 * i, 0.0);
+  }
+  for (int i = 0; i < 20; ++i)
+  {
+    const double t = M_PI / 3.0 * i / 20;
+    add(2.0 * std::cos(t), 2.0 * std::sin(t));
+  }
+  for (int i = 4; i > 0; --i)
+  {
+    const double r = 1.0 + 0.25 * i;
+    add(c * r, s * r);
+  }
+  for (int i = 20; i > 0; --i)
+  {
+    const double t = M_PI / 3.0 * i / 20;
+    add(std::cos(t), std::sin(t));
+  }
+  loop.push_back(loop.front());
+  auto input = aqmtest::MakePolyData(pts, {}, { loop });
+  const double none[2] = { 0.0, 0.0 }, rotation[3] = { 0.0, 0.0, 60.0 };
+  for (const int cellType : { VTK_QUAD, VTK_BIQUADRATIC_QUAD })
+  {
+    const std::string what =
+      std::string("sector") + (cellType == VTK_QUAD ? "" : " (9-node cells)");
+    const Run run = MeshIt(input, false, none, none, cellType, nullptr, 0.06, rotation);
+    AQM_CHECK(run.Errors.empty(), what << ": " << run.Errors);
+    AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(run.Mesh, "MeshValidity")),
+      what << ": " << aqmtest::FieldString(run.Mesh, "MeshValidity"));
+    vtkDataArray* source = run.Mesh->GetPointData()->GetArray("PeriodicSource");
+    AQM_CHECK(source, what << ": no PeriodicSource array");
+    int images = 0, onFirst = 0;
+    for (vtkIdType p = 0; source && p < run.Mesh->GetNumberOfPoints(); ++p)
+    {
+      const auto x = At(run.Mesh, p);
+      const double r = std::hypot(x[0], x[1]);
+      // On the side at 60 degrees: across it, within 1e-9.
+      const bool onImage =
+        std::fabs(s * x[0] - c * x[1]) <= 1e-9 && r >= 1.0 - 1e-9 && r <= 2.0 + 1e-9;
+      onFirst += std::fabs(x[1]) <= 1e-9 && x[0] >= 1.0 - 1e-9 && x[0] <= 2.0 + 1e-9;
+      const vtkIdType from = static_cast<vtkIdType>(source->GetTuple1(p));
+      if (!onImage)
+      {
+        AQM_CHECK(from == -1, what << ": point " << p << " off the side has source " << from);
+        continue;
+      }
+      ++images;
+      const auto y = from >= 0 ? At(run.Mesh, from) : std::array<double, 3>{ { 1e9, 1e9, 0 } };
+      AQM_CHECK(std::hypot(c * y[0] - s * y[1] - x[0], s * y[0] + c * y[1] - x[1]) <= 1e-9,
+        what << ": point " << p << " is not its source " << from << " rotated");
+    }
+    AQM_CHECK(images == onFirst && images >= 5,
+      what << ": " << images << " points on the side at 60 degrees, " << onFirst << " at 0");
+    const auto links = CheckGmshLinks(what, run.Mesh);
+    AQM_CHECK(links[0] == 2 && links[1] == 1,
+      what << ": " << links[0] << " point links and " << links[1] << " curve links");
+  }
+  const double elsewhere[3] = { 0.5, 0.0, 60.0 };
+  const Run bad = MeshIt(input, false, none, none, VTK_QUAD, nullptr, 0.06, elsewhere);
+  AQM_CHECK(bad.Errors.find("no boundary curve is another moved by the periodic rotation by 60 "
+                            "degrees about (0.5, 0)") != std::string::npos,
+    "sector, rotated about (0.5, 0): " << bad.Errors);
+}
+
 void WriterErrors()
 {
   aqm::PlanarCellMesh m;
@@ -518,6 +610,7 @@ int main(int argc, char* argv[])
   Laminate();
   UnitCell();
   TwoHoles();
+  Sector();
   WriterErrors();
   return aqmtest::Finish("TestPeriodic");
 }

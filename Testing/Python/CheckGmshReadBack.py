@@ -232,8 +232,8 @@ def read_msh41(path):
 
 
 def periodic_links(path):
-    """The $Periodic section of an MSH 4.1 file: {(dim, tag, master): (translation, [(node,
-    master node)], sorted)} (empty without the section)."""
+    """The $Periodic section of an MSH 4.1 file: {(dim, tag, master): (its 16 affine numbers by
+    rows, [(node, master node)], sorted)} (empty without the section)."""
     with open(path) as f:
         text = f.read()
     if "$Periodic\n" not in text:
@@ -247,7 +247,7 @@ def periodic_links(path):
         count = int(values[at])
         pairs = [(int(values[at + 1 + 2 * k]), int(values[at + 2 + 2 * k])) for k in range(count)]
         at += 1 + 2 * count
-        links[(dim, tag, master)] = ((affine[3], affine[7], affine[11]), sorted(pairs))
+        links[(dim, tag, master)] = (affine, sorted(pairs))
     return links
 
 
@@ -381,8 +381,9 @@ def main(argv):
     check(one_d == wanted, "one 1D physical group per loop, per curve and per interface: %s"
           % one_d)
 
-    # Periodic boundaries (the .vtu's PeriodicSource): our $Periodic section pairs nodes apart by
-    # their link's translation and names every image point, and gmsh keeps it as it is.
+    # Periodic boundaries (the .vtu's PeriodicSource): our $Periodic section pairs nodes that
+    # their link's affine map takes one onto the other and names every image point, and gmsh
+    # keeps it as it is.
     coords, source = vtu_periodic(vtu)
     ours, theirs = periodic_links(msh), periodic_links(back)
     if source is not None or ours:
@@ -390,13 +391,15 @@ def main(argv):
               % (sum(s >= 0 for s in (source or [])), len(ours), len(theirs)))
         check(source is not None and ours, "a PeriodicSource array and a $Periodic section")
         named, apart = set(), 0
-        for (dim, tag, master), (shift, pairs) in ours.items():
+        for (dim, tag, master), (m, pairs) in ours.items():
             for image, master_node in pairs:
                 a, b = coords[image - 1], coords[master_node - 1]
-                apart += any(abs(a[k] - b[k] - shift[k]) > 1e-9 for k in range(3))
+                moved = [sum(m[4 * r + k] * b[k] for k in range(3)) + m[4 * r + 3]
+                         for r in range(3)]
+                apart += any(abs(a[k] - moved[k]) > 1e-9 for k in range(3))
                 named.add(image - 1)
-        check(apart == 0, "every pair of the $Periodic section apart by its translation (%d not)"
-              % apart)
+        check(apart == 0, "every pair of the $Periodic section taken one onto the other by its "
+              "link's affine map (%d not)" % apart)
         images = {p for p, s in enumerate(source or []) if s >= 0}
         check(images <= named, "every image point of the .vtu in a link (%d missing)"
               % len(images - named))

@@ -14,7 +14,8 @@ edges coloured by the mesh's "BoundaryCurve" point array at their first point), 
 against linear ones around a round hole of the case with holes (docs/images/holes_quad9.png),
 the four regions of the materials case, their interfaces followed
 (docs/images/materials_regions.png), and the wavy channel periodic in x beside its copy moved by
-its period, the nodes of its outlet on those of its inlet (docs/images/periodic_channel.png).
+its period, the nodes of its outlet on those of its inlet (docs/images/periodic_channel.png), and
+the rotor's sector beside its copy rotated by 45 degrees (docs/images/periodic_sector.png).
 
     xvfb-run -a -s "-screen 0 1024x768x24 -noreset" pvbatch --no-mpi Examples/quality_pictures.py \\
         --plugin build/lib/paraview-5.11/plugins/AnisotropicQuadMesher/AnisotropicQuadMesher.so \\
@@ -238,19 +239,26 @@ def regions_picture(mesher_cls, data, name, mode_args, out):
     return cells, len(between)
 
 
-def periodic_picture(mesher_cls, data, name, mode_args, shift, out):
-    """The mesh of a domain periodic by `shift` (PeriodicTranslation1) beside its copy moved by
-    `shift`: the edges grey, the copy's blue, the points that have a source (PeriodicSource) as
-    black dots, where the copy's source points fall on them. Returns (cells, image points)."""
+def periodic_picture(mesher_cls, data, name, mode_args, shift, out, degrees=0.0, size=(1600, 640)):
+    """The mesh of a domain periodic by `shift` (PeriodicTranslation1), or by a rotation of
+    `degrees` about the origin (PeriodicRotation), beside its copy moved so: the edges grey, the
+    copy's blue, the points that have a source (PeriodicSource) as black dots, where the copy's
+    source points fall on them. Returns (cells, image points)."""
     reader = XMLPolyDataReader(FileName=[os.path.join(data, name)])
-    mesh = mesher_cls(Input=reader, PeriodicTranslation1=list(shift), **mode_args)
+    periodic = (dict(PeriodicRotation=[0.0, 0.0, degrees]) if degrees
+                else dict(PeriodicTranslation1=list(shift)))
+    mesh = mesher_cls(Input=reader, **periodic, **mode_args)
     mesh.UpdatePipeline()
     grid = servermanager.Fetch(mesh)
     source = grid.GetPointData().GetArray("PeriodicSource")
     images = [p for p in range(grid.GetNumberOfPoints()) if source.GetValue(p) >= 0]
     copy = pvs.Transform(Input=mesh)
-    copy.Transform.Translate = [shift[0], shift[1], 0.0]
-    view = white_view([1600, 640])
+    if degrees:
+        copy.Transform.Rotate = [0.0, 0.0, degrees]
+    else:
+        copy.Transform.Translate = [shift[0], shift[1], 0.0]
+    copy.UpdatePipeline()
+    view = white_view(list(size))
     for shown_source, colour in ((mesh, [0.35, 0.35, 0.35]), (copy, [0.2, 0.45, 0.85])):
         shown = Show(shown_source, view)
         shown.SetRepresentationType("Wireframe")
@@ -273,11 +281,14 @@ def periodic_picture(mesher_cls, data, name, mode_args, shift, out):
     shown.RenderPointsAsSpheres = 1
     shown.ColorArrayName = ["POINTS", ""]
     shown.AmbientColor = shown.DiffuseColor = [0.0, 0.0, 0.0]
-    x0, x1, y0, y1 = grid.GetBounds()[:4]
+    both = servermanager.Fetch(copy).GetBounds()
+    mine = grid.GetBounds()
+    x0, x1 = min(mine[0], both[0]), max(mine[1], both[1])
+    y0, y1 = min(mine[2], both[2]), max(mine[3], both[3])
     view.CameraParallelProjection = 1
-    look_at(view, 0.5 * (x0 + x1 + shift[0]), 0.5 * (y0 + y1 + shift[1]),
-            0.55 * max(y1 - y0 + abs(shift[1]), (x1 - x0 + abs(shift[0])) * 640 / 1600.0))
-    SaveScreenshot(out, view, ImageResolution=[1600, 640])
+    look_at(view, 0.5 * (x0 + x1), 0.5 * (y0 + y1),
+            0.55 * max(y1 - y0, (x1 - x0) * size[1] / float(size[0])))
+    SaveScreenshot(out, view, ImageResolution=list(size))
     for r in list(view.Representations):
         view.Representations.remove(r)
     view.ViewSize = [900, 900]
@@ -351,6 +362,10 @@ def main():
     cells, images = periodic_picture(mesher, args.data, "periodic_channel.vtp", mode, (100.0, 0.0),
                                      os.path.join(args.out, "periodic_channel.png"))
     print("periodic_channel: %d cells, %d points paired with their sources" % (cells, images))
+    cells, images = periodic_picture(mesher, args.data, "periodic_sector.vtp", mode, (0.0, 0.0),
+                                     os.path.join(args.out, "periodic_sector.png"), 45.0,
+                                     (900, 900))
+    print("periodic_sector: %d cells, %d points paired with their sources" % (cells, images))
 
 
 if __name__ == "__main__":

@@ -386,7 +386,8 @@ def main(argv):
         channel = XMLPolyDataReader(
             FileName=[os.path.join(os.path.dirname(data_path), "periodic_channel.vtp")])
         periodic = globals()["AnisotropicQuadMesher"](Input=channel)
-        default = list(periodic.PeriodicTranslation1) + list(periodic.PeriodicTranslation2)
+        default = (list(periodic.PeriodicTranslation1) + list(periodic.PeriodicTranslation2) +
+                   list(periodic.PeriodicRotation))
         periodic.MetricMode = "Direction/Size/Aspect"
         periodic.DirectionArray = "X2"
         periodic.SizeArray = "BaseSize"
@@ -396,7 +397,7 @@ def main(argv):
         sources = servermanager.Fetch(periodic).GetPointData().GetArray("PeriodicSource")
         paired = sum(sources.GetValue(i) >= 0 for i in range(sources.GetNumberOfTuples())) \
             if sources else 0
-        check(default == [0.0, 0.0, 0.0, 0.0] and paired >= 3,
+        check(default == [0.0] * 7 and paired >= 3,
               "Periodic Translation: default %s, %d points paired" % (default, paired))
 
     # 5. Mesh adaptation: the metric from the bundled front's Hessian, meshed in Tensor mode.

@@ -489,6 +489,85 @@ void TwoHoles()
   AQM_CHECK(links[0] == 4, "two holes: " << links[0] << " point links (the second hole's corners)");
 }
 
+/// Checks the PeriodicSource array of a valid mesh of a sector of the annulus 1 <= r <= 2 between
+/// the angles 0 and `degrees`, periodic by the rotation by `degrees` about the origin: every point
+/// of its side at `degrees` (within 1e-9) has as source the point it is rotated from, no other
+/// point one; that side has as many points as the side at 0, at least 5.
+void CheckRotated(const std::string& what, vtkUnstructuredGrid* mesh, double degrees)
+{
+  AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(mesh, "MeshValidity")),
+    what << ": " << aqmtest::FieldString(mesh, "MeshValidity"));
+  const double c = std::cos(degrees * M_PI / 180.0), s = std::sin(degrees * M_PI / 180.0);
+  vtkDataArray* source = mesh->GetPointData()->GetArray("PeriodicSource");
+  AQM_CHECK(source, what << ": no PeriodicSource array");
+  int images = 0, onFirst = 0;
+  for (vtkIdType p = 0; source && p < mesh->GetNumberOfPoints(); ++p)
+  {
+    const auto x = At(mesh, p);
+    const double r = std::hypot(x[0], x[1]);
+    // On the side at `degrees`: across it, within 1e-9.
+    const bool onImage =
+      std::fabs(s * x[0] - c * x[1]) <= 1e-9 && r >= 1.0 - 1e-9 && r <= 2.0 + 1e-9;
+    onFirst += std::fabs(x[1]) <= 1e-9 && x[0] >= 1.0 - 1e-9 && x[0] <= 2.0 + 1e-9;
+    const vtkIdType from = static_cast<vtkIdType>(source->GetTuple1(p));
+    if (!onImage)
+    {
+      AQM_CHECK(from == -1, what << ": point " << p << " off the side has source " << from);
+      continue;
+    }
+    ++images;
+    const auto y = from >= 0 ? At(mesh, from) : std::array<double, 3>{ { 1e9, 1e9, 0 } };
+    AQM_CHECK(std::hypot(c * y[0] - s * y[1] - x[0], s * y[0] + c * y[1] - x[1]) <= 1e-9,
+      what << ": point " << p << " is not its source " << from << " rotated");
+  }
+  AQM_CHECK(images == onFirst && images >= 5,
+    what << ": " << images << " points on the side at " << degrees << " degrees, " << onFirst
+         << " at 0");
+}
+
+/// A sector of the annulus of two regions, periodic by a rotation: 1 <= r <= 2 between 0 and 45
+/// degrees as 10 x 15 polar quads, region 1 within r = 1.5, region 2 beyond (a rotor's iron and
+/// its magnets). Each side is two pieces, one per region, so the links are three corners' (the
+/// interface's end among them) and two pieces'.
+void RegionsSector()
+{
+  const int nr = 10, nt = 15;
+  std::vector<std::array<double, 3>> pts;
+  for (int j = 0; j <= nr; ++j)
+  {
+    const double r = 1.0 + static_cast<double>(j) / nr;
+    for (int i = 0; i <= nt; ++i)
+    {
+      const double t = M_PI / 4.0 * i / nt;
+      pts.push_back(i < nt
+          ? std::array<double, 3>{ { r * std::cos(t), r * std::sin(t), 0.0 } }
+          : std::array<double, 3>{ { r * std::sqrt(0.5), r * std::sqrt(0.5), 0.0 } });
+    }
+  }
+  std::vector<std::vector<vtkIdType>> quads;
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (int j = 0; j < nr; ++j)
+  {
+    for (int i = 0; i < nt; ++i)
+    {
+      const vtkIdType a = j * (nt + 1) + i;
+      quads.push_back({ a, a + nt + 1, a + nt + 2, a + 1 });
+      region->InsertNextValue(j < nr / 2 ? 1 : 2);
+    }
+  }
+  auto input = aqmtest::MakePolyData(pts, quads, {});
+  input->GetCellData()->AddArray(region);
+  const double none[2] = { 0.0, 0.0 }, rotation[3] = { 0.0, 0.0, 45.0 };
+  const Run run = MeshIt(input, false, none, none, VTK_QUAD, "Region", 0.06, rotation);
+  AQM_CHECK(run.Errors.empty(), "regions sector: " << run.Errors);
+  AQM_CHECK(run.Mesh->GetCellData()->GetArray("Region"), "regions sector: no Region array");
+  CheckRotated("regions sector", run.Mesh, 45.0);
+  const auto links = CheckGmshLinks("regions sector", run.Mesh);
+  AQM_CHECK(links[0] == 3 && links[1] == 2,
+    "regions sector: " << links[0] << " point links and " << links[1] << " curve links");
+}
+
 /// A sector of the annulus 1 <= r <= 2 between the angles 0 and 60 degrees (its arcs every 3
 /// degrees, its straight sides in four segments, the second the first rotated), periodic by the
 /// rotation by 60 degrees about the origin, linear and 9-node: every point of the side at 60
@@ -533,32 +612,7 @@ void Sector()
       std::string("sector") + (cellType == VTK_QUAD ? "" : " (9-node cells)");
     const Run run = MeshIt(input, false, none, none, cellType, nullptr, 0.06, rotation);
     AQM_CHECK(run.Errors.empty(), what << ": " << run.Errors);
-    AQM_CHECK(aqmtest::IsValidMesh(aqmtest::FieldString(run.Mesh, "MeshValidity")),
-      what << ": " << aqmtest::FieldString(run.Mesh, "MeshValidity"));
-    vtkDataArray* source = run.Mesh->GetPointData()->GetArray("PeriodicSource");
-    AQM_CHECK(source, what << ": no PeriodicSource array");
-    int images = 0, onFirst = 0;
-    for (vtkIdType p = 0; source && p < run.Mesh->GetNumberOfPoints(); ++p)
-    {
-      const auto x = At(run.Mesh, p);
-      const double r = std::hypot(x[0], x[1]);
-      // On the side at 60 degrees: across it, within 1e-9.
-      const bool onImage =
-        std::fabs(s * x[0] - c * x[1]) <= 1e-9 && r >= 1.0 - 1e-9 && r <= 2.0 + 1e-9;
-      onFirst += std::fabs(x[1]) <= 1e-9 && x[0] >= 1.0 - 1e-9 && x[0] <= 2.0 + 1e-9;
-      const vtkIdType from = static_cast<vtkIdType>(source->GetTuple1(p));
-      if (!onImage)
-      {
-        AQM_CHECK(from == -1, what << ": point " << p << " off the side has source " << from);
-        continue;
-      }
-      ++images;
-      const auto y = from >= 0 ? At(run.Mesh, from) : std::array<double, 3>{ { 1e9, 1e9, 0 } };
-      AQM_CHECK(std::hypot(c * y[0] - s * y[1] - x[0], s * y[0] + c * y[1] - x[1]) <= 1e-9,
-        what << ": point " << p << " is not its source " << from << " rotated");
-    }
-    AQM_CHECK(images == onFirst && images >= 5,
-      what << ": " << images << " points on the side at 60 degrees, " << onFirst << " at 0");
+    CheckRotated(what, run.Mesh, 60.0);
     const auto links = CheckGmshLinks(what, run.Mesh);
     AQM_CHECK(links[0] == 2 && links[1] == 1,
       what << ": " << links[0] << " point links and " << links[1] << " curve links");
@@ -611,6 +665,7 @@ int main(int argc, char* argv[])
   UnitCell();
   TwoHoles();
   Sector();
+  RegionsSector();
   WriterErrors();
   return aqmtest::Finish("TestPeriodic");
 }

@@ -1042,9 +1042,10 @@ CHANNEL_WAVE = 8.0
 
 
 def channel_wall(x):
-    """The bottom wall's height and slope at x (the top wall is it raised by CHANNEL_HEIGHT)."""
+    """The bottom wall's height and slope at x (the top wall is it raised by CHANNEL_HEIGHT): a
+    crest at the inlet and the outlet, where the wall is level and the sides meet it square."""
     k = 2.0 * math.pi / CHANNEL_PERIOD
-    return CHANNEL_WAVE * math.sin(k * x), CHANNEL_WAVE * k * math.cos(k * x)
+    return CHANNEL_WAVE * math.cos(k * x), -CHANNEL_WAVE * k * math.sin(k * x)
 
 
 def channel_law(x, y):
@@ -1057,7 +1058,7 @@ def channel_law(x, y):
 
 
 def case_periodic_channel():
-    """The channel between the walls y = 8 sin(2 pi x / 100) and 50 above it, for x in [0, 100],
+    """The channel between the walls y = 8 cos(2 pi x / 100) and 50 above it, for x in [0, 100],
     as 50 x 40 quads (columns every 2, rows evenly between the walls); its left and right sides
     have the same points, 100 apart."""
     nx, ny = 50, 40
@@ -1065,7 +1066,7 @@ def case_periodic_channel():
     for j in range(ny + 1):
         for i in range(nx + 1):
             x = CHANNEL_PERIOD * i / nx
-            yb = channel_wall(x)[0] if 0 < i < nx else 0.0
+            yb = channel_wall(x)[0] if 0 < i < nx else CHANNEL_WAVE
             pts.append((x, yb + CHANNEL_HEIGHT * j / ny))
     quads = []
     for j in range(ny):

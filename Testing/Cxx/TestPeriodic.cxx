@@ -1,16 +1,18 @@
-// Periodic boundaries (vtkAnisotropicMeshingBase::PeriodicTranslation1/2, Filters/Core/
-// aqmPeriodic.h). On the bundled wavy channel (Data/periodic_channel.vtp, periodic in x by 100),
-// on the bundled materials case periodic in x (regions: its sides in regions 1 and 3), on a
-// laminate of two regions periodic both ways and on a cell with a hole periodic both ways (both
-// built here, a metric at 30 degrees to the sides), linear and 9-node: the mesh valid; every
-// point on an image side has as PeriodicSource the point at its position less the translation
-// (the corners of a cell periodic both ways: the one corner that is no image), every other point
-// -1, the sources one for one; the same mesh twice. Without the translation the sides' nodes do
-// not match (the check can fail). The Gmsh writer's $Periodic section: its links, each pair of
-// nodes apart by its link's translation. Errors, with empty output: a translation pairing no
-// curve, a curve both image and source, a translation of zero length, regions meeting an image
-// and its source at different places (materials periodic in y); the writer's bad PeriodicSource
-// arrays. Usage: TestPeriodic DATA_DIR
+// Periodic boundaries (vtkAnisotropicMeshingBase::PeriodicTranslation1/2 and PeriodicRotation,
+// Filters/Core/aqmPeriodic.h). On the bundled wavy channel (Data/periodic_channel.vtp, periodic in
+// x by 100), on the bundled materials case periodic in x (regions: its sides in regions 1 and 3),
+// and, built here under a metric at 30 degrees to the sides, on a laminate of two regions and a
+// cell with a hole (both periodic both ways), two translated holes (their sides run the same way
+// as their sources), a sector of 60 degrees periodic by its rotation and one of 45 degrees of two
+// regions, linear and 9-node: the mesh valid; every point on an image side has as PeriodicSource
+// the point that the motion moves onto it (the corners of a cell periodic both ways: the one
+// corner that is no image), every other point -1, the sources one for one; the same mesh again,
+// on one thread and on two. Without the translation the sides' nodes do not match (the check can
+// fail). The Gmsh writer's $Periodic section: its links rigid motions, each taking its pairs'
+// sources onto their images. Errors, with empty output: a motion pairing no curve (a rotation
+// about another centre too), a curve both image and source, a translation of zero length,
+// regions meeting an image and its source at different places (materials periodic in y); the
+// writer's bad PeriodicSource arrays. Usage: TestPeriodic DATA_DIR
 #include "aqmTest.h"
 
 #include "Core/aqmError.h"
@@ -24,6 +26,7 @@
 #include "vtkIntArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -298,8 +301,15 @@ void Channel(const std::string& dataDir)
     AQM_CHECK(run.Errors.empty(), what << ": " << run.Errors);
     CheckSources(what, run.Mesh, { { { 100.0, 0.0 } } }, { 100.0 });
     AQM_CHECK(Mismatch(run.Mesh, 0, 100.0, 100.0) <= 1e-9, what << ": the sides differ");
-    const Run again = MeshIt(input, true, t, none, cellType);
-    AQM_CHECK(SamePoints(run.Mesh, again.Mesh), what << ": not the same mesh twice");
+    // The same mesh again, on one thread and on two.
+    for (const int threads : { 1, 2 })
+    {
+      vtkSMPTools::Initialize(threads);
+      const Run again = MeshIt(input, true, t, none, cellType);
+      AQM_CHECK(SamePoints(run.Mesh, again.Mesh),
+        what << ": not the same mesh again on " << threads << " thread(s)");
+    }
+    vtkSMPTools::Initialize(0);
     const auto links = CheckGmshLinks(what, run.Mesh);
     AQM_CHECK(links[0] == 2 && links[1] == 1,
       what << ": " << links[0] << " point links and " << links[1] << " curve links");
@@ -654,6 +664,7 @@ void WriterErrors()
 
 int main(int argc, char* argv[])
 {
+  vtkSMPTools::SetBackend("STDThread");
   if (argc < 2)
   {
     std::cerr << "usage: TestPeriodic DATA_DIR\n";

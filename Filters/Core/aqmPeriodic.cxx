@@ -245,12 +245,16 @@ std::vector<int> PeriodicSources(
   {
     return source;
   }
-  const double tol = PeriodicTolerance * Norm(domain.GetHi() - domain.GetLo());
+  // A point is on the boundary within the validity check's 1e-9 of the extent (the mesh's
+  // boundary nodes lie on it to rounding; a node of a thin layer near it does not); its partner
+  // within PeriodicTolerance, as far as an image's points may be from its moved source's.
+  const double extent = Norm(domain.GetHi() - domain.GetLo());
+  const double on = 1e-9 * extent, tol = PeriodicTolerance * extent;
   // The points on the boundary, by x.
   std::vector<int> onBoundary;
   for (size_t p = 0; p < points.size(); ++p)
   {
-    if (domain.Nearest(points[p], tol, false).Loop >= 0)
+    if (domain.Nearest(points[p], on, false).Loop >= 0)
     {
       onBoundary.push_back(static_cast<int>(p));
     }
@@ -259,12 +263,12 @@ std::vector<int> PeriodicSources(
     [&](int a, int b)
     { return points[a].x < points[b].x || (points[a].x == points[b].x && a < b); });
   // The boundary points on the polyline `line`.
-  auto on = [&](const Loop& line)
+  auto onLine = [&](const Loop& line)
   {
     std::vector<int> found;
     for (const int p : onBoundary)
     {
-      if (OnLine(points[p], line, tol))
+      if (OnLine(points[p], line, on))
       {
         found.push_back(p);
       }
@@ -280,8 +284,8 @@ std::vector<int> PeriodicSources(
   };
   for (const PeriodicChain& c : chains)
   {
-    const std::vector<int> image = on(ChainPoints(domain, c.Image));
-    std::vector<int> sources = on(c.Source);
+    const std::vector<int> image = onLine(ChainPoints(domain, c.Image));
+    std::vector<int> sources = onLine(c.Source);
     std::sort(sources.begin(), sources.end());
     std::vector<int> found;
     for (const int p : image)

@@ -49,8 +49,9 @@ std::vector<PeriodicSet> RegionPeriodicSets(
   const std::vector<Domain>& regions, const Domain& whole, double featureAngleDeg,
   const std::function<Vec2(Vec2)>& toWorld = [](Vec2 p) { return p; });
 
-/// For every point of `points` on a periodic image of `domain` (within PeriodicTolerance of the
-/// extent), the index of the point that the image's motion moves onto it (its source), -1 at
+/// For every point of `points` on a periodic image of `domain` (within 1e-9 of the extent, the
+/// validity check's tolerance), the index of the point that the image's motion moves onto it
+/// (within PeriodicTolerance: its source), -1 at
 /// the others; a point on two images (the corners of a cell periodic both ways) the source of its
 /// source, so that every image point names a point that is no image (its master). Throws InputError
 /// when a point on an image has no source, or a point on a source no image (a mesh whose periodic

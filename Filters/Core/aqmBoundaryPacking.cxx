@@ -141,6 +141,25 @@ BoundaryNode NodeAt(const Loop& loop, int l, const ArcTable& t, double s)
   return node;
 }
 
+/// A node placed on a chain's own count + 1 points (at its segment and parameter there), moved to
+/// the segment and parameter of a loop of n points whose points first .. first + count the chain
+/// runs, in the opposite order when `reversed`. Its position is left as it is.
+void ToLoopSegment(BoundaryNode& node, int first, int count, bool reversed, int n)
+{
+  if (!reversed)
+  {
+    node.Segment = (first + node.Segment) % n;
+    return;
+  }
+  node.Segment = (first + count - node.Segment - 1) % n;
+  node.T = 1.0 - node.T;
+  if (node.T >= 1.0)
+  {
+    node.Segment = (node.Segment + 1) % n;
+    node.T = 0.0;
+  }
+}
+
 /// Node k of the `cells` of a periodic image: where node k of its source is (node cells - k,
 /// reversed), on the image's own segments at the same parameter. `table` is the source's.
 BoundaryNode ImageNode(
@@ -148,17 +167,8 @@ BoundaryNode ImageNode(
 {
   const int n = static_cast<int>(loop.size());
   const int j = image.Reversed ? cells - k : k;
-  const BoundaryNode at = NodeAt(image.Source, image.Image.Loop, table, table.Length * j / cells);
-  BoundaryNode node;
-  node.Loop = image.Image.Loop;
-  node.Segment =
-    (image.Image.First + (image.Reversed ? image.Image.Count - at.Segment - 1 : at.Segment)) % n;
-  node.T = image.Reversed ? 1.0 - at.T : at.T;
-  if (node.T >= 1.0)
-  {
-    node.Segment = (node.Segment + 1) % n;
-    node.T = 0.0;
-  }
+  BoundaryNode node = NodeAt(image.Source, image.Image.Loop, table, table.Length * j / cells);
+  ToLoopSegment(node, image.Image.First, image.Image.Count, image.Reversed, n);
   const Vec2 a = loop[node.Segment], b = loop[(node.Segment + 1) % n];
   node.X = node.T == 0.0 ? a : a + node.T * (b - a);
   return node;
@@ -282,21 +292,7 @@ BoundaryPacking PackBoundary(const Domain& domain, const std::function<Metric(Ve
         const int j = chain.Reversed ? cells[c] - k : k;
         BoundaryNode node =
           NodeAt(chain.P, static_cast<int>(l), tables[c], tables[c].Length * j / cells[c]);
-        const int count = static_cast<int>(chain.P.size()) - 1;
-        if (!chain.Reversed)
-        {
-          node.Segment = (corners[c] + node.Segment) % n;
-        }
-        else
-        {
-          node.Segment = (corners[c] + count - node.Segment - 1) % n;
-          node.T = 1.0 - node.T;
-          if (node.T >= 1.0)
-          {
-            node.Segment = (node.Segment + 1) % n;
-            node.T = 0.0;
-          }
-        }
+        ToLoopSegment(node, corners[c], static_cast<int>(chain.P.size()) - 1, chain.Reversed, n);
         out.Nodes.push_back(node);
       }
     }

@@ -50,15 +50,6 @@ std::string Describe(const Domain& domain, const Piece& p, const std::function<V
   return s.str();
 }
 
-/// Whether point p lies on segment [a, b] within tol.
-bool OnSegment(Vec2 p, Vec2 a, Vec2 b, double tol)
-{
-  const Vec2 d = b - a;
-  const double dd = Dot(d, d);
-  const double t = dd > 0.0 ? std::clamp(Dot(p - a, d) / dd, 0.0, 1.0) : 0.0;
-  return Norm(p - (a + t * d)) <= tol;
-}
-
 /// Whether chain b of domain `db` is chain a of domain `da` moved by m, point for point, in the
 /// opposite order (`reversed`) or the same, within tol.
 bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b, const Motion& m,
@@ -78,21 +69,6 @@ bool Matches(const Domain& da, const Piece& a, const Domain& db, const Piece& b,
   return true;
 }
 
-/// The periodic image `image` with its source, chain `source` of domain `ds` (its points).
-PeriodicChain Link(
-  const Piece& image, const Domain& ds, const Piece& source, bool reversed, const Motion& m)
-{
-  PeriodicChain c;
-  c.Image = image;
-  for (int k = 0; k <= source.Count; ++k)
-  {
-    c.Source.push_back(PointOf(ds, source, k));
-  }
-  c.Reversed = reversed;
-  c.Map = m;
-  return c;
-}
-
 /// The points of a domain's chain.
 Loop ChainPoints(const Domain& domain, const Piece& p)
 {
@@ -104,11 +80,24 @@ Loop ChainPoints(const Domain& domain, const Piece& p)
   return points;
 }
 
+/// The periodic image `image` with its source, chain `source` of domain `ds` (its points).
+PeriodicChain Link(
+  const Piece& image, const Domain& ds, const Piece& source, bool reversed, const Motion& m)
+{
+  PeriodicChain c;
+  c.Image = image;
+  c.Source = ChainPoints(ds, source);
+  c.Reversed = reversed;
+  c.Map = m;
+  return c;
+}
+
+/// Whether p lies on the polyline `line` within tol.
 bool OnLine(Vec2 p, const Loop& line, double tol)
 {
   for (size_t k = 0; k + 1 < line.size(); ++k)
   {
-    if (OnSegment(p, line[k], line[k + 1], tol))
+    if (DistanceToSegment(p, line[k], line[k + 1]) <= tol)
     {
       return true;
     }

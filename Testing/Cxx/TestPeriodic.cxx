@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -182,23 +183,6 @@ double Mismatch(vtkUnstructuredGrid* mesh, int axis, double image, double shift)
   return worst;
 }
 
-bool SamePoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
-    a->GetNumberOfCells() != b->GetNumberOfCells())
-  {
-    return false;
-  }
-  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
-  {
-    if (At(a, p) != At(b, p))
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
 /// The rectangle [0, 2] x [0, 1] (its sides sampled every 0.25) with a hole of radius 0.3 at
 /// (1, 0.5), as closed polylines.
 vtkSmartPointer<vtkPolyData> Cell()
@@ -306,7 +290,7 @@ void Channel(const std::string& dataDir)
     {
       vtkSMPTools::Initialize(threads);
       const Run again = MeshIt(input, true, t, none, cellType);
-      AQM_CHECK(SamePoints(run.Mesh, again.Mesh),
+      AQM_CHECK(aqmtest::SamePoints(run.Mesh, again.Mesh),
         what << ": not the same mesh again on " << threads << " thread(s)");
     }
     vtkSMPTools::Initialize(0);
@@ -340,6 +324,34 @@ void Channel(const std::string& dataDir)
       "(" << b.T1[0] << ", " << b.T1[1] << "): the error " << run.Errors);
     AQM_CHECK(run.Mesh->GetNumberOfCells() == 0, "an output despite the error " << run.Errors);
   }
+}
+
+/// The background mesh of a grid of (rows + 1) x (cols + 1) points, row by row: its quads
+/// counter-clockwise, and the cell array "Region" labelling row j's quads label(j).
+vtkSmartPointer<vtkPolyData> LabelledGrid(const std::vector<std::array<double, 3>>& pts, int rows,
+  int cols, const std::function<int(int)>& label)
+{
+  std::vector<std::vector<vtkIdType>> quads;
+  vtkNew<vtkIntArray> region;
+  region->SetName("Region");
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int i = 0; i < cols; ++i)
+    {
+      const vtkIdType a = j * (cols + 1) + i;
+      std::vector<vtkIdType> q{ a, a + 1, a + cols + 2, a + cols + 1 };
+      const auto &p = pts[q[0]], &r = pts[q[2]], &u = pts[q[1]], &v = pts[q[3]];
+      if ((r[0] - p[0]) * (v[1] - u[1]) - (r[1] - p[1]) * (v[0] - u[0]) < 0.0)
+      {
+        std::reverse(q.begin() + 1, q.end());
+      }
+      quads.push_back(q);
+      region->InsertNextValue(label(j));
+    }
+  }
+  auto input = aqmtest::MakePolyData(pts, quads, {});
+  input->GetCellData()->AddArray(region);
+  return input;
 }
 
 /// Regions: the bundled materials case periodic in x (its left side in region 1, its right side
@@ -389,20 +401,7 @@ void Laminate()
       pts.push_back({ x, y, 0.0 });
     }
   }
-  std::vector<std::vector<vtkIdType>> quads;
-  vtkNew<vtkIntArray> region;
-  region->SetName("Region");
-  for (int j = 0; j < ny; ++j)
-  {
-    for (int i = 0; i < nx; ++i)
-    {
-      const vtkIdType a = j * (nx + 1) + i;
-      quads.push_back({ a, a + 1, a + nx + 2, a + nx + 1 });
-      region->InsertNextValue(j >= 4 && j < 7 ? 2 : 1);
-    }
-  }
-  auto input = aqmtest::MakePolyData(pts, quads, {});
-  input->GetCellData()->AddArray(region);
+  auto input = LabelledGrid(pts, ny, nx, [](int j) { return j >= 4 && j < 7 ? 2 : 1; });
   const double tx[2] = { 2.0, 0.0 }, ty[2] = { 0.0, 1.0 };
   const Run run = MeshIt(input, false, tx, ty, VTK_QUAD, "Region");
   AQM_CHECK(run.Errors.empty(), "laminate: " << run.Errors);
@@ -554,20 +553,7 @@ void RegionsSector()
           : std::array<double, 3>{ { r * std::sqrt(0.5), r * std::sqrt(0.5), 0.0 } });
     }
   }
-  std::vector<std::vector<vtkIdType>> quads;
-  vtkNew<vtkIntArray> region;
-  region->SetName("Region");
-  for (int j = 0; j < nr; ++j)
-  {
-    for (int i = 0; i < nt; ++i)
-    {
-      const vtkIdType a = j * (nt + 1) + i;
-      quads.push_back({ a, a + nt + 1, a + nt + 2, a + 1 });
-      region->InsertNextValue(j < nr / 2 ? 1 : 2);
-    }
-  }
-  auto input = aqmtest::MakePolyData(pts, quads, {});
-  input->GetCellData()->AddArray(region);
+  auto input = LabelledGrid(pts, nr, nt, [half = nr / 2](int j) { return j < half ? 1 : 2; });
   const double none[2] = { 0.0, 0.0 }, rotation[3] = { 0.0, 0.0, 45.0 };
   const Run run = MeshIt(input, false, none, none, VTK_QUAD, "Region", 0.06, rotation);
   AQM_CHECK(run.Errors.empty(), "regions sector: " << run.Errors);

@@ -632,22 +632,6 @@ void SolidCylinder()
     "solid cylinder: the limit along the interface " << limit);
 }
 
-bool SamePoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b)
-{
-  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
-    a->GetNumberOfCells() != b->GetNumberOfCells())
-  {
-    return false;
-  }
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    if (PointOf(a, i) != PointOf(b, i))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 }
 
 int main(int argc, char* argv[])
@@ -688,7 +672,7 @@ int main(int argc, char* argv[])
 
   // The same mesh again.
   const auto again = Mesh(input, "Region", errors);
-  AQM_CHECK(SamePoints(mesh, again), "materials: a second run differs");
+  AQM_CHECK(aqmtest::SamePoints(mesh, again), "materials: a second run differs");
 
   // One label everywhere: the mesh without regions, point for point.
   {
@@ -701,7 +685,7 @@ int main(int argc, char* argv[])
     one->GetCellData()->AddArray(same);
     const auto plain = Mesh(one, nullptr, errors);
     const auto single = Mesh(one, "Same", errors);
-    AQM_CHECK(SamePoints(plain, single), "one region: not the mesh without regions");
+    AQM_CHECK(aqmtest::SamePoints(plain, single), "one region: not the mesh without regions");
     auto* labels = vtkIntArray::SafeDownCast(single->GetCellData()->GetArray("Region"));
     AQM_CHECK(labels && labels->GetValueRange()[0] == 7 && labels->GetValueRange()[1] == 7,
       "one region: its label on every cell");

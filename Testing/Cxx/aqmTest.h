@@ -8,6 +8,7 @@
 #include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
+#include "vtkDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -148,6 +149,28 @@ inline std::string FieldString(vtkDataObject* o, const char* name)
 {
   auto* a = vtkStringArray::SafeDownCast(o->GetFieldData()->GetAbstractArray(name));
   return a && a->GetNumberOfValues() > 0 ? a->GetValue(0) : std::string();
+}
+
+/// Whether two meshes have the same numbers of points and cells and the same points, bit for bit
+/// (the same mesh twice: determinism).
+inline bool SamePoints(vtkDataSet* a, vtkDataSet* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+    a->GetNumberOfCells() != b->GetNumberOfCells())
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    std::array<double, 3> x, y;
+    a->GetPoint(i, x.data());
+    b->GetPoint(i, y.data());
+    if (x != y)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 /// True when a mesher output's "MeshValidity" text reports no invalid element, edge or node.

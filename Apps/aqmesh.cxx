@@ -146,9 +146,12 @@ Options:
   --no-rotate            no edge rotations at quads below a metric scaled Jacobian of 0.3
                          after the smoothing (default: rotated where that raises the worse
                          of the two quads by more than 0.05; none with --smoothing 0)
-  --global-alignment-max-nodes N  meshes with more free nodes skip the global solve; its cost
-                         grows faster than the node count (83k quads: 59 s with it, 7 s
-                         without)                                      (default 30000)
+  --global-alignment-max-nodes N  the global solve's largest count of free nodes: past it, it
+                         moves a window of N of them (its cost grows faster than the node
+                         count: 83k quads, 59 s on all, 7 s without)   (default 30000)
+  --global-alignment-window R  that window: the nodes with an edge more than 5 degrees off the
+                         metric's axes, the worst first, and R rings around them (0: no
+                         window, such meshes skip the solve)           (default 6)
   --size-scale S         multiply every size by S                       (default 1)
   --feature-angle DEG    corner threshold on the boundary's turning angle (default 30; vertices
                          turning by more than --max-boundary-turn are corners too)
@@ -372,7 +375,8 @@ int main(int argc, char* argv[])
   double sizeScale = 1.0, valenceCost = 0.3, angle = 0.0, featureAngle = 30.0, maxNodes = 5e6,
          maxTurn = 50.0, sagittaRatio = 0.5;
   int seed = 1, maxIterations = 200, threads = 0, initial = 2;
-  int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000;
+  int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000,
+      globalWindow = 6;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
        recut = true, rotate = true, repairAlignment = true, crossField = true, polish = true,
        interpolateScattered = false;
@@ -671,6 +675,13 @@ int main(int argc, char* argv[])
         return bad("--global-alignment-max-nodes needs a non-negative integer");
       globalMaxNodes = static_cast<int>(v);
     }
+    else if (a == "--global-alignment-window")
+    {
+      conversionOption = true;
+      if (!integer(v, 0.0, 1000.0))
+        return bad("--global-alignment-window needs an integer in [0, 1000]");
+      globalWindow = static_cast<int>(v);
+    }
     else if (a == "--max-boundary-turn")
     {
       if (!number(maxTurn) || !(maxTurn >= 5 && maxTurn <= 180))
@@ -733,7 +744,7 @@ int main(int argc, char* argv[])
   if (outputs.empty() && conversionOption)
   {
     std::string names = "--score, --augment, --valence-cost, --alignment, --smoothing, "
-                        "--global-alignment-max-nodes";
+                        "--global-alignment-max-nodes, --global-alignment-window";
     for (const auto& s : conversionSwitches)
     {
       names += std::string(", ") + s.first;
@@ -843,6 +854,7 @@ int main(int argc, char* argv[])
     mesher->SetGlobalAlignment(globalAlignment);
     mesher->SetAlignmentPolish(polish);
     mesher->SetGlobalAlignmentMaxNodes(globalMaxNodes);
+    mesher->SetGlobalAlignmentWindowRings(globalWindow);
     filter = mesher.GetPointer();
   }
   else

@@ -180,6 +180,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.Alignment.Global.Enabled = this->GlobalAlignment;
     settings.Alignment.Global.Polish = this->AlignmentPolish;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(this->GlobalAlignmentMaxNodes);
+    settings.Alignment.Global.WindowRings = this->GlobalAlignmentWindowRings;
     // Progress on the main thread, stage by stage, and abort (an empty output, no error).
     settings.Progress = aqm::StageProgress(this);
     using Clock = std::chrono::steady_clock;
@@ -490,4 +491,5 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GlobalAlignment: " << this->GlobalAlignment << "\n";
   os << indent << "AlignmentPolish: " << this->AlignmentPolish << "\n";
   os << indent << "GlobalAlignmentMaxNodes: " << this->GlobalAlignmentMaxNodes << "\n";
+  os << indent << "GlobalAlignmentWindowRings: " << this->GlobalAlignmentWindowRings << "\n";
 }

@@ -28,8 +28,8 @@
  * "MeshQuality" (JSON summary), "MeshValidity" (the result of the validity check, which the filter
  * enforces: an invalid mesh is an error, never an output), "Timings" (seconds per stage),
  * "GlobalAlignment" (JSON: whether the global alignment solve ran, its free nodes, whether it
- * skipped them past GlobalAlignmentMaxNodes, the round it kept, the polish's round and whether
- * it was kept) and "CleanUp" (JSON: the leftover
+ * skipped them past GlobalAlignmentMaxNodes or moved a window of them and how many, the round
+ * it kept, the polish's round and whether it was kept) and "CleanUp" (JSON: the leftover
  * triangles' regions recut, the edges rotated at poor quads, the alignment repair's node moves)
  * and "BoundaryCurves" (JSON: per boundary curve its number, loop, edges and end points).
  * Output port 1: the packed cells, as the output of vtkRectanglePacking.
@@ -234,8 +234,8 @@ public:
    * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
    * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
    * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
-   * lower) nor an edge out of the metric band. Default on; meshes with more free nodes than
-   * GlobalAlignmentMaxNodes skip it.
+   * lower) nor an edge out of the metric band. Default on; on meshes with more free nodes than
+   * GlobalAlignmentMaxNodes it moves a window of them (GlobalAlignmentWindowRings).
    */
   vtkSetMacro(GlobalAlignment, bool);
   vtkGetMacro(GlobalAlignment, bool);
@@ -259,13 +259,25 @@ public:
 
   ///@{
   /**
-   * Meshes with more free nodes than this skip the global alignment solve (default 30,000). Its
-   * cost grows faster than the node count: the cylinder at sizes x0.25 (83,035 quads) took 59 s
-   * and 403 MB with it (7 s and 87 MB without; measured before Cauchy's weights), and meets every
-   * target of the issue there (alignment 0.3 / 3.1 degrees against 0.5 / 11.6).
+   * The most free nodes the global alignment solve moves (default 30,000): larger meshes get a
+   * window of that many (GlobalAlignmentWindowRings). Its cost grows faster than the node count:
+   * the cylinder at sizes x0.25 (83,035 quads) took 59 s and 403 MB with all of its nodes (7 s
+   * and 87 MB without the solve; measured before Cauchy's weights); with the window of 30,000,
+   * 10.2 s and 178 MB, alignment 0.30 / 2.63 degrees against 0.47 / 7.42 without the solve.
    */
   vtkSetClampMacro(GlobalAlignmentMaxNodes, int, 0, VTK_INT_MAX);
   vtkGetMacro(GlobalAlignmentMaxNodes, int);
+  ///@}
+
+  ///@{
+  /**
+   * On meshes with more free nodes than GlobalAlignmentMaxNodes, the global alignment solve moves
+   * a window of at most that many: the nodes with an edge more than 5 degrees off the metric's
+   * axes, the worst first, and their neighbours up to this many rings out; the other nodes stay.
+   * 0: no window, such meshes skip the solve. Default 6.
+   */
+  vtkSetClampMacro(GlobalAlignmentWindowRings, int, 0, 1000);
+  vtkGetMacro(GlobalAlignmentWindowRings, int);
   ///@}
 
   /// The mesh (port 0).
@@ -302,6 +314,7 @@ protected:
   bool GlobalAlignment = true;
   bool AlignmentPolish = true;
   int GlobalAlignmentMaxNodes = 30000;
+  int GlobalAlignmentWindowRings = 6;
 
 private:
   vtkAnisotropicQuadMesher(const vtkAnisotropicQuadMesher&) = delete;

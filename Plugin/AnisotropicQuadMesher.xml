@@ -224,7 +224,8 @@
           Very last, one global least-squares solve aligns the edges with the metric's axes (the
           misfit goes to few edges near the lattice's defects), never taking a quad's metric
           scaled Jacobian below 0.5 (unless it was lower) nor an edge out of the metric band.
-          Meshes with more free nodes than Global Alignment Max Nodes skip it.
+          On meshes with more free nodes than Global Alignment Max Nodes it moves a window of
+          them (Global Alignment Window Rings).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AlignmentPolish"
@@ -250,10 +251,24 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Meshes with more free nodes than this skip the global alignment solve. Its cost grows
-          faster than the node count: the cylinder case at sizes x0.25 (83,035 quads) took 59 s
-          with it and 7 s without, and is aligned better (90th percentile 3.1 degrees against
-          11.6).
+          The global alignment solve's largest count of free nodes: on larger meshes it moves a
+          window of that many (Global Alignment Window Rings). Its cost grows faster than the
+          node count: the cylinder case at sizes x0.25 (83,035 quads) took 59 s with all of them
+          and 7 s without the solve.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GlobalAlignmentWindowRings"
+                         label="Global Alignment Window Rings"
+                         command="SetGlobalAlignmentWindowRings"
+                         number_of_elements="1"
+                         default_values="6"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          On meshes with more free nodes than Global Alignment Max Nodes, the global alignment
+          solve moves a window of at most that many: the nodes with an edge more than 5 degrees
+          off the metric's axes, the worst first, and their neighbours up to this many rings out.
+          0: no window, such meshes skip the solve.
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Conversion">
@@ -270,6 +285,7 @@
         <Property name="GlobalAlignment"/>
         <Property name="AlignmentPolish"/>
         <Property name="GlobalAlignmentMaxNodes"/>
+        <Property name="GlobalAlignmentWindowRings"/>
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="OutputMode"/>

@@ -244,6 +244,8 @@ std::string GlobalAlignmentReport::ToJson() const
     ", \"FreeNodes\": " + std::to_string(this->FreeNodes) +
     ", \"MaxNodes\": " + std::to_string(this->MaxNodes) +
     ", \"Skipped\": " + std::string(this->Skipped ? "true" : "false") +
+    ", \"Windowed\": " + std::string(this->Windowed ? "true" : "false") +
+    ", \"WindowNodes\": " + std::to_string(this->WindowNodes) +
     ", \"RoundKept\": " + std::to_string(this->Round) +
     ", \"PolishRound\": " + std::to_string(this->PolishRound) +
     ", \"PolishKept\": " + std::string(this->PolishKept ? "true" : "false") + "}";
@@ -288,16 +290,59 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   std::vector<int> unknown(np, -1);
   const std::vector<Vec2> start = mesh.Points;
 
-  // The edges, linearised where the nodes start.
+  // The edges, linearised where the nodes start. Only the edges and quads with a node not held can
+  // change (on a window of a large mesh, a small part of it; SmoothQuads): the rounds visit those
+  // alone, and measure the metric at those quads' nodes alone.
   std::vector<char> onBoundary;
   const auto pairs = UniqueEdges(mesh.Quads, onBoundary);
-  std::vector<Edge> edges(pairs.size());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(pairs.size()),
+  // The quads with a node not held, their nodes and their edges (every edge with a node not
+  // held, and a few between held nodes, which the rounds hold harder with a poor quad's).
+  const int nq = static_cast<int>(mesh.Quads.size());
+  std::vector<int> active, activeQuads, logNodes;
+  {
+    std::vector<char> measured(np, 0), visited(pairs.size(), 0);
+    for (int q = 0; q < nq; ++q)
+    {
+      const auto& ids = mesh.Quads[q];
+      if (held[ids[0]] && held[ids[1]] && held[ids[2]] && held[ids[3]])
+      {
+        continue;
+      }
+      activeQuads.push_back(q);
+      for (int k = 0; k < 4; ++k)
+      {
+        const int v = ids[k], u = ids[(k + 1) % 4];
+        if (!measured[v])
+        {
+          measured[v] = 1;
+          logNodes.push_back(v);
+        }
+        const std::pair<int, int> key(std::min(u, v), std::max(u, v));
+        visited[std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin()] = 1;
+      }
+    }
+    for (size_t i = 0; i < pairs.size(); ++i)
+    {
+      if (visited[i])
+      {
+        active.push_back(static_cast<int>(i));
+      }
+    }
+  }
+  // Those edges alone, and where each is among them (-1: none).
+  std::vector<Edge> edges(active.size());
+  std::vector<int> slot(pairs.size(), -1);
+  for (size_t j = 0; j < active.size(); ++j)
+  {
+    slot[active[j]] = static_cast<int>(j);
+  }
+  vtkSMPTools::For(0, static_cast<vtkIdType>(active.size()),
     [&](vtkIdType b, vtkIdType e)
     {
-      for (vtkIdType i = b; i < e; ++i)
+      for (vtkIdType j = b; j < e; ++j)
       {
-        Edge& edge = edges[i];
+        const int i = active[j];
+        Edge& edge = edges[j];
         edge.A = pairs[i].first;
         edge.B = pairs[i].second;
         edge.Start = start[edge.B] - start[edge.A];
@@ -356,12 +401,12 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   std::vector<Metric> logs(np);
   auto nodeLogs = [&](const std::vector<Vec2>& x)
   {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    vtkSMPTools::For(0, static_cast<vtkIdType>(logNodes.size()),
       [&](vtkIdType b, vtkIdType e)
       {
-        for (vtkIdType v = b; v < e; ++v)
+        for (vtkIdType i = b; i < e; ++i)
         {
-          logs[v] = Log(metric(x[v]));
+          logs[logNodes[i]] = Log(metric(x[logNodes[i]]));
         }
       });
   };
@@ -375,23 +420,24 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       c.data(), 4, (logs[ids[0]] + logs[ids[1]] + logs[ids[2]] + logs[ids[3]]) * 0.25, m);
     return std::min(atCentroid, ofNodes);
   };
-  // Each quad's floor: the guard, or its quality before if lower.
-  const int nq = static_cast<int>(mesh.Quads.size());
-  std::vector<double> floor(nq);
+  // Each quad's floor: the guard, or its quality before if lower (the quads that cannot change
+  // are never poor).
+  std::vector<double> floor(nq, 0.0);
   nodeLogs(start);
-  vtkSMPTools::For(0, nq,
+  vtkSMPTools::For(0, static_cast<vtkIdType>(activeQuads.size()),
     [&](vtkIdType b, vtkIdType e)
     {
-      for (vtkIdType q = b; q < e; ++q)
+      for (vtkIdType i = b; i < e; ++i)
       {
-        floor[q] = QuadFloor(options.Guard, quality(start, static_cast<int>(q)));
+        floor[activeQuads[i]] = QuadFloor(options.Guard, quality(start, activeQuads[i]));
       }
     });
   // Which edge each quad side is.
   auto edgeIndex = [&](int a, int b)
   {
     const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-    return static_cast<size_t>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
+    return static_cast<size_t>(
+      slot[std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin()]);
   };
 
   // One round: the system of the edges' current weights, solved for the nodes not held (the
@@ -410,7 +456,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
     {
       return false;
     }
-    NormalEquations system(unknown, count, start, weights.size() + np);
+    NormalEquations system(unknown, count, start, weights.size() + count);
     for (const Edge& e : weights)
     {
       EdgeRow rows[4];
@@ -478,12 +524,12 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   auto findPoor = [&](const std::vector<Vec2>& trial)
   {
     nodeLogs(trial);
-    vtkSMPTools::For(0, nq,
+    vtkSMPTools::For(0, static_cast<vtkIdType>(activeQuads.size()),
       [&](vtkIdType b, vtkIdType e)
       {
-        for (vtkIdType q = b; q < e; ++q)
+        for (vtkIdType i = b; i < e; ++i)
         {
-          poor[q] = quality(trial, static_cast<int>(q)) < floor[q];
+          poor[activeQuads[i]] = quality(trial, activeQuads[i]) < floor[activeQuads[i]];
         }
       });
     return static_cast<int>(std::count(poor.begin(), poor.end(), 1));
@@ -515,7 +561,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       }
     }
   };
-  const int maxLeft = static_cast<int>(MaxLeftShare * edges.size());
+  const int maxLeft = static_cast<int>(MaxLeftShare * pairs.size());
 
   std::vector<Vec2> trial = start;
   // The last trial without a poor quad (kept if the rounds run out with edges still leaving the
@@ -531,7 +577,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   // and held nodes, for the band's repair rounds below.
   std::vector<Edge> bandEdges;
   std::vector<char> bandHeld;
-  int fewestLeft = static_cast<int>(edges.size()) + 1, fewestLeftRound = 0;
+  int fewestLeft = static_cast<int>(pairs.size()) + 1, fewestLeftRound = 0;
   for (int round = 1; round <= options.MaxRounds; ++round)
   {
     if (!solve(edges, held, trial))

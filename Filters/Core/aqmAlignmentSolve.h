@@ -156,10 +156,28 @@ struct GlobalAlignmentOptions
   double RobustSlope = 0.05; ///< Linear: tan(2.9 deg), above it an angle costs linearly
   int MinRounds = 5;         ///< rounds of reweighting at least
   int MaxRounds = 20;        ///< rounds at most
-  /// Meshes with more free nodes than this are left as they are: the rounds' factorisations grow
-  /// faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the cylinder
-  /// at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the solve).
+  /// The most free nodes a solve moves (AlignGlobally and PolishAlignment leave a mesh with more
+  /// as it is; SmoothQuads gives them a window of this many, below): the rounds' factorisations
+  /// grow faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the
+  /// cylinder at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the
+  /// solve).
   size_t MaxNodes = 30000;
+  /// Past MaxNodes free nodes, instead of no solve, a solve on a window of at most MaxNodes of
+  /// them (SmoothQuads): the nodes with an edge more than WindowSeedDegrees off the metric's axes,
+  /// the worst first, and their neighbours up to WindowRings rings out; the other nodes stay
+  /// (0 rings: no window, such meshes are left as they are). The rounds visit only the edges and
+  /// quads with a node the solve moves. Measured (aqmesh, seed 1; without -> with; docs/mesh.md):
+  /// the cylinder at sizes x0.25 (82,694 quads) alignment 0.47 / 7.42 -> 0.30 / 2.63 degrees,
+  /// metric scaled Jacobian min 0.58 -> 0.51, 7.8 -> 10.2 s, 87 -> 178 MB; the airfoil at x0.25
+  /// 0.62 / 7.66 -> 0.47 / 3.34, 7.7 -> 10.9 s; one ring 2.83 on the cylinder, seeds past 10
+  /// degrees 2.89 (six rings) and 3.93 (one).
+  int WindowRings = 6;
+  double WindowSeedDegrees = 5.0;
+  /// No window where the 90th percentile of the edges' angles is within this (degrees): the
+  /// solve's cost buys little there (without it, BenchmarkMesher's uniform square of a million
+  /// quads, 90th percentile under 1 degree, took a window of 30,000 nodes: 8.1 s and 450 MB end
+  /// to end instead of 5.6 s and 308 MB).
+  double WindowFromDegrees = 5.0;
   /// When no round is kept because more than 1% of the edges left the band (and some round had
   /// no poor quad), rounds from the one where the fewest left, holding the ends of the edges that
   /// leave it where they start (that round's, then each repair round's), up to 8, the first
@@ -189,13 +207,16 @@ struct GlobalAlignmentReport
   size_t FreeNodes = 0;
   size_t MaxNodes = 0;
   bool Skipped = false;
+  /// Past MaxNodes: whether the solve moved a window of the free nodes, and how many it held.
+  bool Windowed = false;
+  size_t WindowNodes = 0;
   int Round = 0;
   /// The polish: the round its solve kept (0: it did not run or kept none) and whether the mesh
   /// took it.
   int PolishRound = 0;
   bool PolishKept = false;
-  /// {"Enabled": ..., "FreeNodes": ..., "MaxNodes": ..., "Skipped": ..., "RoundKept": ...,
-  /// "PolishRound": ..., "PolishKept": ...}
+  /// {"Enabled": ..., "FreeNodes": ..., "MaxNodes": ..., "Skipped": ..., "Windowed": ...,
+  /// "WindowNodes": ..., "RoundKept": ..., "PolishRound": ..., "PolishKept": ...}
   std::string ToJson() const;
 };
 

@@ -723,6 +723,104 @@ int RepairEdgeLengths(NodeSearch& search, const MixedMesh& mesh, const Adjacency
   return moves;
 }
 
+/// The free nodes (colour >= 0) that the global solve moves on a mesh past its MaxNodes free
+/// nodes (GlobalAlignmentOptions::WindowRings): from the ends of the edges more than
+/// WindowSeedDegrees off the metric's axes (the metric at the edge's midpoint) with an end that
+/// is `movable` (an interior node: an edge between two boundary nodes keeps its angle), the worst
+/// first, ring by ring through the mesh's edges, up to WindowRings rings and MaxNodes nodes; none
+/// where the 90th percentile of every edge's angle (as aqmMeshQuality measures it, but for the
+/// metric taken at the midpoint) is within WindowFromDegrees.
+std::vector<char> AlignmentWindow(const MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
+  const Adjacency& neighbours, const std::vector<int>& colour, const std::vector<char>& movable,
+  const GlobalAlignmentOptions& options)
+{
+  const size_t np = mesh.Points.size();
+  // Each edge's angle, once, in the row of its lower end; then each node's worst.
+  std::vector<float> angle(neighbours.Items.size(), -1.0f);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(np),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType v = b; v < e; ++v)
+      {
+        for (int i = neighbours.Start[v]; i < neighbours.Start[v + 1]; ++i)
+        {
+          const int u = neighbours.Items[i];
+          if (u < v)
+          {
+            continue;
+          }
+          const Frame f = Decompose(metric(0.5 * (mesh.Points[u] + mesh.Points[v])));
+          if (!f.Isotropic())
+          {
+            angle[i] = static_cast<float>(AngleToAxes(mesh.Points[u] - mesh.Points[v], f));
+          }
+        }
+      }
+    });
+  std::vector<char> window(np, 0);
+  {
+    std::vector<double> angles;
+    for (float a : angle)
+    {
+      if (a >= 0.0f)
+      {
+        angles.push_back(a);
+      }
+    }
+    if (Percentile(std::move(angles), 0.9) <= options.WindowFromDegrees)
+    {
+      return window;
+    }
+  }
+  std::vector<float> worst(np, -1.0f);
+  for (size_t v = 0; v < np; ++v)
+  {
+    for (int i = neighbours.Start[v]; i < neighbours.Start[v + 1]; ++i)
+    {
+      const size_t u = static_cast<size_t>(neighbours.Items[i]);
+      if (u > v && angle[i] > options.WindowSeedDegrees && (movable[u] || movable[v]))
+      {
+        worst[v] = std::max(worst[v], angle[i]);
+        worst[u] = std::max(worst[u], angle[i]);
+      }
+    }
+  }
+  Release(angle);
+  std::vector<int> ring;
+  for (size_t v = 0; v < np; ++v)
+  {
+    if (colour[v] >= 0 && worst[v] >= 0.0f)
+    {
+      ring.push_back(static_cast<int>(v));
+    }
+  }
+  std::stable_sort(ring.begin(), ring.end(), [&](int a, int b) { return worst[a] > worst[b]; });
+  size_t count = std::min(ring.size(), options.MaxNodes);
+  ring.resize(count);
+  for (int v : ring)
+  {
+    window[v] = 1;
+  }
+  std::vector<int> next;
+  for (int r = 0; r < options.WindowRings && count < options.MaxNodes && !ring.empty(); ++r)
+  {
+    next.clear();
+    for (int v : ring)
+    {
+      for (int u : neighbours[v])
+      {
+        if (colour[u] >= 0 && !window[u] && count < options.MaxNodes)
+        {
+          window[u] = 1;
+          ++count;
+          next.push_back(u);
+        }
+      }
+    }
+    ring.swap(next);
+  }
+  return window;
+}
 }
 
 double MetricScaledJacobian(const std::array<Vec2, 4>& quad, const Metric& m)
@@ -1245,16 +1343,31 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     // (Not built where the solve would not run with them: it then runs with the boundary fixed.)
     GlobalSliding slide;
     std::vector<double> reach;
-    const size_t solveNodes = static_cast<size_t>(
+    const size_t freeNodes = static_cast<size_t>(
       std::count_if(colour.begin(), colour.end(), [](int c) { return c >= 0; }));
-    if (alignment.Global.Enabled && alignment.Global.Slide && domain &&
+    // Past MaxNodes free nodes, the solve moves a window of them (GlobalAlignmentOptions::
+    // WindowRings); `solveMovable` is `movable` within it.
+    std::vector<char> window, solveMovable = movable;
+    size_t solveNodes = freeNodes;
+    const bool windowed = alignment.Global.Enabled && freeNodes > alignment.Global.MaxNodes &&
+      alignment.Global.WindowRings > 0;
+    if (windowed)
+    {
+      window = AlignmentWindow(mesh, metric, neighbours, colour, movable, alignment.Global);
+      solveNodes = static_cast<size_t>(std::count(window.begin(), window.end(), 1));
+      for (size_t v = 0; v < np; ++v)
+      {
+        solveMovable[v] = movable[v] && window[v];
+      }
+    }
+    if (alignment.Global.Enabled && alignment.Global.Slide && domain && solveNodes > 0 &&
       solveNodes <= alignment.Global.MaxNodes)
     {
       reach.assign(np, 0.0);
       slide.Tangent.assign(np, Vec2{ 0.0, 0.0 });
       for (size_t v = 0; v < np; ++v)
       {
-        if (!sliding[v] || colour[v] < 0)
+        if (!sliding[v] || colour[v] < 0 || (windowed && !window[v]))
         {
           continue;
         }
@@ -1303,11 +1416,18 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     // Only the last attempt may repair the band (GlobalAlignmentOptions::RepairBand).
     GlobalAlignmentOptions sliding = alignment.Global;
     sliding.RepairBand = false;
-    if (!slide.Place || AlignGlobally(mesh, metric, movable, sliding, &slide, report) == 0)
+    Release(window);
+    if (!slide.Place || AlignGlobally(mesh, metric, solveMovable, sliding, &slide, report) == 0)
     {
-      AlignGlobally(mesh, metric, movable, alignment.Global, nullptr, report);
+      AlignGlobally(mesh, metric, solveMovable, alignment.Global, nullptr, report);
     }
-    PolishAlignment(mesh, metric, movable, alignment.Global, report);
+    PolishAlignment(mesh, metric, solveMovable, alignment.Global, report);
+    if (report && windowed)
+    {
+      report->FreeNodes = freeNodes;
+      report->Windowed = true;
+      report->WindowNodes = solveNodes;
+    }
   }
   return moves;
 }

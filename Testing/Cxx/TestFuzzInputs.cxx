@@ -360,11 +360,13 @@ std::string SetOption(vtkAnisotropicQuadMesher* m, Random& r)
     case 5:
       m->SetGlobalAlignment(r.Integer(0, 1));
       m->SetGlobalAlignmentMaxNodes(r.Integer(0, 3) * 1000);
+      m->SetGlobalAlignmentWindowRings(r.Integer(0, 8));
       m->SetRotatePoorQuads(r.Integer(0, 1));
       m->SetRepairAlignment(r.Integer(0, 1));
       what << "global alignment " << m->GetGlobalAlignment() << " up to "
-           << m->GetGlobalAlignmentMaxNodes() << ", rotations " << m->GetRotatePoorQuads()
-           << ", alignment repair " << m->GetRepairAlignment();
+           << m->GetGlobalAlignmentMaxNodes() << ", window " << m->GetGlobalAlignmentWindowRings()
+           << ", rotations " << m->GetRotatePoorQuads() << ", alignment repair "
+           << m->GetRepairAlignment();
       break;
     case 6:
       m->SetSizeScale(std::pow(2.0, r.Uniform(-1.5, 3.0)));

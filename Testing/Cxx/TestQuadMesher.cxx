@@ -82,7 +82,8 @@ void ConversionProperties(const std::string& dir)
       mesher->GetRotatePoorQuads() == core.RotatePoorQuads &&
       mesher->GetRepairAlignment() == core.RepairAlignment &&
       mesher->GetGlobalAlignment() == core.Alignment.Global.Enabled &&
-      static_cast<size_t>(mesher->GetGlobalAlignmentMaxNodes()) == core.Alignment.Global.MaxNodes,
+      static_cast<size_t>(mesher->GetGlobalAlignmentMaxNodes()) == core.Alignment.Global.MaxNodes &&
+      mesher->GetGlobalAlignmentWindowRings() == core.Alignment.Global.WindowRings,
     "the filter's conversion defaults are the core's");
   const auto& k = aqmcases::MesherCases[0];
   auto input = aqmtest::ReadCase(dir, k.File);
@@ -94,14 +95,16 @@ void ConversionProperties(const std::string& dir)
     double Valence;
     int Align, Smooth;
     bool Slide, Repair;
-    int MaxNodes = 30000; // fig10 has about 500 free nodes: 100 skips the global solve
+    int MaxNodes = 30000; // fig10 has about 500 free nodes: 100 moves a window of 100
+    int Window = 6;       // 0: past MaxNodes, no solve
   };
   for (const Combination& c :
     { Combination{ 1, 0, 0.3, 5, 4, true, true }, Combination{ 0, 1, 0.3, 5, 4, true, true },
       Combination{ 0, 6, 0.0, 5, 4, true, true }, Combination{ 0, 6, 0.05, 5, 4, true, true },
       Combination{ 0, 0, 0.3, 0, 4, true, true }, Combination{ 0, 0, 0.3, 5, 0, true, true },
       Combination{ 0, 0, 0.3, 5, 4, false, true }, Combination{ 0, 6, 0.3, 5, 4, true, false },
-      Combination{ 0, 6, 0.3, 5, 4, true, true, 100 } })
+      Combination{ 0, 6, 0.3, 5, 4, true, true, 100 },
+      Combination{ 0, 6, 0.3, 5, 4, true, true, 100, 0 } })
   {
     aqm::QuadMesherSettings settings;
     settings.Score = static_cast<aqm::MergeScore>(c.Score);
@@ -112,6 +115,7 @@ void ConversionProperties(const std::string& dir)
     settings.SlideBoundary = c.Slide;
     settings.RepairEdgeLengths = c.Repair;
     settings.Alignment.Global.MaxNodes = static_cast<size_t>(c.MaxNodes);
+    settings.Alignment.Global.WindowRings = c.Window;
     const aqm::QuadMesh expected = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
     // Each combination's mesh differs from the defaults' (else a property the filter dropped
     // would go unseen).
@@ -122,8 +126,8 @@ void ConversionProperties(const std::string& dir)
     }
     AQM_CHECK(differs,
       "combination " << c.Score << " " << c.Augment << " " << c.Valence << " " << c.Align << " "
-                     << c.Smooth << " " << c.Slide << " " << c.Repair << " " << c.MaxNodes
-                     << ": a mesh other than the defaults'");
+                     << c.Smooth << " " << c.Slide << " " << c.Repair << " " << c.MaxNodes << " "
+                     << c.Window << ": a mesh other than the defaults'");
     mesher->SetInputData(input);
     mesher->SetMetricMode(k.Mode);
     mesher->SetDirectionArray("X2");
@@ -137,13 +141,15 @@ void ConversionProperties(const std::string& dir)
     mesher->SetSlideBoundary(c.Slide);
     mesher->SetRepairEdgeLengths(c.Repair);
     mesher->SetGlobalAlignmentMaxNodes(c.MaxNodes);
+    mesher->SetGlobalAlignmentWindowRings(c.Window);
     mesher->Update();
     vtkUnstructuredGrid* mesh = mesher->GetOutput();
     const std::string name = "score " + std::to_string(c.Score) + ", augment " +
       std::to_string(c.Augment) + ", valence cost " + std::to_string(c.Valence) + ", alignment " +
       std::to_string(c.Align) + ", smoothing " + std::to_string(c.Smooth) +
       (c.Slide ? ", sliding" : ", fixed boundary") + (c.Repair ? "" : ", no length repair") +
-      ", global solve up to " + std::to_string(c.MaxNodes) + " nodes";
+      ", global solve up to " + std::to_string(c.MaxNodes) + " nodes, window " +
+      std::to_string(c.Window);
     AQM_CHECK(mesh->GetNumberOfPoints() == static_cast<vtkIdType>(expected.Mesh.Points.size()) &&
         mesh->GetNumberOfCells() == static_cast<vtkIdType>(expected.Mesh.Quads.size()),
       name << ": the filter's mesh has the core's counts");
@@ -158,20 +164,24 @@ void ConversionProperties(const std::string& dir)
       worst = std::max(worst, std::max(std::fabs(x[0] - w.x), std::fabs(x[1] - w.y)));
     }
     AQM_CHECK(worst < 1e-9, name << ": the filter's points are the core's (" << worst << ")");
-    // The summary says whether the global solve ran: enabled with the smoothing, skipped past the
-    // node limit, on free nodes and keeping a round when it ran. With the paper's Omega (score 1)
-    // it may keep none (fig10 keeps none since the boundary is spaced in L^4): its quads are
-    // poorer, and a round that worsens one is dropped.
+    // The summary says whether the global solve ran: enabled with the smoothing, past the node
+    // limit on a window of at most that many nodes or, without a window, skipped, on free nodes
+    // and keeping a round when it ran. With the paper's Omega (score 1) it may keep none (fig10
+    // keeps none since the boundary is spaced in L^4): its quads are poorer, and a round that
+    // worsens one is dropped.
     auto* report =
       vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray("GlobalAlignment"));
     const std::string said = report && report->GetNumberOfValues() ? report->GetValue(0) : "";
     auto has = [&](const char* s) { return said.find(s) != std::string::npos; };
-    const bool ran = c.Smooth > 0 && c.MaxNodes >= 1000;
+    const bool past = c.Smooth > 0 && c.MaxNodes < 1000, windowed = past && c.Window > 0;
+    const bool ran = c.Smooth > 0 && (!past || windowed);
     const bool kept = !has("\"RoundKept\": 0,");
     const bool freeNodes = has("\"FreeNodes\": ") && !has("\"FreeNodes\": 0,");
+    const double windowNodes = aqmtest::JsonNumber(said, "WindowNodes");
     AQM_CHECK(has("\"Enabled\": true") == (c.Smooth > 0) && freeNodes == (c.Smooth > 0) &&
-        has("\"Skipped\": true") == (c.MaxNodes < 1000) && (ran || !kept) &&
-        (!ran || c.Score != 0 || kept),
+        has("\"Skipped\": true") == (past && !windowed) && has("\"Windowed\": true") == windowed &&
+        (windowed ? windowNodes > 0 && windowNodes <= c.MaxNodes : windowNodes == 0) &&
+        (ran || !kept) && (!ran || c.Score != 0 || kept),
       name << ": the global solve's report " << said);
   }
 }
@@ -284,6 +294,49 @@ void GlobalSliding(const std::string& dir)
     k.File << ": alignment median " << q.AlignmentMedian << ", metric SJ min "
            << q.MetricJacobianMin << " with the boundary sliding in the solve, "
            << lq.AlignmentMedian << " and " << lq.MetricJacobianMin << " without");
+}
+
+/// The global solve's window past its node limit (GlobalAlignmentOptions::WindowRings), on fig11
+/// with the limit at 300 of its 1,700 free nodes and no move after the solve (the alignment's
+/// repair and the rotations at poor quads off): the mesh valid, at most 300 nodes moved by the
+/// window against the mesh without a solve (the same up to the solve, so every other node is
+/// where that mesh has it), the alignment's median and share of edges more than 10 degrees off
+/// lower, and the worst metric scaled Jacobian at the solve's floor of 0.5 or above (or where it
+/// was).
+void GlobalWindow(const std::string& dir)
+{
+  const auto& k = aqmcases::MesherCases[1];
+  const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
+  aqm::QuadMesherSettings windowed;
+  windowed.Alignment.Global.MaxNodes = 300;
+  windowed.RepairAlignment = false;
+  windowed.RotatePoorQuads = false;
+  aqm::QuadMesherSettings skipped = windowed;
+  skipped.Alignment.Global.WindowRings = 0;
+  const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, windowed);
+  const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, skipped);
+  const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
+  const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
+  const aqm::MeshValidity v = aqm::CheckMesh(with.Mesh, pb.Dom.get(), 30.0);
+  AQM_CHECK(v.Valid(), k.File << " (the global solve on a window): " << v.Describe());
+  size_t moved = 0;
+  for (size_t i = 0; i < with.Mesh.Points.size() && i < without.Mesh.Points.size(); ++i)
+  {
+    moved += with.Mesh.Points[i].x != without.Mesh.Points[i].x ||
+      with.Mesh.Points[i].y != without.Mesh.Points[i].y;
+  }
+  const aqm::GlobalAlignmentReport& r = with.GlobalAlignment;
+  AQM_CHECK(with.Mesh.Points.size() == without.Mesh.Points.size() && moved > 0 && moved <= 300 &&
+      r.Windowed && r.WindowNodes > 0 && r.WindowNodes <= 300 && r.FreeNodes > 1000 &&
+      r.Round > 0 && !without.GlobalAlignment.Windowed && without.GlobalAlignment.Skipped,
+    k.File << ": " << moved << " nodes moved by the window, report " << r.ToJson()
+           << ", without it " << without.GlobalAlignment.ToJson());
+  AQM_CHECK(q.AlignmentMedian < lq.AlignmentMedian && q.EdgesOff10Degrees < lq.EdgesOff10Degrees &&
+      q.MetricJacobianMin >= std::min(0.5, lq.MetricJacobianMin) - 1e-9,
+    k.File << ": alignment median " << q.AlignmentMedian << ", edges more than 10 degrees off "
+           << q.EdgesOff10Degrees << ", metric SJ min " << q.MetricJacobianMin
+           << " with the window, " << lq.AlignmentMedian << ", " << lq.EdgesOff10Degrees << " and "
+           << lq.MetricJacobianMin << " without the solve");
 }
 
 /// The recut of leftover triangles (RecutTriangles) where it applies with seed 1: holes_reentrant
@@ -693,6 +746,7 @@ int main(int argc, char* argv[])
   OtherSeedsAndSizes(argv[1]);
   GlobalAlignmentRepair(argv[1]);
   GlobalSliding(argv[1]);
+  GlobalWindow(argv[1]);
   SpikyMetric(argv[1]);
   LeftoverRecut(argv[1]);
   PhaseInitial(argv[1]);

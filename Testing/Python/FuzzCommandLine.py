@@ -16,7 +16,8 @@ import sys
 OPTIONS = ["--size-scale", "--feature-angle", "--max-boundary-turn", "--sagitta-ratio", "--seed",
            "--max-iterations", "--max-nodes", "--threads", "--size", "--aspect", "--angle",
            "--augment", "--valence-cost", "--alignment", "--smoothing",
-           "--global-alignment-max-nodes", "--mode", "--score", "--initial", "--tensors",
+           "--global-alignment-max-nodes", "--global-alignment-window", "--mode", "--score",
+           "--initial", "--tensors",
            "--direction", "--hessian", "--elements", "--error-norm", "--min-size", "--max-size",
            "--max-aspect", "--gradation", "--cells", "--regions", "--periodic",
            "--periodic-rotation"]

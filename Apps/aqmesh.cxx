@@ -147,7 +147,8 @@ Options:
                          after the smoothing (default: rotated where that raises the worse
                          of the two quads by more than 0.05; none with --smoothing 0)
   --global-alignment-max-nodes N  the global solve's largest count of free nodes: past it, it
-                         moves a window of N of them (its cost grows faster than the node
+                         moves a window of at most N of them, where the 90th percentile of
+                         alignment is past 5 degrees (its cost grows faster than the node
                          count: 83k quads, 59 s on all, 7 s without)   (default 30000)
   --global-alignment-window R  that window: the nodes with an edge more than 5 degrees off the
                          metric's axes, the worst first, and R rings around them (0: no

@@ -234,8 +234,9 @@ public:
    * Beyond the paper, all-quad mode with smoothing: very last, one global least-squares solve
    * aligns the edges with the metric's axes (robustly: the misfit goes to few edges near the
    * lattice's defects), never taking a quad's metric scaled Jacobian below 0.5 (unless it was
-   * lower) nor an edge out of the metric band. Default on; on meshes with more free nodes than
-   * GlobalAlignmentMaxNodes it moves a window of them (GlobalAlignmentWindowRings).
+   * lower) nor an edge out of the metric band. Default on; on meshes with more interior free
+   * nodes than GlobalAlignmentMaxNodes it moves a window of at most that many, where the 90th
+   * percentile of the edges' angles is past 5 degrees (GlobalAlignmentWindowRings).
    */
   vtkSetMacro(GlobalAlignment, bool);
   vtkGetMacro(GlobalAlignment, bool);
@@ -260,10 +261,11 @@ public:
   ///@{
   /**
    * The most free nodes the global alignment solve moves (default 30,000): larger meshes get a
-   * window of that many (GlobalAlignmentWindowRings). Its cost grows faster than the node count:
-   * the cylinder at sizes x0.25 (83,035 quads) took 59 s and 403 MB with all of its nodes (7 s
-   * and 87 MB without the solve; measured before Cauchy's weights); with the window of 30,000,
-   * 10.2 s and 178 MB, alignment 0.30 / 2.63 degrees against 0.47 / 7.42 without the solve.
+   * window of at most that many (GlobalAlignmentWindowRings). Its cost grows faster than the node
+   * count: the cylinder at sizes x0.25 (83,035 quads then) took 59 s and 403 MB with all of its
+   * nodes (7 s and 87 MB without the solve; measured before Cauchy's weights); today (82,694
+   * quads) with a window of 30,000, 10.2 s and 178 MB, alignment 0.30 / 2.63 degrees against
+   * 0.47 / 7.42 without the solve.
    */
   vtkSetClampMacro(GlobalAlignmentMaxNodes, int, 0, VTK_INT_MAX);
   vtkGetMacro(GlobalAlignmentMaxNodes, int);
@@ -271,9 +273,10 @@ public:
 
   ///@{
   /**
-   * On meshes with more free nodes than GlobalAlignmentMaxNodes, the global alignment solve moves
-   * a window of at most that many: the nodes with an edge more than 5 degrees off the metric's
-   * axes, the worst first, and their neighbours up to this many rings out; the other nodes stay.
+   * On meshes with more interior free nodes than GlobalAlignmentMaxNodes, where the 90th
+   * percentile of the edges' angles to the metric's axes is past 5 degrees, the global alignment
+   * solve moves a window of at most that many: the nodes with an edge more than 5 degrees off,
+   * the worst first, and their neighbours up to this many rings out; the other nodes stay.
    * 0: no window, such meshes skip the solve. Default 6.
    */
   vtkSetClampMacro(GlobalAlignmentWindowRings, int, 0, 1000);

@@ -224,8 +224,9 @@
           Very last, one global least-squares solve aligns the edges with the metric's axes (the
           misfit goes to few edges near the lattice's defects), never taking a quad's metric
           scaled Jacobian below 0.5 (unless it was lower) nor an edge out of the metric band.
-          On meshes with more free nodes than Global Alignment Max Nodes it moves a window of
-          them (Global Alignment Window Rings).
+          On meshes with more interior free nodes than Global Alignment Max Nodes it moves a
+          window of at most that many, where the 90th percentile of the edges' angles is past 5
+          degrees (Global Alignment Window Rings).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AlignmentPolish"
@@ -265,10 +266,11 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          On meshes with more free nodes than Global Alignment Max Nodes, the global alignment
-          solve moves a window of at most that many: the nodes with an edge more than 5 degrees
-          off the metric's axes, the worst first, and their neighbours up to this many rings out.
-          0: no window, such meshes skip the solve.
+          On meshes with more interior free nodes than Global Alignment Max Nodes, where the 90th
+          percentile of the edges' angles to the metric's axes is past 5 degrees, the global
+          alignment solve moves a window of at most that many: the nodes with an edge more than 5
+          degrees off, the worst first, and their neighbours up to this many rings out. 0: no
+          window, such meshes skip the solve.
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Conversion">

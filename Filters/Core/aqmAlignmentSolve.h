@@ -157,19 +157,22 @@ struct GlobalAlignmentOptions
   int MinRounds = 5;         ///< rounds of reweighting at least
   int MaxRounds = 20;        ///< rounds at most
   /// The most free nodes a solve moves (AlignGlobally and PolishAlignment leave a mesh with more
-  /// as it is; SmoothQuads gives them a window of this many, below): the rounds' factorisations
-  /// grow faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s of 4.6; the
-  /// cylinder at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB without the
-  /// solve).
+  /// as it is; SmoothQuads gives them a window of at most this many, below): the rounds'
+  /// factorisations grow faster than the node count (fig11 at sizes x0.25, 26,452 quads: 3.6 s
+  /// of 4.6; the cylinder at x0.25, 83,035 quads, with no cap: 59 s and 403 MB, 7 s and 87 MB
+  /// without the solve).
   size_t MaxNodes = 30000;
-  /// Past MaxNodes free nodes, instead of no solve, a solve on a window of at most MaxNodes of
-  /// them (SmoothQuads): the nodes with an edge more than WindowSeedDegrees off the metric's axes,
+  /// Past MaxNodes interior free nodes, instead of no solve, a solve on a window of at most
+  /// MaxNodes of them (SmoothQuads), where the 90th percentile of the edges' angles is past
+  /// WindowFromDegrees: the nodes with an edge more than WindowSeedDegrees off the metric's axes,
   /// the worst first, and their neighbours up to WindowRings rings out; the other nodes stay
   /// (0 rings: no window, such meshes are left as they are). The rounds visit only the edges and
-  /// quads with a node the solve moves. Measured (aqmesh, seed 1; without -> with; docs/mesh.md):
-  /// the cylinder at sizes x0.25 (82,694 quads) alignment 0.47 / 7.42 -> 0.30 / 2.63 degrees,
-  /// metric scaled Jacobian min 0.58 -> 0.51, 7.8 -> 10.2 s, 87 -> 178 MB; the airfoil at x0.25
-  /// 0.62 / 7.66 -> 0.47 / 3.34, 7.7 -> 10.9 s; one ring 2.83 on the cylinder, seeds past 10
+  /// quads with a node the solve moves. The band's rule stays the mesh's: at most 1% of all its
+  /// edges may leave the band (on a window, a looser share of the edges that move; the windows
+  /// measured below lost at most 0.002 of the band). Measured (aqmesh, seed 1; without -> with;
+  /// docs/mesh.md): the cylinder at sizes x0.25 (82,694 quads) alignment 0.47 / 7.42 -> 0.30 / 2.63
+  /// degrees, metric scaled Jacobian min 0.58 -> 0.51, 7.8 -> 10.2 s, 87 -> 178 MB; the airfoil at
+  /// x0.25 0.62 / 7.66 -> 0.47 / 3.34, 7.7 -> 10.9 s; one ring 2.83 on the cylinder, seeds past 10
   /// degrees 2.89 (six rings) and 3.93 (one).
   int WindowRings = 6;
   double WindowSeedDegrees = 5.0;

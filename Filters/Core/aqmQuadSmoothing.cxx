@@ -1345,12 +1345,14 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     std::vector<double> reach;
     const size_t freeNodes = static_cast<size_t>(
       std::count_if(colour.begin(), colour.end(), [](int c) { return c >= 0; }));
-    // Past MaxNodes free nodes, the solve moves a window of them (GlobalAlignmentOptions::
-    // WindowRings); `solveMovable` is `movable` within it.
+    // Past MaxNodes interior free nodes, the solve moves a window of them (GlobalAlignmentOptions::
+    // WindowRings); `solveMovable` is `movable` within it. (Between them and MaxNodes with the
+    // sliding nodes, it runs on every interior node with the boundary fixed, as without windows.)
     std::vector<char> window, solveMovable = movable;
     size_t solveNodes = freeNodes;
-    const bool windowed = alignment.Global.Enabled && freeNodes > alignment.Global.MaxNodes &&
-      alignment.Global.WindowRings > 0;
+    const bool windowed = alignment.Global.Enabled && alignment.Global.WindowRings > 0 &&
+      static_cast<size_t>(std::count(movable.begin(), movable.end(), 1)) >
+        alignment.Global.MaxNodes;
     if (windowed)
     {
       window = AlignmentWindow(mesh, metric, neighbours, colour, movable, alignment.Global);
@@ -1424,8 +1426,10 @@ int SmoothQuads(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric, int 
     PolishAlignment(mesh, metric, solveMovable, alignment.Global, report);
     if (report && windowed)
     {
+      // No window (the 90th percentile within WindowFromDegrees, or no edge off): skipped.
       report->FreeNodes = freeNodes;
-      report->Windowed = true;
+      report->Skipped = solveNodes == 0;
+      report->Windowed = solveNodes > 0;
       report->WindowNodes = solveNodes;
     }
   }

@@ -1,6 +1,7 @@
 // The same input and seed give identical nodes for any thread count (and a different seed may not);
 // and the whole mesher (packing, merge, split, the colour-parallel smoothing, with and without the
-// optional augmenting paths and alignment sweeps) gives the identical mesh for 1, 2 and 4 threads.
+// optional augmenting paths and alignment sweeps, the global solve on a window) gives the identical
+// mesh for 1, 2 and 4 threads.
 // Run on the STDThread backend: Debian's ParaView VTK defaults to Sequential, which would hide any
 // dependence on the thread count.
 #include "Core/aqmMeshCheck.h"
@@ -42,12 +43,13 @@ std::vector<double> Pack(vtkPolyData* pd, int threads, int seed)
 
 /// The mesh of a case as flat lists: points, then quad corner ids (as doubles).
 std::vector<double> Mesh(const aqm::Problem& pb, int threads, int augment, int align, bool& valid,
-  int* rotations = nullptr)
+  int* rotations = nullptr, size_t maxNodes = 30000)
 {
   vtkSMPTools::Initialize(threads);
   aqm::QuadMesherSettings settings;
   settings.AugmentDepth = augment;
   settings.Alignment.Sweeps = align;
+  settings.Alignment.Global.MaxNodes = maxNodes;
   const aqm::QuadMesh r = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
   valid = aqm::CheckMesh(r.Mesh, pb.Dom.get(), 30.0).Valid();
   if (rotations)
@@ -104,6 +106,18 @@ int main(int argc, char* argv[])
         name << " (augment " << augment << ", align " << align
              << "): the same mesh for 1, 2 and 4 threads");
     }
+  }
+  // The global solve on a window (fig11 with its limit at 300 of its 1,700 free nodes; its
+  // angles measured in parallel).
+  {
+    const aqm::Problem pb = aqmcases::Read(argv[1], "fig11_domain.vtp", 2);
+    bool v1 = false, v2 = false, v4 = false;
+    const std::vector<double> one = Mesh(pb, 1, 6, 5, v1, nullptr, 300);
+    const std::vector<double> two = Mesh(pb, 2, 6, 5, v2, nullptr, 300);
+    const std::vector<double> four = Mesh(pb, 4, 6, 5, v4, nullptr, 300);
+    AQM_CHECK(v1 && v2 && v4 && one == two && one == four,
+      "fig11_domain.vtp (the global solve on a window of 300 nodes): the same valid mesh for 1, 2 "
+      "and 4 threads");
   }
   // The edge rotations at poor quads (RotatePoorQuads) where they apply: a random input of
   // TestRandomInputs (seed 190) with one.

@@ -295,6 +295,12 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
   // alone, and measure the metric at those quads' nodes alone.
   std::vector<char> onBoundary;
   const auto pairs = UniqueEdges(mesh.Quads, onBoundary);
+  // Where the edge (a, b) is among them.
+  auto pairIndex = [&](int a, int b)
+  {
+    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
+    return static_cast<size_t>(std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin());
+  };
   // The quads with a node not held, their nodes and their edges (every edge with a node not
   // held, and a few between held nodes, which the rounds hold harder with a poor quad's).
   const int nq = static_cast<int>(mesh.Quads.size());
@@ -311,14 +317,13 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       activeQuads.push_back(q);
       for (int k = 0; k < 4; ++k)
       {
-        const int v = ids[k], u = ids[(k + 1) % 4];
+        const int v = ids[k];
         if (!measured[v])
         {
           measured[v] = 1;
           logNodes.push_back(v);
         }
-        const std::pair<int, int> key(std::min(u, v), std::max(u, v));
-        visited[std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin()] = 1;
+        visited[pairIndex(v, ids[(k + 1) % 4])] = 1;
       }
     }
     for (size_t i = 0; i < pairs.size(); ++i)
@@ -433,12 +438,7 @@ int AlignGlobally(MixedMesh& mesh, const std::function<Metric(Vec2)>& metric,
       }
     });
   // Which edge each quad side is.
-  auto edgeIndex = [&](int a, int b)
-  {
-    const std::pair<int, int> key(std::min(a, b), std::max(a, b));
-    return static_cast<size_t>(
-      slot[std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin()]);
-  };
+  auto edgeIndex = [&](int a, int b) { return static_cast<size_t>(slot[pairIndex(a, b)]); };
 
   // One round: the system of the edges' current weights, solved for the nodes not held (the
   // matrix's pattern, and so the factorisation's ordering, changes only with them).

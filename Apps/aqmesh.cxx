@@ -127,6 +127,8 @@ Options:
                          irregular node is worth against the quads' scores (0: none) (default 0.3)
   --no-recut             no recut of leftover triangles with the quads between them (default:
                          recut where that removes at least three irregular vertices)
+  --no-defect-repair     no repair of the packed nodes' lattice defects (default: nodes deleted
+                         or moved where that removes irregular vertices, up to 10,000 nodes)
   --alignment N          alignment sweeps of the all-quad mesh           (default 5)
   --smoothing N          smoothing sweeps of the all-quad mesh           (default 4)
   --no-slide             keep boundary nodes in place in the alignment and the smoothing
@@ -379,8 +381,8 @@ int main(int argc, char* argv[])
   int score = 0, augment = 6, alignment = 5, smoothing = 4, globalMaxNodes = 30000,
       globalWindow = 6;
   bool slide = true, repairLengths = true, globalAlignment = true, conversionOption = false,
-       recut = true, rotate = true, repairAlignment = true, crossField = true, polish = true,
-       interpolateScattered = false;
+       recut = true, repairDefects = true, rotate = true, repairAlignment = true, crossField = true,
+       polish = true, interpolateScattered = false;
   bool stats = false;
   double elements = 2000.0, errorNorm = 2.0, minSize = 0.0, maxSize = 0.0, maxAspect = 100.0,
          gradation = 1.3;
@@ -390,9 +392,10 @@ int main(int argc, char* argv[])
   int progress = -1; // --progress 1, --no-progress 0, else on a terminal only
   // The conversion steps a flag turns off (each on by default).
   const std::pair<const char*, bool*> conversionSwitches[] = { { "--no-recut", &recut },
-    { "--no-slide", &slide }, { "--no-length-repair", &repairLengths },
-    { "--no-global-alignment", &globalAlignment }, { "--no-alignment-polish", &polish },
-    { "--no-alignment-repair", &repairAlignment }, { "--no-rotate", &rotate } };
+    { "--no-defect-repair", &repairDefects }, { "--no-slide", &slide },
+    { "--no-length-repair", &repairLengths }, { "--no-global-alignment", &globalAlignment },
+    { "--no-alignment-polish", &polish }, { "--no-alignment-repair", &repairAlignment },
+    { "--no-rotate", &rotate } };
   auto bad = [](const std::string& m)
   {
     std::cerr << "aqmesh: " << m << "\n(aqmesh --help for usage)\n";
@@ -846,6 +849,7 @@ int main(int argc, char* argv[])
     mesher->SetAugmentDepth(augment);
     mesher->SetValenceCost(valenceCost);
     mesher->SetRecutTriangles(recut);
+    mesher->SetRepairDefects(repairDefects);
     mesher->SetAlignmentSweeps(alignment);
     mesher->SetSmoothingIterations(smoothing);
     mesher->SetSlideBoundary(slide);
@@ -1061,6 +1065,7 @@ int main(int argc, char* argv[])
         << "\", \"Timings\": " << field(mesher->GetOutput(), "Timings")
         << ", \"GlobalAlignment\": " << field(mesher->GetOutput(), "GlobalAlignment")
         << ", \"CleanUp\": " << field(mesher->GetOutput(), "CleanUp")
+        << ", \"DefectRepair\": " << field(mesher->GetOutput(), "DefectRepair")
         << ", \"BoundaryCurves\": " << field(mesher->GetOutput(), "BoundaryCurves");
       if (!periodic.empty() || rotation[2] != 0.0)
       {

@@ -156,7 +156,8 @@ int main(int argc, char* argv[])
     "Variants: all (metric merge score, augmenting paths taken when they gain, alignment sweeps"
     " and smoothing, both with boundary sliding), every augmenting path found (depth 3, as before"
     " the gain test), no augmenting paths, no triangle moves (valence cost 0), no recut of"
-    " leftover triangles, no edge rotations at quads below a metric scaled Jacobian of 0.3, no"
+    " leftover triangles, no repair of the packed nodes' defects, no edge rotations at quads below "
+    "a metric scaled Jacobian of 0.3, no"
     " repair of the alignment's count after the global solve, no"
     " edge-length"
     " repair, no least-squares polish after the global solve, no global alignment solve, no"
@@ -182,6 +183,7 @@ int main(int argc, char* argv[])
     bool Rotate = true;
     bool AlignRepair = true;
     bool Polish = true;
+    bool Defects = true;
   };
   const QuadMesherSettings defaults;
   const int sweeps = defaults.SmoothingIterations, align = defaults.Alignment.Sweeps;
@@ -194,6 +196,8 @@ int main(int argc, char* argv[])
     { "no triangle moves", MergeScore::Metric, sweeps, true, depth, cost, align, 0.0 },
     { "no recut", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
       false },
+    { "no defect repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
+      true, true, true, true, false },
     { "no rotation", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true, true,
       true, false },
     { "no alignment repair", MergeScore::Metric, sweeps, true, depth, cost, align, valence, true,
@@ -207,7 +211,8 @@ int main(int argc, char* argv[])
     { "no sliding", MergeScore::Metric, sweeps, false, depth, cost, align, valence },
     { "no smoothing", MergeScore::Metric, 0, false, depth, cost, 0, valence },
     { "Omega + the rest", MergeScore::Paper, sweeps, true, depth, cost, align, valence },
-    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false, false, false } };
+    { "paper", MergeScore::Paper, 0, false, 0, cost, 0, 0.0, false, false, false, false, false,
+      true, false } };
   for (const auto& c : aqmcases::MesherCases)
   {
     const Problem pb = aqmcases::Read(argv[1], c.File, c.Mode);
@@ -227,6 +232,7 @@ int main(int argc, char* argv[])
       settings.RotatePoorQuads = variant.Rotate;
       settings.RepairAlignment = variant.AlignRepair;
       settings.Alignment.Global.Polish = variant.Polish;
+      settings.RepairDefects = variant.Defects;
       const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
       const MeshValidity v = CheckMesh(result.Mesh, pb.Dom.get(), 30.0);
@@ -262,11 +268,14 @@ int main(int argc, char* argv[])
     bool Recut = true;
     bool AlignRepair = true;
     bool Polish = true;
+    bool Defects = true;
   };
   const double sagitta = MetricOptions().SagittaRatio;
   const SpreadVariant spreadVariants[] = { { "all", valence, true, sagitta, true },
     { "no triangle moves", 0.0, true, sagitta, true },
     { "no recut", valence, true, sagitta, true, true, InitialConfiguration::Phase, false },
+    { "no defect repair", valence, true, sagitta, true, true, InitialConfiguration::Phase, true,
+      true, true, false },
     { "no alignment repair", valence, true, sagitta, true, true, InitialConfiguration::Phase, true,
       false },
     { "no length repair", valence, false, sagitta, true },
@@ -312,6 +321,7 @@ int main(int argc, char* argv[])
         settings.RecutTriangles = variant.Recut;
         settings.RepairAlignment = variant.AlignRepair;
         settings.Alignment.Global.Polish = variant.Polish;
+        settings.RepairDefects = variant.Defects;
         const QuadMesh result = MeshQuads(*pb.Dom, *pb.Field, settings);
         const MeshQuality q = ComputeMeshQuality(result.Mesh, *pb.Field);
         invalid += !CheckMesh(result.Mesh, pb.Dom.get(), 30.0).Valid();

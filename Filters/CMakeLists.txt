@@ -22,6 +22,7 @@ set(private_sources
   Core/aqmPredicates.cxx
   Core/aqmTriangulation.cxx
   Core/aqmQuadConversion.cxx
+  Core/aqmDefectRepair.cxx
   Core/aqmMeshCheck.cxx
   Core/aqmQuadMesher.cxx
   Core/aqmAlignmentSolve.cxx
@@ -52,6 +53,7 @@ set(headers
   Core/aqmPredicates.h
   Core/aqmTriangulation.h
   Core/aqmQuadConversion.h
+  Core/aqmDefectRepair.h
   Core/aqmMeshCheck.h
   Core/aqmQuadMesher.h
   Core/aqmAlignmentSolve.h

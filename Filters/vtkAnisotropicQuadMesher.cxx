@@ -171,6 +171,7 @@ int vtkAnisotropicQuadMesher::RequestData(
     settings.AugmentDepth = this->AugmentDepth;
     settings.ValenceCost = this->ValenceCost;
     settings.RecutTriangles = this->RecutTriangles;
+    settings.RepairDefects = this->RepairDefects;
     settings.Alignment.Sweeps = this->AlignmentSweeps;
     settings.SmoothingIterations = this->SmoothingIterations;
     settings.SlideBoundary = this->SlideBoundary;
@@ -430,6 +431,7 @@ int vtkAnisotropicQuadMesher::RequestData(
             << ", \"QualityAndOutputs\": " << outputSeconds << "}";
     aqm::AddFieldString(mesh, "Timings", timings.str());
     aqm::AddFieldString(mesh, "GlobalAlignment", result.GlobalAlignment.ToJson());
+    aqm::AddFieldString(mesh, "DefectRepair", result.Defects.ToJson());
     aqm::AddFieldString(mesh, "CleanUp",
       "{\"Recuts\": " + std::to_string(result.Recuts) +
         ", \"Rotations\": " + std::to_string(result.Rotations) +
@@ -482,6 +484,7 @@ void vtkAnisotropicQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AugmentDepth: " << this->AugmentDepth << "\n";
   os << indent << "ValenceCost: " << this->ValenceCost << "\n";
   os << indent << "RecutTriangles: " << this->RecutTriangles << "\n";
+  os << indent << "RepairDefects: " << this->RepairDefects << "\n";
   os << indent << "AlignmentSweeps: " << this->AlignmentSweeps << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";

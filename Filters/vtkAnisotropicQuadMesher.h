@@ -160,6 +160,21 @@ public:
 
   ///@{
   /**
+   * Beyond the paper, after step 6: the packed nodes' lattice defects repaired by local edits.
+   * Around each interior node in other than four elements or in a leftover triangle, a patch is
+   * triangulated and merged again with the node deleted or moved by 0.3 of its cell along either
+   * metric axis; an edit is kept when it removes irregular vertices of the final mesh, keeps the
+   * patch's quality and edge lengths, and aligns as well once split and solved with the elements
+   * around it (docs/mesh.md). Meshes of more than 10,000 free nodes are left as they are. Default
+   * on. The packed-cells output keeps the nodes as packed.
+   */
+  vtkSetMacro(RepairDefects, bool);
+  vtkGetMacro(RepairDefects, bool);
+  vtkBooleanMacro(RepairDefects, bool);
+  ///@}
+
+  ///@{
+  /**
    * Beyond the paper, all-quad mode: sweeps that move nodes (boundary nodes along the boundary) to
    * align the edges with the metric's axes, never below a metric scaled Jacobian of 0.6 unless it
    * was lower before. Default 5; 0 turns them off.
@@ -308,6 +323,7 @@ protected:
   int AugmentDepth = 6;
   double ValenceCost = 0.3;
   bool RecutTriangles = true;
+  bool RepairDefects = true;
   int AlignmentSweeps = 5;
   int SmoothingIterations = 4;
   bool SlideBoundary = true;

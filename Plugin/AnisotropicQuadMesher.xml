@@ -138,6 +138,20 @@
           final mesh (the triangles' centres and at least one irregular node). Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RepairDefects"
+                         label="Repair Defects"
+                         command="SetRepairDefects"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the merging: around each interior node in other than four elements or in a
+          leftover triangle, the elements are made again with the node deleted or moved by 0.3 of
+          its cell; an edit is kept when it removes irregular vertices of the final mesh and keeps
+          the quality, the edge lengths and the alignment around it. Meshes of more than 10,000
+          free nodes are left as they are. Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AlignmentSweeps"
                          label="Alignment Sweeps"
                          command="SetAlignmentSweeps"
@@ -278,6 +292,7 @@
         <Property name="AugmentDepth"/>
         <Property name="ValenceCost"/>
         <Property name="RecutTriangles"/>
+        <Property name="RepairDefects"/>
         <Property name="AlignmentSweeps"/>
         <Property name="SmoothingIterations"/>
         <Property name="SlideBoundary"/>

@@ -39,6 +39,7 @@ aqm_add_cxx_test(TestRandomInputs TIMEOUT 300)
 aqm_add_cxx_test(TestFuzzInputs ARGS "${AQM_DATA_DIR}" TIMEOUT 300)
 aqm_add_cxx_test(TestTriangulation)
 aqm_add_cxx_test(TestLeftoverRecut)
+aqm_add_cxx_test(TestDefectRepair ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestPoorQuadRotation)
 aqm_add_cxx_test(TestAlignmentRepair ARGS "${AQM_DATA_DIR}")
 aqm_add_cxx_test(TestAlignmentPolish ARGS "${AQM_DATA_DIR}")
@@ -218,7 +219,8 @@ set_tests_properties(CLI.BadMode PROPERTIES WILL_FAIL ON)
 # The conversion options: all of them in one valid run, and rejected values and uses.
 add_test(NAME CLI.ConversionOptions COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp"
   "${AQM_TEST_OUTPUT_DIR}/cli_rect30_options.vtu" --tensors Metric --score paper --augment 2
-  --valence-cost 1 --no-recut --no-length-repair --alignment 0 --smoothing 2 --no-slide --stats)
+  --valence-cost 1 --no-recut --no-defect-repair --no-length-repair --alignment 0 --smoothing 2
+  --no-slide --stats)
 set_tests_properties(CLI.ConversionOptions PROPERTIES
   PASS_REGULAR_EXPRESSION "\"Triangles\": 0,.* elements, 0 not strictly convex, 0 non-manifold edges")
 add_test(NAME CLI.BadAugment COMMAND ${_aqmesh} "${AQM_DATA_DIR}/rect30.vtp" out.vtu --augment 21)

@@ -91,6 +91,18 @@ QuadMesh MeshQuads(
   {
     out.Recuts = RecutLeftoverTriangles(out.Mesh, metric);
   }
+  if (settings.RepairDefects)
+  {
+    DefectRepairOptions options = settings.DefectRepair;
+    options.Score = settings.Score;
+    options.AugmentDepth = settings.AugmentDepth;
+    options.AugmentTriangleCost = settings.AugmentTriangleCost;
+    options.ValenceCost = settings.ValenceCost;
+    options.Recut = settings.RecutTriangles;
+    out.Defects =
+      RepairLatticeDefects(out.Mesh, static_cast<int>(out.Packing.Boundary.Nodes.size()), metric,
+        options, BoundaryMidpoints(domain, out.Packing.Boundary));
+  }
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)
   {

@@ -7,6 +7,7 @@
 #ifndef aqmQuadMesher_h
 #define aqmQuadMesher_h
 
+#include "aqmDefectRepair.h"
 #include "aqmMeshCheck.h"
 #include "aqmQuadConversion.h"
 #include "aqmQuadSmoothing.h"
@@ -63,6 +64,10 @@ struct QuadMesherSettings
   /// Jacobian 0.50 to 0.53. At one million quads the merge takes 0.38 to 0.42 s instead of 0.24
   /// to 0.27 s. It runs in the quad-dominant mode too (that output shows it).
   bool RecutTriangles = true;
+  /// Step 6, beyond the paper, after the recut: the node set's lattice defects repaired by local
+  /// edits (see aqmDefectRepair.h; the packing's output keeps the nodes as packed).
+  bool RepairDefects = true;
+  DefectRepairOptions DefectRepair;
   /// All-quad mode: sweeps of aqmQuadSmoothing (0: none).
   int SmoothingIterations = 4;
   /// All-quad mode, before the smoothing: alignment sweeps (see aqmQuadSmoothing.h; 5 by default).
@@ -94,6 +99,7 @@ struct QuadMesh
   int Recuts = 0;                        ///< leftover triangles' regions recut (RecutTriangles)
   int Rotations = 0;                     ///< edges rotated at poor quads (RotatePoorQuads)
   int AlignmentMoves = 0;                ///< node moves of the alignment repair (RepairAlignment)
+  DefectRepairReport Defects;            ///< what the repair of the lattice's defects did
   GlobalAlignmentReport GlobalAlignment; ///< all-quad mode: what the global solve did
   double PackSeconds = 0.0, TriangulateSeconds = 0.0, MergeSeconds = 0.0, SplitSeconds = 0.0,
          SmoothSeconds = 0.0;

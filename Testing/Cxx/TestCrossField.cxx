@@ -245,7 +245,11 @@ int main(int argc, char* argv[])
       const Problem pb = aqmcases::Read(
         argv[1], "cylinder_layer.vtp", 2, 1.0, MetricOptions().SagittaRatio, orient == 1);
       AQM_CHECK((pb.CrossField.IsotropicNodes > 0) == (orient == 1), "the cylinder's report");
-      const QuadMesh mesh = MeshQuads(*pb.Dom, *pb.Field, QuadMesherSettings());
+      // Without the repair of the lattice's defects, which repairs more where the grains meet
+      // (with it: 2.2% of irregular vertices with the cross field, 2.6% without).
+      QuadMesherSettings settings;
+      settings.RepairDefects = false;
+      const QuadMesh mesh = MeshQuads(*pb.Dom, *pb.Field, settings);
       const MeshValidity v = CheckMesh(mesh.Mesh, pb.Dom.get(), 30.0);
       AQM_CHECK(v.Valid(), "cylinder (orient " << orient << "): " << v.Describe());
       const MeshQuality q = ComputeMeshQuality(mesh.Mesh, *pb.Field);

@@ -13,6 +13,7 @@
 
 using namespace aqm;
 using aqmtest::Area;
+using aqmtest::Edges;
 using aqmtest::StrictlyConvex;
 
 namespace
@@ -31,28 +32,6 @@ size_t NodesUsed(const MixedMesh& m)
     used.insert(t.begin(), t.end());
   }
   return used.size();
-}
-
-/// Each edge (smaller node first) and the number of elements it is a side of.
-std::map<std::pair<int, int>, int> Edges(const MixedMesh& m)
-{
-  std::map<std::pair<int, int>, int> edges;
-  auto add = [&](const int* v, int n)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      ++edges[{ std::min(v[j], v[(j + 1) % n]), std::max(v[j], v[(j + 1) % n]) }];
-    }
-  };
-  for (const auto& q : m.Quads)
-  {
-    add(q.data(), 4);
-  }
-  for (const auto& t : m.Triangles)
-  {
-    add(t.data(), 3);
-  }
-  return edges;
 }
 
 std::set<std::pair<int, int>> BoundaryEdges(const MixedMesh& m)

@@ -30,6 +30,7 @@ namespace
 struct Counts
 {
   vtkIdType Quads = 0, Triangles = 0, Points = 0;
+  int Deleted = 0; ///< nodes the repair of the lattice's defects deleted
 };
 
 Counts Run(vtkPolyData* input, int metricMode, int outputMode, const std::string& name)
@@ -49,6 +50,8 @@ Counts Run(vtkPolyData* input, int metricMode, int outputMode, const std::string
   Counts c;
   vtkUnstructuredGrid* mesh = mesher->GetOutput();
   c.Points = mesh->GetNumberOfPoints();
+  const double deleted = aqmtest::JsonNumber(aqmtest::FieldString(mesh, "DefectRepair"), "Deleted");
+  c.Deleted = std::isnan(deleted) ? 0 : static_cast<int>(deleted);
   for (vtkIdType i = 0; i < mesh->GetNumberOfCells(); ++i)
   {
     const int type = mesh->GetCellType(i);
@@ -75,6 +78,7 @@ void ConversionProperties(const std::string& dir)
       mesher->GetAugmentDepth() == core.AugmentDepth &&
       mesher->GetValenceCost() == core.ValenceCost &&
       mesher->GetRecutTriangles() == core.RecutTriangles &&
+      mesher->GetRepairDefects() == core.RepairDefects &&
       mesher->GetAlignmentSweeps() == core.Alignment.Sweeps &&
       mesher->GetSmoothingIterations() == core.SmoothingIterations &&
       mesher->GetSlideBoundary() == core.SlideBoundary &&
@@ -594,8 +598,9 @@ void BundledCases(const char* dir)
     const Counts all = Run(input, k.Mode, vtkAnisotropicQuadMesher::ALL_QUAD, k.File);
     AQM_CHECK(
       tri.Quads == 0 && tri.Triangles > 0, k.File << ": the triangulation has only triangles");
-    AQM_CHECK(
-      2 * dom.Quads + dom.Triangles == tri.Triangles, k.File << ": each quad merges two triangles");
+    // Each interior node the repair of the lattice's defects deletes takes two triangles off.
+    AQM_CHECK(tri.Deleted == 0 && 2 * dom.Quads + dom.Triangles == tri.Triangles - 2 * dom.Deleted,
+      k.File << ": each quad merges two triangles (" << dom.Deleted << " nodes deleted)");
     AQM_CHECK(dom.Quads > dom.Triangles, k.File << ": most triangles are merged");
     AQM_CHECK(all.Triangles == 0, k.File << ": all-quad has no triangle");
     AQM_CHECK(all.Quads == 4 * dom.Quads + 3 * dom.Triangles, k.File << ": the templates' counts");
@@ -641,19 +646,24 @@ void BundledCases(const char* dir)
     AQM_CHECK(q.IrregularVertices <= 0.11, name << ": irregular " << q.IrregularVertices);
 
     // The topological clean-up (triangle moves) leaves fewer irregular vertices than none
-    // (BenchmarkMesher: 0.7 to 1.0 points fewer on every case but the boundary layer, 0.1 there).
+    // (BenchmarkMesher: 0.7 to 1.0 points fewer on every case but the boundary layer, 0.1 there),
+    // both without the repair of the lattice's defects that follows them (it repairs more of what
+    // the moves leave: fig11 5.2% either way with it).
     {
       aqm::QuadMesherSettings settings;
+      settings.RepairDefects = false;
+      const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
+      const aqm::MeshQuality wq = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
       settings.ValenceCost = 0.0;
       const aqm::QuadMesh other = aqm::MeshQuads(*pb.Dom, *pb.Field, settings);
       const aqm::MeshQuality oq = aqm::ComputeMeshQuality(other.Mesh, *pb.Field);
       // Strictly fewer but on the boundary layer (0% either way: grown from its wall, it leaves no
       // triangle; the ramp 1.1% against 1.3%, 0.97% against 0.92% before its top corner was
       // limited).
-      const bool fewer = name == "boundary_layer.vtp" ? q.IrregularVertices <= oq.IrregularVertices
-                                                      : q.IrregularVertices < oq.IrregularVertices;
+      const bool fewer = name == "boundary_layer.vtp" ? wq.IrregularVertices <= oq.IrregularVertices
+                                                      : wq.IrregularVertices < oq.IrregularVertices;
       AQM_CHECK(fewer,
-        name << ": irregular " << q.IrregularVertices << " with the triangle moves, "
+        name << ": irregular " << wq.IrregularVertices << " with the triangle moves, "
              << oq.IrregularVertices << " without");
       AQM_CHECK(aqm::CheckMesh(other.Mesh, pb.Dom.get(), 30.0).Valid(),
         name << ": valid without the triangle moves");

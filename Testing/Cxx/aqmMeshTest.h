@@ -7,11 +7,34 @@
 #include "Core/aqmQuadConversion.h"
 
 #include <algorithm>
+#include <map>
 #include <utility>
 #include <vector>
 
 namespace aqmtest
 {
+/// Each edge (smaller node first) and the number of elements it is a side of.
+inline std::map<std::pair<int, int>, int> Edges(const aqm::MixedMesh& m)
+{
+  std::map<std::pair<int, int>, int> edges;
+  auto add = [&](const int* v, int n)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      ++edges[{ std::min(v[j], v[(j + 1) % n]), std::max(v[j], v[(j + 1) % n]) }];
+    }
+  };
+  for (const auto& q : m.Quads)
+  {
+    add(q.data(), 4);
+  }
+  for (const auto& t : m.Triangles)
+  {
+    add(t.data(), 3);
+  }
+  return edges;
+}
+
 /// The signed area of the mesh's quads and triangles (positive when all are counter-clockwise).
 inline double Area(const aqm::MixedMesh& m)
 {

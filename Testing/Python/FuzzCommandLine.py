@@ -26,7 +26,8 @@ VALUES = ["-1", "0", "1", "2.5", "7", "1e308", "-1e308", "nan", "inf", "-inf", "
           "metric", "phase", "quadtree", "Metric", "X2", "BaseSize", "NoSuch", "u", "u,v", "v,u,v", "u,",
           "quad", "quad8", "quad9", "Region", "100,0", "120,0", "0,80", "-120,0", "1,", "nan,0",
           "0,0", "1e308,0", "0,0,45", "0,0,90", "1,2", "0,0,0"]
-FLAGS = ["--stats", "--no-cross-field", "--no-recut", "--no-slide", "--no-length-repair",
+FLAGS = ["--stats", "--no-cross-field", "--no-recut", "--no-defect-repair", "--no-slide",
+         "--no-length-repair",
          "--no-global-alignment", "--interpolate-scattered", "--no-rotate",
          "--no-alignment-repair"]
 CASES = ["rect30.vtp", "tiny_square.vtp", "holes_reentrant.vtp", "front_solution.vtp",

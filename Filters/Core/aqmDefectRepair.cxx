@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <iterator>
 #include <map>
 
@@ -83,9 +82,9 @@ struct Patch
 
 /// How well a patch can align: its elements split (step 7, chord midpoints) and the split's inner
 /// nodes moved by the global alignment solve with the patch's boundary held; the edges then more
-/// than 10 degrees off the metric's axes, and the sum of all the edges' angles (degrees).
-std::pair<int, double> AlignedMisfit(const std::vector<Vec2>& points,
-  const std::vector<Cell>& cells, const std::function<Metric(Vec2)>& metric)
+/// than 10 degrees off the metric's axes.
+int AlignedMisfit(const std::vector<Vec2>& points, const std::vector<Cell>& cells,
+  const std::function<Metric(Vec2)>& metric)
 {
   MixedMesh fine = SplitToQuads(ToMixed(points, cells), {});
   std::map<std::pair<int, int>, int> edges;
@@ -105,18 +104,13 @@ std::pair<int, double> AlignedMisfit(const std::vector<Vec2>& points,
     }
   }
   AlignGlobally(fine, metric, movable);
-  std::pair<int, double> out{ 0, 0.0 };
+  int off = 0;
   for (const auto& [e, n] : edges)
   {
-    const Vec2 a = fine.Points[e.first], b = fine.Points[e.second], d = b - a;
-    const double t = AxisAngle(metric(0.5 * (a + b)), d);
-    if (t >= 0.0)
-    {
-      out.first += t > 10.0 ? 1 : 0;
-      out.second += t;
-    }
+    const Vec2 a = fine.Points[e.first], b = fine.Points[e.second];
+    off += AxisAngle(metric(0.5 * (a + b)), b - a) > 10.0 ? 1 : 0;
   }
-  return out;
+  return off;
 }
 
 class Repairer
@@ -124,12 +118,13 @@ class Repairer
 public:
   Repairer(MixedMesh& mesh, int fixed, const std::function<Metric(Vec2)>& metric,
     const DefectRepairOptions& options,
-    const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints)
+    const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints, const std::vector<char>& corners)
     : Mesh(mesh)
     , Fixed(fixed)
     , MetricAt(metric)
     , Options(options)
     , BoundaryMidpoints(boundaryMidpoints)
+    , Corners(corners)
     , P(mesh.Points)
     , Dead(mesh.Points.size(), 0)
     , NodeCells(mesh.Points.size())
@@ -185,6 +180,7 @@ private:
   const std::function<Metric(Vec2)>& MetricAt;
   const DefectRepairOptions& Options;
   const std::map<std::pair<int, int>, Vec2>& BoundaryMidpoints;
+  const std::vector<char>& Corners;
   std::vector<Vec2> P;
   std::vector<char> Dead;
   std::vector<Cell> Cells;
@@ -252,7 +248,35 @@ private:
   bool IsNodeCandidate(int v) const
   {
     return !this->Dead[v] && this->Free(v) && !this->NodeCells[v].empty() &&
-      (this->NodeCells[v].size() != 4 || this->InTriangle(v));
+      (this->NodeCells[v].size() != 4 || this->InTriangle(v)) && !this->NextToCorner(v);
+  }
+
+  /// In an element with a sharp corner of the domain (see RepairLatticeDefects).
+  bool NextToCorner(int v) const
+  {
+    for (const int c : this->NodeCells[v])
+    {
+      if (this->AtCorner(c))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// An element with a sharp corner of the domain: no patch reaches it.
+  bool AtCorner(int c) const
+  {
+    const Cell& cell = this->Cells[c];
+    for (int j = 0; j < cell.N; ++j)
+    {
+      const size_t u = static_cast<size_t>(cell.V[j]);
+      if (u < this->Corners.size() && this->Corners[u])
+      {
+        return true;
+      }
+    }
+    return false;
   }
 
   std::vector<int> NodeCandidates() const
@@ -286,6 +310,7 @@ private:
         }
       }
     }
+    bool corner = false;
     size_t begin = 0;
     for (int ring = 0; ring < rings; ++ring)
     {
@@ -301,6 +326,7 @@ private:
             {
               this->Stamp[c] = this->CurrentStamp;
               patch.Cells.push_back(c);
+              corner = corner || this->AtCorner(c);
             }
           }
         }
@@ -308,6 +334,10 @@ private:
       begin = end;
     }
     std::sort(patch.Cells.begin(), patch.Cells.end());
+    if (corner)
+    {
+      return false; // a patch that reaches a sharp corner is not meshed again
+    }
     std::map<int, int> local;
     std::map<std::pair<int, int>, int> directed;
     for (const int c : patch.Cells)
@@ -539,9 +569,8 @@ private:
   }
 
   /// AlignedMisfit of a patch's elements with the check region's elements around them.
-  std::pair<int, double> SurroundedMisfit(const std::vector<Vec2>& points,
-    const std::vector<Cell>& cells, const std::vector<int>& global,
-    const std::vector<int>& outer) const
+  int SurroundedMisfit(const std::vector<Vec2>& points, const std::vector<Cell>& cells,
+    const std::vector<int>& global, const std::vector<int>& outer) const
   {
     std::vector<Vec2> p = points;
     std::vector<Cell> all = cells;
@@ -632,7 +661,7 @@ private:
         return a.Defects != b.Defects ? a.Defects < b.Defects
                                       : a.Measures.AngleSum < b.Measures.AngleSum;
       });
-    std::pair<int, double> misfitBefore{ -1, 0.0 };
+    int misfitBefore = -1;
     std::vector<int> outer;
     int foldsBefore = -1;
     for (const Remeshed& trial : passed)
@@ -648,7 +677,7 @@ private:
       }
       if (this->Options.CheckRings >= 0)
       {
-        if (misfitBefore.first < 0)
+        if (misfitBefore < 0)
         {
           Patch check;
           this->Gather(seeds, check, this->Options.Rings + this->Options.CheckRings);
@@ -658,8 +687,7 @@ private:
         }
         const auto misfit = this->SurroundedMisfit(edit.Points, trial.Cells, edit.Global, outer);
         ++report.AlignmentChecks;
-        if (misfit.first >
-          misfitBefore.first + this->Options.OffEdgesPerDefect * (defects - trial.Defects))
+        if (misfit > misfitBefore + this->Options.OffEdgesPerDefect * (defects - trial.Defects))
         {
           continue;
         }
@@ -821,8 +849,8 @@ std::string DefectRepairReport::ToJson() const
 
 DefectRepairReport RepairLatticeDefects(MixedMesh& mesh, int fixedNodes,
   const std::function<Metric(Vec2)>& metric, const DefectRepairOptions& options,
-  const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints)
+  const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints, const std::vector<char>& corners)
 {
-  return Repairer(mesh, fixedNodes, metric, options, boundaryMidpoints).Run();
+  return Repairer(mesh, fixedNodes, metric, options, boundaryMidpoints, corners).Run();
 }
 }

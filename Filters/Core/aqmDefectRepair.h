@@ -20,6 +20,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace aqm
 {
@@ -70,10 +71,16 @@ struct DefectRepairReport
 /// and are neither moved nor deleted) in place: nodes deleted or moved and the elements around
 /// them made again. The result covers the same area, with the same boundary edges.
 /// `boundaryMidpoints` (SplitToQuads' argument, for the fixed nodes' boundary edges): an edit is
-/// not kept if the split of its patch has more quads not strictly convex than before.
+/// not kept if the split of its patch has more quads not strictly convex than before. `corners`
+/// (per fixed node, true at the domain's sharp corners): no patch reaches an element with one. An
+/// edit near the airfoil's trailing edge (at sizes x0.5, 3.4 cells of its own size away) left a
+/// quad there that the smoothing could not mend (the worst metric scaled Jacobian 0.52 to 0.38);
+/// leaving every corner's patch alone took most of the gains on rect30 and holes (irregular
+/// vertices 4.3 to 4.8% and 6.1 to 6.7%, seeds 1 to 4), whose corners are square.
 DefectRepairReport RepairLatticeDefects(MixedMesh& mesh, int fixedNodes,
   const std::function<Metric(Vec2)>& metric, const DefectRepairOptions& options = {},
-  const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints = {});
+  const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints = {},
+  const std::vector<char>& corners = {});
 }
 
 #endif

@@ -99,9 +99,22 @@ QuadMesh MeshQuads(
     options.AugmentTriangleCost = settings.AugmentTriangleCost;
     options.ValenceCost = settings.ValenceCost;
     options.Recut = settings.RecutTriangles;
+    // The sharp corners (the boundary's sides there less than 80 degrees apart: a trailing edge,
+    // and re-entrant corners past 280 degrees), whose elements the repair leaves as they are.
+    std::vector<char> corners(out.Packing.Boundary.Nodes.size(), 0);
+    for (const auto& ids : out.Packing.Boundary.LoopNodes)
+    {
+      for (size_t k = 0; k < ids.size(); ++k)
+      {
+        const auto& nodes = out.Packing.Boundary.Nodes;
+        const Vec2 x = nodes[ids[k]].X, a = nodes[ids[(k + ids.size() - 1) % ids.size()]].X,
+                   b = nodes[ids[(k + 1) % ids.size()]].X;
+        corners[ids[k]] = nodes[ids[k]].Corner && TurningAngle(a - x, b - x) < 80.0 * M_PI / 180.0;
+      }
+    }
     out.Defects =
       RepairLatticeDefects(out.Mesh, static_cast<int>(out.Packing.Boundary.Nodes.size()), metric,
-        options, BoundaryMidpoints(domain, out.Packing.Boundary));
+        options, BoundaryMidpoints(domain, out.Packing.Boundary), corners);
   }
   out.MergeSeconds = since(t0);
   if (settings.Mode == OutputMode::QuadDominant)

@@ -10,7 +10,9 @@
 // 3. The mesher on fig11, holes and the thin band (seed 1), the repair on and off: valid meshes;
 //    fewer irregular vertices with it where the report says it removed some; the alignment's
 //    median within 0.75 degrees and its 90th percentile within 1 degree of the mesh without it
-//    (without the repair's alignment check the band's went from 9.0 to 13.7 degrees).
+//    (without the repair's alignment check the band's went from 9.0 to 13.7 degrees); the filter's
+//    property and summary reach the core. The airfoil at x0.5: its worst quad, at the trailing
+//    edge, no worse with the repair (patches do not reach sharp corners).
 #include "Core/aqmDefectRepair.h"
 #include "Core/aqmMeshCheck.h"
 #include "Core/aqmMeshQuality.h"
@@ -246,6 +248,25 @@ void Mesher(const std::string& dir, const char* file, int mode)
 }
 }
 
+/// The airfoil at sizes x0.5 (its trailing edge a sharp corner, sides 12 degrees apart): its worst
+/// quad with the repair no worse than 0.01 below the one without (0.38 against 0.52 when patches
+/// could reach the trailing edge).
+void SharpCorner(const std::string& dir)
+{
+  const Problem pb = aqmcases::Read(dir, "airfoil_layer.vtp", 2, 0.5);
+  QuadMesherSettings settings;
+  settings.RepairDefects = false;
+  const MeshQuality off =
+    ComputeMeshQuality(MeshQuads(*pb.Dom, *pb.Field, settings).Mesh, *pb.Field);
+  settings.RepairDefects = true;
+  const QuadMesh on = MeshQuads(*pb.Dom, *pb.Field, settings);
+  const MeshQuality q = ComputeMeshQuality(on.Mesh, *pb.Field);
+  std::cout << "airfoil x0.5: defects " << on.Defects.Before << " -> " << on.Defects.After
+            << ", metric SJ min " << off.MetricJacobianMin << " -> " << q.MetricJacobianMin << "\n";
+  AQM_CHECK(on.Defects.After < on.Defects.Before, "airfoil x0.5: the repair removes defects");
+  AQM_CHECK(q.MetricJacobianMin >= off.MetricJacobianMin - 0.01,
+    "airfoil x0.5: the worst quad " << off.MetricJacobianMin << " -> " << q.MetricJacobianMin);
+}
 int main(int argc, char* argv[])
 {
   // 1. A node too many in a lattice of 8 x 6 cells.
@@ -297,6 +318,7 @@ int main(int argc, char* argv[])
     Mesher(argv[1], "fig11_domain.vtp", 2);
     Mesher(argv[1], "holes_reentrant.vtp", 2);
     Mesher(argv[1], "shock_band.vtp", 2);
+    SharpCorner(argv[1]);
   }
   return aqmtest::Finish("TestDefectRepair");
 }

@@ -284,6 +284,13 @@ RegionMesh MeshRegions(const Domain& whole, const std::vector<Domain>& regions,
     joined.Recuts += q.Recuts;
     joined.Rotations += q.Rotations;
     joined.AlignmentMoves += q.AlignmentMoves;
+    joined.Defects.Before += q.Defects.Before;
+    joined.Defects.After += q.Defects.After;
+    joined.Defects.Deleted += q.Defects.Deleted;
+    joined.Defects.Moved += q.Defects.Moved;
+    joined.Defects.Patches += q.Defects.Patches;
+    joined.Defects.AlignmentChecks += q.Defects.AlignmentChecks;
+    joined.Defects.Skipped = joined.Defects.Skipped || q.Defects.Skipped;
     // The report of the largest region's solve stands for all.
     if (r == 0 || q.GlobalAlignment.FreeNodes > joined.GlobalAlignment.FreeNodes)
     {

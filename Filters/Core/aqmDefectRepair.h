@@ -33,8 +33,8 @@ struct DefectRepairOptions
   /// The check's slack: edges further than 10 degrees off the axes that an edit may add per
   /// irregular vertex it removes.
   int OffEdgesPerDefect = 2;
-  /// Meshes with more free nodes are left as they are: each candidate costs about 0.35 ms (five
-  /// patches meshed again), fig11 at sizes x0.25 (6,600 nodes, 26k quads) 2.6 s.
+  /// Meshes with more free nodes are left as they are: each patch meshed again costs 0.4 to 0.9 ms
+  /// (five per candidate), fig11 at sizes x0.25 (6,600 nodes, 26k quads) 2.6 s in all.
   size_t MaxNodes = 10000;
   /// Sweeps over the candidates (the first visits every one, the next ones those near an edit).
   int Sweeps = 4;

@@ -413,7 +413,7 @@ private:
     std::vector<int> Global;
     std::vector<int> Outside; ///< elements outside the patch, per node
     std::vector<std::array<int, 2>> Segments;
-    int Kind = 0; ///< 0 delete, 1 move, 2 insert
+    int Kind = 0; ///< 0 delete, 1 move
   };
 
   struct Remeshed

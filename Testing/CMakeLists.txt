@@ -486,3 +486,18 @@ if (AQM_USE_PARAVIEW AND TARGET AnisotropicQuadMesher AND AQM_PVBATCH_EXECUTABLE
       FIXTURES_REQUIRED aqm_installed FAIL_REGULAR_EXPRESSION "FAIL:;ERR\\|;Traceback")
   endforeach ()
 endif ()
+
+# Sanitizer builds (scripts/sanitize.sh) run three to five times slower: every test's own timeout is
+# scaled (TestQuadMesher's 300 s ran out under AddressSanitizer once the repair of the lattice's
+# defects ran in it).
+set(AQM_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on every test's own timeout")
+if (AQM_TEST_TIMEOUT_SCALE GREATER 1)
+  get_property(_aqm_tests DIRECTORY PROPERTY TESTS)
+  foreach (_aqm_test IN LISTS _aqm_tests)
+    get_test_property(${_aqm_test} TIMEOUT _aqm_timeout)
+    if (_aqm_timeout)
+      math(EXPR _aqm_timeout "${_aqm_timeout} * ${AQM_TEST_TIMEOUT_SCALE}")
+      set_tests_properties(${_aqm_test} PROPERTIES TIMEOUT ${_aqm_timeout})
+    endif ()
+  endforeach ()
+endif ()

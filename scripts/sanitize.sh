@@ -23,7 +23,7 @@ esac
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 mkdir -p "$dir"
 cmake -S "$top" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON \
-  -DAQM_WRAP_PYTHON=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=$flags" \
+  -DAQM_TEST_TIMEOUT_SCALE=5 -DAQM_WRAP_PYTHON=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=$flags" \
   "-DCMAKE_SHARED_LINKER_FLAGS=$flags" "${opts[@]}" >"$dir/sanitize.configure.log" 2>&1 ||
   { tail -30 "$dir/sanitize.configure.log" >&2; exit 1; }
 cmake --build "$dir" -j"$(nproc)"

@@ -1,6 +1,7 @@
 #include "aqmDefectRepair.h"
 
 #include "aqmAlignmentSolve.h"
+#include "aqmMeshQuality.h"
 #include "aqmTriangulation.h"
 
 #include <algorithm>
@@ -47,17 +48,12 @@ MixedMesh ToMixed(const std::vector<Vec2>& points, const std::vector<Cell>& cell
   return m;
 }
 
-/// The angle of d to the nearer principal axis of m, in degrees; negative where m has no axes.
+/// The angle of d to the nearer principal axis of m, in degrees (AngleToAxes); negative where m
+/// has no axes.
 double AxisAngle(const Metric& m, Vec2 d)
 {
   const Frame f = Decompose(m);
-  if (f.Isotropic())
-  {
-    return -1.0;
-  }
-  const double t =
-    std::fmod(std::fabs(std::atan2(Dot(d, f.e2), Dot(d, f.e1))) * (180.0 / M_PI), 90.0);
-  return std::min(t, 90.0 - t);
+  return f.Isotropic() ? -1.0 : AngleToAxes(d, f);
 }
 
 /// What the acceptance of an edit looks at, over a patch's elements.

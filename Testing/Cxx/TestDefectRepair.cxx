@@ -102,22 +102,17 @@ MixedMesh QuadDominant(const Grid& g)
 int SplitIrregular(const MixedMesh& m)
 {
   const MixedMesh fine = SplitToQuads(m, {});
+  const std::vector<char> boundary = aqmtest::BoundaryNodes(fine);
   std::map<int, int> degree;
-  std::set<int> boundary;
   for (const auto& [e, n] : Edges(fine))
   {
     ++degree[e.first];
     ++degree[e.second];
-    if (n == 1)
-    {
-      boundary.insert(e.first);
-      boundary.insert(e.second);
-    }
   }
   int irregular = 0;
   for (const auto& [v, d] : degree)
   {
-    irregular += !boundary.count(v) && d != 4;
+    irregular += !boundary[v] && d != 4;
   }
   return irregular;
 }

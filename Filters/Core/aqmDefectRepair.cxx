@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <map>
+#include <thread>
+#include <unordered_map>
 
 namespace aqm
 {
@@ -64,6 +68,8 @@ struct PatchMeasures
   int BadEdges = 0;
   double AngleSum = 0.0; ///< degrees off the nearer axis, summed over the edges
   double Area = 0.0;
+  double Elements = 0.0;    ///< quads, and triangles as 3/4 (the split makes 4 and 3 quads)
+  double MetricCells = 0.0; ///< the patch's area in cells (the metric's at each centroid, M / 4)
 };
 
 /// A patch: elements around a defect, their nodes (local numbering) and the boundary edges that
@@ -109,6 +115,54 @@ int AlignedMisfit(const std::vector<Vec2>& points, const std::vector<Cell>& cell
   return off;
 }
 
+/// The metric's values remembered by point, for the repair's own sequential calls (the patches'
+/// triangulations, merges and measures evaluate it again and again at the same midpoints and
+/// centroids: each candidate's edits share most of their nodes). Calls from another thread than
+/// the one that made it go to the metric itself (AlignGlobally runs on vtkSMPTools threads), so
+/// the table is never written by two threads.
+class MetricMemo
+{
+public:
+  explicit MetricMemo(const std::function<Metric(Vec2)>& metric)
+    : Evaluate(metric)
+    , Owner(std::this_thread::get_id())
+  {
+  }
+
+  Metric operator()(Vec2 p) const
+  {
+    if (std::this_thread::get_id() != this->Owner)
+    {
+      return this->Evaluate(p);
+    }
+    std::pair<std::uint64_t, std::uint64_t> key;
+    std::memcpy(&key.first, &p.x, sizeof(double));
+    std::memcpy(&key.second, &p.y, sizeof(double));
+    const auto found = this->Values.find(key);
+    if (found != this->Values.end())
+    {
+      return found->second;
+    }
+    const Metric m = this->Evaluate(p);
+    this->Values.emplace(key, m);
+    return m;
+  }
+
+  void Clear() { this->Values.clear(); }
+
+private:
+  struct Hash
+  {
+    size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& k) const
+    {
+      return std::hash<std::uint64_t>()(k.first * 0x9E3779B97F4A7C15ull ^ k.second);
+    }
+  };
+  const std::function<Metric(Vec2)>& Evaluate;
+  const std::thread::id Owner;
+  mutable std::unordered_map<std::pair<std::uint64_t, std::uint64_t>, Metric, Hash> Values;
+};
+
 class Repairer
 {
 public:
@@ -117,7 +171,9 @@ public:
     const std::map<std::pair<int, int>, Vec2>& boundaryMidpoints, const std::vector<char>& corners)
     : Mesh(mesh)
     , Fixed(fixed)
-    , MetricAt(metric)
+    , Memo(metric)
+    , MetricAt([this](Vec2 p) { return this->Memo(p); })
+    , RawMetric(metric)
     , Options(options)
     , BoundaryMidpoints(boundaryMidpoints)
     , Corners(corners)
@@ -147,6 +203,10 @@ public:
       report.After = report.Before;
       return report;
     }
+    const PatchMeasures all = this->Measure(this->P, this->Cells); // none deleted yet
+    this->Elements = all.Elements;
+    this->MetricCells = all.MetricCells;
+    this->StartDensity = all.MetricCells > 0.0 ? all.Elements / all.MetricCells : 1.0;
     this->Dirty.assign(this->P.size(), 1);
     for (int sweep = 0; sweep < this->Options.Sweeps; ++sweep)
     {
@@ -173,7 +233,10 @@ public:
 private:
   MixedMesh& Mesh;
   const int Fixed;
-  const std::function<Metric(Vec2)>& MetricAt;
+  MetricMemo Memo;
+  /// The metric through the memo, and the metric itself (for the alignment check's parallel solve).
+  const std::function<Metric(Vec2)> MetricAt;
+  const std::function<Metric(Vec2)>& RawMetric;
   const DefectRepairOptions& Options;
   const std::map<std::pair<int, int>, Vec2>& BoundaryMidpoints;
   const std::vector<char>& Corners;
@@ -186,6 +249,20 @@ private:
   std::vector<char> Dirty, NextDirty; ///< per node: a candidate in this sweep, in the next
   std::vector<int> LastPatchNodes;
   int CurrentStamp = 0;
+  double Elements = 0.0, MetricCells = 0.0, StartDensity = 1.0; ///< the whole mesh's
+
+  /// An edit that takes elements off may not take the mesh's elements below DensityFloor of its
+  /// area in cells, nor below where they started if that is lower.
+  bool KeepsDensity(const PatchMeasures& before, const PatchMeasures& after) const
+  {
+    if (after.Elements >= before.Elements)
+    {
+      return true;
+    }
+    const double elements = this->Elements + after.Elements - before.Elements;
+    const double cells = this->MetricCells + after.MetricCells - before.MetricCells;
+    return elements >= std::min(this->StartDensity, this->Options.DensityFloor) * cells;
+  }
 
   void AddCell(const Cell& c)
   {
@@ -373,7 +450,16 @@ private:
     std::map<std::pair<int, int>, int> edges;
     for (const Cell& c : cells)
     {
-      m.Area += CellArea(p, c.V.data(), c.N);
+      const double area = CellArea(p, c.V.data(), c.N);
+      m.Area += area;
+      Vec2 centroid{ 0.0, 0.0 };
+      for (int j = 0; j < c.N; ++j)
+      {
+        centroid = centroid + p[c.V[j]];
+      }
+      const Metric M = this->MetricAt((1.0 / c.N) * centroid) * 0.25;
+      m.MetricCells += std::fabs(area) * std::sqrt(std::max(0.0, M.Det()));
+      m.Elements += c.N == 4 ? 1.0 : 0.75;
       if (c.N == 3)
       {
         ++m.Triangles;
@@ -476,6 +562,81 @@ private:
     return true;
   }
 
+  /// The edit's inner nodes (free, in no element outside the patch) relaxed towards the lattice
+  /// the metric asks for (DefectRepairOptions::RelaxSweeps): Gauss-Seidel sweeps, each node moved
+  /// towards the mean of its neighbours along the quads' sides (and the triangles' sides within 30
+  /// degrees of an axis), each offset by one cell along the metric's axis nearer that side. A
+  /// side's frame is the metric's at its midpoint before the sweeps.
+  Edit Relax(const Edit& edit, const std::vector<Cell>& cells) const
+  {
+    Edit out = edit;
+    const size_t n = edit.Points.size();
+    std::vector<char> movable(n, 0);
+    for (size_t u = 0; u < n; ++u)
+    {
+      const int g = edit.Global[u];
+      movable[u] = edit.Outside[u] == 0 && (g < 0 || this->Free(g));
+    }
+    std::map<std::pair<int, int>, char> sides; // in a quad
+    for (const Cell& c : cells)
+    {
+      for (int j = 0; j < c.N; ++j)
+      {
+        const int a = c.V[j], b = c.V[(j + 1) % c.N];
+        sides[{ std::min(a, b), std::max(a, b) }] |= c.N == 4 ? 1 : 0;
+      }
+    }
+    const double tan30 = std::tan(30.0 * std::acos(-1.0) / 180.0);
+    std::vector<std::vector<std::pair<int, Frame>>> around(n);
+    for (const auto& [e, inQuad] : sides)
+    {
+      if (!movable[e.first] && !movable[e.second])
+      {
+        continue;
+      }
+      const Vec2 a = out.Points[e.first], b = out.Points[e.second];
+      const Frame f = Decompose(this->MetricAt(0.5 * (a + b)) * 0.25);
+      const Vec2 u = f.ToUnit(b - a);
+      if (!inQuad &&
+        std::min(std::fabs(u.x), std::fabs(u.y)) > tan30 * std::max(std::fabs(u.x), std::fabs(u.y)))
+      {
+        continue;
+      }
+      around[e.first].push_back({ e.second, f });
+      around[e.second].push_back({ e.first, f });
+    }
+    for (int sweep = 0; sweep < this->Options.RelaxSweeps; ++sweep)
+    {
+      for (size_t v = 0; v < n; ++v)
+      {
+        if (!movable[v] || around[v].empty())
+        {
+          continue;
+        }
+        Vec2 sum{ 0.0, 0.0 };
+        for (const auto& [w, f] : around[v])
+        {
+          // One cell from w, along the axis nearer the side (any way where the metric has none).
+          const Vec2 u = f.ToUnit(out.Points[v] - out.Points[w]);
+          Vec2 cell = u;
+          if (!f.Isotropic())
+          {
+            cell = std::fabs(u.x) >= std::fabs(u.y) ? Vec2{ u.x >= 0 ? 1.0 : -1.0, 0.0 }
+                                                    : Vec2{ 0.0, u.y >= 0 ? 1.0 : -1.0 };
+          }
+          else if (const double length = std::hypot(u.x, u.y); length > 0.0)
+          {
+            cell = (1.0 / length) * u;
+          }
+          sum = sum + (out.Points[w] + f.FromUnit(cell));
+        }
+        const Vec2 target = (1.0 / static_cast<double>(around[v].size())) * sum;
+        out.Points[v] = out.Points[v] + this->Options.RelaxWeight * (target - out.Points[v]);
+      }
+    }
+    return out;
+  }
+
   /// Tries the edits and keeps the best; true when one is kept.
   /// The elements of the check region (the patch's seeds' rings, wider than the patch) outside
   /// the patch, in the numbering of `points` (nodes not there yet appended, globally numbered by
@@ -572,7 +733,7 @@ private:
     std::vector<Cell> all = cells;
     const auto around = this->Surround(outer, p, global);
     all.insert(all.end(), around.begin(), around.end());
-    return AlignedMisfit(p, all, this->MetricAt);
+    return AlignedMisfit(p, all, this->RawMetric);
   }
 
   /// The nodes within the check region of an edit are candidates again in the next sweep.
@@ -606,7 +767,7 @@ private:
     }
   }
 
-  bool TryEdits(const Patch& patch, const std::vector<Edit>& edits, DefectRepairReport& report,
+  bool TryEdits(const Patch& patch, std::vector<Edit> edits, DefectRepairReport& report,
     const std::vector<int>& seeds)
   {
     std::vector<Cell> old;
@@ -634,6 +795,8 @@ private:
     // Every edit remeshed; those that remove defects and keep the quality, best first: the most
     // removed, then the least angle; the first that aligns as well is kept.
     std::vector<Remeshed> passed;
+    // An edit that fails is tried again with the patch's inner nodes relaxed around it, once.
+    const size_t original = edits.size();
     for (size_t e = 0; e < edits.size(); ++e)
     {
       ++report.Patches;
@@ -643,12 +806,16 @@ private:
         continue;
       }
       const PatchMeasures& m = trial.Measures;
-      if (trial.Defects < defects &&
-        m.MinScore >= std::min(before.MinScore, this->Options.ScoreFloor) &&
-        m.BadEdges <= before.BadEdges)
+      const bool good = m.MinScore >= std::min(before.MinScore, this->Options.ScoreFloor) &&
+        m.BadEdges <= before.BadEdges && this->KeepsDensity(before, m);
+      if (trial.Defects < defects && good)
       {
         trial.Edit = static_cast<int>(e);
         passed.push_back(std::move(trial));
+      }
+      else if (e < original && (this->Options.RelaxSweeps > 0))
+      {
+        edits.push_back(this->Relax(edits[e], trial.Cells));
       }
     }
     std::sort(passed.begin(), passed.end(),
@@ -683,11 +850,16 @@ private:
         }
         const auto misfit = this->SurroundedMisfit(edit.Points, trial.Cells, edit.Global, outer);
         ++report.AlignmentChecks;
-        if (misfit > misfitBefore + this->Options.OffEdgesPerDefect * (defects - trial.Defects))
+        const int slack = trial.Edit < static_cast<int>(original)
+          ? this->Options.OffEdgesPerDefect
+          : this->Options.RelaxedOffEdgesPerDefect;
+        if (misfit > misfitBefore + slack * (defects - trial.Defects))
         {
           continue;
         }
       }
+      this->Elements += trial.Measures.Elements - before.Elements;
+      this->MetricCells += trial.Measures.MetricCells - before.MetricCells;
       this->Apply(patch, edit, trial);
       (edit.Kind == 0 ? report.Deleted : report.Moved)++;
       this->MarkChanged(seeds);
@@ -759,6 +931,7 @@ private:
 
   bool TryNode(int v, DefectRepairReport& report)
   {
+    this->Memo.Clear();
     Patch patch;
     if (!this->Gather({ v }, patch))
     {

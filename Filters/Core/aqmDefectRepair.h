@@ -12,6 +12,10 @@
 // has no more edges more than 10 degrees off the metric's axes than before, but for a slack per
 // vertex removed: without that check, edits that take a dislocation out of a lattice whose frames
 // turn leave rows sheared further on (the thin band's 90th percentile 9.0 to 13.7 degrees).
+// An edit that fails is tried again once with the patch's inner nodes relaxed towards the
+// lattice the metric asks for (a deletion leaves a hole that the patch's nodes close; fig11's
+// irregular vertices over eight seeds 5.24% to 5.00%), and no deletion may thin the whole mesh
+// below 0.9 elements per metric area.
 #ifndef aqmDefectRepair_h
 #define aqmDefectRepair_h
 
@@ -33,6 +37,21 @@ struct DefectRepairOptions
   /// The check's slack: edges further than 10 degrees off the axes that an edit may add per
   /// irregular vertex it removes.
   int OffEdgesPerDefect = 2;
+  /// The same for an edit tried again relaxed (it moves every inner node of its patch).
+  int RelaxedOffEdgesPerDefect = 1;
+  /// An edit that fails (removes no defect, or loses quality) is tried again with the patch's
+  /// inner nodes relaxed towards the lattice the metric asks for: this many Gauss-Seidel sweeps
+  /// (0: not tried again), each node moved by RelaxWeight of the way to the mean of its
+  /// neighbours' offsets of one cell along the metric's axis nearer each side. A deletion leaves
+  /// the sides next to the hole too long, a move the sides next to the node too short; the
+  /// relaxation spreads that over the patch.
+  int RelaxSweeps = 10;
+  double RelaxWeight = 0.5;
+  /// Edits that take elements off (deletions) may not take the mesh's elements below this share
+  /// of its area in cells (nor below the share it starts with, if lower): relaxed, a deletion
+  /// keeps its patch's sides within ShortEdge and LongEdge while it thins the patch (one of
+  /// TestRandomInputs' meshes went to 0.83 of its metric area before this floor).
+  double DensityFloor = 0.9;
   /// Meshes with more free nodes are left as they are: each patch meshed again costs 0.4 to 0.9 ms
   /// (five per candidate), fig11 at sizes x0.25 (6,600 nodes, 26k quads) 2.6 s in all.
   size_t MaxNodes = 10000;

@@ -345,20 +345,22 @@ void GlobalWindow(const std::string& dir)
 }
 
 /// The recut of leftover triangles (RecutTriangles) where it applies with seed 1: holes_reentrant
-/// (irregular vertices 7.1% without, 6.2% with) and the thin band (3.9% and 3.1%). Each mesh is
-/// valid, the recut removes at least half a point of irregular vertices, keeps the alignment
-/// median within half a degree and the worst metric scaled Jacobian at 0.5 or above; the
-/// filter's property reaches the core (its mesh without the recut is the core's, point for
-/// point).
+/// and the thin band, the repair of the lattice's defects off on both sides (it takes off, relaxed,
+/// defects the recut would have). Each mesh is valid, the recut removes at least half a point of
+/// irregular vertices, keeps the alignment median within half a degree and the worst metric
+/// scaled Jacobian at 0.5 or above; the filter's property reaches the core (its mesh without the
+/// recut is the core's, point for point).
 void LeftoverRecut(const std::string& dir)
 {
   for (const int c : { 4, 5 })
   {
     const auto& k = aqmcases::MesherCases[c];
     const aqm::Problem pb = aqmcases::Read(dir, k.File, k.Mode);
-    aqm::QuadMesherSettings off;
+    aqm::QuadMesherSettings on;
+    on.RepairDefects = false;
+    aqm::QuadMesherSettings off = on;
     off.RecutTriangles = false;
-    const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, aqm::QuadMesherSettings());
+    const aqm::QuadMesh with = aqm::MeshQuads(*pb.Dom, *pb.Field, on);
     const aqm::QuadMesh without = aqm::MeshQuads(*pb.Dom, *pb.Field, off);
     const aqm::MeshQuality q = aqm::ComputeMeshQuality(with.Mesh, *pb.Field);
     const aqm::MeshQuality lq = aqm::ComputeMeshQuality(without.Mesh, *pb.Field);
@@ -379,6 +381,7 @@ void LeftoverRecut(const std::string& dir)
     mesher->SetSizeArray("BaseSize");
     mesher->SetAspectRatioArray("AspectRatio");
     mesher->RecutTrianglesOff();
+    mesher->RepairDefectsOff();
     mesher->Update();
     vtkUnstructuredGrid* mesh = mesher->GetOutput();
     double worst =

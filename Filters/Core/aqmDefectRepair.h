@@ -52,8 +52,9 @@ struct DefectRepairOptions
   /// keeps its patch's sides within ShortEdge and LongEdge while it thins the patch (one of
   /// TestRandomInputs' meshes went to 0.83 of its metric area before this floor).
   double DensityFloor = 0.9;
-  /// Meshes with more free nodes are left as they are: each patch meshed again costs 0.4 to 0.9 ms
-  /// (five per candidate), fig11 at sizes x0.25 (6,600 nodes, 26k quads) 2.6 s in all.
+  /// Meshes with more free nodes are left as they are: each patch meshed again costs 0.3 to 0.6 ms
+  /// (five per candidate and their relaxed retries), fig11 at sizes x0.25 (6,600 nodes, 26k
+  /// quads) 5.2 s in all.
   size_t MaxNodes = 10000;
   /// Sweeps over the candidates (the first visits every one, the next ones those near an edit).
   int Sweeps = 4;

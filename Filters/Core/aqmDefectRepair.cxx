@@ -191,6 +191,10 @@ public:
     }
   }
 
+  // MetricAt calls this object's memo: a copy would call the original's.
+  Repairer(const Repairer&) = delete;
+  Repairer& operator=(const Repairer&) = delete;
+
   DefectRepairReport Run()
   {
     DefectRepairReport report;

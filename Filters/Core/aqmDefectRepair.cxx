@@ -207,7 +207,11 @@ public:
       report.After = report.Before;
       return report;
     }
-    const PatchMeasures all = this->Measure(this->P, this->Cells); // none deleted yet
+    PatchMeasures all;
+    for (const Cell& c : this->Cells) // none deleted yet
+    {
+      this->AddCellArea(this->P, c, all);
+    }
     this->Elements = all.Elements;
     this->MetricCells = all.MetricCells;
     this->StartDensity = all.MetricCells > 0.0 ? all.Elements / all.MetricCells : 1.0;
@@ -448,22 +452,28 @@ private:
     return true;
   }
 
+  /// A cell's area, its area in cells and its count as elements of the split, added to m.
+  void AddCellArea(const std::vector<Vec2>& p, const Cell& c, PatchMeasures& m) const
+  {
+    const double area = CellArea(p, c.V.data(), c.N);
+    m.Area += area;
+    Vec2 centroid{ 0.0, 0.0 };
+    for (int j = 0; j < c.N; ++j)
+    {
+      centroid = centroid + p[c.V[j]];
+    }
+    const Metric M = this->MetricAt((1.0 / c.N) * centroid) * 0.25;
+    m.MetricCells += std::fabs(area) * std::sqrt(std::max(0.0, M.Det()));
+    m.Elements += c.N == 4 ? 1.0 : 0.75;
+  }
+
   PatchMeasures Measure(const std::vector<Vec2>& p, const std::vector<Cell>& cells) const
   {
     PatchMeasures m;
     std::map<std::pair<int, int>, int> edges;
     for (const Cell& c : cells)
     {
-      const double area = CellArea(p, c.V.data(), c.N);
-      m.Area += area;
-      Vec2 centroid{ 0.0, 0.0 };
-      for (int j = 0; j < c.N; ++j)
-      {
-        centroid = centroid + p[c.V[j]];
-      }
-      const Metric M = this->MetricAt((1.0 / c.N) * centroid) * 0.25;
-      m.MetricCells += std::fabs(area) * std::sqrt(std::max(0.0, M.Det()));
-      m.Elements += c.N == 4 ? 1.0 : 0.75;
+      this->AddCellArea(p, c, m);
       if (c.N == 3)
       {
         ++m.Triangles;
@@ -590,7 +600,7 @@ private:
         sides[{ std::min(a, b), std::max(a, b) }] |= c.N == 4 ? 1 : 0;
       }
     }
-    const double tan30 = std::tan(30.0 * std::acos(-1.0) / 180.0);
+    const double tan30 = std::tan(M_PI / 6.0);
     std::vector<std::vector<std::pair<int, Frame>>> around(n);
     for (const auto& [e, inQuad] : sides)
     {
@@ -801,6 +811,7 @@ private:
     std::vector<Remeshed> passed;
     // An edit that fails is tried again with the patch's inner nodes relaxed around it, once.
     const size_t original = edits.size();
+    const bool relax = this->Options.RelaxSweeps > 0;
     for (size_t e = 0; e < edits.size(); ++e)
     {
       ++report.Patches;
@@ -817,7 +828,7 @@ private:
         trial.Edit = static_cast<int>(e);
         passed.push_back(std::move(trial));
       }
-      else if (e < original && (this->Options.RelaxSweeps > 0))
+      else if (relax && e < original)
       {
         edits.push_back(this->Relax(edits[e], trial.Cells));
       }

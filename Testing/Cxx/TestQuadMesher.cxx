@@ -191,9 +191,9 @@ void ConversionProperties(const std::string& dir)
 }
 
 /// Other seeds and sizes than the bundled ones: every mesh valid, the worst metric scaled Jacobian
-/// at least 0.3 (BenchmarkMesher's sweep of 10 cases x 3 sizes x 10 seeds: 0.393 at worst, fig11 at
-/// x0.5, seed 7, with the repair of the lattice's defects; 0.414 before it, fig10 at sizes x1, seed
-/// 2; this is a sample).
+/// at least 0.3 (BenchmarkMesher's sweep of 10 cases x 3 sizes x 10 seeds: 0.404 at worst, fig10 at
+/// x1, seed 10, with the repair of the lattice's defects and its relaxed edits; 0.393 before them,
+/// fig11 at x0.5, seed 7; 0.414 before the repair; this is a sample).
 void OtherSeedsAndSizes(const std::string& dir)
 {
   for (const auto& k : aqmcases::MesherCases)
